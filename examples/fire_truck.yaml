@@ -1,0 +1,39 @@
+# Fire truck (thesis sec. 4.2.6.2, eq. (4.13); same fields in (4.23)).
+# States (x1..x6) = (x, phi0, phi1, theta0, theta1, y), l0 = l1 = 1 as printed:
+# the lengths are already substituted in the printed fields, so there are no
+# parameters. Y1, Y2, Y3 are copied as printed in (4.13) (they are the model).
+# Domain: the thesis' manifold |x2|, |x3|, |x4| < pi/2.
+# Notes (no change to the fields, see docs/examples.md):
+# - The printed brackets are wrong in two entries ([Y1,Y3] and [Y1,[Y1,Y2]],
+#   errata); the basis determinant also vanishes where cos(x4 - x5) = 0,
+#   which the stated manifold does not exclude.
+# - The chained-form map of sec. 4.3.5.2 indexes the states differently from
+#   this model and does not transform it (checked); no chained_form is given.
+# - Initial condition: first half of the thesis' twelve numbers
+#   (0.9,-0.7,0.8,-0.6,0.5,-0.4, -0.9,...) = plant state (errata). The Method-2
+#   condition (1, 2, -pi/4, pi/4, pi/3, -pi/3) of sec. 4.3.5.2 has |x2| = 2 >
+#   pi/2, outside the manifold in this indexing, and is not used.
+name: fire_truck
+title: Fire truck (tiller truck), l0 = l1 = 1
+order: 1
+states: [x1, x2, x3, x4, x5, x6]
+inputs: [u1, u2, u3]
+dynamics:
+  x1: u1
+  x2: u2
+  x3: u3
+  x4: tan(x2)*sec(x4)*u1
+  x5: -sin(x3 - x4 + x5)*sec(x3)*sec(x4)*u1
+  x6: tan(x4)*u1
+domain:
+  x2: [-pi/2, pi/2]
+  x3: [-pi/2, pi/2]
+  x4: [-pi/2, pi/2]
+controller:
+  method: thesis-extended
+simulation:
+  t_final: 20
+  step: 1e-3
+  initial_conditions:
+    - [0.9, -0.7, 0.8, -0.6, 0.5, -0.4]
+  success_radius: 1e-2

@@ -1,0 +1,28 @@
+# The generator links GiNaC and is GPL-2.0-or-later (see LICENSE).
+add_library(nhgen_core STATIC
+  spec/spec_error.cpp
+  spec/expression_parser.cpp
+  spec/spec_loader.cpp
+  algebra/trig_form.cpp
+  algebra/lie.cpp
+  algebra/hall_basis.cpp
+  algebra/exact_rank.cpp
+  algebra/expr_printer.cpp
+  algebra/readable.cpp
+  numeric/compiled_expr.cpp
+  numeric/interval.cpp
+  analysis/larc.cpp
+  analysis/singular_set.cpp
+  analysis/constraints.cpp
+  analysis/report_text.cpp
+  analysis/report_json.cpp
+)
+target_include_directories(nhgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(nhgen_core PUBLIC NHGEN_VERSION="${PROJECT_VERSION}")
+target_compile_options(nhgen_core PRIVATE -Wall -Wextra)
+target_link_libraries(nhgen_core PUBLIC PkgConfig::GINAC Eigen3::Eigen fmt::fmt yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(nhgen cli/main.cpp)
+target_link_libraries(nhgen PRIVATE nhgen_core CLI11::CLI11)
+target_compile_options(nhgen PRIVATE -Wall -Wextra)
+set_target_properties(nhgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

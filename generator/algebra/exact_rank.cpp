@@ -1,0 +1,136 @@
+#include "algebra/exact_rank.h"
+
+#include <stdexcept>
+
+namespace nhgen {
+using namespace GiNaC;
+
+PointSampler::PointSampler(const TrigForm& trig, std::vector<symbol> state, exmap parameters, uint64_t seed)
+    : trig_(trig), state_(std::move(state)), parameters_(std::move(parameters)), seed_(seed), rng_(seed) {}
+
+numeric PointSampler::random_rational() {
+  // numerators in [-97, 97] over a random denominator in [29, 97]: small exact
+  // numbers, away from the special values 0 and +-1 with high probability
+  std::uniform_int_distribution<int> num(-97, 97), den(29, 97);
+  int p = num(rng_);
+  if (p == 0) p = 1;
+  return numeric(p, den(rng_));
+}
+
+SamplePoint PointSampler::draw(const std::vector<ex>& exprs) { return draw_with(exprs, {}); }
+
+SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& fixed) {
+  SamplePoint p;
+  // which linear-base angle symbols also occur plainly
+  exset plain;
+  for (const ex& e : exprs)
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) plain.insert(*it);
+  for (const auto& [k, v] : parameters_) p.values[k] = v;
+  for (const symbol& x : state_) p.values[x] = fixed.count(x) ? fixed.at(x) : ex(random_rational());
+  const auto& angles = trig_.angles();
+  for (const auto& a : angles) {
+    if (fixed.count(a.S) || fixed.count(a.C)) {
+      p.values[a.S] = fixed.count(a.S) ? fixed.at(a.S) : ex(0);
+      p.values[a.C] = fixed.count(a.C) ? fixed.at(a.C) : ex(0);
+      continue;
+    }
+    bool state_base = false;
+    if (a.linear_base)
+      for (const symbol& x : state_) state_base = state_base || a.arg.is_equal(x);
+    if (state_base && !plain.count(a.arg) && !fixed.count(a.arg)) {
+      numeric t = random_rational();
+      p.values[a.S] = 2 * t / (1 + t * t);
+      p.values[a.C] = (1 - t * t) / (1 + t * t);
+    } else {
+      Digits = 40;
+      ex arg = a.arg.subs(p.values);
+      ex s = sin(arg).eval(), c = cos(arg).eval();
+      if (!is_a<numeric>(s) || !ex_to<numeric>(s).is_rational()) {
+        s = evalf(s);
+        c = evalf(c);
+        p.exact = false;
+      }
+      p.values[a.S] = s;
+      p.values[a.C] = c;
+      Digits = 17;
+    }
+  }
+  return p;
+}
+
+void PointSampler::extend(SamplePoint& p) const {
+  for (const auto& a : trig_.angles()) {
+    if (p.values.count(a.S)) continue;
+    Digits = 40;
+    ex arg = a.arg.subs(p.values);
+    ex s = evalf(sin(arg)), c = evalf(cos(arg));
+    Digits = 17;
+    p.values[a.S] = s;
+    p.values[a.C] = c;
+    p.exact = false;
+  }
+}
+
+NumericColumn evaluate_field(const VectorField& f, const SamplePoint& p) {
+  NumericColumn c;
+  c.reserve(f.size());
+  Digits = 40;
+  for (const ex& e : f) {
+    ex v = e.is_zero() ? ex(0) : e.subs(p.values);
+    if (!is_a<numeric>(v)) v = evalf(v);
+    if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
+      Digits = 17;
+      throw std::domain_error("field not defined at the sample point");
+    }
+    c.push_back(ex_to<numeric>(v));
+  }
+  Digits = 17;
+  return c;
+}
+
+bool IncrementalRank::add(const NumericColumn& c) {
+  NumericColumn v = c;
+  bool rational = true;
+  numeric scale(0);
+  for (const numeric& x : v) {
+    rational = rational && x.is_rational();
+    if (abs(x) > scale) scale = abs(x);
+  }
+  if (!rational) exact_ = false;
+  Digits = 40;
+  for (size_t r = 0; r < rows_.size(); ++r) {
+    size_t pc = pivots_[r];
+    if (v[pc].is_zero()) continue;
+    numeric factor = v[pc] / rows_[r][pc];
+    for (size_t i = 0; i < n_; ++i) v[i] -= factor * rows_[r][i];
+  }
+  // pivot: exact nonzero, or above the relative tolerance in float mode
+  size_t best = n_;
+  numeric best_abs(0);
+  for (size_t i = 0; i < n_; ++i)
+    if (abs(v[i]) > best_abs) {
+      best_abs = abs(v[i]);
+      best = i;
+    }
+  Digits = 17;
+  bool independent = best < n_ && !best_abs.is_zero();
+  if (independent && !exact_) {
+    numeric tol = scale;
+    for (int k = 0; k < 25; ++k) tol /= 10;
+    independent = best_abs > tol;
+  }
+  if (!independent) return false;
+  rows_.push_back(v);
+  pivots_.push_back(best);
+  return true;
+}
+
+size_t rank_of(const std::vector<NumericColumn>& columns, size_t n, bool* exact) {
+  IncrementalRank r(n);
+  for (const auto& c : columns) r.add(c);
+  if (exact) *exact = r.exact();
+  return r.rank();
+}
+
+}  // namespace nhgen

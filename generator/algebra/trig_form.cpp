@@ -1,0 +1,265 @@
+#include "algebra/trig_form.h"
+
+#include <functional>
+#include <random>
+
+#include "spec/spec_error.h"
+
+namespace nhgen {
+using namespace GiNaC;
+
+namespace {
+
+// (cos(k a), sin(k a)) from (C, S) = (cos a, sin a), by de Moivre.
+std::pair<ex, ex> multiple_angle(const ex& C, const ex& S, long k) {
+  bool neg = k < 0;
+  long m = neg ? -k : k;
+  ex re = 0, im = 0;
+  numeric binom(1);
+  for (long j = 0; j <= m; ++j) {
+    if (j > 0) binom = binom * numeric(m - j + 1) / numeric(j);
+    ex term = binom * pow(C, m - j) * pow(S, j);
+    switch (j % 4) {
+      case 0: re += term; break;
+      case 1: im += term; break;
+      case 2: re -= term; break;
+      case 3: im -= term; break;
+    }
+  }
+  return {re, neg ? -im : im};
+}
+
+bool has_function_call(const ex& e) {
+  if (is_a<function>(e)) return true;
+  for (size_t i = 0; i < e.nops(); ++i)
+    if (has_function_call(e.op(i))) return true;
+  return false;
+}
+
+}  // namespace
+
+size_t TrigForm::angle_for(const ex& arg, bool linear_base) {
+  auto it = by_arg_.find(arg);
+  if (it != by_arg_.end()) return it->second;
+  static int counter = 0;
+  std::string tag = is_a<symbol>(arg) ? ex_to<symbol>(arg).get_name() : std::to_string(counter++);
+  Angle a{arg, symbol("S_" + tag), symbol("C_" + tag), linear_base};
+  angles_.push_back(a);
+  size_t idx = angles_.size() - 1;
+  by_arg_[arg] = idx;
+  by_symbol_[a.S] = idx;
+  by_symbol_[a.C] = idx;
+  return idx;
+}
+
+int TrigForm::angle_of_symbol(const symbol& s) const {
+  auto it = by_symbol_.find(s);
+  return it == by_symbol_.end() ? -1 : static_cast<int>(it->second);
+}
+
+std::pair<ex, ex> TrigForm::phasor(const ex& raw_arg) {
+  ex arg = expand(raw_arg);
+  // linear in its symbols with rational coefficients?
+  exset syms;
+  for (const_preorder_iterator it = arg.preorder_begin(); it != arg.preorder_end(); ++it)
+    if (is_a<symbol>(*it)) syms.insert(*it);
+  bool linear = !has_function_call(arg);
+  std::vector<std::pair<symbol, numeric>> terms;
+  if (linear) {
+    for (const ex& s : syms) {
+      const symbol& x = ex_to<symbol>(s);
+      if (!arg.is_polynomial(x) || arg.degree(x) != 1) { linear = false; break; }
+      ex c = arg.coeff(x, 1);
+      if (!is_a<numeric>(c) || !ex_to<numeric>(c).is_rational()) { linear = false; break; }
+      terms.emplace_back(x, ex_to<numeric>(c));
+    }
+  }
+  if (!linear) {
+    const Angle& a = angles_[angle_for(arg, false)];
+    return {a.C, a.S};
+  }
+  ex re = 1, im = 0;
+  auto times = [&](const ex& c, const ex& s) {
+    ex nre = re * c - im * s;
+    ex nim = re * s + im * c;
+    re = nre;
+    im = nim;
+  };
+  ex constant = arg;
+  for (const auto& [x, k] : terms) {
+    constant = constant.coeff(x, 0);
+    if (k.is_integer()) {
+      const Angle& a = angles_[angle_for(x, true)];
+      auto [c, s] = multiple_angle(a.C, a.S, k.to_long());
+      times(c, s);
+    } else {
+      const Angle& a = angles_[angle_for(k * x, false)];
+      times(a.C, a.S);
+    }
+  }
+  if (!constant.is_zero()) {
+    ex c = cos(constant).eval(), s = sin(constant).eval();
+    if (has_function_call(c) || has_function_call(s)) {
+      const Angle& a = angles_[angle_for(constant, false)];
+      times(a.C, a.S);
+    } else {
+      times(c, s);
+    }
+  }
+  return {expand(re), expand(im)};
+}
+
+namespace {
+struct ConvertMap : map_function {
+  explicit ConvertMap(std::function<ex(const ex&)> f) : f_(std::move(f)) {}
+  ex operator()(const ex& e) override { return f_(e); }
+  std::function<ex(const ex&)> f_;
+};
+}  // namespace
+
+ex TrigForm::convert(const ex& e) {
+  if (is_ex_the_function(e, sin)) return phasor(e.op(0)).second;
+  if (is_ex_the_function(e, cos)) return phasor(e.op(0)).first;
+  if (is_ex_the_function(e, tan)) {
+    auto [c, s] = phasor(e.op(0));
+    return s / c;
+  }
+  if (e.nops() == 0) return e;
+  ConvertMap m([this](const ex& x) { return convert(x); });
+  return e.map(m);
+}
+
+ex TrigForm::to_sc(const ex& e) { return convert(e); }
+
+ex TrigForm::from_sc(const ex& e) const {
+  exmap m;
+  for (const Angle& a : angles_) {
+    if (!e.has(a.S) && !e.has(a.C)) continue;
+    m[a.S] = sin(a.arg);
+    m[a.C] = cos(a.arg);
+  }
+  return m.empty() ? e : e.subs(m);
+}
+
+ex TrigForm::diff(const ex& e, const symbol& x) {
+  ex r = e.diff(x);
+  for (const Angle& a : angles_) {
+    if (!a.arg.has(x)) continue;
+    bool hs = e.has(a.S), hc = e.has(a.C);
+    if (!hs && !hc) continue;
+    ex darg = a.linear_base ? ex(1) : to_sc(a.arg.diff(x));
+    ex d = 0;
+    if (hs) d += e.diff(a.S) * a.C;
+    if (hc) d -= e.diff(a.C) * a.S;
+    r += d * darg;
+  }
+  return r;
+}
+
+ex TrigForm::reduce_polynomial(const ex& p, bool keep_cos) const {
+  ex r = expand(p);
+  for (const Angle& a : angles_) {
+    const symbol& drop = keep_cos ? a.S : a.C;   // power to reduce
+    const symbol& keep = keep_cos ? a.C : a.S;
+    if (!r.has(drop)) continue;
+    auto reduce_term = [&](const ex& term) -> ex {
+      // exponent of `drop` among the term's top-level factors
+      ex factors = is_a<mul>(term) ? term : ex(lst{term});
+      long k = 0;
+      for (size_t i = 0; i < factors.nops(); ++i) {
+        const ex& f = is_a<mul>(term) ? term.op(i) : term;
+        if (f.is_equal(drop)) k += 1;
+        else if (is_a<power>(f) && f.op(0).is_equal(drop) && is_a<numeric>(f.op(1)) &&
+                 ex_to<numeric>(f.op(1)).is_pos_integer())
+          k += ex_to<numeric>(f.op(1)).to_long();
+      }
+      if (k < 2) return term;
+      long half = k / 2;
+      return term / pow(drop, 2 * half) * pow(1 - keep * keep, half);
+    };
+    ex acc = 0;
+    if (is_a<add>(r)) {
+      exvector terms;
+      for (size_t i = 0; i < r.nops(); ++i) terms.push_back(reduce_term(r.op(i)));
+      acc = add(terms);
+    } else {
+      acc = reduce_term(r);
+    }
+    r = expand(acc);
+  }
+  return r;
+}
+
+ex TrigForm::canonical(const ex& e) const {
+  ex nd = normal(e).numer_denom();
+  ex n = nd.op(0), d = nd.op(1);
+  ex rn = reduce_polynomial(n), rd = reduce_polynomial(d);
+  bool changed = !rn.is_equal(expand(n)) || !rd.is_equal(expand(d));
+  if (!changed) return n / d;
+  if (rn.is_zero()) return 0;
+  return normal(rn / rd);
+}
+
+bool TrigForm::is_exact_class(const ex& e) const {
+  for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (is_a<function>(*it)) return false;
+    if (is_a<power>(*it) && is_a<numeric>(it->op(1)) && !ex_to<numeric>(it->op(1)).is_integer()) return false;
+    if (is_a<symbol>(*it)) {
+      int a = angle_of_symbol(ex_to<symbol>(*it));
+      if (a >= 0 && !angles_[a].linear_base) {
+        // constant angles (sin 1) and non-integer multiples are still exact only
+        // if the argument is a plain multiple of one symbol; report probabilistic
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+ZeroTest TrigForm::is_zero(const ex& e) const {
+  ZeroTest z;
+  ex nd = normal(e).numer_denom();
+  ex n = reduce_polynomial(nd.op(0));
+  if (n.is_zero()) {
+    z.zero = true;
+    z.exact = true;
+    return z;
+  }
+  if (is_exact_class(n)) {
+    z.zero = false;
+    return z;
+  }
+  // Beyond the exact class: evaluate at random points, 40 digits.
+  z.exact = false;
+  ex orig = from_sc(n);
+  exset syms;
+  for (const_preorder_iterator it = orig.preorder_begin(); it != orig.preorder_end(); ++it)
+    if (is_a<symbol>(*it)) syms.insert(*it);
+  std::mt19937_64 rng(12345);
+  std::uniform_int_distribution<int> dist(-900, 900);
+  Digits = 40;
+  numeric tiny(1);
+  for (int k = 0; k < 20; ++k) tiny /= 10;
+  bool all_small = true;
+  const int points = 6;
+  for (int p = 0; p < points; ++p) {
+    exmap m;
+    for (const ex& s : syms) m[s] = numeric(dist(rng), 617) + numeric(1, 7);
+    ex v;
+    try {
+      v = evalf(orig.subs(m));
+    } catch (const std::exception&) {
+      continue;  // a pole at this point: try the next one
+    }
+    if (!is_a<numeric>(v) || abs(ex_to<numeric>(v)) > tiny) {
+      all_small = false;
+      break;
+    }
+  }
+  Digits = 17;
+  z.zero = all_small;
+  z.points = points;
+  return z;
+}
+
+}  // namespace nhgen

@@ -1,0 +1,31 @@
+// Pfaffian constraints A(q) q' = 0: integrability, and the admissible fields.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "spec/system.h"
+
+namespace nhgen {
+
+struct ConstraintCheck {
+  std::string text;
+  GiNaC::ex expr;
+  bool integrable = false;  // Frobenius: w ^ dw = 0
+  bool exact = false;       // thesis test (3.9): dA_j/dq_k = dA_k/dq_j (w = dh)
+  std::string witness;      // a nonzero component of w ^ dw when not integrable
+};
+
+struct ConstraintReport {
+  std::vector<ConstraintCheck> each;
+  bool set_integrable = false;      // the admissible distribution is involutive
+  size_t distribution_rank = 0;     // rank of the fields and their first brackets
+  size_t admissible_dimension = 0;  // n - (number of independent constraints)
+};
+
+// The admissible fields: a basis of the null space of A(q) (A g = 0), cleared
+// of denominators. Sets input_fields and names the inputs u1..u_{n-k}.
+System with_admissible_fields(const System& sys);
+
+ConstraintReport check_constraints(const System& sys_with_fields);
+
+}  // namespace nhgen

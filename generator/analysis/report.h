@@ -1,0 +1,21 @@
+// What `nhgen analyze` reports: the LARC analysis plus, for constraint specs,
+// the integrability checks.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "analysis/constraints.h"
+#include "analysis/larc.h"
+#include "spec/system.h"
+
+namespace nhgen {
+
+struct AnalysisReport {
+  LarcReport larc;
+  std::optional<ConstraintReport> constraints;
+};
+
+std::string text_report(const System& sys, const AnalysisReport& r);
+std::string json_report(const System& sys, const AnalysisReport& r);
+
+}  // namespace nhgen

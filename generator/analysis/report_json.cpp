@@ -1,0 +1,96 @@
+#include <nlohmann/json.hpp>
+
+#include "algebra/expr_printer.h"
+#include "analysis/report.h"
+
+namespace nhgen {
+
+using nlohmann::json;
+
+namespace {
+json field_json(const NamedField& f) {
+  json c = json::array();
+  for (const auto& e : f.readable) c.push_back(to_spec_string(e));
+  return {{"name", f.name}, {"depth", f.depth}, {"components", c}};
+}
+}  // namespace
+
+std::string json_report(const System& sys, const AnalysisReport& r) {
+  const LarcReport& L = r.larc;
+  json j;
+  j["system"] = sys.name;
+  j["n"] = sys.n();
+  j["order"] = sys.order;
+  j["state"] = sys.state_names;
+  j["inputs"] = sys.input_names;
+  json fields = json::array();
+  for (const auto& g : L.generators) fields.push_back(field_json(g));
+  j["fields"] = fields;
+  json brackets = json::array();
+  for (const auto& b : L.brackets) brackets.push_back(field_json(b));
+  json larc;
+  larc["holds"] = L.holds;
+  larc["generic_rank"] = L.generic_rank;
+  larc["depth"] = L.depth;
+  larc["max_depth"] = L.max_depth;
+  larc["accessibility"] = L.with_drift;
+  larc["basis"] = L.basis;
+  larc["determinant"] = L.has_determinant ? json(to_spec_string(L.determinant)) : json(nullptr);
+  json rbd = json::array();
+  for (const auto& [d, rk] : L.rank_by_depth) rbd.push_back({{"depth", d}, {"rank", rk}});
+  larc["rank_by_depth"] = rbd;
+  larc["brackets"] = brackets;
+  larc["vanishing"] = L.vanishing;
+  json singular = json::array(), resolved = json::array(), unresolved = json::array(), outside = json::array();
+  json details = json::array();
+  for (const auto& f : L.singular) {
+    std::string fx = to_spec_string(f.readable);
+    singular.push_back(fx);
+    bool zero = f.kind == SingularFactor::Kind::kZero;
+    json d = {{"factor", fx},
+              {"kind", zero ? "zero" : "pole"},
+              {"multiplicity", f.multiplicity},
+              {"in_domain", f.in_domain ? json(*f.in_domain) : json(nullptr)},
+              {"evidence", f.domain_evidence}};
+    if (!f.witness.empty() && f.in_domain == true) d["witness"] = f.witness;
+    if (f.in_domain == false) {
+      outside.push_back(fx);
+    } else if (zero && f.resolved) {
+      resolved.push_back({{"factor", fx}, {"restored_by", f.restored_by}, {"how", f.how}, {"detail", f.detail}});
+    } else {
+      unresolved.push_back(fx);
+    }
+    details.push_back(d);
+  }
+  larc["singular_set"] = singular;
+  larc["resolved"] = resolved;
+  larc["unresolved"] = unresolved;
+  larc["outside_domain"] = outside;
+  larc["singular_factors"] = details;
+  larc["rank_exact"] = L.rank_exact;
+  larc["rank_points"] = L.rank_points;
+  larc["rank_seed"] = L.seed;
+  json box = json::object();
+  for (size_t i = 0; i < sys.n() && i < L.samples.box.size(); ++i)
+    box[sys.state_names[i]] = {L.samples.box[i].first, L.samples.box[i].second};
+  larc["samples"] = {{"seed", L.samples.seed},
+                     {"count", L.samples.count},
+                     {"min_singular_value", L.samples.min_singular_value},
+                     {"rank_deficient", L.samples.rank_deficient},
+                     {"undefined", L.samples.undefined},
+                     {"box", box}};
+  larc["notes"] = L.notes;
+  j["larc"] = larc;
+  json cons = json::array();
+  if (r.constraints) {
+    for (const auto& c : r.constraints->each)
+      cons.push_back({{"expr", c.text}, {"integrable", c.integrable}, {"exact", c.exact}});
+    j["constraint_set"] = {{"integrable", r.constraints->set_integrable},
+                           {"admissible_dimension", r.constraints->admissible_dimension},
+                           {"distribution_rank", r.constraints->distribution_rank}};
+  }
+  j["constraints"] = cons;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace nhgen

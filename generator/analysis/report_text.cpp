@@ -1,0 +1,100 @@
+#include <fmt/format.h>
+
+#include "algebra/expr_printer.h"
+#include "analysis/report.h"
+
+namespace nhgen {
+
+namespace {
+
+std::string field_text(const VectorField& f) {
+  std::string s = "(";
+  for (size_t i = 0; i < f.size(); ++i) s += (i ? ", " : "") + to_spec_string(f[i]);
+  return s + ")";
+}
+
+std::string factor_line(const SingularFactor& f) {
+  std::string where = !f.in_domain.has_value() ? "domain: undecided" : (*f.in_domain ? "meets the domain" : "outside the domain");
+  std::string kind = f.kind == SingularFactor::Kind::kZero ? "zero" : "pole";
+  std::string s = fmt::format("  {} = 0   [{}{}; {}]\n", to_spec_string(f.readable), kind,
+                              f.multiplicity > 1 ? fmt::format(", multiplicity {}", f.multiplicity) : "", where);
+  s += fmt::format("      {}\n", f.domain_evidence);
+  if (f.kind == SingularFactor::Kind::kPole && f.in_domain != false)
+    s += "      the fields are undefined there: no bracket can restore the rank\n";
+  if (f.kind == SingularFactor::Kind::kZero && f.in_domain != false) {
+    if (f.resolved) {
+      std::string by;
+      for (const auto& b : f.restored_by) by += (by.empty() ? "" : ", ") + b;
+      s += fmt::format("      resolved ({}): rank {} restored by {}\n", f.how, "n", by.empty() ? "the basis itself" : by);
+    } else {
+      s += "      UNRESOLVED: no bracket up to the maximum depth restores full rank there\n";
+    }
+    if (!f.detail.empty()) s += fmt::format("      {}\n", f.detail);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string text_report(const System& sys, const AnalysisReport& r) {
+  const LarcReport& L = r.larc;
+  std::string out;
+  out += fmt::format("system {}{}\n", sys.name, sys.title.empty() ? "" : " -- " + sys.title);
+  std::string state;
+  for (size_t i = 0; i < sys.n(); ++i) state += (i ? ", " : "") + sys.state_names[i];
+  out += fmt::format("  order {}, n = {}, m = {}, state ({})\n", sys.order, sys.n(), sys.m(), state);
+  if (!sys.parameters.empty()) {
+    std::string ps;
+    for (const auto& p : sys.parameters) ps += (ps.empty() ? "" : ", ") + p.name + " = " + to_spec_string(p.value);
+    out += fmt::format("  parameters (symbolic in the analysis): {}\n", ps);
+  }
+  if (r.constraints) {
+    out += "\nconstraints\n";
+    for (const auto& c : r.constraints->each) {
+      out += fmt::format("  {} = 0: {}integrable (Frobenius w ^ dw {}), {}exact (test 3.9)\n", c.text,
+                         c.integrable ? "" : "not ", c.integrable ? "= 0" : "!= 0", c.exact ? "" : "not ");
+      if (!c.witness.empty()) out += fmt::format("      {}\n", c.witness);
+    }
+    out += fmt::format("  the set: admissible distribution of dimension {}, {} (rank with first brackets {})\n",
+                       r.constraints->admissible_dimension,
+                       r.constraints->set_integrable ? "involutive: the constraints are holonomic" : "not involutive: nonholonomic",
+                       r.constraints->distribution_rank);
+    out += "  admissible fields (A(q) g = 0), used as the input fields below\n";
+  }
+  out += "\nfields\n";
+  for (const auto& g : L.generators) out += fmt::format("  {} = {}\n", g.name, field_text(g.readable));
+  out += "\nbrackets (Philip Hall basis)\n";
+  for (const auto& b : L.brackets) out += fmt::format("  {} = {}\n", b.name, field_text(b.readable));
+  if (!L.vanishing.empty()) {
+    std::string v;
+    for (const auto& s : L.vanishing) v += (v.empty() ? "" : ", ") + s;
+    out += fmt::format("  identically zero: {}\n", v);
+  }
+  out += fmt::format("\nrank by depth ({} exact points{}, seed {})\n", L.rank_points,
+                     L.rank_exact ? " over Q" : ", 40 digits", L.seed);
+  for (const auto& [d, rk] : L.rank_by_depth) out += fmt::format("  depth {}: rank {}\n", d, rk);
+  out += fmt::format("  generic rank {} of {} at depth {}{}\n", L.generic_rank, L.n, L.depth,
+                     L.with_drift ? " (accessibility: the drift f is a generator)" : "");
+  std::string basis;
+  for (const auto& b : L.basis) basis += (basis.empty() ? "" : ", ") + b;
+  out += fmt::format("  basis: {}\n", basis);
+  if (L.has_determinant) out += fmt::format("  det = {}\n", to_spec_string(L.determinant));
+  out += "\nsingular set\n";
+  if (L.singular.empty()) out += "  none: the basis is regular wherever the fields are defined\n";
+  for (const auto& f : L.singular) out += factor_line(f);
+  const auto& S = L.samples;
+  out += fmt::format("\nnumerical backing: {} samples of the domain box (seed {}): min singular value {:.3e}, "
+                     "{} rank-deficient, {} undefined\n",
+                     S.count, S.seed, S.min_singular_value, S.rank_deficient, S.undefined);
+  for (const auto& note : L.notes) out += fmt::format("note: {}\n", note);
+  out += fmt::format("\nverdict: LARC {}", L.holds ? "holds" : "FAILS");
+  if (L.holds)
+    out += L.with_drift ? " (the system is accessible on the domain)\n" : " (the system is controllable on the domain)\n";
+  else if (L.generic_rank < L.n)
+    out += fmt::format(": generic rank {} < n = {} up to depth {}\n", L.generic_rank, L.n, L.max_depth);
+  else
+    out += ": full rank generically, but not on every singular factor in the domain\n";
+  return out;
+}
+
+}  // namespace nhgen

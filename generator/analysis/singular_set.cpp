@@ -1,0 +1,126 @@
+#include "analysis/singular_set.h"
+
+#include <cmath>
+#include <limits>
+
+#include "algebra/readable.h"
+#include "numeric/interval.h"
+
+namespace nhgen {
+using namespace GiNaC;
+
+namespace {
+
+void collect_factors(const ex& poly, SingularFactor::Kind kind, const TrigForm& trig,
+                     std::vector<SingularFactor>& out) {
+  if (is_a<numeric>(poly)) return;
+  ex f = factor(poly);
+  auto one = [&](const ex& g) {
+    ex base = g;
+    int mult = 1;
+    if (is_a<power>(g) && is_a<numeric>(g.op(1))) {
+      base = g.op(0);
+      mult = static_cast<int>(ex_to<numeric>(g.op(1)).to_long());
+    }
+    if (is_a<numeric>(base)) return;
+    // normalize the sign: leading numeric coefficient positive
+    ex b = expand(base);
+    for (const auto& existing : out)
+      if (existing.kind == kind && (normal(existing.sc - b).is_zero() || normal(existing.sc + b).is_zero())) return;
+    SingularFactor s;
+    s.sc = b;
+    s.readable = readable_factor(b, trig);
+    s.kind = kind;
+    s.multiplicity = mult;
+    out.push_back(s);
+  };
+  if (is_a<mul>(f))
+    for (size_t i = 0; i < f.nops(); ++i) one(f.op(i));
+  else
+    one(f);
+}
+
+}  // namespace
+
+std::vector<SingularFactor> singular_factors(const ex& sc_rational, const TrigForm& trig) {
+  std::vector<SingularFactor> out;
+  ex nd = trig.canonical(sc_rational).numer_denom();
+  collect_factors(nd.op(0), SingularFactor::Kind::kZero, trig, out);
+  collect_factors(nd.op(1), SingularFactor::Kind::kPole, trig, out);
+  return out;
+}
+
+void add_poles(const ex& sc_rational, const TrigForm& trig, std::vector<SingularFactor>& into) {
+  ex nd = trig.canonical(sc_rational).numer_denom();
+  collect_factors(nd.op(1), SingularFactor::Kind::kPole, trig, into);
+}
+
+std::vector<std::pair<double, double>> domain_box(const System& sys) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, double>> box(sys.n(), {-inf, inf});
+  for (size_t i = 0; i < sys.n(); ++i) {
+    auto it = sys.domain.find(sys.state_names[i]);
+    if (it != sys.domain.end()) box[i] = {it->second.lo_value, it->second.hi_value};
+  }
+  return box;
+}
+
+void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig) {
+  ex g = trig.from_sc(f.sc).subs(sys.parameter_values());
+  std::vector<symbol> vars;
+  std::vector<Interval1> box;
+  auto dbox = domain_box(sys);
+  for (size_t i = 0; i < sys.n(); ++i)
+    if (g.has(sys.state[i])) {
+      vars.push_back(sys.state[i]);
+      box.push_back({dbox[i].first, dbox[i].second});
+    }
+  ZeroSearch z = find_zero(g, vars, box);
+  f.domain_evidence = z.evidence;
+  if (z.verdict == ZeroVerdict::kNoZero) f.in_domain = false;
+  if (z.verdict == ZeroVerdict::kHasZero) {
+    f.in_domain = true;
+    // witness over the full state (unused states at the box centre or 0)
+    f.witness.assign(sys.n(), 0.0);
+    for (size_t i = 0; i < sys.n(); ++i)
+      if (std::isfinite(dbox[i].first) && std::isfinite(dbox[i].second)) f.witness[i] = 0.5 * (dbox[i].first + dbox[i].second);
+    for (size_t k = 0; k < vars.size(); ++k)
+      for (size_t i = 0; i < sys.n(); ++i)
+        if (sys.state[i] == vars[k]) f.witness[i] = z.witness[k];
+  }
+}
+
+std::vector<exmap> solve_factor(const ex& sc_factor, const System& sys, const TrigForm& trig) {
+  ex F = expand(sc_factor);
+  // a state entering polynomially with degree one: x = -B/A
+  for (const symbol& x : sys.state) {
+    if (!F.has(x) || !F.is_polynomial(x) || F.degree(x) != 1) continue;
+    bool in_trig = false;
+    for (const auto& a : trig.angles())
+      if (a.arg.has(x) && (F.has(a.S) || F.has(a.C))) in_trig = true;
+    if (in_trig) continue;
+    ex A = F.coeff(x, 1), B = F.coeff(x, 0);
+    if (A.has(x) || normal(A).is_zero()) continue;
+    return {exmap{{x, normal(-B / A)}}};
+  }
+  // a single sine or cosine (times a constant), possibly shifted by +-1
+  for (const auto& a : trig.angles()) {
+    if (!a.linear_base) continue;
+    bool is_state = false;
+    for (const symbol& x : sys.state) is_state = is_state || a.arg.is_equal(x);
+    if (!is_state) continue;
+    for (int which = 0; which < 2; ++which) {
+      const symbol& v = which == 0 ? a.C : a.S;
+      const symbol& w = which == 0 ? a.S : a.C;
+      if (!F.is_polynomial(v) || F.degree(v) != 1) continue;
+      ex A = F.coeff(v, 1), B = F.coeff(v, 0);
+      if (!is_a<numeric>(A) || !is_a<numeric>(B)) continue;
+      numeric value = -ex_to<numeric>(B) / ex_to<numeric>(A);
+      if (value.is_zero()) return {exmap{{v, 0}, {w, 1}}, exmap{{v, 0}, {w, -1}}};
+      if (value.is_equal(1) || value.is_equal(-1)) return {exmap{{v, value}, {w, 0}}};
+    }
+  }
+  return {};
+}
+
+}  // namespace nhgen

@@ -1,0 +1,49 @@
+// Singular sets: where a basis of fields loses rank, or where the fields are
+// undefined; which of those points lie in the domain; how to solve a factor.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algebra/trig_form.h"
+#include "spec/system.h"
+
+namespace nhgen {
+
+struct SingularFactor {
+  enum class Kind { kZero, kPole };
+  GiNaC::ex sc;        // the factor, sc form (a polynomial)
+  GiNaC::ex readable;  // the factor in trigonometric form, for people
+  Kind kind = Kind::kZero;
+  int multiplicity = 1;
+  std::optional<bool> in_domain;  // empty: undecided
+  std::string domain_evidence;
+  std::vector<double> witness;  // a point on the factor's zero set in the domain
+  // resolution (zero factors only)
+  bool resolved = false;
+  std::vector<std::string> restored_by;
+  std::string how;  // "symbolic" | "sampled"
+  std::string detail;
+};
+
+// Irreducible factors of numerator (kind zero) and denominator (kind pole) of
+// an sc-form rational function; numeric content and duplicates are dropped.
+std::vector<SingularFactor> singular_factors(const GiNaC::ex& sc_rational, const TrigForm& trig);
+// Appends the pole factors of `sc_rational` not yet in `into`.
+void add_poles(const GiNaC::ex& sc_rational, const TrigForm& trig, std::vector<SingularFactor>& into);
+
+// Decides whether the factor vanishes in the declared domain (open box; states
+// without bounds are unbounded; parameters take their values).
+void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig);
+
+// Exact solutions of factor = 0 for one variable: each branch maps a state or an
+// angle symbol to its value (possibly in terms of other states). Empty when the
+// factor cannot be solved that way.
+std::vector<GiNaC::exmap> solve_factor(const GiNaC::ex& sc_factor, const System& sys, const TrigForm& trig);
+
+// The domain box as intervals over the full state (infinite where unbounded).
+std::vector<std::pair<double, double>> domain_box(const System& sys);
+
+}  // namespace nhgen

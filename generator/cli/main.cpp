@@ -1,0 +1,60 @@
+// nhgen: one YAML spec of a nonholonomic system in, exact analysis out.
+// Exit status: 0 done, 2 bad input (spec or command line), 3 internal error.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "analysis/constraints.h"
+#include "analysis/larc.h"
+#include "analysis/report.h"
+#include "spec/spec_loader.h"
+
+namespace {
+
+int analyze(const std::string& path, bool json, const nhgen::LarcOptions& opt) {
+  nhgen::System sys = nhgen::load_system(path);
+  nhgen::AnalysisReport report;
+  if (sys.from_constraints) {
+    sys = nhgen::with_admissible_fields(sys);
+    report.constraints = nhgen::check_constraints(sys);
+  }
+  report.larc = nhgen::check_larc(sys, opt);
+  std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
+  app.set_version_flag("--version", std::string("nhgen ") + NHGEN_VERSION);
+  app.require_subcommand(1);
+
+  std::string spec;
+  bool json = false;
+  nhgen::LarcOptions opt;
+  CLI::App* an = app.add_subcommand("analyze", "Lie brackets, LARC / accessibility rank, singular set");
+  an->add_option("spec", spec, "the system's YAML spec")->required();
+  an->add_flag("--json", json, "one JSON object on stdout");
+  an->add_option("--depth", opt.max_depth, "maximum bracket depth (default: min(n, 8))")->check(CLI::Range(1, 20));
+  an->add_option("--samples", opt.samples, "domain samples for the numerical backing")->check(CLI::Range(0, 10000000));
+  an->add_option("--seed", opt.seed, "seed of every random choice (reported)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (*an) return analyze(spec, json, opt);
+  } catch (const nhgen::SpecError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "nhgen: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

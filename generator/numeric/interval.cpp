@@ -1,0 +1,263 @@
+#include "numeric/interval.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+#include "numeric/compiled_expr.h"
+
+namespace nhgen {
+using namespace GiNaC;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Interval1 widen(double lo, double hi) {
+  if (std::isnan(lo) || std::isnan(hi)) return {-kInf, kInf};
+  return {std::nextafter(lo, -kInf), std::nextafter(hi, kInf)};
+}
+Interval1 entire() { return {-kInf, kInf}; }
+
+double mul0(double a, double b) {  // 0 * inf = 0 for interval bounds
+  if (a == 0 || b == 0) return 0;
+  return a * b;
+}
+
+Interval1 imul(Interval1 a, Interval1 b) {
+  double p[4] = {mul0(a.lo, b.lo), mul0(a.lo, b.hi), mul0(a.hi, b.lo), mul0(a.hi, b.hi)};
+  return widen(*std::min_element(p, p + 4), *std::max_element(p, p + 4));
+}
+
+Interval1 iinv(Interval1 a) {
+  if (a.contains_zero()) return entire();
+  return widen(1 / a.hi, 1 / a.lo);
+}
+
+Interval1 ipow(Interval1 a, long k) {
+  if (k == 0) return {1, 1};
+  if (k < 0) return iinv(ipow(a, -k));
+  double l = std::pow(a.lo, static_cast<double>(k)), h = std::pow(a.hi, static_cast<double>(k));
+  if (k % 2 == 1) return widen(l, h);
+  if (a.contains_zero()) return widen(0, std::max(l, h));
+  return widen(std::min(l, h), std::max(l, h));
+}
+
+// sin over [lo, hi]: endpoints plus any interior extremum.
+Interval1 isin(Interval1 a) {
+  if (!std::isfinite(a.lo) || !std::isfinite(a.hi) || a.hi - a.lo >= 2 * M_PI) return {-1, 1};
+  double l = std::sin(a.lo), h = std::sin(a.hi);
+  double lo = std::min(l, h), hi = std::max(l, h);
+  // maxima at pi/2 + 2k pi, minima at -pi/2 + 2k pi
+  double kmax = std::ceil((a.lo - M_PI / 2) / (2 * M_PI));
+  if (M_PI / 2 + 2 * M_PI * kmax <= a.hi) hi = 1;
+  double kmin = std::ceil((a.lo + M_PI / 2) / (2 * M_PI));
+  if (-M_PI / 2 + 2 * M_PI * kmin <= a.hi) lo = -1;
+  Interval1 r = widen(lo, hi);
+  return {std::max(r.lo, -1.0), std::min(r.hi, 1.0)};
+}
+
+Interval1 monotone(Interval1 a, double (*f)(double)) { return widen(f(a.lo), f(a.hi)); }
+
+Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<Interval1>& box) {
+  if (is_a<numeric>(e)) {
+    double v = ex_to<numeric>(e).to_double();
+    return widen(v, v);
+  }
+  if (is_a<constant>(e)) {
+    double v = ex_to<numeric>(evalf(e)).to_double();
+    return widen(v, v);
+  }
+  if (is_a<symbol>(e)) {
+    for (size_t i = 0; i < vars.size(); ++i)
+      if (vars[i] == e) return box[i];
+    throw std::invalid_argument("interval: free symbol");
+  }
+  if (is_a<add>(e)) {
+    Interval1 r{0, 0};
+    for (size_t i = 0; i < e.nops(); ++i) {
+      Interval1 t = eval(e.op(i), vars, box);
+      r = widen(r.lo + t.lo, r.hi + t.hi);
+    }
+    return r;
+  }
+  if (is_a<mul>(e)) {
+    Interval1 r{1, 1};
+    for (size_t i = 0; i < e.nops(); ++i) r = imul(r, eval(e.op(i), vars, box));
+    return r;
+  }
+  if (is_a<power>(e)) {
+    Interval1 b = eval(e.op(0), vars, box);
+    const ex& x = e.op(1);
+    if (is_a<numeric>(x) && ex_to<numeric>(x).is_integer()) return ipow(b, ex_to<numeric>(x).to_long());
+    if (x.is_equal(numeric(1, 2))) {
+      if (b.hi < 0) throw std::invalid_argument("interval: sqrt of a negative interval");
+      return widen(std::sqrt(std::max(b.lo, 0.0)), std::sqrt(b.hi));
+    }
+    throw std::invalid_argument("interval: non-integer power");
+  }
+  if (is_a<function>(e)) {
+    std::string name = ex_to<function>(e).get_name();
+    Interval1 a = eval(e.op(0), vars, box);
+    if (name == "sin") return isin(a);
+    if (name == "cos") return isin({a.lo + M_PI / 2, a.hi + M_PI / 2});
+    if (name == "tan") {
+      if (!std::isfinite(a.lo) || !std::isfinite(a.hi)) return entire();
+      double k = std::ceil((a.lo - M_PI / 2) / M_PI);
+      if (M_PI / 2 + M_PI * k <= a.hi) return entire();
+      return monotone(a, [](double v) { return std::tan(v); });
+    }
+    if (name == "exp") return monotone(a, [](double v) { return std::exp(v); });
+    if (name == "atan") return monotone(a, [](double v) { return std::atan(v); });
+    if (name == "sinh") return monotone(a, [](double v) { return std::sinh(v); });
+    if (name == "tanh") return monotone(a, [](double v) { return std::tanh(v); });
+    if (name == "abs") {
+      if (a.contains_zero()) return widen(0, std::max(-a.lo, a.hi));
+      return widen(std::min(std::fabs(a.lo), std::fabs(a.hi)), std::max(std::fabs(a.lo), std::fabs(a.hi)));
+    }
+    if (name == "cosh") {
+      double h = std::max(std::cosh(a.lo), std::cosh(a.hi));
+      return widen(a.contains_zero() ? 1 : std::min(std::cosh(a.lo), std::cosh(a.hi)), h);
+    }
+    throw std::invalid_argument("interval: unsupported function " + name);
+  }
+  throw std::invalid_argument("interval: unsupported expression");
+}
+
+}  // namespace
+
+Interval1 eval_interval(const ex& e, const std::vector<symbol>& vars, const std::vector<Interval1>& box) {
+  return eval(e, vars, box);
+}
+
+ZeroSearch find_zero(const ex& f, const std::vector<symbol>& vars, std::vector<Interval1> box, int budget,
+                     unsigned seed) {
+  ZeroSearch out;
+  for (auto& iv : box) {
+    double w = iv.hi - iv.lo;
+    if (std::isfinite(w)) {
+      iv.lo += 1e-9 * w;
+      iv.hi -= 1e-9 * w;
+    }
+  }
+  CompiledExprs fn({f}, vars);
+  auto value = [&](const std::vector<double>& p) {
+    double v;
+    fn.eval(p.data(), &v);
+    return v;
+  };
+  std::vector<double> pos, neg;
+  auto note = [&](const std::vector<double>& p) -> bool {
+    double v = value(p);
+    if (std::isnan(v)) return false;
+    if (v == 0) {
+      out.verdict = ZeroVerdict::kHasZero;
+      out.witness = p;
+      out.evidence = "the factor vanishes at a sample point in the domain";
+      return true;
+    }
+    (v > 0 ? pos : neg) = p;
+    return false;
+  };
+  // sign change between a positive and a negative point: bisect the segment
+  auto bisect = [&]() {
+    std::vector<double> a = pos, b = neg, m(a.size());
+    for (int it = 0; it < 200; ++it) {
+      for (size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
+      double v = value(m);
+      if (std::isnan(v) || v == 0) break;
+      (v > 0 ? a : b) = m;
+    }
+    out.verdict = ZeroVerdict::kHasZero;
+    out.witness = m;
+    out.evidence = "the factor changes sign in the domain (witness found by bisection)";
+  };
+  // cheap random sampling first (unbounded states are sampled in [-10, 10])
+  std::mt19937 rng(seed);
+  std::vector<double> p(vars.size());
+  for (int s = 0; s < 2000; ++s) {
+    for (size_t i = 0; i < vars.size(); ++i) {
+      double lo = std::isfinite(box[i].lo) ? box[i].lo : -10, hi = std::isfinite(box[i].hi) ? box[i].hi : 10;
+      if (!std::isfinite(box[i].lo) && std::isfinite(box[i].hi)) lo = box[i].hi - 20;
+      if (std::isfinite(box[i].lo) && !std::isfinite(box[i].hi)) hi = box[i].lo + 20;
+      p[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    if (note(p)) return out;
+    if (!pos.empty() && !neg.empty()) {
+      bisect();
+      return out;
+    }
+  }
+  // branch and bound: prove there is no zero, box by box
+  std::vector<std::vector<Interval1>> stack{box};
+  bool touching = false;  // a box too small to split still reaches 0
+  while (!stack.empty()) {
+    if (out.boxes >= budget) {
+      out.verdict = ZeroVerdict::kUnknown;
+      out.evidence = fmt::format("undecided after {} interval boxes and 2000 samples (no sign change seen)", out.boxes);
+      return out;
+    }
+    std::vector<Interval1> b = stack.back();
+    stack.pop_back();
+    ++out.boxes;
+    Interval1 r;
+    try {
+      r = eval(f, vars, b);
+    } catch (const std::invalid_argument& e) {
+      out.verdict = ZeroVerdict::kUnknown;
+      out.evidence = std::string("interval arithmetic cannot bound the factor: ") + e.what();
+      return out;
+    }
+    if (!r.contains_zero()) continue;
+    // split the widest dimension the function depends on
+    size_t split = 0;
+    double widest = -1;
+    for (size_t i = 0; i < b.size(); ++i) {
+      double w = b[i].hi - b[i].lo;
+      if (!std::isfinite(w)) w = std::numeric_limits<double>::max();
+      if (w > widest) {
+        widest = w;
+        split = i;
+      }
+    }
+    Interval1 iv = b[split];
+    double mid;
+    if (!std::isfinite(iv.lo) && !std::isfinite(iv.hi)) mid = 0;
+    else if (!std::isfinite(iv.hi)) mid = iv.lo + std::max(1.0, 2 * std::fabs(iv.lo));
+    else if (!std::isfinite(iv.lo)) mid = iv.hi - std::max(1.0, 2 * std::fabs(iv.hi));
+    else mid = 0.5 * (iv.lo + iv.hi);
+    std::vector<double> c(b.size());
+    for (size_t i = 0; i < b.size(); ++i)
+      c[i] = i == split ? mid
+                        : (std::isfinite(b[i].lo) && std::isfinite(b[i].hi) ? 0.5 * (b[i].lo + b[i].hi)
+                                                                               : (std::isfinite(b[i].lo) ? b[i].lo + 1 : (std::isfinite(b[i].hi) ? b[i].hi - 1 : 0)));
+    if (note(c)) return out;
+    if (!pos.empty() && !neg.empty()) {
+      bisect();
+      return out;
+    }
+    if (widest < 1e-12) {
+      touching = true;
+      continue;
+    }
+    std::vector<Interval1> left = b, right = b;
+    left[split].hi = mid;
+    right[split].lo = mid;
+    stack.push_back(left);
+    stack.push_back(right);
+  }
+  if (touching) {
+    out.verdict = ZeroVerdict::kUnknown;
+    out.evidence = "the factor reaches 0 to within interval precision but no sign change was found";
+    return out;
+  }
+  out.verdict = ZeroVerdict::kNoZero;
+  out.evidence = fmt::format("no zero in the domain: interval arithmetic excludes 0 on {} boxes covering it", out.boxes);
+  return out;
+}
+
+}  // namespace nhgen

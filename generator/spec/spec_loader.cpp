@@ -1,0 +1,577 @@
+#include "spec/spec_loader.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "spec/expression_parser.h"
+
+namespace nhgen {
+using namespace GiNaC;
+
+std::string derivative_name(const std::string& q, int k) {
+  if (k == 1) return q + "_dot";
+  if (k == 2) return q + "_ddot";
+  return fmt::format("{}_d{}", q, k);
+}
+
+bool System::has_drift() const {
+  for (const ex& e : drift)
+    if (!e.is_zero()) return true;
+  return false;
+}
+
+int System::state_index(const std::string& name) const {
+  for (size_t i = 0; i < state_names.size(); ++i)
+    if (state_names[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+exmap System::parameter_values() const {
+  exmap m;
+  for (const auto& p : parameters) m[p.symbol] = p.value;
+  return m;
+}
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"name",     "title",       "order",        "states",
+                                           "inputs",   "parameters",  "dynamics",     "domain",
+                                           "constraints", "chained_form", "perturbations", "controller",
+                                           "simulation"};
+
+std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+// Reads one spec; holds the file label so that every error names it.
+class Loader {
+ public:
+  explicit Loader(std::string file) : file_(std::move(file)) {}
+
+  System load(const YAML::Node& root);
+
+ private:
+  std::string file_;
+  System sys_;
+  std::map<std::string, ex> all_names_;  // every declared name -> symbol
+
+  SourceLocation loc(const YAML::Node& n) const {
+    YAML::Mark m = n.Mark();
+    if (m.line < 0) return {file_, 0, 0};
+    return {file_, m.line + 1, m.column + 1};
+  }
+  // Location of the first character of a scalar's text (after a quote).
+  SourceLocation text_loc(const YAML::Node& n) const {
+    SourceLocation w = loc(n);
+    if (n.Tag() == "!" && w.line > 0) w.column += 1;
+    return w;
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& msg) const {
+    throw SpecError(loc(n), key, msg);
+  }
+  static std::string kind(const YAML::Node& n) {
+    switch (n.Type()) {
+      case YAML::NodeType::Map: return "a mapping";
+      case YAML::NodeType::Sequence: return "a list";
+      case YAML::NodeType::Scalar: return fmt::format("'{}'", n.Scalar());
+      case YAML::NodeType::Null: return "nothing";
+      default: return "an undefined value";
+    }
+  }
+  void expect_map(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsMap()) fail(n, key, fmt::format("expected a mapping, got {}", kind(n)));
+  }
+  void expect_seq(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence()) fail(n, key, fmt::format("expected a list, got {}", kind(n)));
+  }
+  std::string scalar(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, key, fmt::format("expected {}, got {}", what, kind(n)));
+    return n.Scalar();
+  }
+  void check_keys(const YAML::Node& map, const std::string& key, const std::vector<std::string>& allowed) const {
+    for (const auto& kv : map) {
+      std::string k = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+        fail(kv.first, key.empty() ? k : key + "." + k,
+             fmt::format("unknown key '{}' (expected one of: {})", k, join(allowed)));
+    }
+  }
+  std::string identifier(const YAML::Node& n, const std::string& key) const {
+    std::string s = scalar(n, key, "a name");
+    static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
+    if (!std::regex_match(s, re)) fail(n, key, fmt::format("'{}' is not a valid name (expected letters, digits, '_')", s));
+    return s;
+  }
+  // A constant: a number or an expression of numbers and pi.
+  ex constant(const YAML::Node& n, const std::string& key) const {
+    NameTable none{{}, "a number (constants and pi only)"};
+    return parse_expression(scalar(n, key, "a number"), none, text_loc(n), key);
+  }
+  double number(const YAML::Node& n, const std::string& key) const {
+    ex v = constant(n, key);
+    ex f = evalf(v);
+    if (!is_a<numeric>(f) || !ex_to<numeric>(f).is_real()) fail(n, key, "expected a real number");
+    return ex_to<numeric>(f).to_double();
+  }
+  double positive(const YAML::Node& n, const std::string& key) const {
+    double v = number(n, key);
+    if (!(v > 0)) fail(n, key, fmt::format("expected a positive number, got {}", n.Scalar()));
+    return v;
+  }
+  long integer(const YAML::Node& n, const std::string& key, long min, long max) const {
+    std::string s = scalar(n, key, "an integer");
+    static const std::regex re("[+-]?[0-9]+");
+    if (!std::regex_match(s, re)) fail(n, key, fmt::format("expected an integer, got '{}'", s));
+    long v = std::stol(s);
+    if (v < min || v > max) fail(n, key, fmt::format("expected an integer in [{}, {}], got {}", min, max, v));
+    return v;
+  }
+  ex expression(const YAML::Node& n, const std::string& key, const NameTable& t) const {
+    return parse_expression(scalar(n, key, "an expression"), t, text_loc(n), key);
+  }
+  void declare(const YAML::Node& n, const std::string& key, const std::string& name, const ex& value) {
+    static const std::set<std::string> reserved = {"t", "pi", "I", "Pi"};
+    if (reserved.count(name) || function_arity_known(name))
+      fail(n, key, fmt::format("'{}' is reserved (time, pi or a function name) and cannot be declared", name));
+    if (all_names_.count(name)) fail(n, key, fmt::format("name '{}' is declared twice", name));
+    all_names_[name] = value;
+  }
+  static bool function_arity_known(const std::string& name) {
+    for (const auto& [fn, a] : supported_functions())
+      if (fn == name) return true;
+    return false;
+  }
+  NameTable table(bool states, bool inputs, bool params, bool time, const std::string& desc) const {
+    NameTable t;
+    t.description = desc;
+    if (states)
+      for (size_t i = 0; i < sys_.state.size(); ++i) t.names[sys_.state_names[i]] = sys_.state[i];
+    if (inputs)
+      for (size_t i = 0; i < sys_.inputs.size(); ++i) t.names[sys_.input_names[i]] = sys_.inputs[i];
+    if (params)
+      for (const auto& p : sys_.parameters) t.names[p.name] = p.symbol;
+    if (time) t.names["t"] = sys_.time;
+    return t;
+  }
+
+  void read_states(const YAML::Node& root);
+  void read_inputs(const YAML::Node& root);
+  void read_parameters(const YAML::Node& root);
+  void read_dynamics(const YAML::Node& node);
+  void read_constraints(const YAML::Node& node);
+  void read_domain(const YAML::Node& node);
+  void read_chained_form(const YAML::Node& node);
+  void read_perturbations(const YAML::Node& node);
+  void read_controller(const YAML::Node& node);
+  void read_simulation(const YAML::Node& node);
+  std::pair<double, double> read_range(const YAML::Node& n, const std::string& key,
+                                       ex* lo = nullptr, ex* hi = nullptr) const;
+};
+
+System Loader::load(const YAML::Node& root) {
+  if (!root.IsMap()) throw SpecError({file_, 1, 1}, "", fmt::format("expected a mapping of spec keys, got {}", kind(root)));
+  check_keys(root, "", kTopKeys);
+  sys_.source_file = file_;
+  if (!root["name"]) throw SpecError(loc(root), "name", "missing required key 'name'");
+  sys_.name = scalar(root["name"], "name", "a name");
+  static const std::regex name_re("[a-z][a-z0-9_]*");
+  if (!std::regex_match(sys_.name, name_re))
+    fail(root["name"], "name", fmt::format("'{}' is not a valid system name (expected [a-z][a-z0-9_]*)", sys_.name));
+  if (root["title"]) sys_.title = scalar(root["title"], "title", "free text");
+  if (root["order"]) sys_.order = static_cast<int>(integer(root["order"], "order", 1, 6));
+  read_states(root);
+  read_parameters(root);
+  bool has_dyn = static_cast<bool>(root["dynamics"]);
+  bool has_con = static_cast<bool>(root["constraints"]);
+  if (has_dyn && has_con)
+    fail(root["constraints"], "constraints", "give either 'dynamics' or 'constraints', not both");
+  if (!has_dyn && !has_con)
+    throw SpecError(loc(root), "dynamics", "missing required key 'dynamics' (or 'constraints' for a first-order system)");
+  if (has_dyn) {
+    read_inputs(root);
+    read_dynamics(root["dynamics"]);
+  } else {
+    read_constraints(root["constraints"]);
+  }
+  if (root["domain"]) read_domain(root["domain"]);
+  if (root["chained_form"]) read_chained_form(root["chained_form"]);
+  if (root["perturbations"]) read_perturbations(root["perturbations"]);
+  if (root["controller"]) read_controller(root["controller"]);
+  if (root["simulation"]) read_simulation(root["simulation"]);
+  return sys_;
+}
+
+void Loader::read_states(const YAML::Node& root) {
+  if (!root["states"]) throw SpecError(loc(root), "states", "missing required key 'states' (a list of names)");
+  const YAML::Node& n = root["states"];
+  expect_seq(n, "states");
+  if (n.size() == 0) fail(n, "states", "expected at least one state");
+  for (size_t i = 0; i < n.size(); ++i) {
+    std::string key = fmt::format("states[{}]", i);
+    std::string q = identifier(n[i], key);
+    sys_.config_names.push_back(q);
+  }
+  // order p: full state (q, q', ..., q^(p-1)), derivatives named q_dot, q_ddot, q_d<k>
+  for (int k = 0; k < sys_.order; ++k) {
+    for (size_t i = 0; i < sys_.config_names.size(); ++i) {
+      std::string name = k == 0 ? sys_.config_names[i] : derivative_name(sys_.config_names[i], k);
+      symbol s(name);
+      declare(n[i], fmt::format("states[{}]", i), name, s);
+      sys_.state_names.push_back(name);
+      sys_.state.push_back(s);
+    }
+  }
+  // q_d1 and q_d2 are accepted spellings of q_dot and q_ddot
+  for (int k = 1; k < sys_.order && k <= 2; ++k)
+    for (size_t i = 0; i < sys_.config_names.size(); ++i)
+      all_names_[fmt::format("{}_d{}", sys_.config_names[i], k)] = sys_.state[k * sys_.config_names.size() + i];
+}
+
+void Loader::read_inputs(const YAML::Node& root) {
+  if (!root["inputs"]) throw SpecError(loc(root), "inputs", "missing required key 'inputs' (a list of names)");
+  const YAML::Node& n = root["inputs"];
+  expect_seq(n, "inputs");
+  if (n.size() == 0) fail(n, "inputs", "expected at least one input");
+  for (size_t i = 0; i < n.size(); ++i) {
+    std::string key = fmt::format("inputs[{}]", i);
+    std::string u = identifier(n[i], key);
+    symbol s(u);
+    declare(n[i], key, u, s);
+    sys_.input_names.push_back(u);
+    sys_.inputs.push_back(s);
+  }
+}
+
+void Loader::read_parameters(const YAML::Node& root) {
+  if (!root["parameters"]) return;
+  const YAML::Node& n = root["parameters"];
+  if (n.IsNull()) return;
+  expect_map(n, "parameters");
+  for (const auto& kv : n) {
+    std::string name = kv.first.as<std::string>();
+    std::string key = "parameters." + name;
+    static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
+    if (!std::regex_match(name, re)) fail(kv.first, key, fmt::format("'{}' is not a valid name", name));
+    ex value = constant(kv.second, key);
+    if (!is_a<numeric>(evalf(value))) fail(kv.second, key, "expected a number");
+    symbol s(name);
+    declare(kv.first, key, name, s);
+    sys_.parameters.push_back({name, s, value});
+  }
+}
+
+void Loader::read_dynamics(const YAML::Node& node) {
+  expect_map(node, "dynamics");
+  const size_t nq = sys_.config_names.size();
+  const size_t n = sys_.state.size();
+  NameTable t = table(true, true, true, true,
+                      "a state, derivative, input or parameter name declared in the spec, or t");
+  for (const auto& [name, value] : all_names_) t.names[name] = value;  // q_d1 spellings
+  for (const auto& p : sys_.parameters) t.names[p.name] = p.symbol;
+  std::vector<ex> rhs(nq);
+  std::vector<bool> seen(nq, false);
+  for (const auto& kv : node) {
+    std::string q = kv.first.as<std::string>();
+    std::string key = "dynamics." + q;
+    auto it = std::find(sys_.config_names.begin(), sys_.config_names.end(), q);
+    if (it == sys_.config_names.end())
+      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", q, join(sys_.config_names)));
+    size_t i = static_cast<size_t>(it - sys_.config_names.begin());
+    ex e = expression(kv.second, key, t);
+    if (e.has(sys_.time))
+      fail(kv.second, key, "the dynamics must not depend on t (time-varying models are not supported; use perturbations)");
+    // affine in the inputs: every second derivative in the inputs vanishes
+    for (const symbol& a : sys_.inputs)
+      for (const symbol& b : sys_.inputs)
+        if (!normal(e.diff(a).diff(b)).is_zero())
+          fail(kv.second, key,
+               fmt::format("'{}' is not affine in the inputs (it has a term nonlinear in {}{}); "
+                           "expected f(x) + sum g_i(x) u_i",
+                           kv.second.Scalar(), a.get_name(), a == b ? "" : " and " + b.get_name()));
+    rhs[i] = e;
+    seen[i] = true;
+  }
+  for (size_t i = 0; i < nq; ++i)
+    if (!seen[i])
+      fail(node, "dynamics." + sys_.config_names[i],
+           fmt::format("missing entry for state '{}' (every state needs one)", sys_.config_names[i]));
+  // first-order form on the full state: chain of derivatives, then the dynamics
+  exmap zero;
+  for (const symbol& u : sys_.inputs) zero[u] = 0;
+  sys_.drift.assign(n, 0);
+  sys_.input_fields.assign(sys_.inputs.size(), VectorField(n, 0));
+  for (size_t i = 0; i + nq < n; ++i) sys_.drift[i] = sys_.state[i + nq];
+  for (size_t i = 0; i < nq; ++i) {
+    size_t row = n - nq + i;
+    sys_.drift[row] = rhs[i].subs(zero);
+    for (size_t j = 0; j < sys_.inputs.size(); ++j) sys_.input_fields[j][row] = rhs[i].diff(sys_.inputs[j]).subs(zero);
+  }
+}
+
+void Loader::read_constraints(const YAML::Node& node) {
+  if (sys_.order != 1) fail(node, "constraints", "Pfaffian constraints are for first-order systems (order: 1)");
+  expect_seq(node, "constraints");
+  if (node.size() == 0) fail(node, "constraints", "expected at least one constraint");
+  if (node.size() >= sys_.state.size())
+    fail(node, "constraints", fmt::format("{} constraints on {} states leave no motion (expected fewer than {})",
+                                          node.size(), sys_.state.size(), sys_.state.size()));
+  NameTable t = table(true, false, true, false, "a state, a velocity <state>_dot or a parameter");
+  for (size_t i = 0; i < sys_.state.size(); ++i) {
+    symbol v(sys_.state_names[i] + "_dot");
+    t.names[v.get_name()] = v;
+    sys_.velocities.push_back(v);
+  }
+  for (size_t c = 0; c < node.size(); ++c) {
+    std::string key = fmt::format("constraints[{}]", c);
+    ex e = expression(node[c], key, t);
+    exmap zero;
+    for (const symbol& v : sys_.velocities) zero[v] = 0;
+    if (!normal(e.subs(zero)).is_zero())
+      fail(node[c], key, "expected a constraint linear in the velocities with no velocity-free term");
+    PfaffianConstraint pc{node[c].Scalar(), e, {}, text_loc(node[c])};
+    for (const symbol& v : sys_.velocities) {
+      ex a = e.diff(v);
+      for (const symbol& w : sys_.velocities)
+        if (!normal(a.diff(w)).is_zero())
+          fail(node[c], key, fmt::format("'{}' is not linear in the velocities (expected sum A_j(q) q_dot_j)", pc.text));
+      pc.covector.push_back(a.subs(zero));
+    }
+    bool all_zero = true;
+    for (const ex& a : pc.covector) all_zero = all_zero && normal(a).is_zero();
+    if (all_zero) fail(node[c], key, "the constraint is identically zero");
+    sys_.constraints.push_back(pc);
+  }
+  sys_.from_constraints = true;
+}
+
+std::pair<double, double> Loader::read_range(const YAML::Node& n, const std::string& key, ex* lo, ex* hi) const {
+  expect_seq(n, key);
+  if (n.size() != 2) fail(n, key, fmt::format("expected [lo, hi], got a list of {}", n.size()));
+  ex a = constant(n[0], key + "[0]"), b = constant(n[1], key + "[1]");
+  double av = number(n[0], key + "[0]"), bv = number(n[1], key + "[1]");
+  if (!(av < bv)) fail(n, key, fmt::format("expected lo < hi, got [{}, {}]", n[0].Scalar(), n[1].Scalar()));
+  if (lo) *lo = a;
+  if (hi) *hi = b;
+  return {av, bv};
+}
+
+void Loader::read_domain(const YAML::Node& node) {
+  if (node.IsNull()) return;
+  expect_map(node, "domain");
+  for (const auto& kv : node) {
+    std::string s = kv.first.as<std::string>();
+    std::string key = "domain." + s;
+    if (sys_.state_index(s) < 0) fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", s, join(sys_.state_names)));
+    Interval iv;
+    auto [a, b] = read_range(kv.second, key, &iv.lo, &iv.hi);
+    iv.lo_value = a;
+    iv.hi_value = b;
+    sys_.domain[s] = iv;
+  }
+}
+
+void Loader::read_chained_form(const YAML::Node& node) {
+  expect_map(node, "chained_form");
+  check_keys(node, "chained_form", {"generator", "chains", "coordinates", "target"});
+  ChainedFormSpec cf;
+  cf.where = loc(node);
+  // coordinates are configuration-level functions (order p) or state functions (order 1)
+  NameTable t;
+  t.description = sys_.order == 1 ? "a state or parameter name" : "a configuration variable or parameter name";
+  for (size_t i = 0; i < sys_.config_names.size(); ++i) t.names[sys_.config_names[i]] = sys_.state[i];
+  for (const auto& p : sys_.parameters) t.names[p.name] = p.symbol;
+  bool explicit_coords = static_cast<bool>(node["coordinates"]);
+  bool from_generator = node["generator"] || node["chains"];
+  if (explicit_coords && from_generator)
+    fail(node, "chained_form", "give either 'generator' and 'chains', or 'coordinates', not both");
+  if (!explicit_coords && !from_generator)
+    fail(node, "chained_form", "expected 'generator' and 'chains', or 'coordinates'");
+  if (from_generator) {
+    if (sys_.order != 1)
+      fail(node, "chained_form", "for order >= 2 give explicit 'coordinates' (configuration-level functions)");
+    if (!node["generator"]) fail(node, "chained_form.generator", "missing 'generator' (h1, the coordinate z1)");
+    if (!node["chains"]) fail(node, "chained_form.chains", "missing 'chains' (the last coordinate of each chain)");
+    cf.generator = expression(node["generator"], "chained_form.generator", t);
+    expect_seq(node["chains"], "chained_form.chains");
+    if (node["chains"].size() == 0 || node["chains"].size() + 1 > sys_.inputs.size() + 0 + sys_.state.size())
+      fail(node["chains"], "chained_form.chains", "expected at least one chain");
+    if (node["chains"].size() + 1 != sys_.inputs.size())
+      fail(node["chains"], "chained_form.chains",
+           fmt::format("expected {} chain(s): one per input besides the generator's (the system has {} inputs)",
+                       sys_.inputs.size() - 1, sys_.inputs.size()));
+    for (size_t i = 0; i < node["chains"].size(); ++i)
+      cf.chains.push_back(expression(node["chains"][i], fmt::format("chained_form.chains[{}]", i), t));
+  } else {
+    const YAML::Node& c = node["coordinates"];
+    expect_seq(c, "chained_form.coordinates");
+    if (c.size() != sys_.config_names.size())
+      fail(c, "chained_form.coordinates",
+           fmt::format("expected {} coordinates (one per {}), got {}", sys_.config_names.size(),
+                       sys_.order == 1 ? "state" : "configuration variable", c.size()));
+    for (size_t i = 0; i < c.size(); ++i)
+      cf.coordinates.push_back(expression(c[i], fmt::format("chained_form.coordinates[{}]", i), t));
+  }
+  if (node["target"]) {
+    cf.target = scalar(node["target"], "chained_form.target", "'chained' or 'power'");
+    if (cf.target != "chained" && cf.target != "power")
+      fail(node["target"], "chained_form.target", fmt::format("expected 'chained' or 'power', got '{}'", cf.target));
+  }
+  sys_.chained_form = cf;
+}
+
+void Loader::read_perturbations(const YAML::Node& node) {
+  expect_seq(node, "perturbations");
+  NameTable t = table(true, false, true, true, "a state, chained coordinate z<k>, parameter or t");
+  for (size_t k = 1; k <= sys_.state.size(); ++k) t.names[fmt::format("z{}", k)] = symbol(fmt::format("z{}", k));
+  for (size_t i = 0; i < node.size(); ++i) {
+    std::string key = fmt::format("perturbations[{}]", i);
+    const YAML::Node& p = node[i];
+    expect_map(p, key);
+    check_keys(p, key, {"input", "expr", "bound", "regressor", "theta"});
+    Perturbation pert;
+    pert.where = loc(p);
+    if (!p["input"]) fail(p, key + ".input", "missing 'input' (v<k> for a chained input, u<k> or an input name)");
+    pert.input = scalar(p["input"], key + ".input", "an input name");
+    static const std::regex vk("v([1-9][0-9]*)");
+    std::smatch m;
+    bool ok = false;
+    if (std::regex_match(pert.input, m, vk)) ok = std::stoul(m[1]) <= std::max<size_t>(sys_.inputs.size(), 1);
+    if (std::find(sys_.input_names.begin(), sys_.input_names.end(), pert.input) != sys_.input_names.end()) ok = true;
+    if (!ok)
+      fail(p["input"], key + ".input",
+           fmt::format("'{}' is not an input (expected v1..v{} or one of: {})", pert.input, sys_.inputs.size(),
+                       join(sys_.input_names)));
+    if (p["expr"]) pert.expr = expression(p["expr"], key + ".expr", t);
+    if (p["bound"]) pert.bound = positive(p["bound"], key + ".bound");
+    if (p["regressor"]) pert.regressor = expression(p["regressor"], key + ".regressor", t);
+    if (p["theta"]) pert.theta = number(p["theta"], key + ".theta");
+    if (pert.expr && pert.regressor) fail(p, key, "give either 'expr' or 'regressor' (with 'theta'), not both");
+    if (!pert.expr && !pert.regressor) fail(p, key, "expected 'expr' or 'regressor'");
+    if (pert.regressor && !pert.theta) fail(p, key + ".theta", "a 'regressor' needs 'theta' (the true value)");
+    sys_.perturbations.push_back(pert);
+  }
+}
+
+void Loader::read_controller(const YAML::Node& node) {
+  expect_map(node, "controller");
+  check_keys(node, "controller", {"method", "robust", "switching", "gains", "poles"});
+  ControllerSpec c;
+  c.where = loc(node);
+  if (node["method"]) {
+    c.method = scalar(node["method"], "controller.method", "a method name");
+    static const std::regex re("[a-z][a-z0-9-]*");
+    if (!std::regex_match(c.method, re))
+      fail(node["method"], "controller.method", fmt::format("'{}' is not a method name", c.method));
+  }
+  if (node["robust"]) {
+    c.robust = scalar(node["robust"], "controller.robust", "'none' or 'ism'");
+    if (c.robust != "none" && c.robust != "ism")
+      fail(node["robust"], "controller.robust", fmt::format("expected 'none' or 'ism', got '{}'", c.robust));
+  }
+  if (node["switching"]) {
+    const YAML::Node& s = node["switching"];
+    expect_map(s, "controller.switching");
+    check_keys(s, "controller.switching", {"type", "eps"});
+    if (s["type"]) c.switching = scalar(s["type"], "controller.switching.type", "a switching type");
+    if (c.switching != "sign" && c.switching != "saturation" && c.switching != "super-twisting")
+      fail(s["type"], "controller.switching.type",
+           fmt::format("expected 'sign', 'saturation' or 'super-twisting', got '{}'", c.switching));
+    if (s["eps"]) c.switching_eps = positive(s["eps"], "controller.switching.eps");
+  }
+  if (node["gains"]) {
+    expect_map(node["gains"], "controller.gains");
+    for (const auto& kv : node["gains"]) {
+      std::string g = kv.first.as<std::string>();
+      c.gains[g] = number(kv.second, "controller.gains." + g);
+    }
+  }
+  if (node["poles"]) {
+    expect_seq(node["poles"], "controller.poles");
+    for (size_t i = 0; i < node["poles"].size(); ++i) {
+      double p = number(node["poles"][i], fmt::format("controller.poles[{}]", i));
+      if (!(p < 0)) fail(node["poles"][i], fmt::format("controller.poles[{}]", i), "expected a negative real pole");
+      c.poles.push_back(p);
+    }
+  }
+  sys_.controller = c;
+}
+
+void Loader::read_simulation(const YAML::Node& node) {
+  expect_map(node, "simulation");
+  check_keys(node, "simulation", {"t_final", "step", "initial_conditions", "success_radius", "sweep"});
+  SimulationSpec s;
+  if (node["t_final"]) s.t_final = positive(node["t_final"], "simulation.t_final");
+  if (node["step"]) s.step = positive(node["step"], "simulation.step");
+  if (s.step >= s.t_final) fail(node["step"] ? node["step"] : node, "simulation.step", "expected a step smaller than t_final");
+  if (node["success_radius"]) s.success_radius = positive(node["success_radius"], "simulation.success_radius");
+  if (node["initial_conditions"]) {
+    const YAML::Node& ics = node["initial_conditions"];
+    expect_seq(ics, "simulation.initial_conditions");
+    for (size_t i = 0; i < ics.size(); ++i) {
+      std::string key = fmt::format("simulation.initial_conditions[{}]", i);
+      expect_seq(ics[i], key);
+      if (ics[i].size() != sys_.state.size())
+        fail(ics[i], key,
+             fmt::format("expected {} numbers ({}), got {}", sys_.state.size(), join(sys_.state_names), ics[i].size()));
+      std::vector<ex> ic;
+      for (size_t j = 0; j < ics[i].size(); ++j) {
+        std::string k = fmt::format("{}[{}]", key, j);
+        ex v = constant(ics[i][j], k);
+        number(ics[i][j], k);
+        ic.push_back(v);
+      }
+      s.initial_conditions.push_back(ic);
+    }
+  }
+  if (node["sweep"]) {
+    const YAML::Node& w = node["sweep"];
+    expect_map(w, "simulation.sweep");
+    check_keys(w, "simulation.sweep", {"samples", "seed", "box"});
+    SweepSpec sw;
+    if (w["samples"]) sw.samples = static_cast<int>(integer(w["samples"], "simulation.sweep.samples", 1, 100000000));
+    if (w["seed"]) sw.seed = static_cast<unsigned>(integer(w["seed"], "simulation.sweep.seed", 0, 4294967295L));
+    if (!w["box"]) fail(w, "simulation.sweep.box", "missing 'box' (a range per state)");
+    expect_map(w["box"], "simulation.sweep.box");
+    for (const auto& kv : w["box"]) {
+      std::string st = kv.first.as<std::string>();
+      std::string key = "simulation.sweep.box." + st;
+      if (sys_.state_index(st) < 0) fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", st, join(sys_.state_names)));
+      sw.box[st] = read_range(kv.second, key);
+    }
+    s.sweep = sw;
+  }
+  sys_.simulation = s;
+}
+
+}  // namespace
+
+System parse_system(const std::string& yaml_text, const std::string& file_label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw SpecError({file_label, e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
+  }
+  try {
+    return Loader(file_label).load(root);
+  } catch (const YAML::Exception& e) {
+    throw SpecError({file_label, e.mark.line + 1, e.mark.column + 1}, "", "unexpected YAML structure: " + e.msg);
+  }
+}
+
+System load_system(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SpecError({path, 0, 0}, "", "cannot read the spec file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_system(buf.str(), path);
+}
+
+}  // namespace nhgen

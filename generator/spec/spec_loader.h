@@ -1,0 +1,16 @@
+// Reads a spec file (docs/spec-format.md) into a System, validating every key.
+#pragma once
+#include <string>
+
+#include "spec/system.h"
+
+namespace nhgen {
+
+// Throws SpecError (file:line:col, key, what was expected) on any bad input.
+System load_system(const std::string& path);
+System parse_system(const std::string& yaml_text, const std::string& file_label);
+
+// Name of the k-th time derivative of configuration variable q (k >= 1).
+std::string derivative_name(const std::string& q, int k);
+
+}  // namespace nhgen

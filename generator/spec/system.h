@@ -1,0 +1,109 @@
+// The System: what a spec says, as GiNaC symbols and expressions.
+// Every later stage reads this value and nothing of the YAML.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spec/spec_error.h"
+
+namespace nhgen {
+
+using VectorField = std::vector<GiNaC::ex>;
+
+struct Parameter {
+  std::string name;
+  GiNaC::symbol symbol;
+  GiNaC::ex value;  // exact (decimals read as rationals)
+};
+
+struct Interval {
+  GiNaC::ex lo, hi;  // exact constants
+  double lo_value = 0, hi_value = 0;
+};
+
+// A Pfaffian constraint sum_j A_j(q) q_dot_j = 0.
+struct PfaffianConstraint {
+  std::string text;
+  GiNaC::ex expr;                   // as written, in q and q_dot
+  std::vector<GiNaC::ex> covector;  // A_j(q)
+  SourceLocation where;
+};
+
+struct ChainedFormSpec {
+  std::optional<GiNaC::ex> generator;      // h1
+  std::vector<GiNaC::ex> chains;           // last coordinate of each chain
+  std::vector<GiNaC::ex> coordinates;      // or every coordinate explicitly
+  std::string target = "chained";          // chained | power
+  SourceLocation where;
+};
+
+struct Perturbation {
+  std::string input;                  // v<k> or u<k>
+  std::optional<GiNaC::ex> expr;      // additive, known to the simulation only
+  std::optional<double> bound;
+  std::optional<GiNaC::ex> regressor; // perturbation = regressor * theta
+  std::optional<double> theta;
+  SourceLocation where;
+};
+
+struct ControllerSpec {
+  std::string method;                 // empty: the default for the system
+  std::string robust = "none";        // none | ism
+  std::string switching = "sign";     // sign | saturation | super-twisting
+  double switching_eps = 0.05;
+  std::map<std::string, double> gains;
+  std::vector<double> poles;
+  SourceLocation where;
+};
+
+struct SweepSpec {
+  int samples = 1000;
+  unsigned seed = 1;
+  std::map<std::string, std::pair<double, double>> box;  // by state name
+};
+
+struct SimulationSpec {
+  double t_final = 20;
+  double step = 1e-3;
+  std::vector<std::vector<GiNaC::ex>> initial_conditions;  // full state each
+  double success_radius = 1e-2;
+  std::optional<SweepSpec> sweep;
+};
+
+struct System {
+  std::string name, title, source_file;
+  int order = 1;
+  std::vector<std::string> config_names;  // q (order p) or the state (order 1)
+  std::vector<std::string> state_names;   // full state: q, q_dot, ..., q_d(p-1)
+  std::vector<GiNaC::symbol> state;
+  std::vector<std::string> input_names;
+  std::vector<GiNaC::symbol> inputs;
+  std::vector<Parameter> parameters;
+  GiNaC::symbol time{"t"};
+
+  // x' = drift + sum_i input_fields[i] * u_i on the full state.
+  VectorField drift;
+  std::vector<VectorField> input_fields;
+  bool has_drift() const;
+
+  std::map<std::string, Interval> domain;   // open box, by state name
+  std::vector<PfaffianConstraint> constraints;
+  bool from_constraints = false;            // fields derived from `constraints`
+  std::vector<GiNaC::symbol> velocities;    // q_dot symbols used by constraints
+
+  std::optional<ChainedFormSpec> chained_form;
+  std::vector<Perturbation> perturbations;
+  std::optional<ControllerSpec> controller;
+  std::optional<SimulationSpec> simulation;
+
+  size_t n() const { return state.size(); }
+  size_t m() const { return inputs.size(); }
+  int state_index(const std::string& name) const;  // -1 if none
+  GiNaC::exmap parameter_values() const;
+};
+
+}  // namespace nhgen
