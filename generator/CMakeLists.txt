@@ -9,6 +9,8 @@ add_library(nhgen_core STATIC
   algebra/exact_rank.cpp
   algebra/expr_printer.cpp
   algebra/readable.cpp
+  algebra/trig_factor.cpp
+  algebra/determinant.cpp
   numeric/compiled_expr.cpp
   numeric/interval.cpp
   analysis/larc.cpp

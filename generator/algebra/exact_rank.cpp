@@ -1,5 +1,6 @@
 #include "algebra/exact_rank.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace nhgen {
@@ -35,10 +36,17 @@ SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& f
       p.values[a.C] = fixed.count(a.C) ? fixed.at(a.C) : ex(0);
       continue;
     }
-    bool state_base = false;
-    if (a.linear_base)
-      for (const symbol& x : state_) state_base = state_base || a.arg.is_equal(x);
-    if (state_base && !plain.count(a.arg) && !fixed.count(a.arg)) {
+    // an independent linear form in the states alone: its half-angle tangent is
+    // a free coordinate, unless one of its states also occurs outside trig
+    bool state_form = a.linear_base;
+    bool clash = false;
+    for (const_preorder_iterator it = a.arg.preorder_begin(); it != a.arg.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) {
+        bool is_state = std::find(state_.begin(), state_.end(), *it) != state_.end();
+        state_form = state_form && is_state;
+        clash = clash || plain.count(*it) || fixed.count(*it);
+      }
+    if (state_form && !clash) {
       numeric t = random_rational();
       p.values[a.S] = 2 * t / (1 + t * t);
       p.values[a.C] = (1 - t * t) / (1 + t * t);

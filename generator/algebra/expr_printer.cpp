@@ -135,6 +135,8 @@ Printed print(const ex& e) {
   }
   if (is_a<function>(e)) {
     std::string name = ex_to<function>(e).get_name();
+    // cos is even: cos(-a + b) prints as cos(a - b)
+    if (name == "cos" && print(e.op(0)).negative) return {"cos(" + print(expand(-e.op(0))).text + ")", kAtom};
     std::string args;
     for (size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + print(e.op(i)).text;
     return {name + "(" + args + ")", kAtom};

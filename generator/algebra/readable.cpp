@@ -1,29 +1,67 @@
 #include "algebra/readable.h"
 
 #include "algebra/expr_printer.h"
+#include "algebra/trig_factor.h"
 
 namespace nhgen {
 using namespace GiNaC;
 
 namespace {
 
+constexpr size_t kMaxTermsToFactor = 200;
+
 size_t printed_size(const ex& e) { return to_spec_string(e).size(); }
 
 ex pick_shorter(const ex& a, const ex& b) { return printed_size(b) < printed_size(a) ? b : a; }
 
-// Product of the irreducible factors of a polynomial, each made readable.
-ex readable_product(const ex& poly, const TrigForm& trig) {
-  ex f = factor(poly);
+// Cheap factoring for display: integer content, common monomials, and trial
+// division by sin/cos of single angles and of angle sums and differences.
+// (GiNaC's full factor() costs far more than the brackets themselves.)
+ex light_factor(const ex& poly, const TrigForm& trig) {
+  ex p = expand(poly);
+  if (is_a<numeric>(p)) return p;
   ex out = 1;
-  auto one = [&](const ex& g) -> ex {
-    if (is_a<power>(g)) return pow(readable_factor(g.op(0), trig), g.op(1));
-    if (is_a<numeric>(g)) return g;
-    return readable_factor(g, trig);
-  };
-  if (is_a<mul>(f))
-    for (size_t i = 0; i < f.nops(); ++i) out *= one(f.op(i));
-  else
-    out = one(f);
+  numeric content = p.integer_content();
+  if (!content.is_zero() && !content.is_equal(1)) {
+    out *= content;
+    p = expand(p / content);
+  }
+  // common monomial factors
+  exset syms;
+  for (const_preorder_iterator it = p.preorder_begin(); it != p.preorder_end(); ++it)
+    if (is_a<symbol>(*it)) syms.insert(*it);
+  for (const ex& s : syms) {
+    if (!p.is_polynomial(s)) continue;
+    int low = p.ldegree(s);
+    if (low > 0) {
+      out *= pow(s, low);
+      p = expand(p / pow(s, low));
+    }
+  }
+  // trial division by angle-sum polynomials
+  std::vector<ex> candidates;
+  const auto& angles = trig.angles();
+  for (size_t i = 0; i < angles.size(); ++i)
+    for (size_t j = i + 1; j < angles.size(); ++j) {
+      const auto& a = angles[i];
+      const auto& b = angles[j];
+      candidates.push_back(a.C * b.C + a.S * b.S);
+      candidates.push_back(a.C * b.C - a.S * b.S);
+      candidates.push_back(a.S * b.C - a.C * b.S);
+      candidates.push_back(a.S * b.C + a.C * b.S);
+    }
+  for (const ex& c : candidates) {
+    if (is_a<numeric>(p)) break;
+    ex q;
+    int k = 0;
+    while (!is_a<numeric>(p) && divide(p, c, q)) {
+      p = q;
+      ++k;
+    }
+    if (k) out *= pow(readable_factor(c, trig), k);
+  }
+  if (!is_a<numeric>(p)) out *= readable_factor(p, trig);
+  else out *= p;
   return out;
 }
 
@@ -53,9 +91,8 @@ ex readable_factor(const ex& sc_factor, const TrigForm& trig) {
             {a.S * b.C + a.C * b.S, sin(a.arg + b.arg)},
         };
         for (const Cand& c : cands) {
-          ex q = trig.canonical(best_sc / c.sc);
-          ex qd = q.denom();
-          if (!is_a<numeric>(normal(qd))) continue;  // not a multiple
+          ex q;
+          if (!divide(expand(best_sc), c.sc, q)) continue;  // not a multiple
           ex rest = trig.from_sc(q);
           ex candidate = rest * c.orig;
           if (printed_size(candidate) < printed_size(best)) {
@@ -71,6 +108,18 @@ ex readable_factor(const ex& sc_factor, const TrigForm& trig) {
   return best;
 }
 
+ex readable_factored(const ex& sc, const TrigForm& trig) {
+  ex c = trig.canonical(sc);
+  ex nd = c.numer_denom();
+  auto side = [&](const ex& p) {
+    TrigFactorization f = factor_sc(p, trig);
+    ex r = f.constant;
+    for (const auto& [g, k] : f.factors) r *= pow(readable_factor(g, trig), k);
+    return r;
+  };
+  return pick_shorter(readable(sc, trig), side(nd.op(0)) / side(nd.op(1)));
+}
+
 ex readable(const ex& sc, const TrigForm& trig) {
   if (is_a<numeric>(sc)) return sc;
   ex c = trig.canonical(sc);
@@ -80,11 +129,13 @@ ex readable(const ex& sc, const TrigForm& trig) {
   ex alt = normal(trig.reduce_polynomial(nd.op(0), false) / trig.reduce_polynomial(nd.op(1), false));
   best = pick_shorter(best, trig.from_sc(alt));
   // factored, with angle sums recombined
+  auto terms = [](const ex& p) { return is_a<add>(p) ? p.nops() : 1; };
+  if (terms(nd.op(0)) + terms(nd.op(1)) > kMaxTermsToFactor) return best;
   try {
-    ex fac = readable_product(nd.op(0), trig) / readable_product(nd.op(1), trig);
+    ex fac = light_factor(nd.op(0), trig) / light_factor(nd.op(1), trig);
     best = pick_shorter(best, fac);
   } catch (const std::exception&) {
-    // factor() refuses non-polynomial input (sqrt, exp): keep the other forms
+    // non-polynomial input (sqrt, exp): keep the other forms
   }
   return best;
 }

@@ -14,6 +14,9 @@ namespace nhgen {
 
 // sc form -> the shortest readable expression in the original variables.
 GiNaC::ex readable(const GiNaC::ex& sc, const TrigForm& trig);
+// The same, with numerator and denominator fully factored (trig_factor.h); for
+// determinants, where the factors are the singular set.
+GiNaC::ex readable_factored(const GiNaC::ex& sc, const TrigForm& trig);
 // One polynomial factor in sc form -> trigonometric form with angle sums recombined.
 GiNaC::ex readable_factor(const GiNaC::ex& sc_factor, const TrigForm& trig);
 

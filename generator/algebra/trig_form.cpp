@@ -1,6 +1,7 @@
 #include "algebra/trig_form.h"
 
 #include <functional>
+#include <algorithm>
 #include <random>
 
 #include "spec/spec_error.h"
@@ -41,8 +42,7 @@ bool has_function_call(const ex& e) {
 size_t TrigForm::angle_for(const ex& arg, bool linear_base) {
   auto it = by_arg_.find(arg);
   if (it != by_arg_.end()) return it->second;
-  static int counter = 0;
-  std::string tag = is_a<symbol>(arg) ? ex_to<symbol>(arg).get_name() : std::to_string(counter++);
+  std::string tag = is_a<symbol>(arg) ? ex_to<symbol>(arg).get_name() : std::to_string(angles_.size());
   Angle a{arg, symbol("S_" + tag), symbol("C_" + tag), linear_base};
   angles_.push_back(a);
   size_t idx = angles_.size() - 1;
@@ -57,24 +57,72 @@ int TrigForm::angle_of_symbol(const symbol& s) const {
   return it == by_symbol_.end() ? -1 : static_cast<int>(it->second);
 }
 
-std::pair<ex, ex> TrigForm::phasor(const ex& raw_arg) {
-  ex arg = expand(raw_arg);
-  // linear in its symbols with rational coefficients?
+// Coefficients of a linear form over its symbols; false if not linear with
+// rational coefficients. `constant` receives the symbol-free part.
+static bool linear_coefficients(const ex& arg, std::map<ex, numeric, ex_is_less>& coeffs, ex& constant) {
   exset syms;
   for (const_preorder_iterator it = arg.preorder_begin(); it != arg.preorder_end(); ++it)
     if (is_a<symbol>(*it)) syms.insert(*it);
-  bool linear = !has_function_call(arg);
-  std::vector<std::pair<symbol, numeric>> terms;
-  if (linear) {
-    for (const ex& s : syms) {
-      const symbol& x = ex_to<symbol>(s);
-      if (!arg.is_polynomial(x) || arg.degree(x) != 1) { linear = false; break; }
-      ex c = arg.coeff(x, 1);
-      if (!is_a<numeric>(c) || !ex_to<numeric>(c).is_rational()) { linear = false; break; }
-      terms.emplace_back(x, ex_to<numeric>(c));
-    }
+  if (has_function_call(arg)) return false;
+  constant = arg;
+  for (const ex& s : syms) {
+    const symbol& x = ex_to<symbol>(s);
+    if (!arg.is_polynomial(x) || arg.degree(x) != 1) return false;
+    ex c = arg.coeff(x, 1);
+    if (!is_a<numeric>(c) || !ex_to<numeric>(c).is_rational()) return false;
+    coeffs[x] = ex_to<numeric>(c);
+    constant = constant.coeff(x, 0);
   }
-  if (!linear) {
+  return true;
+}
+
+bool TrigForm::express_in_basis(const std::map<ex, numeric, ex_is_less>& form, std::vector<numeric>& k) const {
+  // solve sum_b k_b basis_b = form over Q by Gaussian elimination
+  std::vector<ex> vars;
+  for (const auto& [x, c] : form) vars.push_back(x);
+  for (size_t b : basis_)
+    for (const auto& [x, c] : basis_coeffs_[b])
+      if (std::find_if(vars.begin(), vars.end(), [&](const ex& v) { return v.is_equal(x); }) == vars.end()) vars.push_back(x);
+  const size_t nb = basis_.size(), nv = vars.size();
+  // rows: variables; columns: basis forms, then the target
+  std::vector<std::vector<numeric>> M(nv, std::vector<numeric>(nb + 1, 0));
+  for (size_t r = 0; r < nv; ++r) {
+    for (size_t b = 0; b < nb; ++b) {
+      auto it = basis_coeffs_[basis_[b]].find(vars[r]);
+      if (it != basis_coeffs_[basis_[b]].end()) M[r][b] = it->second;
+    }
+    auto it = form.find(vars[r]);
+    if (it != form.end()) M[r][nb] = it->second;
+  }
+  std::vector<int> pivot_col;
+  size_t row = 0;
+  for (size_t c = 0; c < nb && row < nv; ++c) {
+    size_t p = row;
+    while (p < nv && M[p][c].is_zero()) ++p;
+    if (p == nv) continue;
+    std::swap(M[p], M[row]);
+    numeric inv = 1 / M[row][c];
+    for (auto& v : M[row]) v *= inv;
+    for (size_t r = 0; r < nv; ++r)
+      if (r != row && !M[r][c].is_zero()) {
+        numeric f = M[r][c];
+        for (size_t j = 0; j <= nb; ++j) M[r][j] -= f * M[row][j];
+      }
+    pivot_col.push_back(static_cast<int>(c));
+    ++row;
+  }
+  for (size_t r = row; r < nv; ++r)
+    if (!M[r][nb].is_zero()) return false;  // not in the span
+  k.assign(nb, 0);
+  for (size_t r = 0; r < pivot_col.size(); ++r) k[pivot_col[r]] = M[r][nb];
+  return true;
+}
+
+std::pair<ex, ex> TrigForm::phasor(const ex& raw_arg) {
+  ex arg = expand(raw_arg);
+  std::map<ex, numeric, ex_is_less> coeffs;
+  ex constant;
+  if (!linear_coefficients(arg, coeffs, constant)) {
     const Angle& a = angles_[angle_for(arg, false)];
     return {a.C, a.S};
   }
@@ -85,16 +133,42 @@ std::pair<ex, ex> TrigForm::phasor(const ex& raw_arg) {
     re = nre;
     im = nim;
   };
-  ex constant = arg;
-  for (const auto& [x, k] : terms) {
-    constant = constant.coeff(x, 0);
-    if (k.is_integer()) {
-      const Angle& a = angles_[angle_for(x, true)];
-      auto [c, s] = multiple_angle(a.C, a.S, k.to_long());
-      times(c, s);
+  if (!coeffs.empty()) {
+    std::vector<numeric> k;
+    if (!express_in_basis(coeffs, k)) {
+      // a new independent angle: the linear form itself, with a positive
+      // leading coefficient so that a - b and b - a share one angle
+      ex form = arg - constant;
+      // the alphabetically first symbol prints first: make its coefficient positive
+      auto first = coeffs.begin();
+      for (auto it = coeffs.begin(); it != coeffs.end(); ++it)
+        if (ex_to<symbol>(it->first).get_name() < ex_to<symbol>(first->first).get_name()) first = it;
+      numeric lead = first->second;
+      bool flip = lead.is_negative();
+      if (flip) {
+        form = expand(-form);
+        for (auto& [x, c] : coeffs) c = -c;
+      }
+      size_t idx = angle_for(form, true);
+      basis_.push_back(idx);
+      if (basis_coeffs_.size() <= idx) basis_coeffs_.resize(idx + 1);
+      basis_coeffs_[idx] = coeffs;
+      const Angle& a = angles_[idx];
+      times(a.C, flip ? ex(-a.S) : ex(a.S));
     } else {
-      const Angle& a = angles_[angle_for(k * x, false)];
-      times(a.C, a.S);
+      bool integral = true;
+      for (const numeric& c : k) integral = integral && c.is_integer();
+      if (integral) {
+        for (size_t b = 0; b < k.size(); ++b) {
+          if (k[b].is_zero()) continue;
+          const Angle& a = angles_[basis_[b]];
+          auto [c, s] = multiple_angle(a.C, a.S, k[b].to_long());
+          times(c, s);
+        }
+      } else {
+        const Angle& a = angles_[angle_for(arg - constant, false)];
+        times(a.C, a.S);
+      }
     }
   }
   if (!constant.is_zero()) {
@@ -147,7 +221,7 @@ ex TrigForm::diff(const ex& e, const symbol& x) {
     if (!a.arg.has(x)) continue;
     bool hs = e.has(a.S), hc = e.has(a.C);
     if (!hs && !hc) continue;
-    ex darg = a.linear_base ? ex(1) : to_sc(a.arg.diff(x));
+    ex darg = a.linear_base ? a.arg.diff(x) : to_sc(a.arg.diff(x));
     ex d = 0;
     if (hs) d += e.diff(a.S) * a.C;
     if (hc) d -= e.diff(a.C) * a.S;

@@ -2,7 +2,7 @@
 //
 // Every sin/cos/tan of an integer combination of symbols is expanded with the
 // angle-sum formulas into polynomials of two symbols per angle, S_a = sin(a) and
-// C_a = cos(a). An expression then is a rational function over the states, the
+// C_a = cos(a), where the angles a are independent linear forms (see angle_for). An expression then is a rational function over the states, the
 // parameters and these symbols, on which GiNaC's normal() is exact. The only
 // relations left are S_a^2 + C_a^2 = 1; reducing every S_a^2 to 1 - C_a^2 gives a
 // normal form modulo them. Because Q[S, C]/(S^2 + C^2 - 1) is an integral domain,
@@ -32,7 +32,7 @@ class TrigForm {
   struct Angle {
     GiNaC::ex arg;       // the angle, in the original variables
     GiNaC::symbol S, C;  // sin(arg), cos(arg)
-    bool linear_base;    // arg is a single symbol (a state or parameter)
+    bool linear_base;    // arg is a basis linear form: independent of the others
   };
 
   // Original expression -> sc form.
@@ -61,6 +61,14 @@ class TrigForm {
   std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_arg_;
   std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_symbol_;  // S or C -> angle
 
+  // Angles are kept as the linear forms the model itself uses (theta0 - theta1
+  // rather than its expansion), as long as those forms are linearly independent:
+  // then they are independent coordinates and the circle reduction stays exact.
+  // A form in their span with integer coefficients is expanded in them.
+  std::vector<size_t> basis_;
+  std::vector<std::map<GiNaC::ex, GiNaC::numeric, GiNaC::ex_is_less>> basis_coeffs_;
+  bool express_in_basis(const std::map<GiNaC::ex, GiNaC::numeric, GiNaC::ex_is_less>& form,
+                        std::vector<GiNaC::numeric>& k) const;
   size_t angle_for(const GiNaC::ex& arg, bool linear_base);
   std::pair<GiNaC::ex, GiNaC::ex> phasor(const GiNaC::ex& arg);  // (cos, sin)
   GiNaC::ex convert(const GiNaC::ex& e);

@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 
+#include "algebra/determinant.h"
 #include "algebra/exact_rank.h"
 #include "algebra/expr_printer.h"
 #include "algebra/hall_basis.h"
@@ -79,22 +80,6 @@ class BracketTable {
     return true;
   }
 };
-
-// Determinant of a matrix of sc-form rational functions: each column is brought
-// to a common denominator first, so the elimination runs on polynomials.
-ex sc_determinant(const std::vector<VectorField>& cols, const TrigForm& trig) {
-  const size_t n = cols.size();
-  matrix M(n, n);
-  ex denominator = 1;
-  for (size_t j = 0; j < n; ++j) {
-    ex l = 1;
-    for (size_t i = 0; i < n; ++i) l = lcm(l, cols[j][i].denom());
-    denominator *= l;
-    for (size_t i = 0; i < n; ++i) M(i, j) = normal(cols[j][i] * l);
-  }
-  ex d = M.determinant(determinant_algo::bareiss);
-  return trig.canonical(d / denominator);
-}
 
 void numeric_backing(const System& sys, const TrigForm& trig, const std::vector<VectorField>& basis,
                      const LarcOptions& opt, NumericBacking& out) {
@@ -272,12 +257,14 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     for (const ex& c : g) add_poles(c, trig, rep.singular);
 
   if (basis_idx.size() == n) {
-    rep.determinant_sc = sc_determinant(basis_fields, trig);
-    rep.determinant = readable(rep.determinant_sc, trig);
+    FactoredDeterminant det = factored_determinant(basis_fields, trig);
+    rep.determinant_sc = det.value();
+    ex shown = det.constant;
+    for (const auto& [g, k] : det.factors) shown *= pow(readable_factor(g, trig), k);
+    rep.determinant = shown;
     rep.has_determinant = true;
-    if (rep.determinant_sc.is_zero())
-      rep.notes.push_back("internal: the chosen basis has a zero determinant although sampled independent");
-    std::vector<SingularFactor> det_factors = singular_factors(rep.determinant_sc, trig);
+    NHGEN_ASSERT(!det.constant.is_zero(), "the chosen basis has a zero determinant although sampled independent");
+    std::vector<SingularFactor> det_factors = singular_factors(det, trig);
     for (auto& f : det_factors) {
       bool dup = false;
       for (const auto& s : rep.singular) dup = dup || normal(s.sc - f.sc).is_zero() || normal(s.sc + f.sc).is_zero();
@@ -328,7 +315,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
         // sampled: points on the zero set found by sign changes in the domain
         int found = 0;
         for (unsigned s = 1; s <= 8; ++s) {
-          ex g = trig.from_sc(f.sc).subs(sys.parameter_values());
+          ex g = f.readable.subs(sys.parameter_values());
           std::vector<symbol> vars;
           std::vector<Interval1> box;
           auto db = domain_box(sys);

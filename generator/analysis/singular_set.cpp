@@ -1,9 +1,12 @@
 #include "analysis/singular_set.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "algebra/expr_printer.h"
 #include "algebra/readable.h"
+#include "algebra/trig_factor.h"
 #include "numeric/interval.h"
 
 namespace nhgen {
@@ -11,33 +14,33 @@ using namespace GiNaC;
 
 namespace {
 
-void collect_factors(const ex& poly, SingularFactor::Kind kind, const TrigForm& trig,
-                     std::vector<SingularFactor>& out) {
-  if (is_a<numeric>(poly)) return;
-  ex f = factor(poly);
-  auto one = [&](const ex& g) {
-    ex base = g;
-    int mult = 1;
-    if (is_a<power>(g) && is_a<numeric>(g.op(1))) {
-      base = g.op(0);
-      mult = static_cast<int>(ex_to<numeric>(g.op(1)).to_long());
-    }
-    if (is_a<numeric>(base)) return;
-    // normalize the sign: leading numeric coefficient positive
+void add_factor(const ex& base, int mult, SingularFactor::Kind kind, const TrigForm& trig,
+                std::vector<SingularFactor>& out) {
+  {
+    // drop the integer content and a leading minus: the zero set is the same
     ex b = expand(base);
+    numeric content = b.integer_content();
+    if (!content.is_zero()) b = expand(b / content);
+    if (to_spec_string(readable_factor(b, trig)).rfind("-", 0) == 0) b = expand(-b);
+    bool dup = false;
     for (const auto& existing : out)
-      if (existing.kind == kind && (normal(existing.sc - b).is_zero() || normal(existing.sc + b).is_zero())) return;
+      dup = dup || (existing.kind == kind && (normal(existing.sc - b).is_zero() || normal(existing.sc + b).is_zero()));
+    if (dup) return;
     SingularFactor s;
     s.sc = b;
     s.readable = readable_factor(b, trig);
     s.kind = kind;
     s.multiplicity = mult;
     out.push_back(s);
-  };
-  if (is_a<mul>(f))
-    for (size_t i = 0; i < f.nops(); ++i) one(f.op(i));
-  else
-    one(f);
+  }
+}
+
+void collect_factors(const ex& poly, SingularFactor::Kind kind, const TrigForm& trig,
+                     std::vector<SingularFactor>& out) {
+  if (is_a<numeric>(poly)) return;
+  TrigFactorization fz = factor_sc(poly, trig);
+  for (const auto& [base, mult] : fz.factors)
+    if (!is_a<numeric>(base)) add_factor(base, mult, kind, trig, out);
 }
 
 }  // namespace
@@ -47,6 +50,13 @@ std::vector<SingularFactor> singular_factors(const ex& sc_rational, const TrigFo
   ex nd = trig.canonical(sc_rational).numer_denom();
   collect_factors(nd.op(0), SingularFactor::Kind::kZero, trig, out);
   collect_factors(nd.op(1), SingularFactor::Kind::kPole, trig, out);
+  return out;
+}
+
+std::vector<SingularFactor> singular_factors(const FactoredDeterminant& det, const TrigForm& trig) {
+  std::vector<SingularFactor> out;
+  for (const auto& [g, k] : det.factors)
+    if (!is_a<numeric>(g)) add_factor(g, k > 0 ? k : -k, k > 0 ? SingularFactor::Kind::kZero : SingularFactor::Kind::kPole, trig, out);
   return out;
 }
 
@@ -66,7 +76,8 @@ std::vector<std::pair<double, double>> domain_box(const System& sys) {
 }
 
 void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig) {
-  ex g = trig.from_sc(f.sc).subs(sys.parameter_values());
+  // the readable form (cos(a - b) rather than its expansion) gives tight intervals
+  ex g = f.readable.subs(sys.parameter_values());
   std::vector<symbol> vars;
   std::vector<Interval1> box;
   auto dbox = domain_box(sys);
@@ -106,8 +117,9 @@ std::vector<exmap> solve_factor(const ex& sc_factor, const System& sys, const Tr
   // a single sine or cosine (times a constant), possibly shifted by +-1
   for (const auto& a : trig.angles()) {
     if (!a.linear_base) continue;
-    bool is_state = false;
-    for (const symbol& x : sys.state) is_state = is_state || a.arg.is_equal(x);
+    bool is_state = true;  // a linear form in the states alone
+    for (const_preorder_iterator it = a.arg.preorder_begin(); it != a.arg.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) is_state = is_state && std::find(sys.state.begin(), sys.state.end(), *it) != sys.state.end();
     if (!is_state) continue;
     for (int which = 0; which < 2; ++which) {
       const symbol& v = which == 0 ? a.C : a.S;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/determinant.h"
 #include "algebra/trig_form.h"
 #include "spec/system.h"
 
@@ -31,6 +32,8 @@ struct SingularFactor {
 // Irreducible factors of numerator (kind zero) and denominator (kind pole) of
 // an sc-form rational function; numeric content and duplicates are dropped.
 std::vector<SingularFactor> singular_factors(const GiNaC::ex& sc_rational, const TrigForm& trig);
+// The same from a determinant that is already factored.
+std::vector<SingularFactor> singular_factors(const FactoredDeterminant& det, const TrigForm& trig);
 // Appends the pole factors of `sc_rational` not yet in `into`.
 void add_poles(const GiNaC::ex& sc_rational, const TrigForm& trig, std::vector<SingularFactor>& into);
 

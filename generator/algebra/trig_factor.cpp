@@ -1,0 +1,202 @@
+#include "algebra/trig_factor.h"
+
+#include <map>
+#include <random>
+
+namespace nhgen {
+using namespace GiNaC;
+
+namespace {
+
+constexpr size_t kMaxTermsToFactor = 60;
+
+struct HalfAngle {
+  std::vector<size_t> angle;  // indices into trig.angles() (linear bases)
+  std::vector<symbol> t;
+};
+
+// total degree of p in (S_a, C_a)
+int sc_degree(const ex& p, const TrigForm::Angle& a) {
+  ex q = expand(p);
+  int best = 0;
+  auto term_degree = [&](const ex& term) {
+    int d = 0;
+    auto one = [&](const ex& f) {
+      if (f.is_equal(a.S) || f.is_equal(a.C)) d += 1;
+      else if (is_a<power>(f) && (f.op(0).is_equal(a.S) || f.op(0).is_equal(a.C)))
+        d += static_cast<int>(ex_to<numeric>(f.op(1)).to_long());
+    };
+    if (is_a<mul>(term))
+      for (size_t i = 0; i < term.nops(); ++i) one(term.op(i));
+    else
+      one(term);
+    return d;
+  };
+  if (is_a<add>(q))
+    for (size_t i = 0; i < q.nops(); ++i) best = std::max(best, term_degree(q.op(i)));
+  else
+    best = term_degree(q);
+  return best;
+}
+
+// N(t) = p(t) * prod (1 + t^2)^w: a polynomial in the half-angle variables,
+// built monomial by monomial (S^i C^j -> (2t)^i (1-t^2)^j (1+t^2)^(w-i-j)),
+// which avoids a costly normal() of the whole substituted expression.
+ex to_half_angle(const ex& p, const TrigForm& trig, const HalfAngle& h, std::vector<int>& w) {
+  w.assign(h.angle.size(), 0);
+  for (size_t k = 0; k < h.angle.size(); ++k) w[k] = sc_degree(p, trig.angles()[h.angle[k]]);
+  ex q = expand(p);
+  exvector terms;
+  auto convert = [&](const ex& term) {
+    ex r = term;
+    for (size_t k = 0; k < h.angle.size(); ++k) {
+      const auto& a = trig.angles()[h.angle[k]];
+      const symbol& t = h.t[k];
+      int i = r.degree(a.S), j = r.degree(a.C);
+      r = r.subs(exmap{{a.S, 1}, {a.C, 1}});
+      r *= pow(2 * t, i) * pow(1 - t * t, j) * pow(1 + t * t, w[k] - i - j);
+    }
+    terms.push_back(r);
+  };
+  if (is_a<add>(q))
+    for (size_t i = 0; i < q.nops(); ++i) convert(q.op(i));
+  else
+    convert(q);
+  return expand(add(terms));
+}
+
+// sc polynomial equal to N(t) / prod (1 + t^2)^e, needs deg_t N <= 2 e.
+ex from_half_angle(const ex& N, const TrigForm& trig, const HalfAngle& h, const std::vector<int>& e) {
+  ex r = expand(N);
+  for (size_t k = 0; k < h.angle.size(); ++k) {
+    const auto& a = trig.angles()[h.angle[k]];
+    const symbol& t = h.t[k];
+    ex acc = 0;
+    int d = r.degree(t);
+    for (int j = 0; j <= d; ++j) {
+      ex c = r.coeff(t, j);
+      if (c.is_zero()) continue;
+      int i = j / 2, odd = j % 2;
+      int rest = e[k] - i - odd;
+      if (rest < 0) return ex();  // not representable: caller falls back
+      acc += c * pow(a.S, odd) * pow(1 - a.C, i) * pow(1 + a.C, rest) / pow(2, e[k]);
+    }
+    r = expand(acc);
+  }
+  return r;
+}
+
+}  // namespace
+
+TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
+  TrigFactorization out;
+  ex P = expand(polynomial);
+  if (is_a<numeric>(P)) {
+    out.constant = P;
+    out.verified = true;
+    return out;
+  }
+  HalfAngle h;
+  for (size_t i = 0; i < trig.angles().size(); ++i) {
+    const auto& a = trig.angles()[i];
+    if (a.linear_base && (P.has(a.S) || P.has(a.C))) {
+      h.angle.push_back(i);
+      h.t.push_back(symbol("t_" + std::to_string(i)));
+    }
+  }
+  auto fallback = [&]() {
+    TrigFactorization f;
+    f.factors.push_back({P, 1});
+    return f;
+  };
+  for (size_t i = 0; i < trig.angles().size(); ++i)
+    if (!trig.angles()[i].linear_base && (P.has(trig.angles()[i].S) || P.has(trig.angles()[i].C))) return fallback();
+
+  std::vector<int> wP;
+  ex N = to_half_angle(P, trig, h, wP);
+  std::vector<int> weight = wP;
+  // trigonometric atoms first
+  std::vector<ex> atoms;
+  for (size_t k = 0; k < h.angle.size(); ++k) {
+    const auto& a = trig.angles()[h.angle[k]];
+    atoms.push_back(a.C);
+    atoms.push_back(a.S);
+  }
+  for (size_t k = 0; k < h.angle.size(); ++k)
+    for (size_t l = k + 1; l < h.angle.size(); ++l) {
+      const auto& a = trig.angles()[h.angle[k]];
+      const auto& b = trig.angles()[h.angle[l]];
+      atoms.push_back(a.C * b.C + a.S * b.S);
+      atoms.push_back(a.C * b.C - a.S * b.S);
+      atoms.push_back(a.S * b.C - a.C * b.S);
+      atoms.push_back(a.S * b.C + a.C * b.S);
+    }
+  for (const ex& atom : atoms) {
+    std::vector<int> wc;
+    ex Nc = to_half_angle(atom, trig, h, wc);
+    int k = 0;
+    ex q;
+    while (!is_a<numeric>(N) && divide(N, Nc, q)) {
+      N = q;
+      ++k;
+      for (size_t j = 0; j < weight.size(); ++j) weight[j] -= wc[j];
+    }
+    if (k) out.factors.push_back({atom, k});
+  }
+  // what is left: factored over Z when small, each piece mapped back
+  std::vector<std::pair<ex, int>> rest;
+  size_t terms = is_a<add>(N) ? N.nops() : 1;
+  ex F = terms <= kMaxTermsToFactor ? factor(N) : N;
+  auto take = [&](const ex& g) {
+    if (is_a<numeric>(g)) return;
+    if (is_a<power>(g) && is_a<numeric>(g.op(1))) rest.push_back({g.op(0), static_cast<int>(ex_to<numeric>(g.op(1)).to_long())});
+    else rest.push_back({g, 1});
+  };
+  if (is_a<mul>(F))
+    for (size_t i = 0; i < F.nops(); ++i) take(F.op(i));
+  else
+    take(F);
+  for (const auto& [g, k] : rest) {
+    std::vector<int> e(h.t.size(), 0);
+    for (size_t j = 0; j < h.t.size(); ++j) {
+      int d = g.degree(h.t[j]);
+      e[j] = (d + 1) / 2;
+      weight[j] -= k * e[j];
+    }
+    ex back = from_half_angle(g, trig, h, e);
+    if (back.is_zero() && !g.is_zero()) return fallback();
+    out.factors.push_back({back, k});
+  }
+  // leftover weight: factors 1 + cos a (zero at a = pi)
+  for (size_t j = 0; j < h.t.size(); ++j) {
+    if (weight[j] < 0) return fallback();
+    if (weight[j] > 0) out.factors.push_back({1 + trig.angles()[h.angle[j]].C, weight[j]});
+  }
+  // the constant, from one exact point, then an exact check of the identity
+  ex prod = 1;
+  for (const auto& [f, k] : out.factors) prod *= pow(f, k);
+  exmap pt;
+  std::mt19937 rng(17);
+  exset syms;
+  for (const_preorder_iterator it = P.preorder_begin(); it != P.preorder_end(); ++it)
+    if (is_a<symbol>(*it)) syms.insert(*it);
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    for (const ex& s : syms) pt[s] = numeric(static_cast<int>(rng() % 181) - 90, 37 + static_cast<int>(rng() % 50));
+    for (size_t j = 0; j < h.t.size(); ++j) {
+      const auto& a = trig.angles()[h.angle[j]];
+      numeric t(static_cast<int>(rng() % 181) - 90, 41 + static_cast<int>(rng() % 50));
+      pt[a.S] = 2 * t / (1 + t * t);
+      pt[a.C] = (1 - t * t) / (1 + t * t);
+    }
+    ex den = prod.subs(pt);
+    if (den.is_zero()) continue;
+    out.constant = P.subs(pt) / den;
+    break;
+  }
+  if (!is_a<numeric>(out.constant) || !trig.is_zero(P - out.constant * prod).zero) return fallback();
+  // normalize signs so that factors print without a leading minus where possible
+  out.verified = true;
+  return out;
+}
+
+}  // namespace nhgen
