@@ -34,7 +34,7 @@ ex light_factor(const ex& poly, const TrigForm& trig) {
     if (!p.is_polynomial(s)) continue;
     int low = p.ldegree(s);
     if (low > 0) {
-      out *= pow(s, low);
+      out *= pow(trig.from_sc(s), low);
       p = expand(p / pow(s, low));
     }
   }

@@ -156,21 +156,53 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
     for (size_t i = 0; i < F.nops(); ++i) take(F.op(i));
   else
     take(F);
+  // map each remaining irreducible piece back with its own weight; when the
+  // pieces of one trigonometric factor need more weight than is left (cos(a - 2b)
+  // splits into two half-angle factors), map the whole remainder at once
+  std::vector<int> left = weight;
+  std::vector<std::pair<ex, int>> mapped;
+  bool ok = true;
   for (const auto& [g, k] : rest) {
     std::vector<int> e(h.t.size(), 0);
     for (size_t j = 0; j < h.t.size(); ++j) {
-      int d = g.degree(h.t[j]);
-      e[j] = (d + 1) / 2;
-      weight[j] -= k * e[j];
+      e[j] = (g.degree(h.t[j]) + 1) / 2;
+      left[j] -= k * e[j];
+      ok = ok && left[j] >= 0;
     }
-    ex back = from_half_angle(g, trig, h, e);
-    if (back.is_zero() && !g.is_zero()) return fallback();
-    out.factors.push_back({back, k});
+    ex back = ok ? from_half_angle(g, trig, h, e) : ex();
+    ok = ok && !(back.is_zero() && !g.is_zero());
+    mapped.push_back({back, k});
   }
+  if (!ok) {
+    ex whole = 1;
+    mapped.clear();
+    for (const auto& [g, k] : rest) {
+      bool has_t = false;
+      for (const symbol& t : h.t) has_t = has_t || g.has(t);
+      if (has_t) whole *= pow(g, k);
+      else mapped.push_back({g, k});  // free of angles: keeps its own place
+    }
+    left = weight;
+    std::vector<int> e(h.t.size(), 0);
+    whole = expand(whole);
+    for (size_t j = 0; j < h.t.size(); ++j) {
+      e[j] = (whole.degree(h.t[j]) + 1) / 2;
+      left[j] -= e[j];
+      if (left[j] < 0) return fallback();
+    }
+    ex back = from_half_angle(whole, trig, h, e);
+    if (back.is_zero()) return fallback();
+    mapped.push_back({back, 1});
+  }
+  for (const auto& f : mapped) out.factors.push_back(f);
   // leftover weight: factors 1 + cos a (zero at a = pi)
-  for (size_t j = 0; j < h.t.size(); ++j) {
-    if (weight[j] < 0) return fallback();
-    if (weight[j] > 0) out.factors.push_back({1 + trig.angles()[h.angle[j]].C, weight[j]});
+  for (size_t j = 0; j < h.t.size(); ++j)
+    if (left[j] > 0) out.factors.push_back({1 + trig.angles()[h.angle[j]].C, left[j]});
+  // integer content of each factor goes into the constant
+  for (auto& [g, k] : out.factors) {
+    ex gg = expand(g);
+    numeric c = gg.integer_content();
+    if (!c.is_zero() && !c.is_equal(1)) g = expand(gg / c);
   }
   // the constant, from one exact point, then an exact check of the identity
   ex prod = 1;

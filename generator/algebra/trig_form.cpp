@@ -203,7 +203,29 @@ ex TrigForm::convert(const ex& e) {
   return e.map(m);
 }
 
-ex TrigForm::to_sc(const ex& e) { return convert(e); }
+void TrigForm::declare_angles(const std::vector<ex>& exprs) {
+  std::vector<ex> forms;
+  for (const ex& e : exprs)
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (is_ex_the_function(*it, sin) || is_ex_the_function(*it, cos) || is_ex_the_function(*it, tan)) {
+        std::map<ex, numeric, ex_is_less> coeffs;
+        ex constant;
+        if (linear_coefficients(expand(it->op(0)), coeffs, constant) && !coeffs.empty())
+          forms.push_back(expand(it->op(0) - constant));
+      }
+  auto symbols_in = [](const ex& f) {
+    size_t k = 0;
+    for (const_preorder_iterator it = f.preorder_begin(); it != f.preorder_end(); ++it) k += is_a<symbol>(*it);
+    return k;
+  };
+  std::stable_sort(forms.begin(), forms.end(), [&](const ex& a, const ex& b) { return symbols_in(a) < symbols_in(b); });
+  for (const ex& f : forms) phasor(f);
+}
+
+ex TrigForm::to_sc(const ex& e) {
+  declare_angles({e});
+  return convert(e);
+}
 
 ex TrigForm::from_sc(const ex& e) const {
   exmap m;

@@ -37,6 +37,10 @@ class TrigForm {
 
   // Original expression -> sc form.
   GiNaC::ex to_sc(const GiNaC::ex& e);
+  // Registers the angles of all these expressions at once, simplest forms
+  // first (single symbols before sums), so that the basis of angles covers the
+  // others with integer coefficients where possible.
+  void declare_angles(const std::vector<GiNaC::ex>& exprs);
   // sc form -> sin/cos of the original angles.
   GiNaC::ex from_sc(const GiNaC::ex& e) const;
   // Total derivative of an sc-form expression with respect to a variable.

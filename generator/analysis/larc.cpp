@@ -183,6 +183,11 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   FieldCalculus calc(trig, sys.state);
   std::vector<std::string> names = generator_names(sys);
   std::vector<VectorField> gens;
+  {
+    std::vector<ex> all(sys.drift.begin(), sys.drift.end());
+    for (const auto& g : sys.input_fields) all.insert(all.end(), g.begin(), g.end());
+    trig.declare_angles(all);
+  }
   if (rep.with_drift) gens.push_back(calc.to_sc(sys.drift));
   for (const auto& g : sys.input_fields) gens.push_back(calc.to_sc(g));
   BracketTable table(calc, gens, names);
@@ -205,10 +210,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       rep.rank_by_depth.emplace_back(depth, best_rank);
       depth = e.depth;
     }
-    if (table.zero(i)) {
-      rep.vanishing.push_back(e.name);
-      continue;
-    }
+    if (table.zero(i)) continue;
     for (size_t k = 0; k < points.size(); ++k) {
       // points drawn before new angles appeared are topped up lazily
       SamplePoint& p = points[k];
@@ -239,13 +241,14 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     NamedField nf;
     nf.name = table.element(i).name;
     nf.depth = table.element(i).depth;
+    if (table.element(i).left >= 0) {
+      nf.left = table.element(table.element(i).left).name;
+      nf.right = table.element(table.element(i).right).name;
+    }
     nf.sc = table.field(i);
     for (const ex& c : nf.sc) nf.readable.push_back(readable(c, trig));
     return nf;
   };
-  for (size_t i = 0; i < gens.size(); ++i) rep.generators.push_back(named(i));
-  for (size_t i = gens.size(); i < table.computed(); ++i)
-    if (!table.zero(i)) rep.brackets.push_back(named(i));
   std::vector<VectorField> basis_fields;
   for (size_t i : basis_idx) {
     rep.basis.push_back(table.element(i).name);
@@ -355,6 +358,13 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     }
   }
 
+  // every field computed, the resolution's deeper brackets included
+  for (size_t i = 0; i < gens.size(); ++i) rep.generators.push_back(named(i));
+  rep.vanishing.clear();
+  for (size_t i = gens.size(); i < table.computed(); ++i) {
+    if (!table.zero(i)) rep.brackets.push_back(named(i));
+    else rep.vanishing.push_back(table.element(i).name);
+  }
   numeric_backing(sys, trig, basis_fields, opt, rep.samples);
   rep.holds = rep.generic_rank == n;
   for (const auto& f : rep.singular) {

@@ -23,6 +23,7 @@ struct LarcOptions {
 
 struct NamedField {
   std::string name;
+  std::string left, right;  // children of a bracket [left, right]; empty for generators
   int depth = 1;
   VectorField sc;        // exact sc form
   VectorField readable;  // display form

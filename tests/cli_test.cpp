@@ -1,0 +1,65 @@
+// The command line: text and JSON reports, and JSON expressions that read back.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "algebra/trig_form.h"
+#include "spec/expression_parser.h"
+#include "spec/spec_loader.h"
+#include "test_support.h"
+
+using namespace nhgen;
+using nlohmann::json;
+
+TEST(Cli, AnalyzeJsonHasTheContractKeysAndReadableExpressions) {
+  std::string spec = test::example("four_wheel_car");
+  test::CommandResult r = test::run_nhgen("analyze '" + spec + "' --json --samples 100");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_EQ(j["system"], "four_wheel_car");
+  EXPECT_EQ(j["n"], 4);
+  EXPECT_EQ(j["order"], 1);
+  EXPECT_EQ(j["state"], (std::vector<std::string>{"x", "y", "theta", "phi"}));
+  ASSERT_EQ(j["fields"].size(), 2u);
+  EXPECT_EQ(j["fields"][0]["name"], "g1");
+  const json& L = j["larc"];
+  EXPECT_TRUE(L["holds"].get<bool>());
+  EXPECT_EQ(L["generic_rank"], 4);
+  EXPECT_EQ(L["depth"], 3);
+  EXPECT_EQ(L["basis"].size(), 4u);
+  for (const char* k : {"determinant", "singular_set", "resolved", "unresolved", "samples"}) EXPECT_TRUE(L.contains(k)) << k;
+  for (const char* k : {"seed", "count", "min_singular_value", "rank_deficient"}) EXPECT_TRUE(L["samples"].contains(k)) << k;
+  EXPECT_EQ(L["samples"]["count"], 100);
+  EXPECT_TRUE(j["constraints"].is_array());
+  // every expression parses back with the spec's own names
+  System sys = load_system(spec);
+  NameTable t;
+  t.description = "spec names";
+  for (size_t i = 0; i < sys.n(); ++i) t.names[sys.state_names[i]] = sys.state[i];
+  for (const auto& p : sys.parameters) t.names[p.name] = p.symbol;
+  TrigForm trig;
+  GiNaC::ex det = parse_expression(L["determinant"].get<std::string>(), t, {"json", 0, 0}, "determinant");
+  // det = sec(phi)^4 / l^2
+  GiNaC::ex expected = 1 / (GiNaC::pow(GiNaC::cos(sys.state[3]), 4) * GiNaC::pow(sys.parameters[0].symbol, 2));
+  EXPECT_TRUE(trig.is_zero(trig.to_sc(det - expected)).zero) << L["determinant"];
+  for (const auto& f : j["fields"])
+    for (const auto& c : f["components"]) EXPECT_NO_THROW(parse_expression(c.get<std::string>(), t, {"json", 0, 0}, "c"));
+  for (const auto& s : L["singular_set"]) EXPECT_NO_THROW(parse_expression(s.get<std::string>(), t, {"json", 0, 0}, "s"));
+}
+
+TEST(Cli, ConstraintSpecReportsIntegrability) {
+  test::CommandResult r = test::run_nhgen("analyze '" + test::source_path("tests/data/integrable_constraint.yaml") + "' --json --samples 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json j = json::parse(r.out);
+  ASSERT_EQ(j["constraints"].size(), 1u);
+  EXPECT_TRUE(j["constraints"][0]["integrable"].get<bool>());
+  EXPECT_FALSE(j["larc"]["holds"].get<bool>());
+}
+
+TEST(Cli, TextReportShowsVerdictAndSeed) {
+  test::CommandResult r = test::run_nhgen("analyze '" + test::example("hopping_robot") + "' --seed 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("verdict: LARC holds"), std::string::npos);
+  EXPECT_NE(r.out.find("seed 5"), std::string::npos);
+  EXPECT_NE(r.out.find("[g2,[g1,g2]]"), std::string::npos);
+}

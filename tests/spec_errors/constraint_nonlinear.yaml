@@ -1,0 +1,5 @@
+# expect: 5:5: error: constraints[0]: 'sin(theta)*x_dot^2 - cos(theta)*y_dot' is not linear in the velocities (expected sum A_j(q) q_dot_j)
+name: unicycle
+states: [x, y, theta]
+constraints:
+  - sin(theta)*x_dot^2 - cos(theta)*y_dot

@@ -1,0 +1,51 @@
+// Every spec-error class: tests/spec_errors/<case>.yaml starts with
+// "# expect: LINE:COL: error: KEY: MESSAGE"; nhgen must print exactly
+// "<file>:" + that on stderr, nothing on stdout, and exit with status 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "spec/spec_loader.h"
+#include "test_support.h"
+
+using namespace nhgen;
+
+namespace {
+std::vector<std::string> cases() {
+  std::vector<std::string> v;
+  for (const auto& e : std::filesystem::directory_iterator(test::source_path("tests/spec_errors")))
+    if (e.path().extension() == ".yaml") v.push_back(e.path().stem().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+}  // namespace
+
+class SpecErrors : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SpecErrors, ExactMessageAndStatusTwo) {
+  std::string path = test::source_path("tests/spec_errors/" + GetParam() + ".yaml");
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  const std::string tag = "# expect: ";
+  ASSERT_EQ(first.rfind(tag, 0), 0u) << path << " has no '# expect:' line";
+  std::string expected = path + ":" + first.substr(tag.size());
+  test::CommandResult r = test::run_nhgen("analyze '" + path + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, expected + "\n");
+  // the library reports the same, as a SpecError
+  EXPECT_THROW(load_system(path), SpecError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, SpecErrors, ::testing::ValuesIn(cases()));
+
+TEST(SpecErrorsCli, MissingFileAndBadUsage) {
+  test::CommandResult r = test::run_nhgen("analyze /nonexistent/spec.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "/nonexistent/spec.yaml: error: cannot read the spec file\n");
+  EXPECT_EQ(test::run_nhgen("analyze").status, 2);
+  EXPECT_EQ(test::run_nhgen("frobnicate x").status, 2);
+  EXPECT_EQ(test::run_nhgen("analyze " + test::example("four_wheel_car") + " --depth 0").status, 2);
+}

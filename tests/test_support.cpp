@@ -1,0 +1,83 @@
+#include "test_support.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "analysis/singular_set.h"
+#include "numeric/compiled_expr.h"
+
+namespace nhgen::test {
+
+std::string source_path(const std::string& relative) { return std::string(NHGEN_SOURCE_DIR) + "/" + relative; }
+std::string example(const std::string& name) { return source_path("examples/" + name + ".yaml"); }
+
+CommandResult run_nhgen(const std::string& args) {
+  CommandResult r;
+  std::string err_file = std::tmpnam(nullptr);
+  std::string cmd = std::string(NHGEN_BINARY) + " " + args + " 2>" + err_file;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  size_t k;
+  while ((k = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), k);
+  int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err_file);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  std::remove(err_file.c_str());
+  return r;
+}
+
+std::vector<VectorField> generator_fields(const System& sys) {
+  std::vector<VectorField> v;
+  if (sys.has_drift()) v.push_back(sys.drift);
+  for (const auto& g : sys.input_fields) v.push_back(g);
+  return v;
+}
+
+std::vector<double> evaluate(const VectorField& f, const System& sys, const std::vector<double>& x) {
+  std::vector<GiNaC::ex> e;
+  for (const auto& c : f) e.push_back(c.subs(sys.parameter_values()));
+  CompiledExprs c(e, sys.state);
+  std::vector<double> out(f.size());
+  c.eval(x.data(), out.data());
+  return out;
+}
+
+std::vector<double> bracket_by_differences(const VectorField& f, const VectorField& g, const System& sys,
+                                           const std::vector<double>& x) {
+  const size_t n = sys.n();
+  const double h = 1e-5;
+  std::vector<double> fx = evaluate(f, sys, x), gx = evaluate(g, sys, x), out(n, 0.0);
+  // (Dg f - Df g)_i = sum_j dg_i/dx_j f_j - df_i/dx_j g_j
+  for (size_t j = 0; j < n; ++j) {
+    std::vector<double> xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    std::vector<double> gp = evaluate(g, sys, xp), gm = evaluate(g, sys, xm);
+    std::vector<double> fp = evaluate(f, sys, xp), fm = evaluate(f, sys, xm);
+    for (size_t i = 0; i < n; ++i) out[i] += (gp[i] - gm[i]) / (2 * h) * fx[j] - (fp[i] - fm[i]) / (2 * h) * gx[j];
+  }
+  return out;
+}
+
+std::vector<double> random_point_in_domain(const System& sys, unsigned seed) {
+  std::mt19937 rng(seed);
+  auto box = domain_box(sys);
+  std::vector<double> x(sys.n());
+  for (size_t i = 0; i < sys.n(); ++i) {
+    double lo = std::isfinite(box[i].first) ? box[i].first : -1.5;
+    double hi = std::isfinite(box[i].second) ? box[i].second : 1.5;
+    double w = hi - lo;
+    x[i] = std::uniform_real_distribution<double>(lo + 0.1 * w, hi - 0.1 * w)(rng);
+  }
+  return x;
+}
+
+}  // namespace nhgen::test

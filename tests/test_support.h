@@ -1,0 +1,31 @@
+// Shared helpers for the tests: paths, running the nhgen binary, numeric fields.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "spec/system.h"
+
+namespace nhgen::test {
+
+std::string source_path(const std::string& relative);  // under the repository root
+std::string example(const std::string& name);          // examples/<name>.yaml
+
+struct CommandResult {
+  int status = -1;
+  std::string out, err;
+};
+// Runs build/nhgen with the arguments (shell-quoted by the caller).
+CommandResult run_nhgen(const std::string& args);
+
+// Every field of the system (drift first when present), as compiled doubles.
+std::vector<VectorField> generator_fields(const System& sys);
+std::vector<double> evaluate(const VectorField& f, const System& sys, const std::vector<double>& x);
+// [f, g] at x by central differences of the original fields: an independent
+// check of the symbolic brackets.
+std::vector<double> bracket_by_differences(const VectorField& f, const VectorField& g, const System& sys,
+                                           const std::vector<double>& x);
+std::vector<double> random_point_in_domain(const System& sys, unsigned seed);
+
+}  // namespace nhgen::test
