@@ -18,6 +18,7 @@ add_library(nhgen_core STATIC
   analysis/constraints.cpp
   analysis/report_text.cpp
   analysis/report_json.cpp
+  transform/chained_form.cpp
 )
 target_include_directories(nhgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(nhgen_core PUBLIC NHGEN_VERSION="${PROJECT_VERSION}")

@@ -65,6 +65,23 @@ Printed print_mul(const ex& e) {
     for (size_t i = 0; i < e.nops(); ++i) absorb(e.op(i));
   else
     absorb(e);
+  // -(-a + b) reads worse than (a - b): absorb the sign into a single sum factor
+  if (coeff.is_negative()) {
+    int sums = 0;
+    size_t which = 0;
+    for (size_t i = 0; i < factors.size(); ++i)
+      if (is_a<add>(factors[i].first) && factors[i].second.is_equal(1)) {
+        ++sums;
+        which = i;
+      }
+    if (sums == 1) {
+      ex negated = expand(-factors[which].first);
+      if (!print(negated).negative) {
+        factors[which].first = negated;
+        coeff = -coeff;
+      }
+    }
+  }
   // tan and sec: match sin(a)^p with cos(a)^q, q < 0
   std::map<ex, std::pair<int, int>, ex_is_less> trig;  // arg -> (index of sin, index of cos)
   for (size_t i = 0; i < factors.size(); ++i) {

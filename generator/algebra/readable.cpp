@@ -120,11 +120,27 @@ ex readable_factored(const ex& sc, const TrigForm& trig) {
   return pick_shorter(readable(sc, trig), side(nd.op(0)) / side(nd.op(1)));
 }
 
+ex readable_affine(const ex& sc, const std::vector<symbol>& inputs, const TrigForm& trig) {
+  ex rest = sc;
+  exvector terms;
+  for (const symbol& u : inputs) {
+    ex coeff = trig.canonical(sc.diff(u));
+    if (coeff.is_zero()) continue;
+    terms.push_back(readable(coeff, trig) * u);
+    rest -= coeff * u;
+  }
+  rest = trig.canonical(rest);
+  if (!rest.is_zero()) terms.push_back(readable(rest, trig));
+  return pick_shorter(readable(sc, trig), add(terms));
+}
+
 ex readable(const ex& sc, const TrigForm& trig) {
   if (is_a<numeric>(sc)) return sc;
   ex c = trig.canonical(sc);
   ex best = trig.from_sc(c);
   ex nd = c.numer_denom();
+  // -N/-D: a leading minus distributed over the numerator
+  best = pick_shorter(best, trig.from_sc(expand(-nd.op(0))) / trig.from_sc(-nd.op(1)));
   // the other reduction direction (keep sines)
   ex alt = normal(trig.reduce_polynomial(nd.op(0), false) / trig.reduce_polynomial(nd.op(1), false));
   best = pick_shorter(best, trig.from_sc(alt));
@@ -134,6 +150,11 @@ ex readable(const ex& sc, const TrigForm& trig) {
   try {
     ex fac = light_factor(nd.op(0), trig) / light_factor(nd.op(1), trig);
     best = pick_shorter(best, fac);
+    ex alt_nd = alt.numer_denom();
+    best = pick_shorter(best, light_factor(alt_nd.op(0), trig) / light_factor(alt_nd.op(1), trig));
+    // sines kept in the numerator only: sin(a)^2/cos(a)^2 then prints as tan(a)^2
+    ex mixed_num = trig.reduce_polynomial(nd.op(0), false);
+    best = pick_shorter(best, light_factor(mixed_num, trig) / light_factor(nd.op(1), trig));
   } catch (const std::exception&) {
     // non-polynomial input (sqrt, exp): keep the other forms
   }

@@ -8,6 +8,8 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include <vector>
+
 #include "algebra/trig_form.h"
 
 namespace nhgen {
@@ -17,6 +19,9 @@ GiNaC::ex readable(const GiNaC::ex& sc, const TrigForm& trig);
 // The same, with numerator and denominator fully factored (trig_factor.h); for
 // determinants, where the factors are the singular set.
 GiNaC::ex readable_factored(const GiNaC::ex& sc, const TrigForm& trig);
+// An expression affine in `inputs`, shown as sum coeff_j * u_j + rest with
+// each coefficient made readable (input maps).
+GiNaC::ex readable_affine(const GiNaC::ex& sc, const std::vector<GiNaC::symbol>& inputs, const TrigForm& trig);
 // One polynomial factor in sc form -> trigonometric form with angle sums recombined.
 GiNaC::ex readable_factor(const GiNaC::ex& sc_factor, const TrigForm& trig);
 

@@ -7,12 +7,15 @@
 #include "analysis/constraints.h"
 #include "analysis/larc.h"
 #include "spec/system.h"
+#include "transform/chained_form.h"
 
 namespace nhgen {
 
 struct AnalysisReport {
   LarcReport larc;
   std::optional<ConstraintReport> constraints;
+  std::optional<ChainedForm> chained;
+  std::optional<std::vector<ChainedCandidate>> candidates;  // --find-chained
 };
 
 std::string text_report(const System& sys, const AnalysisReport& r);

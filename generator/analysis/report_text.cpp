@@ -34,6 +34,42 @@ std::string factor_line(const SingularFactor& f) {
   return s;
 }
 
+std::string chained_text(const System& sys, const ChainedForm& c) {
+  std::string out = fmt::format("\nchained form ({}, order {}, from {})\n", c.verified ? "verified" : "NOT verified",
+                                c.order, c.method == "generator" ? "generator and chain ends" : "explicit coordinates");
+  for (size_t i = 0; i < c.coordinates.size(); ++i)
+    out += fmt::format("  {} = {}\n", c.state_names[i], to_spec_string(c.coordinates[i]));
+  std::string chains;
+  for (const auto& ch : c.chains) {
+    std::string s;
+    for (int k : ch) s += (s.empty() ? "" : " -> ") + fmt::format("z{}", k);
+    chains += (chains.empty() ? "" : "; ") + s;
+  }
+  out += fmt::format("  generator z1, chains: {}\n", chains);
+  for (size_t i = 0; i < c.inputs.size(); ++i) out += fmt::format("  {} = {}\n", c.input_names[i], to_spec_string(c.inputs[i]));
+  for (size_t j = 0; j < c.inverse_inputs.size(); ++j)
+    out += fmt::format("  {} = {}\n", sys.input_names[j], to_spec_string(c.inverse_inputs[j]));
+  out += fmt::format("  proof: every chain relation and derivative substituted and simplified to 0 ({} relations)\n",
+                     c.relations_checked);
+  out += "  singular set of the transformation\n";
+  if (c.singular.empty()) out += "    none\n";
+  for (const auto& f : c.singular) {
+    std::string where = !f.in_domain ? "domain: undecided" : (*f.in_domain ? "MEETS the domain" : "outside the domain");
+    out += fmt::format("    {} = 0   [{}; {}]\n", to_spec_string(f.readable),
+                       f.kind == SingularFactor::Kind::kZero ? "rank loss" : "pole", where);
+  }
+  out += fmt::format("  valid on the whole domain: {}\n", c.valid_in_domain ? "yes" : "no");
+  if (c.conditions.applies) {
+    const auto& m = c.conditions;
+    auto yn = [](bool b) { return b ? "yes" : "no"; };
+    out += fmt::format("  Murray-Sastry: Delta0 full rank {}, Delta1 involutive {}, Delta2 involutive {}, "
+                       "dh1.Delta1 = 0 {}, dh2.Delta2 = 0 {}, dh1, dh2 independent {}\n",
+                       yn(m.delta0_full_rank), yn(m.delta1_involutive), yn(m.delta2_involutive),
+                       yn(m.h1_annihilates_delta1), yn(m.h2_annihilates_delta2), yn(m.h1_h2_independent));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string text_report(const System& sys, const AnalysisReport& r) {
@@ -87,6 +123,20 @@ std::string text_report(const System& sys, const AnalysisReport& r) {
                      "{} rank-deficient, {} undefined\n",
                      S.count, S.seed, S.min_singular_value, S.rank_deficient, S.undefined);
   for (const auto& note : L.notes) out += fmt::format("note: {}\n", note);
+  if (r.chained) out += chained_text(sys, *r.chained);
+  if (r.candidates) {
+    out += "\nchained-form candidates (generator, chain ends)\n";
+    if (r.candidates->empty()) out += "  none tried: --find-chained needs a first-order driftless system with m >= 2\n";
+    bool any = false;
+    for (const auto& c : *r.candidates) {
+      std::string ch;
+      for (const auto& s : c.chains) ch += (ch.empty() ? "" : ", ") + s;
+      out += fmt::format("  {} generator {}, chains [{}]: {}\n", c.works ? (c.valid_in_domain ? "OK  " : "ok* ") : "no  ",
+                         c.generator, ch, c.reason);
+      any = any || c.works;
+    }
+    if (!r.candidates->empty() && !any) out += "  no candidate among the states works\n";
+  }
   out += fmt::format("\nverdict: LARC {}", L.holds ? "holds" : "FAILS");
   if (L.holds)
     out += L.with_drift ? " (the system is accessible on the domain)\n" : " (the system is controllable on the domain)\n";

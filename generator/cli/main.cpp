@@ -9,17 +9,21 @@
 #include "analysis/larc.h"
 #include "analysis/report.h"
 #include "spec/spec_loader.h"
+#include "transform/chained_form.h"
 
 namespace {
 
-int analyze(const std::string& path, bool json, const nhgen::LarcOptions& opt) {
+int analyze(const std::string& path, bool json, bool find_chained, const nhgen::LarcOptions& opt) {
   nhgen::System sys = nhgen::load_system(path);
   nhgen::AnalysisReport report;
   if (sys.from_constraints) {
     sys = nhgen::with_admissible_fields(sys);
     report.constraints = nhgen::check_constraints(sys);
   }
+  // a proposed chained form that fails is a spec error: checked before any output
+  if (sys.chained_form) report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
   report.larc = nhgen::check_larc(sys, opt);
+  if (find_chained) report.candidates = nhgen::find_chained_forms(sys);
   std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));
   return 0;
 }
@@ -32,7 +36,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string spec;
-  bool json = false;
+  bool json = false, find_chained = false;
   nhgen::LarcOptions opt;
   CLI::App* an = app.add_subcommand("analyze", "Lie brackets, LARC / accessibility rank, singular set");
   an->add_option("spec", spec, "the system's YAML spec")->required();
@@ -40,6 +44,7 @@ int main(int argc, char** argv) {
   an->add_option("--depth", opt.max_depth, "maximum bracket depth (default: min(n, 8))")->check(CLI::Range(1, 20));
   an->add_option("--samples", opt.samples, "domain samples for the numerical backing")->check(CLI::Range(0, 10000000));
   an->add_option("--seed", opt.seed, "seed of every random choice (reported)");
+  an->add_flag("--find-chained", find_chained, "try every state as generator and chain end of a chained form");
 
   try {
     app.parse(argc, argv);
@@ -48,7 +53,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    if (*an) return analyze(spec, json, opt);
+    if (*an) return analyze(spec, json, find_chained, opt);
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;

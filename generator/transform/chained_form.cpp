@@ -1,0 +1,349 @@
+#include "transform/chained_form.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "algebra/determinant.h"
+#include "algebra/exact_rank.h"
+#include "algebra/expr_printer.h"
+#include "algebra/lie.h"
+#include "algebra/readable.h"
+#include "algebra/trig_form.h"
+
+namespace nhgen {
+using namespace GiNaC;
+
+namespace {
+
+// Everything the construction shares: the sc algebra of one system.
+struct Context {
+  const System& sys;
+  TrigForm trig;
+  FieldCalculus calc;
+  VectorField drift;
+  std::vector<VectorField> g;
+  SourceLocation where;
+
+  Context(const System& s, const SourceLocation& w) : sys(s), calc(trig, s.state), where(w) {
+    std::vector<ex> all(s.drift.begin(), s.drift.end());
+    for (const auto& f : s.input_fields) all.insert(all.end(), f.begin(), f.end());
+    trig.declare_angles(all);
+    drift = calc.to_sc(s.drift);
+    for (const auto& f : s.input_fields) g.push_back(calc.to_sc(f));
+  }
+  bool zero(const ex& e) const { return e.is_zero() || trig.is_zero(e).zero; }
+  std::string show(const ex& sc) const { return to_spec_string(readable(sc, trig)); }
+  [[noreturn]] void fail(const std::string& msg) const { throw SpecError(where, "chained_form", msg); }
+};
+
+bool rank_is(Context& c, const std::vector<VectorField>& cols, size_t expected, size_t n) {
+  std::vector<ex> comps;
+  for (const auto& f : cols) comps.insert(comps.end(), f.begin(), f.end());
+  PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(), 11);
+  size_t best = 0;
+  for (int p = 0; p < 3; ++p) {
+    SamplePoint pt = sampler.draw(comps);
+    std::vector<NumericColumn> num;
+    try {
+      for (const auto& f : cols) num.push_back(evaluate_field(f, pt));
+    } catch (const std::domain_error&) {
+      continue;
+    }
+    best = std::max(best, rank_of(num, n));
+  }
+  return best == expected;
+}
+
+bool involutive(Context& c, const std::vector<VectorField>& d) {
+  const size_t n = c.sys.n();
+  std::vector<VectorField> with = d;
+  for (size_t i = 0; i < d.size(); ++i)
+    for (size_t j = i + 1; j < d.size(); ++j) with.push_back(c.calc.bracket(d[i], d[j]));
+  return rank_is(c, d, d.size(), n) && rank_is(c, with, d.size(), n);
+}
+
+MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorField& g1n, const VectorField& g2) {
+  MurraySastry ms;
+  const size_t n = c.sys.n();
+  if (c.sys.m() != 2 || c.sys.has_drift() || n < 3) return ms;
+  ms.applies = true;
+  std::vector<VectorField> ads{g2};
+  for (size_t k = 1; k + 1 < n; ++k) ads.push_back(c.calc.bracket(g1n, ads.back()));
+  std::vector<VectorField> d0{g1n};
+  d0.insert(d0.end(), ads.begin(), ads.end());
+  std::vector<VectorField> d1 = ads;                                    // g2 .. ad^(n-2) g2
+  std::vector<VectorField> d2(ads.begin(), ads.end() - 1);              // g2 .. ad^(n-3) g2
+  ms.delta0_full_rank = rank_is(c, d0, n, n);
+  ms.delta1_involutive = involutive(c, d1);
+  ms.delta2_involutive = involutive(c, d2);
+  ms.h1_annihilates_delta1 = true;
+  for (const auto& f : d1) ms.h1_annihilates_delta1 = ms.h1_annihilates_delta1 && c.zero(c.calc.lie_derivative(h1, f));
+  ms.h2_annihilates_delta2 = true;
+  for (const auto& f : d2) ms.h2_annihilates_delta2 = ms.h2_annihilates_delta2 && c.zero(c.calc.lie_derivative(h2, f));
+  VectorField dh1, dh2;
+  for (const symbol& x : c.sys.state) {
+    dh1.push_back(c.trig.diff(h1, x));
+    dh2.push_back(c.trig.diff(h2, x));
+  }
+  ms.h1_h2_independent = rank_is(c, {dh1, dh2}, 2, n);
+  return ms;
+}
+
+// The proof and the maps, shared by both ways in: configuration-level
+// coordinates phi (sc form), differentiated `order` times along the dynamics.
+ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std::string& method) {
+  const System& sys = c.sys;
+  const int p = sys.order;
+  const size_t nq = phi.size(), n = sys.n(), m = sys.m();
+  ChainedForm cf;
+  cf.method = method;
+  cf.order = p;
+  // jets: y_i^(k) = L_f^k phi_i for k < p, inputs may enter only at k = p
+  std::vector<std::vector<ex>> jet(nq, std::vector<ex>(p));
+  std::vector<ex> a(nq);
+  std::vector<std::vector<ex>> b(nq, std::vector<ex>(m));
+  for (size_t i = 0; i < nq; ++i) {
+    jet[i][0] = phi[i];
+    for (int k = 1; k <= p; ++k) {
+      const ex& prev = jet[i][k - 1];
+      std::vector<ex> gin(m);
+      for (size_t j = 0; j < m; ++j) gin[j] = c.calc.lie_derivative(prev, c.g[j]);
+      ex fpart = c.calc.lie_derivative(prev, c.drift);
+      if (k < p) {
+        for (size_t j = 0; j < m; ++j)
+          if (!c.zero(gin[j]))
+            c.fail(fmt::format("coordinate z{} = {} has relative degree {} < {}: its derivative {} depends on {} "
+                               "(coefficient {})",
+                               i + 1, c.show(phi[i]), k, p, k, sys.input_names[j], c.show(gin[j])));
+        jet[i][k] = fpart;
+      } else {
+        a[i] = fpart;
+        b[i] = gin;
+      }
+    }
+  }
+  // chain relations: z_k^(p) = z_{k-1} v1, or z_k starts a new chain (a head)
+  std::vector<size_t> heads{0};
+  std::vector<std::string> first_residual;
+  cf.chains.clear();
+  std::vector<int> current;
+  for (size_t k = 1; k < nq; ++k) {
+    ex r0 = c.trig.canonical(a[k] - phi[k - 1] * a[0]);
+    std::vector<ex> rj(m);
+    bool follows = k > 1 && c.zero(r0);
+    for (size_t j = 0; j < m; ++j) {
+      rj[j] = c.trig.canonical(b[k][j] - phi[k - 1] * b[0][j]);
+      follows = follows && c.zero(rj[j]);
+    }
+    if (follows) {
+      current.push_back(static_cast<int>(k + 1));
+      ++cf.relations_checked;
+      continue;
+    }
+    if (k > 1) {
+      // the residual of z_k^(p) - z_{k-1} v1, as a function of x and u
+      ex res = r0;
+      for (size_t j = 0; j < m; ++j) res += rj[j] * sys.inputs[j];
+      first_residual.push_back(fmt::format("z{}{} - z{}*v1 = {}", k + 1, p == 1 ? "'" : fmt::format("^({})", p), k,
+                                           c.show(c.trig.canonical(res))));
+    }
+    if (!current.empty()) cf.chains.push_back(current);
+    current = {static_cast<int>(k + 1)};
+    heads.push_back(k);
+  }
+  if (!current.empty()) cf.chains.push_back(current);
+  if (heads.size() != m) {
+    if (heads.size() > m && !first_residual.empty())
+      c.fail(fmt::format("the coordinates do not give the canonical chained form: {} (expected 0; {} chained inputs "
+                         "needed, the system has {})",
+                         first_residual.front(), heads.size(), m));
+    c.fail(fmt::format("the coordinates form {} chain(s) plus the generator, but the system has {} inputs "
+                       "(expected {} chains)",
+                       heads.size() - 1, m, m - 1));
+  }
+  // input map v = a + B u and its inverse
+  matrix B(m, m);
+  std::vector<ex> av(m);
+  for (size_t r = 0; r < m; ++r) {
+    av[r] = a[heads[r]];
+    for (size_t j = 0; j < m; ++j) B(r, j) = b[heads[r]][j];
+  }
+  std::vector<VectorField> bcols(m, VectorField(m));
+  for (size_t j = 0; j < m; ++j)
+    for (size_t r = 0; r < m; ++r) bcols[j][r] = B(r, j);
+  FactoredDeterminant detB = factored_determinant(bcols, c.trig);
+  if (detB.constant.is_zero()) c.fail("the input map v = B(x) u is singular everywhere (det B = 0)");
+  matrix Binv = ex_to<matrix>(B.inverse());
+  for (size_t r = 0; r < m; ++r) {
+    symbol vr(fmt::format("v{}", r + 1));
+    cf.v.push_back(vr);
+    cf.input_names.push_back(vr.get_name());
+    ex vi = av[r];
+    for (size_t j = 0; j < m; ++j) vi += B(r, j) * sys.inputs[j];
+    cf.inputs.push_back(readable_affine(c.trig.canonical(vi), sys.inputs, c.trig));
+  }
+  for (size_t j = 0; j < m; ++j) {
+    ex uj = 0;
+    for (size_t r = 0; r < m; ++r) uj += Binv(j, r) * (cf.v[r] - av[r]);
+    cf.inverse_inputs.push_back(readable_affine(c.trig.canonical(uj), cf.v, c.trig));
+  }
+  // proof: the inverse map really inverts (B B^-1 = I), the relations hold, and
+  // Phi is a local diffeomorphism (det dPhi/dx != 0 generically)
+  for (size_t r = 0; r < m; ++r)
+    for (size_t j = 0; j < m; ++j) {
+      ex e = 0;
+      for (size_t k = 0; k < m; ++k) e += B(r, k) * Binv(k, j);
+      if (!c.zero(c.trig.canonical(e - (r == j ? 1 : 0)))) c.fail("internal: the inverse input map does not invert B");
+    }
+  std::vector<ex> full;
+  for (int k = 0; k < p; ++k)
+    for (size_t i = 0; i < nq; ++i) full.push_back(jet[i][k]);
+  std::vector<VectorField> jac(n, VectorField(n));
+  for (size_t j = 0; j < n; ++j)
+    for (size_t i = 0; i < n; ++i) jac[j][i] = c.trig.canonical(c.trig.diff(full[i], sys.state[j]));
+  if (!rank_is(c, jac, n, n)) c.fail("the coordinates are not independent: dPhi/dx is singular everywhere");
+  FactoredDeterminant detJ = factored_determinant(jac, c.trig);
+  for (int k = 0; k < p; ++k)
+    for (size_t i = 0; i < nq; ++i) {
+      std::string base = fmt::format("z{}", i + 1);
+      cf.state_names.push_back(k == 0 ? base : (k == 1 ? base + "_dot" : (k == 2 ? base + "_ddot" : fmt::format("{}_d{}", base, k))));
+      cf.coordinates.push_back(readable(jet[i][k], c.trig));
+    }
+  cf.relations_checked += static_cast<int>(nq * (p - 1));  // jets: y^(k)' = y^(k+1) by construction
+  cf.verified = true;
+  // singular set: where B or dPhi/dx lose rank, where Phi, a or B are undefined
+  auto merge = [&](std::vector<SingularFactor> fs) {
+    for (auto& f : fs) {
+      bool dup = false;
+      for (const auto& s : cf.singular)
+        dup = dup || (s.kind == f.kind && (c.zero(s.sc - f.sc) || c.zero(s.sc + f.sc)));
+      if (!dup) cf.singular.push_back(f);
+    }
+  };
+  merge(singular_factors(detB, c.trig));
+  merge(singular_factors(detJ, c.trig));
+  std::vector<SingularFactor> poles;
+  for (const ex& e : full) add_poles(e, c.trig, poles);
+  for (size_t r = 0; r < m; ++r) {
+    add_poles(av[r], c.trig, poles);
+    for (size_t j = 0; j < m; ++j) add_poles(B(r, j), c.trig, poles);
+  }
+  merge(poles);
+  cf.valid_in_domain = true;
+  for (auto& f : cf.singular) {
+    classify_in_domain(f, sys, c.trig);
+    cf.valid_in_domain = cf.valid_in_domain && f.in_domain == false;
+  }
+  return cf;
+}
+
+ChainedForm from_generator(Context& c, const ChainedFormSpec& spec) {
+  const System& sys = c.sys;
+  if (sys.has_drift()) c.fail("generator/chains construct first-order driftless chained forms; give 'coordinates'");
+  ex h1 = c.trig.canonical(c.trig.to_sc(*spec.generator));
+  // the driving field: the only input field along which h1 changes
+  int driving = -1;
+  std::vector<ex> lg(sys.m());
+  for (size_t i = 0; i < sys.m(); ++i) {
+    lg[i] = c.calc.lie_derivative(h1, c.g[i]);
+    if (!c.zero(lg[i])) {
+      if (driving >= 0)
+        c.fail(fmt::format("the generator {} is moved by two input fields: L_g{} h1 = {} and L_g{} h1 = {} "
+                           "(expected exactly one driving field)",
+                           c.show(h1), driving + 1, c.show(lg[driving]), i + 1, c.show(lg[i])));
+      driving = static_cast<int>(i);
+    }
+  }
+  if (driving < 0) c.fail(fmt::format("no input field moves the generator {} (L_g h1 = 0 for every g)", c.show(h1)));
+  VectorField gn;
+  for (const ex& e : c.g[driving]) gn.push_back(c.trig.canonical(e / lg[driving]));
+  std::vector<ex> phi{h1};
+  ex last_h2;
+  for (const ex& hj : spec.chains) {
+    ex h = c.trig.canonical(c.trig.to_sc(hj));
+    last_h2 = h;
+    std::vector<ex> chain{h};
+    // extend until another input appears (the chain's relative degree)
+    for (size_t guard = 0;; ++guard) {
+      bool other = false;
+      for (size_t i = 0; i < sys.m(); ++i)
+        if (static_cast<int>(i) != driving && !c.zero(c.calc.lie_derivative(chain.back(), c.g[i]))) other = true;
+      if (other) break;
+      if (guard > sys.n())
+        c.fail(fmt::format("the chain ending in {} never reaches another input", c.show(h)));
+      ex next = c.calc.lie_derivative(chain.back(), gn);
+      if (is_a<numeric>(next))
+        c.fail(fmt::format("the chain ending in {} degenerates: a Lie derivative along g{}/L_g{} h1 is constant",
+                           c.show(h), driving + 1, driving + 1));
+      chain.push_back(next);
+    }
+    phi.insert(phi.end(), chain.rbegin(), chain.rend());  // head first
+  }
+  if (phi.size() != sys.n())
+    c.fail(fmt::format("the generator and chains give {} coordinates for {} states (the chains are too {})", phi.size(),
+                       sys.n(), phi.size() < sys.n() ? "short" : "long"));
+  ChainedForm cf = verify_coordinates(c, phi, "generator");
+  if (spec.chains.size() == 1) cf.conditions = murray_sastry(c, h1, last_h2, gn, c.g[driving == 0 ? 1 : 0]);
+  return cf;
+}
+
+}  // namespace
+
+ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec) {
+  Context c(sys, spec.where);
+  if (spec.generator) return from_generator(c, spec);
+  std::vector<ex> phi;
+  for (const ex& e : spec.coordinates) phi.push_back(c.trig.canonical(c.trig.to_sc(e)));
+  return verify_coordinates(c, phi, "coordinates");
+}
+
+std::vector<ChainedCandidate> find_chained_forms(const System& sys) {
+  std::vector<ChainedCandidate> out;
+  if (sys.order != 1 || sys.has_drift() || sys.m() < 2) return out;
+  const size_t n = sys.n(), k = sys.m() - 1;
+  for (size_t g = 0; g < n; ++g) {
+    std::vector<size_t> others;
+    for (size_t i = 0; i < n; ++i)
+      if (i != g) others.push_back(i);
+    // every ordered choice of k distinct chain ends
+    std::vector<size_t> pick;
+    std::function<void()> rec = [&]() {
+      if (pick.size() == k) {
+        ChainedFormSpec spec;
+        spec.generator = sys.state[g];
+        ChainedCandidate cand;
+        cand.generator = sys.state_names[g];
+        for (size_t i : pick) {
+          spec.chains.push_back(sys.state[i]);
+          cand.chains.push_back(sys.state_names[i]);
+        }
+        try {
+          ChainedForm cf = build_chained_form(sys, spec);
+          cand.works = cf.verified;
+          cand.valid_in_domain = cf.valid_in_domain;
+          std::string s;
+          for (const auto& f : cf.singular)
+            if (f.in_domain != false) s += (s.empty() ? "" : ", ") + to_spec_string(f.readable) + " = 0";
+          cand.reason = s.empty() ? "regular on the domain" : "singular in the domain where " + s;
+        } catch (const SpecError& e) {
+          cand.reason = e.message();
+        }
+        out.push_back(cand);
+        return;
+      }
+      for (size_t i : others) {
+        if (std::find(pick.begin(), pick.end(), i) != pick.end()) continue;
+        if (!pick.empty() && k > 1 && i < pick.back()) continue;  // chains are unordered
+        pick.push_back(i);
+        rec();
+        pick.pop_back();
+      }
+    };
+    rec();
+  }
+  return out;
+}
+
+}  // namespace nhgen
