@@ -6,6 +6,7 @@ add_executable(nhgen_tests
   constraints_test.cpp
   spec_errors_test.cpp
   cli_test.cpp
+  chained_form_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)

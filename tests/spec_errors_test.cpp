@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "spec/spec_loader.h"
+#include "transform/chained_form.h"
 #include "test_support.h"
 
 using namespace nhgen;
@@ -35,8 +36,14 @@ TEST_P(SpecErrors, ExactMessageAndStatusTwo) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, expected + "\n");
-  // the library reports the same, as a SpecError
-  EXPECT_THROW(load_system(path), SpecError);
+  // the library reports the same, as a SpecError: from loading, or (for a
+  // chained-form proposal that fails its proof) from building the chained form
+  EXPECT_THROW(
+      {
+        System sys = load_system(path);
+        if (sys.chained_form) build_chained_form(sys, *sys.chained_form);
+      },
+      SpecError);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, SpecErrors, ::testing::ValuesIn(cases()));

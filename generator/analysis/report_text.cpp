@@ -35,8 +35,10 @@ std::string factor_line(const SingularFactor& f) {
 }
 
 std::string chained_text(const System& sys, const ChainedForm& c) {
-  std::string out = fmt::format("\nchained form ({}, order {}, from {})\n", c.verified ? "verified" : "NOT verified",
-                                c.order, c.method == "generator" ? "generator and chain ends" : "explicit coordinates");
+  bool power = c.method.find("+power") != std::string::npos;
+  std::string out = fmt::format("\nchained form ({}, order {}, from {}{})\n", c.verified ? "verified" : "NOT verified",
+                                c.order, c.method.rfind("generator", 0) == 0 ? "generator and chain ends" : "explicit coordinates",
+                                power ? "; target: power form xi1' = v1, xi2' = v2, xi_k' = xi1^(k-2)/(k-2)! v2" : "");
   for (size_t i = 0; i < c.coordinates.size(); ++i)
     out += fmt::format("  {} = {}\n", c.state_names[i], to_spec_string(c.coordinates[i]));
   std::string chains;

@@ -239,7 +239,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   return cf;
 }
 
-ChainedForm from_generator(Context& c, const ChainedFormSpec& spec) {
+ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<ex>* coordinates) {
   const System& sys = c.sys;
   if (sys.has_drift()) c.fail("generator/chains construct first-order driftless chained forms; give 'coordinates'");
   ex h1 = c.trig.canonical(c.trig.to_sc(*spec.generator));
@@ -285,18 +285,64 @@ ChainedForm from_generator(Context& c, const ChainedFormSpec& spec) {
     c.fail(fmt::format("the generator and chains give {} coordinates for {} states (the chains are too {})", phi.size(),
                        sys.n(), phi.size() < sys.n() ? "short" : "long"));
   ChainedForm cf = verify_coordinates(c, phi, "generator");
+  *coordinates = phi;
   if (spec.chains.size() == 1) cf.conditions = murray_sastry(c, h1, last_h2, gn, c.g[driving == 0 ? 1 : 0]);
   return cf;
+}
+
+// Power form (thesis 3.25): xi1' = v1, xi2' = v2, xi_k' = xi1^(k-2)/(k-2)! v2.
+// From the chained z (z1' = v1, z2' = v2, z_k' = z_{k-1} v1), derived by hand:
+// xi_k = sum_{i=2..k} (-1)^i z1^(k-i)/(k-i)! z_i; differentiating, the v1 terms
+// telescope and only (-1)^k (-1)^k z1^(k-2)/(k-2)! v2 is left. The relations are
+// then proved again by substitution in the original coordinates.
+void to_power_form(Context& c, ChainedForm& cf, const std::vector<ex>& z_sc) {
+  const System& sys = c.sys;
+  if (cf.order != 1 || cf.chains.size() != 1 || sys.m() != 2)
+    c.fail("the power form target needs a first-order system with one chain (two inputs)");
+  const size_t n = z_sc.size();
+  // positional chain z1, z2 (head), z3, ... is what verify_coordinates found
+  std::vector<ex> xi{z_sc[0], z_sc[1]};
+  for (size_t k = 3; k <= n; ++k) {
+    ex s = 0;
+    for (size_t i = 2; i <= k; ++i)
+      s += pow(-1, static_cast<int>(i)) * pow(z_sc[0], static_cast<int>(k - i)) / factorial(static_cast<int>(k - i)) * z_sc[i - 1];
+    xi.push_back(c.trig.canonical(s));
+  }
+  // proof in x: xi_k' along the dynamics equals xi1^(k-2)/(k-2)! v2(x, u)
+  auto rate = [&](const ex& h) {
+    ex r = c.calc.lie_derivative(h, c.drift);
+    for (size_t j = 0; j < sys.m(); ++j) r += c.calc.lie_derivative(h, c.g[j]) * sys.inputs[j];
+    return r;
+  };
+  ex v2 = rate(z_sc[1]);
+  for (size_t k = 3; k <= n; ++k) {
+    ex res = c.trig.canonical(rate(xi[k - 1]) - pow(xi[0], static_cast<int>(k - 2)) / factorial(static_cast<int>(k - 2)) * v2);
+    if (!c.zero(res)) c.fail(fmt::format("internal: the power-form relation for xi{} does not hold: residual {}", k, c.show(res)));
+    ++cf.relations_checked;
+  }
+  cf.method += "+power";
+  cf.coordinates.clear();
+  cf.state_names.clear();
+  for (size_t k = 0; k < n; ++k) {
+    cf.coordinates.push_back(readable(xi[k], c.trig));
+    cf.state_names.push_back(fmt::format("xi{}", k + 1));
+  }
 }
 
 }  // namespace
 
 ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec) {
   Context c(sys, spec.where);
-  if (spec.generator) return from_generator(c, spec);
   std::vector<ex> phi;
-  for (const ex& e : spec.coordinates) phi.push_back(c.trig.canonical(c.trig.to_sc(e)));
-  return verify_coordinates(c, phi, "coordinates");
+  ChainedForm cf;
+  if (spec.generator) {
+    cf = from_generator(c, spec, &phi);
+  } else {
+    for (const ex& e : spec.coordinates) phi.push_back(c.trig.canonical(c.trig.to_sc(e)));
+    cf = verify_coordinates(c, phi, "coordinates");
+  }
+  if (spec.target == "power") to_power_form(c, cf, phi);
+  return cf;
 }
 
 std::vector<ChainedCandidate> find_chained_forms(const System& sys) {
