@@ -8,7 +8,7 @@ using namespace GiNaC;
 
 namespace {
 
-constexpr size_t kMaxTermsToFactor = 200;
+constexpr size_t kMaxTermsToFactor = 40;
 
 size_t printed_size(const ex& e) { return to_spec_string(e).size(); }
 
@@ -121,6 +121,9 @@ ex readable_factored(const ex& sc, const TrigForm& trig) {
 }
 
 ex readable_affine(const ex& sc, const std::vector<symbol>& inputs, const TrigForm& trig) {
+  auto size = [](const ex& p) { return is_a<add>(p) ? p.nops() : 1; };
+  ex whole = trig.canonical(sc);
+  if (size(expand(whole.numer())) > 4 * kMaxTermsToFactor) return trig.from_sc(whole);  // too big to polish
   ex rest = sc;
   exvector terms;
   for (const symbol& u : inputs) {

@@ -20,5 +20,7 @@ struct AnalysisReport {
 
 std::string text_report(const System& sys, const AnalysisReport& r);
 std::string json_report(const System& sys, const AnalysisReport& r);
+std::string text_chained(const System& sys, const ChainedForm& c);
+std::string json_chained(const System& sys, const ChainedForm& c);
 
 }  // namespace nhgen

@@ -13,7 +13,49 @@ json field_json(const NamedField& f) {
   for (const auto& e : f.readable) c.push_back(to_spec_string(e));
   return {{"name", f.name}, {"depth", f.depth}, {"components", c}};
 }
+json chained_json_object(const ChainedForm& c) {
+    
+    auto strings = [](const std::vector<GiNaC::ex>& v) {
+      std::vector<std::string> s;
+      for (const auto& e : v) s.push_back(to_spec_string(e));
+      return s;
+    };
+    json sing = json::array(), details = json::array();
+    for (const auto& f : c.singular) {
+      sing.push_back(to_spec_string(f.readable));
+      details.push_back({{"factor", to_spec_string(f.readable)},
+                         {"kind", f.kind == SingularFactor::Kind::kZero ? "zero" : "pole"},
+                         {"in_domain", f.in_domain ? json(*f.in_domain) : json(nullptr)}});
+    }
+    json cond = json::object();
+    if (c.conditions.applies)
+      cond = {{"murray_sastry", c.conditions.all()},
+              {"delta0_full_rank", c.conditions.delta0_full_rank},
+              {"delta1_involutive", c.conditions.delta1_involutive},
+              {"delta2_involutive", c.conditions.delta2_involutive},
+              {"h1_annihilates_delta1", c.conditions.h1_annihilates_delta1},
+              {"h2_annihilates_delta2", c.conditions.h2_annihilates_delta2},
+              {"h1_h2_independent", c.conditions.h1_h2_independent}};
+    return {{"method", c.method},
+                         {"order", c.order},
+                         {"coordinates", strings(c.coordinates)},
+                         {"state_names", c.state_names},
+                         {"input_names", c.input_names},
+                         {"inputs", strings(c.inputs)},
+                         {"inverse_inputs", strings(c.inverse_inputs)},
+                         {"chains", c.chains},
+                         {"verified", c.verified},
+                         {"singular_set", sing},
+                         {"singular_factors", details},
+                         {"valid_in_domain", c.valid_in_domain},
+                         {"conditions", cond}};
+  }
 }  // namespace
+
+std::string json_chained(const System& sys, const ChainedForm& c) {
+  json j = {{"system", sys.name}, {"chained_form", chained_json_object(c)}};
+  return j.dump(2) + "\n";
+}
 
 std::string json_report(const System& sys, const AnalysisReport& r) {
   const LarcReport& L = r.larc;
@@ -90,43 +132,7 @@ std::string json_report(const System& sys, const AnalysisReport& r) {
                            {"distribution_rank", r.constraints->distribution_rank}};
   }
   j["constraints"] = cons;
-  if (r.chained) {
-    const ChainedForm& c = *r.chained;
-    auto strings = [](const std::vector<GiNaC::ex>& v) {
-      std::vector<std::string> s;
-      for (const auto& e : v) s.push_back(to_spec_string(e));
-      return s;
-    };
-    json sing = json::array(), details = json::array();
-    for (const auto& f : c.singular) {
-      sing.push_back(to_spec_string(f.readable));
-      details.push_back({{"factor", to_spec_string(f.readable)},
-                         {"kind", f.kind == SingularFactor::Kind::kZero ? "zero" : "pole"},
-                         {"in_domain", f.in_domain ? json(*f.in_domain) : json(nullptr)}});
-    }
-    json cond = json::object();
-    if (c.conditions.applies)
-      cond = {{"murray_sastry", c.conditions.all()},
-              {"delta0_full_rank", c.conditions.delta0_full_rank},
-              {"delta1_involutive", c.conditions.delta1_involutive},
-              {"delta2_involutive", c.conditions.delta2_involutive},
-              {"h1_annihilates_delta1", c.conditions.h1_annihilates_delta1},
-              {"h2_annihilates_delta2", c.conditions.h2_annihilates_delta2},
-              {"h1_h2_independent", c.conditions.h1_h2_independent}};
-    j["chained_form"] = {{"method", c.method},
-                         {"order", c.order},
-                         {"coordinates", strings(c.coordinates)},
-                         {"state_names", c.state_names},
-                         {"input_names", c.input_names},
-                         {"inputs", strings(c.inputs)},
-                         {"inverse_inputs", strings(c.inverse_inputs)},
-                         {"chains", c.chains},
-                         {"verified", c.verified},
-                         {"singular_set", sing},
-                         {"singular_factors", details},
-                         {"valid_in_domain", c.valid_in_domain},
-                         {"conditions", cond}};
-  }
+  if (r.chained) j["chained_form"] = chained_json_object(*r.chained);
   if (r.candidates) {
     json cands = json::array();
     for (const auto& c : *r.candidates)

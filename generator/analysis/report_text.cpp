@@ -34,7 +34,9 @@ std::string factor_line(const SingularFactor& f) {
   return s;
 }
 
-std::string chained_text(const System& sys, const ChainedForm& c) {
+}  // namespace
+
+std::string text_chained(const System& sys, const ChainedForm& c) {
   bool power = c.method.find("+power") != std::string::npos;
   std::string out = fmt::format("\nchained form ({}, order {}, from {}{})\n", c.verified ? "verified" : "NOT verified",
                                 c.order, c.method.rfind("generator", 0) == 0 ? "generator and chain ends" : "explicit coordinates",
@@ -71,8 +73,6 @@ std::string chained_text(const System& sys, const ChainedForm& c) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string text_report(const System& sys, const AnalysisReport& r) {
   const LarcReport& L = r.larc;
@@ -125,7 +125,7 @@ std::string text_report(const System& sys, const AnalysisReport& r) {
                      "{} rank-deficient, {} undefined\n",
                      S.count, S.seed, S.min_singular_value, S.rank_deficient, S.undefined);
   for (const auto& note : L.notes) out += fmt::format("note: {}\n", note);
-  if (r.chained) out += chained_text(sys, *r.chained);
+  if (r.chained) out += text_chained(sys, *r.chained);
   if (r.candidates) {
     out += "\nchained-form candidates (generator, chain ends)\n";
     if (r.candidates->empty()) out += "  none tried: --find-chained needs a first-order driftless system with m >= 2\n";

@@ -28,6 +28,17 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
   return 0;
 }
 
+int chained(const std::string& path, bool json) {
+  nhgen::System sys = nhgen::load_system(path);
+  if (!sys.chained_form)
+    throw nhgen::SpecError({path, 0, 0}, "chained_form",
+                           "the spec has no chained_form (use 'nhgen analyze --find-chained' to search for one)");
+  nhgen::AnalysisReport report;
+  report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
+  std::cout << (json ? nhgen::json_chained(sys, *report.chained) : nhgen::text_chained(sys, *report.chained));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,6 +57,11 @@ int main(int argc, char** argv) {
   an->add_option("--seed", opt.seed, "seed of every random choice (reported)");
   an->add_flag("--find-chained", find_chained, "try every state as generator and chain end of a chained form");
 
+  bool chained_json = false;
+  CLI::App* ch = app.add_subcommand("chained", "only the chained form: coordinates, input maps, proof, singular set");
+  ch->add_option("spec", spec, "the system's YAML spec")->required();
+  ch->add_flag("--json", chained_json, "one JSON object on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,6 +70,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*an) return analyze(spec, json, find_chained, opt);
+    if (*ch) return chained(spec, chained_json);
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <set>
 
 #include "algebra/determinant.h"
 #include "algebra/exact_rank.h"
@@ -56,12 +57,54 @@ bool rank_is(Context& c, const std::vector<VectorField>& cols, size_t expected, 
   return best == expected;
 }
 
+// Involutive iff every bracket of two fields stays in their span. Brackets are
+// evaluated at exact sample points from unsimplified derivatives: the rank test
+// needs their values, not their simplified symbolic form.
 bool involutive(Context& c, const std::vector<VectorField>& d) {
   const size_t n = c.sys.n();
-  std::vector<VectorField> with = d;
-  for (size_t i = 0; i < d.size(); ++i)
-    for (size_t j = i + 1; j < d.size(); ++j) with.push_back(c.calc.bracket(d[i], d[j]));
-  return rank_is(c, d, d.size(), n) && rank_is(c, with, d.size(), n);
+  if (!rank_is(c, d, d.size(), n)) return false;
+  std::vector<ex> comps;
+  for (const auto& f : d) comps.insert(comps.end(), f.begin(), f.end());
+  // derivatives once per field
+  std::vector<std::vector<std::vector<ex>>> jac(d.size());
+  for (size_t k = 0; k < d.size(); ++k) {
+    jac[k].assign(n, std::vector<ex>(n));
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) jac[k][i][j] = d[k][i].is_zero() ? ex(0) : c.trig.diff(d[k][i], c.sys.state[j]);
+  }
+  PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(), 13);
+  for (int p = 0; p < 2; ++p) {
+    SamplePoint pt = sampler.draw(comps);
+    auto at = [&](const ex& e) {
+      ex v = e.is_zero() ? ex(0) : e.subs(pt.values);
+      if (!is_a<numeric>(v)) v = evalf(v);
+      return ex_to<numeric>(v);
+    };
+    std::vector<NumericColumn> cols;
+    std::vector<std::vector<numeric>> dv(d.size(), std::vector<numeric>(n));
+    std::vector<std::vector<std::vector<numeric>>> jv(d.size(), std::vector<std::vector<numeric>>(n, std::vector<numeric>(n)));
+    try {
+      for (size_t k = 0; k < d.size(); ++k) {
+        for (size_t i = 0; i < n; ++i) {
+          dv[k][i] = at(d[k][i]);
+          for (size_t j = 0; j < n; ++j) jv[k][i][j] = at(jac[k][i][j]);
+        }
+        cols.push_back(dv[k]);
+      }
+    } catch (const std::exception&) {
+      continue;  // a pole at this point
+    }
+    size_t base = rank_of(cols, n);
+    for (size_t a = 0; a < d.size(); ++a)
+      for (size_t b = a + 1; b < d.size(); ++b) {
+        NumericColumn br(n, 0);
+        for (size_t i = 0; i < n; ++i)
+          for (size_t j = 0; j < n; ++j) br[i] += jv[b][i][j] * dv[a][j] - jv[a][i][j] * dv[b][j];
+        cols.push_back(br);
+      }
+    if (rank_of(cols, n) > base) return false;
+  }
+  return true;
 }
 
 MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorField& g1n, const VectorField& g2) {
@@ -224,12 +267,16 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   };
   merge(singular_factors(detB, c.trig));
   merge(singular_factors(detJ, c.trig));
-  std::vector<SingularFactor> poles;
-  for (const ex& e : full) add_poles(e, c.trig, poles);
+  // poles: each distinct denominator factored once
+  std::set<ex, ex_is_less> denominators;
+  auto denominator_of = [&](const ex& e) { denominators.insert(expand(c.trig.canonical(e).denom())); };
+  for (const ex& e : full) denominator_of(e);
   for (size_t r = 0; r < m; ++r) {
-    add_poles(av[r], c.trig, poles);
-    for (size_t j = 0; j < m; ++j) add_poles(B(r, j), c.trig, poles);
+    denominator_of(av[r]);
+    for (size_t j = 0; j < m; ++j) denominator_of(B(r, j));
   }
+  std::vector<SingularFactor> poles;
+  for (const ex& d : denominators) add_poles(1 / d, c.trig, poles);
   merge(poles);
   cf.valid_in_domain = true;
   for (auto& f : cf.singular) {

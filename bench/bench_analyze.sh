@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# Benchmark of `nhgen analyze` on the N-trailer family, against SymPy in the same run.
+#
+#   ntrailer_2: nhgen (median of 5 wall times) vs shared/bench/sympy_peer.py (once);
+#               goal: sympy/nhgen >= 20x (aim 100x); both must agree on rank and depth
+#   ntrailer_5: nhgen once; goal < 10 s
+#
+# usage: bench/bench_analyze.sh        (after building: see the message below)
+#   NHGEN=path/to/nhgen overrides build/nhgen.
+# Exit status: 0 when the run completes (the PASS/FAIL lines are the result),
+# 1 on an error (missing binary or tool, a command that fails, unreadable output).
+set -euo pipefail
+
+root="$(cd "$(dirname "$0")/.." && pwd)"
+shared_bench="$(cd "$(dirname "$0")/../../shared/bench" 2>/dev/null && pwd)" || {
+  echo "error: shared benchmark folder not found at $(dirname "$0")/../../shared/bench" >&2
+  exit 1
+}
+nhgen="${NHGEN:-$root/build/nhgen}"
+
+die() { echo "error: $*" >&2; exit 1; }
+
+# --- prerequisites: nothing is built here ---
+if [[ ! -x "$nhgen" ]]; then
+  die "$nhgen is missing (or not executable). Build it first, from $root:
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2"
+fi
+command -v python3 >/dev/null || die "python3 not found"
+python3 -c 'import sympy, yaml' 2>/dev/null || die "python3 needs sympy and PyYAML (pip install sympy pyyaml)"
+for f in make_ntrailer.py sympy_peer.py; do
+  [[ -f "$shared_bench/$f" ]] || die "$shared_bench/$f not found"
+done
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# --- helpers ---
+now() { date +%s.%N; }
+# elapsed START END -> seconds
+elapsed() { python3 -c 'import sys; print(float(sys.argv[2]) - float(sys.argv[1]))' "$1" "$2"; }
+# median of the arguments
+median() { python3 -c 'import statistics, sys; print(statistics.median(map(float, sys.argv[1:])))' "$@"; }
+# json_get FILE KEY.PATH -> the value (exits non-zero when missing)
+json_get() {
+  python3 - "$1" "$2" <<'EOF'
+import json, sys
+v = json.load(open(sys.argv[1]))
+for k in sys.argv[2].split("."):
+    v = v[k]
+print(v)
+EOF
+}
+# run_nhgen SPEC OUTFILE [ARGS...]: one run, wall seconds on stdout
+run_nhgen() {
+  local spec="$1" out="$2"; shift 2
+  local t0 t1
+  t0="$(now)"
+  "$nhgen" analyze "$spec" "$@" >"$out" 2>"$out.err" || die "nhgen analyze $spec failed (exit $?): $(cat "$out.err")"
+  t1="$(now)"
+  elapsed "$t0" "$t1"
+}
+
+# --- specs ---
+for N in 2 5; do
+  python3 "$shared_bench/make_ntrailer.py" "$N" >"$tmp/ntrailer_$N.yaml" || die "make_ntrailer.py $N failed"
+done
+
+echo "nhgen analyze benchmark  ($(date -u +%Y-%m-%dT%H:%M:%SZ), $(uname -m), $(nproc) CPUs)"
+echo "  nhgen:  $nhgen"
+echo "  sympy:  $(python3 -c 'import sympy; print(sympy.__version__)')  ($shared_bench/sympy_peer.py)"
+echo
+
+# --- ntrailer_2: nhgen, median of 5 ---
+times=()
+for i in 1 2 3 4 5; do
+  times+=("$(run_nhgen "$tmp/ntrailer_2.yaml" "$tmp/nh2.txt")")
+done
+nh2="$(median "${times[@]}")"
+run_nhgen "$tmp/ntrailer_2.yaml" "$tmp/nh2.json" --json >/dev/null
+
+# --- ntrailer_2: sympy, once ---
+t0="$(now)"
+python3 "$shared_bench/sympy_peer.py" analyze "$tmp/ntrailer_2.yaml" >"$tmp/sp2.json" 2>"$tmp/sp2.err" ||
+  die "sympy_peer.py failed: $(cat "$tmp/sp2.err")"
+t1="$(now)"
+sp_wall="$(elapsed "$t0" "$t1")"
+sp_own="$(json_get "$tmp/sp2.json" seconds)" || die "sympy_peer.py printed no 'seconds'"
+
+# --- ntrailer_5: nhgen, once ---
+nh5="$(run_nhgen "$tmp/ntrailer_5.yaml" "$tmp/nh5.json" --json)"
+
+# --- report ---
+python3 - "$nh2" "$sp_own" "$sp_wall" "$nh5" "$tmp/nh2.json" "$tmp/sp2.json" "$tmp/nh5.json" "${times[@]}" <<'EOF'
+import json, sys
+nh2, sp_own, sp_wall, nh5 = map(float, sys.argv[1:5])
+nh_json, sp_json, nh5_json = (json.load(open(p)) for p in sys.argv[5:8])
+runs = ", ".join(f"{float(t):.3f}" for t in sys.argv[8:])
+
+ratio = sp_own / nh2          # SymPy's own symbolic time vs nhgen's whole process
+ratio_wall = sp_wall / nh2    # both wall clock (SymPy's includes Python start-up and imports)
+print("ntrailer_2 (n = 6)")
+print(f"  nhgen analyze       {nh2:8.3f} s  (median of 5 wall times: {runs})")
+print(f"  sympy_peer analyze  {sp_own:8.3f} s  its own 'seconds'; {sp_wall:.3f} s wall")
+print(f"  ratio sympy/nhgen   {ratio:8.1f}x (own seconds / nhgen wall); {ratio_wall:.1f}x wall / wall")
+print(f"  goal >= 20x (aim 100x): {'PASS' if ratio >= 20 else 'FAIL'} ({ratio:.1f}x)")
+
+L = nh_json["larc"]
+nh_rank, nh_depth = L["generic_rank"], L["depth"]
+sp_rank, sp_depth = sp_json["rank"], sp_json["depth"]
+agree = nh_rank == sp_rank and nh_depth == sp_depth
+print(f"  generic rank / depth: nhgen {nh_rank} / {nh_depth}, sympy {sp_rank} / {sp_depth}: "
+      f"{'agree' if agree else 'DISAGREE'}")
+print(f"  nhgen det   = {L['determinant']}")
+print(f"  sympy det   = {sp_json['det']}")
+print()
+L5 = nh5_json["larc"]
+print(f"ntrailer_5 (n = {nh5_json['n']})")
+print(f"  nhgen analyze       {nh5:8.3f} s  (one run; generic rank {L5['generic_rank']} at depth {L5['depth']}, "
+      f"LARC {'holds' if L5['holds'] else 'FAILS'})")
+print(f"  goal < 10 s: {'PASS' if nh5 < 10 else 'FAIL'}")
+EOF
