@@ -37,3 +37,10 @@ simulation:
   initial_conditions:
     - [0.9, -0.7, 0.8, -0.6, 0.5, -0.4]
   success_radius: 1e-2
+# Chained form (4.24): generator x1, chains ending in x5 (theta1) and x6 (y).
+# The thesis' printed map of 4.3.5.2 indexes the states differently and fails on
+# this model (docs/examples.md); nhgen builds the chains from these ends instead.
+# It is singular where cos(x4 - x5) = 0, which the thesis' manifold does not exclude.
+chained_form:
+  generator: x1
+  chains: [x5, x6]
