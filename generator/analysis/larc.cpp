@@ -318,26 +318,9 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
         // sampled: points on the zero set found by sign changes in the domain
         int found = 0;
         for (unsigned s = 1; s <= 8; ++s) {
-          ex g = f.readable.subs(sys.parameter_values());
-          std::vector<symbol> vars;
-          std::vector<Interval1> box;
-          auto db = domain_box(sys);
-          for (size_t i = 0; i < n; ++i)
-            if (g.has(sys.state[i])) {
-              vars.push_back(sys.state[i]);
-              box.push_back({db[i].first, db[i].second});
-            }
-          ZeroSearch z = find_zero(g, vars, box, 2000, s);
-          if (z.verdict != ZeroVerdict::kHasZero || z.witness.empty()) continue;
-          std::vector<double> x(n);
-          std::mt19937_64 rng(opt.seed + s);
-          for (size_t i = 0; i < n; ++i) {
-            double lo = std::isfinite(db[i].first) ? db[i].first : -2, hi = std::isfinite(db[i].second) ? db[i].second : 2;
-            x[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
-          }
-          for (size_t k = 0; k < vars.size(); ++k)
-            for (size_t i = 0; i < n; ++i)
-              if (sys.state[i] == vars[k]) x[i] = z.witness[k];
+          std::optional<std::vector<double>> point = point_on_zero_set(f, sys, s, opt.seed);
+          if (!point) continue;
+          const std::vector<double>& x = *point;
           ++found;
           std::vector<size_t> chosen = independent_numeric(table, order, sys, trig, x);
           if (chosen.size() < n) ok = false;

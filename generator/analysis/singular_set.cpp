@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "algebra/expr_printer.h"
 #include "algebra/readable.h"
@@ -75,7 +76,9 @@ std::vector<std::pair<double, double>> domain_box(const System& sys) {
   return box;
 }
 
-void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig) {
+// The factor over the domain box: only the states it depends on, with bounds.
+static ZeroSearch search_zero(const SingularFactor& f, const System& sys, unsigned seed, int budget,
+                       std::vector<size_t>* used) {
   // the readable form (cos(a - b) rather than its expansion) gives tight intervals
   ex g = f.readable.subs(sys.parameter_values());
   std::vector<symbol> vars;
@@ -85,20 +88,37 @@ void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& tr
     if (g.has(sys.state[i])) {
       vars.push_back(sys.state[i]);
       box.push_back({dbox[i].first, dbox[i].second});
+      used->push_back(i);
     }
-  ZeroSearch z = find_zero(g, vars, box);
+  return find_zero(g, vars, box, budget, seed);
+}
+
+void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm&) {
+  std::vector<size_t> used;
+  ZeroSearch z = search_zero(f, sys, 1, 20000, &used);
   f.domain_evidence = z.evidence;
   if (z.verdict == ZeroVerdict::kNoZero) f.in_domain = false;
   if (z.verdict == ZeroVerdict::kHasZero) {
     f.in_domain = true;
-    // witness over the full state (unused states at the box centre or 0)
-    f.witness.assign(sys.n(), 0.0);
-    for (size_t i = 0; i < sys.n(); ++i)
-      if (std::isfinite(dbox[i].first) && std::isfinite(dbox[i].second)) f.witness[i] = 0.5 * (dbox[i].first + dbox[i].second);
-    for (size_t k = 0; k < vars.size(); ++k)
-      for (size_t i = 0; i < sys.n(); ++i)
-        if (sys.state[i] == vars[k]) f.witness[i] = z.witness[k];
+    f.witness = point_on_zero_set(f, sys, 1, 0).value_or(std::vector<double>{});
   }
+}
+
+std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, const System& sys, unsigned seed,
+                                                     uint64_t fill_seed) {
+  std::vector<size_t> used;
+  ZeroSearch z = search_zero(f, sys, seed, 2000, &used);
+  if (z.verdict != ZeroVerdict::kHasZero || z.witness.empty()) return std::nullopt;
+  // the other states: random in the box ([-2, 2] where unbounded), or its centre
+  auto dbox = domain_box(sys);
+  std::mt19937_64 rng(fill_seed + seed);
+  std::vector<double> x(sys.n());
+  for (size_t i = 0; i < sys.n(); ++i) {
+    double lo = std::isfinite(dbox[i].first) ? dbox[i].first : -2, hi = std::isfinite(dbox[i].second) ? dbox[i].second : 2;
+    x[i] = fill_seed == 0 ? 0.5 * (lo + hi) : std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  for (size_t k = 0; k < used.size(); ++k) x[used[k]] = z.witness[k];
+  return x;
 }
 
 std::vector<exmap> solve_factor(const ex& sc_factor, const System& sys, const TrigForm& trig) {

@@ -3,6 +3,7 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,12 @@ void add_poles(const GiNaC::ex& sc_rational, const TrigForm& trig, std::vector<S
 // Decides whether the factor vanishes in the declared domain (open box; states
 // without bounds are unbounded; parameters take their values).
 void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig);
+
+// A point of the domain on the factor's zero set (a sign-change witness for the
+// states it depends on; the others random from `fill_seed`, or the box centre
+// when fill_seed is 0), or nothing when none is found.
+std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, const System& sys, unsigned seed,
+                                                     uint64_t fill_seed);
 
 // Exact solutions of factor = 0 for one variable: each branch maps a state or an
 // angle symbol to its value (possibly in terms of other states). Empty when the
