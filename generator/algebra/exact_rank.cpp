@@ -30,23 +30,48 @@ SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& f
   for (const auto& [k, v] : parameters_) p.values[k] = v;
   for (const symbol& x : state_) p.values[x] = fixed.count(x) ? fixed.at(x) : ex(random_rational());
   const auto& angles = trig_.angles();
-  for (const auto& a : angles) {
+  // A state whose value is used directly (it occurs outside trig, or is fixed)
+  // pins every angle that contains it to that value, and the angle's other
+  // states with it; to a fixpoint, so that the point stays consistent. Angles
+  // of unpinned states alone get a free rational half-angle tangent.
+  auto states_of = [&](const ex& arg) {
+    std::vector<ex> v;
+    for (const_preorder_iterator it = arg.preorder_begin(); it != arg.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) v.push_back(*it);
+    return v;
+  };
+  exset pinned;
+  for (const symbol& x : state_)
+    if (plain.count(x) || fixed.count(x)) pinned.insert(x);
+  std::vector<bool> free_angle(angles.size(), false);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t k = 0; k < angles.size(); ++k) {
+      const auto& a = angles[k];
+      bool only_states = a.linear_base;
+      bool touches = false;
+      for (const ex& s : states_of(a.arg)) {
+        only_states = only_states && std::find(state_.begin(), state_.end(), s) != state_.end();
+        touches = touches || pinned.count(s);
+      }
+      bool free = only_states && !touches && !fixed.count(a.S) && !fixed.count(a.C);
+      if (!free && !fixed.count(a.S) && !fixed.count(a.C))
+        for (const ex& s : states_of(a.arg))
+          if (!pinned.count(s)) {
+            pinned.insert(s);
+            changed = true;
+          }
+      free_angle[k] = free;
+    }
+  }
+  for (size_t k = 0; k < angles.size(); ++k) {
+    const auto& a = angles[k];
     if (fixed.count(a.S) || fixed.count(a.C)) {
       p.values[a.S] = fixed.count(a.S) ? fixed.at(a.S) : ex(0);
       p.values[a.C] = fixed.count(a.C) ? fixed.at(a.C) : ex(0);
       continue;
     }
-    // an independent linear form in the states alone: its half-angle tangent is
-    // a free coordinate, unless one of its states also occurs outside trig
-    bool state_form = a.linear_base;
-    bool clash = false;
-    for (const_preorder_iterator it = a.arg.preorder_begin(); it != a.arg.preorder_end(); ++it)
-      if (is_a<symbol>(*it)) {
-        bool is_state = std::find(state_.begin(), state_.end(), *it) != state_.end();
-        state_form = state_form && is_state;
-        clash = clash || plain.count(*it) || fixed.count(*it);
-      }
-    if (state_form && !clash) {
+    if (free_angle[k]) {
       numeric t = random_rational();
       p.values[a.S] = 2 * t / (1 + t * t);
       p.values[a.C] = (1 - t * t) / (1 + t * t);

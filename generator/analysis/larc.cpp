@@ -286,6 +286,20 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   for (auto& f : rep.singular) {
     if (f.kind != SingularFactor::Kind::kZero || f.in_domain == false || rep.generic_rank < n) continue;
     std::vector<exmap> branches = solve_factor(f.sc, sys, trig);
+    // a branch that fixes sin/cos of an angle needs the angle's states to occur
+    // only through it (else the point would be inconsistent): otherwise sample
+    {
+      std::vector<ex> comps_now = table.all_components();
+      for (const exmap& b : branches)
+        for (const auto& [k, v] : b) {
+          int ai = is_a<symbol>(k) ? trig.angle_of_symbol(ex_to<symbol>(k)) : -1;
+          if (ai < 0) continue;
+          for (const ex& comp : comps_now)
+            for (const symbol& x : sys.state)
+              if (trig.angles()[ai].arg.has(x) && comp.has(x)) branches.clear();
+          if (branches.empty()) break;
+        }
+    }
     for (int d = table.element(table.computed() - 1).depth;; ++d) {
       table.ensure_depth(d, max_depth);
       refresh_order();

@@ -25,7 +25,7 @@ std::string factor_line(const SingularFactor& f) {
     if (f.resolved) {
       std::string by;
       for (const auto& b : f.restored_by) by += (by.empty() ? "" : ", ") + b;
-      s += fmt::format("      resolved ({}): rank {} restored by {}\n", f.how, "n", by.empty() ? "the basis itself" : by);
+      s += fmt::format("      resolved ({}): full rank restored there by {}\n", f.how, by.empty() ? "the basis itself" : by);
     } else {
       s += "      UNRESOLVED: no bracket up to the maximum depth restores full rank there\n";
     }

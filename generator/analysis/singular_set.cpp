@@ -141,6 +141,14 @@ std::vector<exmap> solve_factor(const ex& sc_factor, const System& sys, const Tr
     for (const_preorder_iterator it = a.arg.preorder_begin(); it != a.arg.preorder_end(); ++it)
       if (is_a<symbol>(*it)) is_state = is_state && std::find(sys.state.begin(), sys.state.end(), *it) != sys.state.end();
     if (!is_state) continue;
+    // fixing sin/cos of this angle alone is consistent only if no other angle
+    // shares one of its variables
+    bool shared = false;
+    for (const auto& b : trig.angles())
+      if (!b.arg.is_equal(a.arg))
+        for (const_preorder_iterator it = a.arg.preorder_begin(); it != a.arg.preorder_end(); ++it)
+          if (is_a<symbol>(*it) && b.arg.has(*it)) shared = true;
+    if (shared) continue;
     for (int which = 0; which < 2; ++which) {
       const symbol& v = which == 0 ? a.C : a.S;
       const symbol& w = which == 0 ? a.S : a.C;
