@@ -6,7 +6,8 @@
 #   ntrailer_5: nhgen once; goal < 10 s
 #
 # usage: bench/bench_analyze.sh        (after building: see the message below)
-#   NHGEN=path/to/nhgen overrides build/nhgen.
+#   NHGEN=path/to/nhgen overrides build/nhgen; NHGEN_TIMEOUT=S caps each nhgen run
+#   (default 120 s; a run cut off there is reported as a FAIL, not an error).
 # Exit status: 0 when the run completes (the PASS/FAIL lines are the result),
 # 1 on an error (missing binary or tool, a command that fails, unreadable output).
 set -euo pipefail
@@ -17,6 +18,7 @@ shared_bench="$(cd "$(dirname "$0")/../../shared/bench" 2>/dev/null && pwd)" || 
   exit 1
 }
 nhgen="${NHGEN:-$root/build/nhgen}"
+cap="${NHGEN_TIMEOUT:-120}"
 
 die() { echo "error: $*" >&2; exit 1; }
 
@@ -26,6 +28,7 @@ if [[ ! -x "$nhgen" ]]; then
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2"
 fi
 command -v python3 >/dev/null || die "python3 not found"
+command -v timeout >/dev/null || die "timeout (coreutils) not found"
 python3 -c 'import sympy, yaml' 2>/dev/null || die "python3 needs sympy and PyYAML (pip install sympy pyyaml)"
 for f in make_ntrailer.py sympy_peer.py; do
   [[ -f "$shared_bench/$f" ]] || die "$shared_bench/$f not found"
@@ -33,6 +36,7 @@ done
 
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT TERM
 
 # --- helpers ---
 now() { date +%s.%N; }
@@ -50,13 +54,15 @@ for k in sys.argv[2].split("."):
 print(v)
 EOF
 }
-# run_nhgen SPEC OUTFILE [ARGS...]: one run, wall seconds on stdout
+# run_nhgen SPEC OUTFILE [ARGS...]: one run; wall seconds on stdout, or "timeout"
 run_nhgen() {
   local spec="$1" out="$2"; shift 2
-  local t0 t1
+  local t0 t1 rc=0
   t0="$(now)"
-  "$nhgen" analyze "$spec" "$@" >"$out" 2>"$out.err" || die "nhgen analyze $spec failed (exit $?): $(cat "$out.err")"
+  timeout "$cap" "$nhgen" analyze "$spec" "$@" >"$out" 2>"$out.err" || rc=$?
   t1="$(now)"
+  if [[ $rc -eq 124 ]]; then echo timeout; return 0; fi
+  [[ $rc -eq 0 ]] || die "nhgen analyze $spec failed (exit $rc): $(cat "$out.err")"
   elapsed "$t0" "$t1"
 }
 

@@ -290,15 +290,16 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     // only through it (else the point would be inconsistent): otherwise sample
     {
       std::vector<ex> comps_now = table.all_components();
+      bool consistent = true;
       for (const exmap& b : branches)
         for (const auto& [k, v] : b) {
           int ai = is_a<symbol>(k) ? trig.angle_of_symbol(ex_to<symbol>(k)) : -1;
           if (ai < 0) continue;
           for (const ex& comp : comps_now)
             for (const symbol& x : sys.state)
-              if (trig.angles()[ai].arg.has(x) && comp.has(x)) branches.clear();
-          if (branches.empty()) break;
+              consistent = consistent && !(trig.angles()[ai].arg.has(x) && comp.has(x));
         }
+      if (!consistent) branches.clear();
     }
     for (int d = table.element(table.computed() - 1).depth;; ++d) {
       table.ensure_depth(d, max_depth);
