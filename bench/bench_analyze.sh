@@ -4,6 +4,10 @@
 #   ntrailer_2: nhgen (median of 5 wall times) vs shared/bench/sympy_peer.py (once);
 #               goal: sympy/nhgen >= 20x (aim 100x); both must agree on rank and depth
 #   ntrailer_5: nhgen once; goal < 10 s
+# The generated specs carry `chained_form`, which `nhgen analyze` builds and proves
+# too, while `sympy_peer.py analyze` does the LARC part only. So each spec is also
+# timed without `chained_form` (LARC only), for information; PASS/FAIL is on the
+# specs as generated.
 #
 # usage: bench/bench_analyze.sh        (after building: see the message below)
 #   NHGEN=path/to/nhgen overrides build/nhgen; NHGEN_TIMEOUT=S caps each nhgen run
@@ -69,6 +73,8 @@ run_nhgen() {
 # --- specs ---
 for N in 2 5; do
   python3 "$shared_bench/make_ntrailer.py" "$N" >"$tmp/ntrailer_$N.yaml" || die "make_ntrailer.py $N failed"
+  # LARC only: the same spec without its chained_form block (the last key)
+  sed '/^chained_form:/,$d' "$tmp/ntrailer_$N.yaml" >"$tmp/ntrailer_${N}_larc.yaml"
 done
 
 echo "nhgen analyze benchmark  ($(date -u +%Y-%m-%dT%H:%M:%SZ), $(uname -m), $(nproc) CPUs)"
@@ -76,13 +82,31 @@ echo "  nhgen:  $nhgen"
 echo "  sympy:  $(python3 -c 'import sympy; print(sympy.__version__)')  ($shared_bench/sympy_peer.py)"
 echo
 
-# --- ntrailer_2: nhgen, median of 5 ---
+# --- ntrailer_2: nhgen, median of 5 (a run cut off at the cap ends the series) ---
 times=()
-for i in 1 2 3 4 5; do
-  times+=("$(run_nhgen "$tmp/ntrailer_2.yaml" "$tmp/nh2.txt")")
+nh2=timeout
+for _ in 1 2 3 4 5; do
+  t="$(run_nhgen "$tmp/ntrailer_2.yaml" "$tmp/nh2.txt")"
+  [[ $t == timeout ]] && break
+  times+=("$t")
 done
-nh2="$(median "${times[@]}")"
-run_nhgen "$tmp/ntrailer_2.yaml" "$tmp/nh2.json" --json >/dev/null
+echo '{}' >"$tmp/nh2.json"
+if [[ ${#times[@]} -eq 5 ]]; then
+  nh2="$(median "${times[@]}")"
+  # one more run for rank and depth (not timed)
+  t="$(run_nhgen "$tmp/ntrailer_2.yaml" "$tmp/nh2.json" --json)"
+  [[ $t != timeout ]] || echo '{}' >"$tmp/nh2.json"
+fi
+
+# LARC only, for information (median of 5)
+larc_times=()
+for _ in 1 2 3 4 5; do
+  t="$(run_nhgen "$tmp/ntrailer_2_larc.yaml" "$tmp/nh2l.txt")"
+  [[ $t == timeout ]] && break
+  larc_times+=("$t")
+done
+nh2_larc=timeout
+[[ ${#larc_times[@]} -eq 5 ]] && nh2_larc="$(median "${larc_times[@]}")"
 
 # --- ntrailer_2: sympy, once ---
 t0="$(now)"
@@ -94,34 +118,56 @@ sp_own="$(json_get "$tmp/sp2.json" seconds)" || die "sympy_peer.py printed no 's
 
 # --- ntrailer_5: nhgen, once ---
 nh5="$(run_nhgen "$tmp/ntrailer_5.yaml" "$tmp/nh5.json" --json)"
+[[ $nh5 != timeout ]] || echo '{}' >"$tmp/nh5.json"
+nh5_larc="$(run_nhgen "$tmp/ntrailer_5_larc.yaml" "$tmp/nh5l.txt")"
 
 # --- report ---
-python3 - "$nh2" "$sp_own" "$sp_wall" "$nh5" "$tmp/nh2.json" "$tmp/sp2.json" "$tmp/nh5.json" "${times[@]}" <<'EOF'
+python3 - "$cap" "$nh2" "$sp_own" "$sp_wall" "$nh5" "$nh2_larc" "$nh5_larc" \
+  "$tmp/nh2.json" "$tmp/sp2.json" "$tmp/nh5.json" "${times[@]}" <<'EOF'
 import json, sys
-nh2, sp_own, sp_wall, nh5 = map(float, sys.argv[1:5])
-nh_json, sp_json, nh5_json = (json.load(open(p)) for p in sys.argv[5:8])
-runs = ", ".join(f"{float(t):.3f}" for t in sys.argv[8:])
+cap = float(sys.argv[1])
+num = lambda s: None if s == "timeout" else float(s)  # None: cut off at the cap
+nh2, sp_own, sp_wall, nh5, nh2_larc, nh5_larc = (num(s) for s in sys.argv[2:8])
+nh_json, sp_json, nh5_json = (json.load(open(p)) for p in sys.argv[8:11])
+runs = ", ".join(f"{float(t):.3f}" for t in sys.argv[11:])
+secs = lambda t: f"> {cap:.0f} s (cut off)" if t is None else f"{t:.3f} s"
 
-ratio = sp_own / nh2          # SymPy's own symbolic time vs nhgen's whole process
-ratio_wall = sp_wall / nh2    # both wall clock (SymPy's includes Python start-up and imports)
 print("ntrailer_2 (n = 6)")
-print(f"  nhgen analyze       {nh2:8.3f} s  (median of 5 wall times: {runs})")
+if nh2 is None:
+    print(f"  nhgen analyze       > {cap:.0f} s  (cut off; completed runs: {runs or 'none'})")
+else:
+    print(f"  nhgen analyze       {nh2:8.3f} s  (median of 5 wall times: {runs})")
 print(f"  sympy_peer analyze  {sp_own:8.3f} s  its own 'seconds'; {sp_wall:.3f} s wall")
-print(f"  ratio sympy/nhgen   {ratio:8.1f}x (own seconds / nhgen wall); {ratio_wall:.1f}x wall / wall")
-print(f"  goal >= 20x (aim 100x): {'PASS' if ratio >= 20 else 'FAIL'} ({ratio:.1f}x)")
+# the ratio that counts: SymPy's own symbolic time over nhgen's whole process;
+# wall / wall is shown too (SymPy's wall time includes Python start-up and imports)
+ratio = sp_own / (nh2 if nh2 is not None else cap)
+if nh2 is None:
+    print(f"  ratio sympy/nhgen   < {ratio:.2f}x")
+else:
+    print(f"  ratio sympy/nhgen   {ratio:8.1f}x (own seconds / nhgen wall); {sp_wall / nh2:.1f}x wall / wall")
+print(f"  goal >= 20x (aim 100x): {'PASS' if nh2 is not None and ratio >= 20 else 'FAIL'} ({ratio:.1f}x)")
+larc_ratio = "" if nh2_larc is None else f"; sympy/nhgen {sp_own / nh2_larc:.1f}x"
+print(f"  (info) LARC only, spec without chained_form: nhgen {secs(nh2_larc)} (median of 5){larc_ratio}")
 
-L = nh_json["larc"]
-nh_rank, nh_depth = L["generic_rank"], L["depth"]
+L = nh_json.get("larc")
 sp_rank, sp_depth = sp_json["rank"], sp_json["depth"]
-agree = nh_rank == sp_rank and nh_depth == sp_depth
-print(f"  generic rank / depth: nhgen {nh_rank} / {nh_depth}, sympy {sp_rank} / {sp_depth}: "
-      f"{'agree' if agree else 'DISAGREE'}")
-print(f"  nhgen det   = {L['determinant']}")
+if L is None:
+    print(f"  generic rank / depth: nhgen n/a (cut off), sympy {sp_rank} / {sp_depth}: not compared")
+else:
+    agree = (L["generic_rank"], L["depth"]) == (sp_rank, sp_depth)
+    print(f"  generic rank / depth: nhgen {L['generic_rank']} / {L['depth']}, sympy {sp_rank} / {sp_depth}: "
+          f"{'agree' if agree else 'DISAGREE'}")
+    print(f"  nhgen det   = {L['determinant']}")
 print(f"  sympy det   = {sp_json['det']}")
 print()
-L5 = nh5_json["larc"]
-print(f"ntrailer_5 (n = {nh5_json['n']})")
-print(f"  nhgen analyze       {nh5:8.3f} s  (one run; generic rank {L5['generic_rank']} at depth {L5['depth']}, "
-      f"LARC {'holds' if L5['holds'] else 'FAILS'})")
-print(f"  goal < 10 s: {'PASS' if nh5 < 10 else 'FAIL'}")
+
+print("ntrailer_5 (n = 9)")
+if nh5 is None:
+    print(f"  nhgen analyze       > {cap:.0f} s  (cut off)")
+else:
+    L5 = nh5_json["larc"]
+    print(f"  nhgen analyze       {nh5:8.3f} s  (one run; generic rank {L5['generic_rank']} at depth {L5['depth']}, "
+          f"LARC {'holds' if L5['holds'] else 'FAILS'})")
+print(f"  goal < 10 s: {'PASS' if nh5 is not None and nh5 < 10 else 'FAIL'}")
+print(f"  (info) LARC only, spec without chained_form: nhgen {secs(nh5_larc)} (one run)")
 EOF

@@ -10,6 +10,13 @@ namespace {
 
 constexpr size_t kMaxTermsToFactor = 40;
 
+// Large expressions (inverse input maps of long chains) are shown as they are:
+// polishing them costs more than everything else and makes them no easier to read.
+bool too_big(const ex& sc) {
+  ex num = sc.numer();
+  return (is_a<add>(num) ? num.nops() : 1) > kMaxTermsToFactor;
+}
+
 size_t printed_size(const ex& e) { return to_spec_string(e).size(); }
 
 ex pick_shorter(const ex& a, const ex& b) { return printed_size(b) < printed_size(a) ? b : a; }
@@ -45,6 +52,7 @@ ex light_factor(const ex& poly, const TrigForm& trig) {
     for (size_t j = i + 1; j < angles.size(); ++j) {
       const auto& a = angles[i];
       const auto& b = angles[j];
+      if (!(p.has(a.S) || p.has(a.C)) || !(p.has(b.S) || p.has(b.C))) continue;
       candidates.push_back(a.C * b.C + a.S * b.S);
       candidates.push_back(a.C * b.C - a.S * b.S);
       candidates.push_back(a.S * b.C - a.C * b.S);
@@ -121,24 +129,26 @@ ex readable_factored(const ex& sc, const TrigForm& trig) {
 }
 
 ex readable_affine(const ex& sc, const std::vector<symbol>& inputs, const TrigForm& trig) {
-  auto size = [](const ex& p) { return is_a<add>(p) ? p.nops() : 1; };
-  ex whole = trig.canonical(sc);
-  if (size(expand(whole.numer())) > 4 * kMaxTermsToFactor) return trig.from_sc(whole);  // too big to polish
-  ex rest = sc;
+  if (too_big(sc)) return trig.from_sc(sc);
+  // sc = N/D with N affine in the inputs: coefficients without a gcd
+  ex nd = sc.numer_denom();
+  ex N = expand(nd.op(0)), D = nd.op(1);
   exvector terms;
+  ex rest = N;
   for (const symbol& u : inputs) {
-    ex coeff = trig.canonical(sc.diff(u));
+    ex coeff = N.coeff(u, 1);
     if (coeff.is_zero()) continue;
-    terms.push_back(readable(coeff, trig) * u);
+    terms.push_back(readable(coeff / D, trig) * u);
     rest -= coeff * u;
   }
-  rest = trig.canonical(rest);
-  if (!rest.is_zero()) terms.push_back(readable(rest, trig));
+  rest = expand(rest);
+  if (!rest.is_zero()) terms.push_back(readable(rest / D, trig));
   return pick_shorter(readable(sc, trig), add(terms));
 }
 
 ex readable(const ex& sc, const TrigForm& trig) {
   if (is_a<numeric>(sc)) return sc;
+  if (too_big(sc)) return trig.from_sc(sc);
   ex c = trig.canonical(sc);
   ex best = trig.from_sc(c);
   ex nd = c.numer_denom();

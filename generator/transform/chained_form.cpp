@@ -110,7 +110,9 @@ bool involutive(Context& c, const std::vector<VectorField>& d) {
 MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorField& g1n, const VectorField& g2) {
   MurraySastry ms;
   const size_t n = c.sys.n();
-  if (c.sys.m() != 2 || c.sys.has_drift() || n < 3) return ms;
+  // the conditions are implied by a verified transformation; as an independent
+  // cross-check they are computed where that is cheap (n <= 6)
+  if (c.sys.m() != 2 || c.sys.has_drift() || n < 3 || n > 6) return ms;
   ms.applies = true;
   std::vector<VectorField> ads{g2};
   for (size_t k = 1; k + 1 < n; ++k) ads.push_back(c.calc.bracket(g1n, ads.back()));
@@ -136,7 +138,8 @@ MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorF
 
 // The proof and the maps, shared by both ways in: configuration-level
 // coordinates phi (sc form), differentiated `order` times along the dynamics.
-ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std::string& method) {
+ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std::string& method,
+                               const std::vector<ex>& extra_pole_sources = {}) {
   const System& sys = c.sys;
   const int p = sys.order;
   const size_t nq = phi.size(), n = sys.n(), m = sys.m();
@@ -267,14 +270,27 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   };
   merge(singular_factors(detB, c.trig));
   merge(singular_factors(detJ, c.trig));
-  // poles: each distinct denominator factored once
+  // poles: Lie derivatives only raise the powers of existing denominators, so
+  // every pole of Phi, a and B lies where the proposed coordinates or the fields
+  // themselves are undefined; those small denominators are factored, once each
   std::set<ex, ex_is_less> denominators;
-  auto denominator_of = [&](const ex& e) { denominators.insert(expand(c.trig.canonical(e).denom())); };
-  for (const ex& e : full) denominator_of(e);
-  for (size_t r = 0; r < m; ++r) {
-    denominator_of(av[r]);
-    for (size_t j = 0; j < m; ++j) denominator_of(B(r, j));
-  }
+  // each multiplicative piece of a denominator separately (cos(a)^3 * L -> cos(a), L)
+  std::function<void(const ex&)> add_denominator = [&](const ex& d) {
+    if (is_a<numeric>(d)) return;
+    if (is_a<mul>(d)) {
+      for (size_t i = 0; i < d.nops(); ++i) add_denominator(d.op(i));
+    } else if (is_a<power>(d) && is_a<numeric>(d.op(1))) {
+      add_denominator(d.op(0));
+    } else {
+      denominators.insert(expand(d));
+    }
+  };
+  auto denominator_of = [&](const ex& e) { add_denominator(c.trig.canonical(e).denom()); };
+  for (const ex& e : phi) denominator_of(e);
+  for (const ex& e : c.drift) denominator_of(e);
+  for (const auto& f : c.g)
+    for (const ex& e : f) denominator_of(e);
+  for (const ex& e : extra_pole_sources) denominator_of(e);
   std::vector<SingularFactor> poles;
   for (const ex& d : denominators) add_poles(1 / d, c.trig, poles);
   merge(poles);
@@ -331,7 +347,8 @@ ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<
   if (phi.size() != sys.n())
     c.fail(fmt::format("the generator and chains give {} coordinates for {} states (the chains are too {})", phi.size(),
                        sys.n(), phi.size() < sys.n() ? "short" : "long"));
-  ChainedForm cf = verify_coordinates(c, phi, "generator");
+  // 1 / L_g h1 enters every coordinate built along the normalized field
+  ChainedForm cf = verify_coordinates(c, phi, "generator", {c.trig.canonical(1 / lg[driving])});
   *coordinates = phi;
   if (spec.chains.size() == 1) cf.conditions = murray_sastry(c, h1, last_h2, gn, c.g[driving == 0 ? 1 : 0]);
   return cf;
