@@ -221,3 +221,30 @@ domain:
   ASSERT_NE(f, nullptr) << factor_list(r);
   EXPECT_EQ(f->in_domain, false);  // |theta0 - theta1| < 1.4 < pi/2: proved by intervals
 }
+
+// A field undefined at one sample point (a pole hit by chance) must not shrink
+// the basis: every seed gives the same verdict and basis size.
+TEST(Larc, VerdictDoesNotDependOnTheSeed) {
+  System sys = load_system(test::example("four_wheel_car"));
+  for (uint64_t seed = 1; seed <= 60; ++seed) {
+    LarcOptions opt;
+    opt.samples = 5;
+    opt.seed = seed;
+    LarcReport r = check_larc(sys, opt);
+    EXPECT_TRUE(r.holds) << "seed " << seed;
+    EXPECT_EQ(r.basis.size(), 4u) << "seed " << seed;
+  }
+}
+
+// The car's rolling constraints: the admissible fields are cleared of common
+// factors that only sin^2 + cos^2 = 1 reveals, so no spurious singular set.
+TEST(Larc, CarFromRollingConstraintsHasDeterminantLSquared) {
+  System sys;
+  LarcReport r = analyze(test::source_path("tests/data/car_constraints.yaml"), &sys);
+  EXPECT_TRUE(r.holds) << factor_list(r);
+  ASSERT_TRUE(r.has_determinant);
+  TrigForm trig;
+  ex l = sys.parameters[0].symbol;
+  EXPECT_TRUE(trig.is_zero(trig.to_sc(r.determinant) - pow(l, 2)).zero || trig.is_zero(trig.to_sc(r.determinant) + pow(l, 2)).zero)
+      << to_spec_string(r.determinant);
+}

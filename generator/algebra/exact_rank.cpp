@@ -10,12 +10,14 @@ PointSampler::PointSampler(const TrigForm& trig, std::vector<symbol> state, exma
     : trig_(trig), state_(std::move(state)), parameters_(std::move(parameters)), seed_(seed), rng_(seed) {}
 
 numeric PointSampler::random_rational() {
-  // numerators in [-97, 97] over a random denominator in [29, 97]: small exact
-  // numbers, away from the special values 0 and +-1 with high probability
+  // numerators in [-97, 97] over a denominator in [29, 97], never 0 or +-1:
+  // as half-angle tangents those would put sin or cos at 0, on the poles of
+  // sec and tan
   std::uniform_int_distribution<int> num(-97, 97), den(29, 97);
-  int p = num(rng_);
-  if (p == 0) p = 1;
-  return numeric(p, den(rng_));
+  for (;;) {
+    int p = num(rng_), q = den(rng_);
+    if (p != 0 && p != q && p != -q) return numeric(p, q);
+  }
 }
 
 SamplePoint PointSampler::draw(const std::vector<ex>& exprs) { return draw_with(exprs, {}); }

@@ -119,6 +119,12 @@ Printed print_mul(const ex& e) {
     ex ax = neg ? -x : x;
     std::string s;
     Printed pb = print(b);
+    // an odd function of a negated argument (sin(-a) -> -sin(a)): its sign moves
+    // into the coefficient, so that -(-sin(a)) never appears
+    if (pb.negative && is_a<function>(b) && is_a<numeric>(ax) && ex_to<numeric>(ax).is_integer()) {
+      pb = {pb.text.substr(1), kAtom};
+      if (ex_to<numeric>(ax).is_odd()) coeff = -coeff;
+    }
     if (ax.is_equal(1)) s = wrap(pb, kPow);
     else if (ax.is_equal(numeric(1, 2))) s = "sqrt(" + pb.text + ")";
     else s = wrap(pb, kAtom) + "^" + wrap(print(ax), kAtom);
@@ -154,6 +160,9 @@ Printed print(const ex& e) {
     std::string name = ex_to<function>(e).get_name();
     // cos is even: cos(-a + b) prints as cos(a - b)
     if (name == "cos" && print(e.op(0)).negative) return {"cos(" + print(expand(-e.op(0))).text + ")", kAtom};
+    // and sin, tan odd: sin(-a) prints as -sin(a)
+    if ((name == "sin" || name == "tan") && print(e.op(0)).negative)
+      return {"-" + name + "(" + print(expand(-e.op(0))).text + ")", kUnary, true};
     std::string args;
     for (size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + print(e.op(i)).text;
     return {name + "(" + args + ")", kAtom};

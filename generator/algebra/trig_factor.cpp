@@ -88,6 +88,31 @@ ex from_half_angle(const ex& N, const TrigForm& trig, const HalfAngle& h, const 
 
 }  // namespace
 
+std::optional<ex> divide_sc(const ex& p, const ex& d, const TrigForm& trig) {
+  ex P = expand(p), D = expand(d);
+  ex q;
+  if (divide(P, D, q)) return q;  // already divisible as polynomials
+  HalfAngle h;
+  for (size_t i = 0; i < trig.angles().size(); ++i) {
+    const auto& a = trig.angles()[i];
+    if (a.linear_base && (P.has(a.S) || P.has(a.C) || D.has(a.S) || D.has(a.C))) {
+      h.angle.push_back(i);
+      h.t.push_back(symbol("t_" + std::to_string(i)));
+    }
+  }
+  std::vector<int> wp, wd;
+  ex Np = to_half_angle(P, trig, h, wp), Nd = to_half_angle(D, trig, h, wd);
+  if (!divide(Np, Nd, q)) return std::nullopt;
+  std::vector<int> e(h.t.size());
+  for (size_t j = 0; j < h.t.size(); ++j) e[j] = wp[j] - wd[j];
+  for (int x : e)
+    if (x < 0) return std::nullopt;
+  ex back = from_half_angle(q, trig, h, e);
+  if (back.is_zero() && !P.is_zero()) return std::nullopt;
+  if (!trig.is_zero(P - D * back).zero) return std::nullopt;
+  return back;
+}
+
 TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
   TrigFactorization out;
   ex P = expand(polynomial);
@@ -226,7 +251,6 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
     break;
   }
   if (!is_a<numeric>(out.constant) || !trig.is_zero(P - out.constant * prod).zero) return fallback();
-  // normalize signs so that factors print without a leading minus where possible
   out.verified = true;
   return out;
 }

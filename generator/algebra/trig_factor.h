@@ -12,6 +12,7 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -26,5 +27,9 @@ struct TrigFactorization {
 };
 
 TrigFactorization factor_sc(const GiNaC::ex& polynomial, const TrigForm& trig);
+
+// Exact division modulo sin^2 + cos^2 = 1: q with p = d * q, if there is one
+// (found in half-angle coordinates, verified by the exact zero test).
+std::optional<GiNaC::ex> divide_sc(const GiNaC::ex& p, const GiNaC::ex& d, const TrigForm& trig);
 
 }  // namespace nhgen

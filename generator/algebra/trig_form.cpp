@@ -338,6 +338,7 @@ ZeroTest TrigForm::is_zero(const ex& e) const {
   for (int k = 0; k < 20; ++k) tiny /= 10;
   bool all_small = true;
   const int points = 6;
+  int evaluated = 0;
   for (int p = 0; p < points; ++p) {
     exmap m;
     for (const ex& s : syms) m[s] = numeric(dist(rng), 617) + numeric(1, 7);
@@ -347,14 +348,16 @@ ZeroTest TrigForm::is_zero(const ex& e) const {
     } catch (const std::exception&) {
       continue;  // a pole at this point: try the next one
     }
+    ++evaluated;
     if (!is_a<numeric>(v) || abs(ex_to<numeric>(v)) > tiny) {
       all_small = false;
       break;
     }
   }
   Digits = 17;
-  z.zero = all_small;
-  z.points = points;
+  ++probabilistic_tests_;
+  z.zero = all_small && evaluated > 0;  // no point evaluated: not shown to be zero
+  z.points = evaluated;
   return z;
 }
 

@@ -53,6 +53,9 @@ class TrigForm {
   ZeroTest is_zero(const GiNaC::ex& e) const;
 
   const std::vector<Angle>& angles() const { return angles_; }
+  // How many zero tests so far were decided by evaluation rather than exactly
+  // (reports say so).
+  int probabilistic_tests() const { return probabilistic_tests_; }
   // Whether e uses anything beyond rational functions of the variables and the
   // angle symbols of linear bases (so that zero tests are exact).
   bool is_exact_class(const GiNaC::ex& e) const;
@@ -62,6 +65,7 @@ class TrigForm {
 
  private:
   std::vector<Angle> angles_;
+  mutable int probabilistic_tests_ = 0;
   std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_arg_;
   std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_symbol_;  // S or C -> angle
 

@@ -6,6 +6,7 @@
 #include "algebra/expr_printer.h"
 #include "algebra/lie.h"
 #include "algebra/readable.h"
+#include "algebra/trig_factor.h"
 #include "algebra/trig_form.h"
 
 namespace nhgen {
@@ -61,8 +62,36 @@ System with_admissible_fields(const System& in) {
       c = normal(c * l);
       g = g.is_zero() ? c : gcd(g, c);
     }
+    for (ex& c : v) c = expand(normal(c / g));
+    // common factors that only the circle relation reveals (sin(theta) times
+    // every component): found by factoring one component, divided out exactly
+    size_t first = 0;
+    while (first < n && v[first].is_zero()) ++first;
+    if (first < n) {
+      TrigFactorization fz = factor_sc(v[first], trig);
+      for (const auto& [fac, mult] : fz.factors)
+        for (int r = 0; r < mult; ++r) {
+          std::vector<ex> q(n);
+          bool all = !is_a<numeric>(fac);
+          for (size_t i = 0; i < n && all; ++i) {
+            if (v[i].is_zero()) continue;
+            std::optional<ex> d = divide_sc(v[i], fac, trig);
+            all = d.has_value();
+            if (all) q[i] = *d;
+          }
+          if (!all) break;
+          for (size_t i = 0; i < n; ++i) v[i] = v[i].is_zero() ? ex(0) : q[i];
+        }
+    }
     VectorField field;
-    for (const ex& c : v) field.push_back(trig.from_sc(trig.canonical(normal(c / g))));
+    for (const ex& c : v) field.push_back(trig.from_sc(trig.canonical(c)));
+    // sign: the first nonzero component reads without a leading minus
+    for (const ex& c : field) {
+      if (c.is_zero()) continue;
+      if (to_spec_string(c).rfind("-", 0) == 0)
+        for (ex& d : field) d = -d;
+      break;
+    }
     sys.input_fields.push_back(field);
     std::string name = fmt::format("u{}", sys.input_fields.size());
     sys.input_names.push_back(name);

@@ -191,7 +191,8 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   if (rep.with_drift) gens.push_back(calc.to_sc(sys.drift));
   for (const auto& g : sys.input_fields) gens.push_back(calc.to_sc(g));
   BracketTable table(calc, gens, names);
-  int max_depth = opt.max_depth > 0 ? opt.max_depth : std::max<int>(2, std::min<int>(static_cast<int>(n), 8));
+  // a single chain of n states needs brackets of length n - 1; allow n
+  int max_depth = opt.max_depth > 0 ? opt.max_depth : std::max<int>(2, std::min<int>(static_cast<int>(n), 12));
   rep.max_depth = max_depth;
 
   // generic rank: greedy at point 0, level by level, until rank n or max depth
@@ -200,7 +201,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   std::vector<SamplePoint> points;
   for (int k = 0; k < opt.rank_points; ++k) points.push_back(sampler.draw(comps));
   std::vector<IncrementalRank> ranks(points.size(), IncrementalRank(n));
-  std::vector<size_t> basis_idx;
+  std::vector<std::vector<size_t>> chosen_at(points.size());  // greedy choice per point
   int depth = 1;
   size_t best_rank = 0;
   for (size_t i = 0;; ++i) {
@@ -221,12 +222,16 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       } catch (const std::domain_error&) {
         continue;
       }
-      bool added = ranks[k].add(c);
-      if (k == 0 && added) basis_idx.push_back(i);
+      if (ranks[k].add(c)) chosen_at[k].push_back(i);
     }
     for (const auto& r : ranks) best_rank = std::max(best_rank, r.rank());
-    if (basis_idx.size() == n) break;
+    if (best_rank == n) break;
   }
+  // the basis: the greedy choice at the point where the rank is largest (a
+  // field undefined at one point is skipped there, so points can differ)
+  std::vector<size_t> basis_idx;
+  for (const auto& c : chosen_at)
+    if (c.size() > basis_idx.size()) basis_idx = c;
   rep.rank_by_depth.emplace_back(depth, best_rank);
   rep.generic_rank = best_rank;
   for (const auto& r : ranks) rep.rank_exact = rep.rank_exact && r.exact();
@@ -364,11 +369,15 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     else rep.vanishing.push_back(table.element(i).name);
   }
   numeric_backing(sys, trig, basis_fields, opt, rep.samples);
-  rep.holds = rep.generic_rank == n;
+  rep.holds = rep.generic_rank == n && basis_idx.size() == n;
   for (const auto& f : rep.singular) {
     bool fine = f.in_domain == false || (f.kind == SingularFactor::Kind::kZero && f.resolved);
     rep.holds = rep.holds && fine;
   }
+  if (trig.probabilistic_tests() > 0)
+    rep.notes.push_back(fmt::format("{} zero test(s) involved functions beyond rational trigonometry and were decided by "
+                                    "40-digit evaluation at up to 6 random points (probabilistic)",
+                                    trig.probabilistic_tests()));
   if (!rep.rank_exact)
     rep.notes.push_back("the rank was computed in 40-digit arithmetic (not every entry is rational at the sample points)");
   return rep;

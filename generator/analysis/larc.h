@@ -15,7 +15,7 @@
 namespace nhgen {
 
 struct LarcOptions {
-  int max_depth = 0;       // 0: min(n, 8), at least the depth that reaches the rank
+  int max_depth = 0;       // 0: n (at least 2, at most 12)
   int samples = 1000;      // domain samples for the numerical backing
   uint64_t seed = 1;       // every random choice derives from it
   int rank_points = 3;     // exact points for the generic rank

@@ -108,8 +108,8 @@ std::string text_report(const System& sys, const AnalysisReport& r) {
     for (const auto& s : L.vanishing) v += (v.empty() ? "" : ", ") + s;
     out += fmt::format("  identically zero: {}\n", v);
   }
-  out += fmt::format("\nrank by depth ({} exact points{}, seed {})\n", L.rank_points,
-                     L.rank_exact ? " over Q" : ", 40 digits", L.seed);
+  out += fmt::format("\nrank by depth ({} sample points, {}, seed {})\n", L.rank_points,
+                     L.rank_exact ? "exact over Q" : "40-digit floats", L.seed);
   for (const auto& [d, rk] : L.rank_by_depth) out += fmt::format("  depth {}: rank {}\n", d, rk);
   out += fmt::format("  generic rank {} of {} at depth {}{}\n", L.generic_rank, L.n, L.depth,
                      L.with_drift ? " (accessibility: the drift f is a generator)" : "");
@@ -121,9 +121,12 @@ std::string text_report(const System& sys, const AnalysisReport& r) {
   if (L.singular.empty()) out += "  none: the basis is regular wherever the fields are defined\n";
   for (const auto& f : L.singular) out += factor_line(f);
   const auto& S = L.samples;
-  out += fmt::format("\nnumerical backing: {} samples of the domain box (seed {}): min singular value {:.3e}, "
-                     "{} rank-deficient, {} undefined\n",
-                     S.count, S.seed, S.min_singular_value, S.rank_deficient, S.undefined);
+  if (S.count > 0)
+    out += fmt::format("\nnumerical backing: {} samples of the domain box (seed {}): min singular value {:.3e}, "
+                       "{} rank-deficient, {} undefined\n",
+                       S.count, S.seed, S.min_singular_value, S.rank_deficient, S.undefined);
+  else
+    out += "\nnumerical backing: none (--samples 0)\n";
   for (const auto& note : L.notes) out += fmt::format("note: {}\n", note);
   if (r.chained) out += text_chained(sys, *r.chained);
   if (r.candidates) {

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   CLI::App* an = app.add_subcommand("analyze", "Lie brackets, LARC / accessibility rank, singular set");
   an->add_option("spec", spec, "the system's YAML spec")->required();
   an->add_flag("--json", json, "one JSON object on stdout");
-  an->add_option("--depth", opt.max_depth, "maximum bracket depth (default: min(n, 8))")->check(CLI::Range(1, 20));
+  an->add_option("--depth", opt.max_depth, "maximum bracket depth (default: n, at most 12)")->check(CLI::Range(1, 20));
   an->add_option("--samples", opt.samples, "domain samples for the numerical backing")->check(CLI::Range(0, 10000000));
   an->add_option("--seed", opt.seed, "seed of every random choice (reported)");
   an->add_flag("--find-chained", find_chained, "try every state as generator and chain end of a chained form");
@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const nhgen::InternalError& e) {
+    std::cerr << "nhgen: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "nhgen: internal error: " << e.what() << "\n";
     return 3;
