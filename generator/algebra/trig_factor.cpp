@@ -140,25 +140,60 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
   std::vector<int> wP;
   ex N = to_half_angle(P, trig, h, wP);
   std::vector<int> weight = wP;
-  // trigonometric atoms first
-  std::vector<ex> atoms;
+  // trigonometric atoms first, each with points on its zero set: an atom whose
+  // zero set P does not vanish on cannot divide P, which one exact evaluation
+  // shows far faster than a polynomial division
+  struct Atom {
+    ex sc;
+    std::vector<exmap> zeros;
+  };
+  std::mt19937 prng(23);
+  auto rnd = [&]() {
+    for (;;) {
+      int a = static_cast<int>(prng() % 181) - 90, b = 29 + static_cast<int>(prng() % 60);
+      if (a != 0 && a != b && a != -b) return numeric(a, b);
+    }
+  };
+  exmap base;  // a random point for every other symbol and angle
+  for (const_preorder_iterator it = P.preorder_begin(); it != P.preorder_end(); ++it)
+    if (is_a<symbol>(*it) && trig.angle_of_symbol(ex_to<symbol>(*it)) < 0) base[*it] = rnd();
   for (size_t k = 0; k < h.angle.size(); ++k) {
     const auto& a = trig.angles()[h.angle[k]];
-    atoms.push_back(a.C);
-    atoms.push_back(a.S);
+    numeric t = rnd();
+    base[a.S] = 2 * t / (1 + t * t);
+    base[a.C] = (1 - t * t) / (1 + t * t);
+  }
+  auto with = [&](std::initializer_list<std::pair<ex, ex>> kv) {
+    exmap m = base;
+    for (const auto& [k, v] : kv) m[k] = v;
+    return m;
+  };
+  std::vector<Atom> atoms;
+  for (size_t k = 0; k < h.angle.size(); ++k) {
+    const auto& a = trig.angles()[h.angle[k]];
+    atoms.push_back({a.C, {with({{a.C, 0}, {a.S, 1}}), with({{a.C, 0}, {a.S, -1}})}});
+    atoms.push_back({a.S, {with({{a.S, 0}, {a.C, 1}}), with({{a.S, 0}, {a.C, -1}})}});
   }
   for (size_t k = 0; k < h.angle.size(); ++k)
     for (size_t l = k + 1; l < h.angle.size(); ++l) {
       const auto& a = trig.angles()[h.angle[k]];
       const auto& b = trig.angles()[h.angle[l]];
-      atoms.push_back(a.C * b.C + a.S * b.S);
-      atoms.push_back(a.C * b.C - a.S * b.S);
-      atoms.push_back(a.S * b.C - a.C * b.S);
-      atoms.push_back(a.S * b.C + a.C * b.S);
+      ex Sa = base[a.S], Ca = base[a.C];
+      // b on each component of the atom's zero set, given a
+      atoms.push_back({a.C * b.C + a.S * b.S, {with({{b.S, Ca}, {b.C, -Sa}}), with({{b.S, -Ca}, {b.C, Sa}})}});
+      atoms.push_back({a.C * b.C - a.S * b.S, {with({{b.S, Ca}, {b.C, Sa}}), with({{b.S, -Ca}, {b.C, -Sa}})}});
+      atoms.push_back({a.S * b.C - a.C * b.S, {with({{b.S, Sa}, {b.C, Ca}}), with({{b.S, -Sa}, {b.C, -Ca}})}});
+      atoms.push_back({a.S * b.C + a.C * b.S, {with({{b.S, -Sa}, {b.C, Ca}}), with({{b.S, Sa}, {b.C, -Ca}})}});
     }
-  for (const ex& atom : atoms) {
+  for (const Atom& atom : atoms) {
+    bool vanishes = true;
+    for (const exmap& z : atom.zeros) {
+      ex v = N.is_zero() ? ex(0) : P.subs(z);
+      vanishes = vanishes && v.is_zero();
+    }
+    if (!vanishes) continue;
     std::vector<int> wc;
-    ex Nc = to_half_angle(atom, trig, h, wc);
+    ex Nc = to_half_angle(atom.sc, trig, h, wc);
     int k = 0;
     ex q;
     while (!is_a<numeric>(N) && divide(N, Nc, q)) {
@@ -166,7 +201,7 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
       ++k;
       for (size_t j = 0; j < weight.size(); ++j) weight[j] -= wc[j];
     }
-    if (k) out.factors.push_back({atom, k});
+    if (k) out.factors.push_back({atom.sc, k});
   }
   // what is left: factored over Z when small, each piece mapped back
   std::vector<std::pair<ex, int>> rest;

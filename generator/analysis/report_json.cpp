@@ -48,6 +48,7 @@ json chained_json_object(const ChainedForm& c) {
                          {"singular_set", sing},
                          {"singular_factors", details},
                          {"valid_in_domain", c.valid_in_domain},
+                         {"jacobian_check", c.jacobian_sampled ? json(c.jacobian_note) : json("det dPhi/dx factored exactly")},
                          {"conditions", cond}};
   }
 }  // namespace

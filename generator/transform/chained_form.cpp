@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
 #include <functional>
 #include <set>
 
@@ -12,6 +16,7 @@
 #include "algebra/lie.h"
 #include "algebra/readable.h"
 #include "algebra/trig_form.h"
+#include "numeric/compiled_expr.h"
 
 namespace nhgen {
 using namespace GiNaC;
@@ -136,6 +141,41 @@ MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorF
   return ms;
 }
 
+// det dPhi/dx over the domain box by sampling (compiled, double precision):
+// a sign change proves a fold of the coordinates inside the domain.
+bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const std::string& what, std::string& note) {
+  const System& sys = c.sys;
+  const size_t n = jac.size();
+  std::vector<ex> entries;
+  for (const auto& col : jac)
+    for (const ex& e : col) entries.push_back(c.trig.from_sc(e).subs(sys.parameter_values()));
+  CompiledExprs eval(entries, sys.state);
+  auto box = domain_box(sys);
+  std::mt19937_64 rng(5);
+  std::vector<double> x(sys.n()), v(entries.size());
+  int pos = 0, neg = 0;
+  double min_abs = std::numeric_limits<double>::infinity();
+  const int samples = 2000;
+  for (int s = 0; s < samples; ++s) {
+    for (size_t i = 0; i < sys.n(); ++i) {
+      double lo = std::isfinite(box[i].first) ? box[i].first : -2, hi = std::isfinite(box[i].second) ? box[i].second : 2;
+      x[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    eval.eval(x.data(), v.data());
+    Eigen::MatrixXd M(n, n);
+    for (size_t j = 0; j < n; ++j)
+      for (size_t i = 0; i < n; ++i) M(i, j) = v[j * n + i];
+    if (!M.allFinite()) continue;
+    double d = M.determinant();
+    (d > 0 ? pos : neg)++;
+    min_abs = std::min(min_abs, std::fabs(d));
+  }
+  note = fmt::format("{} (n = {} > 6, not factored) sampled at {} points of the domain: {}; min |det| {:.3e}", what,
+                     sys.n(), samples, pos && neg ? "it changes sign (singular inside the domain)" : "no sign change",
+                     min_abs);
+  return true;
+}
+
 // The proof and the maps, shared by both ways in: configuration-level
 // coordinates phi (sc form), differentiated `order` times along the dynamics.
 ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std::string& method,
@@ -219,8 +259,11 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   std::vector<VectorField> bcols(m, VectorField(m));
   for (size_t j = 0; j < m; ++j)
     for (size_t r = 0; r < m; ++r) bcols[j][r] = B(r, j);
-  FactoredDeterminant detB = factored_determinant(bcols, c.trig);
-  if (detB.constant.is_zero()) c.fail("the input map v = B(x) u is singular everywhere (det B = 0)");
+  if (!rank_is(c, bcols, m, m)) c.fail("the input map v = B(x) u is singular everywhere (det B = 0)");
+  std::optional<FactoredDeterminant> detB;
+  std::string detB_note;
+  if (n <= 6) detB = factored_determinant(bcols, c.trig);
+  else sample_determinant(c, bcols, "det B", detB_note);
   matrix Binv = ex_to<matrix>(B.inverse());
   for (size_t r = 0; r < m; ++r) {
     symbol vr(fmt::format("v{}", r + 1));
@@ -248,9 +291,17 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
     for (size_t i = 0; i < nq; ++i) full.push_back(jet[i][k]);
   std::vector<VectorField> jac(n, VectorField(n));
   for (size_t j = 0; j < n; ++j)
-    for (size_t i = 0; i < n; ++i) jac[j][i] = c.trig.canonical(c.trig.diff(full[i], sys.state[j]));
+    for (size_t i = 0; i < n; ++i) {
+      // simplified only where the determinant is factored; sampling needs values
+      ex d = c.trig.diff(full[i], sys.state[j]);
+      jac[j][i] = n <= 6 ? c.trig.canonical(d) : d;
+    }
   if (!rank_is(c, jac, n, n)) c.fail("the coordinates are not independent: dPhi/dx is singular everywhere");
-  FactoredDeterminant detJ = factored_determinant(jac, c.trig);
+  // det dPhi/dx factored exactly up to n = 6; beyond, its pivots grow too large
+  // to factor in reasonable time and the domain is sampled for sign changes
+  std::optional<FactoredDeterminant> detJ;
+  if (n <= 6) detJ = factored_determinant(jac, c.trig);
+  else cf.jacobian_sampled = sample_determinant(c, jac, "det dPhi/dx", cf.jacobian_note);
   for (int k = 0; k < p; ++k)
     for (size_t i = 0; i < nq; ++i) {
       std::string base = fmt::format("z{}", i + 1);
@@ -268,8 +319,12 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
       if (!dup) cf.singular.push_back(f);
     }
   };
-  merge(singular_factors(detB, c.trig));
-  merge(singular_factors(detJ, c.trig));
+  if (detB) merge(singular_factors(*detB, c.trig));
+  if (!detB_note.empty()) {
+    cf.jacobian_sampled = true;
+    cf.jacobian_note = detB_note + (cf.jacobian_note.empty() ? "" : "; " + cf.jacobian_note);
+  }
+  if (detJ) merge(singular_factors(*detJ, c.trig));
   // poles: Lie derivatives only raise the powers of existing denominators, so
   // every pole of Phi, a and B lies where the proposed coordinates or the fields
   // themselves are undefined; those small denominators are factored, once each
@@ -294,7 +349,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   std::vector<SingularFactor> poles;
   for (const ex& d : denominators) add_poles(1 / d, c.trig, poles);
   merge(poles);
-  cf.valid_in_domain = true;
+  cf.valid_in_domain = !cf.jacobian_sampled || cf.jacobian_note.find("changes sign") == std::string::npos;
   for (auto& f : cf.singular) {
     classify_in_domain(f, sys, c.trig);
     cf.valid_in_domain = cf.valid_in_domain && f.in_domain == false;
