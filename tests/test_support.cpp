@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "analysis/singular_set.h"
 #include "numeric/compiled_expr.h"
@@ -18,7 +19,10 @@ std::string example(const std::string& name) { return source_path("examples/" + 
 
 CommandResult run_nhgen(const std::string& args) {
   CommandResult r;
-  std::string err_file = std::tmpnam(nullptr);
+  char name[] = "/tmp/nhgen_test_stderr_XXXXXX";
+  int fd = mkstemp(name);
+  if (fd >= 0) close(fd);
+  std::string err_file = name;
   std::string cmd = std::string(NHGEN_BINARY) + " " + args + " 2>" + err_file;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};

@@ -116,18 +116,6 @@ ex readable_factor(const ex& sc_factor, const TrigForm& trig) {
   return best;
 }
 
-ex readable_factored(const ex& sc, const TrigForm& trig) {
-  ex c = trig.canonical(sc);
-  ex nd = c.numer_denom();
-  auto side = [&](const ex& p) {
-    TrigFactorization f = factor_sc(p, trig);
-    ex r = f.constant;
-    for (const auto& [g, k] : f.factors) r *= pow(readable_factor(g, trig), k);
-    return r;
-  };
-  return pick_shorter(readable(sc, trig), side(nd.op(0)) / side(nd.op(1)));
-}
-
 ex readable_affine(const ex& sc, const std::vector<symbol>& inputs, const TrigForm& trig) {
   if (too_big(sc)) return trig.from_sc(sc);
   // sc = N/D with N affine in the inputs: coefficients without a gcd

@@ -16,9 +16,6 @@ namespace nhgen {
 
 // sc form -> the shortest readable expression in the original variables.
 GiNaC::ex readable(const GiNaC::ex& sc, const TrigForm& trig);
-// The same, with numerator and denominator fully factored (trig_factor.h); for
-// determinants, where the factors are the singular set.
-GiNaC::ex readable_factored(const GiNaC::ex& sc, const TrigForm& trig);
 // An expression affine in `inputs`, shown as sum coeff_j * u_j + rest with
 // each coefficient made readable (input maps).
 GiNaC::ex readable_affine(const GiNaC::ex& sc, const std::vector<GiNaC::symbol>& inputs, const TrigForm& trig);

@@ -46,14 +46,6 @@ void collect_factors(const ex& poly, SingularFactor::Kind kind, const TrigForm& 
 
 }  // namespace
 
-std::vector<SingularFactor> singular_factors(const ex& sc_rational, const TrigForm& trig) {
-  std::vector<SingularFactor> out;
-  ex nd = trig.canonical(sc_rational).numer_denom();
-  collect_factors(nd.op(0), SingularFactor::Kind::kZero, trig, out);
-  collect_factors(nd.op(1), SingularFactor::Kind::kPole, trig, out);
-  return out;
-}
-
 std::vector<SingularFactor> singular_factors(const FactoredDeterminant& det, const TrigForm& trig) {
   std::vector<SingularFactor> out;
   for (const auto& [g, k] : det.factors)

@@ -30,10 +30,8 @@ struct SingularFactor {
   std::string detail;
 };
 
-// Irreducible factors of numerator (kind zero) and denominator (kind pole) of
-// an sc-form rational function; numeric content and duplicates are dropped.
-std::vector<SingularFactor> singular_factors(const GiNaC::ex& sc_rational, const TrigForm& trig);
-// The same from a determinant that is already factored.
+// The factors of a factored determinant: positive multiplicity -> zero (the
+// basis loses rank), negative -> pole; numeric content and duplicates dropped.
 std::vector<SingularFactor> singular_factors(const FactoredDeterminant& det, const TrigForm& trig);
 // Appends the pole factors of `sc_rational` not yet in `into`.
 void add_poles(const GiNaC::ex& sc_rational, const TrigForm& trig, std::vector<SingularFactor>& into);
