@@ -3,6 +3,7 @@
 # SymPy peer (../shared/bench/sympy_peer.py chained), in the same run, and the
 # coordinates of both compared (nhgen's zero test on each difference).
 # usage: bench/bench_chained.sh [N ...]   (default 1 2; after the README build command)
+# SymPy needs seconds for one trailer but more than 15 minutes for two (2 cores).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 peer="$(cd "$root/../shared/bench" 2>/dev/null && pwd)" || { echo "missing ../shared/bench beside the repository" >&2; exit 1; }
