@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Chained-form construction for the car with 1 and 2 trailers: nhgen against the
 # SymPy peer (../shared/bench/sympy_peer.py chained), in the same run, and the
-# coordinates of both compared (nhgen's zero test on each difference).
+# coordinates of both compared numerically at 50 random points of the domain.
 # usage: bench/bench_chained.sh [N ...]   (default 1 2; after the README build command)
 # SymPy needs seconds for one trailer but more than 15 minutes for two (2 cores).
 set -euo pipefail
