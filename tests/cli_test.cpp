@@ -63,3 +63,37 @@ TEST(Cli, TextReportShowsVerdictAndSeed) {
   EXPECT_NE(r.out.find("seed 5"), std::string::npos);
   EXPECT_NE(r.out.find("[g2,[g1,g2]]"), std::string::npos);
 }
+
+TEST(Cli, ChainedFormJsonHasTheContractKeys) {
+  test::CommandResult r = test::run_nhgen("analyze '" + test::example("four_wheel_car") + "' --json --samples 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json c = json::parse(r.out)["chained_form"];
+  for (const char* k : {"coordinates", "state_names", "inputs", "inverse_inputs", "chains", "verified", "singular_set",
+                        "valid_in_domain", "conditions"})
+    EXPECT_TRUE(c.contains(k)) << k;
+  EXPECT_TRUE(c["verified"].get<bool>());
+  EXPECT_TRUE(c["valid_in_domain"].get<bool>());
+  EXPECT_EQ(c["state_names"][0], "z1");
+  EXPECT_EQ(c["coordinates"].size(), 4u);
+  EXPECT_TRUE(c["conditions"]["murray_sastry"].get<bool>());
+  // the chained subcommand prints the same chained form
+  test::CommandResult only = test::run_nhgen("chained '" + test::example("four_wheel_car") + "' --json");
+  ASSERT_EQ(only.status, 0) << only.err;
+  EXPECT_EQ(json::parse(only.out)["chained_form"]["coordinates"], c["coordinates"]);
+}
+
+TEST(Cli, FindChainedListsWorkingCandidates) {
+  test::CommandResult r = test::run_nhgen("analyze '" + test::example("underwater_vehicle") + "' --find-chained --json --samples 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  json c = json::parse(r.out)["chained_candidates"];
+  bool found = false;
+  for (const auto& k : c)
+    if (k["generator"] == "x" && k["chains"] == json({"y", "z", "phi"})) found = k["works"].get<bool>() && k["valid_in_domain"].get<bool>();
+  EXPECT_TRUE(found);
+}
+
+TEST(Cli, ChainedWithoutChainedFormIsABadInput) {
+  test::CommandResult r = test::run_nhgen("chained '" + test::example("hopping_robot") + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("chained_form"), std::string::npos);
+}
