@@ -231,3 +231,16 @@ TEST(ChainedForm, FindChainedTriesCandidates) {
     if (k.generator == "x" && k.chains == std::vector<std::string>{"y"}) x_y = k.works && k.valid_in_domain;
   EXPECT_TRUE(x_y);
 }
+
+// Beyond n = 6 det B and det dPhi/dx are sampled, not factored: the report says
+// so, and the form is still proved and checked along the dynamics.
+TEST(ChainedForm, ThreeTrailersUseSampledDeterminants) {
+  System sys = load_system(test::source_path("tests/data/ntrailer_3.yaml"));
+  ChainedForm cf = chained(sys);
+  EXPECT_TRUE(cf.verified);
+  EXPECT_TRUE(cf.determinants_sampled);
+  EXPECT_FALSE(cf.sampled_sign_change);
+  EXPECT_NE(cf.sampling_note.find("no sign change"), std::string::npos) << cf.sampling_note;
+  EXPECT_TRUE(cf.valid_in_domain);
+  expect_canonical_numerically(sys, cf);
+}

@@ -48,7 +48,7 @@ json chained_json_object(const ChainedForm& c) {
                          {"singular_set", sing},
                          {"singular_factors", details},
                          {"valid_in_domain", c.valid_in_domain},
-                         {"jacobian_check", c.jacobian_sampled ? json(c.jacobian_note) : json("det dPhi/dx factored exactly")},
+                         {"determinant_check", c.determinants_sampled ? json(c.sampling_note) : json("det B and det dPhi/dx factored exactly")},
                          {"conditions", cond}};
   }
 }  // namespace

@@ -62,9 +62,9 @@ std::string text_chained(const System& sys, const ChainedForm& c) {
     out += fmt::format("    {} = 0   [{}; {}]\n", to_spec_string(f.readable),
                        f.kind == SingularFactor::Kind::kZero ? "rank loss" : "pole", where);
   }
-  if (c.jacobian_sampled) out += fmt::format("    {}\n", c.jacobian_note);
+  if (c.determinants_sampled) out += fmt::format("    {}\n", c.sampling_note);
   out += fmt::format("  valid on the whole domain: {}{}\n", c.valid_in_domain ? "yes" : "no",
-                     c.jacobian_sampled && c.valid_in_domain ? " (the fold set of Phi by sampling only)" : "");
+                     c.determinants_sampled && c.valid_in_domain ? " (det B and det dPhi/dx by sampling only)" : "");
   if (c.conditions.applies) {
     const auto& m = c.conditions;
     auto yn = [](bool b) { return b ? "yes" : "no"; };

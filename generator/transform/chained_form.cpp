@@ -143,6 +143,7 @@ MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorF
 
 // det dPhi/dx over the domain box by sampling (compiled, double precision):
 // a sign change proves a fold of the coordinates inside the domain.
+// Returns whether the determinant changes sign (then it vanishes inside the domain).
 bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const std::string& what, std::string& note) {
   const System& sys = c.sys;
   const size_t n = jac.size();
@@ -173,7 +174,7 @@ bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const s
   note = fmt::format("{} (n = {} > 6, not factored) sampled at {} points of the domain: {}; min |det| {:.3e}", what,
                      sys.n(), samples, pos && neg ? "it changes sign (singular inside the domain)" : "no sign change",
                      min_abs);
-  return true;
+  return pos && neg;
 }
 
 // The proof and the maps, shared by both ways in: configuration-level
@@ -263,7 +264,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   std::optional<FactoredDeterminant> detB;
   std::string detB_note;
   if (n <= 6) detB = factored_determinant(bcols, c.trig);
-  else sample_determinant(c, bcols, "det B", detB_note);
+  else cf.sampled_sign_change = sample_determinant(c, bcols, "det B", detB_note);
   matrix Binv = ex_to<matrix>(B.inverse());
   for (size_t r = 0; r < m; ++r) {
     symbol vr(fmt::format("v{}", r + 1));
@@ -300,8 +301,12 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   // det dPhi/dx factored exactly up to n = 6; beyond, its pivots grow too large
   // to factor in reasonable time and the domain is sampled for sign changes
   std::optional<FactoredDeterminant> detJ;
+  std::string detJ_note;
   if (n <= 6) detJ = factored_determinant(jac, c.trig);
-  else cf.jacobian_sampled = sample_determinant(c, jac, "det dPhi/dx", cf.jacobian_note);
+  else cf.sampled_sign_change = sample_determinant(c, jac, "det dPhi/dx", detJ_note) || cf.sampled_sign_change;
+  cf.determinants_sampled = !detB || !detJ;
+  for (const std::string& note : {detB_note, detJ_note})
+    if (!note.empty()) cf.sampling_note += (cf.sampling_note.empty() ? "" : "; ") + note;
   for (int k = 0; k < p; ++k)
     for (size_t i = 0; i < nq; ++i) {
       std::string base = fmt::format("z{}", i + 1);
@@ -320,10 +325,6 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
     }
   };
   if (detB) merge(singular_factors(*detB, c.trig));
-  if (!detB_note.empty()) {
-    cf.jacobian_sampled = true;
-    cf.jacobian_note = detB_note + (cf.jacobian_note.empty() ? "" : "; " + cf.jacobian_note);
-  }
   if (detJ) merge(singular_factors(*detJ, c.trig));
   // poles: Lie derivatives only raise the powers of existing denominators, so
   // every pole of Phi, a and B lies where the proposed coordinates or the fields
@@ -349,7 +350,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   std::vector<SingularFactor> poles;
   for (const ex& d : denominators) add_poles(1 / d, c.trig, poles);
   merge(poles);
-  cf.valid_in_domain = !cf.jacobian_sampled || cf.jacobian_note.find("changes sign") == std::string::npos;
+  cf.valid_in_domain = !cf.sampled_sign_change;
   for (auto& f : cf.singular) {
     classify_in_domain(f, sys, c.trig);
     cf.valid_in_domain = cf.valid_in_domain && f.in_domain == false;

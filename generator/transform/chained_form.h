@@ -41,8 +41,10 @@ struct ChainedForm {
   bool verified = false;                   // the transformed dynamics are exactly canonical
   int relations_checked = 0;               // chain relations proved zero
   std::vector<SingularFactor> singular;    // det B zeros, det dPhi/dx zeros, poles
-  bool jacobian_sampled = false;           // n > 6: det dPhi/dx checked by sampling only
-  std::string jacobian_note;
+  // n > 6: det B and det dPhi/dx are not factored but sampled over the domain
+  bool determinants_sampled = false;
+  bool sampled_sign_change = false;        // a sampled determinant changes sign in the domain
+  std::string sampling_note;
   bool valid_in_domain = false;
   MurraySastry conditions;
   std::vector<GiNaC::symbol> v;            // the chained-input symbols used in inverse_inputs
