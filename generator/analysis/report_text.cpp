@@ -53,8 +53,10 @@ std::string text_chained(const System& sys, const ChainedForm& c) {
   for (size_t i = 0; i < c.inputs.size(); ++i) out += fmt::format("  {} = {}\n", c.input_names[i], to_spec_string(c.inputs[i]));
   for (size_t j = 0; j < c.inverse_inputs.size(); ++j)
     out += fmt::format("  {} = {}\n", sys.input_names[j], to_spec_string(c.inverse_inputs[j]));
-  out += fmt::format("  proof: every chain relation and derivative substituted and simplified to 0 ({} relations)\n",
-                     c.relations_checked);
+  out += fmt::format("  proof: {} chain relation(s) z_k{} - z_(k-1)*v1 substituted and simplified to 0; B*B^-1 = I; "
+                     "dPhi/dx of full rank{}\n",
+                     c.relations_checked, c.order == 1 ? "'" : fmt::format("^({})", c.order),
+                     c.order > 1 ? "; the lower derivatives are jets by construction" : "");
   out += "  singular set of the transformation\n";
   if (c.singular.empty()) out += "    none\n";
   for (const auto& f : c.singular) {

@@ -313,7 +313,6 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
       cf.state_names.push_back(k == 0 ? base : (k == 1 ? base + "_dot" : (k == 2 ? base + "_ddot" : fmt::format("{}_d{}", base, k))));
       cf.coordinates.push_back(readable(jet[i][k], c.trig));
     }
-  cf.relations_checked += static_cast<int>(nq * (p - 1));  // jets: y^(k)' = y^(k+1) by construction
   cf.verified = true;
   // singular set: where B or dPhi/dx lose rank, where Phi, a or B are undefined
   auto merge = [&](std::vector<SingularFactor> fs) {

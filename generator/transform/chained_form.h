@@ -39,7 +39,7 @@ struct ChainedForm {
   std::vector<GiNaC::ex> inverse_inputs;   // u_j(x, v)
   std::vector<std::vector<int>> chains;    // 1-based configuration-level indices, head first
   bool verified = false;                   // the transformed dynamics are exactly canonical
-  int relations_checked = 0;               // chain relations proved zero
+  int relations_checked = 0;               // chain relations (followers) proved zero
   std::vector<SingularFactor> singular;    // det B zeros, det dPhi/dx zeros, poles
   // n > 6: det B and det dPhi/dx are not factored but sampled over the domain
   bool determinants_sampled = false;
