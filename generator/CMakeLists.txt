@@ -19,6 +19,25 @@ add_library(nhgen_core STATIC
   analysis/report_text.cpp
   analysis/report_json.cpp
   transform/chained_form.cpp
+  synthesis/control_law.cpp
+  synthesis/nonsmooth.cpp
+  synthesis/gains.cpp
+  synthesis/chained_frame.cpp
+  synthesis/certificate.cpp
+  synthesis/method.cpp
+  synthesis/sigma_process.cpp
+  synthesis/sigma_process_order_p.cpp
+  synthesis/mccloskey_murray.cpp
+  synthesis/puol.cpp
+  synthesis/ism.cpp
+  synthesis/thesis_extended.cpp
+  synthesis/thesis_chain.cpp
+  synthesis/law_report.cpp
+  numeric/plant_model.cpp
+  numeric/law_simulator.cpp
+  emit/straightline.cpp
+  emit/cpp_printer.cpp
+  emit/template_renderer.cpp
 )
 target_include_directories(nhgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(nhgen_core PUBLIC NHGEN_VERSION="${PROJECT_VERSION}")

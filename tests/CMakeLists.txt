@@ -7,6 +7,9 @@ add_executable(nhgen_tests
   spec_errors_test.cpp
   cli_test.cpp
   chained_form_test.cpp
+  emit_test.cpp
+  thesis_methods_test.cpp
+  synthesis_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
@@ -16,3 +19,10 @@ target_compile_definitions(nhgen_tests PRIVATE
 add_dependencies(nhgen_tests nhgen)
 include(GoogleTest)
 gtest_discover_tests(nhgen_tests DISCOVERY_TIMEOUT 60)
+
+# The header-only runtime, tested on a hand-written model (std + Eigen + Boost.Odeint only).
+find_package(Threads REQUIRED)
+add_executable(runtime_tests runtime_test.cpp)
+target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(runtime_tests PRIVATE Eigen3::Eigen GTest::gtest_main Threads::Threads)
+gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)

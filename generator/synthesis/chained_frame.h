@@ -1,0 +1,37 @@
+// The chained coordinates as seen by a control law: symbols z (the full
+// chained state, jets included for order p), their definitions z = Phi(x),
+// the chained inputs v and the map back to physical inputs u = B(x)^-1 (v - .).
+#pragma once
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "spec/system.h"
+#include "synthesis/control_law.h"
+#include "transform/chained_form.h"
+
+namespace nhgen {
+
+struct ChainedFrame {
+  int order = 1;
+  size_t n = 0;                      // configuration-level chained coordinates
+  std::vector<GiNaC::symbol> z;      // n * order symbols: jet k of coordinate i at k*n + i
+  std::vector<Definition> definitions;  // z = Phi(x)
+  std::vector<GiNaC::symbol> v;      // chained inputs (the ChainedForm's symbols)
+  std::vector<GiNaC::ex> v_of_u;     // v(x, u)
+  std::vector<GiNaC::ex> u_of_v;     // u(x, v)
+  std::vector<std::vector<int>> chains;  // 0-based coordinate indices, head first
+  std::vector<int> actuated;         // 0-based coordinate driven by v_k (index 0: the generator)
+
+  const GiNaC::symbol& jet(size_t i, int k) const { return z[k * n + i]; }
+  // Physical inputs for the given chained inputs (v substituted into u(x, v)).
+  std::vector<GiNaC::ex> physical_inputs(const std::vector<GiNaC::ex>& v_values) const;
+  // Chained dynamics: d/dt of every z symbol for chained inputs v_values.
+  std::vector<GiNaC::ex> canonical_rates(const std::vector<GiNaC::ex>& v_values) const;
+  // Rewrites an expression in z symbols into the state (substitutes Phi).
+  GiNaC::ex in_state(const GiNaC::ex& e) const;
+};
+
+ChainedFrame chained_frame(const System& sys, const ChainedForm& cf);
+
+}  // namespace nhgen

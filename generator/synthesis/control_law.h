@@ -1,0 +1,112 @@
+// The ControlLaw: what a synthesis method returns, as plain expressions.
+//
+// A law is a small hybrid system evaluated by a digital controller at the
+// simulation step dt (the input is held over each step, as on hardware):
+//   1. if a transition of the current mode has guard >= 0, its latches are
+//      evaluated (with the values before the switch) and the mode changes;
+//      repeated up to `max_transitions_per_step` times;
+//   2. the common definitions, then the mode's definitions, are evaluated in
+//      order (each may use the state, t, parameters, internal states, latched
+//      values and earlier definitions);
+//   3. the mode's `inputs` are the physical inputs u held over [t, t + dt);
+//   4. internal states advance by one explicit Euler step with the mode's
+//      `internal_rates` (the value actually applied, so an ISM integral is
+//      exactly the integral of what the plant received).
+// reset(t0, x0) sets internal states and latched values from their `initial`
+// expressions (in the state symbols and t) and enters `initial_mode`.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace nhgen {
+
+struct Definition {
+  GiNaC::symbol symbol;
+  GiNaC::ex value;
+  std::string meaning;  // one line, for the report ("chained coordinate", "sliding variable")
+};
+
+// A value of the controller: continuous (integrated) or latched (set at reset
+// and at mode switches).
+struct LawVariable {
+  GiNaC::symbol symbol;
+  GiNaC::ex initial;  // in the state symbols, t and parameters
+  std::string meaning;
+};
+
+// A small dense linear solve evaluated when a transition fires:
+// targets = matrix^-1 * rhs (row-major matrix, size k x k). Used by laws that
+// re-plan (PUOL).
+struct LatchSolve {
+  std::vector<GiNaC::ex> matrix;
+  std::vector<GiNaC::ex> rhs;
+  std::vector<int> targets;  // indices into ControlLaw::latched
+};
+
+struct Transition {
+  std::string target;   // mode name
+  GiNaC::ex guard;      // fires when guard >= 0
+  std::string why;      // "|z1| >= c", for the report
+  std::vector<std::pair<int, GiNaC::ex>> latches;  // latched[index] = value at the switch
+  std::vector<LatchSolve> solves;                  // evaluated after `latches`
+};
+
+struct Mode {
+  std::string name;
+  std::string description;
+  std::vector<Definition> definitions;
+  std::vector<GiNaC::ex> inputs;          // physical inputs, one per system input
+  std::vector<GiNaC::ex> internal_rates;  // one per internal state
+  std::vector<Transition> transitions;
+};
+
+// A Lyapunov claim and its symbolic check.
+struct Certificate {
+  std::string name;            // what the function is about
+  GiNaC::ex V, V_dot;          // V and V' computed along the stated dynamics
+  GiNaC::ex claimed;           // the form the method claims for V'
+  GiNaC::ex residual;          // V_dot - claimed after simplification
+  std::string status;          // "verified" | "residual" | "not-claimed"
+  bool exact = true;           // zero test exact (false: decided by sampling)
+  std::string dynamics;        // along which dynamics V' was computed
+  std::string scope;           // what it covers and what it does not
+  std::vector<std::string> checks;  // further checks made (Hurwitz, P > 0, ...)
+};
+
+struct Gain {
+  std::string name;
+  double value = 0;
+  std::string meaning;
+  bool from_spec = false;  // false: the documented default
+};
+
+struct ControlLaw {
+  std::string method;       // registry name
+  std::string title;
+  bool thesis_reproduction = false;  // a faithful reproduction of the thesis, not a stabilizer
+  std::string claim;        // what the method claims for the real plant, in one line
+  int order = 1;
+
+  std::vector<GiNaC::symbol> state;   // the plant's state symbols (System::state)
+  GiNaC::symbol time;
+  std::vector<Definition> common;     // evaluated first in every mode (z = Phi(x), ...)
+  std::vector<LawVariable> internal;  // integrated controller states
+  std::vector<LawVariable> latched;   // values set at reset and at switches
+  std::vector<Mode> modes;
+  std::string initial_mode;
+  int max_transitions_per_step = 4;
+
+  // Signals worth logging (sliding variables, estimates, sigma coordinates).
+  std::vector<std::pair<std::string, GiNaC::ex>> monitors;
+  std::vector<Gain> gains;
+  std::vector<Certificate> certificates;
+  std::vector<std::string> notes;     // honest remarks: readings of the thesis, limits
+
+  const Mode& mode(const std::string& name) const;
+  int mode_index(const std::string& name) const;  // -1 if none
+};
+
+}  // namespace nhgen

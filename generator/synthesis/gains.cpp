@@ -1,0 +1,29 @@
+#include "synthesis/gains.h"
+
+#include <fmt/format.h>
+
+namespace nhgen {
+
+double GainReader::get(const std::string& name, double fallback, const std::string& meaning) {
+  asked_.insert(name);
+  auto it = spec_.gains.find(name);
+  Gain g{name, it == spec_.gains.end() ? fallback : it->second, meaning, it != spec_.gains.end()};
+  for (auto& u : used_)
+    if (u.name == name) return u.value;
+  used_.push_back(g);
+  return g.value;
+}
+
+void GainReader::reject_unknown(const std::string& method) const {
+  for (const auto& [name, value] : spec_.gains) {
+    (void)value;
+    if (asked_.count(name)) continue;
+    std::string known;
+    for (const auto& a : asked_) known += (known.empty() ? "" : ", ") + a;
+    throw SpecError(spec_.where, "controller.gains." + name,
+                    fmt::format("method '{}' has no gain '{}' (its gains: {})", method, name,
+                                known.empty() ? "none" : known));
+  }
+}
+
+}  // namespace nhgen
