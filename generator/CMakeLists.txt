@@ -24,6 +24,7 @@ add_library(nhgen_core STATIC
   synthesis/gains.cpp
   synthesis/chained_frame.cpp
   synthesis/certificate.cpp
+  synthesis/linear_design.cpp
   synthesis/method.cpp
   synthesis/sigma_process.cpp
   synthesis/sigma_process_order_p.cpp

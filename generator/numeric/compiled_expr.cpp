@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "synthesis/nonsmooth.h"
+
 namespace nhgen {
 using namespace GiNaC;
 
@@ -22,6 +24,8 @@ double fn_acos(double x) { return std::acos(x); }
 double fn_sinh(double x) { return std::sinh(x); }
 double fn_cosh(double x) { return std::cosh(x); }
 double fn_tanh(double x) { return std::tanh(x); }
+double fn_sgn(double x) { return sgn_value(x); }
+double fn_sat(double x) { return sat_value(x); }
 
 double (*unary_function(const std::string& name))(double) {
   if (name == "sin") return fn_sin;
@@ -36,6 +40,8 @@ double (*unary_function(const std::string& name))(double) {
   if (name == "sinh") return fn_sinh;
   if (name == "cosh") return fn_cosh;
   if (name == "tanh") return fn_tanh;
+  if (name == "sgn") return fn_sgn;
+  if (name == "sat") return fn_sat;
   return nullptr;
 }
 }  // namespace
@@ -90,8 +96,8 @@ int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs) {
     }
   } else if (is_a<function>(e)) {
     std::string name = ex_to<function>(e).get_name();
-    if (name == "atan2") {
-      n.op = Op::Atan2;
+    if (name == "atan2" || name == "max2" || name == "min2") {
+      n.op = name == "atan2" ? Op::Atan2 : (name == "max2" ? Op::Max : Op::Min);
       n.a = emit(e.op(0), inputs);
       n.b = emit(e.op(1), inputs);
     } else {
@@ -134,6 +140,8 @@ void CompiledExprs::eval(const double* in, double* out) const {
       case Op::Pow: v[i] = std::pow(v[n.a], v[n.b]); break;
       case Op::Fn1: v[i] = n.fn(v[n.a]); break;
       case Op::Atan2: v[i] = std::atan2(v[n.a], v[n.b]); break;
+      case Op::Max: v[i] = std::fmax(v[n.a], v[n.b]); break;
+      case Op::Min: v[i] = std::fmin(v[n.a], v[n.b]); break;
     }
   }
   for (size_t k = 0; k < outputs_.size(); ++k) {

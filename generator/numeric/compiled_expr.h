@@ -21,7 +21,7 @@ class CompiledExprs {
   size_t outputs() const { return outputs_.size(); }
 
  private:
-  enum class Op { Const, Input, Add, Mul, PowInt, Pow, Neg, Inv, Fn1, Atan2 };
+  enum class Op { Const, Input, Add, Mul, PowInt, Pow, Neg, Inv, Fn1, Atan2, Max, Min };
   struct Node {
     Op op;
     int a = -1, b = -1;

@@ -1,1 +1,206 @@
-// placeholder: being written
+#include "numeric/law_simulator.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "numeric/compiled_expr.h"
+#include "numeric/plant_model.h"
+#include "spec/spec_error.h"
+
+using namespace GiNaC;
+
+namespace nhgen {
+
+namespace {
+
+// Definitions substituted in order, so every expression is in the variables only.
+class Flattener {
+ public:
+  explicit Flattener(exmap base) : map_(std::move(base)) {}
+  void define(const std::vector<Definition>& defs) {
+    for (const auto& d : defs) map_[d.symbol] = d.value.subs(map_);
+  }
+  ex operator()(const ex& e) const { return e.subs(map_); }
+
+ private:
+  exmap map_;
+};
+
+struct CompiledTransition {
+  int target;
+  std::unique_ptr<CompiledExprs> guard;    // one output
+  std::vector<int> latch_index;
+  std::unique_ptr<CompiledExprs> values;   // latches, then each solve's matrix and rhs
+  std::vector<const LatchSolve*> solves;
+};
+
+struct CompiledMode {
+  std::unique_ptr<CompiledExprs> outputs;  // inputs, internal rates, monitors
+  std::vector<CompiledTransition> transitions;
+};
+
+}  // namespace
+
+double LawSimResult::settling_time(double r, double dt) const {
+  if (norm_history.empty() || norm_history.back() > r) return -1;
+  for (size_t k = norm_history.size(); k-- > 0;)
+    if (norm_history[k] > r) return (k + 1) * dt;
+  return 0;
+}
+
+LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+                          const std::vector<double>& x0, const LawSimOptions& opt) {
+  const size_t n = sys.n(), m = sys.m(), ni = law.internal.size(), nl = law.latched.size();
+  const size_t nmon = law.monitors.size();
+  exmap params = sys.parameter_values();
+  // controller variables: x, t, internal, latched
+  std::vector<symbol> vars(sys.state.begin(), sys.state.end());
+  vars.push_back(law.time);
+  for (const auto& v : law.internal) vars.push_back(v.symbol);
+  for (const auto& v : law.latched) vars.push_back(v.symbol);
+  Flattener common(params);
+  common.define(law.common);
+
+  std::vector<CompiledMode> modes(law.modes.size());
+  for (size_t mi = 0; mi < law.modes.size(); ++mi) {
+    const Mode& md = law.modes[mi];
+    Flattener f = common;
+    f.define(md.definitions);
+    std::vector<ex> outs;
+    for (const ex& e : md.inputs) outs.push_back(f(e));
+    for (const ex& e : md.internal_rates) outs.push_back(f(e));
+    for (const auto& [name, e] : law.monitors) outs.push_back(f(e));
+    modes[mi].outputs = std::make_unique<CompiledExprs>(outs, vars);
+    for (const auto& tr : md.transitions) {
+      CompiledTransition ct;
+      ct.target = law.mode_index(tr.target);
+      NHGEN_ASSERT(ct.target >= 0, "simulate_law: unknown mode " + tr.target);
+      ct.guard = std::make_unique<CompiledExprs>(std::vector<ex>{f(tr.guard)}, vars);
+      std::vector<ex> vals;
+      for (const auto& [idx, e] : tr.latches) {
+        ct.latch_index.push_back(idx);
+        vals.push_back(f(e));
+      }
+      for (const auto& s : tr.solves) {
+        for (const ex& e : s.matrix) vals.push_back(f(e));
+        for (const ex& e : s.rhs) vals.push_back(f(e));
+        ct.solves.push_back(&s);
+      }
+      ct.values = std::make_unique<CompiledExprs>(vals, vars);
+      modes[mi].transitions.push_back(std::move(ct));
+    }
+  }
+  std::vector<ex> init;
+  for (const auto& v : law.internal) init.push_back(common(v.initial));
+  for (const auto& v : law.latched) init.push_back(common(v.initial));
+  CompiledExprs initial(init, vars);
+
+  PlantModel pm = plant_model(sys, chained);
+  std::vector<symbol> pvars(sys.state.begin(), sys.state.end());
+  for (const auto& u : sys.inputs) pvars.push_back(u);
+  pvars.push_back(sys.time);
+  std::vector<ex> rhs;
+  for (const ex& e : opt.perturbed ? pm.rhs : pm.nominal_rhs) rhs.push_back(e.subs(params));
+  CompiledExprs plant(rhs, pvars);
+
+  LawSimResult res;
+  std::vector<double> cv(vars.size(), 0.0);  // x, t, internal, latched
+  std::copy(x0.begin(), x0.end(), cv.begin());
+  cv[n] = 0;
+  {
+    std::vector<double> iv(ni + nl);
+    initial.eval(cv.data(), iv.data());
+    std::copy(iv.begin(), iv.end(), cv.begin() + n + 1);
+  }
+  int mode = law.mode_index(law.initial_mode);
+  NHGEN_ASSERT(mode >= 0, "simulate_law: unknown initial mode");
+  res.modes_visited.push_back(law.modes[mode].name);
+  std::vector<double> x(x0), out(m + ni + nmon), u(m), u_prev(m, 0.0), pin(n + m + 1), k1(n), k2(n), k3(n), k4(n), xt(n);
+  const long steps = std::lround(opt.t_final / opt.dt);
+  auto finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+  };
+  auto f = [&](double t, const std::vector<double>& xs, std::vector<double>& dx) {
+    std::copy(xs.begin(), xs.end(), pin.begin());
+    std::copy(u.begin(), u.end(), pin.begin() + n);
+    pin[n + m] = t;
+    plant.eval(pin.data(), dx.data());
+  };
+  auto norm = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double a : v) s += a * a;
+    return std::sqrt(s);
+  };
+  res.norm_history.reserve(steps + 1);
+  res.norm_history.push_back(norm(x));
+  for (long k = 0; k < steps; ++k) {
+    const double t = k * opt.dt;
+    std::copy(x.begin(), x.end(), cv.begin());
+    cv[n] = t;
+    for (int hop = 0; hop < law.max_transitions_per_step; ++hop) {
+      bool fired = false;
+      for (auto& tr : modes[mode].transitions) {
+        double g;
+        tr.guard->eval(cv.data(), &g);
+        if (!(g >= 0)) continue;
+        std::vector<double> vals(tr.values->outputs());
+        tr.values->eval(cv.data(), vals.data());
+        for (size_t i = 0; i < tr.latch_index.size(); ++i) cv[n + 1 + ni + tr.latch_index[i]] = vals[i];
+        size_t at = tr.latch_index.size();
+        for (const LatchSolve* s : tr.solves) {
+          const int kdim = static_cast<int>(s->rhs.size());
+          Eigen::MatrixXd M(kdim, kdim);
+          Eigen::VectorXd b(kdim);
+          for (int r = 0; r < kdim; ++r)
+            for (int c = 0; c < kdim; ++c) M(r, c) = vals[at++];
+          for (int r = 0; r < kdim; ++r) b(r) = vals[at++];
+          Eigen::VectorXd sol = M.partialPivLu().solve(b);
+          for (int r = 0; r < kdim; ++r) cv[n + 1 + ni + s->targets[r]] = sol(r);
+        }
+        mode = tr.target;
+        if (res.modes_visited.back() != law.modes[mode].name) res.modes_visited.push_back(law.modes[mode].name);
+        fired = true;
+        break;
+      }
+      if (!fired) break;
+    }
+    modes[mode].outputs->eval(cv.data(), out.data());
+    std::copy(out.begin(), out.begin() + m, u.begin());
+    if (!finite(u) || !finite(x)) {
+      res.finite = false;
+      res.t_end = t;
+      break;
+    }
+    double un = 0, tv = 0;
+    for (size_t j = 0; j < m; ++j) {
+      un += u[j] * u[j];
+      res.max_abs_input = std::max(res.max_abs_input, std::fabs(u[j]));
+      if (k > 0) tv += std::fabs(u[j] - u_prev[j]);
+    }
+    res.control_effort += un * opt.dt;
+    res.chattering += tv;
+    u_prev = u;
+    for (size_t i = 0; i < ni; ++i) cv[n + 1 + i] += opt.dt * out[m + i];
+    // classical RK4 with u held over the step
+    f(t, x, k1);
+    for (size_t i = 0; i < n; ++i) xt[i] = x[i] + 0.5 * opt.dt * k1[i];
+    f(t + 0.5 * opt.dt, xt, k2);
+    for (size_t i = 0; i < n; ++i) xt[i] = x[i] + 0.5 * opt.dt * k2[i];
+    f(t + 0.5 * opt.dt, xt, k3);
+    for (size_t i = 0; i < n; ++i) xt[i] = x[i] + opt.dt * k3[i];
+    f(t + opt.dt, xt, k4);
+    for (size_t i = 0; i < n; ++i) x[i] += opt.dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    res.norm_history.push_back(norm(x));
+    if (opt.log_every > 0 && k % opt.log_every == 0) res.trajectory.push_back(x);
+    res.t_end = t + opt.dt;
+    res.final_monitors.assign(out.begin() + m + ni, out.end());
+  }
+  if (!finite(x)) res.finite = false;
+  res.final_state = x;
+  res.final_norm = norm(x);
+  return res;
+}
+
+}  // namespace nhgen

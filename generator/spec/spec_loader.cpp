@@ -466,6 +466,7 @@ void Loader::read_controller(const YAML::Node& node) {
   c.where = loc(node);
   if (node["method"]) {
     c.method = scalar(node["method"], "controller.method", "a method name");
+    c.method_where = loc(node["method"]);
     static const std::regex re("[a-z][a-z0-9-]*");
     if (!std::regex_match(c.method, re))
       fail(node["method"], "controller.method", fmt::format("'{}' is not a method name", c.method));
@@ -490,10 +491,12 @@ void Loader::read_controller(const YAML::Node& node) {
     for (const auto& kv : node["gains"]) {
       std::string g = kv.first.as<std::string>();
       c.gains[g] = number(kv.second, "controller.gains." + g);
+      c.gain_where[g] = loc(kv.second);
     }
   }
   if (node["poles"]) {
     expect_seq(node["poles"], "controller.poles");
+    c.poles_where = loc(node["poles"]);
     for (size_t i = 0; i < node["poles"].size(); ++i) {
       double p = number(node["poles"][i], fmt::format("controller.poles[{}]", i));
       if (!(p < 0)) fail(node["poles"][i], fmt::format("controller.poles[{}]", i), "expected a negative real pole");

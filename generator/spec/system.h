@@ -57,7 +57,8 @@ struct ControllerSpec {
   double switching_eps = 0.05;
   std::map<std::string, double> gains;
   std::vector<double> poles;
-  SourceLocation where;
+  SourceLocation where, method_where, poles_where;
+  std::map<std::string, SourceLocation> gain_where;
 };
 
 struct SweepSpec {

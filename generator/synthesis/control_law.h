@@ -60,6 +60,9 @@ struct Mode {
   std::vector<Definition> definitions;
   std::vector<GiNaC::ex> inputs;          // physical inputs, one per system input
   std::vector<GiNaC::ex> internal_rates;  // one per internal state
+  // The nominal chained inputs v (laws designed in chained coordinates); the
+  // ISM wrapper builds on them. Empty for laws designed otherwise.
+  std::vector<GiNaC::ex> chained_inputs;
   std::vector<Transition> transitions;
 };
 

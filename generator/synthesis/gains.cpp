@@ -4,6 +4,13 @@
 
 namespace nhgen {
 
+bool is_ism_gain(const std::string& name) {
+  for (const char* g : {"eta_margin", "eta_min", "L", "k1", "k2", "Kp", "gamma_theta", "theta_max", "adaptive_eta",
+                        "gamma_eta"})
+    if (name == g) return true;
+  return false;
+}
+
 double GainReader::get(const std::string& name, double fallback, const std::string& meaning) {
   asked_.insert(name);
   auto it = spec_.gains.find(name);
@@ -18,9 +25,10 @@ void GainReader::reject_unknown(const std::string& method) const {
   for (const auto& [name, value] : spec_.gains) {
     (void)value;
     if (asked_.count(name)) continue;
+    if (spec_.robust == "ism" && is_ism_gain(name)) continue;  // read by the ISM wrapper
     std::string known;
     for (const auto& a : asked_) known += (known.empty() ? "" : ", ") + a;
-    throw SpecError(spec_.where, "controller.gains." + name,
+    throw SpecError(spec_.gain_where.count(name) ? spec_.gain_where.at(name) : spec_.where, "controller.gains." + name,
                     fmt::format("method '{}' has no gain '{}' (its gains: {})", method, name,
                                 known.empty() ? "none" : known));
   }

@@ -10,6 +10,9 @@
 
 namespace nhgen {
 
+// Gains read by the ISM wrapper (not by the nominal method).
+bool is_ism_gain(const std::string& name);
+
 class GainReader {
  public:
   explicit GainReader(const ControllerSpec& spec) : spec_(spec) {}

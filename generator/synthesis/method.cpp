@@ -1,1 +1,74 @@
-// placeholder: being written
+#include "synthesis/method.h"
+
+#include <fmt/format.h>
+
+#include "synthesis/ism.h"
+#include "synthesis/mccloskey_murray.h"
+#include "synthesis/puol.h"
+#include "synthesis/sigma_process.h"
+#include "synthesis/thesis_chain.h"
+#include "synthesis/thesis_extended.h"
+
+namespace nhgen {
+
+const std::vector<MethodEntry>& methods() {
+  static const std::vector<MethodEntry> all = {
+      {"sigma-process", "Astolfi's sigma-process with supervisor (first order, any number of chains)", false,
+       sigma_process_applies, sigma_process},
+      {"sigma-process-p", "order-p sigma-process with Hermite pre-phase (p = 2, 3; n = 3)", false,
+       sigma_process_order_p_applies, sigma_process_order_p},
+      {"puol", "periodically updated open loop: sinusoidal steering re-planned every period (first order)", false,
+       puol_applies, puol},
+      {"mccloskey-murray", "M'Closkey-Murray homogeneous time-varying feedback (three-state chains)", false,
+       mccloskey_murray_applies, mccloskey_murray},
+      {"thesis-extended", "the thesis' Method-1: AISMC on the Lie-bracket extended system (reproduction)", true,
+       thesis_extended_applies, thesis_extended},
+      {"thesis-chain", "the thesis' Method-2: AISMC on a chain of integrators (reproduction)", true,
+       thesis_chain_applies, thesis_chain},
+  };
+  return all;
+}
+
+const MethodEntry* find_method(const std::string& name) {
+  for (const auto& m : methods())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+// The measured comparison (docs/synthesis.md): the sigma-process converges
+// from every tested initial condition of the first-order examples; the
+// order-p sigma-process is the only working method for p >= 2.
+std::string default_method(const SynthesisInput& in) {
+  for (const char* name : {"sigma-process", "sigma-process-p", "puol"})
+    if (find_method(name)->applies(in).applies) return name;
+  return "";
+}
+
+ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
+  std::string name = requested.empty() ? in.controller.method : requested;
+  if (name.empty()) name = default_method(in);
+  if (name.empty()) {
+    std::string why;
+    for (const auto& m : methods())
+      if (!m.thesis) why += fmt::format("; {}: {}", m.name, m.applies(in).reason);
+    throw SpecError(in.controller.method.empty() ? in.controller.where : in.controller.method_where, "controller.method",
+                    "no stabilizing method applies to this system" + why +
+                        " (name a thesis method explicitly to reproduce it)");
+  }
+  const MethodEntry* m = find_method(name);
+  if (!m) {
+    std::string known;
+    for (const auto& e : methods()) known += (known.empty() ? "" : ", ") + e.name;
+    throw SpecError(in.controller.method.empty() ? in.controller.where : in.controller.method_where, "controller.method",
+                    fmt::format("'{}' is not a method (known: {})", name, known));
+  }
+  Applicability a = m->applies(in);
+  if (!a.applies)
+    throw SpecError(in.controller.method.empty() ? in.controller.where : in.controller.method_where, "controller.method",
+                    fmt::format("method '{}' does not apply: {}", name, a.reason));
+  ControlLaw law = m->synthesize(in);
+  if (in.controller.robust == "ism" && !m->thesis) law = with_ism(in, std::move(law));
+  return law;
+}
+
+}  // namespace nhgen

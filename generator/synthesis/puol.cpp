@@ -1,1 +1,133 @@
-// placeholder: being written
+#include "synthesis/puol.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "synthesis/chained_frame.h"
+#include "synthesis/gains.h"
+#include "synthesis/nonsmooth.h"
+
+using namespace GiNaC;
+
+namespace nhgen {
+
+Applicability puol_applies(const SynthesisInput& in) {
+  if (!in.chained) return {false, "needs a chained form (the spec has no chained_form)"};
+  if (in.chained->order != 1)
+    return {false, "first-order chained forms only (for p >= 2 the plan is ill-conditioned in the note's tests)"};
+  return {true, "first-order chained form"};
+}
+
+namespace {
+
+// int_0^1 (1 - s)^e (1 - cos 2 pi s)^f cos(2 pi m s) ds by composite
+// Gauss-Legendre (16 panels x 8 nodes): exact to rounding for these smooth,
+// low-frequency integrands.
+double plan_integral(int e, int f, int m) {
+  static const double x8[] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+                              0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+  static const double w8[] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+                              0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  const int panels = 16;
+  double sum = 0;
+  for (int pnl = 0; pnl < panels; ++pnl) {
+    const double a = double(pnl) / panels, h = 1.0 / panels;
+    for (int i = 0; i < 8; ++i) {
+      const double s = a + h * (x8[i] + 1) / 2;
+      sum += h / 2 * w8[i] * std::pow(1 - s, e) * std::pow(1 - std::cos(2 * M_PI * s), f) * std::cos(2 * M_PI * m * s);
+    }
+  }
+  return sum;
+}
+
+double factorial(int i) { return i <= 1 ? 1.0 : i * factorial(i - 1); }
+
+}  // namespace
+
+ControlLaw puol(const SynthesisInput& in) {
+  const System& sys = in.sys;
+  ChainedFrame f = chained_frame(sys, *in.chained);
+  GainReader g(in.controller);
+  const double T = g.get("T", 2.0, "re-planning period (s)");
+  const double a = g.get("a", 1.0, "excitation: amplitude of the u1 oscillation per unit of the homogeneous norm");
+  g.reject_unknown("puol");
+  const symbol& t = sys.time;
+  const ex z1 = f.jet(0, 0);
+  ex rho = abs(z1);
+  for (const auto& chain : f.chains)
+    for (size_t i = 0; i < chain.size(); ++i)
+      rho += i == 0 ? abs(f.jet(chain[i], 0)) : pow(abs(f.jet(chain[i], 0)), numeric(1, i + 1));
+
+  ControlLaw law;
+  law.method = "puol";
+  law.title = "periodically updated open loop (sinusoidal steering re-planned every period)";
+  law.claim = "deadbeat for the nominal chained model (x(t_k+1) = 0 up to the hold discretization), rho-exponential";
+  law.state = sys.state;
+  law.time = t;
+  law.common = f.definitions;
+  law.gains = g.used();
+  symbol tk("tk"), x1k("x1k"), rhok("rhok");
+  law.latched = {{tk, t - T, "start of the current period"},
+                 {x1k, z1, "z1 at the start of the period"},
+                 {rhok, rho, "homogeneous norm at the start of the period"}};
+  std::vector<std::vector<int>> coeff_index(f.chains.size());
+  for (size_t j = 0; j < f.chains.size(); ++j)
+    for (size_t l = 0; l < f.chains[j].size(); ++l) {
+      coeff_index[j].push_back(static_cast<int>(law.latched.size()));
+      law.latched.push_back({symbol(fmt::format("c{}_{}", j + 1, l)), 0, fmt::format("chain {} coefficient {}", j + 1, l)});
+    }
+  const ex tau = t - tk;
+  const ex w = 2 * Pi / T;
+  std::vector<ex> v(sys.m());
+  v[0] = -x1k / T + a * rhok * w * sin(w * tau);
+  for (size_t j = 0; j < f.chains.size(); ++j) {
+    ex uj = 0;
+    for (size_t l = 0; l < f.chains[j].size(); ++l) uj += law.latched[coeff_index[j][l]].symbol * cos(double(l) * w * tau);
+    v[j + 1] = uj;
+  }
+  // the plan, from the state at the switch: W(s) = alpha (1 - s) + beta (1 - cos 2 pi s)
+  const ex alpha = -z1, beta = -a * max2(rho, 1e-12);
+  Transition replan{"plan", t - tk - T * (1 - 1e-9), "a period is over: measure and re-plan", {}, {}};
+  replan.latches = {{0, t}, {1, z1}, {2, rho}};
+  for (size_t j = 0; j < f.chains.size(); ++j) {
+    const auto& chain = f.chains[j];
+    const size_t L = chain.size();
+    LatchSolve ls;
+    for (size_t i = 0; i < L; ++i) {
+      for (size_t m = 0; m < L; ++m) {
+        ex Mim = 0;
+        for (size_t e = 0; e <= i; ++e)
+          Mim += binomial(numeric(i), numeric(e)) * pow(alpha, e) * pow(beta, i - e) *
+                 plan_integral(static_cast<int>(e), static_cast<int>(i - e), static_cast<int>(m));
+        ls.matrix.push_back(T / factorial(static_cast<int>(i)) * Mim);
+      }
+      // free response: exp(U(T) N) xbar, U(T) = -z1
+      ex free = 0;
+      for (size_t l = 0; l <= i; ++l) free += pow(-z1, i - l) / factorial(static_cast<int>(i - l)) * f.jet(chain[l], 0);
+      ls.rhs.push_back(-free);
+    }
+    ls.targets = coeff_index[j];
+    replan.solves.push_back(ls);
+  }
+  Mode plan{"plan", "follow the planned manoeuvre; re-plan at every period", {}, {}, {}, {}};
+  plan.chained_inputs = v;
+  plan.inputs = f.physical_inputs(v);
+  plan.transitions.push_back(replan);
+  law.modes = {plan};
+  law.initial_mode = "plan";
+  law.monitors = {{"rho", rho}};
+  Certificate c;
+  c.name = "none claimed (deadbeat plan)";
+  c.status = "not-claimed";
+  c.scope = "the plan reaches the origin of the nominal chained model in one period when applied in continuous "
+            "time; under the zero-order hold of the controller a residual of order dt remains per period and is "
+            "removed by re-planning; no Lyapunov function";
+  law.certificates.push_back(c);
+  law.notes.push_back(fmt::format("period T = {} s, excitation a = {}; the plan uses the continuous-time model "
+                                  "(the held input leaves an O(dt) residual each period)",
+                                  T, a));
+  return law;
+}
+
+}  // namespace nhgen

@@ -1,1 +1,201 @@
-// placeholder: being written
+#include "synthesis/sigma_process.h"
+
+#include <fmt/format.h>
+
+#include "spec/spec_error.h"
+#include "synthesis/certificate.h"
+#include "synthesis/chained_frame.h"
+#include "synthesis/gains.h"
+#include "synthesis/linear_design.h"
+#include "synthesis/nonsmooth.h"
+
+using namespace GiNaC;
+
+namespace nhgen {
+
+Applicability sigma_process_applies(const SynthesisInput& in) {
+  if (!in.chained) return {false, "needs a chained form (the spec has no chained_form)"};
+  if (in.chained->order != 1) return {false, "first-order chained forms only (use sigma-process-p for order p)"};
+  return {true, fmt::format("first-order chained form with {} chain(s)", in.chained->chains.size())};
+}
+
+namespace {
+
+// Poles for one chain of length L: the spec's (per chain, or one list reused
+// for every chain), else the "mirror" rule -(j k + sigma)(1 + 0.02 j).
+std::vector<numeric> chain_poles(const ControllerSpec& spec, size_t chain, size_t L, size_t offset, size_t total,
+                                 size_t longest, const numeric& k, const numeric& sigma) {
+  std::vector<numeric> p;
+  if (!spec.poles.empty()) {
+    if (spec.poles.size() == total) {
+      for (size_t i = 0; i < L; ++i) p.push_back(to_rational(spec.poles[offset + i]));
+    } else if (spec.poles.size() == longest) {
+      for (size_t i = 0; i < L; ++i) p.push_back(to_rational(spec.poles[i]));
+    } else {
+      throw SpecError(spec.poles_where, "controller.poles",
+                      fmt::format("expected {} poles (one per chain state) or {} (reused for every chain), got {}",
+                                  total, longest, spec.poles.size()));
+    }
+    (void)chain;
+    return p;
+  }
+  for (size_t j = 0; j < L; ++j) p.push_back(-(numeric(j) * k + sigma) * (1 + numeric(j) / 50));
+  return p;
+}
+
+}  // namespace
+
+ControlLaw sigma_process(const SynthesisInput& in) {
+  const System& sys = in.sys;
+  ChainedFrame f = chained_frame(sys, *in.chained);
+  GainReader g(in.controller);
+  const bool ism = in.controller.robust == "ism";
+  const numeric k = to_rational(g.get("k", 1.0, "u1 = -k z1: rate of the generator coordinate"));
+  const numeric sigma = to_rational(g.get("sigma", k.to_double(), "mirror-pole offset: poles -(j k + sigma)(1 + 0.02 j)"));
+  const double c_min = g.get("c_min", 1.0, "smallest |z1| at which the sigma phase may start");
+  const double kappa = g.get("kappa", 2.0, "c = max(c_min, kappa * max |z_ji|^(1/i)): homogeneous start rule");
+  const double T_ol = g.get("T_ol", 1.0, "duration of the open-loop pre-phase (s)");
+  const double r_stop =
+      g.get("r_stop", ism ? 5e-3 : 1e-6, "hold latch: nominal input 0 once the homogeneous norm is below this");
+  const double x1_floor = g.get("x1_floor", ism ? 1e-3 : 1e-9, "re-excite (pre-phase) when |z1| falls below this");
+  const double kappa_r = g.get("kappa_r", 2.0, "re-excite only while the chain norm exceeds kappa_r * r_stop");
+  g.reject_unknown("sigma-process");
+
+  ControlLaw law;
+  law.method = "sigma-process";
+  law.title = "Astolfi sigma-process with supervisor (open loop, sigma phase, hold)";
+  law.claim = "exponential convergence of the chained state in the sigma phase (z1 != 0); supervisor avoids z1 = 0";
+  law.state = sys.state;
+  law.time = sys.time;
+  law.common = f.definitions;
+  law.gains = g.used();
+  const symbol& t = sys.time;
+  const ex z1 = f.jet(0, 0);
+
+  // homogeneous norm with chained weights: head weight 1, i-th follower weight i+1
+  ex rho_chain = 0, c_rule = 0;
+  for (const auto& chain : f.chains)
+    for (size_t i = 0; i < chain.size(); ++i) {
+      ex term = i == 0 ? abs(f.jet(chain[i], 0)) : pow(abs(f.jet(chain[i], 0)), numeric(1, i + 1));
+      rho_chain += term;
+      c_rule = c_rule.is_zero() ? term : max2(c_rule, term);
+    }
+  const ex rho = abs(z1) + rho_chain;
+  const ex c_now = max2(c_min, kappa * c_rule);
+  const ex dir_now = sgn(z1) + 1 - pow(sgn(z1), 2);  // sign(z1), +1 at z1 = 0
+
+  symbol t0("t0"), c("c"), dir("dir");
+  law.latched = {{t0, t, "start of the current pre-phase"},
+                 {c, c_now, "pre-phase travel of z1: the sigma phase starts at |z1| >= c"},
+                 {dir, dir_now, "direction of the pre-phase"}};
+  std::vector<std::pair<int, ex>> restart = {{0, t}, {1, c_now}, {2, dir_now}};
+
+  // sigma coordinates and the LTI model per chain
+  std::vector<Definition> xi_defs;
+  std::vector<ex> v_sigma(sys.m());
+  v_sigma[0] = -k * z1;
+  size_t total = 0, longest = 0;
+  for (const auto& ch : f.chains) total += ch.size(), longest = std::max(longest, ch.size());
+  std::vector<std::string> checks;
+  ex V = z1 * z1 / 2, claimed = -k * z1 * z1;
+  std::vector<ex> xi_all;
+  size_t offset = 0;
+  symbol s("s");
+  for (size_t j = 0; j < f.chains.size(); ++j) {
+    const auto& chain = f.chains[j];
+    const size_t L = chain.size();
+    std::vector<ex> xi;
+    for (size_t i = 0; i < L; ++i) {
+      symbol xs(fmt::format("xi{}_{}", j + 1, i + 1));
+      ex val = f.jet(chain[i], 0) / pow(z1, i);
+      xi_defs.push_back({xs, val, fmt::format("sigma coordinate z{}/z1^{}", chain[i] + 1, i)});
+      xi.push_back(val);
+    }
+    matrix A(L, L), b(L, 1);
+    b(0, 0) = 1;
+    for (size_t i = 1; i < L; ++i) {
+      A(i, i) = numeric(i) * k;
+      A(i, i - 1) = -k;
+    }
+    auto poles = chain_poles(in.controller, j, L, offset, total, longest, k, sigma);
+    offset += L;
+    matrix K = ackermann(A, b, poles);
+    ex vj = 0;
+    for (size_t i = 0; i < L; ++i) vj -= K(0, i) * xi_defs[xi_defs.size() - L + i].symbol;
+    v_sigma[j + 1] = vj;
+    PolePlacementCheck pc = check_pole_placement(A, b, K, poles);
+    checks.push_back(fmt::format("chain {}: {}", j + 1, pc.summary));
+    // the sigma identity: along v1 = -k z1, d/dt xi = A xi + b v_{j+1} exactly
+    symbol w("w");
+    std::vector<ex> vv(sys.m(), 0);
+    vv[0] = -k * z1;
+    vv[j + 1] = w;
+    std::vector<ex> rates = f.canonical_rates(vv);
+    bool identity = true;
+    for (size_t i = 0; i < L; ++i) {
+      ex d = 0;
+      for (size_t q = 0; q < f.z.size(); ++q) d += xi[i].diff(f.z[q]) * rates[q];
+      ex model = (i == 0 ? ex(w) : ex(0));
+      for (size_t q = 0; q < L; ++q) model += A(i, q) * xi[q];
+      identity = identity && identically_zero(d - model).zero;
+    }
+    checks.push_back(fmt::format("chain {}: sigma identity d/dt xi = A xi + e1 v{} along v1 = -k z1: {}", j + 1, j + 2,
+                                 identity ? "exact (symbolic)" : "FAILS"));
+    NHGEN_ASSERT(identity, "sigma-process: the sigma identity failed");
+    if (pc.lyapunov_positive) {
+      for (size_t a = 0; a < L; ++a)
+        for (size_t bq = 0; bq < L; ++bq) V += xi[a] * pc.P(a, bq) * xi[bq];
+      for (size_t a = 0; a < L; ++a) claimed -= xi[a] * xi[a];
+    }
+    xi_all.insert(xi_all.end(), xi.begin(), xi.end());
+  }
+
+  // modes
+  Mode open{"open-loop", "pre-phase: z1 moves by dir*c in T_ol, chains held (v = 0 on the heads)", {}, {}, {}, {}};
+  std::vector<ex> v_open(sys.m(), 0);
+  v_open[0] = dir * c / T_ol;
+  open.chained_inputs = v_open;
+  open.inputs = f.physical_inputs(v_open);
+  open.transitions.push_back({"sigma", abs(z1) - c, "|z1| >= c", {}, {}});
+  open.transitions.push_back({"sigma", t - t0 - T_ol, "pre-phase over (t - t0 >= T_ol)", {}, {}});
+
+  Mode sig{"sigma", "u1 = -k z1, heads = -K xi (exact LTI in the sigma coordinates)", xi_defs, {}, {}, {}};
+  sig.chained_inputs = v_sigma;
+  sig.inputs = f.physical_inputs(v_sigma);
+  sig.transitions.push_back({"hold", r_stop - rho, "homogeneous norm below r_stop", {}, {}});
+  sig.transitions.push_back({"open-loop", min2(x1_floor - abs(z1), rho_chain - kappa_r * r_stop),
+                             "|z1| below the floor while the chains are not settled: re-excite", restart, {}});
+
+  Mode hold{"hold", "terminal hold: nominal input 0", {}, {}, {}, {}};
+  std::vector<ex> v_zero(sys.m(), 0);
+  hold.chained_inputs = v_zero;
+  hold.inputs = f.physical_inputs(v_zero);
+  hold.transitions.push_back({"open-loop", rho - 10 * r_stop, "pushed away from the origin: start again", restart, {}});
+  law.modes = {open, sig, hold};
+  law.initial_mode = "open-loop";
+  law.monitors = {{"rho", rho}, {"z1", z1}};
+
+  // certificate: V = z1^2/2 + sum xi^T P xi, V' = -k z1^2 - |xi|^2 in the sigma phase
+  std::vector<ex> rates_sigma = f.canonical_rates([&] {
+    std::vector<ex> v = v_sigma;
+    exmap defs;
+    for (const auto& d : xi_defs) defs[d.symbol] = d.value;
+    for (auto& e : v) e = e.subs(defs);
+    return v;
+  }());
+  Certificate cert = lyapunov_certificate(
+      "sigma phase: z1 and the sigma coordinates", V, f.z, rates_sigma, claimed,
+      "the chained form in the sigma phase (v1 = -k z1, heads = -K xi), valid where z1 != 0",
+      "covers the sigma phase on z1 != 0: z1 = z1(0) e^(-kt), xi -> 0 exponentially, hence every chained "
+      "coordinate z_ji = xi_ji z1^(i-1) -> 0; the pre-phase (bounded, finite time) and the hold latch are not covered; "
+      "the plant follows the chained form while x stays where the transformation is valid (the simulator monitors "
+      "the domain and the singular set)");
+  cert.checks = checks;
+  law.certificates.push_back(cert);
+  law.notes.push_back(fmt::format("sigma phase starts when |z1| >= c = max(c_min, kappa * max |z_ji|^(1/i)) = "
+                                  "max({}, {} * ...); pre-phase u1 = +-c/T_ol for T_ol = {} s",
+                                  c_min, kappa, T_ol));
+  return law;
+}
+
+}  // namespace nhgen
