@@ -1,1 +1,435 @@
-// placeholder: being written
+// Code emission: common subexpressions, the C++ printer's rules, and emitted
+// code compiled strictly and compared with GiNaC at 40 digits.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "emit/cpp_printer.h"
+#include "emit/straightline.h"
+#include "emit/template_renderer.h"
+#include "synthesis/nonsmooth.h"
+
+namespace {
+using namespace GiNaC;
+using namespace nhgen;
+
+// ---- Compile-and-compare harness: emit, build with the strict flags, run at
+// seeded random points, compare with exact GiNaC. Copy freely.
+
+// An emitted function `void <name>(const double* in, double* out)`: input i is
+// in[i], output k is out[k].
+struct TestFunction {
+  std::string name;
+  std::vector<symbol> inputs;
+  std::vector<std::pair<double, double>> box;  // where each input is sampled
+  std::vector<ex> outputs;
+};
+
+std::string function_source(const TestFunction& f) {
+  std::vector<EmitBinding> in;
+  for (size_t i = 0; i < f.inputs.size(); ++i) in.push_back({f.inputs[i], "in[" + std::to_string(i) + "]"});
+  std::vector<EmitOutput> out;
+  for (size_t k = 0; k < f.outputs.size(); ++k) out.push_back({"out[" + std::to_string(k) + "]", f.outputs[k]});
+  return "void " + f.name + "([[maybe_unused]] const double* in, double* out) {\n" + emit_body(in, out) + "}\n";
+}
+
+// A scratch directory, removed with everything in it.
+struct TempDir {
+  std::string path;
+  TempDir() {
+    char name[] = "/tmp/nhgen_emit_XXXXXX";
+    if (!mkdtemp(name)) throw std::runtime_error("mkdtemp failed");
+    path = name;
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// One program holding every function; main reads "k x0 x1 ..." lines and
+// prints function k's outputs with %.17g. The runtime's math.hpp provides
+// nhgen::sgn and friends; until it exists the program defines them itself.
+std::string program_source(const std::vector<TestFunction>& fns) {
+  std::string s =
+      "#include <cmath>\n#include <cstdio>\n"
+      "#if __has_include(\"nhgen/math.hpp\")\n#include \"nhgen/math.hpp\"\n#else\n"
+      "namespace nhgen {\n"
+      "inline double sgn(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }\n"
+      "inline double sat(double x) { return x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x); }\n"
+      "inline double max2(double a, double b) { return a >= b ? a : b; }\n"
+      "inline double min2(double a, double b) { return a <= b ? a : b; }\n"
+      "}  // namespace nhgen\n#endif\n\n";
+  std::string table, n_in, n_out;
+  for (const TestFunction& f : fns) {
+    s += function_source(f) + "\n";
+    table += f.name + ", ";
+    n_in += std::to_string(f.inputs.size()) + ", ";
+    n_out += std::to_string(f.outputs.size()) + ", ";
+  }
+  s += "using Fn = void (*)(const double*, double*);\n"
+       "const Fn fns[] = {" + table + "};\n"
+       "const int n_in[] = {" + n_in + "};\n"
+       "const int n_out[] = {" + n_out + "};\n"
+       "int main() {\n"
+       "  int k;\n"
+       "  double in[64], out[64];\n"
+       "  while (std::scanf(\"%d\", &k) == 1) {\n"
+       "    for (int i = 0; i < n_in[k]; ++i)\n"
+       "      if (std::scanf(\"%lf\", &in[i]) != 1) return 1;\n"
+       "    fns[k](in, out);\n"
+       "    for (int i = 0; i < n_out[k]; ++i) std::printf(\"%.17g%c\", out[i], i + 1 < n_out[k] ? ' ' : '\\n');\n"
+       "  }\n"
+       "  return 0;\n"
+       "}\n";
+  return s;
+}
+
+// Builds the program in dir with the flags generated code must survive;
+// throws with the compiler's messages (and the source) when it does not.
+std::string compile_program(const std::string& source, const std::string& dir) {
+  const std::string src = dir + "/emitted.cpp", exe = dir + "/emitted", log = dir + "/compile.log";
+  std::ofstream(src) << source;
+  const std::string cmd = "c++ -std=c++17 -O2 -Wall -Wextra -Werror -pedantic -I" + std::string(NHGEN_SOURCE_DIR) +
+                          "/runtime " + src + " -o " + exe + " 2>" + log;
+  if (std::system(cmd.c_str()) != 0)
+    throw std::runtime_error("emitted code does not compile:\n" + read_file(log) + "\n" + source);
+  return exe;
+}
+
+// The exact rational equal to d, so that GiNaC sees the very point the
+// compiled code saw.
+numeric exact(double d) {
+  int e = 0;
+  double m = std::frexp(d, &e);
+  return numeric(static_cast<long>(std::ldexp(m, 53))) * numeric(2).power(e - 53);
+}
+
+double exact_value(const ex& e, const std::vector<symbol>& inputs, const std::vector<double>& point) {
+  exmap at;
+  for (size_t i = 0; i < inputs.size(); ++i) at[inputs[i]] = exact(point[i]);
+  const long saved = Digits;
+  Digits = 40;
+  ex v = e.subs(at).evalf();
+  Digits = saved;
+  if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
+    std::ostringstream os;
+    os << e << " has no real value at the sample: " << v;
+    throw std::runtime_error(os.str());
+  }
+  return ex_to<numeric>(v).to_double();
+}
+
+// Every function at `points` seeded random points of its box, each output
+// within |a - b| <= tol * max(1, |b|) of GiNaC's value.
+void expect_agreement(const std::vector<TestFunction>& fns, int points, unsigned seed, double tol = 1e-12) {
+  TempDir dir;
+  const std::string exe = compile_program(program_source(fns), dir.path);
+  std::mt19937 rng(seed);
+  std::vector<std::pair<size_t, std::vector<double>>> queries;
+  std::ostringstream in;
+  for (size_t k = 0; k < fns.size(); ++k)
+    for (int p = 0; p < points; ++p) {
+      std::vector<double> x;
+      for (const auto& [lo, hi] : fns[k].box) x.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
+      char buf[32];
+      in << k;
+      for (double v : x) {
+        std::snprintf(buf, sizeof buf, " %.17g", v);
+        in << buf;
+      }
+      in << "\n";
+      queries.emplace_back(k, x);
+    }
+  std::ofstream(dir.path + "/points.txt") << in.str();
+  const std::string cmd = exe + " <" + dir.path + "/points.txt >" + dir.path + "/values.txt";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::istringstream values(read_file(dir.path + "/values.txt"));
+  for (const auto& [k, x] : queries) {
+    const TestFunction& f = fns[k];
+    for (size_t j = 0; j < f.outputs.size(); ++j) {
+      std::string token;
+      ASSERT_TRUE(values >> token) << "missing output of " << f.name;
+      const double got = std::strtod(token.c_str(), nullptr);
+      const double want = exact_value(f.outputs[j], f.inputs, x);
+      EXPECT_LE(std::fabs(got - want), tol * std::max(1.0, std::fabs(want)))
+          << f.name << " output " << j << " = " << f.outputs[j] << ": got " << token << ", want " << want;
+    }
+  }
+}
+
+// ---- The tests
+
+std::vector<EmitBinding> bind_inputs(const std::vector<symbol>& xs) {
+  std::vector<EmitBinding> b;
+  for (size_t i = 0; i < xs.size(); ++i) b.push_back({xs[i], "in[" + std::to_string(i) + "]"});
+  return b;
+}
+
+std::vector<EmitOutput> to_outputs(const std::vector<ex>& es) {
+  std::vector<EmitOutput> o;
+  for (size_t k = 0; k < es.size(); ++k) o.push_back({"out[" + std::to_string(k) + "]", es[k]});
+  return o;
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(EmitLiteral, AlwaysFloatingAndExact) {
+  EXPECT_EQ(cpp_literal(numeric(2)), "2.0");
+  EXPECT_EQ(cpp_literal(numeric(0)), "0.0");
+  EXPECT_EQ(cpp_literal(numeric(-2)), "(-2.0)");
+  EXPECT_EQ(cpp_literal(numeric(1, 3)), "(1.0/3.0)");
+  EXPECT_EQ(cpp_literal(numeric(-2, 3)), "(-2.0/3.0)");
+  EXPECT_EQ(cpp_literal(numeric(1, 2)), "0.5");
+  EXPECT_EQ(cpp_literal(numeric(-3, 8)), "(-0.375)");
+  EXPECT_EQ(cpp_literal(ex_to<numeric>(Pi.evalf())), "3.141592653589793");
+  EXPECT_EQ(cpp_literal(numeric(10).power(20)), "1e+20");
+  EXPECT_EQ(cpp_literal(numeric(0.1)), "0.1");
+  EXPECT_THROW(cpp_literal(numeric(1) + I), std::invalid_argument);
+  // every literal reads back as the double nearest to the value
+  for (const numeric& v : {numeric(1, 3), numeric(22, 7), numeric(1, 10), numeric(123456789), numeric(7, 1024)}) {
+    std::string s = cpp_literal(v);
+    double back = s.find('/') != std::string::npos ? std::strtod(s.c_str() + 1, nullptr) /
+                                                         std::strtod(s.c_str() + s.find('/') + 1, nullptr)
+                                                   : std::strtod(s.c_str(), nullptr);
+    EXPECT_EQ(back, v.to_double()) << s;
+  }
+}
+
+TEST(EmitStraightline, SharesRepeatedSubexpressions) {
+  symbol x("x"), y("y");
+  // sin(x) and cos(y)*sin(x) occur in both outputs
+  std::vector<ex> es = {pow(sin(x), 2) + sin(x) * cos(y), cos(y) * sin(x)};
+  Straightline sl = eliminate_common(es, {x, y});
+  // sin(x), cos(y), sin(x)*cos(y), sin(x)^2, the sum
+  EXPECT_EQ(sl.temps.size(), 5u);
+  ASSERT_EQ(sl.outputs.size(), 2u);
+  EXPECT_TRUE(is_a<symbol>(sl.outputs[0]) && is_a<symbol>(sl.outputs[1]));
+  std::string body = emit_body(bind_inputs({x, y}), to_outputs(es));
+  EXPECT_EQ(count(body, "std::sin("), 1u) << body;
+  EXPECT_EQ(count(body, "std::cos("), 1u) << body;
+  EXPECT_EQ(tree_operations(es), 9u);  // sin^2 + sin*cos: 6, cos*sin: 3
+  EXPECT_EQ(straightline_operations(sl), 5u);
+  EmitStats st = emit_stats(bind_inputs({x, y}), to_outputs(es));
+  EXPECT_EQ(st.temps, 5u);
+  EXPECT_EQ(st.operations, 5u);
+  EXPECT_EQ(st.tree_operations, 9u);
+}
+
+TEST(EmitStraightline, PowersReuseSquares) {
+  symbol x("x");
+  // x2 = x*x, x3 = x2*x, x6 = x3*x3, 1/x2
+  Straightline sl = eliminate_common({pow(x, 2), pow(x, 3), pow(x, 6), pow(x, -2)}, {x});
+  EXPECT_EQ(sl.temps.size(), 4u);
+  std::string body = emit_body(bind_inputs({x}), to_outputs({pow(x, 2), pow(x, 3), pow(x, 6), pow(x, -2)}));
+  EXPECT_NE(body.find("const double t0 = x*x;"), std::string::npos) << body;
+  EXPECT_NE(body.find("= 1.0/t0;"), std::string::npos) << body;
+  EXPECT_EQ(body.find("pow"), std::string::npos) << body;
+}
+
+TEST(EmitStraightline, AtomsAndFoldedConstants) {
+  symbol x("x");
+  Straightline sl = eliminate_common({x, numeric(3), sqrt(numeric(2)) * Pi, sin(numeric(1)) + 1}, {x});
+  EXPECT_TRUE(sl.temps.empty());
+  ASSERT_EQ(sl.outputs.size(), 4u);
+  EXPECT_TRUE(sl.outputs[0].is_equal(x));
+  EXPECT_TRUE(sl.outputs[1].is_equal(3));
+  EXPECT_DOUBLE_EQ(ex_to<numeric>(sl.outputs[2]).to_double(), std::sqrt(2.0) * M_PI);
+  EXPECT_DOUBLE_EQ(ex_to<numeric>(sl.outputs[3]).to_double(), std::sin(1.0) + 1);
+}
+
+TEST(EmitStraightline, RejectsWhatItCannotEmit) {
+  symbol x("x"), q("q");
+  EXPECT_THROW(eliminate_common({x + q}, {x}), std::invalid_argument);       // q is no input
+  EXPECT_THROW(eliminate_common({x + I}, {x}), std::invalid_argument);       // complex
+  EXPECT_THROW(eliminate_common({lst{x, x}}, {x}), std::invalid_argument);   // not an expression node
+  try {
+    emit_body(bind_inputs({x}), to_outputs({zeta(x) + 1}));
+    FAIL() << "zeta has no C++";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("zeta"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(emit_body({{x, "a"}, {x, "b"}}, to_outputs({x})), std::invalid_argument);  // bound twice
+  EXPECT_THROW(emit_body({{x, "t3[0]"}}, to_outputs({sin(x)})), std::invalid_argument);   // clashes with temps
+  // the printer takes one flat operation, never a tree
+  EXPECT_THROW(cpp_operation(sin(x + 1), [](const symbol& s) { return s.get_name(); }), std::invalid_argument);
+}
+
+// Equal expressions built from fresh symbols (other serial numbers, so other
+// GiNaC hashes and operand orders) print the same text.
+TEST(EmitStraightline, Deterministic) {
+  auto build = [](bool reverse) {
+    std::vector<std::string> names = {"x", "y", "theta", "phi", "u1", "u2", "l"};
+    std::vector<symbol> s(names.size());
+    if (reverse)
+      for (size_t i = names.size(); i-- > 0;) s[i] = symbol(names[i]);
+    else
+      for (size_t i = 0; i < names.size(); ++i) s[i] = symbol(names[i]);
+    const ex &x = s[0], &y = s[1], &th = s[2], &ph = s[3], &u1 = s[4], &u2 = s[5], &l = s[6];
+    std::vector<ex> es = {
+        u2 / (l * pow(cos(th), 3) * pow(cos(ph), 2)) + 3 * sin(th) * pow(tan(ph), 2) * u1 / (pow(l, 2) * pow(cos(th), 4)),
+        x + y + th + ph + u1 + u2 + l + x * y * th * ph + sin(x + y) * cos(th - ph) - 2 * x * u1 * u2,
+        pow(x + y, 3) / (l + 1) + sgn(u1 - u2) * max2(x, y) + exp(-pow(th, 2)),
+        cos(th) * sin(ph) * u1 - cos(ph) * sin(th) * u2 + y * x / 3};
+    return emit_body(bind_inputs(s), to_outputs(es));
+  };
+  const std::string first = build(false);
+  EXPECT_EQ(first, build(true));
+  EXPECT_EQ(first, build(false));
+}
+
+TEST(EmitPrinter, Rules) {
+  symbol x("x"), y("y"), th("theta");
+  std::vector<ex> es = {pow(x, 2) * y,
+                        pow(x, -3) + 2 * pow(y, 5),
+                        pow(x, numeric(1, 2)) + pow(y, numeric(-1, 2)) + pow(x, numeric(5, 2)),
+                        2 * x + 3 * y / 2 - x * y / 3 + 2,
+                        Pi * x + sin(Pi / 7) * y,
+                        pow(cos(th), 16) / pow(sin(th), 4),
+                        -3 * x * y};
+  std::string body = emit_body(bind_inputs({x, y, th}), to_outputs(es));
+  std::istringstream lines(body);
+  std::string line;
+  const std::regex temp_line(R"(^  const double t[0-9]+ = (.*);$)"), input_line(R"(^  const double \w+ = in\[[0-9]\];$)"),
+      output_line(R"(^  out\[[0-9]\] = t[0-9]+;$)");
+  // a number token (not part of an identifier); group 2 must be floating
+  const std::regex number(R"((^|[^A-Za-z0-9_.])([0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?))");
+  const std::regex int_pow(R"(pow\([^,]*, \(?-?[0-9]+(\.0)?\)?\))");
+  int temps = 0, inputs = 0, outs = 0;
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, temp_line)) {
+      ++temps;
+      const std::string rhs = m[1];
+      for (std::sregex_iterator it(rhs.begin(), rhs.end(), number), end; it != end; ++it) {
+        const std::string lit = (*it)[2];
+        EXPECT_NE(lit.find_first_of(".e"), std::string::npos) << "integer literal " << lit << " in " << line;
+      }
+      EXPECT_FALSE(std::regex_search(rhs, int_pow)) << line;
+      EXPECT_FALSE(std::regex_search(rhs, std::regex(R"(\b(Pi|pi|M_PI)\b)"))) << line;
+    } else if (std::regex_match(line, input_line)) {
+      ++inputs;
+    } else if (std::regex_match(line, output_line)) {
+      ++outs;
+    } else {
+      ADD_FAILURE() << "unexpected line: " << line;
+    }
+  }
+  EXPECT_EQ(inputs, 3);
+  EXPECT_EQ(outs, 7);
+  EXPECT_GT(temps, 0);
+  EXPECT_NE(body.find("std::sqrt(x)"), std::string::npos) << body;
+  EXPECT_NE(body.find("std::sqrt(y)"), std::string::npos) << body;
+  // 2x + 3y/2 - xy/3 + 2: terms by name, a dyadic coefficient one literal, the constant last
+  EXPECT_TRUE(std::regex_search(body, std::regex(R"(= -t[0-9]+/3\.0 \+ 2\.0\*x \+ 1\.5\*y \+ 2\.0;)"))) << body;
+  EXPECT_NE(body.find("3.141592653589793*x"), std::string::npos) << body;
+  EXPECT_NE(body.find("= -3.0*x*y;"), std::string::npos) << body;
+  EXPECT_EQ(body.find("pow"), std::string::npos) << body;
+}
+
+TEST(EmitPrinter, LoadsOnlyUsedInputsUnderSafeNames) {
+  symbol x("x"), y("y"), in("in"), t0("t0"), kw("int"), sp("x y"), pr("theta'"), us("_Z"), dig("3d"), st("std");
+  std::vector<EmitBinding> b = {{x, "in[0]"},  {y, "in[1]"},  {in, "in[2]"}, {t0, "in[3]"}, {kw, "in[4]"},
+                                {sp, "in[5]"}, {pr, "in[6]"}, {us, "in[7]"}, {dig, "in[8]"}, {st, "in[9]"}};
+  std::string body = emit_body(b, {{"out[0]", x * in + t0 * sin(kw) + sp - pr * us * dig + st}});
+  EXPECT_EQ(body.find("= in[1];"), std::string::npos) << body;  // y unused
+  for (const char* decl : {"double x = in[0];", "double in_2 = in[2];", "double t0_2 = in[3];",
+                           "double int_2 = in[4];", "double x_y = in[5];", "double theta_ = in[6];",
+                           "double Z = in[7];", "double v3d = in[8];", "double std_2 = in[9];"})
+    EXPECT_NE(body.find(decl), std::string::npos) << decl << " in\n" << body;
+}
+
+// The numbers: one strict compile of every function, 100 points each.
+TEST(EmitCompiled, AgreesWithGiNaC) {
+  symbol x("x"), y("y"), th("theta"), ph("phi"), l("l"), u1("u1"), u2("u2");
+  std::vector<TestFunction> fns;
+  fns.push_back({"trig", {x, y}, {{-2, 2}, {-2, 2}},
+                 {pow(sin(x), 2) + sin(x) * cos(y), cos(y) * sin(x), tan(x / 2) / pow(cos(y / 2), 2),
+                  sin(x) * cos(x) * pow(cos(y), 3) - 2 * pow(sin(y), 2) * cos(x)}});
+  fns.push_back({"powers", {x, y}, {{0.5, 2}, {-1.5, 1.5}},
+                 {pow(x, -3), pow(x, -2) * y, 1 / x + y, pow(x, 2) * y, pow(x, 3) - pow(y, 3),
+                  pow(x, 4) * pow(y, 2), pow(x, 5) * y / 3, pow(x + y, 4), pow(x * y + 3, -3), pow(x, 16),
+                  pow(x, 20), pow(x, -17)}});
+  fns.push_back({"half_powers", {x, y}, {{0.5, 3}, {0.1, 2}},
+                 {sqrt(x), pow(x, numeric(-1, 2)), pow(x, numeric(3, 2)), pow(x, numeric(-5, 2)) * y,
+                  pow(x * x + y * y, numeric(3, 2)), pow(x + y, numeric(1, 3)), pow(x, y), sqrt(numeric(2)) * x}});
+  fns.push_back({"nonsmooth", {x, y}, {{-2, 2}, {-2, 2}},
+                 {sgn(x - y) * sat(3 * x), max2(x * y, sin(y)), min2(x, pow(y, 2)) - max2(-x, numeric(1, 3)),
+                  abs(x - y) * sgn(y), sat(x * y / 2)}});
+  // the car's chained input map and its coordinate x3
+  fns.push_back({"car", {th, ph, l, u1, u2}, {{-1.2, 1.2}, {-1.2, 1.2}, {0.5, 3}, {-2, 2}, {-2, 2}},
+                 {u2 / (l * pow(cos(th), 3) * pow(cos(ph), 2)) +
+                      3 * sin(th) * pow(tan(ph), 2) * u1 / (pow(l, 2) * pow(cos(th), 4)),
+                  tan(ph) / (l * pow(cos(th), 3)), u1 * cos(th), pow(1 / cos(th), 2) * u1}});
+  fns.push_back({"functions", {x, y}, {{-0.9, 0.9}, {0.2, 2}},
+                 {exp(-pow(x, 2) / 2), log(1 + pow(x, 2)), atan(x), atan2(x, y), atan2(y, 2), asin(x), acos(x / 2),
+                  sinh(x), cosh(y), tanh(x * y), Pi * x + Euler * y, exp(numeric(1)) * x}});
+  fns.push_back({"rational", {x, y}, {{0.5, 2}, {0.5, 2}},
+                 {1 / (x + 1 / (y + 1 / (x * y + 2))), (pow(x, 2) - y) / pow(x * y + 1, 2),
+                  x / 3 + 2 * y / 7 - 3 * x * y, numeric(1, 3), numeric(-5, 2), x, 0}});
+  symbol in("in"), t0("t0"), kw("int"), sp("x y"), st("std");
+  fns.push_back({"names", {in, t0, kw, sp, st}, {{0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}},
+                 {in * t0 + kw * sin(st), sp / in - pow(t0, 3)}});
+  expect_agreement(fns, 100, 20240611u);
+}
+
+TEST(EmitTemplate, RendersCodeUnescaped) {
+  kainjow::mustache::data d;
+  d.set("name", "step");
+  d.set("body", "  y[0] = x[0] < 1.0 && x[1] > 2.0 ? 1.0 : 0.0;\n");
+  kainjow::mustache::data list{kainjow::mustache::data::type::list};
+  list.push_back(kainjow::mustache::data("n", "a<b>"));
+  list.push_back(kainjow::mustache::data("n", "c&d"));
+  d.set("items", list);
+  std::string out = render_template("void {{name}}() {\n{{body}}}\n{{#items}}{{n}};{{/items}}", d, "test");
+  EXPECT_EQ(out, "void step() {\n  y[0] = x[0] < 1.0 && x[1] > 2.0 ? 1.0 : 0.0;\n}\na<b>;c&d;");
+}
+
+TEST(EmitTemplate, ErrorsNameTheTemplate) {
+  kainjow::mustache::data d;
+  try {
+    render_template("{{#open}} never closed", d, "plant.hpp.mustache");
+    FAIL() << "unclosed section accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.hpp.mustache"), std::string::npos) << e.what();
+  }
+  try {
+    render_template_file("/nonexistent/meta.hpp.mustache", d);
+    FAIL() << "missing file accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/meta.hpp.mustache"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EmitTemplate, RendersFile) {
+  TempDir dir;
+  const std::string path = dir.path + "/unit.hpp.mustache";
+  std::ofstream(path) << "constexpr int nx = {{nx}};\n";
+  kainjow::mustache::data d;
+  d.set("nx", "4");
+  EXPECT_EQ(render_template_file(path, d), "constexpr int nx = 4;\n");
+}
+
+}  // namespace

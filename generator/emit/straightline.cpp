@@ -1,1 +1,502 @@
-// placeholder: being written
+#include "emit/straightline.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace nhgen {
+using namespace GiNaC;
+
+namespace {
+
+using ExMap = std::unordered_map<ex, std::uint64_t, std::hash<ex>, ex_is_equal>;
+
+std::string text_of(const ex& e) {
+  std::ostringstream os;
+  os << e;
+  return os.str();
+}
+
+// Restores Digits on scope exit: folding uses 40 digits, the rest of nhgen the default.
+class ScopedDigits {
+ public:
+  explicit ScopedDigits(long digits) : saved_(Digits) { Digits = digits; }
+  ~ScopedDigits() { Digits = saved_; }
+  ScopedDigits(const ScopedDigits&) = delete;
+  ScopedDigits& operator=(const ScopedDigits&) = delete;
+
+ private:
+  long saved_;
+};
+
+// A value without symbols, evaluated with 40 digits; false when it does not
+// evaluate to a real number (a function without evalf, a complex value).
+bool fold(const ex& e, numeric& out) {
+  ScopedDigits digits(40);
+  ex v = e.evalf();
+  if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) return false;
+  out = ex_to<numeric>(v);
+  return true;
+}
+
+// FNV-1a over names and structure: an operand order that is the same in every
+// run. GiNaC's own order follows hashes seeded by symbol serial numbers and
+// type-info addresses, which change between runs and between equal expressions
+// built from fresh symbols.
+class StructuralHash {
+ public:
+  std::uint64_t operator()(const ex& e) {
+    auto it = memo_.find(e);
+    if (it != memo_.end()) return it->second;
+    std::uint64_t h = kOffset;
+    if (is_a<symbol>(e)) {
+      mix(h, "s" + ex_to<symbol>(e).get_name());
+    } else if (is_a<numeric>(e) || is_a<constant>(e)) {
+      mix(h, "n" + text_of(e));
+    } else if (is_a<function>(e)) {
+      mix(h, "f" + ex_to<function>(e).get_name());
+      for (size_t i = 0; i < e.nops(); ++i) mix(h, (*this)(e.op(i)));
+    } else if (is_a<add>(e) || is_a<mul>(e) || is_a<power>(e)) {
+      mix(h, is_a<add>(e) ? "a" : is_a<mul>(e) ? "m" : "p");
+      std::vector<std::uint64_t> ops;
+      for (size_t i = 0; i < e.nops(); ++i) ops.push_back((*this)(e.op(i)));
+      if (!is_a<power>(e)) std::sort(ops.begin(), ops.end());  // sums and products commute
+      for (std::uint64_t o : ops) mix(h, o);
+    } else {
+      mix(h, "o" + text_of(e));
+    }
+    memo_.emplace(e, h);
+    return h;
+  }
+
+  // e's operands in the deterministic order; ties (a hash collision, or two
+  // distinct symbols sharing a name) fall back to GiNaC's order.
+  std::vector<ex> sorted_operands(const ex& e) {
+    std::vector<std::pair<std::uint64_t, ex>> ops;
+    for (size_t i = 0; i < e.nops(); ++i) ops.emplace_back((*this)(e.op(i)), e.op(i));
+    std::stable_sort(ops.begin(), ops.end(), [](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first < b.first;
+      return ex_is_less()(a.second, b.second);
+    });
+    std::vector<ex> out;
+    for (auto& o : ops) out.push_back(o.second);
+    return out;
+  }
+
+ private:
+  static constexpr std::uint64_t kOffset = 14695981039346656037ull, kPrime = 1099511628211ull;
+  static void mix(std::uint64_t& h, const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * kPrime;
+    h = (h ^ 0xff) * kPrime;  // separator: "ab"+"c" differs from "a"+"bc"
+  }
+  static void mix(std::uint64_t& h, std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * kPrime;
+  }
+  ExMap memo_;
+};
+
+struct Atom {
+  enum class Kind { Number, Input, Temp } kind = Kind::Number;
+  std::size_t index = 0;  // Input: position in inputs; Temp: node index
+  numeric number;         // Number
+
+  bool is_number() const { return kind == Kind::Number; }
+  std::string key() const {
+    switch (kind) {
+      case Kind::Number: return "n" + text_of(number);
+      case Kind::Input: return "i" + std::to_string(index);
+      case Kind::Temp: break;
+    }
+    return "t" + std::to_string(index);
+  }
+};
+
+Atom number_atom(const numeric& v) {
+  if (!v.is_real()) throw std::invalid_argument("eliminate_common: complex number " + text_of(v));
+  Atom a;
+  a.number = v;
+  return a;
+}
+
+// coeff * atom^exponent with exponent +-1: a term of a sum or a factor of a product.
+struct Term {
+  Atom atom;
+  numeric coeff;
+  int exponent = 1;
+};
+
+struct Node {
+  enum class Kind { Add, Mul, Power, Function } kind = Kind::Add;
+  numeric constant;          // Add: the constant term; Mul: the coefficient
+  std::vector<Term> terms;   // Add, Mul (Mul uses exponent only)
+  std::vector<Atom> args;    // Power: base, exponent; Function: arguments
+  unsigned serial = 0;       // Function
+};
+
+// Lowers expressions into interned flat nodes. Nodes are created operands
+// first, so creation order is an evaluation order.
+class Lowering {
+ public:
+  explicit Lowering(const std::vector<symbol>& inputs) : inputs_(inputs) {
+    for (std::size_t i = 0; i < inputs.size(); ++i) input_index_.emplace(inputs[i], i);
+  }
+
+  Atom lower(const ex& e) {
+    if (is_a<numeric>(e)) return number_atom(ex_to<numeric>(e));
+    if (is_a<constant>(e)) {
+      numeric v;
+      if (!fold(e, v)) throw std::invalid_argument("eliminate_common: constant without a real value " + text_of(e));
+      return number_atom(v);
+    }
+    if (is_a<symbol>(e)) {
+      auto it = input_index_.find(e);
+      if (it == input_index_.end())
+        throw std::invalid_argument("eliminate_common: symbol '" + ex_to<symbol>(e).get_name() +
+                                    "' is not among the inputs");
+      Atom a;
+      a.kind = Atom::Kind::Input;
+      a.index = it->second;
+      return a;
+    }
+    auto it = memo_.find(e);
+    if (it != memo_.end()) return it->second;
+    Atom a;
+    if (is_a<add>(e)) {
+      a = lower_add(e);
+    } else if (is_a<mul>(e)) {
+      a = lower_mul(e);
+    } else if (is_a<power>(e)) {
+      auto [p, sign] = lower_power(e.op(0), e.op(1));
+      a = sign > 0 ? p : product(numeric(1), {{p, numeric(1), -1}});
+    } else if (is_a<function>(e)) {
+      a = lower_function(e);
+    } else {
+      throw std::invalid_argument("eliminate_common: cannot emit " + text_of(e) +
+                                  " (only sums, products, powers, functions, symbols and numbers)");
+    }
+    memo_.emplace(e, a);
+    return a;
+  }
+
+  Straightline finish(const std::vector<Atom>& outputs) const {
+    // Drop nodes no output needs (left behind when a product's factors cancel).
+    std::vector<bool> live(nodes_.size(), false);
+    std::vector<std::size_t> stack;
+    auto visit = [&](const Atom& a) {
+      if (a.kind == Atom::Kind::Temp && !live[a.index]) {
+        live[a.index] = true;
+        stack.push_back(a.index);
+      }
+    };
+    for (const Atom& a : outputs) visit(a);
+    while (!stack.empty()) {
+      const Node& n = nodes_[stack.back()];
+      stack.pop_back();
+      for (const Term& t : n.terms) visit(t.atom);
+      for (const Atom& a : n.args) visit(a);
+    }
+    Straightline sl;
+    std::vector<ex> temp(nodes_.size());
+    auto value_of = [&](const Atom& a) -> ex {
+      switch (a.kind) {
+        case Atom::Kind::Number: return a.number;
+        case Atom::Kind::Input: return inputs_[a.index];
+        case Atom::Kind::Temp: break;
+      }
+      return temp[a.index];
+    };
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      if (!live[i]) continue;
+      symbol s("t" + std::to_string(sl.temps.size()));
+      sl.temps.push_back({s, build(nodes_[i], value_of)});
+      temp[i] = s;
+    }
+    for (const Atom& a : outputs) sl.outputs.push_back(value_of(a));
+    return sl;
+  }
+
+ private:
+  // x^k as (atom, sign): the atom holds x^|k|, sign -1 means its reciprocal.
+  using Signed = std::pair<Atom, int>;
+
+  Atom lower_add(const ex& e) {
+    numeric constant(0);
+    std::map<std::string, Term> terms;
+    for (const ex& t : hash_.sorted_operands(e)) {
+      numeric c(1);
+      ex rest = t;
+      if (is_a<numeric>(t)) {
+        constant += number_atom(ex_to<numeric>(t)).number;
+        continue;
+      }
+      if (is_a<mul>(t) && is_a<numeric>(t.op(t.nops() - 1))) {
+        c = number_atom(ex_to<numeric>(t.op(t.nops() - 1))).number;
+        rest = t / c;
+      }
+      auto [p, sign] = lower_factor(rest);
+      if (p.is_number()) {
+        constant += c * (sign > 0 ? p.number : p.number.inverse());
+        continue;
+      }
+      std::string key = p.key() + (sign > 0 ? "*" : "/");
+      auto it = terms.find(key);
+      if (it == terms.end()) terms.emplace(key, Term{p, c, sign});
+      else it->second.coeff += c;
+    }
+    Node n;
+    n.kind = Node::Kind::Add;
+    n.constant = constant;
+    for (auto& [key, t] : terms)
+      if (!t.coeff.is_zero()) n.terms.push_back(t);
+    if (n.terms.empty()) return number_atom(constant);
+    if (n.terms.size() == 1 && constant.is_zero()) {
+      const Term& t = n.terms[0];
+      if (t.exponent > 0 && t.coeff.is_equal(numeric(1))) return t.atom;
+      return product(t.coeff, {{t.atom, numeric(1), t.exponent}});
+    }
+    return intern(std::move(n));
+  }
+
+  Atom lower_mul(const ex& e) {
+    numeric coeff(1);
+    std::vector<Term> factors;
+    for (const ex& f : hash_.sorted_operands(e)) {
+      if (is_a<numeric>(f)) {
+        coeff *= number_atom(ex_to<numeric>(f)).number;
+        continue;
+      }
+      auto [p, sign] = lower_factor(f);
+      factors.push_back({p, numeric(1), sign});
+    }
+    return product(coeff, factors);
+  }
+
+  // coeff * prod atom^exponent, numbers folded into coeff and repeated atoms
+  // merged (their powers expanded again), interned as one Mul node.
+  Atom product(numeric coeff, const std::vector<Term>& factors) {
+    std::map<std::string, Term> merged;
+    std::vector<Term> pending = factors;
+    while (!pending.empty()) {
+      Term f = pending.back();
+      pending.pop_back();
+      if (f.atom.is_number()) {
+        coeff *= f.exponent > 0 ? f.atom.number : f.atom.number.inverse();
+        continue;
+      }
+      auto it = merged.find(f.atom.key());
+      if (it == merged.end()) {
+        merged.emplace(f.atom.key(), f);
+        continue;
+      }
+      // only when distinct subexpressions fold to one atom: x * x -> x^2
+      int k = it->second.exponent + f.exponent;
+      Atom base = it->second.atom;
+      merged.erase(it);
+      if (k == 0) continue;
+      auto [p, sign] = int_power(base, k);
+      pending.push_back({p, numeric(1), sign});
+    }
+    Node n;
+    n.kind = Node::Kind::Mul;
+    n.constant = coeff;
+    for (auto& [key, t] : merged) n.terms.push_back(t);
+    if (coeff.is_zero() || n.terms.empty()) return number_atom(coeff);
+    if (n.terms.size() == 1 && n.terms[0].exponent > 0 && coeff.is_equal(numeric(1))) return n.terms[0].atom;
+    return intern(std::move(n));
+  }
+
+  Signed lower_factor(const ex& f) {
+    if (is_a<power>(f)) return lower_power(f.op(0), f.op(1));
+    return {lower(f), 1};
+  }
+
+  Signed lower_power(const ex& base, const ex& exponent) {
+    Atom b = lower(base);
+    if (!is_a<numeric>(exponent)) return {power_node(b, lower(exponent)), 1};
+    const numeric& k = ex_to<numeric>(exponent);
+    const numeric limit(kMaxExpandedPower);
+    if (k.is_integer() && abs(k) <= limit) return int_power(b, k.to_long());
+    if (k.is_rational() && k.denom().is_equal(numeric(2)) && abs(k) <= limit) {
+      // x^(m + 1/2) = x^m * sqrt(x)
+      Atom root = power_node(b, number_atom(numeric(1, 2)));
+      long m = (abs(k.numer()).to_long() - 1) / 2;
+      const int sign = k.is_positive() ? 1 : -1;
+      if (m == 0) return {root, sign};
+      return {product(numeric(1), {{int_power(b, m).first, numeric(1), 1}, {root, numeric(1), 1}}), sign};
+    }
+    return {power_node(b, number_atom(k)), 1};
+  }
+
+  // Repeated squaring: x^(2j) = (x^j)^2, x^(j+1) = x^j * x; every step is a
+  // shared node, so x^2, x^3 and x^6 of one base reuse each other.
+  Signed int_power(const Atom& b, long k) {
+    long n = k < 0 ? -k : k;
+    int sign = k < 0 ? -1 : 1;
+    if (b.is_number()) return {number_atom(b.number.power(numeric(n))), sign};
+    if (n == 1) return {b, sign};
+    if (n % 2 == 0) return {power_node(int_power(b, n / 2).first, number_atom(numeric(2))), sign};
+    return {product(numeric(1), {{int_power(b, n - 1).first, numeric(1), 1}, {b, numeric(1), 1}}), sign};
+  }
+
+  Atom power_node(const Atom& base, const Atom& exponent) {
+    if (base.is_number() && exponent.is_number()) {
+      numeric v;
+      if (fold(pow(ex(base.number), ex(exponent.number)), v)) return number_atom(v);
+    }
+    Node n;
+    n.kind = Node::Kind::Power;
+    n.args = {base, exponent};
+    return intern(std::move(n));
+  }
+
+  Atom lower_function(const ex& e) {
+    Node n;
+    n.kind = Node::Kind::Function;
+    n.serial = ex_to<function>(e).get_serial();
+    bool all_numbers = true;
+    for (size_t i = 0; i < e.nops(); ++i) {
+      n.args.push_back(lower(e.op(i)));
+      all_numbers = all_numbers && n.args.back().is_number();
+    }
+    numeric v;
+    if (all_numbers && fold(e, v)) return number_atom(v);
+    return intern(std::move(n));
+  }
+
+  Atom intern(Node n) {
+    std::string key;
+    switch (n.kind) {
+      case Node::Kind::Add: key = "+" + text_of(n.constant); break;
+      case Node::Kind::Mul: key = "*" + text_of(n.constant); break;
+      case Node::Kind::Power: key = "^"; break;
+      case Node::Kind::Function: key = "f" + std::to_string(n.serial); break;
+    }
+    for (const Term& t : n.terms) key += " " + t.atom.key() + (t.exponent > 0 ? "*" : "/") + text_of(t.coeff);
+    for (const Atom& a : n.args) key += " " + a.key();
+    Atom a;
+    a.kind = Atom::Kind::Temp;
+    auto it = interned_.find(key);
+    if (it != interned_.end()) {
+      a.index = it->second;
+      return a;
+    }
+    a.index = nodes_.size();
+    nodes_.push_back(std::move(n));
+    interned_.emplace(key, a.index);
+    return a;
+  }
+
+  template <class ValueOf>
+  static ex build(const Node& n, const ValueOf& value_of) {
+    exvector ops;
+    switch (n.kind) {
+      case Node::Kind::Add:
+        for (const Term& t : n.terms) ops.push_back(t.coeff * pow(value_of(t.atom), t.exponent));
+        ops.push_back(n.constant);
+        return dynallocate<add>(ops);
+      case Node::Kind::Mul:
+        for (const Term& t : n.terms) ops.push_back(pow(value_of(t.atom), t.exponent));
+        ops.push_back(n.constant);
+        return dynallocate<mul>(ops);
+      case Node::Kind::Power: return pow(value_of(n.args[0]), value_of(n.args[1]));
+      case Node::Kind::Function: break;
+    }
+    for (const Atom& a : n.args) ops.push_back(value_of(a));
+    // held: evaluation could rewrite f(atoms), e.g. atan2(y, 2) -> atan(y/2)
+    return function(n.serial, ops).hold();
+  }
+
+  const std::vector<symbol>& inputs_;
+  std::unordered_map<ex, std::size_t, std::hash<ex>, ex_is_equal> input_index_;
+  std::unordered_map<ex, Atom, std::hash<ex>, ex_is_equal> memo_;
+  std::unordered_map<std::string, std::size_t> interned_;
+  std::vector<Node> nodes_;
+  StructuralHash hash_;
+};
+
+// Operations of e as printed without sharing; memo holds totals per subtree so
+// a DAG is walked once.
+std::uint64_t operations(const ex& e, ExMap& memo);
+
+// A product's factors, each x^k counting |k| operands (plus one call when k is
+// not an integer), and the coefficient one operand unless it is +-1.
+std::uint64_t product_operations(const ex& e, ExMap& memo) {
+  std::uint64_t numer = 0, denom = 0, inner = 0;
+  auto factor = [&](const ex& f) {
+    if (is_a<numeric>(f)) {
+      const numeric& c = ex_to<numeric>(f);
+      if (c.is_rational()) {
+        numer += abs(c.numer()).is_equal(numeric(1)) ? 0 : 1;
+        denom += c.denom().is_equal(numeric(1)) ? 0 : 1;
+      } else {
+        numer += 1;
+      }
+      return;
+    }
+    ex base = f, k = 1;
+    if (is_a<power>(f)) {
+      base = f.op(0);
+      k = f.op(1);
+    }
+    inner += operations(base, memo);
+    if (is_a<numeric>(k) && ex_to<numeric>(k).is_integer()) {
+      std::uint64_t n = static_cast<std::uint64_t>(abs(ex_to<numeric>(k)).to_long());
+      (ex_to<numeric>(k).is_positive() ? numer : denom) += n;
+    } else {
+      numer += 1;
+      inner += 1 + operations(k, memo);
+    }
+  };
+  if (is_a<mul>(e))
+    for (size_t i = 0; i < e.nops(); ++i) factor(e.op(i));
+  else
+    factor(e);
+  if (numer == 0 && denom > 0) numer = 1;  // 1.0 / d
+  std::uint64_t slots = numer + denom;
+  return inner + (slots > 0 ? slots - 1 : 0);
+}
+
+std::uint64_t operations(const ex& e, ExMap& memo) {
+  if (is_a<numeric>(e) || is_a<symbol>(e) || is_a<constant>(e)) return 0;
+  auto it = memo.find(e);
+  if (it != memo.end()) return it->second;
+  std::uint64_t n = 0;
+  if (is_a<mul>(e) || is_a<power>(e)) {
+    n = product_operations(e, memo);
+  } else {
+    for (size_t i = 0; i < e.nops(); ++i) n += operations(e.op(i), memo);
+    n += is_a<add>(e) ? e.nops() - 1 : 1;  // the additions, or the call
+  }
+  memo.emplace(e, n);
+  return n;
+}
+
+}  // namespace
+
+Straightline eliminate_common(const std::vector<ex>& outputs, const std::vector<symbol>& inputs) {
+  Lowering lowering(inputs);
+  std::vector<Atom> atoms;
+  for (const ex& e : outputs) atoms.push_back(lowering.lower(e));
+  return lowering.finish(atoms);
+}
+
+std::size_t tree_operations(const std::vector<ex>& outputs) {
+  ExMap memo;
+  std::uint64_t n = 0;
+  for (const ex& e : outputs) n += operations(e, memo);
+  return static_cast<std::size_t>(n);
+}
+
+std::size_t straightline_operations(const Straightline& sl) {
+  ExMap memo;
+  std::uint64_t n = 0;
+  for (const Assignment& a : sl.temps) n += operations(a.value, memo);
+  return static_cast<std::size_t>(n);
+}
+
+}  // namespace nhgen

@@ -1,1 +1,49 @@
-// placeholder: being written
+// Common-subexpression elimination over all outputs of a unit: the expression
+// DAG becomes single assignments, each one flat operation on atoms, so that a
+// printer never sees a tree (GiNaC has no CSE of its own).
+#pragma once
+#include <ginac/ginac.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace nhgen {
+
+// An atom is an input symbol, a temp symbol of the same Straightline or a real
+// numeric. `value` is one flat operation on atoms, one of
+//   add    sum of c*a, c/a and a constant (c numeric, a atom)
+//   mul    c * a1^e1 * ... with distinct atoms, e = +-1 (a division for -1)
+//   power  a^2 (printed a*a), a^(1/2) (sqrt), a^e for any other exponent atom e
+//   function of atoms (sin, ..., nhgen::sgn, ...; the printer decides which it knows)
+struct Assignment {
+  GiNaC::symbol symbol;
+  GiNaC::ex value;
+};
+
+struct Straightline {
+  std::vector<Assignment> temps;   // in evaluation order; temps[i].symbol is named "t<i>"
+  std::vector<GiNaC::ex> outputs;  // one atom per output, in the order given
+};
+
+// Integer powers up to this magnitude become products by repeated squaring
+// (x^5 = (x^2)^2 * x); beyond it they stay one pow (error growth ~ k ulp).
+constexpr long kMaxExpandedPower = 16;
+
+// Value numbering over every output at once: structurally equal subtrees (and
+// equal flat operations) get one temp. Integer and half-integer powers become
+// products of squares and sqrt, sub-expressions without symbols fold to one
+// double-precision numeric (evaluated with 40 digits), constants (Pi, ...) to
+// numerics. Deterministic: operands are visited in an order that depends on
+// names and structure only (not on GiNaC's hashes, which change between runs),
+// and temps are numbered by first use, outputs in order.
+// Throws std::invalid_argument for a symbol not in `inputs`, a complex number
+// or a node that is not add, mul, power, function, symbol, numeric or constant.
+Straightline eliminate_common(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
+
+// Operation counts (each +, -, *, / and call counts one; x^k counts as the
+// |k| - 1 multiplications, plus one division when k < 0): the outputs as trees
+// (every occurrence counted) and the same outputs after elimination.
+std::size_t tree_operations(const std::vector<GiNaC::ex>& outputs);
+std::size_t straightline_operations(const Straightline& sl);
+
+}  // namespace nhgen
