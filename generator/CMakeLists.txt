@@ -1,5 +1,6 @@
 # The generator links GiNaC and is GPL-2.0-or-later (see LICENSE).
 add_library(nhgen_core STATIC
+  cli/pipeline.cpp
   spec/spec_error.cpp
   spec/expression_parser.cpp
   spec/spec_loader.cpp

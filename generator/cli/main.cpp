@@ -8,6 +8,9 @@
 #include "analysis/constraints.h"
 #include "analysis/larc.h"
 #include "analysis/report.h"
+#include "cli/pipeline.h"
+#include "synthesis/law_report.h"
+#include "synthesis/method.h"
 #include "spec/spec_loader.h"
 #include "transform/chained_form.h"
 
@@ -39,6 +42,19 @@ int chained(const std::string& path, bool json) {
   return 0;
 }
 
+int synthesize(const std::string& path, const std::string& method, bool json) {
+  nhgen::Pipeline p = nhgen::analyse_for_synthesis(path);
+  if (method == "list") {
+    nhgen::SynthesisInput in{p.sys, p.larc, p.chained ? &*p.chained : nullptr,
+                             p.sys.controller ? *p.sys.controller : nhgen::ControllerSpec{}};
+    std::cout << (json ? nhgen::methods_json(in).dump(2) + "\n" : nhgen::methods_text(in));
+    return 0;
+  }
+  nhgen::ControlLaw law = nhgen::synthesize_law(p, method);
+  std::cout << (json ? nhgen::law_json(p.sys, law).dump(2) + "\n" : nhgen::law_text(p.sys, law));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,6 +78,14 @@ int main(int argc, char** argv) {
   ch->add_option("spec", spec, "the system's YAML spec")->required();
   ch->add_flag("--json", chained_json, "one JSON object on stdout");
 
+  std::string method;
+  bool synth_json = false;
+  CLI::App* sy = app.add_subcommand("synthesize", "the control law: inputs, internal states, modes, gains, certificates");
+  sy->add_option("spec", spec, "the system's YAML spec")->required();
+  sy->add_option("--method", method, "a method name, or 'list' for the methods that apply (default: the spec's, "
+                                     "else the documented default)");
+  sy->add_flag("--json", synth_json, "one JSON object on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -71,6 +95,7 @@ int main(int argc, char** argv) {
   try {
     if (*an) return analyze(spec, json, find_chained, opt);
     if (*ch) return chained(spec, chained_json);
+    if (*sy) return synthesize(spec, method, synth_json);
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -29,6 +29,21 @@ ChainedFrame chained_frame(const System& sys, const ChainedForm& cf) {
   return f;
 }
 
+ChainedFrame chained_frame(const System& sys, const ChainedForm& cf, const ControlLaw& law) {
+  ChainedFrame f = chained_frame(sys, cf);
+  for (size_t i = 0; i < f.z.size(); ++i) {
+    bool found = false;
+    for (const auto& d : law.common)
+      if (d.symbol.get_name() == f.z[i].get_name()) {
+        f.z[i] = d.symbol;
+        f.definitions[i].symbol = d.symbol;
+        found = true;
+      }
+    NHGEN_ASSERT(found, "chained_frame: the law does not define " + f.z[i].get_name());
+  }
+  return f;
+}
+
 std::vector<ex> ChainedFrame::physical_inputs(const std::vector<ex>& v_values) const {
   exmap m;
   for (size_t r = 0; r < v.size(); ++r) m[v[r]] = v_values[r];

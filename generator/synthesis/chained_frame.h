@@ -33,5 +33,8 @@ struct ChainedFrame {
 };
 
 ChainedFrame chained_frame(const System& sys, const ChainedForm& cf);
+// The frame of an existing law: the same z symbols as the law's definitions
+// (so that wrappers such as ISM can add expressions in them).
+ChainedFrame chained_frame(const System& sys, const ChainedForm& cf, const ControlLaw& law);
 
 }  // namespace nhgen

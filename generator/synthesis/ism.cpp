@@ -8,6 +8,7 @@
 #include "synthesis/certificate.h"
 #include "synthesis/chained_frame.h"
 #include "synthesis/gains.h"
+#include "synthesis/linear_design.h"
 #include "synthesis/nonsmooth.h"
 
 using namespace GiNaC;
@@ -36,7 +37,7 @@ ChannelModel channel_model(const System& sys, const ChainedForm& cf) {
       for (size_t r = 0; r < m; ++r) col[r] = cf.inputs[r].diff(sys.inputs[k]);
     if (p.expr) {
       const double b = p.bound ? *p.bound : 0.0;
-      for (size_t r = 0; r < m; ++r) cm.bound[r] += abs(col[r]) * b;
+      for (size_t r = 0; r < m; ++r) cm.bound[r] += abs(col[r]) * to_rational(b);
     }
     if (p.regressor) {
       Perturbation only = p;
@@ -53,6 +54,9 @@ ChannelModel channel_model(const System& sys, const ChainedForm& cf) {
   return cm;
 }
 
+// Gains enter the certificates, which are checked exactly: read them as rationals.
+ex exact(double v) { return to_rational(v); }
+
 }  // namespace
 
 ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
@@ -63,25 +67,25 @@ ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
       throw SpecError(in.controller.where, "controller.robust",
                       fmt::format("method '{}' is not designed in chained inputs; the ism wrapper does not apply",
                                   law.method));
-  ChainedFrame f = chained_frame(sys, *in.chained);
+  ChainedFrame f = chained_frame(sys, *in.chained, law);
   const size_t m = sys.m();
   const int p = f.order;
   ChannelModel cm = channel_model(sys, *in.chained);
   GainReader g(in.controller);
   // the nominal method consumed its gains already; read ours from the same map
-  const double margin = g.get("eta_margin", 0.2, "switching gain eta = (1 + margin) * bound + eta_min per channel");
-  const double eta_min = g.get("eta_min", 0.05, "switching gain floor (no perturbation bound given)");
+  const ex margin = exact(g.get("eta_margin", 0.2, "switching gain eta = (1 + margin) * bound + eta_min per channel"));
+  const ex eta_min = exact(g.get("eta_min", 0.05, "switching gain floor (no perturbation bound given)"));
   const std::string sw = in.controller.switching;
-  const double eps = in.controller.switching_eps;
-  const double L = sw == "super-twisting" ? g.get("L", 5.0, "super-twisting: bound on |d'| of the perturbation") : 0;
-  const double k1 = sw == "super-twisting" ? g.get("k1", 1.5, "super-twisting proportional gain (Levant)") : 0;
-  const double k2 = sw == "super-twisting" ? g.get("k2", 1.1, "super-twisting integral gain (Levant)") : 0;
+  const ex eps = exact(in.controller.switching_eps);
+  const ex L = exact(sw == "super-twisting" ? g.get("L", 5.0, "super-twisting: bound on |d'| of the perturbation") : 0);
+  const ex k1 = exact(sw == "super-twisting" ? g.get("k1", 1.5, "super-twisting proportional gain (Levant)") : 0);
+  const ex k2 = exact(sw == "super-twisting" ? g.get("k2", 1.1, "super-twisting integral gain (Levant)") : 0);
   const bool adaptive = !cm.regressor.empty();
-  const double Kp = adaptive ? g.get("Kp", 1.0, "adaptive ISM: proportional term on s") : 0;
-  const double gamma = adaptive ? g.get("gamma_theta", 5.0, "adaptation gain for theta") : 0;
-  const double theta_max = adaptive ? g.get("theta_max", 10.0, "projection box |theta_hat| <= theta_max") : 0;
+  const ex Kp = exact(adaptive ? g.get("Kp", 1.0, "adaptive ISM: proportional term on s") : 0);
+  const ex gamma = exact(adaptive ? g.get("gamma_theta", 5.0, "adaptation gain for theta") : 0);
+  const ex theta_max = exact(adaptive ? g.get("theta_max", 10.0, "projection box |theta_hat| <= theta_max") : 0);
   const bool adaptive_eta = g.get("adaptive_eta", 0.0, "1: adapt the switching gain, eta' = gamma_eta |s_delta|") != 0;
-  const double gamma_eta = adaptive_eta ? g.get("gamma_eta", 1.0, "switching-gain adaptation rate") : 0;
+  const ex gamma_eta = exact(adaptive_eta ? g.get("gamma_eta", 1.0, "switching-gain adaptation rate") : 0);
   for (const auto& gn : g.used()) law.gains.push_back(gn);
 
   std::vector<ex> s0;
@@ -118,7 +122,7 @@ ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
     else {
       w.emplace_back(fmt::format("w{}", r + 1));
       law.internal.push_back({w.back(), 0, fmt::format("super-twisting integral of v{}", r + 1)});
-      v_ism[r] = -k1 * std::sqrt(L) * sqrt(abs(s_sym[r])) * sgn(s_sym[r]) + w.back();
+      v_ism[r] = -k1 * sqrt(L) * sqrt(abs(s_sym[r])) * sgn(s_sym[r]) + w.back();
     }
   }
   if (!w.empty())

@@ -1,0 +1,26 @@
+#include "cli/pipeline.h"
+
+#include "analysis/constraints.h"
+#include "spec/spec_loader.h"
+#include "synthesis/method.h"
+
+namespace nhgen {
+
+Pipeline analyse_for_synthesis(const std::string& spec_path) {
+  Pipeline p;
+  p.sys = load_system(spec_path);
+  if (p.sys.from_constraints) p.sys = with_admissible_fields(p.sys);
+  if (p.sys.chained_form) p.chained = build_chained_form(p.sys, *p.sys.chained_form);
+  LarcOptions opt;
+  opt.samples = 200;  // the law needs the basis; the full numerical backing is `analyze`'s job
+  p.larc = check_larc(p.sys, opt);
+  return p;
+}
+
+ControlLaw synthesize_law(const Pipeline& p, const std::string& method) {
+  SynthesisInput in{p.sys, p.larc, p.chained ? &*p.chained : nullptr,
+                    p.sys.controller ? *p.sys.controller : ControllerSpec{}};
+  return synthesize(in, method);
+}
+
+}  // namespace nhgen
