@@ -1,0 +1,327 @@
+// nhgen runtime: the command line of a generated standalone simulator.
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
+// distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
+//
+//   sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]
+//             [--abs-tol A] [--rel-tol R] [--t-final T]
+//       every compiled-in initial condition: DIR/run_<k>.csv (k = 0, 1, ...) and DIR/summary.json
+//   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
+//             [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
+//       Monte Carlo over the compiled-in box: DIR/sweep.json, success rate and CI on stdout
+//   sim bench [--repeat R] [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
+//       the compiled-in initial conditions R times, no logging: controller steps per second
+// Exit status: 0 done (whatever the runs' outcome), 1 an output could not be
+// written, 2 bad command line, 3 internal error (compiled-in data inconsistent).
+// Hand-parsed on purpose: the simulator depends on nothing but the runtime.
+#pragma once
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "nhgen/atomic_file.hpp"
+#include "nhgen/csv.hpp"
+#include "nhgen/model.hpp"
+#include "nhgen/options.hpp"
+#include "nhgen/simulate.hpp"
+#include "nhgen/summary.hpp"
+#include "nhgen/sweep.hpp"
+
+namespace nhgen {
+
+/// What the generator compiles into main.cpp (templates/sim_main.cpp.mustache).
+struct SimConfig {
+  std::vector<std::vector<double>> initial_conditions;  // `sim run`, each of size nx
+  std::vector<double> sweep_lo, sweep_hi;               // `sim sweep` box, size nx each (empty: none)
+  std::uint64_t seed = 1;                               // default --seed
+  long long samples = 1000;                             // default --samples
+};
+
+namespace cli {
+
+inline constexpr int exit_ok = 0, exit_io = 1, exit_usage = 2, exit_internal = 3;
+
+inline const char* usage_text() {
+  return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]\n"
+         "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
+         "       sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M]\n"
+         "                 [--no-progress] [--integrator rk4|adaptive] [--substeps S]\n"
+         "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
+         "       sim bench [--repeat R] [--integrator rk4|adaptive] [--substeps S]\n"
+         "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
+         "       sim --help\n";
+}
+
+struct UsageError {
+  std::string message;
+};
+
+// Strict number parsing: the whole string, nothing else.
+inline double parse_double(std::string_view opt, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d))
+    throw UsageError{std::string(opt) + " expects a number, got '" + v + "'"};
+  return d;
+}
+inline long long parse_int(std::string_view opt, const std::string& v, long long min) {
+  char* end = nullptr;
+  errno = 0;
+  const long long i = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE || i < min)
+    throw UsageError{std::string(opt) + " expects an integer >= " + std::to_string(min) + ", got '" + v + "'"};
+  return i;
+}
+inline std::uint64_t parse_u64(std::string_view opt, const std::string& v) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long i = std::strtoull(v.c_str(), &end, 10);
+  if (v.empty() || v[0] == '-' || v[0] == '+' || *end != '\0' || errno == ERANGE)
+    throw UsageError{std::string(opt) + " expects an unsigned integer, got '" + v + "'"};
+  return static_cast<std::uint64_t>(i);
+}
+
+struct Args {
+  std::string command;
+  std::string out;
+  SimOptions sim;
+  long long samples = -1;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  int threads = 0;
+  long long max_failures = 100;
+  bool progress = true;
+  long long repeat = 10;
+};
+
+inline Args parse_args(int argc, char** argv) {
+  Args a;
+  if (argc < 2) throw UsageError{"missing command (run, sweep or bench)"};
+  a.command = argv[1];
+  if (a.command == "--help" || a.command == "-h" || a.command == "help") return a;
+  if (a.command != "run" && a.command != "sweep" && a.command != "bench")
+    throw UsageError{"unknown command '" + a.command + "' (run, sweep or bench)"};
+  auto allowed = [&](std::string_view opt) {
+    static const char* const common[] = {"--integrator", "--substeps", "--t-final", "--abs-tol", "--rel-tol"};
+    for (const char* c : common)
+      if (opt == c) return true;
+    if (a.command == "run") return opt == "--out" || opt == "--log-stride";
+    if (a.command == "sweep")
+      return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
+             opt == "--max-failures" || opt == "--no-progress";
+    return opt == "--repeat";
+  };
+  for (int i = 2; i < argc; ++i) {
+    std::string opt = argv[i], val;
+    bool has_val = false;
+    if (const auto eq = opt.find('='); opt.rfind("--", 0) == 0 && eq != std::string::npos) {
+      val = opt.substr(eq + 1);
+      opt = opt.substr(0, eq);
+      has_val = true;
+    }
+    if (opt == "--help" || opt == "-h") {
+      a.command = "--help";
+      return a;
+    }
+    if (!allowed(opt)) throw UsageError{"unknown option '" + opt + "' for 'sim " + a.command + "'"};
+    if (opt == "--no-progress") {
+      if (has_val) throw UsageError{"--no-progress takes no value"};
+      a.progress = false;
+      continue;
+    }
+    if (!has_val) {
+      if (i + 1 >= argc) throw UsageError{opt + " needs a value"};
+      val = argv[++i];
+    }
+    if (opt == "--out") {
+      if (val.empty()) throw UsageError{"--out needs a directory"};
+      a.out = val;
+    } else if (opt == "--integrator") {
+      const auto integ = parse_integrator(val);
+      if (!integ) throw UsageError{"--integrator expects rk4 or adaptive, got '" + val + "'"};
+      a.sim.integrator = *integ;
+    } else if (opt == "--log-stride") {
+      a.sim.log_stride = static_cast<int>(parse_int(opt, val, 1));
+    } else if (opt == "--substeps") {
+      a.sim.rk4_substeps = static_cast<int>(parse_int(opt, val, 1));
+    } else if (opt == "--t-final") {
+      const double tf = parse_double(opt, val);
+      if (tf < 0) throw UsageError{"--t-final must be >= 0"};
+      a.sim.t_final = tf;
+    } else if (opt == "--abs-tol" || opt == "--rel-tol") {
+      const double tol = parse_double(opt, val);
+      if (!(tol > 0)) throw UsageError{opt + " must be > 0"};
+      (opt == "--abs-tol" ? a.sim.adaptive.abs_tol : a.sim.adaptive.rel_tol) = tol;
+    } else if (opt == "--samples") {
+      a.samples = parse_int(opt, val, 1);
+    } else if (opt == "--seed") {
+      a.seed = parse_u64(opt, val);
+      a.seed_given = true;
+    } else if (opt == "--threads") {
+      a.threads = static_cast<int>(parse_int(opt, val, 0));
+    } else if (opt == "--max-failures") {
+      a.max_failures = parse_int(opt, val, 0);
+    } else if (opt == "--repeat") {
+      a.repeat = parse_int(opt, val, 1);
+    }
+  }
+  if ((a.command == "run" || a.command == "sweep") && a.out.empty())
+    throw UsageError{"'sim " + a.command + "' needs --out DIR"};
+  return a;
+}
+
+inline bool make_out_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    std::fprintf(stderr, "sim: cannot create output directory '%s'%s%s\n", dir.c_str(), ec ? ": " : "",
+                 ec ? ec.message().c_str() : "");
+    return false;
+  }
+  return true;
+}
+
+inline void print_run_line(std::size_t k, const RunResult& r) {
+  if (r.converged)
+    std::printf("run %zu: converged, settling time %.6g s, |x(t_final)| = %.3g, effort %.6g, max|u| %.6g\n", k,
+                *r.settling_time, r.final_norm, r.control_effort, r.max_abs_input);
+  else
+    std::printf("run %zu: not converged (%s at t = %.6g), |x| = %.3g\n", k, r.failure_reason().c_str(), r.t_end,
+                r.final_norm);
+}
+
+template <class Model>
+int cmd_run(const Args& a, const std::vector<typename model_traits<Model>::state>& ics) {
+  namespace fs = std::filesystem;
+  if (!make_out_dir(a.out)) return exit_io;
+  std::vector<RunResult> runs;
+  for (std::size_t k = 0; k < ics.size(); ++k) {
+    const fs::path csv_path = fs::path(a.out) / ("run_" + std::to_string(k) + ".csv");
+    AtomicFile f(csv_path);
+    if (!f) {
+      std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path.string().c_str());
+      return exit_io;
+    }
+    CsvLogger log = CsvLogger::for_model<Model>(f.get());
+    runs.push_back(simulate<Model>(ics[k], a.sim, &log));
+    if (!f.commit()) {
+      std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path.string().c_str());
+      return exit_io;
+    }
+    print_run_line(k, runs.back());
+  }
+  const fs::path summary = fs::path(a.out) / "summary.json";
+  if (!write_file_atomic(summary, run_summary_json(summary_info<Model>(a.sim), runs))) {
+    std::fprintf(stderr, "sim: cannot write '%s'\n", summary.string().c_str());
+    return exit_io;
+  }
+  return exit_ok;
+}
+
+template <class Model>
+int cmd_sweep(const Args& a, const SimConfig& cfg) {
+  namespace fs = std::filesystem;
+  if (cfg.sweep_lo.empty()) {
+    std::fprintf(stderr, "sim: this simulator was generated without a sweep box\n");
+    return exit_usage;
+  }
+  SweepOptions so;
+  so.samples = a.samples > 0 ? a.samples : cfg.samples;
+  so.seed = a.seed_given ? a.seed : cfg.seed;
+  so.threads = a.threads;
+  so.sim = a.sim;
+  so.progress = a.progress;
+  so.max_failures = static_cast<std::size_t>(a.max_failures);
+  if (!make_out_dir(a.out)) return exit_io;
+  const SweepResult s = sweep<Model>(cfg.sweep_lo, cfg.sweep_hi, so);
+  const fs::path path = fs::path(a.out) / "sweep.json";
+  if (!write_file_atomic(path, sweep_summary_json(summary_info<Model>(a.sim), s))) {
+    std::fprintf(stderr, "sim: cannot write '%s'\n", path.string().c_str());
+    return exit_io;
+  }
+  std::printf("success rate %.4f (%lld/%lld), 95%% CI [%.4f, %.4f]; seed %llu, %d threads, %.2f s\n",
+              s.success_rate, s.successes, s.samples, s.ci95.lo, s.ci95.hi,
+              static_cast<unsigned long long>(s.seed), s.threads, s.wall_seconds);
+  return exit_ok;
+}
+
+template <class Model>
+int cmd_bench(const Args& a, const std::vector<typename model_traits<Model>::state>& ics) {
+  using Clock = std::chrono::steady_clock;
+  if (ics.empty()) {
+    std::fprintf(stderr, "sim: no initial conditions compiled in\n");
+    return exit_usage;
+  }
+  long long steps = 0;
+  double sink = 0;  // keeps the runs observable to the optimiser
+  const auto t0 = Clock::now();
+  for (long long r = 0; r < a.repeat; ++r)
+    for (const auto& x0 : ics) {
+      const RunResult res = simulate<Model>(x0, a.sim);
+      steps += res.steps;
+      sink += res.final_norm;
+    }
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("bench: %lld controller steps (%s) in %.4f s: %.4g steps/s [checksum %.6g]\n", steps,
+              to_string(a.sim.integrator), s, s > 0 ? static_cast<double>(steps) / s : 0.0, sink);
+  return exit_ok;
+}
+
+}  // namespace cli
+
+/// main() of a generated simulator: `return nhgen::sim_main<Model>(argc, argv, config);`
+template <class Model>
+int sim_main(int argc, char** argv, const SimConfig& cfg) {
+  using T = model_traits<Model>;
+  // The compiled-in data come from the generator; a mismatch is its bug.
+  std::vector<typename T::state> ics;
+  for (std::size_t k = 0; k < cfg.initial_conditions.size(); ++k) {
+    const auto& v = cfg.initial_conditions[k];
+    if (v.size() != T::nx) {
+      std::fprintf(stderr, "sim: internal error: initial condition %zu has %zu values, the model %zu states\n", k,
+                   v.size(), T::nx);
+      return cli::exit_internal;
+    }
+    typename T::state x{};
+    for (std::size_t i = 0; i < T::nx; ++i) x[i] = v[i];
+    ics.push_back(x);
+  }
+  if (!cfg.sweep_lo.empty() || !cfg.sweep_hi.empty()) {
+    bool ok = cfg.sweep_lo.size() == T::nx && cfg.sweep_hi.size() == T::nx;
+    for (std::size_t i = 0; ok && i < T::nx; ++i) ok = cfg.sweep_lo[i] <= cfg.sweep_hi[i];
+    if (!ok) {
+      std::fprintf(stderr, "sim: internal error: the sweep box needs %zu bounds lo <= hi on each side\n", T::nx);
+      return cli::exit_internal;
+    }
+  }
+  cli::Args a;
+  try {
+    a = cli::parse_args(argc, argv);
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "sim: %s\n%s", e.message.c_str(), cli::usage_text());
+    return cli::exit_usage;
+  }
+  if (a.command == "--help" || a.command == "-h" || a.command == "help") {
+    std::fputs(cli::usage_text(), stdout);
+    return cli::exit_ok;
+  }
+  try {
+    if (a.command == "run") return cli::cmd_run<Model>(a, ics);
+    if (a.command == "sweep") return cli::cmd_sweep<Model>(a, cfg);
+    return cli::cmd_bench<Model>(a, ics);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim: internal error: %s\n", e.what());
+    return cli::exit_internal;
+  }
+}
+
+}  // namespace nhgen

@@ -1,0 +1,66 @@
+// nhgen runtime: a Logger writing the trajectory as CSV.
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
+// distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
+#pragma once
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "nhgen/logger.hpp"
+#include "nhgen/model.hpp"
+
+namespace nhgen {
+
+/// Writes `t,<state names>,<chained names>,<input names>,<monitor names>,mode`
+/// then one row per logged sample, numbers as %.10g (non-finite as nan / inf),
+/// the mode as its index into meta::mode_names. The FILE* stays the caller's.
+class CsvLogger : public Logger {
+ public:
+  CsvLogger(std::FILE* out, std::vector<std::string> state_names, std::vector<std::string> chained_names,
+            std::vector<std::string> input_names, std::vector<std::string> monitor_names)
+      : out_(out),
+        nx_(state_names.size()),
+        nz_(chained_names.size()),
+        nu_(input_names.size()),
+        nmon_(monitor_names.size()) {
+    std::string h = "t";
+    for (const auto* names : {&state_names, &chained_names, &input_names, &monitor_names})
+      for (const auto& n : *names) h += "," + n;
+    h += ",mode\n";
+    std::fputs(h.c_str(), out_);
+  }
+
+  /// The columns of Model (names from its meta).
+  template <class Model>
+  static CsvLogger for_model(std::FILE* out) {
+    using M = typename Model::meta;
+    auto names = [](const auto& arr) { return std::vector<std::string>(arr.begin(), arr.end()); };
+    return CsvLogger(out, names(M::state_names), names(M::chained_names), names(M::input_names),
+                     names(M::monitor_names));
+  }
+
+  void row(double t, const double* x, const double* z, const double* u, const double* monitors,
+           int mode) override {
+    std::fprintf(out_, "%.10g", t);
+    put(x, nx_);
+    put(z, nz_);
+    put(u, nu_);
+    put(monitors, nmon_);
+    std::fprintf(out_, ",%d\n", mode);
+    ++rows_;
+  }
+
+  long long rows() const noexcept { return rows_; }
+
+ private:
+  void put(const double* v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) std::fprintf(out_, ",%.10g", v[i]);
+  }
+
+  std::FILE* out_;
+  std::size_t nx_, nz_, nu_, nmon_;
+  long long rows_ = 0;
+};
+
+}  // namespace nhgen

@@ -1,0 +1,26 @@
+// nhgen runtime: the scalar functions generated expressions call.
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
+// distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
+#pragma once
+
+namespace nhgen {
+
+/// sgn(x) = -1, 0, +1 for x < 0, x = 0, x > 0 (sgn(0) = 0, as in the thesis'
+/// sliding-mode laws; sgn(NaN) = 0 so a NaN is caught by the state checks, not here).
+inline constexpr double sgn(double x) noexcept { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+
+/// sat(x) = x clamped to [-1, 1] (the boundary-layer replacement of sgn: sat(s / phi)).
+/// NaN passes through unchanged so it stays visible.
+inline constexpr double sat(double x) noexcept { return x > 1 ? 1.0 : (x < -1 ? -1.0 : x); }
+
+/// max2 / min2: two-argument max and min with NaN propagation from either side
+/// (std::max would silently drop a NaN in one argument position).
+inline constexpr double max2(double a, double b) noexcept {
+  return (a != a || b != b) ? a + b : (a > b ? a : b);
+}
+inline constexpr double min2(double a, double b) noexcept {
+  return (a != a || b != b) ? a + b : (a < b ? a : b);
+}
+
+}  // namespace nhgen

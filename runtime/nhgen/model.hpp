@@ -1,0 +1,62 @@
+// nhgen runtime: what a generated model provides, checked at compile time.
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
+// distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
+//
+// A generated system is one struct `nhgen_gen::<system>::model` bundling
+//   meta        sizes (nx, nu, nz, nmon, nmodes), names, dt, t_final, success_radius,
+//               singular_threshold, system and method names
+//   plant       rhs(t, x, u, dx), in_domain(x), singular_margin(x)   (all static)
+//   transform   to_chained(x, z)                                     (static)
+//   controller  reset(t0, x0), step(t, x, u), mode(), monitors()     (an object)
+// The runtime only ever sees it through this header's aliases, so a model
+// that is missing a piece fails here with a readable message.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+
+namespace nhgen {
+
+template <class Model>
+struct model_traits {
+  using meta = typename Model::meta;
+  using plant = typename Model::plant;
+  using transform = typename Model::transform;
+  using controller = typename Model::controller;
+
+  static constexpr std::size_t nx = static_cast<std::size_t>(meta::nx);
+  static constexpr std::size_t nu = static_cast<std::size_t>(meta::nu);
+  static constexpr std::size_t nz = static_cast<std::size_t>(meta::nz);
+  static constexpr std::size_t nmon = static_cast<std::size_t>(meta::nmon);
+  static constexpr std::size_t nmodes = static_cast<std::size_t>(meta::nmodes);
+
+  // std::array allows N = 0, so systems without monitors or modes need no special case.
+  using state = std::array<double, nx>;
+  using input = std::array<double, nu>;
+  using chained = std::array<double, nz>;
+
+  static_assert(meta::nx > 0 && meta::nu > 0, "a model needs at least one state and one input");
+  static_assert(meta::nz >= 0 && meta::nmon >= 0 && meta::nmodes >= 0, "negative size in meta");
+  static_assert(meta::dt > 0, "meta::dt (the controller period) must be positive");
+  static_assert(meta::t_final >= 0, "meta::t_final must be non-negative");
+  static_assert(std::is_same_v<decltype(plant::rhs(0.0, std::declval<const double*>(),
+                                                   std::declval<const double*>(),
+                                                   std::declval<double*>())),
+                               void>,
+                "plant::rhs(double t, const double* x, const double* u, double* dx)");
+  static_assert(std::is_convertible_v<decltype(plant::in_domain(std::declval<const double*>())), bool>,
+                "plant::in_domain(const double* x) -> bool");
+  static_assert(std::is_convertible_v<decltype(plant::singular_margin(std::declval<const double*>())),
+                                      double>,
+                "plant::singular_margin(const double* x) -> double");
+  static_assert(std::is_default_constructible_v<controller>, "controller must be default-constructible");
+  static_assert(std::is_convertible_v<decltype(std::declval<const controller&>().mode()), int>,
+                "controller::mode() const -> int");
+  static_assert(std::is_convertible_v<decltype(std::declval<const controller&>().monitors()),
+                                      const double*>,
+                "controller::monitors() const -> const double*");
+};
+
+}  // namespace nhgen

@@ -1,0 +1,119 @@
+// nhgen runtime: what one closed-loop run reports (events and metrics).
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
+// distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nhgen/stats.hpp"
+
+namespace nhgen {
+
+/// What can happen during a run. All but near_singular abort it.
+enum class EventKind {
+  nonfinite_state,     // a state component is NaN or +-inf (checked at every sample t_k)
+  left_domain,         // plant::in_domain(x) is false: x left the spec's open domain box
+  near_singular,       // plant::singular_margin(x) < meta::singular_threshold (first time only)
+  nonfinite_input,     // the controller returned a NaN or +-inf input
+  integrator_failure,  // the adaptive integrator could not finish a period
+};
+
+inline const char* to_string(EventKind k) noexcept {
+  switch (k) {
+    case EventKind::nonfinite_state: return "nonfinite_state";
+    case EventKind::left_domain: return "left_domain";
+    case EventKind::near_singular: return "near_singular";
+    case EventKind::nonfinite_input: return "nonfinite_input";
+    case EventKind::integrator_failure: return "integrator_failure";
+  }
+  return "unknown";
+}
+
+inline bool aborts(EventKind k) noexcept { return k != EventKind::near_singular; }
+
+struct Event {
+  double t = 0;               // the sample time t_k at which it was seen
+  EventKind kind = EventKind::nonfinite_state;
+  std::vector<double> state;  // the plant state at t (as it was: may hold NaN)
+};
+
+/// Metrics of one run, on the controller's sample grid t_k = k dt, k = 0..N,
+/// N = round(t_final / dt); u_k is held over [t_k, t_k+1).
+struct RunResult {
+  std::vector<double> initial_condition;
+  /// No abort and |x(t_N)| <= success_radius; then settling_time is set.
+  bool converged = false;
+  /// Set when the run stopped early (nonfinite_state, left_domain, nonfinite_input,
+  /// integrator_failure); the matching event is the last one in `events`.
+  std::optional<EventKind> abort_reason;
+  double t_end = 0;                    // time of the last sample checked (t_final unless aborted)
+  long long steps = 0;                 // controller periods integrated (N unless aborted)
+  long long integrator_steps = 0;      // accepted plant-integration steps
+  long long rejected_steps = 0;        // rejected trial steps (adaptive only)
+  std::vector<double> final_state;     // x at t_end
+  double final_norm = 0;               // Euclidean norm |x(t_end)|
+  /// sup{t_k : |x_k| > r} + dt, i.e. the first sample time from which every
+  /// later sample is inside the ball of radius r (0 if all are). Empty when
+  /// the run did not converge (|x(t_N)| > r, or aborted).
+  std::optional<double> settling_time;
+  double control_effort = 0;           // sum_k |u_k|^2 dt  (exact integral of the held u)
+  double max_abs_input = 0;            // max_k max_i |u_k,i|
+  double chattering = 0;               // total variation sum_k |u_k+1 - u_k|_1
+  double time_near_singular = 0;       // sum of dt over samples with margin < threshold
+  double min_singular_margin = 0;      // min_k singular_margin(x_k) (+inf: no singular set)
+  int final_mode = 0;                  // controller mode after the last step
+  std::vector<Event> events;           // in time order
+
+  /// Why a run is not a success: "" when converged, else the abort kind's name
+  /// or "not_settled" (finished, but |x(t_final)| > success_radius).
+  std::string failure_reason() const {
+    if (converged) return "";
+    if (abort_reason) return to_string(*abort_reason);
+    return "not_settled";
+  }
+};
+
+/// One failed sample of a sweep (its initial condition is re-derived from (seed, index)).
+struct SweepFailure {
+  long long index = 0;
+  std::vector<double> initial_condition;
+  double final_norm = 0;
+  double t_end = 0;
+  std::string reason;  // RunResult::failure_reason()
+};
+
+/// How the samples of a sweep ended, by RunResult::failure_reason().
+struct OutcomeCounts {
+  long long converged = 0, not_settled = 0, nonfinite_state = 0, left_domain = 0, nonfinite_input = 0,
+            integrator_failure = 0;
+};
+
+/// A Monte Carlo sweep: counts and statistics, no per-run details. Everything
+/// but wall_seconds and threads is a function of (model, options, box, seed,
+/// samples) alone, whatever the thread count.
+struct SweepResult {
+  long long samples = 0;
+  std::uint64_t seed = 0;
+  std::vector<double> box_lo, box_hi;
+  long long successes = 0;       // converged runs
+  double success_rate = 0;       // successes / samples
+  Interval ci95;                 // Wilson score interval of the success rate
+  OutcomeCounts outcomes;
+  long long failures_total = 0;
+  std::vector<SweepFailure> failures;  // the lowest-index failures, at most SweepOptions::max_failures
+  Stat settling_time;            // over converged runs
+  Stat control_effort;           // over converged runs
+  Stat max_abs_input;            // over converged runs
+  Stat chattering;               // over converged runs
+  Stat final_norm;               // over runs that were not aborted
+  Stat time_near_singular;       // over all runs
+  long long runs_near_singular = 0;
+  long long steps_total = 0;     // controller periods, all runs
+  double wall_seconds = 0;       // not deterministic: not written to sweep.json
+  int threads = 0;               // likewise
+};
+
+}  // namespace nhgen

@@ -1,0 +1,174 @@
+// nhgen runtime: the closed-loop simulation of one generated model.
+// SPDX-License-Identifier: MIT
+// Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
+// distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+
+#include "nhgen/adaptive.hpp"
+#include "nhgen/config.hpp"
+#include "nhgen/logger.hpp"
+#include "nhgen/model.hpp"
+#include "nhgen/options.hpp"
+#include "nhgen/result.hpp"
+#include "nhgen/rk4.hpp"
+
+namespace nhgen {
+
+/// Number of controller periods: N = round(t_final / dt).
+template <class Model>
+long long period_count(const SimOptions& opt = {}) {
+  using M = typename Model::meta;
+  const double tf = opt.t_final ? *opt.t_final : M::t_final;
+  return std::llround(tf / M::dt);
+}
+
+namespace detail {
+
+template <std::size_t N>
+inline bool all_finite(const std::array<double, N>& v) noexcept {
+  bool ok = true;
+  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) ok &= std::isfinite(v[i]);  // no early exit: vectorises
+  return ok;
+}
+
+template <std::size_t N>
+inline double norm2(const std::array<double, N>& v) noexcept {
+  double s = 0;
+  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) s += v[i] * v[i];
+  return s;
+}
+
+/// The loop, written once for any integrator with
+/// `bool advance(t, dt, x, u)`, `accepted_steps()`, `rejected_steps()`.
+///
+/// Per sample k = 0..N (t_k = k dt, computed, not accumulated):
+///   1. check x_k: finite (else abort), in the domain (else abort), distance to
+///      the singular set (first approach is an event; dt counted while near);
+///      |x_k| against the success radius (for the settling time);
+///   2. k = N: done. Otherwise u_k = controller.step(t_k, x_k), checked finite;
+///   3. metrics of u_k, log row, integrate x over [t_k, t_k+1] with u_k held.
+/// No heap, no virtual call (unless a logger is given), no std::function.
+template <class Model, class Integ>
+RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptions& opt, Logger* log,
+                   Integ& integ) {
+  using T = model_traits<Model>;
+  using M = typename T::meta;
+  using P = typename T::plant;
+  constexpr std::size_t nu = T::nu;
+  const double dt = M::dt;
+  const long long N = period_count<Model>(opt);
+  const double r2 = M::success_radius * M::success_radius;
+  const double thr = M::singular_threshold;
+  const long long stride = opt.log_stride < 1 ? 1 : opt.log_stride;
+
+  RunResult res;
+  res.initial_condition.assign(x0.begin(), x0.end());
+  typename T::state x = x0;
+  typename T::input u{}, u_prev{};
+  typename T::chained z{};
+  typename T::controller ctl;
+  ctl.reset(0.0, x.data());
+
+  auto event = [&](EventKind kind, double t) {
+    res.events.push_back(Event{t, kind, std::vector<double>(x.begin(), x.end())});
+    if (aborts(kind)) res.abort_reason = kind;
+  };
+  auto log_row = [&](double t) {
+    if constexpr (T::nz > 0) Model::transform::to_chained(x.data(), z.data());
+    log->row(t, x.data(), z.data(), u.data(), ctl.monitors(), ctl.mode());
+  };
+
+  double sum_u2 = 0, max_abs = 0, tv = 0;
+  long long near_count = 0;  // samples near the singular set (times dt at the end: no drift)
+  double min_margin = std::numeric_limits<double>::infinity();
+  bool was_near = false;
+  long long last_outside = -1;  // last k with |x_k| > r
+  long long k = 0;
+  double t = 0;
+  for (;; ++k) {
+    t = static_cast<double>(k) * dt;
+    if (!all_finite(x)) {
+      event(EventKind::nonfinite_state, t);
+      break;
+    }
+    if (!P::in_domain(x.data())) {
+      event(EventKind::left_domain, t);
+      break;
+    }
+    const double margin = P::singular_margin(x.data());
+    min_margin = std::min(min_margin, margin);
+    const bool near = margin < thr;
+    if (near && !was_near) {
+      event(EventKind::near_singular, t);
+      was_near = true;
+    }
+    if (norm2(x) > r2) last_outside = k;
+    if (k == N) break;
+    if (near) ++near_count;
+
+    ctl.step(t, x.data(), u.data());
+    if (!all_finite(u)) {
+      event(EventKind::nonfinite_input, t);
+      break;
+    }
+    double u2 = 0, du = 0, umax = 0;
+    NHGEN_UNROLL for (std::size_t i = 0; i < nu; ++i) {
+      u2 += u[i] * u[i];
+      du += std::abs(u[i] - u_prev[i]);
+      umax = std::max(umax, std::abs(u[i]));
+    }
+    sum_u2 += u2;
+    max_abs = std::max(max_abs, umax);
+    if (k > 0) tv += du;  // no jump counted into the first input
+    u_prev = u;
+    if (log && k % stride == 0) log_row(t);
+
+    if (!integ.advance(t, dt, x, u)) {
+      ++k;  // x is somewhere inside the period; report it at its end
+      t = static_cast<double>(k) * dt;
+      event(EventKind::integrator_failure, t);
+      break;
+    }
+  }
+  if (log) log_row(t);
+
+  res.t_end = t;
+  res.steps = std::min(k, N);
+  res.integrator_steps = integ.accepted_steps();
+  res.rejected_steps = integ.rejected_steps();
+  res.final_state.assign(x.begin(), x.end());
+  res.final_norm = std::sqrt(norm2(x));
+  res.control_effort = sum_u2 * dt;  // rectangle rule = exact for the held u
+  res.max_abs_input = max_abs;
+  res.chattering = tv;
+  res.time_near_singular = static_cast<double>(near_count) * dt;
+  res.min_singular_margin = min_margin;
+  res.final_mode = ctl.mode();
+  res.converged = !res.abort_reason && res.final_norm <= M::success_radius;
+  if (res.converged) res.settling_time = static_cast<double>(last_outside + 1) * dt;
+  return res;
+}
+
+}  // namespace detail
+
+/// Simulates Model's closed loop from x0 over [0, t_final] (see detail::run_loop
+/// for the order of checks). Logging is off unless `log` is given.
+template <class Model>
+RunResult simulate(const typename model_traits<Model>::state& x0, const SimOptions& opt = {},
+                   Logger* log = nullptr) {
+  using T = model_traits<Model>;
+  if (opt.integrator == Integrator::adaptive) {
+    AdaptiveIntegrator<typename T::plant, T::nx, T::nu> integ(opt.adaptive);
+    return detail::run_loop<Model>(x0, opt, log, integ);
+  }
+  Rk4Integrator<typename T::plant, T::nx, T::nu> integ(opt.rk4_substeps);
+  return detail::run_loop<Model>(x0, opt, log, integ);
+}
+
+}  // namespace nhgen
