@@ -1,6 +1,7 @@
 # The generator links GiNaC and is GPL-2.0-or-later (see LICENSE).
 add_library(nhgen_core STATIC
   cli/pipeline.cpp
+  cli/sim_commands.cpp
   spec/spec_error.cpp
   spec/expression_parser.cpp
   spec/spec_loader.cpp
@@ -40,9 +41,10 @@ add_library(nhgen_core STATIC
   emit/straightline.cpp
   emit/cpp_printer.cpp
   emit/template_renderer.cpp
+  emit/units.cpp
 )
 target_include_directories(nhgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(nhgen_core PUBLIC NHGEN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(nhgen_core PUBLIC NHGEN_VERSION="${PROJECT_VERSION}" NHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(nhgen_core PRIVATE -Wall -Wextra)
 target_link_libraries(nhgen_core PUBLIC PkgConfig::GINAC Eigen3::Eigen fmt::fmt yaml-cpp nlohmann_json::nlohmann_json)
 

@@ -9,6 +9,7 @@
 #include "analysis/larc.h"
 #include "analysis/report.h"
 #include "cli/pipeline.h"
+#include "cli/sim_commands.h"
 #include "synthesis/law_report.h"
 #include "synthesis/method.h"
 #include "spec/spec_loader.h"
@@ -86,6 +87,31 @@ int main(int argc, char** argv) {
                                      "else the documented default)");
   sy->add_flag("--json", synth_json, "one JSON object on stdout");
 
+  nhgen::SimCommand gen, run, sweep;
+  CLI::App* ge = app.add_subcommand("generate", "emit the C++ of a system: plant, transform, controller, meta, "
+                                                "and a standalone simulator (main.cpp, CMakeLists.txt)");
+  ge->add_option("spec", gen.spec, "the system's YAML spec")->required();
+  ge->add_option("-o,--out", gen.out, "output directory")->required();
+  ge->add_option("--method", gen.method, "control method (default: the spec's, else the documented default)");
+  CLI::App* ru = app.add_subcommand("run", "generate, compile (cached) and simulate every initial condition of "
+                                           "the spec on the real plant; writes DIR/summary.json and one CSV per run");
+  ru->add_option("spec", run.spec, "the system's YAML spec")->required();
+  ru->add_option("--out", run.out, "output directory")->required();
+  ru->add_option("--method", run.method, "control method");
+  ru->add_option("--integrator", run.integrator, "rk4 (fixed step) or adaptive (Boost.Odeint)")
+      ->check(CLI::IsMember({"rk4", "adaptive"}));
+  ru->add_flag("--quiet", run.quiet, "no compiler chatter");
+  CLI::App* sw = app.add_subcommand("sweep", "Monte Carlo over simulation.sweep.box: success rate with a 95% "
+                                             "confidence interval and the failures' initial conditions");
+  sw->add_option("spec", sweep.spec, "the system's YAML spec")->required();
+  sw->add_option("--out", sweep.out, "output directory")->required();
+  sw->add_option("--samples", sweep.samples, "number of samples (default: the spec's)")->check(CLI::Range(1L, 100000000L));
+  sw->add_option("--threads", sweep.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  sw->add_option("--seed", sweep.seed, "seed (default: the spec's)")->check(CLI::Range(0LL, 1LL << 62));
+  sw->add_option("--method", sweep.method, "control method");
+  sw->add_option("--integrator", sweep.integrator, "rk4 or adaptive")->check(CLI::IsMember({"rk4", "adaptive"}));
+  sw->add_flag("--quiet", sweep.quiet, "no progress bar or compiler chatter");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,6 +122,9 @@ int main(int argc, char** argv) {
     if (*an) return analyze(spec, json, find_chained, opt);
     if (*ch) return chained(spec, chained_json);
     if (*sy) return synthesize(spec, method, synth_json);
+    if (*ge) return nhgen::generate_command(gen);
+    if (*ru) return nhgen::run_command(run);
+    if (*sw) return nhgen::sweep_command(sweep);
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;

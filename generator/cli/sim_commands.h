@@ -1,0 +1,25 @@
+// nhgen generate / run / sweep: emit a system's code, compile it (cached by
+// content hash), and run the standalone simulator it builds.
+#pragma once
+#include <string>
+
+namespace nhgen {
+
+struct SimCommand {
+  std::string spec, out, method;
+  long samples = 0;     // sweep: 0 = the spec's
+  int threads = 0;      // sweep: 0 = all cores
+  long long seed = -1;  // sweep: -1 = the spec's
+  std::string integrator = "rk4";
+  bool quiet = false;   // no compiler/progress chatter on stderr
+};
+
+int generate_command(const SimCommand& c);
+int run_command(const SimCommand& c);
+int sweep_command(const SimCommand& c);
+
+// Where templates/ and runtime/ are: $NHGEN_HOME, else the source tree nhgen
+// was built from.
+std::string nhgen_home();
+
+}  // namespace nhgen

@@ -1,0 +1,34 @@
+// The emitted C++ of one system: meta, plant (the real plant, perturbations
+// included), transform (z = Phi(x), input maps both ways), controller (the
+// ControlLaw as a digital controller), model (the bundle), plus main.cpp and
+// CMakeLists.txt of a standalone simulator. Rendered through templates/;
+// the same inputs always give byte-identical files.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "spec/system.h"
+#include "synthesis/control_law.h"
+#include "transform/chained_form.h"
+
+namespace nhgen {
+
+struct EmittedFile {
+  std::string name;  // relative to the output directory
+  std::string text;
+};
+
+struct EmitOptions {
+  std::string templates_dir;  // the repository's templates/
+  std::string runtime_dir;    // as written into CMakeLists.txt (relative to the output dir, or absolute)
+  std::string spec_text;      // hashed into every header
+  std::string spec_name;      // file name shown in the headers
+};
+
+std::vector<EmittedFile> emit_system(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+                                     const EmitOptions& options);
+
+// FNV-1a 64 of the text, as 16 hex digits.
+std::string content_hash(const std::string& text);
+
+}  // namespace nhgen
