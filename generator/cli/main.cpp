@@ -3,6 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <sys/personality.h>
+#include <unistd.h>
+
 #include <iostream>
 
 #include "analysis/constraints.h"
@@ -58,7 +61,19 @@ int synthesize(const std::string& path, const std::string& method, bool json) {
 
 }  // namespace
 
+// GiNaC orders terms by hashes that mix in the address of type information,
+// so with address-space randomization the same spec could give differently
+// ordered (equal) expressions from run to run. Emitted code must be
+// byte-identical for the same spec: run without randomization.
+void ensure_deterministic_layout(char** argv) {
+  const int current = personality(0xffffffff);
+  if (current == -1 || (current & ADDR_NO_RANDOMIZE)) return;
+  if (personality(current | ADDR_NO_RANDOMIZE) == -1) return;
+  execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
+}
+
 int main(int argc, char** argv) {
+  ensure_deterministic_layout(argv);
   CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
   app.set_version_flag("--version", std::string("nhgen ") + NHGEN_VERSION);
   app.require_subcommand(1);
@@ -93,6 +108,8 @@ int main(int argc, char** argv) {
   ge->add_option("spec", gen.spec, "the system's YAML spec")->required();
   ge->add_option("-o,--out", gen.out, "output directory")->required();
   ge->add_option("--method", gen.method, "control method (default: the spec's, else the documented default)");
+  ge->add_option("--runtime-dir", gen.runtime_dir, "path of the runtime written into CMakeLists.txt (default: "
+                                                   "relative path from the output directory to nhgen's runtime/)");
   CLI::App* ru = app.add_subcommand("run", "generate, compile (cached) and simulate every initial condition of "
                                            "the spec on the real plant; writes DIR/summary.json and one CSV per run");
   ru->add_option("spec", run.spec, "the system's YAML spec")->required();

@@ -63,7 +63,7 @@ Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
   o.templates_dir = nhgen_home() + "/templates";
   fs::path runtime = fs::weakly_canonical(fs::path(nhgen_home()) / "runtime");
   fs::path base = fs::weakly_canonical(code_dir);
-  o.runtime_dir = fs::relative(runtime, base).generic_string();
+  o.runtime_dir = c.runtime_dir.empty() ? fs::relative(runtime, base).generic_string() : c.runtime_dir;
   o.spec_text = read_file(c.spec);
   o.spec_name = fs::path(c.spec).filename().string();
   return {emit_system(p.sys, p.chained ? &*p.chained : nullptr, law, o), p.sys.name};
@@ -110,7 +110,6 @@ int run_simulator(const fs::path& bin, const std::string& args) {
 }  // namespace
 
 int generate_command(const SimCommand& c) {
-  fs::create_directories(c.out);
   Emitted e = emit_for(c, c.out);
   write_all(c.out, e.files);
   std::cout << fmt::format("nhgen: wrote {} files for {} to {}\n", e.files.size(), e.system, c.out);
@@ -121,8 +120,7 @@ namespace {
 
 fs::path prepare(const SimCommand& c) {
   const fs::path code = fs::path(c.out) / "code";
-  fs::create_directories(code);
-  Emitted e = emit_for(c, code);
+  Emitted e = emit_for(c, code);  // a bad spec fails here, before anything is written
   // rewrite only what changed, so timestamps stay meaningful
   std::vector<EmittedFile> changed;
   for (const auto& f : e.files)

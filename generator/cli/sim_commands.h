@@ -11,6 +11,7 @@ struct SimCommand {
   int threads = 0;      // sweep: 0 = all cores
   long long seed = -1;  // sweep: -1 = the spec's
   std::string integrator = "rk4";
+  std::string runtime_dir;  // generate: as written into CMakeLists.txt (empty: relative path to runtime/)
   bool quiet = false;   // no compiler/progress chatter on stderr
 };
 

@@ -44,6 +44,15 @@ std::string default_method(const SynthesisInput& in) {
   return "";
 }
 
+namespace {
+// Errors point at controller.method, else at the controller, else at the spec.
+SourceLocation where(const SynthesisInput& in) {
+  if (!in.controller.method_where.file.empty()) return in.controller.method_where;
+  if (!in.controller.where.file.empty()) return in.controller.where;
+  return {in.sys.source_file, 0, 0};
+}
+}  // namespace
+
 ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
   std::string name = requested.empty() ? in.controller.method : requested;
   if (name.empty()) name = default_method(in);
@@ -51,7 +60,7 @@ ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
     std::string why;
     for (const auto& m : methods())
       if (!m.thesis) why += fmt::format("; {}: {}", m.name, m.applies(in).reason);
-    throw SpecError(in.controller.method.empty() ? in.controller.where : in.controller.method_where, "controller.method",
+    throw SpecError(where(in), "controller.method",
                     "no stabilizing method applies to this system" + why +
                         " (name a thesis method explicitly to reproduce it)");
   }
@@ -59,12 +68,12 @@ ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
   if (!m) {
     std::string known;
     for (const auto& e : methods()) known += (known.empty() ? "" : ", ") + e.name;
-    throw SpecError(in.controller.method.empty() ? in.controller.where : in.controller.method_where, "controller.method",
+    throw SpecError(where(in), "controller.method",
                     fmt::format("'{}' is not a method (known: {})", name, known));
   }
   Applicability a = m->applies(in);
   if (!a.applies)
-    throw SpecError(in.controller.method.empty() ? in.controller.where : in.controller.method_where, "controller.method",
+    throw SpecError(where(in), "controller.method",
                     fmt::format("method '{}' does not apply: {}", name, a.reason));
   ControlLaw law = m->synthesize(in);
   if (in.controller.robust == "ism" && !m->thesis) law = with_ism(in, std::move(law));

@@ -1,0 +1,64 @@
+// generated/ is what the emitter makes of the examples today: regenerating
+// changes nothing, and the same spec always gives byte-identical files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <map>
+
+#include "test_support.h"
+
+namespace nhgen {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The files `nhgen generate` writes for an example, as generated/ has them
+// (the nhgen binary itself: emission is deterministic per binary and spec).
+std::map<std::string, std::string> emit(const std::string& name, const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("nhgen_regen_" + tag + "_" + name);
+  fs::remove_all(dir);
+  auto r = test::run_nhgen("generate " + test::example(name) + " -o " + dir.string() + " --runtime-dir ../../runtime");
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::map<std::string, std::string> files;
+  for (const auto& f : fs::directory_iterator(dir)) files[f.path().filename().string()] = read(f.path());
+  fs::remove_all(dir);
+  return files;
+}
+
+TEST(GeneratedFiles, UpToDate) {
+  int folders = 0;
+  for (const auto& entry : fs::directory_iterator(test::source_path("generated"))) {
+    if (!entry.is_directory()) continue;
+    const std::string name = entry.path().filename().string();
+    ++folders;
+    std::set<std::string> expected;
+    for (const auto& [file, text] : emit(name, "a")) {
+      expected.insert(file);
+      EXPECT_EQ(read(entry.path() / file), text) << "generated/" << name << "/" << file
+                                                 << " is stale: run bench/regenerate.sh";
+    }
+    for (const auto& f : fs::directory_iterator(entry.path()))
+      EXPECT_TRUE(expected.count(f.path().filename().string())) << "unexpected file " << f.path();
+  }
+  EXPECT_GE(folders, 6);
+}
+
+TEST(GeneratedFiles, Deterministic) {
+  auto a = emit("ppr_planar", "a"), b = emit("ppr_planar", "b");
+  EXPECT_EQ(a.size(), 7u);
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace nhgen
