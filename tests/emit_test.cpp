@@ -1,5 +1,6 @@
 // Code emission: common subexpressions, the C++ printer's rules, and emitted
 // code compiled strictly and compared with GiNaC at 40 digits.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -66,18 +67,10 @@ std::string read_file(const std::string& path) {
 }
 
 // One program holding every function; main reads "k x0 x1 ..." lines and
-// prints function k's outputs with %.17g. The runtime's math.hpp provides
-// nhgen::sgn and friends; until it exists the program defines them itself.
+// prints function k's outputs with %.17g. nhgen::sgn and friends come from the
+// runtime, as for any generated unit.
 std::string program_source(const std::vector<TestFunction>& fns) {
-  std::string s =
-      "#include <cmath>\n#include <cstdio>\n"
-      "#if __has_include(\"nhgen/math.hpp\")\n#include \"nhgen/math.hpp\"\n#else\n"
-      "namespace nhgen {\n"
-      "inline double sgn(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }\n"
-      "inline double sat(double x) { return x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x); }\n"
-      "inline double max2(double a, double b) { return a >= b ? a : b; }\n"
-      "inline double min2(double a, double b) { return a <= b ? a : b; }\n"
-      "}  // namespace nhgen\n#endif\n\n";
+  std::string s = "#include <cmath>\n#include <cstdio>\n\n#include \"nhgen/math.hpp\"\n\n";
   std::string table, n_in, n_out;
   for (const TestFunction& f : fns) {
     s += function_source(f) + "\n";
@@ -85,22 +78,23 @@ std::string program_source(const std::vector<TestFunction>& fns) {
     n_in += std::to_string(f.inputs.size()) + ", ";
     n_out += std::to_string(f.outputs.size()) + ", ";
   }
-  s += "using Fn = void (*)(const double*, double*);\n"
-       "const Fn fns[] = {" + table + "};\n"
-       "const int n_in[] = {" + n_in + "};\n"
-       "const int n_out[] = {" + n_out + "};\n"
-       "int main() {\n"
-       "  int k;\n"
-       "  double in[64], out[64];\n"
-       "  while (std::scanf(\"%d\", &k) == 1) {\n"
-       "    for (int i = 0; i < n_in[k]; ++i)\n"
-       "      if (std::scanf(\"%lf\", &in[i]) != 1) return 1;\n"
-       "    fns[k](in, out);\n"
-       "    for (int i = 0; i < n_out[k]; ++i) std::printf(\"%.17g%c\", out[i], i + 1 < n_out[k] ? ' ' : '\\n');\n"
-       "  }\n"
-       "  return 0;\n"
-       "}\n";
-  return s;
+  return s + fmt::format(R"(using Fn = void (*)(const double*, double*);
+const Fn fns[] = {{{}}};
+const int n_in[] = {{{}}};
+const int n_out[] = {{{}}};
+int main() {{
+  int k;
+  double in[64], out[64];
+  while (std::scanf("%d", &k) == 1) {{
+    for (int i = 0; i < n_in[k]; ++i)
+      if (std::scanf("%lf", &in[i]) != 1) return 1;
+    fns[k](in, out);
+    for (int i = 0; i < n_out[k]; ++i) std::printf("%.17g%c", out[i], i + 1 < n_out[k] ? ' ' : '\n');
+  }}
+  return 0;
+}}
+)",
+                         table, n_in, n_out);
 }
 
 // Builds the program in dir with the flags generated code must survive;
@@ -211,9 +205,9 @@ TEST(EmitLiteral, AlwaysFloatingAndExact) {
   // every literal reads back as the double nearest to the value
   for (const numeric& v : {numeric(1, 3), numeric(22, 7), numeric(1, 10), numeric(123456789), numeric(7, 1024)}) {
     std::string s = cpp_literal(v);
-    double back = s.find('/') != std::string::npos ? std::strtod(s.c_str() + 1, nullptr) /
-                                                         std::strtod(s.c_str() + s.find('/') + 1, nullptr)
-                                                   : std::strtod(s.c_str(), nullptr);
+    double back = s.find('/') != std::string::npos
+                      ? std::strtod(s.c_str() + 1, nullptr) / std::strtod(s.c_str() + s.find('/') + 1, nullptr)
+                      : std::strtod(s.c_str(), nullptr);
     EXPECT_EQ(back, v.to_double()) << s;
   }
 }
@@ -236,6 +230,24 @@ TEST(EmitStraightline, SharesRepeatedSubexpressions) {
   EXPECT_EQ(st.temps, 5u);
   EXPECT_EQ(st.operations, 5u);
   EXPECT_EQ(st.tree_operations, 9u);
+}
+
+TEST(EmitStraightline, SharesFactorsAndTermsAcrossNodes) {
+  symbol a("a"), b("b"), c("c"), d("d"), e("e");
+  // a*b*c once: (a*b)*c, then times d and times e
+  Straightline products = eliminate_common({a * b * c * d, a * b * c * e}, {a, b, c, d, e});
+  EXPECT_EQ(products.temps.size(), 4u);
+  EXPECT_EQ(straightline_operations(products), 4u);
+  EXPECT_EQ(tree_operations({a * b * c * d, a * b * c * e}), 6u);
+  // a shared denominator stays one division per output
+  Straightline quotients = eliminate_common({d / (a * b * c), e / (a * b * c * d)}, {a, b, c, d, e});
+  EXPECT_EQ(straightline_operations(quotients), 5u);
+  // sums: a + b + c once
+  Straightline sums = eliminate_common({a + b + c + d, a + b + c - e}, {a, b, c, d, e});
+  EXPECT_EQ(straightline_operations(sums), 4u);
+  // a/b and b/a are not merged into a product with an extra division
+  std::string body = emit_body(bind_inputs({a, b, c, d}), to_outputs({a * c * d / b, b * c * d / a}));
+  EXPECT_EQ(count(body, "/"), 2u) << body;
 }
 
 TEST(EmitStraightline, PowersReuseSquares) {
@@ -262,9 +274,10 @@ TEST(EmitStraightline, AtomsAndFoldedConstants) {
 
 TEST(EmitStraightline, RejectsWhatItCannotEmit) {
   symbol x("x"), q("q");
-  EXPECT_THROW(eliminate_common({x + q}, {x}), std::invalid_argument);       // q is no input
-  EXPECT_THROW(eliminate_common({x + I}, {x}), std::invalid_argument);       // complex
-  EXPECT_THROW(eliminate_common({lst{x, x}}, {x}), std::invalid_argument);   // not an expression node
+  EXPECT_THROW(eliminate_common({x + q}, {x}), std::invalid_argument);                 // q is no input
+  EXPECT_THROW(eliminate_common({x + I}, {x}), std::invalid_argument);                 // complex
+  EXPECT_THROW(eliminate_common({x + log(numeric(-2))}, {x}), std::invalid_argument);  // complex, folded
+  EXPECT_THROW(eliminate_common({lst{x, x}}, {x}), std::invalid_argument);             // not an expression node
   try {
     emit_body(bind_inputs({x}), to_outputs({zeta(x) + 1}));
     FAIL() << "zeta has no C++";
@@ -273,6 +286,7 @@ TEST(EmitStraightline, RejectsWhatItCannotEmit) {
   }
   EXPECT_THROW(emit_body({{x, "a"}, {x, "b"}}, to_outputs({x})), std::invalid_argument);  // bound twice
   EXPECT_THROW(emit_body({{x, "t3[0]"}}, to_outputs({sin(x)})), std::invalid_argument);   // clashes with temps
+  EXPECT_NO_THROW(emit_body({{x, "p.t3"}}, to_outputs({sin(x)})));                        // a member does not
   // the printer takes one flat operation, never a tree
   EXPECT_THROW(cpp_operation(sin(x + 1), [](const symbol& s) { return s.get_name(); }), std::invalid_argument);
 }
@@ -288,11 +302,11 @@ TEST(EmitStraightline, Deterministic) {
     else
       for (size_t i = 0; i < names.size(); ++i) s[i] = symbol(names[i]);
     const ex &x = s[0], &y = s[1], &th = s[2], &ph = s[3], &u1 = s[4], &u2 = s[5], &l = s[6];
-    std::vector<ex> es = {
-        u2 / (l * pow(cos(th), 3) * pow(cos(ph), 2)) + 3 * sin(th) * pow(tan(ph), 2) * u1 / (pow(l, 2) * pow(cos(th), 4)),
-        x + y + th + ph + u1 + u2 + l + x * y * th * ph + sin(x + y) * cos(th - ph) - 2 * x * u1 * u2,
-        pow(x + y, 3) / (l + 1) + sgn(u1 - u2) * max2(x, y) + exp(-pow(th, 2)),
-        cos(th) * sin(ph) * u1 - cos(ph) * sin(th) * u2 + y * x / 3};
+    std::vector<ex> es = {u2 / (l * pow(cos(th), 3) * pow(cos(ph), 2)) +
+                              3 * sin(th) * pow(tan(ph), 2) * u1 / (pow(l, 2) * pow(cos(th), 4)),
+                          x + y + th + ph + u1 + u2 + l + x * y * th * ph + sin(x + y) * cos(th - ph) - 2 * x * u1 * u2,
+                          pow(x + y, 3) / (l + 1) + sgn(u1 - u2) * max2(x, y) + exp(-pow(th, 2)),
+                          cos(th) * sin(ph) * u1 - cos(ph) * sin(th) * u2 + y * x / 3};
     return emit_body(bind_inputs(s), to_outputs(es));
   };
   const std::string first = build(false);
@@ -312,8 +326,8 @@ TEST(EmitPrinter, Rules) {
   std::string body = emit_body(bind_inputs({x, y, th}), to_outputs(es));
   std::istringstream lines(body);
   std::string line;
-  const std::regex temp_line(R"(^  const double t[0-9]+ = (.*);$)"), input_line(R"(^  const double \w+ = in\[[0-9]\];$)"),
-      output_line(R"(^  out\[[0-9]\] = t[0-9]+;$)");
+  const std::regex temp_line(R"(^  const double t[0-9]+ = (.*);$)"),
+      input_line(R"(^  const double \w+ = in\[[0-9]\];$)"), output_line(R"(^  out\[[0-9]\] = t[0-9]+;$)");
   // a number token (not part of an identifier); group 2 must be floating
   const std::regex number(R"((^|[^A-Za-z0-9_.])([0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?))");
   const std::regex int_pow(R"(pow\([^,]*, \(?-?[0-9]+(\.0)?\)?\))");
@@ -351,13 +365,17 @@ TEST(EmitPrinter, Rules) {
 
 TEST(EmitPrinter, LoadsOnlyUsedInputsUnderSafeNames) {
   symbol x("x"), y("y"), in("in"), t0("t0"), kw("int"), sp("x y"), pr("theta'"), us("_Z"), dig("3d"), st("std");
-  std::vector<EmitBinding> b = {{x, "in[0]"},  {y, "in[1]"},  {in, "in[2]"}, {t0, "in[3]"}, {kw, "in[4]"},
+  std::vector<EmitBinding> b = {{x, "in[0]"},  {y, "in[1]"},  {in, "in[2]"}, {t0, "in[3]"},  {kw, "in[4]"},
                                 {sp, "in[5]"}, {pr, "in[6]"}, {us, "in[7]"}, {dig, "in[8]"}, {st, "in[9]"}};
   std::string body = emit_body(b, {{"out[0]", x * in + t0 * sin(kw) + sp - pr * us * dig + st}});
   EXPECT_EQ(body.find("= in[1];"), std::string::npos) << body;  // y unused
-  for (const char* decl : {"double x = in[0];", "double in_2 = in[2];", "double t0_2 = in[3];",
-                           "double int_2 = in[4];", "double x_y = in[5];", "double theta_ = in[6];",
-                           "double Z = in[7];", "double v3d = in[8];", "double std_2 = in[9];"})
+  // a member or a qualified name is not shadowed by a local of its name
+  std::string members = emit_body({{x, "p.x"}, {y, "q->y"}}, {{"out[0]", x * y}});
+  EXPECT_NE(members.find("const double x = p.x;"), std::string::npos) << members;
+  EXPECT_NE(members.find("const double y = q->y;"), std::string::npos) << members;
+  for (const char* decl : {"double x = in[0];", "double in_2 = in[2];", "double t0_2 = in[3];", "double int_2 = in[4];",
+                           "double x_y = in[5];", "double theta_ = in[6];", "double Z = in[7];", "double v3d = in[8];",
+                           "double std_2 = in[9];"})
     EXPECT_NE(body.find(decl), std::string::npos) << decl << " in\n" << body;
 }
 
@@ -365,32 +383,55 @@ TEST(EmitPrinter, LoadsOnlyUsedInputsUnderSafeNames) {
 TEST(EmitCompiled, AgreesWithGiNaC) {
   symbol x("x"), y("y"), th("theta"), ph("phi"), l("l"), u1("u1"), u2("u2");
   std::vector<TestFunction> fns;
-  fns.push_back({"trig", {x, y}, {{-2, 2}, {-2, 2}},
+  fns.push_back({"trig",
+                 {x, y},
+                 {{-2, 2}, {-2, 2}},
                  {pow(sin(x), 2) + sin(x) * cos(y), cos(y) * sin(x), tan(x / 2) / pow(cos(y / 2), 2),
                   sin(x) * cos(x) * pow(cos(y), 3) - 2 * pow(sin(y), 2) * cos(x)}});
-  fns.push_back({"powers", {x, y}, {{0.5, 2}, {-1.5, 1.5}},
-                 {pow(x, -3), pow(x, -2) * y, 1 / x + y, pow(x, 2) * y, pow(x, 3) - pow(y, 3),
-                  pow(x, 4) * pow(y, 2), pow(x, 5) * y / 3, pow(x + y, 4), pow(x * y + 3, -3), pow(x, 16),
-                  pow(x, 20), pow(x, -17)}});
-  fns.push_back({"half_powers", {x, y}, {{0.5, 3}, {0.1, 2}},
+  fns.push_back({"powers",
+                 {x, y},
+                 {{0.5, 2}, {-1.5, 1.5}},
+                 {pow(x, -3), pow(x, -2) * y, 1 / x + y, pow(x, 2) * y, pow(x, 3) - pow(y, 3), pow(x, 4) * pow(y, 2),
+                  pow(x, 5) * y / 3, pow(x + y, 4), pow(x * y + 3, -3), pow(x, 16), pow(x, 20), pow(x, -17)}});
+  fns.push_back({"half_powers",
+                 {x, y},
+                 {{0.5, 3}, {0.1, 2}},
                  {sqrt(x), pow(x, numeric(-1, 2)), pow(x, numeric(3, 2)), pow(x, numeric(-5, 2)) * y,
                   pow(x * x + y * y, numeric(3, 2)), pow(x + y, numeric(1, 3)), pow(x, y), sqrt(numeric(2)) * x}});
-  fns.push_back({"nonsmooth", {x, y}, {{-2, 2}, {-2, 2}},
+  fns.push_back({"nonsmooth",
+                 {x, y},
+                 {{-2, 2}, {-2, 2}},
                  {sgn(x - y) * sat(3 * x), max2(x * y, sin(y)), min2(x, pow(y, 2)) - max2(-x, numeric(1, 3)),
                   abs(x - y) * sgn(y), sat(x * y / 2)}});
   // the car's chained input map and its coordinate x3
-  fns.push_back({"car", {th, ph, l, u1, u2}, {{-1.2, 1.2}, {-1.2, 1.2}, {0.5, 3}, {-2, 2}, {-2, 2}},
+  fns.push_back({"car",
+                 {th, ph, l, u1, u2},
+                 {{-1.2, 1.2}, {-1.2, 1.2}, {0.5, 3}, {-2, 2}, {-2, 2}},
                  {u2 / (l * pow(cos(th), 3) * pow(cos(ph), 2)) +
                       3 * sin(th) * pow(tan(ph), 2) * u1 / (pow(l, 2) * pow(cos(th), 4)),
                   tan(ph) / (l * pow(cos(th), 3)), u1 * cos(th), pow(1 / cos(th), 2) * u1}});
-  fns.push_back({"functions", {x, y}, {{-0.9, 0.9}, {0.2, 2}},
+  // derivatives share many factors: exercises the pair sharing
+  const ex v2 =
+      u2 / (l * pow(cos(th), 3) * pow(cos(ph), 2)) + 3 * sin(th) * pow(tan(ph), 2) * u1 / (pow(l, 2) * pow(cos(th), 4));
+  std::vector<ex> derivatives;
+  for (const symbol& s : {th, ph, l})
+    for (const symbol& r : {th, ph, u1}) derivatives.push_back(v2.diff(s).diff(r));
+  fns.push_back(
+      {"car_derivatives", {th, ph, l, u1, u2}, {{-1.2, 1.2}, {-1.2, 1.2}, {0.5, 3}, {-2, 2}, {-2, 2}}, derivatives});
+  fns.push_back({"functions",
+                 {x, y},
+                 {{-0.9, 0.9}, {0.2, 2}},
                  {exp(-pow(x, 2) / 2), log(1 + pow(x, 2)), atan(x), atan2(x, y), atan2(y, 2), asin(x), acos(x / 2),
                   sinh(x), cosh(y), tanh(x * y), Pi * x + Euler * y, exp(numeric(1)) * x}});
-  fns.push_back({"rational", {x, y}, {{0.5, 2}, {0.5, 2}},
+  fns.push_back({"rational",
+                 {x, y},
+                 {{0.5, 2}, {0.5, 2}},
                  {1 / (x + 1 / (y + 1 / (x * y + 2))), (pow(x, 2) - y) / pow(x * y + 1, 2),
                   x / 3 + 2 * y / 7 - 3 * x * y, numeric(1, 3), numeric(-5, 2), x, 0}});
   symbol in("in"), t0("t0"), kw("int"), sp("x y"), st("std");
-  fns.push_back({"names", {in, t0, kw, sp, st}, {{0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}},
+  fns.push_back({"names",
+                 {in, t0, kw, sp, st},
+                 {{0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}},
                  {in * t0 + kw * sin(st), sp / in - pow(t0, 3)}});
   expect_agreement(fns, 100, 20240611u);
 }

@@ -81,8 +81,7 @@ std::string atom_text(const ex& e, const NameOf& name_of) {
   if (is_a<symbol>(e)) return name_of(ex_to<symbol>(e));
   if (is_a<numeric>(e)) return literal(ex_to<numeric>(e));
   if (is_a<constant>(e)) return literal(constant_value(e));
-  throw std::invalid_argument("cpp_operation: operand " + text_of(e) +
-                              " is not an atom (run eliminate_common first)");
+  throw std::invalid_argument("cpp_operation: operand " + text_of(e) + " is not an atom (run eliminate_common first)");
 }
 
 // "t2" < "t10": temps read in the order they were computed.
@@ -181,8 +180,10 @@ std::string print_add(const ex& e, const NameOf& name_of) {
   numeric constant(0);
   std::vector<Product> terms;
   for (size_t i = 0; i < e.nops(); ++i) {
-    if (is_a<numeric>(e.op(i))) constant += ex_to<numeric>(e.op(i));
-    else terms.push_back(print_product(e.op(i), name_of));
+    if (is_a<numeric>(e.op(i)))
+      constant += ex_to<numeric>(e.op(i));
+    else
+      terms.push_back(print_product(e.op(i), name_of));
   }
   std::stable_sort(terms.begin(), terms.end(), [](const Product& a, const Product& b) {
     if (a.key != b.key) return natural_less(a.key, b.key);
@@ -190,8 +191,10 @@ std::string print_add(const ex& e, const NameOf& name_of) {
   });
   std::string s;
   for (size_t i = 0; i < terms.size(); ++i) {
-    if (i == 0) s = (terms[i].negative ? "-" : "") + terms[i].text;
-    else s += (terms[i].negative ? " - " : " + ") + terms[i].text;
+    if (i == 0)
+      s = (terms[i].negative ? "-" : "") + terms[i].text;
+    else
+      s += (terms[i].negative ? " - " : " + ") + terms[i].text;
   }
   if (!constant.is_zero()) {
     bool compound = false;
@@ -208,37 +211,35 @@ struct KnownFunction {
 
 const char* cpp_function(const function& f) {
   static const std::vector<KnownFunction> table = {
-      {sin_SERIAL::serial, "std::sin"},     {cos_SERIAL::serial, "std::cos"},
-      {tan_SERIAL::serial, "std::tan"},     {exp_SERIAL::serial, "std::exp"},
-      {log_SERIAL::serial, "std::log"},     {abs_SERIAL::serial, "std::fabs"},
-      {atan_SERIAL::serial, "std::atan"},   {atan2_SERIAL::serial, "std::atan2"},
-      {asin_SERIAL::serial, "std::asin"},   {acos_SERIAL::serial, "std::acos"},
-      {sinh_SERIAL::serial, "std::sinh"},   {cosh_SERIAL::serial, "std::cosh"},
-      {tanh_SERIAL::serial, "std::tanh"},   {sgn_SERIAL::serial, "nhgen::sgn"},
-      {sat_SERIAL::serial, "nhgen::sat"},   {max2_SERIAL::serial, "nhgen::max2"},
-      {min2_SERIAL::serial, "nhgen::min2"},
+      {sin_SERIAL::serial, "std::sin"},     {cos_SERIAL::serial, "std::cos"},     {tan_SERIAL::serial, "std::tan"},
+      {exp_SERIAL::serial, "std::exp"},     {log_SERIAL::serial, "std::log"},     {abs_SERIAL::serial, "std::fabs"},
+      {atan_SERIAL::serial, "std::atan"},   {atan2_SERIAL::serial, "std::atan2"}, {asin_SERIAL::serial, "std::asin"},
+      {acos_SERIAL::serial, "std::acos"},   {sinh_SERIAL::serial, "std::sinh"},   {cosh_SERIAL::serial, "std::cosh"},
+      {tanh_SERIAL::serial, "std::tanh"},   {sgn_SERIAL::serial, "nhgen::sgn"},   {sat_SERIAL::serial, "nhgen::sat"},
+      {max2_SERIAL::serial, "nhgen::max2"}, {min2_SERIAL::serial, "nhgen::min2"},
   };
   for (const KnownFunction& k : table)
     if (k.serial == f.get_serial()) return k.cpp;
-  throw std::invalid_argument("cpp_operation: no C++ for the function " + f.get_name() +
-                              " (known: sin cos tan exp log abs atan atan2 asin acos sinh cosh tanh sgn sat max2 min2)");
+  throw std::invalid_argument(
+      "cpp_operation: no C++ for the function " + f.get_name() +
+      " (known: sin cos tan exp log abs atan atan2 asin acos sinh cosh tanh sgn sat max2 min2)");
 }
 
 const std::set<std::string>& reserved_words() {
   static const std::set<std::string> words = {
       // C++20 keywords and alternative tokens
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
-      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
-      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
-      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
-      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
-      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
-      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
-      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch", "char",
+      "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr", "constinit",
+      "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete", "do", "double",
+      "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if",
+      "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
+      "or_eq", "private", "protected", "public", "register", "reinterpret_cast", "requires", "return", "short",
+      "signed", "sizeof", "static", "static_assert", "static_cast", "struct", "switch", "template", "this",
+      "thread_local", "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual",
+      "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
       // namespaces the body names, and macros of the standard headers a unit includes
-      "std", "nhgen", "errno", "assert", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "EOF", "NULL",
-      "M_PI", "M_E"};
+      "std", "nhgen", "errno", "assert", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "EOF", "NULL", "M_PI",
+      "M_E"};
   return words;
 }
 
@@ -299,6 +300,13 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   const std::regex temp_name(temp_prefix + "[0-9]+");
   auto reserve = [&](const std::string& text) {
     for (std::sregex_iterator it(text.begin(), text.end(), identifier), end; it != end; ++it) {
+      // members (p.l, p->l), qualified names (a::b) and exponents (1e5) are no locals' business
+      const std::string before = text.substr(0, static_cast<size_t>(it->position()));
+      if (!before.empty() && (std::isdigit(static_cast<unsigned char>(before.back())) || before.back() == '.'))
+        continue;
+      if (before.size() >= 2 &&
+          (before.compare(before.size() - 2, 2, "->") == 0 || before.compare(before.size() - 2, 2, "::") == 0))
+        continue;
       if (std::regex_match(it->str(), temp_name))
         throw std::invalid_argument("emit_body: '" + it->str() + "' in '" + text + "' clashes with the temps " +
                                     temp_prefix + "0, " + temp_prefix + "1, ...");
@@ -326,8 +334,8 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   }
   const NameOf name_of = [&](const symbol& s) { return names.at(s); };
   for (size_t i = 0; i < sl.temps.size(); ++i)
-    body += indent + "const double " + names.at(sl.temps[i].symbol) + " = " + cpp_operation(sl.temps[i].value, name_of) +
-            ";\n";
+    body += indent + "const double " + names.at(sl.temps[i].symbol) + " = " +
+            cpp_operation(sl.temps[i].value, name_of) + ";\n";
   for (size_t i = 0; i < outputs.size(); ++i) {
     const ex& o = sl.outputs[i];
     std::string rhs;

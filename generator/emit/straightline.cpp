@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -34,14 +37,15 @@ class ScopedDigits {
   long saved_;
 };
 
-// A value without symbols, evaluated with 40 digits; false when it does not
-// evaluate to a real number (a function without evalf, a complex value).
-bool fold(const ex& e, numeric& out) {
+// A value without symbols as one number, evaluated with 40 digits; nullopt
+// when it does not evaluate (a function without evalf). Throws when the value
+// is not real: the code would compute NaN.
+std::optional<numeric> fold(const ex& e) {
   ScopedDigits digits(40);
   ex v = e.evalf();
-  if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) return false;
-  out = ex_to<numeric>(v);
-  return true;
+  if (!is_a<numeric>(v)) return std::nullopt;
+  if (!ex_to<numeric>(v).is_real()) throw std::invalid_argument("eliminate_common: " + text_of(e) + " is not real");
+  return ex_to<numeric>(v);
 }
 
 // FNV-1a over names and structure: an operand order that is the same in every
@@ -108,9 +112,12 @@ struct Atom {
   bool is_number() const { return kind == Kind::Number; }
   std::string key() const {
     switch (kind) {
-      case Kind::Number: return "n" + text_of(number);
-      case Kind::Input: return "i" + std::to_string(index);
-      case Kind::Temp: break;
+      case Kind::Number:
+        return "n" + text_of(number);
+      case Kind::Input:
+        return "i" + std::to_string(index);
+      case Kind::Temp:
+        break;
     }
     return "t" + std::to_string(index);
   }
@@ -132,14 +139,19 @@ struct Term {
 
 struct Node {
   enum class Kind { Add, Mul, Power, Function } kind = Kind::Add;
-  numeric constant;          // Add: the constant term; Mul: the coefficient
-  std::vector<Term> terms;   // Add, Mul (Mul uses exponent only)
-  std::vector<Atom> args;    // Power: base, exponent; Function: arguments
-  unsigned serial = 0;       // Function
+  numeric constant;         // Add: the constant term; Mul: the coefficient
+  std::vector<Term> terms;  // Add, Mul (Mul uses exponent only)
+  std::vector<Atom> args;   // Power: base, exponent; Function: arguments
+  unsigned serial = 0;      // Function
 };
 
-// Lowers expressions into interned flat nodes. Nodes are created operands
-// first, so creation order is an evaluation order.
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+// Pairs are searched in products and sums of up to this many operands (the
+// search is quadratic in it).
+constexpr std::size_t kMaxPairTerms = 32;
+
+// Lowers expressions into interned flat nodes: a DAG whose node keys are
+// their operation and operands, so equal operations are one node.
 class Lowering {
  public:
   explicit Lowering(const std::vector<symbol>& inputs) : inputs_(inputs) {
@@ -149,9 +161,9 @@ class Lowering {
   Atom lower(const ex& e) {
     if (is_a<numeric>(e)) return number_atom(ex_to<numeric>(e));
     if (is_a<constant>(e)) {
-      numeric v;
-      if (!fold(e, v)) throw std::invalid_argument("eliminate_common: constant without a real value " + text_of(e));
-      return number_atom(v);
+      std::optional<numeric> v = fold(e);
+      if (!v) throw std::invalid_argument("eliminate_common: constant without a value " + text_of(e));
+      return number_atom(*v);
     }
     if (is_a<symbol>(e)) {
       auto it = input_index_.find(e);
@@ -183,8 +195,9 @@ class Lowering {
     return a;
   }
 
-  Straightline finish(const std::vector<Atom>& outputs) const {
-    // Drop nodes no output needs (left behind when a product's factors cancel).
+  Straightline finish(const std::vector<Atom>& outputs) {
+    // Nodes no output needs (left behind when a product's factors cancel) are
+    // dropped and take no part in sharing.
     std::vector<bool> live(nodes_.size(), false);
     std::vector<std::size_t> stack;
     auto visit = [&](const Atom& a) {
@@ -195,26 +208,57 @@ class Lowering {
     };
     for (const Atom& a : outputs) visit(a);
     while (!stack.empty()) {
-      const Node& n = nodes_[stack.back()];
+      std::size_t i = stack.back();
       stack.pop_back();
-      for (const Term& t : n.terms) visit(t.atom);
-      for (const Atom& a : n.args) visit(a);
+      for (const Atom& a : operands(nodes_[i])) visit(a);
     }
+    for (Node::Kind kind : {Node::Kind::Mul, Node::Kind::Add})
+      while (share_pairs(kind, live)) {
+      }
+
     Straightline sl;
     std::vector<ex> temp(nodes_.size());
     auto value_of = [&](const Atom& a) -> ex {
       switch (a.kind) {
-        case Atom::Kind::Number: return a.number;
-        case Atom::Kind::Input: return inputs_[a.index];
-        case Atom::Kind::Temp: break;
+        case Atom::Kind::Number:
+          return a.number;
+        case Atom::Kind::Input:
+          return inputs_[a.index];
+        case Atom::Kind::Temp:
+          break;
       }
       return temp[a.index];
     };
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      if (!live[i]) continue;
-      symbol s("t" + std::to_string(sl.temps.size()));
-      sl.temps.push_back({s, build(nodes_[i], value_of)});
-      temp[i] = s;
+    // Post-order from the outputs, operands oldest first: every temp is
+    // defined just before its first use (pair nodes are younger than their users).
+    std::vector<bool> done(nodes_.size(), false);
+    std::vector<std::pair<std::size_t, std::vector<std::size_t>>> path;
+    auto enter = [&](std::size_t i) {
+      std::vector<std::size_t> next;
+      for (const Atom& a : operands(nodes_[i]))
+        if (a.kind == Atom::Kind::Temp) next.push_back(a.index);
+      std::sort(next.begin(), next.end(), std::greater<>());  // popped from the back: oldest first
+      path.emplace_back(i, std::move(next));
+    };
+    for (const Atom& out : outputs) {
+      if (out.kind != Atom::Kind::Temp || done[out.index]) continue;
+      enter(out.index);
+      while (!path.empty()) {
+        auto& [i, next] = path.back();
+        if (!next.empty()) {
+          std::size_t j = next.back();
+          next.pop_back();
+          if (!done[j]) enter(j);
+          continue;
+        }
+        if (!done[i]) {
+          done[i] = true;
+          symbol s("t" + std::to_string(sl.temps.size()));
+          sl.temps.push_back({s, build(nodes_[i], value_of)});
+          temp[i] = s;
+        }
+        path.pop_back();
+      }
     }
     for (const Atom& a : outputs) sl.outputs.push_back(value_of(a));
     return sl;
@@ -245,8 +289,10 @@ class Lowering {
       }
       std::string key = p.key() + (sign > 0 ? "*" : "/");
       auto it = terms.find(key);
-      if (it == terms.end()) terms.emplace(key, Term{p, c, sign});
-      else it->second.coeff += c;
+      if (it == terms.end())
+        terms.emplace(key, Term{p, c, sign});
+      else
+        it->second.coeff += c;
     }
     Node n;
     n.kind = Node::Kind::Add;
@@ -344,10 +390,8 @@ class Lowering {
   }
 
   Atom power_node(const Atom& base, const Atom& exponent) {
-    if (base.is_number() && exponent.is_number()) {
-      numeric v;
-      if (fold(pow(ex(base.number), ex(exponent.number)), v)) return number_atom(v);
-    }
+    if (base.is_number() && exponent.is_number())
+      if (std::optional<numeric> v = fold(pow(ex(base.number), ex(exponent.number)))) return number_atom(*v);
     Node n;
     n.kind = Node::Kind::Power;
     n.args = {base, exponent};
@@ -363,18 +407,125 @@ class Lowering {
       n.args.push_back(lower(e.op(i)));
       all_numbers = all_numbers && n.args.back().is_number();
     }
-    numeric v;
-    if (all_numbers && fold(e, v)) return number_atom(v);
+    if (all_numbers)
+      if (std::optional<numeric> v = fold(e)) return number_atom(*v);
     return intern(std::move(n));
   }
+
+  static std::vector<Atom> operands(const Node& n) {
+    std::vector<Atom> ops = n.args;
+    for (const Term& t : n.terms) ops.push_back(t.atom);
+    return ops;
+  }
+
+  // Products that hold the same two factors (sums the same two terms) share
+  // them as one new node, most shared pairs first. One round replaces each
+  // node's pair at most once, counts being stale after that; the caller repeats
+  // rounds until nothing is gained. Returns whether anything changed.
+  bool share_pairs(Node::Kind kind, std::vector<bool>& live) {
+    // A product pair is two factors of one side, numerator or denominator: the
+    // node a*b is used as a*b or 1/(a*b), so sharing adds no division.
+    struct Pair {
+      std::size_t exact = kNone;              // a live node that is the pair itself
+      std::vector<std::size_t> users;         // nodes of three or more terms holding it
+      std::vector<std::pair<Term, Term>> at;  // the pair as it occurs in each user (lo, hi)
+    };
+    std::map<std::tuple<std::uint64_t, std::uint64_t, std::string>, Pair> pairs;
+    const std::size_t count = nodes_.size();
+    for (std::size_t i = 0; i < count; ++i) {
+      const Node& n = nodes_[i];
+      if (!live[i] || n.kind != kind || n.terms.size() < 2 || n.terms.size() > kMaxPairTerms) continue;
+      std::vector<std::string> coeffs;  // a sum's pairs match with their coefficients
+      for (const Term& t : n.terms) coeffs.push_back(kind == Node::Kind::Add ? text_of(t.coeff) : "");
+      for (std::size_t p = 0; p < n.terms.size(); ++p)
+        for (std::size_t q = p + 1; q < n.terms.size(); ++q) {
+          std::size_t l = p, h = q;
+          if (code(n.terms[h]) < code(n.terms[l])) std::swap(l, h);
+          const Term &lo = n.terms[l], &hi = n.terms[h];
+          if (kind == Node::Kind::Mul && lo.exponent != hi.exponent) continue;
+          auto key = kind == Node::Kind::Mul ? std::make_tuple(atom_code(lo.atom), atom_code(hi.atom), std::string())
+                                             : std::make_tuple(code(lo), code(hi), coeffs[l] + "," + coeffs[h]);
+          Pair& pair = pairs[key];
+          if (n.terms.size() >= 3) {
+            pair.users.push_back(i);
+            pair.at.emplace_back(lo, hi);
+          } else if (kind == Node::Kind::Mul ? n.constant.is_equal(numeric(1)) && lo.exponent > 0
+                                             : n.constant.is_zero()) {
+            pair.exact = i;
+          }
+        }
+    }
+    // gain: the multiplications (additions) saved, less one for a new node
+    std::vector<std::pair<long, const Pair*>> ranked;
+    for (const auto& [key, pair] : pairs) {
+      long gain = static_cast<long>(pair.users.size()) + (pair.exact != kNone ? 1 : 0) - 1;
+      if (gain > 0) ranked.emplace_back(gain, &pair);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<bool> touched(count, false);
+    bool changed = false;
+    for (const auto& [gain, pair] : ranked) {
+      long users = 0;
+      for (std::size_t u : pair->users) users += touched[u] ? 0 : 1;
+      if (users + (pair->exact != kNone ? 1 : 0) < 2) continue;
+      const auto& [lo, hi] = pair->at.front();
+      Atom shared;
+      shared.kind = Atom::Kind::Temp;
+      shared.index = pair->exact;
+      if (pair->exact == kNone) {
+        Node n;
+        n.kind = kind;
+        n.constant = kind == Node::Kind::Mul ? numeric(1) : numeric(0);
+        n.terms = {lo, hi};
+        if (kind == Node::Kind::Mul) n.terms[0].exponent = n.terms[1].exponent = 1;
+        // A two-term key never meets the stale key of a node changed here:
+        // only nodes of three or more terms are changed.
+        shared = intern(std::move(n));
+        live.resize(nodes_.size(), false);
+        live[shared.index] = true;
+        touched.resize(nodes_.size(), false);
+      }
+      for (std::size_t k = 0; k < pair->users.size(); ++k) {
+        const std::size_t u = pair->users[k];
+        if (touched[u]) continue;
+        const auto& [ulo, uhi] = pair->at[k];
+        std::vector<Term>& terms = nodes_[u].terms;
+        // keeps the operands distinct: GiNaC would fold N * N into N^2
+        if (std::any_of(terms.begin(), terms.end(),
+                        [&](const Term& t) { return atom_code(t.atom) == atom_code(shared); }))
+          continue;
+        std::vector<Term> kept;
+        for (const Term& t : terms)
+          if (code(t) != code(ulo) && code(t) != code(uhi)) kept.push_back(t);
+        kept.push_back({shared, numeric(1), kind == Node::Kind::Mul ? ulo.exponent : 1});
+        terms = std::move(kept);
+        touched[u] = true;
+        changed = true;
+      }
+    }
+    return changed;
+  }
+
+  static std::uint64_t atom_code(const Atom& a) {
+    return 2 * static_cast<std::uint64_t>(a.index) + (a.kind == Atom::Kind::Temp ? 1 : 0);
+  }
+  static std::uint64_t code(const Term& t) { return 2 * atom_code(t.atom) + (t.exponent < 0 ? 1 : 0); }
 
   Atom intern(Node n) {
     std::string key;
     switch (n.kind) {
-      case Node::Kind::Add: key = "+" + text_of(n.constant); break;
-      case Node::Kind::Mul: key = "*" + text_of(n.constant); break;
-      case Node::Kind::Power: key = "^"; break;
-      case Node::Kind::Function: key = "f" + std::to_string(n.serial); break;
+      case Node::Kind::Add:
+        key = "+" + text_of(n.constant);
+        break;
+      case Node::Kind::Mul:
+        key = "*" + text_of(n.constant);
+        break;
+      case Node::Kind::Power:
+        key = "^";
+        break;
+      case Node::Kind::Function:
+        key = "f" + std::to_string(n.serial);
+        break;
     }
     for (const Term& t : n.terms) key += " " + t.atom.key() + (t.exponent > 0 ? "*" : "/") + text_of(t.coeff);
     for (const Atom& a : n.args) key += " " + a.key();
@@ -403,8 +554,10 @@ class Lowering {
         for (const Term& t : n.terms) ops.push_back(pow(value_of(t.atom), t.exponent));
         ops.push_back(n.constant);
         return dynallocate<mul>(ops);
-      case Node::Kind::Power: return pow(value_of(n.args[0]), value_of(n.args[1]));
-      case Node::Kind::Function: break;
+      case Node::Kind::Power:
+        return pow(value_of(n.args[0]), value_of(n.args[1]));
+      case Node::Kind::Function:
+        break;
     }
     for (const Atom& a : n.args) ops.push_back(value_of(a));
     // held: evaluation could rewrite f(atoms), e.g. atan2(y, 2) -> atan(y/2)

@@ -30,12 +30,15 @@ struct Straightline {
 constexpr long kMaxExpandedPower = 16;
 
 // Value numbering over every output at once: structurally equal subtrees (and
-// equal flat operations) get one temp. Integer and half-integer powers become
-// products of squares and sqrt, sub-expressions without symbols fold to one
-// double-precision numeric (evaluated with 40 digits), constants (Pi, ...) to
-// numerics. Deterministic: operands are visited in an order that depends on
-// names and structure only (not on GiNaC's hashes, which change between runs),
-// and temps are numbered by first use, outputs in order.
+// equal flat operations) get one temp. Then products that share two factors on
+// the same side of the fraction bar, and sums that share two terms, get the
+// pair as one temp (greedily, most shared first; no division is added).
+// Integer and half-integer powers become products of squares and sqrt;
+// sub-expressions without symbols fold to one numeric (evaluated with 40
+// digits), constants (Pi, ...) likewise. Deterministic: operands are visited in
+// an order that depends on names and structure only (not on GiNaC's hashes,
+// which change between runs), and temps are numbered in evaluation order, each
+// just before its first use, outputs in order.
 // Throws std::invalid_argument for a symbol not in `inputs`, a complex number
 // or a node that is not add, mul, power, function, symbol, numeric or constant.
 Straightline eliminate_common(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);

@@ -9,13 +9,11 @@ namespace nhgen {
 std::string render_template(const std::string& text, const kainjow::mustache::data& data,
                             const std::string& name_for_errors) {
   kainjow::mustache::mustache tmpl(text);
-  if (!tmpl.is_valid())
-    throw std::runtime_error("template " + name_for_errors + ": " + tmpl.error_message());
+  if (!tmpl.is_valid()) throw std::runtime_error("template " + name_for_errors + ": " + tmpl.error_message());
   tmpl.set_custom_escape([](const std::string& s) { return s; });
   std::string out = tmpl.render(data);
   // partials and lambdas report their errors only while rendering
-  if (!tmpl.is_valid())
-    throw std::runtime_error("template " + name_for_errors + ": " + tmpl.error_message());
+  if (!tmpl.is_valid()) throw std::runtime_error("template " + name_for_errors + ": " + tmpl.error_message());
   return out;
 }
 

@@ -5,7 +5,6 @@
 // mustache specifies.
 #pragma once
 #include <kainjow/mustache.hpp>
-
 #include <string>
 
 namespace nhgen {
