@@ -245,9 +245,29 @@ TEST(EmitStraightline, SharesFactorsAndTermsAcrossNodes) {
   // sums: a + b + c once
   Straightline sums = eliminate_common({a + b + c + d, a + b + c - e}, {a, b, c, d, e});
   EXPECT_EQ(straightline_operations(sums), 4u);
+  // products that differ in their coefficient only: one division, then -P
+  std::string scaled = emit_body(bind_inputs({a, b}), to_outputs({sin(a / b), abs(-a / b)}));
+  EXPECT_EQ(count(scaled, "/"), 1u) << scaled;
   // a/b and b/a are not merged into a product with an extra division
   std::string body = emit_body(bind_inputs({a, b, c, d}), to_outputs({a * c * d / b, b * c * d / a}));
   EXPECT_EQ(count(body, "/"), 2u) << body;
+}
+
+// The counts are the operators and calls of the printed temps (the sign of a
+// leading term is free).
+TEST(EmitStraightline, CountsWhatIsPrinted) {
+  symbol th("theta"), ph("phi"), l("l"), u1("u1"), u2("u2");
+  const ex v2 =
+      u2 / (l * pow(cos(th), 3) * pow(cos(ph), 2)) + 3 * sin(th) * pow(tan(ph), 2) * u1 / (pow(l, 2) * pow(cos(th), 4));
+  std::vector<ex> es = {v2, v2.diff(th), v2.diff(ph).diff(l), sqrt(u1 * u1 + 1) / 3 - 1 / sqrt(l) + 5 * u2 / 4};
+  const std::vector<symbol> xs = {th, ph, l, u1, u2};
+  const std::string body = emit_body(bind_inputs(xs), to_outputs(es));
+  size_t printed = count(body, " + ") + count(body, " - ") + count(body, "*") + count(body, "/") +
+                   count(body, "std::") + count(body, "nhgen::");
+  const EmitStats st = emit_stats(bind_inputs(xs), to_outputs(es));
+  EXPECT_EQ(st.operations, printed) << body;
+  EXPECT_EQ(st.operations, straightline_operations(eliminate_common(es, xs)));
+  EXPECT_LT(st.operations, st.tree_operations);
 }
 
 TEST(EmitStraightline, PowersReuseSquares) {
@@ -322,7 +342,7 @@ TEST(EmitPrinter, Rules) {
                         2 * x + 3 * y / 2 - x * y / 3 + 2,
                         Pi * x + sin(Pi / 7) * y,
                         pow(cos(th), 16) / pow(sin(th), 4),
-                        -3 * x * y};
+                        -3 * x * th};
   std::string body = emit_body(bind_inputs({x, y, th}), to_outputs(es));
   std::istringstream lines(body);
   std::string line;
@@ -359,7 +379,7 @@ TEST(EmitPrinter, Rules) {
   // 2x + 3y/2 - xy/3 + 2: terms by name, a dyadic coefficient one literal, the constant last
   EXPECT_TRUE(std::regex_search(body, std::regex(R"(= -t[0-9]+/3\.0 \+ 2\.0\*x \+ 1\.5\*y \+ 2\.0;)"))) << body;
   EXPECT_NE(body.find("3.141592653589793*x"), std::string::npos) << body;
-  EXPECT_NE(body.find("= -3.0*x*y;"), std::string::npos) << body;
+  EXPECT_NE(body.find("= -3.0*theta*x;"), std::string::npos) << body;
   EXPECT_EQ(body.find("pow"), std::string::npos) << body;
 }
 

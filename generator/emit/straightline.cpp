@@ -212,6 +212,7 @@ class Lowering {
       stack.pop_back();
       for (const Atom& a : operands(nodes_[i])) visit(a);
     }
+    share_scaled_products(live);
     for (Node::Kind kind : {Node::Kind::Mul, Node::Kind::Add})
       while (share_pairs(kind, live)) {
       }
@@ -418,6 +419,38 @@ class Lowering {
     return ops;
   }
 
+  // Products that differ only in their coefficient (a/b and -a/b, 2*a*b and
+  // 3*a*b) become multiples of one product: c*P costs one multiplication.
+  void share_scaled_products(std::vector<bool>& live) {
+    std::map<std::string, std::vector<std::size_t>> by_factors;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const Node& n = nodes_[i];
+      if (!live[i] || n.kind != Node::Kind::Mul) continue;
+      if (n.terms.size() == 1 && n.terms[0].exponent > 0) continue;  // c*a: nothing to share
+      std::string key;
+      for (const Term& t : n.terms) key += " " + t.atom.key() + (t.exponent > 0 ? "*" : "/");
+      by_factors[key].push_back(i);
+    }
+    for (auto& [key, members] : by_factors) {
+      if (members.size() < 2) continue;
+      Atom product;
+      product.kind = Atom::Kind::Temp;
+      product.index = kNone;
+      for (std::size_t i : members)
+        if (nodes_[i].constant.is_equal(numeric(1))) product.index = i;
+      if (product.index == kNone) {
+        Node n = nodes_[members.front()];
+        n.constant = 1;
+        // a coefficient-1 key never meets the stale key of a node changed here
+        product = intern(std::move(n));
+        live.resize(nodes_.size(), false);
+        live[product.index] = true;
+      }
+      for (std::size_t i : members)
+        if (i != product.index) nodes_[i].terms = {{product, numeric(1), 1}};
+    }
+  }
+
   // Products that hold the same two factors (sums the same two terms) share
   // them as one new node, most shared pairs first. One round replaces each
   // node's pair at most once, counts being stale after that; the caller repeats
@@ -576,18 +609,22 @@ class Lowering {
 // a DAG is walked once.
 std::uint64_t operations(const ex& e, ExMap& memo);
 
-// A product's factors, each x^k counting |k| operands (plus one call when k is
-// not an integer), and the coefficient one operand unless it is +-1.
+// A product's operands as emit/cpp_printer.h prints them, "c*a*a/(b*std::sqrt(d))":
+// x^k with small integer k is |k| operands, other powers one call; the
+// coefficient p/q is p and q (one literal when 1 or dyadic).
 std::uint64_t product_operations(const ex& e, ExMap& memo) {
   std::uint64_t numer = 0, denom = 0, inner = 0;
+  const numeric limit(kMaxExpandedPower), two53 = numeric(2).power(53);
   auto factor = [&](const ex& f) {
     if (is_a<numeric>(f)) {
-      const numeric& c = ex_to<numeric>(f);
-      if (c.is_rational()) {
-        numer += abs(c.numer()).is_equal(numeric(1)) ? 0 : 1;
-        denom += c.denom().is_equal(numeric(1)) ? 0 : 1;
+      const numeric c = abs(ex_to<numeric>(f));
+      const numeric q = c.denom();
+      const bool dyadic = numeric(2).power(q.int_length() - 1).is_equal(q);
+      if (c.is_rational() && !dyadic && c.numer() < two53 && q < two53) {
+        numer += c.numer().is_equal(numeric(1)) ? 0 : 1;
+        denom += 1;
       } else {
-        numer += 1;
+        numer += c.is_equal(numeric(1)) ? 0 : 1;
       }
       return;
     }
@@ -597,11 +634,11 @@ std::uint64_t product_operations(const ex& e, ExMap& memo) {
       k = f.op(1);
     }
     inner += operations(base, memo);
-    if (is_a<numeric>(k) && ex_to<numeric>(k).is_integer()) {
+    if (is_a<numeric>(k) && ex_to<numeric>(k).is_integer() && abs(ex_to<numeric>(k)) <= limit) {
       std::uint64_t n = static_cast<std::uint64_t>(abs(ex_to<numeric>(k)).to_long());
       (ex_to<numeric>(k).is_positive() ? numer : denom) += n;
     } else {
-      numer += 1;
+      (k.is_equal(numeric(-1, 2)) ? denom : numer) += 1;  // 1.0/std::sqrt(x) divides
       inner += 1 + operations(k, memo);
     }
   };

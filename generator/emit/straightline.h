@@ -40,12 +40,14 @@ constexpr long kMaxExpandedPower = 16;
 // which change between runs), and temps are numbered in evaluation order, each
 // just before its first use, outputs in order.
 // Throws std::invalid_argument for a symbol not in `inputs`, a complex number
-// or a node that is not add, mul, power, function, symbol, numeric or constant.
+// (also one a symbol-free subexpression evaluates to, e.g. log(-2)) or a node
+// that is not add, mul, power, function, symbol, numeric or constant.
 Straightline eliminate_common(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
 
-// Operation counts (each +, -, *, / and call counts one; x^k counts as the
-// |k| - 1 multiplications, plus one division when k < 0): the outputs as trees
-// (every occurrence counted) and the same outputs after elimination.
+// Operation counts as printed (each +, -, *, / and call counts one; x^k for
+// integer |k| <= kMaxExpandedPower counts its |k| - 1 multiplications, plus one
+// division when k < 0; any other power one call): the outputs as trees (every
+// occurrence counted) and the same outputs after elimination.
 std::size_t tree_operations(const std::vector<GiNaC::ex>& outputs);
 std::size_t straightline_operations(const Straightline& sl);
 
