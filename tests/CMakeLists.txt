@@ -12,6 +12,7 @@ add_executable(nhgen_tests
   synthesis_test.cpp
   generated_code_test.cpp
   generated_files_test.cpp
+  simulation_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)

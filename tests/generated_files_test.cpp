@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <map>
+#include <unistd.h>
 
 #include "test_support.h"
 
@@ -26,7 +27,7 @@ std::string read(const fs::path& p) {
 // The files `nhgen generate` writes for an example, as generated/ has them
 // (the nhgen binary itself: emission is deterministic per binary and spec).
 std::map<std::string, std::string> emit(const std::string& name, const std::string& tag) {
-  const fs::path dir = fs::temp_directory_path() / ("nhgen_regen_" + tag + "_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("nhgen_regen_" + tag + "_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   auto r = test::run_nhgen("generate " + test::example(name) + " -o " + dir.string() + " --runtime-dir ../../runtime");
   EXPECT_EQ(r.status, 0) << r.err;

@@ -209,6 +209,7 @@ IsmCase run_ism(const std::string& method, const std::string& robust, const std:
                 const std::map<std::string, double>& gains = {}, const std::string& spec = "chained_n4_matched") {
   Pipeline p = pipeline(data(spec), gains);
   p.sys.controller->robust = robust;
+  p.sys.controller->robust_given = true;
   p.sys.controller->switching = switching;
   p.sys.controller->switching_eps = 0.01;
   ControlLaw law = synthesize_law(p, method);

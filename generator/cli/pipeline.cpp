@@ -18,8 +18,15 @@ Pipeline analyse_for_synthesis(const std::string& spec_path) {
 }
 
 ControlLaw synthesize_law(const Pipeline& p, const std::string& method) {
-  SynthesisInput in{p.sys, p.larc, p.chained ? &*p.chained : nullptr,
-                    p.sys.controller ? *p.sys.controller : ControllerSpec{}};
+  ControllerSpec c = p.sys.controller ? *p.sys.controller : ControllerSpec{};
+  // a perturbed spec that does not say otherwise gets the ISM wrapper: the
+  // nominal stabilizers alone do not reject perturbations (docs/synthesis.md)
+  // (super-twisting: the best sliding accuracy without chattering in the measured comparison)
+  if (!c.robust_given && !p.sys.perturbations.empty() && p.chained) {
+    c.robust = "ism";
+    if (!p.sys.controller) c.switching = "super-twisting";
+  }
+  SynthesisInput in{p.sys, p.larc, p.chained ? &*p.chained : nullptr, c};
   return synthesize(in, method);
 }
 

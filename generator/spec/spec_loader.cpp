@@ -473,6 +473,7 @@ void Loader::read_controller(const YAML::Node& node) {
   }
   if (node["robust"]) {
     c.robust = scalar(node["robust"], "controller.robust", "'none' or 'ism'");
+    c.robust_given = true;
     if (c.robust != "none" && c.robust != "ism")
       fail(node["robust"], "controller.robust", fmt::format("expected 'none' or 'ism', got '{}'", c.robust));
   }

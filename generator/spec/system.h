@@ -53,6 +53,7 @@ struct Perturbation {
 struct ControllerSpec {
   std::string method;                 // empty: the default for the system
   std::string robust = "none";        // none | ism
+  bool robust_given = false;          // false: ism by default when the spec has perturbations
   std::string switching = "sign";     // sign | saturation | super-twisting
   double switching_eps = 0.05;
   std::map<std::string, double> gains;

@@ -81,10 +81,3 @@ ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
 }
 
 }  // namespace nhgen
-// TEMP-WEAK: until the thesis methods land
-namespace nhgen {
-__attribute__((weak)) Applicability thesis_extended_applies(const SynthesisInput&) { return {false, "not yet"}; }
-__attribute__((weak)) ControlLaw thesis_extended(const SynthesisInput&) { return {}; }
-__attribute__((weak)) Applicability thesis_chain_applies(const SynthesisInput&) { return {false, "not yet"}; }
-__attribute__((weak)) ControlLaw thesis_chain(const SynthesisInput&) { return {}; }
-}  // namespace nhgen

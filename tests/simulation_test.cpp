@@ -1,0 +1,117 @@
+// Closed loops on the real plant: the default method converges on every
+// first-order example (the spec's initial conditions and seeded random ones),
+// and the generated simulator (`nhgen run` / `sweep`) agrees with the
+// reference simulation of the same law; a second run does not recompile.
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <unistd.h>
+
+#include "cli/pipeline.h"
+#include "numeric/law_simulator.h"
+#include "test_support.h"
+
+namespace nhgen {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<double> numbers(const std::vector<GiNaC::ex>& v) {
+  std::vector<double> out;
+  for (const auto& e : v) out.push_back(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double());
+  return out;
+}
+
+TEST(DefaultMethod, ConvergesOnEveryFirstOrderExample) {
+  for (const char* name : {"four_wheel_car", "fire_truck", "underwater_vehicle", "underwater_vehicle_case2"}) {
+    Pipeline p = analyse_for_synthesis(test::example(name));
+    if (p.sys.controller) p.sys.controller->method.clear();  // the default, not the spec's thesis method
+    ControlLaw law = synthesize_law(p, "");
+    const SimulationSpec& sim = *p.sys.simulation;
+    std::vector<std::vector<double>> ics;
+    for (const auto& ic : sim.initial_conditions) ics.push_back(numbers(ic));
+    // seeded random starts: the sweep box when the spec has one, else +-0.25 around the origin
+    // (from +-0.5 the fire truck's sigma phase can leave the chart |angle| < pi/2 and settle on
+    // an angle of 2 pi; docs/simulation.md has the sweep numbers)
+    std::mt19937_64 rng(7);
+    for (int k = 0; k < 10; ++k) {
+      std::vector<double> x;
+      for (const auto& n : p.sys.state_names) {
+        double lo = -0.25, hi = 0.25;
+        if (sim.sweep && sim.sweep->box.count(n)) std::tie(lo, hi) = sim.sweep->box.at(n);
+        x.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
+      }
+      ics.push_back(x);
+    }
+    LawSimOptions o;
+    o.t_final = sim.t_final;
+    for (const auto& x0 : ics) {
+      LawSimResult r = simulate_law(p.sys, &*p.chained, law, x0, o);
+      EXPECT_TRUE(r.finite && r.final_norm < sim.success_radius)
+          << name << " (" << law.method << ") from " << fmt::format("{}", fmt::join(x0, ", ")) << ": |x(T)| = "
+          << r.final_norm;
+    }
+  }
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(Simulator, RunAgreesWithReferenceAndIsCached) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_car_{}", ::getpid());
+  fs::remove_all(out);
+  const std::string spec = test::example("four_wheel_car");
+  auto first = test::run_nhgen(fmt::format("run {} --out {}", spec, out.string()));
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.err.find("compiling"), std::string::npos);
+  auto second = test::run_nhgen(fmt::format("run {} --out {}", spec, out.string()));
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_EQ(second.err.find("compiling"), std::string::npos) << second.err;
+  EXPECT_NE(second.err.find("up to date"), std::string::npos);
+  nlohmann::json s = read_json(out / "summary.json");
+  ASSERT_EQ(s["runs"].size(), 1u);
+  EXPECT_EQ(s["system"], "four_wheel_car");
+  EXPECT_EQ(s["method"], "sigma-process");
+  const auto& run = s["runs"][0];
+  EXPECT_TRUE(run["converged"].get<bool>());
+  EXPECT_TRUE(fs::exists(out / "run_0.csv"));
+  // the reference simulation of the same law, from the expressions
+  Pipeline p = analyse_for_synthesis(spec);
+  ControlLaw law = synthesize_law(p, "");
+  LawSimOptions o;
+  o.t_final = p.sys.simulation->t_final;
+  LawSimResult r = simulate_law(p.sys, &*p.chained, law, numbers(p.sys.simulation->initial_conditions[0]), o);
+  for (size_t i = 0; i < r.final_state.size(); ++i)
+    EXPECT_NEAR(run["final_state"][i].get<double>(), r.final_state[i], 1e-6) << i;
+  EXPECT_NEAR(run["settling_time"].get<double>(), r.settling_time(p.sys.simulation->success_radius, o.dt), 2e-3);
+  EXPECT_NEAR(run["control_effort"].get<double>(), r.control_effort, 1e-6 * r.control_effort);
+  EXPECT_NEAR(run["max_abs_input"].get<double>(), r.max_abs_input, 1e-6 * r.max_abs_input);
+  EXPECT_NEAR(run["chattering"].get<double>(), r.chattering, 1e-6 * r.chattering);
+  // a small sweep over the spec's box
+  auto sw = test::run_nhgen(fmt::format("sweep {} --out {} --samples 40 --threads 2 --quiet", spec, out.string()));
+  ASSERT_EQ(sw.status, 0) << sw.err;
+  nlohmann::json j = read_json(out / "sweep.json");
+  EXPECT_EQ(j["samples"], 40);
+  EXPECT_GE(j["success_rate"].get<double>(), 0.0);
+  EXPECT_LE(j["ci95"][0].get<double>(), j["success_rate"].get<double>());
+  EXPECT_GE(j["ci95"][1].get<double>(), j["success_rate"].get<double>());
+  fs::remove_all(out);
+}
+
+TEST(Simulator, BadSpecWritesNothing) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_bad_{}", ::getpid());
+  fs::remove_all(out);
+  auto r = test::run_nhgen(fmt::format("run {} --out {}", test::example("surface_vessel"), out.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("surface_vessel.yaml"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace nhgen
