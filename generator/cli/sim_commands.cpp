@@ -75,11 +75,13 @@ void write_all(const fs::path& dir, const std::vector<EmittedFile>& files) {
 }
 
 // Compiles main.cpp once per content hash of the emitted files and the command.
-fs::path build_simulator(const fs::path& code_dir, const std::vector<EmittedFile>& files, bool quiet) {
+fs::path build_simulator(const fs::path& code_dir, const std::vector<EmittedFile>& files, bool adaptive,
+                         bool quiet) {
   const char* cxx_env = std::getenv("CXX");
   const std::string cxx = cxx_env && *cxx_env ? cxx_env : "c++";
   const fs::path runtime = fs::path(nhgen_home()) / "runtime";
-  const std::string flags = "-std=c++17 -O2 -DNDEBUG -pthread";
+  // Boost.Odeint only when the adaptive integrator is asked for: it is half the compile time
+  const std::string flags = std::string("-std=c++17 -O2 -DNDEBUG -pthread") + (adaptive ? "" : " -DNHGEN_NO_ODEINT");
   std::string all = cxx + flags + read_file((runtime / "nhgen" / "simulate.hpp").string());
   for (const auto& f : files) all += f.name + '\0' + f.text;
   const fs::path bin = code_dir / ("sim-" + content_hash(all));
@@ -126,7 +128,7 @@ fs::path prepare(const SimCommand& c) {
   for (const auto& f : e.files)
     if (!fs::exists(code / f.name) || read_file((code / f.name).string()) != f.text) changed.push_back(f);
   write_all(code, changed);
-  return build_simulator(code, e.files, c.quiet);
+  return build_simulator(code, e.files, c.integrator == "adaptive", c.quiet);
 }
 
 }  // namespace

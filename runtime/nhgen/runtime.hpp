@@ -7,7 +7,9 @@
 #include "nhgen/model.hpp"
 #include "nhgen/options.hpp"
 #include "nhgen/rk4.hpp"
+#ifndef NHGEN_NO_ODEINT
 #include "nhgen/adaptive.hpp"
+#endif
 #include "nhgen/result.hpp"
 #include "nhgen/logger.hpp"
 #include "nhgen/simulate.hpp"

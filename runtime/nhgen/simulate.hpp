@@ -3,6 +3,7 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
+#include <stdexcept>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,7 +11,12 @@
 #include <limits>
 #include <optional>
 
+// NHGEN_NO_ODEINT leaves out the adaptive integrator (and Boost's headers,
+// about half of a simulator's compile time): `nhgen run` builds that way
+// unless --integrator adaptive is asked for.
+#ifndef NHGEN_NO_ODEINT
 #include "nhgen/adaptive.hpp"
+#endif
 #include "nhgen/config.hpp"
 #include "nhgen/logger.hpp"
 #include "nhgen/model.hpp"
@@ -164,8 +170,12 @@ RunResult simulate(const typename model_traits<Model>::state& x0, const SimOptio
                    Logger* log = nullptr) {
   using T = model_traits<Model>;
   if (opt.integrator == Integrator::adaptive) {
+#ifndef NHGEN_NO_ODEINT
     AdaptiveIntegrator<typename T::plant, T::nx, T::nu> integ(opt.adaptive);
     return detail::run_loop<Model>(x0, opt, log, integ);
+#else
+    throw std::invalid_argument("this simulator was built without the adaptive integrator (NHGEN_NO_ODEINT)");
+#endif
   }
   Rk4Integrator<typename T::plant, T::nx, T::nu> integ(opt.rk4_substeps);
   return detail::run_loop<Model>(x0, opt, log, integ);
