@@ -104,6 +104,41 @@ TEST(Simulator, RunAgreesWithReferenceAndIsCached) {
   fs::remove_all(out);
 }
 
+// The thesis' methods, simulated on the real plant by the generated simulator:
+// their true outcome (not converged), confirmed by the reference simulation.
+TEST(Simulator, ThesisMethodsTrueOutcome) {
+  for (const char* name : {"hopping_robot", "fire_truck"}) {
+    const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_{}_{}", name, ::getpid());
+    fs::remove_all(out);
+    const std::string spec = test::example(name);
+    auto r = test::run_nhgen(fmt::format("run {} --out {} --quiet", spec, out.string()));
+    ASSERT_EQ(r.status, 0) << r.err;
+    nlohmann::json s = read_json(out / "summary.json");
+    EXPECT_EQ(s["method"], "thesis-extended");
+    Pipeline p = analyse_for_synthesis(spec);
+    ControlLaw law = synthesize_law(p, "");
+    ASSERT_TRUE(law.thesis_reproduction);
+    LawSimOptions o;
+    o.t_final = p.sys.simulation->t_final;
+    for (size_t k = 0; k < s["runs"].size(); ++k) {
+      const auto& run = s["runs"][k];
+      LawSimResult ref = simulate_law(p.sys, p.chained ? &*p.chained : nullptr, law,
+                                      numbers(p.sys.simulation->initial_conditions[k]), o);
+      EXPECT_FALSE(run["converged"].get<bool>()) << name;
+      EXPECT_GT(ref.final_norm, p.sys.simulation->success_radius) << name;
+      if (ref.finite && run["t_end"].get<double>() >= o.t_final - 1e-9)  // both ran to the end
+        for (size_t i = 0; i < ref.final_state.size(); ++i)
+          EXPECT_NEAR(run["final_state"][i].get<double>(), ref.final_state[i],
+                      1e-6 * std::max(1.0, std::fabs(ref.final_state[i])))
+              << name << " state " << i;
+      std::printf("%s run %zu: generated sim |x(T)| = %.4g (%s), reference |x(T)| = %.4g\n", name, k,
+                  run["final_norm"].get<double>(), run["reason"].is_null() ? "ran to the end" :
+                  run["reason"].get<std::string>().c_str(), ref.final_norm);
+    }
+    fs::remove_all(out);
+  }
+}
+
 TEST(Simulator, BadSpecWritesNothing) {
   const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_bad_{}", ::getpid());
   fs::remove_all(out);

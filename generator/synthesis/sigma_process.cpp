@@ -33,8 +33,10 @@ std::vector<numeric> chain_poles(const ControllerSpec& spec, size_t chain, size_
       for (size_t i = 0; i < L; ++i) p.push_back(to_rational(spec.poles[i]));
     } else {
       throw SpecError(spec.poles_where, "controller.poles",
-                      fmt::format("expected {} poles (one per chain state) or {} (reused for every chain), got {}",
-                                  total, longest, spec.poles.size()));
+                      total == longest
+                          ? fmt::format("expected {} poles (one per chain state), got {}", total, spec.poles.size())
+                          : fmt::format("expected {} poles (one per chain state) or {} (reused for every chain), got {}",
+                                        total, longest, spec.poles.size()));
     }
     (void)chain;
     return p;
