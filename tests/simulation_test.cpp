@@ -81,6 +81,18 @@ TEST(Simulator, RunAgreesWithReferenceAndIsCached) {
   const auto& run = s["runs"][0];
   EXPECT_TRUE(run["converged"].get<bool>());
   EXPECT_TRUE(fs::exists(out / "run_0.csv"));
+  // the equations and the plot beside the metrics
+  std::ifstream law_text(out / "law.txt");
+  std::string law_line;
+  std::getline(law_text, law_line);
+  EXPECT_EQ(law_line, "control law for four_wheel_car: sigma-process");
+  std::ifstream svg(out / "run_0.svg");
+  std::string svg_text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  size_t polylines = 0;
+  for (size_t at = svg_text.find("<polyline"); at != std::string::npos; at = svg_text.find("<polyline", at + 1))
+    ++polylines;
+  EXPECT_EQ(polylines, 4u + 1u + 2u);  // states, |x|, inputs
+  EXPECT_NE(svg_text.find("</svg>"), std::string::npos);
   // the reference simulation of the same law, from the expressions
   Pipeline p = analyse_for_synthesis(spec);
   ControlLaw law = synthesize_law(p, "");

@@ -10,7 +10,10 @@
 #include <sstream>
 #include <thread>
 
+#include "algebra/expr_printer.h"
 #include "cli/pipeline.h"
+#include "cli/run_plots.h"
+#include "synthesis/law_report.h"
 #include "emit/units.h"
 #include "spec/spec_error.h"
 
@@ -54,6 +57,8 @@ std::string shell_quote(const std::string& s) {
 struct Emitted {
   std::vector<EmittedFile> files;
   std::string system;
+  System sys;
+  std::string law_text, law_json;
 };
 
 Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
@@ -66,7 +71,8 @@ Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
   o.runtime_dir = c.runtime_dir.empty() ? fs::relative(runtime, base).generic_string() : c.runtime_dir;
   o.spec_text = read_file(c.spec);
   o.spec_name = fs::path(c.spec).filename().string();
-  return {emit_system(p.sys, p.chained ? &*p.chained : nullptr, law, o), p.sys.name};
+  return {emit_system(p.sys, p.chained ? &*p.chained : nullptr, law, o), p.sys.name, p.sys, law_text(p.sys, law),
+          law_json(p.sys, law).dump(2) + "\n"};
 }
 
 void write_all(const fs::path& dir, const std::vector<EmittedFile>& files) {
@@ -120,9 +126,9 @@ int generate_command(const SimCommand& c) {
 
 namespace {
 
-fs::path prepare(const SimCommand& c) {
+fs::path prepare(const SimCommand& c, Emitted& e) {
   const fs::path code = fs::path(c.out) / "code";
-  Emitted e = emit_for(c, code);  // a bad spec fails here, before anything is written
+  e = emit_for(c, code);  // a bad spec fails here, before anything is written
   // rewrite only what changed, so timestamps stay meaningful
   std::vector<EmittedFile> changed;
   for (const auto& f : e.files)
@@ -134,12 +140,27 @@ fs::path prepare(const SimCommand& c) {
 }  // namespace
 
 int run_command(const SimCommand& c) {
-  fs::path bin = prepare(c);
-  return run_simulator(bin, fmt::format("run --out {} --integrator {}", shell_quote(c.out), c.integrator));
+  Emitted e;
+  fs::path bin = prepare(c, e);
+  int rc = run_simulator(bin, fmt::format("run --out {} --integrator {}", shell_quote(c.out), c.integrator));
+  // the equations and plots beside the metrics
+  write_atomically(fs::path(c.out) / "law.txt", e.law_text);
+  write_atomically(fs::path(c.out) / "law.json", e.law_json);
+  const double radius = e.sys.simulation ? e.sys.simulation->success_radius : 1e-2;
+  const size_t runs = e.sys.simulation ? e.sys.simulation->initial_conditions.size() : 0;
+  for (size_t k = 0; k < runs; ++k) {
+    const fs::path csv = fs::path(c.out) / fmt::format("run_{}.csv", k);
+    if (fs::exists(csv)) write_run_plot(csv.string(), (fs::path(c.out) / fmt::format("run_{}.svg", k)).string(), e.sys, radius);
+  }
+  if (!c.quiet)
+    std::cerr << fmt::format("nhgen: {}/summary.json, run_<k>.csv and run_<k>.svg (plots), law.txt (the equations)\n",
+                             c.out);
+  return rc;
 }
 
 int sweep_command(const SimCommand& c) {
-  fs::path bin = prepare(c);
+  Emitted e;
+  fs::path bin = prepare(c, e);
   std::string args = fmt::format("sweep --out {} --integrator {}", shell_quote(c.out), c.integrator);
   if (c.samples > 0) args += fmt::format(" --samples {}", c.samples);
   args += fmt::format(" --threads {}", c.threads > 0 ? c.threads : std::max(1u, std::thread::hardware_concurrency()));
