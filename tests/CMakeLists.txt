@@ -18,7 +18,6 @@ add_executable(nhgen_tests
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
 target_compile_definitions(nhgen_tests PRIVATE
-  NHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NHGEN_BINARY="$<TARGET_FILE:nhgen>")
 add_dependencies(nhgen_tests nhgen)
 include(GoogleTest)
@@ -26,7 +25,8 @@ gtest_discover_tests(nhgen_tests DISCOVERY_TIMEOUT 60)
 
 # The header-only runtime, tested on a hand-written model (std + Eigen + Boost.Odeint only).
 find_package(Threads REQUIRED)
+find_package(Boost REQUIRED)  # headers only: Boost.Odeint
 add_executable(runtime_tests runtime_test.cpp)
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(runtime_tests PRIVATE Eigen3::Eigen GTest::gtest_main Threads::Threads)
+target_link_libraries(runtime_tests PRIVATE Eigen3::Eigen Boost::headers GTest::gtest_main Threads::Threads)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
