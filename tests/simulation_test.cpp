@@ -63,6 +63,35 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
+// The generated simulator against the reference simulation of the same law,
+// run by run: the car's default (modes, latches), the car with PUOL (latched
+// linear solves at every period) and the underwater vehicle case 2 with its
+// default (ISM integrals, super-twisting states, adaptive estimates).
+void expect_run_matches_reference(const std::string& name, const std::string& method, const fs::path& out) {
+  const std::string spec = test::example(name);
+  auto r = test::run_nhgen(fmt::format("run {} --out {} --quiet{}", spec, out.string(),
+                                       method.empty() ? "" : " --method " + method));
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json s = read_json(out / "summary.json");
+  Pipeline p = analyse_for_synthesis(spec);
+  ControlLaw law = synthesize_law(p, method);
+  EXPECT_EQ(s["method"], law.method);
+  LawSimOptions o;
+  o.t_final = p.sys.simulation->t_final;
+  ASSERT_EQ(s["runs"].size(), p.sys.simulation->initial_conditions.size());
+  for (size_t k = 0; k < s["runs"].size(); ++k) {
+    const auto& run = s["runs"][k];
+    LawSimResult ref = simulate_law(p.sys, &*p.chained, law, numbers(p.sys.simulation->initial_conditions[k]), o);
+    EXPECT_TRUE(run["converged"].get<bool>()) << name << " " << law.method << " run " << k;
+    for (size_t i = 0; i < ref.final_state.size(); ++i)
+      EXPECT_NEAR(run["final_state"][i].get<double>(), ref.final_state[i], 1e-6) << name << " state " << i;
+    EXPECT_NEAR(run["settling_time"].get<double>(), ref.settling_time(p.sys.simulation->success_radius, o.dt), 2e-3);
+    EXPECT_NEAR(run["control_effort"].get<double>(), ref.control_effort, 1e-6 * ref.control_effort);
+    EXPECT_NEAR(run["max_abs_input"].get<double>(), ref.max_abs_input, 1e-6 * ref.max_abs_input);
+    EXPECT_NEAR(run["chattering"].get<double>(), ref.chattering, 1e-6 * ref.chattering);
+  }
+}
+
 TEST(Simulator, RunAgreesWithReferenceAndIsCached) {
   const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_car_{}", ::getpid());
   fs::remove_all(out);
@@ -78,8 +107,6 @@ TEST(Simulator, RunAgreesWithReferenceAndIsCached) {
   ASSERT_EQ(s["runs"].size(), 1u);
   EXPECT_EQ(s["system"], "four_wheel_car");
   EXPECT_EQ(s["method"], "sigma-process");
-  const auto& run = s["runs"][0];
-  EXPECT_TRUE(run["converged"].get<bool>());
   EXPECT_TRUE(fs::exists(out / "run_0.csv"));
   // the equations and the plot beside the metrics
   std::ifstream law_text(out / "law.txt");
@@ -93,26 +120,30 @@ TEST(Simulator, RunAgreesWithReferenceAndIsCached) {
     ++polylines;
   EXPECT_EQ(polylines, 4u + 1u + 2u);  // states, |x|, inputs
   EXPECT_NE(svg_text.find("</svg>"), std::string::npos);
-  // the reference simulation of the same law, from the expressions
-  Pipeline p = analyse_for_synthesis(spec);
-  ControlLaw law = synthesize_law(p, "");
-  LawSimOptions o;
-  o.t_final = p.sys.simulation->t_final;
-  LawSimResult r = simulate_law(p.sys, &*p.chained, law, numbers(p.sys.simulation->initial_conditions[0]), o);
-  for (size_t i = 0; i < r.final_state.size(); ++i)
-    EXPECT_NEAR(run["final_state"][i].get<double>(), r.final_state[i], 1e-6) << i;
-  EXPECT_NEAR(run["settling_time"].get<double>(), r.settling_time(p.sys.simulation->success_radius, o.dt), 2e-3);
-  EXPECT_NEAR(run["control_effort"].get<double>(), r.control_effort, 1e-6 * r.control_effort);
-  EXPECT_NEAR(run["max_abs_input"].get<double>(), r.max_abs_input, 1e-6 * r.max_abs_input);
-  EXPECT_NEAR(run["chattering"].get<double>(), r.chattering, 1e-6 * r.chattering);
-  // a small sweep over the spec's box
+  expect_run_matches_reference("four_wheel_car", "", out);
+  // a sweep over the spec's box: the default converges from all of it (300/300 measured)
   auto sw = test::run_nhgen(fmt::format("sweep {} --out {} --samples 40 --threads 2 --quiet", spec, out.string()));
   ASSERT_EQ(sw.status, 0) << sw.err;
   nlohmann::json j = read_json(out / "sweep.json");
   EXPECT_EQ(j["samples"], 40);
-  EXPECT_GE(j["success_rate"].get<double>(), 0.0);
-  EXPECT_LE(j["ci95"][0].get<double>(), j["success_rate"].get<double>());
-  EXPECT_GE(j["ci95"][1].get<double>(), j["success_rate"].get<double>());
+  EXPECT_EQ(j["success_rate"].get<double>(), 1.0);
+  EXPECT_GT(j["ci95"][0].get<double>(), 0.9);
+  EXPECT_EQ(j["ci95"][1].get<double>(), 1.0);
+  EXPECT_TRUE(j["failures"].empty());
+  fs::remove_all(out);
+}
+
+TEST(Simulator, PuolWithPlansAgreesWithReference) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_puol_{}", ::getpid());
+  fs::remove_all(out);
+  expect_run_matches_reference("four_wheel_car", "puol", out);
+  fs::remove_all(out);
+}
+
+TEST(Simulator, AdaptiveIsmAgreesWithReference) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_uv2_{}", ::getpid());
+  fs::remove_all(out);
+  expect_run_matches_reference("underwater_vehicle_case2", "", out);
   fs::remove_all(out);
 }
 

@@ -183,6 +183,15 @@ TEST(MccloskeyMurrayReference, ThreeStateChain) {
   EXPECT_NEAR(m.sim.chattering, 6.4, 0.32);
 }
 
+TEST(MccloskeyMurrayReference, FiniteAtAndNearTheOrigin) {
+  // rho is floored so that u = 0 (not 0/0) at the origin, and rho^3 stays a normal double
+  for (const std::vector<double>& x0 : {std::vector<double>{0, 0, 0}, std::vector<double>{1e-120, 0, 1e-240}}) {
+    Measured m = run(pipeline(data("chained_n3")), "mccloskey-murray", x0, 1);
+    EXPECT_TRUE(m.sim.finite);
+    EXPECT_LT(m.sim.max_abs_input, 1e-100);
+  }
+}
+
 TEST(MccloskeyMurrayReference, WrongSignDiverges) {
   // note 2.2: with x3' = x2 u1 the u2 term needs '+'; the same law with '-' diverges
   Pipeline p = pipeline(data("chained_n3"), {{"k_z", 1}});

@@ -6,6 +6,7 @@
 #include <sys/personality.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "analysis/constraints.h"
@@ -67,9 +68,13 @@ int synthesize(const std::string& path, const std::string& method, bool json) {
 // byte-identical for the same spec: run without randomization.
 void ensure_deterministic_layout(char** argv) {
   const int current = personality(0xffffffff);
-  if (current == -1 || (current & ADDR_NO_RANDOMIZE)) return;
-  if (personality(current | ADDR_NO_RANDOMIZE) == -1) return;
-  execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
+  if (current != -1 && (current & ADDR_NO_RANDOMIZE)) return;
+  if (current != -1 && personality(current | ADDR_NO_RANDOMIZE) != -1) {
+    execv("/proc/self/exe", argv);  // returns only on failure
+    personality(current);
+  }
+  std::cerr << "nhgen: warning: address-space randomization could not be turned off here; emitted files may "
+               "differ in term order from run to run (the expressions are the same)\n";
 }
 
 int main(int argc, char** argv) {
@@ -144,6 +149,9 @@ int main(int argc, char** argv) {
     if (*sw) return nhgen::sweep_command(sweep);
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "nhgen: " << e.what() << "\n";  // an output path the user gave
     return 2;
   } catch (const nhgen::InternalError& e) {
     std::cerr << "nhgen: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,10 +41,13 @@ std::string read_file(const std::string& path) {
 void write_atomically(const fs::path& path, const std::string& text) {
   fs::path tmp = path;
   tmp += fmt::format(".tmp{}", ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  std::ofstream out(tmp, std::ios::binary);
+  out << text;
+  out.close();  // a failed flush must not be renamed into place
+  if (!out) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw fs::filesystem_error("cannot write", tmp, std::make_error_code(std::errc::io_error));
   }
   fs::rename(tmp, path);
 }
@@ -88,7 +92,12 @@ fs::path build_simulator(const fs::path& code_dir, const std::vector<EmittedFile
   const fs::path runtime = fs::path(nhgen_home()) / "runtime";
   // Boost.Odeint only when the adaptive integrator is asked for: it is half the compile time
   const std::string flags = std::string("-std=c++17 -O2 -DNDEBUG -pthread") + (adaptive ? "" : " -DNHGEN_NO_ODEINT");
-  std::string all = cxx + flags + read_file((runtime / "nhgen" / "simulate.hpp").string());
+  // the key: compiler, flags, every runtime header and every emitted file
+  std::string all = cxx + '\0' + flags;
+  std::vector<fs::path> headers;
+  for (const auto& h : fs::directory_iterator(runtime / "nhgen")) headers.push_back(h.path());
+  std::sort(headers.begin(), headers.end());
+  for (const auto& h : headers) all += h.filename().string() + '\0' + read_file(h.string());
   for (const auto& f : files) all += f.name + '\0' + f.text;
   const fs::path bin = code_dir / ("sim-" + content_hash(all));
   if (fs::exists(bin)) {
@@ -143,6 +152,7 @@ int run_command(const SimCommand& c) {
   Emitted e;
   fs::path bin = prepare(c, e);
   int rc = run_simulator(bin, fmt::format("run --out {} --integrator {}", shell_quote(c.out), c.integrator));
+  if (rc != 0) throw std::runtime_error(fmt::format("the generated simulator failed (exit status {})", rc));
   // the equations and plots beside the metrics
   write_atomically(fs::path(c.out) / "law.txt", e.law_text);
   write_atomically(fs::path(c.out) / "law.json", e.law_json);
@@ -155,7 +165,7 @@ int run_command(const SimCommand& c) {
   if (!c.quiet)
     std::cerr << fmt::format("nhgen: {}/summary.json, run_<k>.csv and run_<k>.svg (plots), law.txt (the equations)\n",
                              c.out);
-  return rc;
+  return 0;
 }
 
 int sweep_command(const SimCommand& c) {
@@ -166,7 +176,9 @@ int sweep_command(const SimCommand& c) {
   args += fmt::format(" --threads {}", c.threads > 0 ? c.threads : std::max(1u, std::thread::hardware_concurrency()));
   if (c.seed >= 0) args += fmt::format(" --seed {}", c.seed);
   if (c.quiet) args += " --no-progress";
-  return run_simulator(bin, args);
+  int rc = run_simulator(bin, args);
+  if (rc != 0) throw std::runtime_error(fmt::format("the generated simulator failed (exit status {})", rc));
+  return 0;
 }
 
 }  // namespace nhgen

@@ -1,5 +1,6 @@
 #include "numeric/compiled_expr.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -140,8 +141,9 @@ void CompiledExprs::eval(const double* in, double* out) const {
       case Op::Pow: v[i] = std::pow(v[n.a], v[n.b]); break;
       case Op::Fn1: v[i] = n.fn(v[n.a]); break;
       case Op::Atan2: v[i] = std::atan2(v[n.a], v[n.b]); break;
-      case Op::Max: v[i] = std::fmax(v[n.a], v[n.b]); break;
-      case Op::Min: v[i] = std::fmin(v[n.a], v[n.b]); break;
+      // NaN propagates, as in the runtime's nhgen::max2 / min2
+      case Op::Max: v[i] = std::isnan(v[n.a]) || std::isnan(v[n.b]) ? NAN : std::max(v[n.a], v[n.b]); break;
+      case Op::Min: v[i] = std::isnan(v[n.a]) || std::isnan(v[n.b]) ? NAN : std::min(v[n.a], v[n.b]); break;
     }
   }
   for (size_t k = 0; k < outputs_.size(); ++k) {

@@ -10,8 +10,8 @@
 //      values and earlier definitions);
 //   3. the mode's `inputs` are the physical inputs u held over [t, t + dt);
 //   4. internal states advance by one explicit Euler step with the mode's
-//      `internal_rates` (the value actually applied, so an ISM integral is
-//      exactly the integral of what the plant received).
+//      `internal_rates` (evaluated at the step's start, with the value the law
+//      applied: an ISM integral integrates the nominal input that was held).
 // reset(t0, x0) sets internal states and latched values from their `initial`
 // expressions (in the state symbols and t) and enters `initial_mode`.
 #pragma once
@@ -51,7 +51,7 @@ struct Transition {
   GiNaC::ex guard;      // fires when guard >= 0
   std::string why;      // "|z1| >= c", for the report
   std::vector<std::pair<int, GiNaC::ex>> latches;  // latched[index] = value at the switch
-  std::vector<LatchSolve> solves;                  // evaluated after `latches`
+  std::vector<LatchSolve> solves;  // like the latches, from the values before the switch
 };
 
 struct Mode {
@@ -60,11 +60,21 @@ struct Mode {
   std::vector<Definition> definitions;
   std::vector<GiNaC::ex> inputs;          // physical inputs, one per system input
   std::vector<GiNaC::ex> internal_rates;  // one per internal state
-  // The nominal chained inputs v (laws designed in chained coordinates); the
-  // ISM wrapper builds on them. Empty for laws designed otherwise.
+  // The chained inputs v the mode applies (laws designed in chained
+  // coordinates; empty otherwise), and, once the ISM wrapper has added its
+  // term, the nominal ones it was built on.
   std::vector<GiNaC::ex> chained_inputs;
+  std::vector<GiNaC::ex> nominal_chained_inputs;
   std::vector<Transition> transitions;
 };
+
+inline Mode make_mode(std::string name, std::string description, std::vector<Definition> definitions = {}) {
+  Mode m;
+  m.name = std::move(name);
+  m.description = std::move(description);
+  m.definitions = std::move(definitions);
+  return m;
+}
 
 // A Lyapunov claim and its symbolic check.
 struct Certificate {

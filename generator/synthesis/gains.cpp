@@ -21,6 +21,25 @@ double GainReader::get(const std::string& name, double fallback, const std::stri
   return g.value;
 }
 
+double GainReader::positive(const std::string& name, double fallback, const std::string& meaning) {
+  const double v = get(name, fallback, meaning);
+  if (!(v > 0)) reject(name, fmt::format("must be > 0, got {:g}", v));
+  return v;
+}
+
+void GainReader::reject(const std::string& name, const std::string& why) const {
+  throw SpecError(spec_.gain_where.count(name) ? spec_.gain_where.at(name) : spec_.where, "controller.gains." + name,
+                  why);
+}
+
+void GainReader::reject_unused_ism(const std::string& configuration) const {
+  for (const auto& [name, value] : spec_.gains) {
+    (void)value;
+    if (is_ism_gain(name) && !asked_.count(name))
+      reject(name, fmt::format("not used by the ISM wrapper with {}", configuration));
+  }
+}
+
 void GainReader::reject_unknown(const std::string& method) const {
   for (const auto& [name, value] : spec_.gains) {
     (void)value;

@@ -18,6 +18,13 @@ class GainReader {
   explicit GainReader(const ControllerSpec& spec) : spec_(spec) {}
   // The spec's value of `name`, else `fallback`; recorded either way.
   double get(const std::string& name, double fallback, const std::string& meaning);
+  // The same, for a gain that must be > 0 (else a SpecError at the gain).
+  double positive(const std::string& name, double fallback, const std::string& meaning);
+  // Throws SpecError at `name` with `why` (a gain whose value the method cannot use).
+  [[noreturn]] void reject(const std::string& name, const std::string& why) const;
+  // Throws SpecError for a spec gain of the ISM wrapper that this wrapper
+  // configuration does not use (e.g. k1 without super-twisting).
+  void reject_unused_ism(const std::string& configuration) const;
   const std::vector<Gain>& used() const { return used_; }
   // Throws SpecError for a spec gain the method never asked for.
   void reject_unknown(const std::string& method) const;

@@ -74,18 +74,20 @@ ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
   GainReader g(in.controller);
   // the nominal method consumed its gains already; read ours from the same map
   const ex margin = exact(g.get("eta_margin", 0.2, "switching gain eta = (1 + margin) * bound + eta_min per channel"));
-  const ex eta_min = exact(g.get("eta_min", 0.05, "switching gain floor (no perturbation bound given)"));
+  const ex eta_min = exact(g.positive("eta_min", 0.05, "switching gain floor (no perturbation bound given)"));
   const std::string sw = in.controller.switching;
   const ex eps = exact(in.controller.switching_eps);
-  const ex L = exact(sw == "super-twisting" ? g.get("L", 5.0, "super-twisting: bound on |d'| of the perturbation") : 0);
-  const ex k1 = exact(sw == "super-twisting" ? g.get("k1", 1.5, "super-twisting proportional gain (Levant)") : 0);
-  const ex k2 = exact(sw == "super-twisting" ? g.get("k2", 1.1, "super-twisting integral gain (Levant)") : 0);
+  const ex L = exact(sw == "super-twisting" ? g.positive("L", 5.0, "super-twisting: bound on |d'| of the perturbation") : 0);
+  const ex k1 = exact(sw == "super-twisting" ? g.positive("k1", 1.5, "super-twisting proportional gain (Levant)") : 0);
+  const ex k2 = exact(sw == "super-twisting" ? g.positive("k2", 1.1, "super-twisting integral gain (Levant)") : 0);
   const bool adaptive = !cm.regressor.empty();
-  const ex Kp = exact(adaptive ? g.get("Kp", 1.0, "adaptive ISM: proportional term on s") : 0);
-  const ex gamma = exact(adaptive ? g.get("gamma_theta", 5.0, "adaptation gain for theta") : 0);
-  const ex theta_max = exact(adaptive ? g.get("theta_max", 10.0, "projection box |theta_hat| <= theta_max") : 0);
+  const ex Kp = exact(adaptive ? g.positive("Kp", 1.0, "adaptive ISM: proportional term on s") : 0);
+  const ex gamma = exact(adaptive ? g.positive("gamma_theta", 5.0, "adaptation gain for theta") : 0);
+  const ex theta_max = exact(adaptive ? g.positive("theta_max", 10.0, "projection box |theta_hat| <= theta_max") : 0);
   const bool adaptive_eta = g.get("adaptive_eta", 0.0, "1: adapt the switching gain, eta' = gamma_eta |s_delta|") != 0;
-  const ex gamma_eta = exact(adaptive_eta ? g.get("gamma_eta", 1.0, "switching-gain adaptation rate") : 0);
+  const ex gamma_eta = exact(adaptive_eta ? g.positive("gamma_eta", 1.0, "switching-gain adaptation rate") : 0);
+  if (!(g.get("eta_margin", 0.2, "") >= 0)) g.reject("eta_margin", "must be >= 0");
+  g.reject_unused_ism(fmt::format("{} switching{}", sw, adaptive ? " and regressor perturbations" : " and no regressor perturbation"));
   for (const auto& gn : g.used()) law.gains.push_back(gn);
 
   std::vector<ex> s0;
@@ -151,6 +153,8 @@ ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
     md.inputs = f.physical_inputs(v);
     std::vector<ex> rates;
     for (size_t r = 0; r < m; ++r) rates.push_back(-md.chained_inputs[r]);
+    md.nominal_chained_inputs = md.chained_inputs;
+    md.chained_inputs = v;
     rates.insert(rates.end(), other_rates.begin(), other_rates.end());
     md.internal_rates.insert(md.internal_rates.begin(), rates.begin(), rates.end());
     md.description += fmt::format(" + ISM ({})", adaptive ? "adaptive, " + sw : sw);
@@ -187,7 +191,7 @@ ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
   ex V = 0, claimed = 0;
   std::string name, scope, dyn = "the chained form with v = v0 + v_ism + d: any nominal v0, matched d";
   Certificate cert;
-  if (!adaptive) {
+  if (!adaptive || sw == "super-twisting") {
     for (size_t r = 0; r < m; ++r) {
       V += pow(s_val[r], 2) / 2;
       claimed += s_val[r] * (delta[r] + v_ism[r].subs(s_in));
@@ -195,7 +199,8 @@ ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
     if (sw == "super-twisting") {
       // s' = -k1 sqrt(L) |s|^(1/2) sgn(s) + w + d; the Lyapunov function of
       // Moreno-Osorio is not rebuilt here: the certificate checks s' only
-      name = "sliding dynamics s' = v_ism + d (super-twisting)";
+      name = adaptive ? "sliding dynamics s' = v_ism + d (super-twisting with adaptive theta)"
+                      : "sliding dynamics s' = v_ism + d (super-twisting)";
       scope = "proves s' = -k1 sqrt(L)|s|^(1/2) sgn(s) + w + d exactly (the nominal closed loop is untouched); "
               "finite-time convergence of the super-twisting loop for |d'| <= L is Levant's result [lit], no "
               "Lyapunov function is checked";

@@ -18,6 +18,8 @@ std::string show(const ex& e) { return to_spec_string(e); }
 std::vector<std::pair<std::string, ex>> mode_inputs(const System& sys, const Mode& md) {
   std::vector<std::pair<std::string, ex>> out;
   if (!md.chained_inputs.empty()) {
+    for (size_t r = 0; r < md.nominal_chained_inputs.size(); ++r)
+      out.push_back({fmt::format("v0_{} (nominal)", r + 1), md.nominal_chained_inputs[r]});
     for (size_t r = 0; r < md.chained_inputs.size(); ++r) out.push_back({fmt::format("v{}", r + 1), md.chained_inputs[r]});
   } else {
     for (size_t j = 0; j < md.inputs.size(); ++j) out.push_back({sys.input_names[j], md.inputs[j]});

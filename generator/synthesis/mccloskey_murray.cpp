@@ -24,16 +24,17 @@ ControlLaw mccloskey_murray(const SynthesisInput& in) {
   const System& sys = in.sys;
   ChainedFrame f = chained_frame(sys, *in.chained);
   GainReader g(in.controller);
-  const double k = g.get("k", 1.0, "linear part -k x1, -k x2");
+  const double k = g.positive("k", 1.0, "linear part -k x1, -k x2");
   const double kz = g.get("k_z", 2.0, "time-varying gain on x3 (rate grows with it)");
-  const double omega = g.get("omega", 1.0, "excitation frequency (rad/s)");
+  if (kz == 0) g.reject("k_z", "must be nonzero (k_z = 0 leaves x3 uncontrolled)");
+  const double omega = g.positive("omega", 1.0, "excitation frequency (rad/s)");
   g.reject_unknown("mccloskey-murray");
   const ex x1 = f.jet(0, 0), x2 = f.jet(f.chains[0][0], 0), x3 = f.jet(f.chains[0][1], 0);
   const symbol& t = sys.time;
   // rho = (x1^4 + x2^4 + x3^2)^(1/4), homogeneous of degree 1 for weights (1, 1, 2);
   // floored so that u = 0 (not 0/0) at the origin
   symbol rho("rho");
-  ex rho_value = max2(pow(pow(x1, 4) + pow(x2, 4) + pow(x3, 2), numeric(1, 4)), 1e-300);
+  ex rho_value = max2(pow(pow(x1, 4) + pow(x2, 4) + pow(x3, 2), numeric(1, 4)), 1e-100);  // rho^3 stays a normal double
   std::vector<ex> v = {-k * x1 + kz * x3 * cos(omega * t) / rho, -k * x2 + kz * x3 * x3 * sin(omega * t) / pow(rho, 3)};
 
   ControlLaw law;
@@ -45,7 +46,7 @@ ControlLaw mccloskey_murray(const SynthesisInput& in) {
   law.common = f.definitions;
   law.common.push_back({rho, rho_value, "homogeneous norm (x1^4 + x2^4 + x3^2)^(1/4)"});
   law.gains = g.used();
-  Mode m{"time-varying", "u1 = -k x1 + k_z x3 cos(wt)/rho, u2 = -k x2 + k_z x3^2 sin(wt)/rho^3", {}, {}, {}, {}};
+  Mode m = make_mode("time-varying", "u1 = -k x1 + k_z x3 cos(wt)/rho, u2 = -k x2 + k_z x3^2 sin(wt)/rho^3");
   m.chained_inputs = v;
   m.inputs = f.physical_inputs(v);
   law.modes = {m};

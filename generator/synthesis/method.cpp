@@ -57,12 +57,14 @@ ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
   std::string name = requested.empty() ? in.controller.method : requested;
   if (name.empty()) name = default_method(in);
   if (name.empty()) {
-    std::string why;
-    for (const auto& m : methods())
+    std::string why, thesis;
+    for (const auto& m : methods()) {
       if (!m.thesis) why += fmt::format("; {}: {}", m.name, m.applies(in).reason);
+      else if (m.applies(in).applies) thesis += (thesis.empty() ? "" : " or ") + m.name;
+    }
     throw SpecError(where(in), "controller.method",
                     "no stabilizing method applies to this system" + why +
-                        " (name a thesis method explicitly to reproduce it)");
+                        (thesis.empty() ? std::string() : " (name " + thesis + " explicitly to reproduce the thesis)"));
   }
   const MethodEntry* m = find_method(name);
   if (!m) {

@@ -49,8 +49,8 @@ ControlLaw puol(const SynthesisInput& in) {
   const System& sys = in.sys;
   ChainedFrame f = chained_frame(sys, *in.chained);
   GainReader g(in.controller);
-  const double T = g.get("T", 2.0, "re-planning period (s)");
-  const double a = g.get("a", 1.0, "excitation: amplitude of the u1 oscillation per unit of the homogeneous norm");
+  const double T = g.positive("T", 2.0, "re-planning period (s)");
+  const double a = g.positive("a", 1.0, "excitation: amplitude of the u1 oscillation per unit of the homogeneous norm");
   g.reject_unknown("puol");
   const symbol& t = sys.time;
   const ex z1 = f.jet(0, 0);
@@ -110,7 +110,7 @@ ControlLaw puol(const SynthesisInput& in) {
     ls.targets = coeff_index[j];
     replan.solves.push_back(ls);
   }
-  Mode plan{"plan", "follow the planned manoeuvre; re-plan at every period", {}, {}, {}, {}};
+  Mode plan = make_mode("plan", "follow the planned manoeuvre; re-plan at every period");
   plan.chained_inputs = v;
   plan.inputs = f.physical_inputs(v);
   plan.transitions.push_back(replan);

@@ -52,11 +52,11 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   ChainedFrame f = chained_frame(sys, *in.chained);
   GainReader g(in.controller);
   const bool ism = in.controller.robust == "ism";
-  const numeric k = to_rational(g.get("k", 1.0, "u1 = -k z1: rate of the generator coordinate"));
-  const numeric sigma = to_rational(g.get("sigma", k.to_double(), "mirror-pole offset: poles -(j k + sigma)(1 + 0.02 j)"));
-  const double c_min = g.get("c_min", 1.0, "smallest |z1| at which the sigma phase may start");
+  const numeric k = to_rational(g.positive("k", 1.0, "u1 = -k z1: rate of the generator coordinate"));
+  const numeric sigma = to_rational(g.positive("sigma", k.to_double(), "mirror-pole offset: poles -(j k + sigma)(1 + 0.02 j)"));
+  const double c_min = g.positive("c_min", 1.0, "smallest |z1| at which the sigma phase may start");
   const double kappa = g.get("kappa", 2.0, "c = max(c_min, kappa * max |z_ji|^(1/i)): homogeneous start rule");
-  const double T_ol = g.get("T_ol", 1.0, "duration of the open-loop pre-phase (s)");
+  const double T_ol = g.positive("T_ol", 1.0, "duration of the open-loop pre-phase (s)");
   const double r_stop =
       g.get("r_stop", ism ? 5e-3 : 1e-6, "hold latch: nominal input 0 once the homogeneous norm is below this");
   const double x1_floor = g.get("x1_floor", ism ? 1e-3 : 1e-9, "re-excite (pre-phase) when |z1| falls below this");
@@ -153,7 +153,7 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   }
 
   // modes
-  Mode open{"open-loop", "pre-phase: z1 moves by dir*c in T_ol, chains held (v = 0 on the heads)", {}, {}, {}, {}};
+  Mode open = make_mode("open-loop", "pre-phase: z1 moves by dir*c in T_ol, chains held (v = 0 on the heads)");
   std::vector<ex> v_open(sys.m(), 0);
   v_open[0] = dir * c / T_ol;
   open.chained_inputs = v_open;
@@ -161,14 +161,14 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   open.transitions.push_back({"sigma", abs(z1) - c, "|z1| >= c", {}, {}});
   open.transitions.push_back({"sigma", t - t0 - T_ol, "pre-phase over (t - t0 >= T_ol)", {}, {}});
 
-  Mode sig{"sigma", "u1 = -k z1, heads = -K xi (exact LTI in the sigma coordinates)", xi_defs, {}, {}, {}};
+  Mode sig = make_mode("sigma", "u1 = -k z1, heads = -K xi (exact LTI in the sigma coordinates)", xi_defs);
   sig.chained_inputs = v_sigma;
   sig.inputs = f.physical_inputs(v_sigma);
   sig.transitions.push_back({"hold", r_stop - rho, "homogeneous norm below r_stop", {}, {}});
   sig.transitions.push_back({"open-loop", min2(x1_floor - abs(z1), rho_chain - kappa_r * r_stop),
                              "|z1| below the floor while the chains are not settled: re-excite", restart, {}});
 
-  Mode hold{"hold", "terminal hold: nominal input 0", {}, {}, {}, {}};
+  Mode hold = make_mode("hold", "terminal hold: nominal input 0");
   std::vector<ex> v_zero(sys.m(), 0);
   hold.chained_inputs = v_zero;
   hold.inputs = f.physical_inputs(v_zero);

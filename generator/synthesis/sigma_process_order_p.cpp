@@ -43,15 +43,15 @@ ControlLaw sigma_process_order_p(const SynthesisInput& in) {
   const int p = f.order;
   const size_t n = f.n;
   GainReader g(in.controller);
-  const numeric lambda = to_rational(g.get("lambda", 1.0, "rate of the exponential mode y1 = c e^(-lambda t)"));
-  const numeric mu = to_rational(g.get("mu", 3.0, "v1 = -sum alpha_k y1^(k), (s + lambda)(s + mu)^(p-1): mu > lambda"));
-  const numeric sigma = to_rational(g.get("sigma", 1.0, "mirror poles -(b lambda + sigma)(1 + 0.05 k)"));
-  const double c_min = g.get("c_min", 2.0, "smallest |c| of the mode y1 = c e^(-lambda t)");
-  const double T0 = g.get("T0", 3.0, "duration of the Hermite pre-phase (s)");
+  const numeric lambda = to_rational(g.positive("lambda", 1.0, "rate of the exponential mode y1 = c e^(-lambda t)"));
+  const numeric mu = to_rational(g.positive("mu", 3.0, "v1 = -sum alpha_k y1^(k), (s + lambda)(s + mu)^(p-1): mu > lambda"));
+  const numeric sigma = to_rational(g.positive("sigma", 1.0, "mirror poles -(b lambda + sigma)(1 + 0.05 k)"));
+  const double c_min = g.positive("c_min", 2.0, "smallest |c| of the mode y1 = c e^(-lambda t)");
+  const double T0 = g.positive("T0", 3.0, "duration of the Hermite pre-phase (s)");
   const double r_stop = g.get("r_stop", in.controller.robust == "ism" ? 5e-3 : 1e-9,
                               "hold latch: damp only, once the jet norm is below this");
   g.reject_unknown("sigma-process-p");
-  NHGEN_ASSERT(mu != lambda, "sigma-process-p: mu must differ from lambda");
+  if (!(mu > lambda)) g.reject("mu", "must be > lambda (deviations from the mode decay faster than the mode)");
 
   ControlLaw law;
   law.method = "sigma-process-p";
@@ -208,15 +208,15 @@ ControlLaw sigma_process_order_p(const SynthesisInput& in) {
   ex rho = 0;
   for (size_t i = 0; i < n; ++i)
     for (int k = 0; k < p; ++k) rho += i < 2 ? abs(y(i, k)) : pow(abs(y(i, k)), numeric(1, i));
-  Mode pre{"pre-phase", "v1 = P^(p)(t - t0), the Hermite path onto the mode; v2 damps y2 with (s + 1)^p", {}, {}, {}, {}};
+  Mode pre = make_mode("pre-phase", "v1 = P^(p)(t - t0), the Hermite path onto the mode; v2 damps y2 with (s + 1)^p");
   pre.chained_inputs = {v1_pre, v2_pre};
   pre.inputs = f.physical_inputs(pre.chained_inputs);
   pre.transitions.push_back({"sigma", t - t0 - T0, "pre-phase over (t - t0 >= T0)", {}, {}});
-  Mode sig{"sigma", "v1 keeps y1 on its mode, v2 = -K Xi", xi_defs, {}, {}, {}};
+  Mode sig = make_mode("sigma", "v1 keeps y1 on its mode, v2 = -K Xi", xi_defs);
   sig.chained_inputs = {v1, v2};
   sig.inputs = f.physical_inputs(sig.chained_inputs);
   sig.transitions.push_back({"hold", r_stop - rho, "jet norm below r_stop", {}, {}});
-  Mode hold{"hold", "terminal hold: y1 and y2 damped with (s + 1)^p", {}, {}, {}, {}};
+  Mode hold = make_mode("hold", "terminal hold: y1 and y2 damped with (s + 1)^p");
   ex v1_hold = 0;
   for (int k = 0; k < p; ++k) v1_hold -= binomial_coefficient(p, k) * y(0, k);
   hold.chained_inputs = {v1_hold, v2_pre};

@@ -294,8 +294,8 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
   for (size_t i = 0; i < est.size(); ++i)
     law.internal.push_back({theta_hat[i], 0, fmt::format("estimate of theta{}", est[i]->input + 1)});
 
-  Mode mode{"aismc", "v1 and the heads set to states, v = v0 + v_s on the last input, adaptive F^ and theta^", defs,
-            {}, {}, {}, {}};
+  Mode mode = make_mode("aismc", "v1 and the heads set to states, v = v0 + v_s on the last input, adaptive F^ and theta^",
+                        defs);
   mode.chained_inputs = v_applied;
   mode.inputs = f.physical_inputs(v_applied);
   mode.internal_rates.push_back(-chain_rate - v0);  // zeta' = -sum c_a x_(a+1) - v0, as printed

@@ -267,7 +267,7 @@ ControlLaw thesis_extended(const SynthesisInput& in) {
   if (p > 1) law.common = frame->definitions;
   for (size_t i = 0; i < n; ++i) law.internal.push_back({R[i], -S0[i], "integral term, R(0) = -S0(x(0)): S(0) = 0"});
   for (size_t i = 0; i < n; ++i) law.internal.push_back({vhat[i], 0, fmt::format("estimate of v{}", i + 1)});
-  Mode mode{"aismc", "w = G^-1 (nominal + v^ - eta sgn S); the plant receives w1..wm", defs, {}, {}, {}, {}};
+  Mode mode = make_mode("aismc", "w = G^-1 (nominal + v^ - eta sgn S); the plant receives w1..wm", defs);
   std::vector<ex> applied(w.begin(), w.begin() + m);
   if (p == 1) {
     mode.inputs = applied;
