@@ -1,5 +1,8 @@
 #include "synthesis/chained_frame.h"
 
+#include <fmt/format.h>
+
+#include "algebra/expr_printer.h"
 #include "spec/spec_error.h"
 
 using namespace GiNaC;
@@ -11,9 +14,28 @@ ChainedFrame chained_frame(const System& sys, const ChainedForm& cf) {
   ChainedFrame f;
   f.order = cf.order;
   f.n = cf.coordinates.size() / cf.order;
+  // The target is the origin of the spec's state. A constant shift of the
+  // generator z1 keeps the chained form (z1 never multiplies an input), so z1
+  // is measured from its value there; any other coordinate must vanish there.
+  exmap origin = sys.parameter_values();
+  for (const auto& x : sys.state) origin[x] = 0;
   for (size_t i = 0; i < cf.coordinates.size(); ++i) {
     f.z.emplace_back(cf.state_names[i]);
-    f.definitions.push_back({f.z.back(), cf.coordinates[i], "chained coordinate"});
+    ex value = cf.coordinates[i];
+    ex at0 = evalf(value.subs(origin));
+    const bool finite = is_a<numeric>(at0) && ex_to<numeric>(at0).is_real();
+    if (i == 0 && finite && !at0.is_zero()) {
+      exmap zero;
+      for (const auto& x : sys.state) zero[x] = 0;
+      const ex shift = value.subs(zero);
+      value = value - shift;  // exact, parameters kept symbolic
+      f.origin_note = fmt::format("z1 is measured from its value {} at the origin of the state", to_spec_string(shift));
+    } else if (i > 0 && finite && !at0.is_zero()) {
+      f.origin_note = fmt::format("the chained origin is not the origin of the state ({} = {:.6g} there): the law "
+                                  "stabilizes the point where all chained coordinates vanish",
+                                  cf.state_names[i], ex_to<numeric>(at0).to_double());
+    }
+    f.definitions.push_back({f.z.back(), value, "chained coordinate"});
   }
   f.v = cf.v;
   f.v_of_u = cf.inputs;

@@ -22,6 +22,7 @@ struct ChainedFrame {
   std::vector<GiNaC::ex> u_of_v;     // u(x, v)
   std::vector<std::vector<int>> chains;  // 0-based coordinate indices, head first
   std::vector<int> actuated;         // 0-based coordinate driven by v_k (index 0: the generator)
+  std::string origin_note;           // how the chained origin relates to the state's origin, if it differs
 
   const GiNaC::symbol& jet(size_t i, int k) const { return z[k * n + i]; }
   // Physical inputs for the given chained inputs (v substituted into u(x, v)).

@@ -44,6 +44,7 @@ ControlLaw mccloskey_murray(const SynthesisInput& in) {
   law.state = sys.state;
   law.time = t;
   law.common = f.definitions;
+  if (!f.origin_note.empty()) law.notes.push_back(f.origin_note);
   law.common.push_back({rho, rho_value, "homogeneous norm (x1^4 + x2^4 + x3^2)^(1/4)"});
   law.gains = g.used();
   Mode m = make_mode("time-varying", "u1 = -k x1 + k_z x3 cos(wt)/rho, u2 = -k x2 + k_z x3^2 sin(wt)/rho^3");

@@ -66,6 +66,7 @@ ControlLaw puol(const SynthesisInput& in) {
   law.state = sys.state;
   law.time = t;
   law.common = f.definitions;
+  if (!f.origin_note.empty()) law.notes.push_back(f.origin_note);
   law.gains = g.used();
   symbol tk("tk"), x1k("x1k"), rhok("rhok");
   law.latched = {{tk, t - T, "start of the current period"},

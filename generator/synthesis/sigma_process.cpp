@@ -70,6 +70,7 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   law.state = sys.state;
   law.time = sys.time;
   law.common = f.definitions;
+  if (!f.origin_note.empty()) law.notes.push_back(f.origin_note);
   law.gains = g.used();
   const symbol& t = sys.time;
   const ex z1 = f.jet(0, 0);

@@ -61,6 +61,7 @@ ControlLaw sigma_process_order_p(const SynthesisInput& in) {
   law.state = sys.state;
   law.time = sys.time;
   law.common = f.definitions;
+  if (!f.origin_note.empty()) law.notes.push_back(f.origin_note);
   law.gains = g.used();
   const symbol& t = sys.time;
   auto y = [&](size_t i, int k) -> ex { return f.jet(i, k); };

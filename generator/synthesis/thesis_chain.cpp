@@ -288,6 +288,7 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
   law.state = sys.state;
   law.time = sys.time;
   law.common = f.definitions;
+  if (!f.origin_note.empty()) law.notes.push_back(f.origin_note);
   law.internal.push_back({zeta, -s0_val, "integral term, zeta(0) = -s0(x(0)) so that s(0) = 0"});
   for (size_t i = 0; i < Fpos.size(); ++i)
     law.internal.push_back({Fhat[i], 0, "estimate of " + F[i].get_name() + " (a filter of that known signal)"});
