@@ -145,12 +145,13 @@ TEST(SigmaProcessReference, PprJerkInOriginalCoordinates) {
 }
 
 TEST(PuolReference, ChainsOfThreeFourFive) {
-  // note 7.2: T = 2 from (0, .7, ...): 3.4 / 4.0 / 6.0 s, max|u| 4.8 / 7.6 / 10.5, effort 25 / 65 / 135, TV 26 / 54 / 113
+  // note 7.2: T = 2 from (0, .7, ...): 3.4 / 4.0 / 6.0 s, max|u| 4.8 / 7.6 / 10.5, effort 25 / 65 / 135, TV 26 / 54 / 113.
+  // The note's harness planned in continuous time (its numbers match that plan to three digits): zoh = 0.
   const double settle[] = {3.4, 4.0, 6.0}, peak[] = {4.8, 7.6, 10.5}, effort[] = {25, 65, 135}, tv[] = {26, 54, 113};
   for (int n = 3; n <= 5; ++n) {
     std::vector<double> x0(n, 0.7);
     x0[0] = 0;
-    Measured m = run(pipeline(data(fmt::format("chained_n{}", n))), "puol", x0, 20);
+    Measured m = run(pipeline(data(fmt::format("chained_n{}", n)), {{"zoh", 0}}), "puol", x0, 20);
     print(fmt::format("puol n{}", n), m);
     EXPECT_NEAR(m.settle, settle[n - 3], 0.05 * settle[n - 3]);
     EXPECT_NEAR(m.sim.max_abs_input, peak[n - 3], 0.05 * peak[n - 3]);
@@ -160,9 +161,24 @@ TEST(PuolReference, ChainsOfThreeFourFive) {
   }
 }
 
+TEST(PuolReference, HoldExactPlanIsDeadbeat) {
+  // planned for the held input, the chained form reaches the origin at the end of the first period
+  // up to rounding; the continuous-time plan leaves an O(dt) residual (5.8e-7 .. 8.2e-6 here)
+  for (int n = 3; n <= 5; ++n) {
+    std::vector<double> x0(n, 0.7);
+    x0[0] = 0;
+    Measured zoh = run(pipeline(data(fmt::format("chained_n{}", n))), "puol", x0, 2.5);
+    Measured cont = run(pipeline(data(fmt::format("chained_n{}", n)), {{"zoh", 0}}), "puol", x0, 2.5);
+    std::printf("puol n%d: |x(T)| hold-exact %.3g, continuous %.3g\n", n, zoh.sim.norm_history[2000],
+                cont.sim.norm_history[2000]);
+    EXPECT_LT(zoh.sim.norm_history[2000], 1e-11);
+    EXPECT_GT(cont.sim.norm_history[2000], 1e-7);
+  }
+}
+
 TEST(PuolReference, Unicycle) {
-  // note 7.2: unicycle from (0, 1, 0): 3.2 s, 3.1, 13.4, 20
-  Measured m = run(pipeline(data("unicycle")), "puol", {0, 1, 0}, 20);
+  // note 7.2: unicycle from (0, 1, 0): 3.2 s, 3.1, 13.4, 20 (continuous-time plan, as the note's harness)
+  Measured m = run(pipeline(data("unicycle"), {{"zoh", 0}}), "puol", {0, 1, 0}, 20);
   print("puol unicycle", m);
   EXPECT_NEAR(m.settle, 3.2, 0.16);
   EXPECT_NEAR(m.sim.max_abs_input, 3.1, 0.16);
@@ -256,7 +272,7 @@ TEST(IsmHarness, SigmaProcessIsmWithHoldLatch) {
 
 TEST(IsmHarness, PuolWithSuperTwistingIsBest) {
   IsmCase st = run_ism("puol", "ism", "super-twisting");
-  EXPECT_LT(st.sup_tail, 1e-3);          // note: 4.8e-5
+  EXPECT_LT(st.sup_tail, 1e-3);          // note: 4.8e-5 (continuous plan; the hold-exact one is used here)
   EXPECT_LT(st.sim.final_norm, 1e-4);    // note: 1.1e-6
   IsmCase bl = run_ism("puol", "ism", "saturation");
   EXPECT_LT(bl.sup_tail, 0.2);           // note: 0.10 (practical, coarse)

@@ -43,6 +43,44 @@ double plan_integral(int e, int f, int m) {
 
 double factorial(int i) { return i <= 1 ? 1.0 : i * factorial(i - 1); }
 
+double binom(int n, int k) { return factorial(n) / (factorial(k) * factorial(n - k)); }
+
+// The plan matrix for the input the controller really applies: u1 and the heads
+// held over each of the K = T/dt steps (zero-order hold). The chain is
+// xbar' = u1 N xbar + e1 u2 with N nilpotent, so every step's transition is a
+// polynomial in N and they all commute: column l of M is
+//   sum_k cos_l(k) exp((U_K - U_(k+1)) N) G_k e1,   G_k = sum_b u1_k^b dt^(b+1)/(b+1)! N^b,
+// with u1_k = alpha/T + beta s_k (alpha = -x1, beta = a rho, s_k = w sin(w k dt)).
+// Entry (i, l) is a polynomial in (alpha, beta) of degree i; coef[i][l][p] is
+// the coefficient of alpha^p beta^(i-p), summed here once at synthesis time.
+std::vector<std::vector<std::vector<double>>> zoh_plan_coefficients(size_t L, double T, double dt) {
+  const long K = std::lround(T / dt);
+  const double w = 2 * M_PI / T;
+  std::vector<double> sk(K), Bk(K, 0.0);
+  for (long k = 0; k < K; ++k) sk[k] = w * std::sin(w * k * dt);
+  for (long k = K - 2; k >= 0; --k) Bk[k] = Bk[k + 1] + dt * sk[k + 1];  // dt * sum_{j > k} s_j
+  std::vector<std::vector<std::vector<double>>> coef(L, std::vector<std::vector<double>>(L));
+  for (size_t i = 0; i < L; ++i)
+    for (size_t l = 0; l < L; ++l) coef[i][l].assign(i + 1, 0.0);
+  for (long k = 0; k < K; ++k) {
+    const double Ak = double(K - k - 1) * dt / T;  // alpha part of U_K - U_(k+1)
+    for (size_t l = 0; l < L; ++l) {
+      const double c = std::cos(double(l) * w * k * dt);
+      for (size_t i = 0; i < L; ++i)
+        for (size_t b = 0; b <= i; ++b) {
+          const size_t a = i - b;
+          const double g = std::pow(dt, double(b + 1)) / factorial(int(b + 1)) / factorial(int(a));
+          for (size_t p1 = 0; p1 <= a; ++p1)
+            for (size_t p2 = 0; p2 <= b; ++p2)
+              coef[i][l][p1 + p2] += c * g * binom(int(a), int(p1)) * std::pow(Ak, double(p1)) *
+                                     std::pow(Bk[k], double(a - p1)) * binom(int(b), int(p2)) *
+                                     std::pow(1 / T, double(p2)) * std::pow(sk[k], double(b - p2));
+        }
+    }
+  }
+  return coef;
+}
+
 }  // namespace
 
 ControlLaw puol(const SynthesisInput& in) {
@@ -51,6 +89,11 @@ ControlLaw puol(const SynthesisInput& in) {
   GainReader g(in.controller);
   const double T = g.positive("T", 2.0, "re-planning period (s)");
   const double a = g.positive("a", 1.0, "excitation: amplitude of the u1 oscillation per unit of the homogeneous norm");
+  const bool zoh = g.get("zoh", 1.0, "1: plan for the held input the controller applies (deadbeat on the chained "
+                                     "form); 0: plan in continuous time (O(dt) residual per period)") != 0;
+  const double dt = sys.simulation ? sys.simulation->step : SimulationSpec{}.step;
+  if (zoh && std::fabs(T / dt - std::round(T / dt)) > 1e-9 * (T / dt))
+    g.reject("T", fmt::format("must be a whole number of controller steps (dt = {:g}) for the hold-exact plan", dt));
   g.reject_unknown("puol");
   const symbol& t = sys.time;
   const ex z1 = f.jet(0, 0);
@@ -95,9 +138,15 @@ ControlLaw puol(const SynthesisInput& in) {
     const auto& chain = f.chains[j];
     const size_t L = chain.size();
     LatchSolve ls;
+    const auto coef = zoh ? zoh_plan_coefficients(L, T, dt) : std::vector<std::vector<std::vector<double>>>{};
     for (size_t i = 0; i < L; ++i) {
       for (size_t m = 0; m < L; ++m) {
         ex Mim = 0;
+        if (zoh) {
+          for (size_t q = 0; q <= i; ++q) Mim += coef[i][m][q] * pow(alpha, q) * pow(-beta, i - q);
+          ls.matrix.push_back(Mim);
+          continue;
+        }
         for (size_t e = 0; e <= i; ++e)
           Mim += binomial(numeric(i), numeric(e)) * pow(alpha, e) * pow(beta, i - e) *
                  plan_integral(static_cast<int>(e), static_cast<int>(i - e), static_cast<int>(m));
@@ -121,13 +170,19 @@ ControlLaw puol(const SynthesisInput& in) {
   Certificate c;
   c.name = "none claimed (deadbeat plan)";
   c.status = "not-claimed";
-  c.scope = "the plan reaches the origin of the nominal chained model in one period when applied in continuous "
-            "time; under the zero-order hold of the controller a residual of order dt remains per period and is "
-            "removed by re-planning; no Lyapunov function";
+  c.scope = zoh ? "the plan reaches the origin of the nominal chained model in one period under the controller's "
+                  "zero-order hold (planned for the held input); on a plant whose input map B(x) varies, the held "
+                  "physical input leaves a small residual that the next plan removes; no Lyapunov function"
+                : "the plan reaches the origin of the nominal chained model in one period when applied in continuous "
+                  "time; under the zero-order hold of the controller a residual of order dt remains per period and is "
+                  "removed by re-planning; no Lyapunov function";
   law.certificates.push_back(c);
-  law.notes.push_back(fmt::format("period T = {} s, excitation a = {}; the plan uses the continuous-time model "
-                                  "(the held input leaves an O(dt) residual each period)",
-                                  T, a));
+  law.notes.push_back(zoh ? fmt::format("period T = {} s ({} steps of the held input), excitation a = {}; the plan is "
+                                        "exact for the held input",
+                                        T, std::lround(T / dt), a)
+                          : fmt::format("period T = {} s, excitation a = {}; the plan uses the continuous-time model "
+                                        "(the held input leaves an O(dt) residual each period)",
+                                        T, a));
   return law;
 }
 
