@@ -1,6 +1,7 @@
 // The command line: text and JSON reports, and JSON expressions that read back.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "algebra/trig_form.h"
@@ -96,4 +97,49 @@ TEST(Cli, ChainedWithoutChainedFormIsABadInput) {
   test::CommandResult r = test::run_nhgen("chained '" + test::example("hopping_robot") + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("chained_form"), std::string::npos);
+}
+
+TEST(Cli, SynthesizeJsonHasTheLaw) {
+  auto r = test::run_nhgen("synthesize " + test::example("four_wheel_car") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "sigma-process");
+  EXPECT_FALSE(j["thesis_reproduction"].get<bool>());
+  for (const char* key : {"gains", "definitions", "internal_states", "latched", "modes", "certificates", "notes"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_EQ(j["modes"].size(), 3u);
+  EXPECT_EQ(j["modes"][1]["name"], "sigma");
+  EXPECT_EQ(j["modes"][1]["inputs"]["v1"], "-z1");
+  ASSERT_FALSE(j["certificates"].empty());
+  EXPECT_EQ(j["certificates"][0]["status"], "verified");
+  EXPECT_NE(j["certificates"][0]["scope"].get<std::string>().find("sigma phase"), std::string::npos);
+  // every gain is reported, defaults marked
+  bool k_default = false;
+  for (const auto& g : j["gains"])
+    if (g["name"] == "k") k_default = g["default"].get<bool>() && g["value"].get<double>() == 1.0;
+  EXPECT_TRUE(k_default);
+}
+
+TEST(Cli, SynthesizeMethodListSaysWhatAppliesAndWhy) {
+  auto r = test::run_nhgen("synthesize " + test::example("ppr_jerk") + " --method list --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["default"], "sigma-process-p");
+  std::map<std::string, bool> applies;
+  for (const auto& m : j["methods"]) {
+    applies[m["name"]] = m["applies"];
+    EXPECT_FALSE(m["reason"].get<std::string>().empty()) << m["name"];
+  }
+  EXPECT_TRUE(applies["sigma-process-p"]);
+  EXPECT_FALSE(applies["sigma-process"]);
+  EXPECT_FALSE(applies["puol"]);
+  auto none = test::run_nhgen("synthesize " + test::example("surface_vessel") + " --method list");
+  ASSERT_EQ(none.status, 0);
+  EXPECT_NE(none.out.find("no stabilizing method applies"), std::string::npos);
+}
+
+TEST(Cli, SynthesizeThesisMethodSaysItIsAReproduction) {
+  auto r = test::run_nhgen("synthesize " + test::example("hopping_robot"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("NOT claimed to stabilize the real plant"), std::string::npos);
 }
