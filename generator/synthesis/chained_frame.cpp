@@ -86,6 +86,14 @@ std::vector<ex> ChainedFrame::canonical_rates(const std::vector<ex>& v_values) c
   return rates;
 }
 
+std::vector<ex> ChainedFrame::homogeneous_terms() const {
+  std::vector<ex> terms;
+  for (const auto& chain : chains)
+    for (size_t i = 0; i < chain.size(); ++i)
+      terms.push_back(i == 0 ? abs(jet(chain[i], 0)) : pow(abs(jet(chain[i], 0)), numeric(1, i + 1)));
+  return terms;
+}
+
 ex ChainedFrame::in_state(const ex& e) const {
   exmap m;
   for (const auto& d : definitions) m[d.symbol] = d.value;

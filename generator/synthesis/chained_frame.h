@@ -29,6 +29,9 @@ struct ChainedFrame {
   std::vector<GiNaC::ex> physical_inputs(const std::vector<GiNaC::ex>& v_values) const;
   // Chained dynamics: d/dt of every z symbol for chained inputs v_values.
   std::vector<GiNaC::ex> canonical_rates(const std::vector<GiNaC::ex>& v_values) const;
+  // The chains' terms of the homogeneous norm, with chained weights (head 1,
+  // i-th follower i + 1): |c_j1|, |c_j2|^(1/2), ... (first order).
+  std::vector<GiNaC::ex> homogeneous_terms() const;
   // Rewrites an expression in z symbols into the state (substitutes Phi).
   GiNaC::ex in_state(const GiNaC::ex& e) const;
 };

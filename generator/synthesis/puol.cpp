@@ -98,9 +98,7 @@ ControlLaw puol(const SynthesisInput& in) {
   const symbol& t = sys.time;
   const ex z1 = f.jet(0, 0);
   ex rho = abs(z1);
-  for (const auto& chain : f.chains)
-    for (size_t i = 0; i < chain.size(); ++i)
-      rho += i == 0 ? abs(f.jet(chain[i], 0)) : pow(abs(f.jet(chain[i], 0)), numeric(1, i + 1));
+  for (const ex& term : f.homogeneous_terms()) rho += term;
 
   ControlLaw law;
   law.method = "puol";

@@ -77,12 +77,10 @@ ControlLaw sigma_process(const SynthesisInput& in) {
 
   // homogeneous norm with chained weights: head weight 1, i-th follower weight i+1
   ex rho_chain = 0, c_rule = 0;
-  for (const auto& chain : f.chains)
-    for (size_t i = 0; i < chain.size(); ++i) {
-      ex term = i == 0 ? abs(f.jet(chain[i], 0)) : pow(abs(f.jet(chain[i], 0)), numeric(1, i + 1));
-      rho_chain += term;
-      c_rule = c_rule.is_zero() ? term : max2(c_rule, term);
-    }
+  for (const ex& term : f.homogeneous_terms()) {
+    rho_chain += term;
+    c_rule = c_rule.is_zero() ? term : max2(c_rule, term);
+  }
   const ex rho = abs(z1) + rho_chain;
   const ex c_now = max2(c_min, kappa * c_rule);
   const ex dir_now = sgn(z1) + 1 - pow(sgn(z1), 2);  // sign(z1), +1 at z1 = 0
