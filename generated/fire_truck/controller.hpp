@@ -52,8 +52,11 @@ class controller {
     mon_.fill(0.0);
   }
   void step(double t, const double* x, double* u) {
-    for (int hop = 0; hop < 4; ++hop)
+    common(t, x);
+    for (int hop = 0; hop < 4; ++hop) {
       if (!transition(t, x)) break;
+      common(t, x);  // a switch may change latched values the definitions read
+    }
     std::array<double, ni + 1> r{};
     switch (mode_) {
       case 0: outputs_0(t, x, u, r.data()); break;
@@ -68,6 +71,7 @@ class controller {
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
+  std::array<double, 0 + 1> defs_{};
   std::array<double, 18 + 1> mon_{};
   int mode_ = 0;
   // b := M^-1 b for the small dense plans of re-planning laws (Gaussian
@@ -92,6 +96,12 @@ class controller {
       for (int j = c + 1; j < K; ++j) b[c] -= M[c * K + j] * b[j];
       b[c] /= M[c * K + c];
     }
+  }
+  // The law's common definitions (chained coordinates, sliding variables), once per step.
+  void common(double t, const double* x) {
+    (void)t;
+    (void)x;
+
   }
   // One transition of the current mode whose guard is >= 0: latch, switch.
   bool transition(double t, const double* x) {

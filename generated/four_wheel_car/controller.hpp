@@ -57,8 +57,11 @@ class controller {
     mon_.fill(0.0);
   }
   void step(double t, const double* x, double* u) {
-    for (int hop = 0; hop < 4; ++hop)
+    common(t, x);
+    for (int hop = 0; hop < 4; ++hop) {
       if (!transition(t, x)) break;
+      common(t, x);  // a switch may change latched values the definitions read
+    }
     std::array<double, ni + 1> r{};
     switch (mode_) {
       case 0: outputs_0(t, x, u, r.data()); break;
@@ -75,6 +78,7 @@ class controller {
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
+  std::array<double, 4 + 1> defs_{};
   std::array<double, 2 + 1> mon_{};
   int mode_ = 0;
   // b := M^-1 b for the small dense plans of re-planning laws (Gaussian
@@ -100,6 +104,29 @@ class controller {
       b[c] /= M[c * K + c];
     }
   }
+  // The law's common definitions (chained coordinates, sliding variables), once per step.
+  void common(double t, const double* x) {
+    (void)t;
+    (void)x;
+    const double x_2 = x[0];
+    const double y = x[1];
+    const double theta = x[2];
+    const double phi = x[3];
+    const double l = plant::l;
+    const double c0 = std::sin(phi);
+    const double c1 = std::cos(theta);
+    const double c2 = c1*c1;
+    const double c3 = c1*c2;
+    const double c4 = std::cos(phi);
+    const double c5 = c0/(c3*c4*l);
+    const double c6 = std::sin(theta);
+    const double c7 = c6/c1;
+    defs_[0] = x_2;
+    defs_[1] = c5;
+    defs_[2] = c7;
+    defs_[3] = y;
+
+  }
   // One transition of the current mode whose guard is >= 0: latch, switch.
   bool transition(double t, const double* x) {
     switch (mode_) {
@@ -115,11 +142,11 @@ class controller {
     (void)x;
     std::array<double, 2 + 1> g{};
     (void)g;
-    const double x_2 = x[0];
     const double t_2 = t;
+    const double z1 = defs_[0];
     const double t0 = latched_[0];
     const double c = latched_[1];
-    const double q0 = std::fabs(x_2);
+    const double q0 = std::fabs(z1);
     const double q1 = -c + q0;
     const double q2 = -t0 + t_2 - 1.0;
     g[0] = q1;
@@ -145,11 +172,13 @@ class controller {
     (void)t;
     (void)x;
     (void)r;
-    const double x_2 = x[0];
-    const double y = x[1];
     const double theta = x[2];
     const double phi = x[3];
     const double l = plant::l;
+    const double z1 = defs_[0];
+    const double z2 = defs_[1];
+    const double z3 = defs_[2];
+    const double z4 = defs_[3];
     const double c = latched_[1];
     const double dir = latched_[2];
     const double t0 = std::cos(theta);
@@ -160,21 +189,17 @@ class controller {
     const double t5 = std::sin(phi);
     const double t6 = t5*t5;
     const double t7 = -3.0*t1*t3*t6/(l*t4);
-    const double t8 = std::fabs(x_2);
-    const double t9 = std::fabs(y);
+    const double t8 = std::fabs(z2);
+    const double t9 = std::fabs(z4);
     const double t10 = std::pow(t9, (1.0/3.0));
-    const double t11 = t3/t0;
-    const double t12 = std::fabs(t11);
-    const double t13 = std::sqrt(t12);
-    const double t14 = t0*t4;
-    const double t15 = std::cos(phi);
-    const double t16 = t5/(l*t14*t15);
-    const double t17 = std::fabs(t16);
-    const double t18 = t8 + t10 + t13 + t17;
+    const double t11 = std::fabs(z3);
+    const double t12 = std::sqrt(t11);
+    const double t13 = std::fabs(z1);
+    const double t14 = t8 + t10 + t12 + t13;
     u[0] = t2;
     u[1] = t7;
-    mon_[0] = t18;
-    mon_[1] = x_2;
+    mon_[0] = t14;
+    mon_[1] = z1;
 
   }
   // mode 1: sigma
@@ -183,31 +208,22 @@ class controller {
     (void)x;
     std::array<double, 2 + 1> g{};
     (void)g;
-    const double x_2 = x[0];
-    const double y = x[1];
-    const double theta = x[2];
-    const double phi = x[3];
-    const double l = plant::l;
-    const double q0 = std::sin(phi);
-    const double q1 = std::cos(theta);
-    const double q2 = q1*q1;
-    const double q3 = q1*q2;
-    const double q4 = std::cos(phi);
-    const double q5 = q0/(l*q3*q4);
-    const double q6 = std::fabs(q5);
-    const double q7 = std::sin(theta);
-    const double q8 = q7/q1;
-    const double q9 = std::fabs(q8);
-    const double q10 = std::sqrt(q9);
-    const double q11 = std::fabs(y);
-    const double q12 = std::pow(q11, (1.0/3.0));
-    const double q13 = std::fabs(x_2);
-    const double q14 = -q6 - q10 - q12 - q13 + 1e-06;
-    const double q15 = -q13 + 1e-09;
-    const double q16 = q6 + q10 + q12 - 2e-06;
-    const double q17 = nhgen::min2(q15, q16);
-    g[0] = q14;
-    g[1] = q17;
+    const double z1 = defs_[0];
+    const double z2 = defs_[1];
+    const double z3 = defs_[2];
+    const double z4 = defs_[3];
+    const double q0 = std::fabs(z4);
+    const double q1 = std::pow(q0, (1.0/3.0));
+    const double q2 = std::fabs(z3);
+    const double q3 = std::sqrt(q2);
+    const double q4 = std::fabs(z2);
+    const double q5 = std::fabs(z1);
+    const double q6 = -q1 - q3 - q4 - q5 + 1e-06;
+    const double q7 = -q5 + 1e-09;
+    const double q8 = q1 + q3 + q4 - 2e-06;
+    const double q9 = nhgen::min2(q7, q8);
+    g[0] = q6;
+    g[1] = q9;
 
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
@@ -218,35 +234,26 @@ class controller {
     }
     if (g[1] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
-      const double x_2 = x[0];
-      const double y = x[1];
-      const double theta = x[2];
-      const double phi = x[3];
-      const double l = plant::l;
       const double t_2 = t;
-      const double l0 = std::sin(phi);
-      const double l1 = std::cos(theta);
-      const double l2 = l1*l1;
-      const double l3 = l1*l2;
-      const double l4 = std::cos(phi);
-      const double l5 = l0/(l*l3*l4);
-      const double l6 = std::fabs(l5);
-      const double l7 = std::sin(theta);
-      const double l8 = l7/l1;
-      const double l9 = std::fabs(l8);
-      const double l10 = std::sqrt(l9);
-      const double l11 = nhgen::max2(l6, l10);
-      const double l12 = std::fabs(y);
-      const double l13 = std::pow(l12, (1.0/3.0));
-      const double l14 = nhgen::max2(l11, l13);
-      const double l15 = 2.0*l14;
-      const double l16 = nhgen::max2(1.0, l15);
-      const double l17 = nhgen::sgn(x_2);
-      const double l18 = l17*l17;
-      const double l19 = l17 - l18 + 1.0;
+      const double z1 = defs_[0];
+      const double z2 = defs_[1];
+      const double z3 = defs_[2];
+      const double z4 = defs_[3];
+      const double l0 = std::fabs(z2);
+      const double l1 = std::fabs(z3);
+      const double l2 = std::sqrt(l1);
+      const double l3 = nhgen::max2(l0, l2);
+      const double l4 = std::fabs(z4);
+      const double l5 = std::pow(l4, (1.0/3.0));
+      const double l6 = nhgen::max2(l3, l5);
+      const double l7 = 2.0*l6;
+      const double l8 = nhgen::max2(1.0, l7);
+      const double l9 = nhgen::sgn(z1);
+      const double l10 = l9*l9;
+      const double l11 = l9 - l10 + 1.0;
       nl_[0] = t_2;
-      nl_[1] = l16;
-      nl_[2] = l19;
+      nl_[1] = l8;
+      nl_[2] = l11;
 
       latched_ = nl_;
       mode_ = 0;
@@ -258,41 +265,40 @@ class controller {
     (void)t;
     (void)x;
     (void)r;
-    const double x_2 = x[0];
-    const double y = x[1];
     const double theta = x[2];
     const double phi = x[3];
     const double l = plant::l;
+    const double z1 = defs_[0];
+    const double z2 = defs_[1];
+    const double z3 = defs_[2];
+    const double z4 = defs_[3];
     const double t0 = std::cos(theta);
-    const double t1 = -x_2/t0;
-    const double t2 = x_2*x_2;
-    const double t3 = y/t2;
-    const double t4 = std::sin(theta);
-    const double t5 = t4/(t0*x_2);
-    const double t6 = std::sin(phi);
+    const double t1 = -z1/t0;
+    const double t2 = std::sin(theta);
+    const double t3 = t0*t0;
+    const double t4 = std::sin(phi);
+    const double t5 = t4*t4;
+    const double t6 = t2*t5*z1/(l*t3);
     const double t7 = std::cos(phi);
-    const double t8 = t0*t0;
-    const double t9 = t0*t8;
-    const double t10 = l*t9;
-    const double t11 = t6/(t7*t10);
-    const double t12 = -38784.0*t3 + 23128.0*t5 - 5725.0*t11;
-    const double t13 = t7*t7;
-    const double t14 = t10*t12*t13;
-    const double t15 = t6*t6;
-    const double t16 = t4*t15*x_2/(l*t8);
-    const double t17 = t14/625.0 + 3.0*t16;
-    const double t18 = std::fabs(x_2);
-    const double t19 = std::fabs(y);
-    const double t20 = std::pow(t19, (1.0/3.0));
-    const double t21 = t4/t0;
-    const double t22 = std::fabs(t21);
-    const double t23 = std::sqrt(t22);
-    const double t24 = std::fabs(t11);
-    const double t25 = t18 + t20 + t23 + t24;
+    const double t8 = t7*t7;
+    const double t9 = z3/z1;
+    const double t10 = z1*z1;
+    const double t11 = z4/t10;
+    const double t12 = 23128.0*t9 - 38784.0*t11 - 5725.0*z2;
+    const double t13 = t0*t3;
+    const double t14 = l*t8*t12*t13;
+    const double t15 = 3.0*t6 + t14/625.0;
+    const double t16 = std::fabs(z2);
+    const double t17 = std::fabs(z4);
+    const double t18 = std::pow(t17, (1.0/3.0));
+    const double t19 = std::fabs(z3);
+    const double t20 = std::sqrt(t19);
+    const double t21 = std::fabs(z1);
+    const double t22 = t16 + t18 + t20 + t21;
     u[0] = t1;
-    u[1] = t17;
-    mon_[0] = t25;
-    mon_[1] = x_2;
+    u[1] = t15;
+    mon_[0] = t22;
+    mon_[1] = z1;
 
   }
   // mode 2: hold
@@ -301,59 +307,41 @@ class controller {
     (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
-    const double x_2 = x[0];
-    const double y = x[1];
-    const double theta = x[2];
-    const double phi = x[3];
-    const double l = plant::l;
-    const double q0 = std::fabs(x_2);
-    const double q1 = std::fabs(y);
+    const double z1 = defs_[0];
+    const double z2 = defs_[1];
+    const double z3 = defs_[2];
+    const double z4 = defs_[3];
+    const double q0 = std::fabs(z2);
+    const double q1 = std::fabs(z4);
     const double q2 = std::pow(q1, (1.0/3.0));
-    const double q3 = std::sin(theta);
-    const double q4 = std::cos(theta);
-    const double q5 = q3/q4;
-    const double q6 = std::fabs(q5);
-    const double q7 = std::sqrt(q6);
-    const double q8 = std::sin(phi);
-    const double q9 = q4*q4;
-    const double q10 = q4*q9;
-    const double q11 = std::cos(phi);
-    const double q12 = q8/(l*q10*q11);
-    const double q13 = std::fabs(q12);
-    const double q14 = q0 + q2 + q7 + q13 - 9.999999999999999e-06;
-    g[0] = q14;
+    const double q3 = std::fabs(z3);
+    const double q4 = std::sqrt(q3);
+    const double q5 = std::fabs(z1);
+    const double q6 = q0 + q2 + q4 + q5 - 9.999999999999999e-06;
+    g[0] = q6;
 
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
-      const double x_2 = x[0];
-      const double y = x[1];
-      const double theta = x[2];
-      const double phi = x[3];
-      const double l = plant::l;
       const double t_2 = t;
-      const double l0 = std::sin(phi);
-      const double l1 = std::cos(theta);
-      const double l2 = l1*l1;
-      const double l3 = l1*l2;
-      const double l4 = std::cos(phi);
-      const double l5 = l0/(l*l3*l4);
-      const double l6 = std::fabs(l5);
-      const double l7 = std::sin(theta);
-      const double l8 = l7/l1;
-      const double l9 = std::fabs(l8);
-      const double l10 = std::sqrt(l9);
-      const double l11 = nhgen::max2(l6, l10);
-      const double l12 = std::fabs(y);
-      const double l13 = std::pow(l12, (1.0/3.0));
-      const double l14 = nhgen::max2(l11, l13);
-      const double l15 = 2.0*l14;
-      const double l16 = nhgen::max2(1.0, l15);
-      const double l17 = nhgen::sgn(x_2);
-      const double l18 = l17*l17;
-      const double l19 = l17 - l18 + 1.0;
+      const double z1 = defs_[0];
+      const double z2 = defs_[1];
+      const double z3 = defs_[2];
+      const double z4 = defs_[3];
+      const double l0 = std::fabs(z2);
+      const double l1 = std::fabs(z3);
+      const double l2 = std::sqrt(l1);
+      const double l3 = nhgen::max2(l0, l2);
+      const double l4 = std::fabs(z4);
+      const double l5 = std::pow(l4, (1.0/3.0));
+      const double l6 = nhgen::max2(l3, l5);
+      const double l7 = 2.0*l6;
+      const double l8 = nhgen::max2(1.0, l7);
+      const double l9 = nhgen::sgn(z1);
+      const double l10 = l9*l9;
+      const double l11 = l9 - l10 + 1.0;
       nl_[0] = t_2;
-      nl_[1] = l16;
-      nl_[2] = l19;
+      nl_[1] = l8;
+      nl_[2] = l11;
 
       latched_ = nl_;
       mode_ = 0;
@@ -365,30 +353,21 @@ class controller {
     (void)t;
     (void)x;
     (void)r;
-    const double x_2 = x[0];
-    const double y = x[1];
-    const double theta = x[2];
-    const double phi = x[3];
-    const double l = plant::l;
-    const double t0 = std::fabs(x_2);
-    const double t1 = std::fabs(y);
+    const double z1 = defs_[0];
+    const double z2 = defs_[1];
+    const double z3 = defs_[2];
+    const double z4 = defs_[3];
+    const double t0 = std::fabs(z2);
+    const double t1 = std::fabs(z4);
     const double t2 = std::pow(t1, (1.0/3.0));
-    const double t3 = std::sin(theta);
-    const double t4 = std::cos(theta);
-    const double t5 = t3/t4;
-    const double t6 = std::fabs(t5);
-    const double t7 = std::sqrt(t6);
-    const double t8 = std::sin(phi);
-    const double t9 = t4*t4;
-    const double t10 = t4*t9;
-    const double t11 = std::cos(phi);
-    const double t12 = t8/(l*t10*t11);
-    const double t13 = std::fabs(t12);
-    const double t14 = t0 + t2 + t7 + t13;
+    const double t3 = std::fabs(z3);
+    const double t4 = std::sqrt(t3);
+    const double t5 = std::fabs(z1);
+    const double t6 = t0 + t2 + t4 + t5;
     u[0] = 0.0;
     u[1] = 0.0;
-    mon_[0] = t14;
-    mon_[1] = x_2;
+    mon_[0] = t6;
+    mon_[1] = z1;
 
   }
 };

@@ -192,8 +192,12 @@ class UnitEmitter {
     return d;
   }
 
-  std::vector<EmitBinding> controller_inputs() {
+  // with_common: the law's common definitions are read from defs_ (computed
+  // once per step by common_(), so each mode function does not recompute them)
+  std::vector<EmitBinding> controller_inputs(bool with_common = false) {
     std::vector<EmitBinding> b = bindings({state_, params_, one(law_.time, "t")});
+    if (with_common)
+      for (size_t i = 0; i < law_.common.size(); ++i) b.push_back({law_.common[i].symbol, fmt::format("defs_[{}]", i)});
     for (size_t i = 0; i < law_.internal.size(); ++i) b.push_back({law_.internal[i].symbol, fmt::format("internal_[{}]", i)});
     for (size_t i = 0; i < law_.latched.size(); ++i) b.push_back({law_.latched[i].symbol, fmt::format("latched_[{}]", i)});
     return b;
@@ -217,10 +221,14 @@ class UnitEmitter {
       init.push_back({fmt::format("latched_[{}]", i), common(law_.latched[i].initial)});
     // reset reads x0 and t0 through the locals x and t of the template
     d.set("reset_body", init.empty() ? "" : emit_body(controller_inputs(), init, "    ", "r"));
+    d.set("nd", std::to_string(law_.common.size()));
+    std::vector<EmitOutput> defs;
+    for (size_t i = 0; i < law_.common.size(); ++i) defs.push_back({fmt::format("defs_[{}]", i), common(law_.common[i].symbol)});
+    d.set("common_body", defs.empty() ? "" : emit_body(controller_inputs(), defs, "    ", "c"));
     list modes;
     for (size_t mi = 0; mi < law_.modes.size(); ++mi) {
       const Mode& md = law_.modes[mi];
-      Flat f = common;
+      Flat f;  // common definitions stay symbols, bound to defs_
       f.define(md.definitions);
       data m;
       m.set("index", std::to_string(mi));
@@ -245,18 +253,18 @@ class UnitEmitter {
         data td;
         td.set("k", std::to_string(k));
         td.set("target", std::to_string(law_.mode_index(tr.target)));
-        td.set("latch_body", pre + (lo.empty() ? "" : emit_body(controller_inputs(), lo, "      ", "l")) + post);
+        td.set("latch_body", pre + (lo.empty() ? "" : emit_body(controller_inputs(true), lo, "      ", "l")) + post);
         trs.push_back(td);
       }
       m.set("nguards", std::to_string(guards.size()));
-      m.set("guards_body", guards.empty() ? "" : emit_body(controller_inputs(), guards, "    ", "q"));
+      m.set("guards_body", guards.empty() ? "" : emit_body(controller_inputs(true), guards, "    ", "q"));
       m.set("transitions", trs);
       std::vector<EmitOutput> outs;
       for (size_t j = 0; j < md.inputs.size(); ++j) outs.push_back({fmt::format("u[{}]", j), f(md.inputs[j])});
       for (size_t i = 0; i < md.internal_rates.size(); ++i) outs.push_back({fmt::format("r[{}]", i), f(md.internal_rates[i])});
       for (size_t k = 0; k < law_.monitors.size(); ++k)
         outs.push_back({fmt::format("mon_[{}]", k), f(law_.monitors[k].second)});
-      m.set("outputs_body", emit_body(controller_inputs(), outs, "    "));
+      m.set("outputs_body", emit_body(controller_inputs(true), outs, "    "));
       modes.push_back(m);
     }
     d.set("modes", modes);
