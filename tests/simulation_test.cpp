@@ -9,6 +9,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
+#include <sstream>
 #include <unistd.h>
 
 #include "cli/pipeline.h"
@@ -126,6 +128,17 @@ TEST(Simulator, RunAgreesWithReferenceAndIsCached) {
   EXPECT_EQ(s["system"], "four_wheel_car");
   EXPECT_EQ(s["method"], "sigma-process");
   EXPECT_TRUE(fs::exists(out / "run_0.csv"));
+  {  // one column per signal: t, state, chained state, inputs, monitors, mode; no name twice
+    std::ifstream csv(out / "run_0.csv");
+    std::string header, cell;
+    std::getline(csv, header);
+    std::stringstream ss(header);
+    std::set<std::string> names;
+    size_t columns = 0;
+    while (std::getline(ss, cell, ',')) names.insert(cell), ++columns;
+    EXPECT_EQ(names.size(), columns) << header;
+    EXPECT_EQ(header.rfind("t,x,y,theta,phi,z1,z2,z3,z4,u1,u2,", 0), 0u) << header;
+  }
   // the equations and the plot beside the metrics
   std::ifstream law_text(out / "law.txt");
   std::string law_line;

@@ -79,7 +79,7 @@ class controller {
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 4 + 1> defs_{};
-  std::array<double, 2 + 1> mon_{};
+  std::array<double, 1 + 1> mon_{};
   int mode_ = 0;
   // b := M^-1 b for the small dense plans of re-planning laws (Gaussian
   // elimination with partial pivoting; M is row-major K x K, overwritten).
@@ -199,7 +199,6 @@ class controller {
     u[0] = t2;
     u[1] = t7;
     mon_[0] = t14;
-    mon_[1] = z1;
 
   }
   // mode 1: sigma
@@ -298,7 +297,6 @@ class controller {
     u[0] = t1;
     u[1] = t15;
     mon_[0] = t22;
-    mon_[1] = z1;
 
   }
   // mode 2: hold
@@ -367,7 +365,6 @@ class controller {
     u[0] = 0.0;
     u[1] = 0.0;
     mon_[0] = t6;
-    mon_[1] = z1;
 
   }
 };

@@ -94,7 +94,7 @@ class controller {
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 10 + 1> defs_{};
-  std::array<double, 6 + 1> mon_{};
+  std::array<double, 5 + 1> mon_{};
   int mode_ = 0;
   // b := M^-1 b for the small dense plans of re-planning laws (Gaussian
   // elimination with partial pivoting; M is row-major K x K, overwritten).
@@ -292,11 +292,10 @@ class controller {
     r[6] = t48;
     r[7] = t49;
     mon_[0] = t58;
-    mon_[1] = z1;
-    mon_[2] = s1;
-    mon_[3] = s2;
-    mon_[4] = s3;
-    mon_[5] = s4;
+    mon_[1] = s1;
+    mon_[2] = s2;
+    mon_[3] = s3;
+    mon_[4] = s4;
 
   }
   // mode 1: sigma
@@ -463,11 +462,10 @@ class controller {
     r[6] = t50;
     r[7] = t51;
     mon_[0] = t60;
-    mon_[1] = z1;
-    mon_[2] = s1;
-    mon_[3] = s2;
-    mon_[4] = s3;
-    mon_[5] = s4;
+    mon_[1] = s1;
+    mon_[2] = s2;
+    mon_[3] = s3;
+    mon_[4] = s4;
 
   }
   // mode 2: hold
@@ -619,11 +617,10 @@ class controller {
     r[6] = t46;
     r[7] = t47;
     mon_[0] = t56;
-    mon_[1] = z1;
-    mon_[2] = s1;
-    mon_[3] = s2;
-    mon_[4] = s3;
-    mon_[5] = s4;
+    mon_[1] = s1;
+    mon_[2] = s2;
+    mon_[3] = s3;
+    mon_[4] = s4;
 
   }
 };

@@ -98,7 +98,7 @@ class controller {
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 10 + 1> defs_{};
-  std::array<double, 10 + 1> mon_{};
+  std::array<double, 9 + 1> mon_{};
   int mode_ = 0;
   // b := M^-1 b for the small dense plans of re-planning laws (Gaussian
   // elimination with partial pivoting; M is row-major K x K, overwritten).
@@ -383,15 +383,14 @@ class controller {
     r[10] = t111;
     r[11] = t124;
     mon_[0] = t133;
-    mon_[1] = z1;
-    mon_[2] = s1;
-    mon_[3] = s2;
-    mon_[4] = s3;
-    mon_[5] = s4;
-    mon_[6] = theta_hat1;
-    mon_[7] = theta_hat2;
-    mon_[8] = theta_hat3;
-    mon_[9] = theta_hat4;
+    mon_[1] = s1;
+    mon_[2] = s2;
+    mon_[3] = s3;
+    mon_[4] = s4;
+    mon_[5] = theta_hat1;
+    mon_[6] = theta_hat2;
+    mon_[7] = theta_hat3;
+    mon_[8] = theta_hat4;
 
   }
   // mode 1: sigma
@@ -645,15 +644,14 @@ class controller {
     r[10] = t113;
     r[11] = t126;
     mon_[0] = t135;
-    mon_[1] = z1;
-    mon_[2] = s1;
-    mon_[3] = s2;
-    mon_[4] = s3;
-    mon_[5] = s4;
-    mon_[6] = theta_hat1;
-    mon_[7] = theta_hat2;
-    mon_[8] = theta_hat3;
-    mon_[9] = theta_hat4;
+    mon_[1] = s1;
+    mon_[2] = s2;
+    mon_[3] = s3;
+    mon_[4] = s4;
+    mon_[5] = theta_hat1;
+    mon_[6] = theta_hat2;
+    mon_[7] = theta_hat3;
+    mon_[8] = theta_hat4;
 
   }
   // mode 2: hold
@@ -892,15 +890,14 @@ class controller {
     r[10] = t109;
     r[11] = t122;
     mon_[0] = t131;
-    mon_[1] = z1;
-    mon_[2] = s1;
-    mon_[3] = s2;
-    mon_[4] = s3;
-    mon_[5] = s4;
-    mon_[6] = theta_hat1;
-    mon_[7] = theta_hat2;
-    mon_[8] = theta_hat3;
-    mon_[9] = theta_hat4;
+    mon_[1] = s1;
+    mon_[2] = s2;
+    mon_[3] = s3;
+    mon_[4] = s4;
+    mon_[5] = theta_hat1;
+    mon_[6] = theta_hat2;
+    mon_[7] = theta_hat3;
+    mon_[8] = theta_hat4;
 
   }
 };

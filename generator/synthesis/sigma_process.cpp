@@ -174,7 +174,7 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   hold.transitions.push_back({"open-loop", rho - 10 * r_stop, "pushed away from the origin: start again", restart, {}});
   law.modes = {open, sig, hold};
   law.initial_mode = "open-loop";
-  law.monitors = {{"rho", rho}, {"z1", z1}};
+  law.monitors = {{"rho", rho}};  // z1 is logged with the chained state already
 
   // certificate: V = z1^2/2 + sum xi^T P xi, V' = -k z1^2 - |xi|^2 in the sigma phase
   std::vector<ex> rates_sigma = f.canonical_rates([&] {
