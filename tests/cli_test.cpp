@@ -143,3 +143,17 @@ TEST(Cli, SynthesizeThesisMethodSaysItIsAReproduction) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("NOT claimed to stabilize the real plant"), std::string::npos);
 }
+
+TEST(Cli, ThesisMethodsKeepTheirOwnSwitchingOnPerturbedSpecs) {
+  // a perturbed spec without a controller block gets ISM with super-twisting by
+  // default, but only for the working methods: the thesis' laws use sgn
+  for (const char* name : {"underwater_vehicle", "underwater_vehicle_case2"}) {
+    auto r = test::run_nhgen("synthesize " + test::example(name) + " --method thesis-chain --json");
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["thesis_reproduction"].get<bool>());
+    auto d = test::run_nhgen("synthesize " + test::example(name) + " --json");
+    ASSERT_EQ(d.status, 0) << d.err;
+    EXPECT_EQ(nlohmann::json::parse(d.out)["method"], "sigma-process+ism");
+  }
+}

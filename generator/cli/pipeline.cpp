@@ -22,7 +22,9 @@ ControlLaw synthesize_law(const Pipeline& p, const std::string& method) {
   // a perturbed spec that does not say otherwise gets the ISM wrapper: the
   // nominal stabilizers alone do not reject perturbations (docs/synthesis.md)
   // (super-twisting: the best sliding accuracy without chattering in the measured comparison)
-  if (!c.robust_given && !p.sys.perturbations.empty() && p.chained) {
+  // (not for the thesis' methods, which have their own sliding mode and switching)
+  const MethodEntry* named = find_method(method.empty() ? c.method : method);
+  if (!c.robust_given && !p.sys.perturbations.empty() && p.chained && !(named && named->thesis)) {
     c.robust = "ism";
     if (!p.sys.controller) c.switching = "super-twisting";
   }
