@@ -213,6 +213,17 @@ TEST(Simulator, ThesisMethodsTrueOutcome) {
   }
 }
 
+TEST(Simulator, SweepWithoutABoxIsASpecError) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_nobox_{}", ::getpid());
+  fs::remove_all(out);
+  auto r = test::run_nhgen(fmt::format("sweep {} --out {} --samples 5", test::example("ppr_jerk"), out.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("ppr_jerk.yaml: error: simulation.sweep.box: a sweep needs simulation.sweep.box"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Simulator, BadSpecWritesNothing) {
   const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_bad_{}", ::getpid());
   fs::remove_all(out);

@@ -169,6 +169,12 @@ int run_command(const SimCommand& c) {
 }
 
 int sweep_command(const SimCommand& c) {
+  {
+    Pipeline p = analyse_for_synthesis(c.spec);  // before anything is written or compiled
+    if (!p.sys.simulation || !p.sys.simulation->sweep || p.sys.simulation->sweep->box.empty())
+      throw SpecError({p.sys.source_file, 0, 0}, "simulation.sweep.box",
+                      "a sweep needs simulation.sweep.box (the ranges of the initial conditions to sample)");
+  }
   Emitted e;
   fs::path bin = prepare(c, e);
   std::string args = fmt::format("sweep --out {} --integrator {}", shell_quote(c.out), c.integrator);
