@@ -5,11 +5,14 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
+#include <unsupported/Eigen/KroneckerProduct>
 #include <cmath>
 
 #include "cli/pipeline.h"
 #include "numeric/law_simulator.h"
 #include "spec/spec_error.h"
+#include "synthesis/linear_design.h"
 #include "synthesis/method.h"
 #include "test_support.h"
 
@@ -142,6 +145,43 @@ TEST(SigmaProcessReference, PprJerkInOriginalCoordinates) {
   EXPECT_NEAR(m.sim.max_abs_input, 84, 4.2);
   EXPECT_NEAR(m.sim.control_effort, 693, 35);
   EXPECT_NEAR(m.sim.chattering, 357, 18);
+}
+
+TEST(SigmaProcessLqr, GainSolvesTheRiccatiEquationAndConverges) {
+  // A of a 3-state chain in sigma coordinates (k = 1), b = e1: K = b^T P / r with
+  // A^T P + P A - P b b^T P / r + q I = 0, P from the closed loop's Lyapunov equation
+  GiNaC::matrix A(3, 3), b(3, 1);
+  b(0, 0) = 1;
+  A(1, 0) = -1, A(1, 1) = 1, A(2, 1) = -1, A(2, 2) = 2;
+  GiNaC::matrix K0 = ackermann(A, b, {GiNaC::numeric(-1), GiNaC::numeric(-2), GiNaC::numeric(-3)});
+  GiNaC::matrix K = lqr_gain(A, b, K0, 2.0, 0.5);
+  HurwitzCheck h = check_hurwitz(A.sub(b.mul(K)));
+  ASSERT_TRUE(h.hurwitz);
+  // P of the LQR: the Lyapunov solution for A_cl with Q + K^T R K
+  GiNaC::matrix Acl = A.sub(b.mul(K));
+  Eigen::Matrix3d Ac, Ad, C;
+  Eigen::Vector3d bd(1, 0, 0), Kd;
+  for (int i = 0; i < 3; ++i) {
+    Kd(i) = GiNaC::ex_to<GiNaC::numeric>(K(0, i)).to_double();
+    for (int j = 0; j < 3; ++j) {
+      Ac(i, j) = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(Acl(i, j))).to_double();
+      Ad(i, j) = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(A(i, j))).to_double();
+    }
+  }
+  C = 2.0 * Eigen::Matrix3d::Identity() + 0.5 * Kd * Kd.transpose();
+  Eigen::Matrix<double, 9, 9> M = Eigen::kroneckerProduct(Eigen::Matrix3d::Identity(), Ac.transpose()).eval() +
+                                  Eigen::kroneckerProduct(Ac.transpose(), Eigen::Matrix3d::Identity()).eval();
+  Eigen::Matrix<double, 9, 1> c = Eigen::Map<Eigen::Matrix<double, 9, 1>>(C.data());
+  Eigen::Matrix<double, 9, 1> x = M.partialPivLu().solve(-c);
+  Eigen::Matrix3d P = Eigen::Map<Eigen::Matrix3d>(x.data());
+  Eigen::Matrix3d riccati = Ad.transpose() * P + P * Ad - P * bd * bd.transpose() * P / 0.5 + 2.0 * Eigen::Matrix3d::Identity();
+  EXPECT_LT(riccati.norm(), 1e-4 * P.norm());
+  EXPECT_LT((Kd - P * bd / 0.5).norm(), 1e-4 * Kd.norm());  // K = R^-1 b^T P
+  // and the law with LQR gains converges on the n = 5 chain
+  Measured m = run(pipeline(data("chained_n5"), {{"kappa", 0}, {"lqr", 1}}), "sigma-process", {1, 1, 1, 1, 1}, 30);
+  print("n5 lqr", m);
+  EXPECT_TRUE(m.sim.finite);
+  EXPECT_GT(m.settle, 0);
 }
 
 TEST(PuolReference, ChainsOfThreeFourFive) {

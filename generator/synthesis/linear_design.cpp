@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <Eigen/Dense>
+
 #include "spec/spec_error.h"
 
 using namespace GiNaC;
@@ -49,6 +51,34 @@ matrix ackermann(const matrix& A, const matrix& b, const std::vector<numeric>& p
   return en.mul(ex_to<matrix>(C.inverse())).mul(pA);
 }
 
+namespace {
+
+Eigen::MatrixXd to_eigen(const matrix& M) {
+  Eigen::MatrixXd E(M.rows(), M.cols());
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j) E(i, j) = ex_to<numeric>(evalf(M(i, j))).to_double();
+  return E;
+}
+
+Eigen::MatrixXd kron(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  Eigen::MatrixXd K(A.rows() * B.rows(), A.cols() * B.cols());
+  for (long i = 0; i < A.rows(); ++i)
+    for (long j = 0; j < A.cols(); ++j) K.block(i * B.rows(), j * B.cols(), B.rows(), B.cols()) = A(i, j) * B;
+  return K;
+}
+
+// X with Acl^T X + X Acl + C = 0: vec(Acl^T X + X Acl) = (I (x) Acl^T + Acl^T (x) I) vec(X).
+Eigen::MatrixXd lyapunov_double(const Eigen::MatrixXd& Acl, const Eigen::MatrixXd& C) {
+  const long n = Acl.rows();
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd M = kron(I, Acl.transpose()) + kron(Acl.transpose(), I);
+  const Eigen::VectorXd c = Eigen::Map<const Eigen::VectorXd>(C.data(), n * n);
+  Eigen::VectorXd x = M.partialPivLu().solve(-c);
+  return Eigen::Map<Eigen::MatrixXd>(x.data(), n, n);
+}
+
+}  // namespace
+
 ex characteristic_polynomial(const matrix& A, const symbol& s) {
   return expand(identity(A.rows()).mul_scalar(s).sub(A).determinant());
 }
@@ -82,6 +112,37 @@ bool positive_definite(const matrix& P) {
     if (!is_a<numeric>(d) || !(ex_to<numeric>(d) > 0)) return false;
   }
   return true;
+}
+
+matrix lqr_gain(const matrix& A, const matrix& b, const matrix& K0, double q, double r) {
+  const Eigen::MatrixXd Ad = to_eigen(A), bd = to_eigen(b);
+  Eigen::MatrixXd K = to_eigen(K0);
+  const long n = Ad.rows();
+  const Eigen::MatrixXd Q = q * Eigen::MatrixXd::Identity(n, n);
+  for (int it = 0; it < 60; ++it) {
+    const Eigen::MatrixXd Acl = Ad - bd * K;
+    const Eigen::MatrixXd P = lyapunov_double(Acl, Q + r * K.transpose() * K);
+    const Eigen::MatrixXd next = bd.transpose() * P / r;
+    const double change = (next - K).norm();
+    K = next;
+    if (change <= 1e-13 * (1 + K.norm())) break;
+  }
+  matrix out(1, n);
+  for (long i = 0; i < n; ++i) out(0, i) = to_rational(K(0, i));
+  return out;
+}
+
+HurwitzCheck check_hurwitz(const matrix& A) {
+  HurwitzCheck h;
+  try {
+    h.P = lyapunov_matrix(A);
+    h.hurwitz = positive_definite(h.P);
+  } catch (const InternalError&) {
+    h.hurwitz = false;
+  }
+  h.summary = fmt::format("A_cl^T P + P A_cl = -I has an exact solution P > 0 (leading minors), so A_cl is Hurwitz: {}",
+                          h.hurwitz ? "yes" : "NO");
+  return h;
 }
 
 PolePlacementCheck check_pole_placement(const matrix& A, const matrix& b, const matrix& K,

@@ -17,6 +17,20 @@ GiNaC::numeric to_rational(double v);
 // K = e_n^T C^-1 p(A). Throws InternalError if (A, b) is not controllable.
 GiNaC::matrix ackermann(const GiNaC::matrix& A, const GiNaC::matrix& b, const std::vector<GiNaC::numeric>& poles);
 
+// LQR gain K = R^-1 b^T P for x' = A x + b u, cost integral of q |x|^2 + r u^2,
+// by Newton-Kleinman from the stabilizing gain K0 (Lyapunov equations solved
+// in double precision), rounded to rationals so that the closed loop can be
+// certified exactly (check_hurwitz).
+GiNaC::matrix lqr_gain(const GiNaC::matrix& A, const GiNaC::matrix& b, const GiNaC::matrix& K0, double q, double r);
+
+// A Hurwitz, shown exactly: A^T P + P A = -I has a solution P > 0 (Lyapunov).
+struct HurwitzCheck {
+  bool hurwitz = false;
+  GiNaC::matrix P;
+  std::string summary;
+};
+HurwitzCheck check_hurwitz(const GiNaC::matrix& A);
+
 // det(s I - A) as a polynomial in s.
 GiNaC::ex characteristic_polynomial(const GiNaC::matrix& A, const GiNaC::symbol& s);
 

@@ -61,6 +61,10 @@ ControlLaw sigma_process(const SynthesisInput& in) {
       g.get("r_stop", ism ? 5e-3 : 1e-6, "hold latch: nominal input 0 once the homogeneous norm is below this");
   const double x1_floor = g.get("x1_floor", ism ? 1e-3 : 1e-9, "re-excite (pre-phase) when |z1| falls below this");
   const double kappa_r = g.get("kappa_r", 2.0, "re-excite only while the chain norm exceeds kappa_r * r_stop");
+  const bool lqr = g.get("lqr", 0.0, "1: heads' gains by LQR (Newton-Kleinman from the pole-placement gain) instead of "
+                                     "pole placement") != 0;
+  const double lqr_q = lqr ? g.positive("lqr_q", 1.0, "LQR state weight (q I)") : 0;
+  const double lqr_r = lqr ? g.positive("lqr_r", 1.0, "LQR input weight") : 0;
   g.reject_unknown("sigma-process");
 
   ControlLaw law;
@@ -121,11 +125,21 @@ ControlLaw sigma_process(const SynthesisInput& in) {
     auto poles = chain_poles(in.controller, j, L, offset, total, longest, k, sigma);
     offset += L;
     matrix K = ackermann(A, b, poles);
+    if (lqr) K = lqr_gain(A, b, K, lqr_q, lqr_r);
     ex vj = 0;
     for (size_t i = 0; i < L; ++i) vj -= K(0, i) * xi_defs[xi_defs.size() - L + i].symbol;
     v_sigma[j + 1] = vj;
-    PolePlacementCheck pc = check_pole_placement(A, b, K, poles);
-    checks.push_back(fmt::format("chain {}: {}", j + 1, pc.summary));
+    PolePlacementCheck pc;
+    if (lqr) {
+      HurwitzCheck hc = check_hurwitz(A.sub(b.mul(K)));
+      pc.lyapunov_positive = hc.hurwitz;
+      pc.P = hc.P;
+      checks.push_back(fmt::format("chain {}: LQR gain (q = {:g}, r = {:g}, rounded to rationals); {}", j + 1, lqr_q,
+                                   lqr_r, hc.summary));
+    } else {
+      pc = check_pole_placement(A, b, K, poles);
+      checks.push_back(fmt::format("chain {}: {}", j + 1, pc.summary));
+    }
     // the sigma identity: along v1 = -k z1, d/dt xi = A xi + b v_{j+1} exactly
     symbol w("w");
     std::vector<ex> vv(sys.m(), 0);
