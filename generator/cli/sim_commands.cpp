@@ -135,9 +135,13 @@ int generate_command(const SimCommand& c) {
 
 namespace {
 
-fs::path prepare(const SimCommand& c, Emitted& e) {
+fs::path prepare(const SimCommand& c, Emitted& e, bool needs_box) {
   const fs::path code = fs::path(c.out) / "code";
   e = emit_for(c, code);  // a bad spec fails here, before anything is written
+  const auto& sim = e.sys.simulation;
+  if (needs_box && (!sim || !sim->sweep || sim->sweep->box.empty()))
+    throw SpecError({e.sys.source_file, 0, 0}, "simulation.sweep.box",
+                    "a sweep needs simulation.sweep.box (the ranges of the initial conditions to sample)");
   // rewrite only what changed, so timestamps stay meaningful
   std::vector<EmittedFile> changed;
   for (const auto& f : e.files)
@@ -150,7 +154,7 @@ fs::path prepare(const SimCommand& c, Emitted& e) {
 
 int run_command(const SimCommand& c) {
   Emitted e;
-  fs::path bin = prepare(c, e);
+  fs::path bin = prepare(c, e, false);
   int rc = run_simulator(bin, fmt::format("run --out {} --integrator {}", shell_quote(c.out), c.integrator));
   if (rc != 0) throw std::runtime_error(fmt::format("the generated simulator failed (exit status {})", rc));
   // the equations and plots beside the metrics
@@ -169,14 +173,8 @@ int run_command(const SimCommand& c) {
 }
 
 int sweep_command(const SimCommand& c) {
-  {
-    Pipeline p = analyse_for_synthesis(c.spec);  // before anything is written or compiled
-    if (!p.sys.simulation || !p.sys.simulation->sweep || p.sys.simulation->sweep->box.empty())
-      throw SpecError({p.sys.source_file, 0, 0}, "simulation.sweep.box",
-                      "a sweep needs simulation.sweep.box (the ranges of the initial conditions to sample)");
-  }
   Emitted e;
-  fs::path bin = prepare(c, e);
+  fs::path bin = prepare(c, e, true);
   std::string args = fmt::format("sweep --out {} --integrator {}", shell_quote(c.out), c.integrator);
   if (c.samples > 0) args += fmt::format(" --samples {}", c.samples);
   args += fmt::format(" --threads {}", c.threads > 0 ? c.threads : std::max(1u, std::thread::hardware_concurrency()));
