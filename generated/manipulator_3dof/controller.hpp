@@ -5,9 +5,9 @@
 #pragma once
 #include <array>
 #include <cmath>
-#include <utility>
 
 #include "meta.hpp"
+#include "nhgen/dense_solve.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -74,29 +74,6 @@ class controller {
   std::array<double, 6 + 1> defs_{};
   std::array<double, 1 + 1> mon_{};
   int mode_ = 0;
-  // b := M^-1 b for the small dense plans of re-planning laws (Gaussian
-  // elimination with partial pivoting; M is row-major K x K, overwritten).
-  template <int K>
-  static void solve(double* M, double* b) {
-    for (int c = 0; c < K; ++c) {
-      int p = c;
-      for (int r = c + 1; r < K; ++r)
-        if (std::fabs(M[r * K + c]) > std::fabs(M[p * K + c])) p = r;
-      if (p != c) {
-        for (int j = 0; j < K; ++j) std::swap(M[c * K + j], M[p * K + j]);
-        std::swap(b[c], b[p]);
-      }
-      for (int r = c + 1; r < K; ++r) {
-        const double f = M[r * K + c] / M[c * K + c];
-        for (int j = c; j < K; ++j) M[r * K + j] -= f * M[c * K + j];
-        b[r] -= f * b[c];
-      }
-    }
-    for (int c = K - 1; c >= 0; --c) {
-      for (int j = c + 1; j < K; ++j) b[c] -= M[c * K + j] * b[j];
-      b[c] /= M[c * K + c];
-    }
-  }
   // The law's common definitions (chained coordinates, sliding variables), once per step.
   void common(double t, const double* x) {
     (void)t;

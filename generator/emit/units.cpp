@@ -35,16 +35,6 @@ std::string literal(const ex& e) {
 
 std::string literal(double v) { return cpp_literal(numeric(v)); }
 
-// Definitions substituted in order (the emitted bodies compute everything from
-// the bound inputs; the elimination pass shares what repeats).
-struct Flat {
-  exmap map;
-  void define(const std::vector<Definition>& defs) {
-    for (const auto& d : defs) map[d.symbol] = d.value.subs(map);
-  }
-  ex operator()(const ex& e) const { return e.subs(map); }
-};
-
 class UnitEmitter {
  public:
   UnitEmitter(const System& sys, const ChainedForm* cf, const ControlLaw& law, const EmitOptions& opt)
@@ -205,7 +195,7 @@ class UnitEmitter {
 
   data controller() {
     data d = base();
-    Flat common;
+    DefinitionSubstitution common;
     common.define(law_.common);
     const SimulationSpec sim = sys_.simulation ? *sys_.simulation : SimulationSpec{};
     d.set("ni", std::to_string(law_.internal.size()));
@@ -228,7 +218,7 @@ class UnitEmitter {
     list modes;
     for (size_t mi = 0; mi < law_.modes.size(); ++mi) {
       const Mode& md = law_.modes[mi];
-      Flat f;  // common definitions stay symbols, bound to defs_
+      DefinitionSubstitution f;  // common definitions stay symbols, bound to defs_
       f.define(md.definitions);
       data m;
       m.set("index", std::to_string(mi));
@@ -247,7 +237,7 @@ class UnitEmitter {
           pre += fmt::format("      double M{0}[{1}];\n      double b{0}[{2}];\n", s, K * K, K);
           for (size_t q = 0; q < K * K; ++q) lo.push_back({fmt::format("M{}[{}]", s, q), f(ls.matrix[q])});
           for (size_t q = 0; q < K; ++q) lo.push_back({fmt::format("b{}[{}]", s, q), f(ls.rhs[q])});
-          post += fmt::format("\n      solve<{}>(M{}, b{});", K, s, s);
+          post += fmt::format("\n      nhgen::solve_dense<{}>(M{}, b{});", K, s, s);
           for (size_t q = 0; q < K; ++q) post += fmt::format("\n      nl_[{}] = b{}[{}];", ls.targets[q], s, q);
         }
         data td;

@@ -117,7 +117,8 @@ int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs) {
 }
 
 void CompiledExprs::eval(const double* in, double* out) const {
-  std::vector<double> v(nodes_.size());
+  std::vector<double>& v = values_;  // reused: no allocation per evaluation
+  v.resize(nodes_.size());
   for (size_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];
     switch (n.op) {

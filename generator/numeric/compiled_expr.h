@@ -15,7 +15,8 @@ namespace nhgen {
 class CompiledExprs {
  public:
   CompiledExprs(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
-  // out[i] = outputs[i](in); NaN where an expression is undefined.
+  // out[i] = outputs[i](in); NaN where an expression is undefined. Not
+  // thread-safe on one object (it reuses a scratch buffer).
   void eval(const double* in, double* out) const;
   size_t tape_size() const { return nodes_.size(); }
   size_t outputs() const { return outputs_.size(); }
@@ -31,6 +32,7 @@ class CompiledExprs {
   };
   std::vector<Node> nodes_;
   std::vector<int> outputs_;
+  mutable std::vector<double> values_;  // scratch of eval (an object is not shared between threads)
   int emit(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& inputs);
   std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> numbering_;
 };

@@ -15,19 +15,6 @@ namespace nhgen {
 
 namespace {
 
-// Definitions substituted in order, so every expression is in the variables only.
-class Flattener {
- public:
-  explicit Flattener(exmap base) : map_(std::move(base)) {}
-  void define(const std::vector<Definition>& defs) {
-    for (const auto& d : defs) map_[d.symbol] = d.value.subs(map_);
-  }
-  ex operator()(const ex& e) const { return e.subs(map_); }
-
- private:
-  exmap map_;
-};
-
 struct CompiledTransition {
   int target;
   std::unique_ptr<CompiledExprs> guard;    // one output
@@ -60,13 +47,13 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
   vars.push_back(law.time);
   for (const auto& v : law.internal) vars.push_back(v.symbol);
   for (const auto& v : law.latched) vars.push_back(v.symbol);
-  Flattener common(params);
+  DefinitionSubstitution common(params);
   common.define(law.common);
 
   std::vector<CompiledMode> modes(law.modes.size());
   for (size_t mi = 0; mi < law.modes.size(); ++mi) {
     const Mode& md = law.modes[mi];
-    Flattener f = common;
+    DefinitionSubstitution f = common;
     f.define(md.definitions);
     std::vector<ex> outs;
     for (const ex& e : md.inputs) outs.push_back(f(e));

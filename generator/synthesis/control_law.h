@@ -68,6 +68,20 @@ struct Mode {
   std::vector<Transition> transitions;
 };
 
+// Definitions substituted in order, so that an expression is in the law's
+// variables only (how the reference simulator and the emitter read a law).
+class DefinitionSubstitution {
+ public:
+  explicit DefinitionSubstitution(GiNaC::exmap base = {}) : map_(std::move(base)) {}
+  void define(const std::vector<Definition>& defs) {
+    for (const auto& d : defs) map_[d.symbol] = d.value.subs(map_);
+  }
+  GiNaC::ex operator()(const GiNaC::ex& e) const { return e.subs(map_); }
+
+ private:
+  GiNaC::exmap map_;
+};
+
 inline Mode make_mode(std::string name, std::string description, std::vector<Definition> definitions = {}) {
   Mode m;
   m.name = std::move(name);

@@ -3,6 +3,7 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
+#include "nhgen/dense_solve.hpp"
 #include "nhgen/math.hpp"
 #include "nhgen/model.hpp"
 #include "nhgen/options.hpp"
