@@ -6,6 +6,7 @@ add_library(nhgen_core STATIC
   spec/spec_error.cpp
   spec/expression_parser.cpp
   spec/spec_loader.cpp
+  algebra/work_limits.cpp
   algebra/trig_form.cpp
   algebra/lie.cpp
   algebra/hall_basis.cpp

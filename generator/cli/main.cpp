@@ -11,6 +11,7 @@
 
 #include "analysis/constraints.h"
 #include "analysis/larc.h"
+#include "algebra/work_limits.h"
 #include "analysis/report.h"
 #include "cli/pipeline.h"
 #include "cli/sim_commands.h"
@@ -82,6 +83,11 @@ int main(int argc, char** argv) {
   CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
   app.set_version_flag("--version", std::string("nhgen ") + NHGEN_VERSION);
   app.require_subcommand(1);
+  nhgen::WorkLimits limits;
+  app.add_option("--time-limit", limits.seconds, "seconds of symbolic work before nhgen gives up (0: no limit)")
+      ->check(CLI::Range(0.0, 1e7));
+  app.add_option("--max-nodes", limits.max_nodes, "largest expression (tree nodes) a symbolic step may build")
+      ->check(CLI::Range(size_t{1000}, size_t{1} << 40));
 
   std::string spec;
   bool json = false, find_chained = false;
@@ -140,6 +146,7 @@ int main(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
+  nhgen::set_work_limits(limits);
   try {
     if (*an) return analyze(spec, json, find_chained, opt);
     if (*ch) return chained(spec, chained_json);
@@ -153,6 +160,9 @@ int main(int argc, char** argv) {
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "nhgen: " << e.what() << "\n";  // an output path the user gave
     return 2;
+  } catch (const nhgen::WorkLimitError& e) {
+    std::cerr << "nhgen: error: " << e.what() << "\n";
+    return nhgen::kExitWorkLimit;
   } catch (const nhgen::InternalError& e) {
     std::cerr << "nhgen: " << e.what() << "\n";
     return 3;
