@@ -16,6 +16,22 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# Reliability builds (docs/reliability.md); both are off by default.
+#  NHGEN_FUZZ=ON: only the libFuzzer target over the spec front end (fuzz/), clang only.
+#  NHGEN_SANITIZE=ON: everything built with AddressSanitizer + UBSan (the CI sanitizer tier).
+option(NHGEN_FUZZ "Build only the libFuzzer target fuzz/nhgen_fuzz_spec (clang)" OFF)
+option(NHGEN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+if(NHGEN_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
+if(NHGEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+
 add_subdirectory(generator)
 
 include(CTest)

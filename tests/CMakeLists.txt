@@ -14,6 +14,7 @@ add_executable(nhgen_tests
   generated_files_test.cpp
   simulation_test.cpp
   synthesis_errors_test.cpp
+  fuzz_regression_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
