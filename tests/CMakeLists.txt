@@ -3,6 +3,7 @@ add_executable(nhgen_tests
   algebra_test.cpp
   lie_bracket_test.cpp
   larc_test.cpp
+  verdict_test.cpp
   constraints_test.cpp
   spec_errors_test.cpp
   cli_test.cpp
@@ -15,6 +16,7 @@ add_executable(nhgen_tests
   simulation_test.cpp
   synthesis_errors_test.cpp
   fuzz_regression_test.cpp
+  interrupt_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)

@@ -4,7 +4,10 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -13,6 +16,7 @@
 #include "algebra/expr_printer.h"
 #include "algebra/hall_basis.h"
 #include "algebra/readable.h"
+#include "algebra/work_limits.h"
 #include "numeric/compiled_expr.h"
 #include "numeric/interval.h"
 
@@ -47,8 +51,13 @@ class BracketTable {
       const HallElement& e = hall_[fields_.size()];
       VectorField f;
       bool z = zero_[e.left] || zero_[e.right];
-      if (z) f.assign(calc_.state().size(), 0);
-      else f = calc_.bracket(fields_[e.left], fields_[e.right]);
+      if (z) {
+        f.assign(calc_.state().size(), 0);
+      } else {
+        WorkStep step("LARC: bracket " + e.name);
+        f = calc_.bracket(fields_[e.left], fields_[e.right]);
+        for (const ex& c : f) check_work(c);
+      }
       fields_.push_back(f);
       zero_.push_back(z || all_zero(f));
     }
@@ -63,6 +72,11 @@ class BracketTable {
   bool zero(size_t i) const { return zero_[i]; }
   const HallElement& element(size_t i) const { return hall_[i]; }
   size_t computed() const { return fields_.size(); }
+  int levels() const { return hall_.max_depth(); }
+  // the deepest level whose every element has been computed
+  int complete_depth() const {
+    return fields_.size() >= hall_.size() ? hall_.max_depth() : hall_[fields_.size()].depth - 1;
+  }
   std::vector<ex> all_components() const {
     std::vector<ex> v;
     for (const auto& f : fields_) v.insert(v.end(), f.begin(), f.end());
@@ -122,57 +136,104 @@ void numeric_backing(const System& sys, const TrigForm& trig, const std::vector<
   if (!std::isfinite(out.min_singular_value)) out.min_singular_value = 0;
 }
 
-// Greedy choice of independent fields at one point: `order` lists candidates.
-std::vector<size_t> independent_at(const BracketTable& table, const std::vector<size_t>& order,
-                                   const SamplePoint& p, size_t n, bool* exact) {
-  IncrementalRank r(n);
-  std::vector<size_t> chosen;
-  for (size_t i : order) {
-    if (table.zero(i)) continue;
-    NumericColumn c;
-    try {
-      c = evaluate_field(table.field(i), p);
-    } catch (const std::domain_error&) {
-      continue;
-    }
-    if (r.add(c)) chosen.push_back(i);
-    if (r.rank() == n) break;
-  }
-  if (exact) *exact = r.exact();
-  return chosen;
-}
-
-// Numeric rank at a double-precision point (for sampled zero sets), SVD based.
-std::vector<size_t> independent_numeric(const BracketTable& table, const std::vector<size_t>& order,
-                                        const System& sys, const TrigForm& trig, const std::vector<double>& x) {
-  const size_t n = sys.n();
-  exmap pv = sys.parameter_values();
-  std::vector<size_t> chosen;
-  Eigen::MatrixXd M(n, 0);
-  for (size_t i : order) {
-    if (table.zero(i)) continue;
-    std::vector<ex> comps;
-    for (const ex& e : table.field(i)) comps.push_back(trig.from_sc(e).subs(pv));
-    CompiledExprs ev(comps, sys.state);
-    std::vector<double> v(n);
-    ev.eval(x.data(), v.data());
-    Eigen::MatrixXd T(n, M.cols() + 1);
-    T << M, Eigen::Map<Eigen::VectorXd>(v.data(), n);
-    if (!T.allFinite()) continue;
+// Rank of double-precision columns offered one by one (SVD, tolerance 1e-8
+// relative to the largest singular value): for points found numerically.
+class NumericRank {
+ public:
+  explicit NumericRank(size_t n) : n_(n), M_(n, 0) {}
+  bool add(const std::vector<double>& v) {
+    Eigen::Map<const Eigen::VectorXd> col(v.data(), static_cast<Eigen::Index>(n_));
+    if (!col.allFinite()) return false;
+    Eigen::MatrixXd T(n_, M_.cols() + 1);
+    T << M_, col;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(T);
     const auto& sv = svd.singularValues();
     if (sv(sv.size() - 1) > 1e-8 * std::max(1.0, sv(0))) {
-      M = T;
-      chosen.push_back(i);
-      if (chosen.size() == n) break;
+      M_ = T;
+      return true;
+    }
+    return false;
+  }
+  size_t rank() const { return static_cast<size_t>(M_.cols()); }
+
+ private:
+  size_t n_;
+  Eigen::MatrixXd M_;
+};
+
+// One point at which the rank is raised bracket by bracket (exact or numeric).
+struct RankProbe {
+  SamplePoint exact_point;           // exact probes
+  std::vector<double> x;             // numeric probes
+  bool numeric = false;
+  IncrementalRank exact_rank{0};
+  NumericRank numeric_rank{0};
+  std::vector<size_t> chosen;
+  size_t rank() const { return numeric ? numeric_rank.rank() : exact_rank.rank(); }
+};
+
+// Whether fixing sin/cos of angle `ai` alone gives a real point: every angle
+// linked to it through shared states is an independent linear form in the
+// states (then the angles are coordinates) and none of those states occurs
+// outside trigonometric functions (it would be pinned to a random value).
+bool fixing_angle_is_consistent(int ai, const TrigForm& trig, const System& sys, const std::vector<ex>& comps) {
+  const auto& angles = trig.angles();
+  auto states_of = [&](const ex& arg) {
+    std::set<ex, ex_is_less> v;
+    for (const_preorder_iterator it = arg.preorder_begin(); it != arg.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) v.insert(*it);
+    return v;
+  };
+  auto is_state = [&](const ex& s) { return std::find(sys.state.begin(), sys.state.end(), s) != sys.state.end(); };
+  std::set<ex, ex_is_less> states = states_of(angles[ai].arg);
+  std::vector<bool> in(angles.size(), false);
+  in[ai] = true;
+  for (bool grown = true; grown;) {
+    grown = false;
+    for (size_t k = 0; k < angles.size(); ++k) {
+      if (in[k]) continue;
+      std::set<ex, ex_is_less> sk = states_of(angles[k].arg);
+      bool shares = false;
+      for (const ex& x : sk) shares = shares || states.count(x);
+      if (!shares) continue;
+      in[k] = grown = true;
+      states.insert(sk.begin(), sk.end());
     }
   }
-  return chosen;
+  for (size_t k = 0; k < angles.size(); ++k)
+    if (in[k] && !angles[k].linear_base) return false;
+  for (const ex& x : states) {
+    if (!is_state(x)) return false;
+    for (const ex& c : comps)
+      if (c.has(x)) return false;  // sc form: a state left in it occurs outside trig
+  }
+  return true;
+}
+
+// Substitutes a branch of solve_factor into an sc expression: is it zero on
+// the whole branch? (The other variables stay free: the test is exact.)
+bool vanishes_on_branch(const ex& e, const exmap& branch, const TrigForm& trig) {
+  try {
+    ex v = e.subs(branch, subs_options::no_pattern);
+    return trig.is_zero(trig.canonical(v)).zero;
+  } catch (const std::exception&) {
+    return false;  // a pole on the branch
+  }
 }
 
 }  // namespace
 
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds: return "holds";
+    case Verdict::kFails: return "fails";
+    case Verdict::kUndecided: return "undecided";
+  }
+  return "undecided";
+}
+
 LarcReport check_larc(const System& sys, const LarcOptions& opt) {
+  using Clock = std::chrono::steady_clock;
   LarcReport rep;
   const size_t n = sys.n();
   rep.n = n;
@@ -190,12 +251,32 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   }
   if (rep.with_drift) gens.push_back(calc.to_sc(sys.drift));
   for (const auto& g : sys.input_fields) gens.push_back(calc.to_sc(g));
+  std::vector<ex> gen_comps;
+  for (const auto& g : gens) gen_comps.insert(gen_comps.end(), g.begin(), g.end());
   BracketTable table(calc, gens, names);
   // a single chain of n states needs brackets of length n - 1; allow n
   int max_depth = opt.max_depth > 0 ? opt.max_depth : std::max<int>(2, std::min<int>(static_cast<int>(n), 12));
   rep.max_depth = max_depth;
+  // where the rank is short within max_depth, the depth is raised up to the
+  // bound (an explicit --depth is the bound itself)
+  int bound = opt.depth_bound > 0 ? std::max(opt.depth_bound, max_depth)
+                                  : (opt.max_depth > 0 ? max_depth : std::max(max_depth, std::min<int>(static_cast<int>(n) + 4, 12)));
+  rep.depth_bound = bound;
+  const Clock::time_point start = Clock::now();
+  // the deepening's soft budget: false (and the reason in rep.stopped) once spent
+  auto budget_left = [&]() {
+    if (table.computed() > opt.max_brackets) {
+      rep.stopped = fmt::format("the budget of {} Hall elements was spent", opt.max_brackets);
+      return false;
+    }
+    if (opt.deepen_seconds > 0 && std::chrono::duration<double>(Clock::now() - start).count() > opt.deepen_seconds) {
+      rep.stopped = fmt::format("the time budget of {} s was spent", opt.deepen_seconds);
+      return false;
+    }
+    return true;
+  };
 
-  // generic rank: greedy at point 0, level by level, until rank n or max depth
+  // generic rank: greedy at each point, level by level, until rank n or max depth
   PointSampler sampler(trig, sys.state, sys.parameter_values(), opt.seed);
   std::vector<ex> comps = table.all_components();
   std::vector<SamplePoint> points;
@@ -204,35 +285,111 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   std::vector<std::vector<size_t>> chosen_at(points.size());  // greedy choice per point
   int depth = 1;
   size_t best_rank = 0;
-  for (size_t i = 0;; ++i) {
-    if (!table.ensure(i, max_depth)) break;
-    const HallElement& e = table.element(i);
-    if (e.depth > depth) {
-      rep.rank_by_depth.emplace_back(depth, best_rank);
-      depth = e.depth;
+  size_t next = 0;
+  // offers Hall elements in order up to `limit`; false when the level limit stopped it
+  auto generic_search = [&](int limit) {
+    for (;; ++next) {
+      if (!table.ensure(next, limit)) return false;
+      const HallElement& e = table.element(next);
+      if (e.depth > depth) {
+        rep.rank_by_depth.emplace_back(depth, best_rank);
+        depth = e.depth;
+      }
+      if (table.zero(next)) continue;
+      for (size_t k = 0; k < points.size(); ++k) {
+        // points drawn before new angles appeared are topped up lazily
+        SamplePoint& p = points[k];
+        sampler.extend(p);
+        NumericColumn c;
+        try {
+          c = evaluate_field(table.field(next), p);
+        } catch (const std::domain_error&) {
+          continue;
+        }
+        if (ranks[k].add(c)) chosen_at[k].push_back(next);
+      }
+      for (const auto& r : ranks) best_rank = std::max(best_rank, r.rank());
+      if (best_rank == n) {
+        ++next;
+        return true;
+      }
     }
-    if (table.zero(i)) continue;
+  };
+  // the basis: the greedy choice at the point where the rank is largest (a
+  // field undefined at one point is skipped there, so points can differ)
+  auto basis_now = [&]() {
+    std::vector<size_t> b;
+    for (const auto& c : chosen_at)
+      if (c.size() > b.size()) b = c;
+    return b;
+  };
+  // Generic rank below n proved: the basis fields X span a distribution closed
+  // under the brackets with every generator ([g, X] in span X at every rank
+  // point), so over the rational functions every bracket lies in span X.
+  auto closed_under_generators = [&](const std::vector<size_t>& basis) {
+    WorkStep step("LARC: closure of the generic distribution");
+    int usable = 0;
+    std::vector<IncrementalRank> base;
+    std::vector<size_t> at;
     for (size_t k = 0; k < points.size(); ++k) {
-      // points drawn before new angles appeared are topped up lazily
-      SamplePoint& p = points[k];
-      sampler.extend(p);
-      NumericColumn c;
+      IncrementalRank r(n);
       try {
-        c = evaluate_field(table.field(i), p);
+        for (size_t i : basis) r.add(evaluate_field(table.field(i), points[k]));
       } catch (const std::domain_error&) {
         continue;
       }
-      if (ranks[k].add(c)) chosen_at[k].push_back(i);
+      if (r.rank() != basis.size()) continue;
+      base.push_back(r);
+      at.push_back(k);
+      ++usable;
     }
-    for (const auto& r : ranks) best_rank = std::max(best_rank, r.rank());
-    if (best_rank == n) break;
+    if (usable == 0) return false;
+    for (size_t gi = 0; gi < gens.size(); ++gi)
+      for (size_t i : basis) {
+        VectorField b = calc.bracket(gens[gi], table.field(i));
+        for (const ex& c : b) check_work(c);
+        int evaluated = 0;
+        for (size_t k = 0; k < at.size(); ++k) {
+          IncrementalRank r = base[k];
+          sampler.extend(points[at[k]]);
+          try {
+            if (r.add(evaluate_field(b, points[at[k]]))) return false;
+            ++evaluated;
+          } catch (const std::domain_error&) {
+          }
+        }
+        if (evaluated == 0) return false;
+      }
+    return true;
+  };
+  bool full = generic_search(max_depth);
+  if (!full) {
+    rep.rank_by_depth.emplace_back(depth, best_rank);
+    // closed: a proof of failure; else deeper, up to the bound
+    for (;;) {
+      if (closed_under_generators(basis_now())) {
+        rep.generic_closed = true;
+        break;
+      }
+      if (table.levels() >= bound || !budget_left()) break;
+      int level = table.levels() + 1;
+      full = generic_search(level);
+      if (full) break;
+      rep.rank_by_depth.emplace_back(depth, best_rank);
+    }
+    if (full) rep.rank_by_depth.emplace_back(depth, best_rank);
+  } else {
+    rep.rank_by_depth.emplace_back(depth, best_rank);
   }
-  // the basis: the greedy choice at the point where the rank is largest (a
-  // field undefined at one point is skipped there, so points can differ)
-  std::vector<size_t> basis_idx;
-  for (const auto& c : chosen_at)
-    if (c.size() > basis_idx.size()) basis_idx = c;
-  rep.rank_by_depth.emplace_back(depth, best_rank);
+  // one entry per depth (the last level may have been recorded twice)
+  {
+    std::vector<std::pair<int, size_t>> dedup;
+    for (const auto& e : rep.rank_by_depth)
+      if (!dedup.empty() && dedup.back().first == e.first) dedup.back().second = std::max(dedup.back().second, e.second);
+      else dedup.push_back(e);
+    rep.rank_by_depth = dedup;
+  }
+  std::vector<size_t> basis_idx = basis_now();
   rep.generic_rank = best_rank;
   for (const auto& r : ranks) rep.rank_exact = rep.rank_exact && r.exact();
   rep.depth = depth;
@@ -265,6 +422,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     for (const ex& c : g) add_poles(c, trig, rep.singular);
 
   if (basis_idx.size() == n) {
+    WorkStep step("LARC: determinant of the basis");
     FactoredDeterminant det = factored_determinant(basis_fields, trig);
     rep.determinant_sc = det.value();
     ex shown = det.constant;
@@ -279,101 +437,330 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       if (!dup) rep.singular.push_back(f);
     }
   }
-  for (auto& f : rep.singular) classify_in_domain(f, sys, trig);
+  for (auto& f : rep.singular) {
+    WorkStep step("LARC: is " + to_spec_string(f.readable) + " = 0 in the domain");
+    classify_in_domain(f, sys, trig);
+  }
 
-  // restore the rank on each zero factor that meets the domain
+  // the order in which fields are offered on a factor or at a point: the
+  // basis first, then every other computed element in Hall order
   std::vector<size_t> order = basis_idx;
-  auto refresh_order = [&]() {
+  const size_t ordered = table.computed();
+  {
     std::set<size_t> in(order.begin(), order.end());
-    for (size_t i = 0; i < table.computed(); ++i)
+    for (size_t i = 0; i < ordered; ++i)
       if (!in.count(i)) order.push_back(i);
+  }
+  std::string last_stop;  // the budget that stopped the last raise_rank, if one did
+  // Raises the rank at every probe, first over `order`, then over new Hall
+  // elements up to the bound; true when every probe reaches rank n.
+  auto raise_rank = [&](std::vector<RankProbe>& probes, const std::string& where, bool hall_order = false) {
+    std::map<size_t, std::unique_ptr<CompiledExprs>> compiled;
+    exmap pv = sys.parameter_values();
+    auto offer = [&](size_t i) {
+      if (table.zero(i)) return;
+      for (RankProbe& p : probes) {
+        if (p.rank() == n) continue;
+        bool added = false;
+        if (p.numeric) {
+          auto it = compiled.find(i);
+          if (it == compiled.end()) {
+            std::vector<ex> cs;
+            for (const ex& e : table.field(i)) cs.push_back(trig.from_sc(e).subs(pv));
+            it = compiled.emplace(i, std::make_unique<CompiledExprs>(cs, sys.state)).first;
+          }
+          std::vector<double> v(n);
+          it->second->eval(p.x.data(), v.data());
+          added = p.numeric_rank.add(v);
+        } else {
+          sampler.extend(p.exact_point);
+          try {
+            added = p.exact_rank.add(evaluate_field(table.field(i), p.exact_point));
+          } catch (const std::domain_error&) {
+          }
+        }
+        if (added) p.chosen.push_back(i);
+      }
+    };
+    auto done = [&]() {
+      for (const RankProbe& p : probes)
+        if (p.rank() < n) return false;
+      return true;
+    };
+    for (size_t k = 0; k < order.size(); ++k) {
+      if (done()) break;
+      offer(hall_order ? k : order[k]);
+    }
+    WorkStep step("LARC: raising the depth " + where);
+    last_stop.clear();
+    for (size_t i = ordered; !done(); ++i) {
+      if (i >= table.computed()) {
+        if (!budget_left()) {
+          last_stop = rep.stopped;
+          break;
+        }
+        if (!table.ensure(i, bound)) break;
+      }
+      offer(i);
+    }
+    return done();
   };
+  auto chosen_depth = [&](const std::vector<RankProbe>& probes) {
+    int d = 0;
+    for (const RankProbe& p : probes)
+      for (size_t i : p.chosen) d = std::max(d, table.element(i).depth);
+    return d;
+  };
+
+  // restore the rank on each zero factor that meets the domain (or may)
   for (auto& f : rep.singular) {
     if (f.kind != SingularFactor::Kind::kZero || f.in_domain == false || rep.generic_rank < n) continue;
+    std::string fname = to_spec_string(f.readable);
     std::vector<exmap> branches = solve_factor(f.sc, sys, trig);
-    // a branch that fixes sin/cos of an angle needs the angle's states to occur
-    // only through it (else the point would be inconsistent): otherwise sample
+    // a branch that fixes sin/cos of an angle must give a real point
     {
-      std::vector<ex> comps_now = table.all_components();
       bool consistent = true;
       for (const exmap& b : branches)
         for (const auto& [k, v] : b) {
           int ai = is_a<symbol>(k) ? trig.angle_of_symbol(ex_to<symbol>(k)) : -1;
-          if (ai < 0) continue;
-          for (const ex& comp : comps_now)
-            for (const symbol& x : sys.state)
-              consistent = consistent && !(trig.angles()[ai].arg.has(x) && comp.has(x));
+          if (ai >= 0 && !fixing_angle_is_consistent(ai, trig, sys, gen_comps)) consistent = false;
         }
       if (!consistent) branches.clear();
     }
-    for (int d = table.element(table.computed() - 1).depth;; ++d) {
-      table.ensure_depth(d, max_depth);
-      refresh_order();
+    // a proof of failure first (cheap): every generator tangent to the zero set
+    {
+      WorkStep step("LARC: is " + fname + " = 0 invariant under every field");
+      bool invariant = true;
+      std::string how;
+      for (size_t gi = 0; gi < gens.size() && invariant; ++gi) {
+        ex lg = trig.canonical(calc.lie_derivative(f.sc, gens[gi]));
+        check_work(lg);
+        if (lg.is_zero()) continue;
+        bool zero_on = false;
+        if (!branches.empty()) {
+          zero_on = true;
+          for (const exmap& b : branches) zero_on = zero_on && vanishes_on_branch(lg, b, trig);
+          how = "substituting the exact solution of the factor";
+        } else {
+          // L_g h = q h / den exactly: zero wherever h = 0 (and g is defined)
+          ex nd = lg.numer_denom(), q;
+          zero_on = divide(expand(nd.op(0)), expand(f.sc), q);
+          how = "exact polynomial division by the factor";
+        }
+        invariant = zero_on;
+      }
+      if (invariant) {
+        f.invariant = true;
+        f.proof = fmt::format("every field is tangent to {0} = 0 (L_g h vanishes on it for each generator g, by {1}): "
+                              "every bracket is tangent too, so the rank there is at most n - 1 = {2} and no motion leaves it",
+                              fname, how.empty() ? "L_g h = 0 identically" : how, n - 1);
+        continue;
+      }
+    }
+    std::vector<RankProbe> probes;
+    if (!branches.empty()) {
+      for (const exmap& b : branches) {
+        exmap fixed;
+        for (const auto& [k, v] : b)
+          if (is_a<numeric>(v)) fixed[k] = v;
+        SamplePoint p = sampler.draw_with(table.all_components(), fixed);
+        for (const auto& [k, v] : b)
+          if (!is_a<numeric>(v)) {
+            ex val = v.subs(p.values);
+            if (!is_a<numeric>(val)) val = evalf(val);
+            p.values[k] = val;
+          }
+        RankProbe probe;
+        probe.exact_point = p;
+        probe.exact_rank = IncrementalRank(n);
+        probes.push_back(std::move(probe));
+      }
+      f.how = "symbolic";
+    } else {
+      // sampled: points on the zero set found by sign changes in the domain
+      for (unsigned s = 1; s <= 8; ++s) {
+        std::optional<std::vector<double>> point = point_on_zero_set(f, sys, s, opt.seed);
+        if (!point) continue;
+        RankProbe probe;
+        probe.numeric = true;
+        probe.x = *point;
+        probe.numeric_rank = NumericRank(n);
+        probes.push_back(std::move(probe));
+      }
+      f.how = "sampled";
+    }
+    bool ok = !probes.empty() && raise_rank(probes, "on " + fname + " = 0");
+    f.depth_reached = table.complete_depth();
+    f.resolved_depth = chosen_depth(probes);
+    if (f.how == "symbolic") {
+      std::string sol;
+      for (const auto& [k, v] : branches[0]) sol += (sol.empty() ? "" : ", ") + to_spec_string(trig.from_sc(k)) + " = " + to_spec_string(trig.from_sc(v));
+      f.detail = fmt::format("solved the factor exactly ({}{}) and evaluated the brackets there, exactly, ", sol,
+                             branches.size() > 1 ? fmt::format(", {} branches", branches.size()) : "");
+    } else {
+      f.detail = fmt::format("evaluated the brackets at {} points on the factor's zero set (found by sign changes; "
+                             "SVD rank, tolerance 1e-8), ", probes.size());
+    }
+    if (ok) {
+      f.resolved = true;
       std::set<size_t> extra;
-      bool ok = true;
-      if (!branches.empty()) {
-        for (const exmap& b : branches) {
-          exmap fixed;
-          for (const auto& [k, v] : b)
-            if (is_a<numeric>(v)) fixed[k] = v;
-          SamplePoint p = sampler.draw_with(table.all_components(), fixed);
-          for (const auto& [k, v] : b)
-            if (!is_a<numeric>(v)) {
-              ex val = v.subs(p.values);
-              if (!is_a<numeric>(val)) val = evalf(val);
-              p.values[k] = val;
-            }
-          bool exact = true;
-          std::vector<size_t> chosen = independent_at(table, order, p, n, &exact);
-          if (chosen.size() < n) ok = false;
-          for (size_t i : chosen)
-            if (std::find(basis_idx.begin(), basis_idx.end(), i) == basis_idx.end()) extra.insert(i);
-        }
-        f.how = "symbolic";
-        std::string sol;
-        for (const auto& [k, v] : branches[0]) sol += (sol.empty() ? "" : ", ") + to_spec_string(trig.from_sc(k)) + " = " + to_spec_string(trig.from_sc(v));
-        f.detail = fmt::format("solved the factor exactly ({}{}) and evaluated every bracket up to depth {} there",
-                               sol, branches.size() > 1 ? fmt::format(", {} branches", branches.size()) : "", d);
-      } else {
-        // sampled: points on the zero set found by sign changes in the domain
-        int found = 0;
-        for (unsigned s = 1; s <= 8; ++s) {
-          std::optional<std::vector<double>> point = point_on_zero_set(f, sys, s, opt.seed);
-          if (!point) continue;
-          const std::vector<double>& x = *point;
-          ++found;
-          std::vector<size_t> chosen = independent_numeric(table, order, sys, trig, x);
-          if (chosen.size() < n) ok = false;
-          for (size_t i : chosen)
-            if (std::find(basis_idx.begin(), basis_idx.end(), i) == basis_idx.end()) extra.insert(i);
-        }
-        if (found == 0) ok = false;
-        f.how = "sampled";
-        f.detail = fmt::format("evaluated every bracket up to depth {} at {} points on the factor's zero set "
-                               "(found by sign changes; SVD rank, tolerance 1e-8)", d, found);
-      }
-      if (ok) {
-        f.resolved = true;
-        for (size_t i : extra) f.restored_by.push_back(table.element(i).name);
-        break;
-      }
-      if (d >= max_depth) break;
+      for (const RankProbe& p : probes)
+        for (size_t i : p.chosen)
+          if (std::find(basis_idx.begin(), basis_idx.end(), i) == basis_idx.end()) extra.insert(i);
+      for (size_t i : extra) f.restored_by.push_back(table.element(i).name);
+      f.detail += fmt::format("full rank at depth {}", f.resolved_depth);
+    } else {
+      size_t low = n;
+      for (const RankProbe& p : probes) low = std::min(low, p.rank());
+      f.detail += probes.empty() ? std::string("but no point on it was found")
+                                 : fmt::format("rank {} up to depth {}{}", low, f.depth_reached,
+                                               last_stop.empty() ? "" : " (" + last_stop + ")");
     }
   }
 
-  // every field computed, the resolution's deeper brackets included
+  // with drift: the rest points the spec names, brackets evaluated exactly there
+  if (rep.with_drift && rep.generic_rank == n) {
+    std::vector<std::pair<std::string, std::vector<ex>>> candidates;
+    candidates.emplace_back("the origin", std::vector<ex>(n, ex(0)));
+    if (sys.simulation) {
+      const auto& ics = sys.simulation->initial_conditions;
+      for (size_t k = 0; k < ics.size(); ++k) {
+        if (ics[k].size() != n) continue;
+        // the rest point of x0: the states that enter the drift outside
+        // trigonometric functions set to 0 (order p: the velocities)
+        std::vector<ex> x = ics[k];
+        for (size_t i = 0; i < n; ++i) {
+          bool plain = sys.order > 1 ? i >= sys.config_names.size() : false;
+          if (sys.order == 1)
+            for (const ex& c : gens[0]) plain = plain || c.has(sys.state[i]);
+          if (plain) x[i] = 0;
+        }
+        candidates.emplace_back(fmt::format("the rest point of initial condition {}", k + 1), x);
+      }
+    }
+    auto box = domain_box(sys);
+    exmap pv = sys.parameter_values();
+    for (const auto& [label, x] : candidates) {
+      bool dup = false;
+      for (const auto& e : rep.equilibria) {
+        bool same = true;
+        for (size_t i = 0; i < n; ++i) same = same && (e.point[i] - x[i]).is_zero();
+        dup = dup || same;
+      }
+      if (dup) continue;
+      // in the open domain box, and the drift vanishes there (exactly)
+      bool inside = true;
+      exmap at = pv;
+      for (size_t i = 0; i < n; ++i) {
+        if (!is_a<numeric>(evalf(x[i]))) inside = false;
+        else {
+          double v = ex_to<numeric>(evalf(x[i])).to_double();
+          inside = inside && v > box[i].first && v < box[i].second;
+        }
+        at[sys.state[i]] = x[i];
+      }
+      if (!inside) continue;
+      bool rest = true;
+      for (const ex& c : sys.drift) {
+        try {
+          rest = rest && normal(c.subs(at)).is_zero();
+        } catch (const std::exception&) {
+          rest = false;
+        }
+      }
+      if (!rest) continue;
+      PointCheck pc;
+      pc.label = label;
+      pc.point = x;
+      RankProbe probe;
+      probe.exact_rank = IncrementalRank(n);
+      SamplePoint& p = probe.exact_point;
+      p.values = pv;
+      for (size_t i = 0; i < n; ++i) p.values[sys.state[i]] = x[i];
+      // every angle from the states' values: exact where sin and cos are rational there
+      p.exact = true;
+      for (const auto& a : trig.angles()) {
+        Digits = 40;
+        ex arg = a.arg.subs(p.values);
+        ex sv = sin(arg).eval(), cv = cos(arg).eval();
+        if (!(is_a<numeric>(sv) && is_a<numeric>(cv) && ex_to<numeric>(sv).is_rational() && ex_to<numeric>(cv).is_rational())) {
+          sv = evalf(sv);
+          cv = evalf(cv);
+          p.exact = false;
+        }
+        Digits = 17;
+        p.values[a.S] = sv;
+        p.values[a.C] = cv;
+      }
+      for (size_t i = 0; i < n; ++i) p.exact = p.exact && is_a<numeric>(x[i]) && ex_to<numeric>(x[i]).is_rational();
+      std::vector<RankProbe> probes{probe};
+      std::string shown;
+      for (size_t i = 0; i < n; ++i) shown += (i ? ", " : "") + sys.state_names[i] + " = " + to_spec_string(x[i]);
+      raise_rank(probes, "at " + label + " (" + shown + ")", true);
+      pc.rank = probes[0].rank();
+      pc.exact = probes[0].exact_rank.exact() && p.exact;
+      pc.depth = chosen_depth(probes);
+      pc.depth_reached = pc.full() ? pc.depth : table.complete_depth();
+      for (size_t i : probes[0].chosen) pc.basis.push_back(table.element(i).name);
+      // offered in Hall order, level by level: the count chosen up to depth d is the rank there
+      for (int d = 1; d <= pc.depth_reached; ++d) {
+        size_t k = 0;
+        for (size_t i : probes[0].chosen) k += table.element(i).depth <= d;
+        pc.rank_by_depth.emplace_back(d, k);
+      }
+      if (!pc.full()) pc.stopped = last_stop;
+      rep.equilibria.push_back(pc);
+    }
+  }
+
+  // every field computed, the deeper brackets included
   for (size_t i = 0; i < gens.size(); ++i) rep.generators.push_back(named(i));
   rep.vanishing.clear();
   for (size_t i = gens.size(); i < table.computed(); ++i) {
     if (!table.zero(i)) rep.brackets.push_back(named(i));
     else rep.vanishing.push_back(table.element(i).name);
   }
+  rep.depth_reached = table.complete_depth();
   numeric_backing(sys, trig, basis_fields, opt, rep.samples);
-  rep.holds = rep.generic_rank == n && basis_idx.size() == n;
-  for (const auto& f : rep.singular) {
-    bool fine = f.in_domain == false || (f.kind == SingularFactor::Kind::kZero && f.resolved);
-    rep.holds = rep.holds && fine;
+
+  // the verdict: holds with a proof of full rank, fails with a proof of less
+  std::vector<std::string> fails, undecided;
+  if (rep.generic_rank < n) {
+    std::string names;
+    for (const auto& b : rep.basis) names += (names.empty() ? "" : ", ") + b;
+    if (rep.generic_closed)
+      fails.push_back(fmt::format("generic rank {} < n = {}: the fields {} span a distribution closed under the brackets "
+                                  "with every generator (checked at {} sample points), so every bracket lies in it",
+                                  rep.generic_rank, n, names, rep.rank_points));
+    else
+      undecided.push_back(fmt::format("generic rank {} < n = {} up to depth {}{}, and the distribution is not closed", rep.generic_rank, n,
+                                      rep.depth_reached, rep.stopped.empty() ? "" : " (" + rep.stopped + ")"));
+  } else {
+    for (const auto& f : rep.singular) {
+      std::string fx = to_spec_string(f.readable);
+      if (f.in_domain == false) continue;
+      bool zero = f.kind == SingularFactor::Kind::kZero;
+      if (zero && f.resolved) continue;
+      if (!zero && f.in_domain == true) fails.push_back(fmt::format("the fields are undefined on {} = 0 in the domain", fx));
+      else if (zero && f.invariant && f.in_domain == true) fails.push_back(f.proof);
+      else if (!zero) undecided.push_back(fmt::format("whether the pole {} = 0 meets the domain is undecided", fx));
+      else if (f.invariant) undecided.push_back(fmt::format("{} = 0 is invariant (rank < n there), but whether it meets the domain is undecided", fx));
+      else undecided.push_back(fmt::format("on {} = 0 the rank is not full up to depth {}", fx, f.depth_reached));
+    }
+    for (const auto& e : rep.equilibria)
+      if (!e.full())
+        undecided.push_back(fmt::format("at {} the rank is {} up to depth {}", e.label, e.rank, e.depth_reached));
   }
+  if (!fails.empty()) {
+    rep.verdict = Verdict::kFails;
+    rep.reason = fails.front();
+  } else if (!undecided.empty()) {
+    rep.verdict = Verdict::kUndecided;
+    rep.reason = undecided.front();
+  } else {
+    rep.verdict = Verdict::kHolds;
+  }
+  rep.holds = rep.verdict == Verdict::kHolds;
   if (trig.probabilistic_tests() > 0)
     rep.notes.push_back(fmt::format("{} zero test(s) involved functions beyond rational trigonometry and were decided by "
                                     "40-digit evaluation at up to 6 random points (probabilistic)",

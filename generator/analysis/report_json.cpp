@@ -72,7 +72,12 @@ std::string json_report(const System& sys, const AnalysisReport& r) {
   json brackets = json::array();
   for (const auto& b : L.brackets) brackets.push_back(field_json(b));
   json larc;
-  larc["holds"] = L.holds;
+  larc["holds"] = L.verdict == Verdict::kUndecided ? json(nullptr) : json(L.verdict == Verdict::kHolds);
+  larc["verdict"] = verdict_name(L.verdict);
+  larc["reason"] = L.reason;
+  larc["depth_bound"] = L.depth_bound;
+  larc["depth_reached"] = L.depth_reached;
+  larc["generic_closed"] = L.generic_closed;
   larc["generic_rank"] = L.generic_rank;
   larc["depth"] = L.depth;
   larc["max_depth"] = L.max_depth;
@@ -96,10 +101,17 @@ std::string json_report(const System& sys, const AnalysisReport& r) {
               {"in_domain", f.in_domain ? json(*f.in_domain) : json(nullptr)},
               {"evidence", f.domain_evidence}};
     if (!f.witness.empty() && f.in_domain == true) d["witness"] = f.witness;
+    if (zero && f.in_domain != false) {
+      d["status"] = f.resolved ? "resolved" : (f.invariant ? "fails" : "undecided");
+      d["depth_reached"] = f.depth_reached;
+      if (f.resolved) d["resolved_depth"] = f.resolved_depth;
+      if (f.invariant) d["proof"] = f.proof;
+    }
     if (f.in_domain == false) {
       outside.push_back(fx);
     } else if (zero && f.resolved) {
-      resolved.push_back({{"factor", fx}, {"restored_by", f.restored_by}, {"how", f.how}, {"detail", f.detail}});
+      resolved.push_back({{"factor", fx}, {"restored_by", f.restored_by}, {"how", f.how}, {"detail", f.detail},
+                          {"depth", f.resolved_depth}});
     } else {
       unresolved.push_back(fx);
     }
@@ -122,6 +134,24 @@ std::string json_report(const System& sys, const AnalysisReport& r) {
                      {"rank_deficient", L.samples.rank_deficient},
                      {"undefined", L.samples.undefined},
                      {"box", box}};
+  json eq = json::array();
+  for (const auto& e : L.equilibria) {
+    json pt = json::object();
+    for (size_t i = 0; i < e.point.size() && i < sys.state_names.size(); ++i) pt[sys.state_names[i]] = to_spec_string(e.point[i]);
+    json rbd_e = json::array();
+    for (const auto& [d, rk] : e.rank_by_depth) rbd_e.push_back({{"depth", d}, {"rank", rk}});
+    eq.push_back({{"label", e.label},
+                  {"rank_by_depth", rbd_e},
+                  {"point", pt},
+                  {"rank", e.rank},
+                  {"full_rank", e.full()},
+                  {"depth", e.depth},
+                  {"depth_reached", e.depth_reached},
+                  {"basis", e.basis},
+                  {"exact", e.exact},
+                  {"stopped", e.stopped}});
+  }
+  larc["equilibria"] = eq;
   larc["notes"] = L.notes;
   j["larc"] = larc;
   json cons = json::array();

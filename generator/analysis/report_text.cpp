@@ -25,9 +25,12 @@ std::string factor_line(const SingularFactor& f) {
     if (f.resolved) {
       std::string by;
       for (const auto& b : f.restored_by) by += (by.empty() ? "" : ", ") + b;
-      s += fmt::format("      resolved ({}): full rank restored there by {}\n", f.how, by.empty() ? "the basis itself" : by);
+      s += fmt::format("      resolved ({}) at depth {}: full rank restored there by {}\n", f.how, f.resolved_depth,
+                       by.empty() ? "the basis itself" : by);
+    } else if (f.invariant) {
+      s += fmt::format("      FAILS there (proof): {}\n", f.proof);
     } else {
-      s += "      UNRESOLVED: no bracket up to the maximum depth restores full rank there\n";
+      s += fmt::format("      UNDECIDED: no bracket up to depth {} restores full rank there\n", f.depth_reached);
     }
     if (!f.detail.empty()) s += fmt::format("      {}\n", f.detail);
   }
@@ -131,6 +134,23 @@ std::string text_report(const System& sys, const AnalysisReport& r) {
                        S.count, S.seed, S.min_singular_value, S.rank_deficient, S.undefined);
   else
     out += "\nnumerical backing: none (--samples 0)\n";
+  if (!L.equilibria.empty()) {
+    out += "\nequilibria (rest points named by the spec; every bracket evaluated there)\n";
+    for (const auto& e : L.equilibria) {
+      std::string pt;
+      for (size_t i = 0; i < e.point.size(); ++i) pt += (i ? ", " : "") + sys.state_names[i] + " = " + to_spec_string(e.point[i]);
+      std::string basis, by_depth;
+      for (const auto& b : e.basis) basis += (basis.empty() ? "" : ", ") + b;
+      for (const auto& [d, rk] : e.rank_by_depth) by_depth += fmt::format("{}{}", by_depth.empty() ? "" : ", ", rk);
+      if (e.full())
+        out += fmt::format("  at {} ({}): rank {} at depth {} ({})\n      rank by depth {}; by {}\n", e.label, pt, e.rank,
+                           e.depth, e.exact ? "exact over Q" : "40-digit floats", by_depth, basis);
+      else
+        out += fmt::format("  at {} ({}): UNDECIDED: rank {} < {} up to depth {}{}\n      rank by depth {}; by {}\n", e.label,
+                           pt, e.rank, e.point.size(), e.depth_reached, e.stopped.empty() ? "" : " (" + e.stopped + ")",
+                           by_depth, basis);
+    }
+  }
   for (const auto& note : L.notes) out += fmt::format("note: {}\n", note);
   if (r.chained) out += text_chained(sys, *r.chained);
   if (r.candidates) {
@@ -146,13 +166,12 @@ std::string text_report(const System& sys, const AnalysisReport& r) {
     }
     if (!r.candidates->empty() && !any) out += "  no candidate among the states works\n";
   }
-  out += fmt::format("\nverdict: LARC {}", L.holds ? "holds" : "FAILS");
-  if (L.holds)
-    out += L.with_drift ? " (the system is accessible on the domain)\n" : " (the system is controllable on the domain)\n";
-  else if (L.generic_rank < L.n)
-    out += fmt::format(": generic rank {} < n = {} up to depth {}\n", L.generic_rank, L.n, L.max_depth);
+  if (L.verdict == Verdict::kHolds)
+    out += fmt::format("\nverdict: LARC holds (the system is {} on the domain)\n", L.with_drift ? "accessible" : "controllable");
+  else if (L.verdict == Verdict::kFails)
+    out += fmt::format("\nverdict: LARC FAILS: {}\n", L.reason);
   else
-    out += ": full rank generically, but not on every singular factor in the domain\n";
+    out += fmt::format("\nverdict: LARC undecided up to depth {}: {}\n", L.depth_reached, L.reason);
   return out;
 }
 

@@ -133,13 +133,22 @@ std::vector<exmap> solve_factor(const ex& sc_factor, const System& sys, const Tr
     for (const_preorder_iterator it = a.arg.preorder_begin(); it != a.arg.preorder_end(); ++it)
       if (is_a<symbol>(*it)) is_state = is_state && std::find(sys.state.begin(), sys.state.end(), *it) != sys.state.end();
     if (!is_state) continue;
-    // fixing sin/cos of this angle alone is consistent only if no other angle
-    // shares one of its variables
+    // fixing sin/cos of this angle alone is consistent only if every other
+    // angle that shares one of its variables is an independent linear form in
+    // the states too (then the angles are coordinates: any values are taken by
+    // some real state). The caller checks the rest (no such state occurs
+    // outside trigonometric functions).
     bool shared = false;
     for (const auto& b : trig.angles())
       if (!b.arg.is_equal(a.arg))
         for (const_preorder_iterator it = a.arg.preorder_begin(); it != a.arg.preorder_end(); ++it)
-          if (is_a<symbol>(*it) && b.arg.has(*it)) shared = true;
+          if (is_a<symbol>(*it) && b.arg.has(*it)) {
+            bool b_states = b.linear_base;
+            for (const_preorder_iterator jt = b.arg.preorder_begin(); jt != b.arg.preorder_end(); ++jt)
+              if (is_a<symbol>(*jt))
+                b_states = b_states && std::find(sys.state.begin(), sys.state.end(), *jt) != sys.state.end();
+            if (!b_states) shared = true;
+          }
     if (shared) continue;
     for (int which = 0; which < 2; ++which) {
       const symbol& v = which == 0 ? a.C : a.S;

@@ -28,6 +28,12 @@ struct SingularFactor {
   std::vector<std::string> restored_by;
   std::string how;  // "symbolic" | "sampled"
   std::string detail;
+  int resolved_depth = 0;  // depth of the deepest bracket the restored rank needs
+  int depth_reached = 0;   // deepest level evaluated on the factor
+  // a proof that the rank stays below n on the factor: every field is tangent
+  // to its zero set (L_g h = 0 where h = 0), so no motion leaves it
+  bool invariant = false;
+  std::string proof;
 };
 
 // The factors of a factored determinant: positive multiplicity -> zero (the
