@@ -1,14 +1,20 @@
 #include "algebra/lie.h"
 
+#include "algebra/work_limits.h"
+
 namespace nhgen {
 using namespace GiNaC;
 
 FieldCalculus::FieldCalculus(TrigForm& trig, std::vector<symbol> state) : trig_(trig), state_(std::move(state)) {}
 
 VectorField FieldCalculus::to_sc(const VectorField& f) {
+  WorkStep step("the trigonometric normal form of the fields");
   VectorField r;
   r.reserve(f.size());
-  for (const ex& e : f) r.push_back(trig_.canonical(trig_.to_sc(e)));
+  for (const ex& e : f) {
+    r.push_back(trig_.canonical(trig_.to_sc(e)));
+    check_work(r.back());
+  }
   return r;
 }
 
@@ -30,6 +36,7 @@ ex FieldCalculus::lie_derivative(const ex& h, const VectorField& f) {
 }
 
 VectorField FieldCalculus::bracket(const VectorField& f, const VectorField& g) {
+  WorkStep step("a Lie bracket");
   const size_t n = state_.size();
   VectorField r(n);
   for (size_t i = 0; i < n; ++i) {
@@ -41,6 +48,7 @@ VectorField FieldCalculus::bracket(const VectorField& f, const VectorField& g) {
       if (!g[j].is_zero() && !df[j].is_zero()) terms.push_back(-df[j] * g[j]);
     }
     r[i] = terms.empty() ? ex(0) : trig_.canonical(add(terms));
+    check_work(r[i]);
   }
   return r;
 }

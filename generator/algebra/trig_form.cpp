@@ -1,5 +1,7 @@
 #include "algebra/trig_form.h"
 
+#include "algebra/work_limits.h"
+
 #include <functional>
 #include <algorithm>
 #include <random>
@@ -239,7 +241,10 @@ ex TrigForm::from_sc(const ex& e) const {
 
 ex TrigForm::diff(const ex& e, const symbol& x) {
   ex r = e.diff(x);
-  for (const Angle& a : angles_) {
+  // by index, and a copy of the angle: to_sc() below may append to angles_
+  // (the derivative of a nested argument brings new angles), which reallocates
+  for (size_t i = 0; i < angles_.size(); ++i) {
+    const Angle a = angles_[i];
     if (!a.arg.has(x)) continue;
     bool hs = e.has(a.S), hc = e.has(a.C);
     if (!hs && !hc) continue;
@@ -287,8 +292,10 @@ ex TrigForm::reduce_polynomial(const ex& p, bool keep_cos) const {
 }
 
 ex TrigForm::canonical(const ex& e) const {
+  check_work(e);
   ex nd = normal(e).numer_denom();
   ex n = nd.op(0), d = nd.op(1);
+  check_work(nd);
   ex rn = reduce_polynomial(n), rd = reduce_polynomial(d);
   bool changed = !rn.is_equal(expand(n)) || !rd.is_equal(expand(d));
   if (!changed) return n / d;

@@ -16,7 +16,7 @@
 namespace nhgen {
 
 struct WorkLimits {
-  double seconds = 300;          // wall-clock budget of the symbolic work of one command (0: none)
+  double seconds = 120;          // wall-clock budget of the symbolic work of one command (0: none)
   size_t max_nodes = 2000000;    // largest expression tree (nodes) any step may build
 };
 

@@ -1,5 +1,6 @@
 #include "cli/pipeline.h"
 
+#include "algebra/work_limits.h"
 #include "analysis/constraints.h"
 #include "spec/spec_loader.h"
 #include "synthesis/method.h"
@@ -10,15 +11,20 @@ Pipeline analyse_for_synthesis(const std::string& spec_path) {
   Pipeline p;
   p.sys = load_system(spec_path);
   if (p.sys.from_constraints) p.sys = with_admissible_fields(p.sys);
-  if (p.sys.chained_form) p.chained = build_chained_form(p.sys, *p.sys.chained_form);
+  if (p.sys.chained_form) {
+    WorkStep step("the chained form");
+    p.chained = build_chained_form(p.sys, *p.sys.chained_form);
+  }
   LarcOptions opt;
   opt.samples = 200;  // the law needs the basis; the full numerical backing is `analyze`'s job
+  WorkStep step("the LARC check");
   p.larc = check_larc(p.sys, opt);
   return p;
 }
 
 ControlLaw synthesize_law(const Pipeline& p, const std::string& method) {
   ControllerSpec c = p.sys.controller ? *p.sys.controller : ControllerSpec{};
+  if (!p.sys.controller) c.where = {p.sys.source_file, 1, 1};  // refusals point at the spec's first line
   // a perturbed spec that does not say otherwise gets the ISM wrapper: the
   // nominal stabilizers alone do not reject perturbations (docs/synthesis.md)
   // (super-twisting: the best sliding accuracy without chattering in the measured comparison)
@@ -29,6 +35,7 @@ ControlLaw synthesize_law(const Pipeline& p, const std::string& method) {
     if (!p.sys.controller) c.switching = "super-twisting";
   }
   SynthesisInput in{p.sys, p.larc, p.chained ? &*p.chained : nullptr, c};
+  WorkStep step("the synthesis of the control law");
   return synthesize(in, method);
 }
 

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cfloat>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -39,10 +41,33 @@ exmap System::parameter_values() const {
 
 namespace {
 
+constexpr size_t kMaxYamlNodes = 100000;
+
 const std::vector<std::string> kTopKeys = {"name",     "title",       "order",        "states",
                                            "inputs",   "parameters",  "dynamics",     "domain",
                                            "constraints", "chained_form", "perturbations", "controller",
                                            "simulation"};
+
+// [A-Za-z_][A-Za-z0-9_]* (or [a-z][a-z0-9_]* with lower_only), checked by hand:
+// std::regex recurses per character and overflows the stack on long names.
+bool is_identifier(const std::string& s, bool lower_only = false) {
+  if (s.empty() || s.size() > kMaxNameLength) return false;
+  for (size_t i = 0; i < s.size(); ++i) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    bool lower = c >= 'a' && c <= 'z', digit = c >= '0' && c <= '9';
+    bool letter = lower || (!lower_only && c >= 'A' && c <= 'Z');
+    bool ok = letter || (c == '_' && (i > 0 || !lower_only)) || (digit && i > 0);
+    if (!ok) return false;
+  }
+  return true;
+}
+
+bool is_method_name(const std::string& s) {  // [a-z][a-z0-9-]*
+  if (s.empty() || s.size() > kMaxNameLength || !(s[0] >= 'a' && s[0] <= 'z')) return false;
+  for (char c : s)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-')) return false;
+  return true;
+}
 
 std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
   std::string s;
@@ -80,7 +105,7 @@ class Loader {
     switch (n.Type()) {
       case YAML::NodeType::Map: return "a mapping";
       case YAML::NodeType::Sequence: return "a list";
-      case YAML::NodeType::Scalar: return fmt::format("'{}'", n.Scalar());
+      case YAML::NodeType::Scalar: return fmt::format("'{}'", shown_text(n.Scalar(), 60));
       case YAML::NodeType::Null: return "nothing";
       default: return "an undefined value";
     }
@@ -95,18 +120,26 @@ class Loader {
     if (!n.IsScalar()) fail(n, key, fmt::format("expected {}, got {}", what, kind(n)));
     return n.Scalar();
   }
+  // The text of a mapping key: a key that is a list or a mapping is refused.
+  std::string key_text(const YAML::Node& k, const std::string& parent) const {
+    if (!k.IsScalar())
+      fail(k, parent.empty() ? "spec" : parent, fmt::format("expected a name as a key, got {}", kind(k)));
+    return k.Scalar();
+  }
   void check_keys(const YAML::Node& map, const std::string& key, const std::vector<std::string>& allowed) const {
     for (const auto& kv : map) {
-      std::string k = kv.first.as<std::string>();
+      std::string k = key_text(kv.first, key);
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-        fail(kv.first, key.empty() ? k : key + "." + k,
-             fmt::format("unknown key '{}' (expected one of: {})", k, join(allowed)));
+        fail(kv.first, key.empty() ? shown_text(k, 60) : key + "." + shown_text(k, 60),
+             fmt::format("unknown key '{}' (expected one of: {})", shown_text(k, 60), join(allowed)));
     }
   }
   std::string identifier(const YAML::Node& n, const std::string& key) const {
     std::string s = scalar(n, key, "a name");
-    static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
-    if (!std::regex_match(s, re)) fail(n, key, fmt::format("'{}' is not a valid name (expected letters, digits, '_')", s));
+    if (s.size() > kMaxNameLength)
+      fail(n, key, fmt::format("a name of {} characters; the limit is {}", s.size(), kMaxNameLength));
+    if (!is_identifier(s))
+      fail(n, key, fmt::format("'{}' is not a valid name (expected letters, digits, '_')", shown_text(s, 60)));
     return s;
   }
   // A constant: a number or an expression of numbers and pi.
@@ -114,22 +147,41 @@ class Loader {
     NameTable none{{}, "a number (constants and pi only)"};
     return parse_expression(scalar(n, key, "a number"), none, text_loc(n), key);
   }
-  double number(const YAML::Node& n, const std::string& key) const {
-    ex v = constant(n, key);
-    ex f = evalf(v);
-    if (!is_a<numeric>(f) || !ex_to<numeric>(f).is_real()) fail(n, key, "expected a real number");
-    return ex_to<numeric>(f).to_double();
+  double number(const YAML::Node& n, const std::string& key) const { return finite_value(constant(n, key), n, key); }
+  // The double value of an exact constant; refused when it is complex or
+  // outside the double range (1e300*1e300, exp(1000)).
+  double finite_value(const ex& v, const YAML::Node& n, const std::string& key) const {
+    ex f;
+    try {
+      f = evalf(v);
+    } catch (const std::exception&) {
+      fail(n, key, fmt::format("'{}' cannot be evaluated to a number", shown_text(n.Scalar(), 60)));
+    }
+    if (!is_a<numeric>(f) || !ex_to<numeric>(f).is_real())
+      fail(n, key, fmt::format("expected a real number, got '{}'", shown_text(n.Scalar(), 60)));
+    const numeric& x = ex_to<numeric>(f);
+    if (abs(x) > numeric(DBL_MAX) || (!x.is_zero() && abs(x) < numeric(DBL_MIN)))
+      fail(n, key, fmt::format("'{}' is outside the range of a double (about 2.2e-308 to 1.8e308)",
+                               shown_text(n.Scalar(), 60)));
+    return x.to_double();
   }
   double positive(const YAML::Node& n, const std::string& key) const {
     double v = number(n, key);
-    if (!(v > 0)) fail(n, key, fmt::format("expected a positive number, got {}", n.Scalar()));
+    if (!(v > 0)) fail(n, key, fmt::format("expected a positive number, got {}", shown_text(n.Scalar(), 60)));
     return v;
   }
   long integer(const YAML::Node& n, const std::string& key, long min, long max) const {
     std::string s = scalar(n, key, "an integer");
-    static const std::regex re("[+-]?[0-9]+");
-    if (!std::regex_match(s, re)) fail(n, key, fmt::format("expected an integer, got '{}'", s));
-    long v = std::stol(s);
+    size_t start = !s.empty() && (s[0] == '+' || s[0] == '-') ? 1 : 0;
+    bool digits = s.size() > start && s.find_first_not_of("0123456789", start) == std::string::npos;
+    if (!digits) fail(n, key, fmt::format("expected an integer, got '{}'", shown_text(s, 60)));
+    // no conversion of a number of any length: more than 18 digits is out of range anyway
+    std::string body = s.substr(start);
+    size_t nz = body.find_first_not_of('0');
+    body = nz == std::string::npos ? "0" : body.substr(nz);
+    if (body.size() > 18)
+      fail(n, key, fmt::format("expected an integer in [{}, {}], got {}", min, max, shown_text(s, 40)));
+    long v = std::stol(body) * (s[0] == '-' ? -1 : 1);
     if (v < min || v > max) fail(n, key, fmt::format("expected an integer in [{}, {}], got {}", min, max, v));
     return v;
   }
@@ -173,6 +225,15 @@ class Loader {
   void read_simulation(const YAML::Node& node);
   std::pair<double, double> read_range(const YAML::Node& n, const std::string& key,
                                        ex* lo = nullptr, ex* hi = nullptr) const;
+  // An initial condition must lie in the open domain: a run starting outside
+  // (or on the boundary) would stop at t = 0.
+  void check_in_domain(const YAML::Node& n, const std::string& key, const std::string& state, double v) const {
+    auto d = sys_.domain.find(state);
+    if (d == sys_.domain.end()) return;
+    if (!(v > d->second.lo_value && v < d->second.hi_value))
+      fail(n, key, fmt::format("{} = {} is outside the domain of {}, the open interval ({}, {})", state,
+                               shown_text(n.Scalar(), 40), state, d->second.lo_value, d->second.hi_value));
+  }
 };
 
 System Loader::load(const YAML::Node& root) {
@@ -181,9 +242,9 @@ System Loader::load(const YAML::Node& root) {
   sys_.source_file = file_;
   if (!root["name"]) throw SpecError(loc(root), "name", "missing required key 'name'");
   sys_.name = scalar(root["name"], "name", "a name");
-  static const std::regex name_re("[a-z][a-z0-9_]*");
-  if (!std::regex_match(sys_.name, name_re))
-    fail(root["name"], "name", fmt::format("'{}' is not a valid system name (expected [a-z][a-z0-9_]*)", sys_.name));
+  if (!is_identifier(sys_.name, true))
+    fail(root["name"], "name",
+         fmt::format("'{}' is not a valid system name (expected [a-z][a-z0-9_]*)", shown_text(sys_.name, 60)));
   if (root["title"]) sys_.title = scalar(root["title"], "title", "free text");
   if (root["order"]) sys_.order = static_cast<int>(integer(root["order"], "order", 1, 6));
   read_states(root);
@@ -255,12 +316,11 @@ void Loader::read_parameters(const YAML::Node& root) {
   if (n.IsNull()) return;
   expect_map(n, "parameters");
   for (const auto& kv : n) {
-    std::string name = kv.first.as<std::string>();
-    std::string key = "parameters." + name;
-    static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
-    if (!std::regex_match(name, re)) fail(kv.first, key, fmt::format("'{}' is not a valid name", name));
+    std::string name = key_text(kv.first, "parameters");
+    std::string key = "parameters." + shown_text(name, 60);
+    if (!is_identifier(name)) fail(kv.first, key, fmt::format("'{}' is not a valid name", shown_text(name, 60)));
     ex value = constant(kv.second, key);
-    if (!is_a<numeric>(evalf(value))) fail(kv.second, key, "expected a number");
+    finite_value(value, kv.second, key);  // real and within the double range
     symbol s(name);
     declare(kv.first, key, name, s);
     sys_.parameters.push_back({name, s, value});
@@ -278,11 +338,11 @@ void Loader::read_dynamics(const YAML::Node& node) {
   std::vector<ex> rhs(nq);
   std::vector<bool> seen(nq, false);
   for (const auto& kv : node) {
-    std::string q = kv.first.as<std::string>();
-    std::string key = "dynamics." + q;
+    std::string q = key_text(kv.first, "dynamics");
+    std::string key = "dynamics." + shown_text(q, 60);
     auto it = std::find(sys_.config_names.begin(), sys_.config_names.end(), q);
     if (it == sys_.config_names.end())
-      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", q, join(sys_.config_names)));
+      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(q, 60), join(sys_.config_names)));
     size_t i = static_cast<size_t>(it - sys_.config_names.begin());
     ex e = expression(kv.second, key, t);
     if (e.has(sys_.time))
@@ -294,7 +354,7 @@ void Loader::read_dynamics(const YAML::Node& node) {
           fail(kv.second, key,
                fmt::format("'{}' is not affine in the inputs (it has a term nonlinear in {}{}); "
                            "expected f(x) + sum g_i(x) u_i",
-                           kv.second.Scalar(), a.get_name(), a == b ? "" : " and " + b.get_name()));
+                           shown_text(kv.second.Scalar()), a.get_name(), a == b ? "" : " and " + b.get_name()));
     rhs[i] = e;
     seen[i] = true;
   }
@@ -340,7 +400,7 @@ void Loader::read_constraints(const YAML::Node& node) {
       ex a = e.diff(v);
       for (const symbol& w : sys_.velocities)
         if (!normal(a.diff(w)).is_zero())
-          fail(node[c], key, fmt::format("'{}' is not linear in the velocities (expected sum A_j(q) q_dot_j)", pc.text));
+          fail(node[c], key, fmt::format("'{}' is not linear in the velocities (expected sum A_j(q) q_dot_j)", shown_text(pc.text)));
       pc.covector.push_back(a.subs(zero));
     }
     bool all_zero = true;
@@ -356,7 +416,7 @@ std::pair<double, double> Loader::read_range(const YAML::Node& n, const std::str
   if (n.size() != 2) fail(n, key, fmt::format("expected [lo, hi], got a list of {}", n.size()));
   ex a = constant(n[0], key + "[0]"), b = constant(n[1], key + "[1]");
   double av = number(n[0], key + "[0]"), bv = number(n[1], key + "[1]");
-  if (!(av < bv)) fail(n, key, fmt::format("expected lo < hi, got [{}, {}]", n[0].Scalar(), n[1].Scalar()));
+  if (!(av < bv)) fail(n, key, fmt::format("expected lo < hi, got [{}, {}]", shown_text(n[0].Scalar(), 40), shown_text(n[1].Scalar(), 40)));
   if (lo) *lo = a;
   if (hi) *hi = b;
   return {av, bv};
@@ -366,9 +426,10 @@ void Loader::read_domain(const YAML::Node& node) {
   if (node.IsNull()) return;
   expect_map(node, "domain");
   for (const auto& kv : node) {
-    std::string s = kv.first.as<std::string>();
-    std::string key = "domain." + s;
-    if (sys_.state_index(s) < 0) fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", s, join(sys_.state_names)));
+    std::string s = key_text(kv.first, "domain");
+    std::string key = "domain." + shown_text(s, 60);
+    if (sys_.state_index(s) < 0)
+      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(s, 60), join(sys_.state_names)));
     Interval iv;
     auto [a, b] = read_range(kv.second, key, &iv.lo, &iv.hi);
     iv.lo_value = a;
@@ -421,7 +482,7 @@ void Loader::read_chained_form(const YAML::Node& node) {
   if (node["target"]) {
     cf.target = scalar(node["target"], "chained_form.target", "'chained' or 'power'");
     if (cf.target != "chained" && cf.target != "power")
-      fail(node["target"], "chained_form.target", fmt::format("expected 'chained' or 'power', got '{}'", cf.target));
+      fail(node["target"], "chained_form.target", fmt::format("expected 'chained' or 'power', got '{}'", shown_text(cf.target, 60)));
   }
   sys_.chained_form = cf;
 }
@@ -439,14 +500,15 @@ void Loader::read_perturbations(const YAML::Node& node) {
     pert.where = loc(p);
     if (!p["input"]) fail(p, key + ".input", "missing 'input' (v<k> for a chained input, u<k> or an input name)");
     pert.input = scalar(p["input"], key + ".input", "an input name");
-    static const std::regex vk("v([1-9][0-9]*)");
-    std::smatch m;
     bool ok = false;
-    if (std::regex_match(pert.input, m, vk)) ok = std::stoul(m[1]) <= std::max<size_t>(sys_.inputs.size(), 1);
+    // v<k>, k in 1..m: checked as text first, so that no length of digits overflows
+    const std::string k = pert.input.size() > 1 && pert.input[0] == 'v' ? pert.input.substr(1) : "";
+    if (!k.empty() && k[0] != '0' && k.size() <= 9 && k.find_first_not_of("0123456789") == std::string::npos)
+      ok = std::stoul(k) <= std::max<size_t>(sys_.inputs.size(), 1);
     if (std::find(sys_.input_names.begin(), sys_.input_names.end(), pert.input) != sys_.input_names.end()) ok = true;
     if (!ok)
       fail(p["input"], key + ".input",
-           fmt::format("'{}' is not an input (expected v1..v{} or one of: {})", pert.input, sys_.inputs.size(),
+           fmt::format("'{}' is not an input (expected v1..v{} or one of: {})", shown_text(pert.input, 60), sys_.inputs.size(),
                        join(sys_.input_names)));
     if (p["expr"]) pert.expr = expression(p["expr"], key + ".expr", t);
     if (p["bound"]) pert.bound = positive(p["bound"], key + ".bound");
@@ -467,15 +529,14 @@ void Loader::read_controller(const YAML::Node& node) {
   if (node["method"]) {
     c.method = scalar(node["method"], "controller.method", "a method name");
     c.method_where = loc(node["method"]);
-    static const std::regex re("[a-z][a-z0-9-]*");
-    if (!std::regex_match(c.method, re))
-      fail(node["method"], "controller.method", fmt::format("'{}' is not a method name", c.method));
+    if (!is_method_name(c.method))
+      fail(node["method"], "controller.method", fmt::format("'{}' is not a method name", shown_text(c.method, 60)));
   }
   if (node["robust"]) {
     c.robust = scalar(node["robust"], "controller.robust", "'none' or 'ism'");
     c.robust_given = true;
     if (c.robust != "none" && c.robust != "ism")
-      fail(node["robust"], "controller.robust", fmt::format("expected 'none' or 'ism', got '{}'", c.robust));
+      fail(node["robust"], "controller.robust", fmt::format("expected 'none' or 'ism', got '{}'", shown_text(c.robust, 60)));
   }
   if (node["switching"]) {
     const YAML::Node& s = node["switching"];
@@ -484,13 +545,14 @@ void Loader::read_controller(const YAML::Node& node) {
     if (s["type"]) c.switching = scalar(s["type"], "controller.switching.type", "a switching type");
     if (c.switching != "sign" && c.switching != "saturation" && c.switching != "super-twisting")
       fail(s["type"], "controller.switching.type",
-           fmt::format("expected 'sign', 'saturation' or 'super-twisting', got '{}'", c.switching));
+           fmt::format("expected 'sign', 'saturation' or 'super-twisting', got '{}'", shown_text(c.switching, 60)));
     if (s["eps"]) c.switching_eps = positive(s["eps"], "controller.switching.eps");
   }
   if (node["gains"]) {
     expect_map(node["gains"], "controller.gains");
     for (const auto& kv : node["gains"]) {
-      std::string g = kv.first.as<std::string>();
+      std::string g = key_text(kv.first, "controller.gains");
+      if (!is_identifier(g)) fail(kv.first, "controller.gains", fmt::format("'{}' is not a gain name", shown_text(g, 60)));
       c.gains[g] = number(kv.second, "controller.gains." + g);
       c.gain_where[g] = loc(kv.second);
     }
@@ -511,8 +573,16 @@ void Loader::read_simulation(const YAML::Node& node) {
   expect_map(node, "simulation");
   check_keys(node, "simulation", {"t_final", "step", "initial_conditions", "success_radius", "sweep"});
   SimulationSpec s;
-  if (node["t_final"]) s.t_final = positive(node["t_final"], "simulation.t_final");
-  if (node["step"]) s.step = positive(node["step"], "simulation.step");
+  s.where = loc(node);
+  s.t_final_where = s.step_where = s.where;
+  if (node["t_final"]) {
+    s.t_final = positive(node["t_final"], "simulation.t_final");
+    s.t_final_where = loc(node["t_final"]);
+  }
+  if (node["step"]) {
+    s.step = positive(node["step"], "simulation.step");
+    s.step_where = loc(node["step"]);
+  }
   if (s.step >= s.t_final) fail(node["step"] ? node["step"] : node, "simulation.step", "expected a step smaller than t_final");
   if (node["success_radius"]) s.success_radius = positive(node["success_radius"], "simulation.success_radius");
   if (node["initial_conditions"]) {
@@ -528,7 +598,8 @@ void Loader::read_simulation(const YAML::Node& node) {
       for (size_t j = 0; j < ics[i].size(); ++j) {
         std::string k = fmt::format("{}[{}]", key, j);
         ex v = constant(ics[i][j], k);
-        number(ics[i][j], k);
+        double value = finite_value(v, ics[i][j], k);
+        check_in_domain(ics[i][j], k, sys_.state_names[j], value);
         ic.push_back(v);
       }
       s.initial_conditions.push_back(ic);
@@ -544,10 +615,17 @@ void Loader::read_simulation(const YAML::Node& node) {
     if (!w["box"]) fail(w, "simulation.sweep.box", "missing 'box' (a range per state)");
     expect_map(w["box"], "simulation.sweep.box");
     for (const auto& kv : w["box"]) {
-      std::string st = kv.first.as<std::string>();
-      std::string key = "simulation.sweep.box." + st;
-      if (sys_.state_index(st) < 0) fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", st, join(sys_.state_names)));
+      std::string st = key_text(kv.first, "simulation.sweep.box");
+      std::string key = "simulation.sweep.box." + shown_text(st, 60);
+      if (sys_.state_index(st) < 0)
+        fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
       sw.box[st] = read_range(kv.second, key);
+      // the box is sampled closed: it must lie inside the open domain
+      auto d = sys_.domain.find(st);
+      if (d != sys_.domain.end() && !(sw.box[st].first > d->second.lo_value && sw.box[st].second < d->second.hi_value))
+        fail(kv.second, key,
+             fmt::format("the box [{}, {}] is not inside the domain of {}, the open interval ({}, {})",
+                         sw.box[st].first, sw.box[st].second, st, d->second.lo_value, d->second.hi_value));
     }
     s.sweep = sw;
   }
@@ -556,26 +634,111 @@ void Loader::read_simulation(const YAML::Node& node) {
 
 }  // namespace
 
+namespace {
+
+SourceLocation offset_location(const std::string& file, const std::string& text, size_t offset) {
+  int line = 1, col = 1;
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return {file, line, col};
+}
+
+// Offset of the first byte that is not well-formed UTF-8 (YAML text is UTF-8),
+// or npos.
+size_t invalid_utf8(const std::string& s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return i;
+    if (c == 0) return i;
+    for (size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+// YAML forbids duplicate keys; yaml-cpp keeps the first and drops the rest
+// silently (a second `dynamics:` would vanish). Walks the whole tree without
+// recursion, counting nodes (aliases revisit theirs) against a limit.
+void check_yaml_tree(const YAML::Node& root, const std::string& file) {
+  struct Item {
+    YAML::Node node;
+    std::string path;
+  };
+  std::vector<Item> todo{{root, ""}};
+  size_t visited = 0;
+  while (!todo.empty()) {
+    Item it = todo.back();
+    todo.pop_back();
+    if (++visited > kMaxYamlNodes)
+      throw SpecError({file, 1, 1}, "", fmt::format("the spec has more than {} YAML nodes (aliases counted at each use)",
+                                                    kMaxYamlNodes));
+    if (it.node.IsMap()) {
+      std::map<std::string, int> first_line;
+      for (const auto& kv : it.node) {
+        std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "";
+        std::string path = it.path.empty() ? shown_text(k, 60) : it.path + "." + shown_text(k, 60);
+        if (kv.first.IsScalar()) {
+          auto [pos, fresh] = first_line.emplace(k, kv.first.Mark().line + 1);
+          if (!fresh) {
+            YAML::Mark m = kv.first.Mark();
+            throw SpecError({file, m.line + 1, m.column + 1}, path,
+                            fmt::format("duplicate key '{}' (first given on line {}); YAML keys must be unique",
+                                        shown_text(k, 60), pos->second));
+          }
+        }
+        todo.push_back({kv.second, path});
+      }
+    } else if (it.node.IsSequence()) {
+      for (size_t i = 0; i < it.node.size(); ++i) todo.push_back({it.node[i], fmt::format("{}[{}]", it.path, i)});
+    }
+  }
+}
+
+}  // namespace
+
 System parse_system(const std::string& yaml_text, const std::string& file_label) {
+  if (yaml_text.size() > kMaxSpecBytes)
+    throw SpecError({file_label, 1, 1}, "",
+                    fmt::format("the spec has {} bytes; the limit is {}", yaml_text.size(), kMaxSpecBytes));
+  size_t bad = invalid_utf8(yaml_text);
+  if (bad != std::string::npos)
+    throw SpecError(offset_location(file_label, yaml_text, bad), "",
+                    yaml_text[bad] == 0 ? "a NUL byte in the spec" : "the spec is not valid UTF-8 text");
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw SpecError({file_label, e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
+    throw SpecError({file_label, e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + shown_text(e.msg, 200));
   }
   try {
+    check_yaml_tree(root, file_label);
     return Loader(file_label).load(root);
   } catch (const YAML::Exception& e) {
-    throw SpecError({file_label, e.mark.line + 1, e.mark.column + 1}, "", "unexpected YAML structure: " + e.msg);
+    throw SpecError({file_label, e.mark.line + 1, e.mark.column + 1}, "",
+                    "unexpected YAML structure: " + shown_text(e.msg, 200));
   }
 }
 
 System load_system(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SpecError({path, 0, 0}, "", "cannot read the spec file (a directory)");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw SpecError({path, 0, 0}, "", "cannot read the spec file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse_system(buf.str(), path);
+  // read at most one byte past the limit: a huge file (or /dev/zero) is refused, not loaded
+  std::string text(kMaxSpecBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (in.bad()) throw SpecError({path, 0, 0}, "", "cannot read the spec file");
+  return parse_system(text, path);
 }
 
 }  // namespace nhgen

@@ -1,10 +1,14 @@
 // Reads a spec file (docs/spec-format.md) into a System, validating every key.
 #pragma once
+#include <cstddef>
 #include <string>
 
 #include "spec/system.h"
 
 namespace nhgen {
+
+// The largest spec file read (docs/spec-format.md, "Limits").
+constexpr size_t kMaxSpecBytes = 1 << 20;
 
 // Throws SpecError (file:line:col, key, what was expected) on any bad input.
 System load_system(const std::string& path);

@@ -23,6 +23,7 @@ struct Parameter {
 struct Interval {
   GiNaC::ex lo, hi;  // exact constants
   double lo_value = 0, hi_value = 0;
+  SourceLocation where;
 };
 
 // A Pfaffian constraint sum_j A_j(q) q_dot_j = 0.
@@ -74,6 +75,7 @@ struct SimulationSpec {
   std::vector<std::vector<GiNaC::ex>> initial_conditions;  // full state each
   double success_radius = 1e-2;
   std::optional<SweepSpec> sweep;
+  SourceLocation where, t_final_where, step_where;  // the simulation block and its keys
 };
 
 struct System {

@@ -45,11 +45,12 @@ std::string default_method(const SynthesisInput& in) {
 }
 
 namespace {
-// Errors point at controller.method, else at the controller, else at the spec.
+// Errors point at controller.method, else at the controller, else at the
+// spec's first line (a method named on the command line, or none).
 SourceLocation where(const SynthesisInput& in) {
   if (!in.controller.method_where.file.empty()) return in.controller.method_where;
   if (!in.controller.where.file.empty()) return in.controller.where;
-  return {in.sys.source_file, 0, 0};
+  return {in.sys.source_file, 1, 1};
 }
 }  // namespace
 
