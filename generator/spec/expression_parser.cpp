@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -422,6 +423,17 @@ bool has_complex_number(const ex& e) {
   return false;
 }
 
+// A constant the emitted code could not hold as a double (1e300*1e300 folds
+// to 10^600), or none.
+std::optional<numeric> constant_outside_double_range(const ex& e) {
+  for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (!is_a<numeric>(*it)) continue;
+    numeric x = abs(ex_to<numeric>(*it));
+    if (x > numeric(DBL_MAX) || (!x.is_zero() && x < numeric(DBL_MIN))) return ex_to<numeric>(*it);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 ex parse_expression(const std::string& text, const NameTable& table, const SourceLocation& start,
@@ -439,6 +451,10 @@ ex parse_expression(const std::string& text, const NameTable& table, const Sourc
   if (has_complex_number(e))
     throw SpecError(start, key,
                     fmt::format("'{}' has a complex value (e.g. sqrt of a negative number); expected real expressions",
+                                shown_text(text)));
+  if (auto c = constant_outside_double_range(e))
+    throw SpecError(start, key,
+                    fmt::format("'{}' has a constant outside the range of a double (about 2.2e-308 to 1.8e308)",
                                 shown_text(text)));
   return e;
 }

@@ -112,4 +112,8 @@ write("exp_overflow", L, 5, len("parameters: {l: ") + 1, "parameters.l",
 
 L = list(BASE); L[5] = "  y: atan2(x)*v"
 write("function_arity", L, 7, 6, "dynamics.y", "function 'atan2' takes 2 arguments, got 1")
-print("ok")
+
+
+L = list(BASE); L[6] = "  theta: w*1e300*1e300"
+write("constant_out_of_range", L, 8, len("  theta: ") + 1, "dynamics.theta",
+      "'w*1e300*1e300' has a constant outside the range of a double (about 2.2e-308 to 1.8e308)")
