@@ -244,3 +244,61 @@ TEST(ChainedForm, ThreeTrailersUseSampledDeterminants) {
   EXPECT_TRUE(cf.valid_in_domain);
   expect_canonical_numerically(sys, cf);
 }
+
+// The car in another input basis (speed s = u1 + u2, steering rate w = u2):
+// both fields move x, so g1 drives and g2' = g2 - g1 = d/dphi (Murray & Sastry
+// 1993: any input basis). The coordinates are the car's; the input map is the
+// car's (above) composed with s = u1 + u2, w = u2, and its inverse is
+// s = v1/cos(theta), w = (v2 - 3 sin(theta) tan^2(phi) s/(l^2 cos^4 theta)) l cos^3(theta) cos^2(phi),
+// u1 = s - w, u2 = w -- evaluated here in doubles, independently of nhgen.
+TEST(ChainedForm, RecombinedInputsOfTheCarGetTheInputTransformation) {
+  System sys = load_system(test::source_path("tests/specs/four_wheel_car_recombined.yaml"));
+  ChainedForm cf = chained(sys);
+  EXPECT_TRUE(cf.verified);
+  ASSERT_EQ(cf.coordinates.size(), 4u);
+  expect_equal(sys, cf.coordinates[0], "x");
+  expect_equal(sys, cf.coordinates[1], "tan(phi)/(l*cos(theta)^3)");
+  expect_equal(sys, cf.coordinates[2], "tan(theta)");
+  expect_equal(sys, cf.coordinates[3], "y");
+  EXPECT_EQ(cf.chains, (std::vector<std::vector<int>>{{2, 3, 4}}));
+  EXPECT_NE(cf.recombination.find("g1 drives"), std::string::npos) << cf.recombination;
+  EXPECT_NE(cf.recombination.find("g2' = g2 - g1"), std::string::npos) << cf.recombination;
+  EXPECT_TRUE(cf.valid_in_domain);
+  EXPECT_TRUE(cf.conditions.all());
+  const double l = 1.0;
+  std::vector<symbol> xu = sys.state, xv = sys.state;
+  xu.insert(xu.end(), sys.inputs.begin(), sys.inputs.end());
+  xv.insert(xv.end(), cf.v.begin(), cf.v.end());
+  std::mt19937 rng(11);
+  for (unsigned trial = 0; trial < 20; ++trial) {
+    std::vector<double> x = test::random_point_in_domain(sys, 100 + trial);
+    double u1 = std::uniform_real_distribution<double>(-2, 2)(rng), u2 = std::uniform_real_distribution<double>(-2, 2)(rng);
+    double th = x[2], ph = x[3], s = u1 + u2, w = u2;
+    double v1 = std::cos(th) * s;
+    double v2 = w / (l * std::pow(std::cos(th), 3) * std::pow(std::cos(ph), 2)) +
+                3 * std::sin(th) * std::pow(std::tan(ph), 2) * s / (l * l * std::pow(std::cos(th), 4));
+    std::vector<double> pu = x;
+    pu.push_back(u1);
+    pu.push_back(u2);
+    std::vector<double> v = eval(cf.inputs, xu, sys, pu);
+    EXPECT_NEAR(v[0], v1, 1e-9 * std::max(1.0, std::fabs(v1)));
+    EXPECT_NEAR(v[1], v2, 1e-9 * std::max(1.0, std::fabs(v2)));
+    // the inverse, from an independent (v1, v2)
+    double a = std::uniform_real_distribution<double>(-2, 2)(rng), b = std::uniform_real_distribution<double>(-2, 2)(rng);
+    double s2 = a / std::cos(th);
+    double w2 = (b - 3 * std::sin(th) * std::pow(std::tan(ph), 2) * s2 / (l * l * std::pow(std::cos(th), 4))) * l *
+                std::pow(std::cos(th), 3) * std::pow(std::cos(ph), 2);
+    std::vector<double> pv = x;
+    pv.push_back(a);
+    pv.push_back(b);
+    std::vector<double> u = eval(cf.inverse_inputs, xv, sys, pv);
+    EXPECT_NEAR(u[0], s2 - w2, 1e-9 * std::max(1.0, std::fabs(s2 - w2)));
+    EXPECT_NEAR(u[1], w2, 1e-9 * std::max(1.0, std::fabs(w2)));
+  }
+  expect_canonical_numerically(sys, cf);
+  // --find-chained finds it too
+  bool x_y = false;
+  for (const auto& k : find_chained_forms(sys))
+    if (k.generator == "x" && k.chains == std::vector<std::string>{"y"}) x_y = k.works && k.valid_in_domain;
+  EXPECT_TRUE(x_y);
+}

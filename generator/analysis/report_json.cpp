@@ -49,7 +49,8 @@ json chained_json_object(const ChainedForm& c) {
                          {"singular_factors", details},
                          {"valid_in_domain", c.valid_in_domain},
                          {"determinant_check", c.determinants_sampled ? json(c.sampling_note) : json("det B and det dPhi/dx factored exactly")},
-                         {"conditions", cond}};
+                         {"conditions", cond},
+                         {"recombination", c.recombination}};
   }
 }  // namespace
 

@@ -53,6 +53,7 @@ std::string text_chained(const System& sys, const ChainedForm& c) {
     chains += (chains.empty() ? "" : "; ") + s;
   }
   out += fmt::format("  generator z1, chains: {}\n", chains);
+  if (!c.recombination.empty()) out += fmt::format("  {}\n", c.recombination);
   for (size_t i = 0; i < c.inputs.size(); ++i) out += fmt::format("  {} = {}\n", c.input_names[i], to_spec_string(c.inputs[i]));
   for (size_t j = 0; j < c.inverse_inputs.size(); ++j)
     out += fmt::format("  {} = {}\n", sys.input_names[j], to_spec_string(c.inverse_inputs[j]));

@@ -361,20 +361,35 @@ ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<
   const System& sys = c.sys;
   if (sys.has_drift()) c.fail("generator/chains construct first-order driftless chained forms; give 'coordinates'");
   ex h1 = c.trig.canonical(c.trig.to_sc(*spec.generator));
-  // the driving field: the only input field along which h1 changes
+  // The driving field: an input field along which h1 changes. Any input basis
+  // will do (Murray & Sastry 1993): when several fields move h1, one of them,
+  // g_d, drives and the others are recombined to annihilate dh1,
+  // g'_j = g_j - (L_gj h1 / L_gd h1) g_d. The input map v = a(x) + B(x) u is
+  // computed from the coordinates along the original fields, so it includes
+  // this recombination, and the verification below proves it.
   int driving = -1;
   std::vector<ex> lg(sys.m());
   for (size_t i = 0; i < sys.m(); ++i) {
-    lg[i] = c.calc.lie_derivative(h1, c.g[i]);
-    if (!c.zero(lg[i])) {
-      if (driving >= 0)
-        c.fail(fmt::format("the generator {} is moved by two input fields: L_g{} h1 = {} and L_g{} h1 = {} "
-                           "(expected exactly one driving field)",
-                           c.show(h1), driving + 1, c.show(lg[driving]), i + 1, c.show(lg[i])));
-      driving = static_cast<int>(i);
-    }
+    lg[i] = c.trig.canonical(c.calc.lie_derivative(h1, c.g[i]));
+    if (c.zero(lg[i])) continue;
+    // prefer a field with constant L_g h1 (no new pole), else the first
+    bool constant = is_a<numeric>(lg[i]);
+    if (driving < 0 || (constant && !is_a<numeric>(lg[driving]))) driving = static_cast<int>(i);
   }
   if (driving < 0) c.fail(fmt::format("no input field moves the generator {} (L_g h1 = 0 for every g)", c.show(h1)));
+  // the other fields, made to annihilate dh1
+  std::vector<VectorField> others(sys.m());
+  bool recombined = false;
+  for (size_t i = 0; i < sys.m(); ++i) {
+    if (static_cast<int>(i) == driving) continue;
+    if (c.zero(lg[i])) {
+      others[i] = c.g[i];
+      continue;
+    }
+    recombined = true;
+    ex k = c.trig.canonical(lg[i] / lg[driving]);
+    for (size_t r = 0; r < sys.n(); ++r) others[i].push_back(c.trig.canonical(c.g[i][r] - k * c.g[driving][r]));
+  }
   VectorField gn;
   for (const ex& e : c.g[driving]) gn.push_back(c.trig.canonical(e / lg[driving]));
   std::vector<ex> phi{h1};
@@ -387,7 +402,7 @@ ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<
     for (size_t guard = 0;; ++guard) {
       bool other = false;
       for (size_t i = 0; i < sys.m(); ++i)
-        if (static_cast<int>(i) != driving && !c.zero(c.calc.lie_derivative(chain.back(), c.g[i]))) other = true;
+        if (static_cast<int>(i) != driving && !c.zero(c.calc.lie_derivative(chain.back(), others[i]))) other = true;
       if (other) break;
       if (guard > sys.n())
         c.fail(fmt::format("the chain ending in {} never reaches another input", c.show(h)));
@@ -405,7 +420,17 @@ ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<
   // 1 / L_g h1 enters every coordinate built along the normalized field
   ChainedForm cf = verify_coordinates(c, phi, "generator", {c.trig.canonical(1 / lg[driving])});
   *coordinates = phi;
-  if (spec.chains.size() == 1) cf.conditions = murray_sastry(c, h1, last_h2, gn, c.g[driving == 0 ? 1 : 0]);
+  if (recombined) {
+    std::string note = fmt::format("input fields recombined: g{} drives (L_g{} h1 = {})", driving + 1, driving + 1,
+                                   c.show(lg[driving]));
+    for (size_t i = 0; i < sys.m(); ++i)
+      if (static_cast<int>(i) != driving && !c.zero(lg[i])) {
+        ex k = c.trig.canonical(lg[i] / lg[driving]);
+        note += fmt::format(", g{}' = g{} - {}g{}", i + 1, i + 1, k.is_equal(1) ? "" : "(" + c.show(k) + ")*", driving + 1);
+      }
+    cf.recombination = note;
+  }
+  if (spec.chains.size() == 1) cf.conditions = murray_sastry(c, h1, last_h2, gn, others[driving == 0 ? 1 : 0]);
   return cf;
 }
 

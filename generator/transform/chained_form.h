@@ -47,6 +47,9 @@ struct ChainedForm {
   std::string sampling_note;
   bool valid_in_domain = false;
   MurraySastry conditions;
+  // generator construction when several input fields move h1: which field
+  // drives and how the others were recombined (g'_j = g_j - (L_gj h1 / L_gd h1) g_d)
+  std::string recombination;
   std::vector<GiNaC::symbol> v;            // the chained-input symbols used in inverse_inputs
 };
 
