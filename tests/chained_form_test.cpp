@@ -215,11 +215,18 @@ TEST(ChainedForm, WrongProposalIsRefusedWithItsResidual) {
   } catch (const SpecError& e) {
     EXPECT_NE(e.message().find("z3' - z2*v1 = "), std::string::npos) << e.message();
   }
-  // a generator moved by two fields
+  // h1 = x + phi is moved by both fields: g2 drives (L_g2 h1 = 1) and
+  // g1' = g1 - cos(theta) g2 moves y already (L_g1' y = sin(theta)), so the
+  // chain ending in y is y alone: 2 coordinates for 4 states
   ChainedFormSpec two;
   two.generator = sys.state[0] + sys.state[3];
   two.chains = {sys.state[1]};
-  EXPECT_THROW(build_chained_form(sys, two), SpecError);
+  try {
+    build_chained_form(sys, two);
+    FAIL() << "accepted a proposal with too few coordinates";
+  } catch (const SpecError& e) {
+    EXPECT_NE(e.message().find("give 2 coordinates for 4 states"), std::string::npos) << e.message();
+  }
 }
 
 TEST(ChainedForm, FindChainedTriesCandidates) {
