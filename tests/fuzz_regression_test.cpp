@@ -4,7 +4,8 @@
 // Each input must return or throw nhgen::SpecError / nhgen::WorkLimitError;
 // anything else (another exception, a crash, a run past the time limit) fails.
 // Each input runs in a forked child so that a crash or a hang fails its own
-// test only.
+// test only. Built with AddressSanitizer (the sanitizer tier), the child also
+// runs LeakSanitizer before it exits, so that a leak fails too.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -22,6 +23,17 @@
 #include <vector>
 
 #include "../fuzz/fuzz_one.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define NHGEN_TEST_LSAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define NHGEN_TEST_LSAN 1
+#endif
+#endif
+#ifdef NHGEN_TEST_LSAN
+#include <sanitizer/lsan_interface.h>
+#endif
 
 namespace {
 
@@ -69,6 +81,13 @@ std::string replay(const std::string& input) {
       msg = "uncaught non-std exception";
       status = 1;
     }
+#ifdef NHGEN_TEST_LSAN
+    // _exit skips LeakSanitizer's check at exit: run it here (tests/lsan.supp applies).
+    if (status == 0 && __lsan_do_recoverable_leak_check() != 0) {
+      msg = "memory leaked (LeakSanitizer report above)";
+      status = 1;
+    }
+#endif
     if (!msg.empty()) {
       ssize_t ignored = write(pipefd[1], msg.data(), msg.size());
       (void)ignored;
