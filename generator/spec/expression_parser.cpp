@@ -319,6 +319,7 @@ class ExpressionReader {
     if (is_a<numeric>(base)) {
       const numeric& b = ex_to<numeric>(base);
       if (b.is_zero() && k.is_negative()) fail(at, fmt::format("division by zero in '{}'", shown()));
+      if (b.is_zero() && k.is_zero()) fail(at, fmt::format("0^0 is undefined in '{}'", shown()));
       if (b.is_zero() || abs(b) == 1 || !b.is_real()) return pow(base, e);
       // |log2 b| from the bit lengths: no conversion of a huge rational to double
       double log2b = std::fabs(static_cast<double>(b.numer().int_length()) - static_cast<double>(b.denom().int_length())) + 1;
@@ -368,6 +369,7 @@ class ExpressionReader {
           fail(t.at, fmt::format("function '{}' takes {} argument{}, got {}", t.text, arity, arity == 1 ? "" : "s",
                                  args.size()));
         check_constant_arguments(t, args);
+        check_poles(t, args);
         return apply_function(t.text, args);
       }
       default:
@@ -400,6 +402,18 @@ class ExpressionReader {
         fail(t.at, fmt::format("the argument {} of {}() is too large for an accurate value in '{}'",
                                shown_text(to_text(a), 40), f, shown()));
     }
+  }
+
+  // Poles GiNaC would find by throwing from eval(), which leaks the object
+  // under construction: refused here first.
+  void check_poles(const Token& t, const exvector& a) const {
+    const std::string& f = t.text;
+    bool pole = false;
+    if (f == "tan" || f == "sec") pole = ex(cos(a[0])).is_zero();
+    if (f == "cot" || f == "csc") pole = ex(sin(a[0])).is_zero();
+    if (f == "log") pole = a[0].is_zero();
+    if (f == "atan2") pole = a[0].is_zero() && a[1].is_zero();
+    if (pole) fail(t.at, fmt::format("{}() has a pole at its argument in '{}'", f, shown()));
   }
 
   template <class F>

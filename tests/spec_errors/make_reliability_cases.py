@@ -104,7 +104,7 @@ L = list(BASE); L[5] = "  y: v/(1-1)"
 write("division_by_zero", L, 7, len("  y: v") + 1, "dynamics.y", "division by zero in 'v/(1-1)'")
 
 L = list(BASE); L[5] = "  y: tan(pi/2)*v"
-write("pole", L, 7, 6, "dynamics.y", "cannot evaluate 'tan(pi/2)*v': tan_eval(): simple pole")
+write("pole", L, 7, 6, "dynamics.y", "tan() has a pole at its argument in 'tan(pi/2)*v'")
 
 L = list(BASE); L.insert(3, "parameters: {l: exp(1000)}")
 write("exp_overflow", L, 5, len("parameters: {l: ") + 1, "parameters.l",
@@ -117,3 +117,6 @@ write("function_arity", L, 7, 6, "dynamics.y", "function 'atan2' takes 2 argumen
 L = list(BASE); L[6] = "  theta: w*1e300*1e300"
 write("constant_out_of_range", L, 8, len("  theta: ") + 1, "dynamics.theta",
       "'w*1e300*1e300' has a constant outside the range of a double (about 2.2e-308 to 1.8e308)")
+
+L = list(BASE); L[5] = "  y: 0^(1/2-1/2)*v"
+write("zero_to_the_zero", L, 7, len("  y: 0") + 1, "dynamics.y", "0^0 is undefined in '0^(1/2-1/2)*v'")

@@ -1,4 +1,4 @@
-# expect: 7:6: error: dynamics.y: cannot evaluate 'tan(pi/2)*v': tan_eval(): simple pole
+# expect: 7:6: error: dynamics.y: tan() has a pole at its argument in 'tan(pi/2)*v'
 name: unicycle
 states: [x, y, theta]
 inputs: [v, w]
