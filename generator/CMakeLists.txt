@@ -2,6 +2,7 @@
 add_library(nhgen_core STATIC
   cli/pipeline.cpp
   cli/sim_commands.cpp
+  cli/child_process.cpp
   cli/run_plots.cpp
   spec/spec_error.cpp
   spec/expression_parser.cpp

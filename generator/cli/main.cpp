@@ -13,6 +13,7 @@
 #include "analysis/larc.h"
 #include "algebra/work_limits.h"
 #include "analysis/report.h"
+#include "cli/child_process.h"
 #include "cli/pipeline.h"
 #include "cli/sim_commands.h"
 #include "synthesis/law_report.h"
@@ -80,6 +81,7 @@ void ensure_deterministic_layout(char** argv) {
 
 int main(int argc, char** argv) {
   ensure_deterministic_layout(argv);
+  nhgen::install_interrupt_handling();  // before any thread: SIGINT/SIGTERM reach children, exit 130/143
   CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
   app.set_version_flag("--version", std::string("nhgen ") + NHGEN_VERSION);
   app.require_subcommand(1);
@@ -154,6 +156,9 @@ int main(int argc, char** argv) {
     if (*ge) return nhgen::generate_command(gen);
     if (*ru) return nhgen::run_command(run);
     if (*sw) return nhgen::sweep_command(sweep);
+  } catch (const nhgen::Interrupted& e) {
+    std::cerr << "nhgen: interrupted\n";
+    return e.exit_status();
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -5,7 +5,8 @@
 //
 //   sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]
 //             [--abs-tol A] [--rel-tol R] [--t-final T]
-//       every compiled-in initial condition: DIR/run_<k>.csv (k = 0, 1, ...) and DIR/summary.json
+//       every compiled-in initial condition: DIR/run_<k>.csv (k = 0, 1, ...) and DIR/summary.json;
+//       the CSV logs every K-th period (default: 1, or more to stay within max_csv_rows rows, csv.hpp)
 //   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
 //             [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
 //       Monte Carlo over the compiled-in box: DIR/sweep.json, success rate and CI on stdout
@@ -15,6 +16,7 @@
 // written, 2 bad command line, 3 internal error (compiled-in data inconsistent).
 // Hand-parsed on purpose: the simulator depends on nothing but the runtime.
 #pragma once
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -97,6 +99,7 @@ struct Args {
   long long samples = -1;
   std::uint64_t seed = 0;
   bool seed_given = false;
+  bool log_stride_given = false;
   int threads = 0;
   long long max_failures = 100;
   bool progress = true;
@@ -150,7 +153,10 @@ inline Args parse_args(int argc, char** argv) {
       if (!integ) throw UsageError{"--integrator expects rk4 or adaptive, got '" + val + "'"};
       a.sim.integrator = *integ;
     } else if (opt == "--log-stride") {
-      a.sim.log_stride = static_cast<int>(parse_int(opt, val, 1));
+      const long long k = parse_int(opt, val, 1);
+      if (k > 1000000000LL) throw UsageError{"--log-stride expects an integer <= 1000000000, got '" + val + "'"};
+      a.sim.log_stride = static_cast<int>(k);
+      a.log_stride_given = true;
     } else if (opt == "--substeps") {
       a.sim.rk4_substeps = static_cast<int>(parse_int(opt, val, 1));
     } else if (opt == "--t-final") {
@@ -203,6 +209,10 @@ template <class Model>
 int cmd_run(const Args& a, const std::vector<typename model_traits<Model>::state>& ics) {
   namespace fs = std::filesystem;
   if (!make_out_dir(a.out)) return exit_io;
+  SimOptions opt = a.sim;
+  // without --log-stride a CSV keeps at most max_csv_rows rows (csv.hpp)
+  if (!a.log_stride_given)
+    opt.log_stride = static_cast<int>(std::min<long long>(csv_log_stride(period_count<Model>(opt)), 1000000000LL));
   std::vector<RunResult> runs;
   for (std::size_t k = 0; k < ics.size(); ++k) {
     const fs::path csv_path = fs::path(a.out) / ("run_" + std::to_string(k) + ".csv");
@@ -212,7 +222,7 @@ int cmd_run(const Args& a, const std::vector<typename model_traits<Model>::state
       return exit_io;
     }
     CsvLogger log = CsvLogger::for_model<Model>(f.get());
-    runs.push_back(simulate<Model>(ics[k], a.sim, &log));
+    runs.push_back(simulate<Model>(ics[k], opt, &log));
     if (!f.commit()) {
       std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path.string().c_str());
       return exit_io;
@@ -220,7 +230,7 @@ int cmd_run(const Args& a, const std::vector<typename model_traits<Model>::state
     print_run_line(k, runs.back());
   }
   const fs::path summary = fs::path(a.out) / "summary.json";
-  if (!write_file_atomic(summary, run_summary_json(summary_info<Model>(a.sim), runs))) {
+  if (!write_file_atomic(summary, run_summary_json(summary_info<Model>(opt), runs))) {
     std::fprintf(stderr, "sim: cannot write '%s'\n", summary.string().c_str());
     return exit_io;
   }

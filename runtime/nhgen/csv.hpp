@@ -12,6 +12,17 @@
 
 namespace nhgen {
 
+/// The most data rows `sim run` writes to one CSV unless --log-stride says
+/// otherwise: longer runs log one period in k (k = csv_log_stride(N)).
+inline constexpr long long max_csv_rows = 100000;
+
+/// The smallest stride k that keeps N periods (rows at k = 0, stride, ... < N
+/// and the final sample) within max_csv_rows rows.
+inline long long csv_log_stride(long long periods) noexcept {
+  if (periods < max_csv_rows) return 1;
+  return (periods + max_csv_rows - 2) / (max_csv_rows - 1);
+}
+
 /// Writes `t,<state names>,<chained names>,<input names>,<monitor names>,mode`
 /// then one row per logged sample, numbers as %.10g (non-finite as nan / inf),
 /// the mode as its index into meta::mode_names. The FILE* stays the caller's.

@@ -18,6 +18,7 @@ namespace nhgen {
 struct SummaryInfo {
   std::string system, method, integrator;
   double dt = 0, t_final = 0, success_radius = 0, singular_threshold = 0;
+  long long log_stride = 1;  // summary.json: the CSVs keep one period in log_stride
   std::vector<std::string> state_names, input_names, mode_names;
 };
 
@@ -33,6 +34,7 @@ SummaryInfo summary_info(const SimOptions& opt) {
   s.t_final = opt.t_final ? *opt.t_final : M::t_final;
   s.success_radius = M::success_radius;
   s.singular_threshold = M::singular_threshold;
+  s.log_stride = opt.log_stride < 1 ? 1 : opt.log_stride;
   s.state_names = names(M::state_names);
   s.input_names = names(M::input_names);
   s.mode_names = names(M::mode_names);
@@ -100,6 +102,7 @@ inline std::string run_summary_json(const SummaryInfo& info, const std::vector<R
   JsonWriter w;
   w.begin_object();
   detail::write_info(w, info);
+  w.key("log_stride").value(info.log_stride);
   w.key("runs").begin_array();
   for (const RunResult& r : runs) write_run(w, r);
   w.end_array();
