@@ -86,6 +86,22 @@ TEST(Verdict, UnresolvedAtTheBoundIsUndecidedNotFails) {
   EXPECT_EQ(g->resolved_depth, 8);
 }
 
+// The deepening's soft budget ends it with "undecided" and says which budget.
+TEST(Verdict, DeepeningBudgetEndsWithUndecided) {
+  System s = load_system(test::source_path("tests/specs/deep_factor_x7.yaml"));
+  LarcOptions opt;
+  opt.samples = 10;
+  opt.max_depth = 8;  // the bound alone would resolve it (above)
+  opt.max_brackets = 5;
+  LarcReport r = check_larc(s, opt);
+  EXPECT_EQ(r.verdict, Verdict::kUndecided);
+  const SingularFactor* f = factor(r, "x");
+  ASSERT_NE(f, nullptr);
+  EXPECT_FALSE(f->resolved);
+  EXPECT_LT(f->depth_reached, 8);
+  EXPECT_NE(f->detail.find("the budget of 5 Hall elements was spent"), std::string::npos) << f->detail;
+}
+
 TEST(Verdict, CliSaysUndecidedWithHoldsNullAndExitZero) {
   test::CommandResult r = test::run_nhgen("analyze '" + test::source_path("tests/specs/deep_factor_x7.yaml") + "' --samples 10");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -362,6 +363,8 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       }
     return true;
   };
+  std::optional<WorkStep> phase;  // names the phase in work-limit messages
+  phase.emplace("LARC: generic rank");
   bool full = generic_search(max_depth);
   if (!full) {
     rep.rank_by_depth.emplace_back(depth, best_rank);
@@ -390,6 +393,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     rep.rank_by_depth = dedup;
   }
   std::vector<size_t> basis_idx = basis_now();
+  phase.reset();
   rep.generic_rank = best_rank;
   for (const auto& r : ranks) rep.rank_exact = rep.rank_exact && r.exact();
   rep.depth = depth;
@@ -400,6 +404,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     }
 
   auto named = [&](size_t i) {
+    WorkStep step("LARC: readable form of " + table.element(i).name);
     NamedField nf;
     nf.name = table.element(i).name;
     nf.depth = table.element(i).depth;
@@ -590,7 +595,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       f.how = "sampled";
     }
     bool ok = !probes.empty() && raise_rank(probes, "on " + fname + " = 0");
-    f.depth_reached = table.complete_depth();
+    f.depth_reached = std::max(table.complete_depth(), chosen_depth(probes));
     f.resolved_depth = chosen_depth(probes);
     if (f.how == "symbolic") {
       std::string sol;
@@ -721,7 +726,10 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     else rep.vanishing.push_back(table.element(i).name);
   }
   rep.depth_reached = table.complete_depth();
-  numeric_backing(sys, trig, basis_fields, opt, rep.samples);
+  {
+    WorkStep step("LARC: numerical backing");
+    numeric_backing(sys, trig, basis_fields, opt, rep.samples);
+  }
 
   // the verdict: holds with a proof of full rank, fails with a proof of less
   std::vector<std::string> fails, undecided;
