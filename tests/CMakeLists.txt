@@ -17,6 +17,7 @@ add_executable(nhgen_tests
   synthesis_errors_test.cpp
   fuzz_regression_test.cpp
   interrupt_test.cpp
+  work_limits_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)

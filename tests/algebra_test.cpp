@@ -86,6 +86,50 @@ TEST(TrigForm, DerivativeMatchesGinac) {
   EXPECT_TRUE(t.is_zero(d - t.to_sc(e.diff(v.a))).zero);
 }
 
+// Regression (issue 9): differentiating a nested argument appends angles while
+// diff() walks them; it once read a dangling reference (ASan: use after free,
+// Release: a crash from about 15 levels).
+TEST(TrigForm, DerivativeOfNestedFunctions) {
+  Vars v;
+  TrigForm t;
+  ex e = v.parse("sin(sin(sin(a)))");
+  ex d = t.from_sc(t.diff(t.to_sc(e), v.a));
+  // chain rule by hand: cos(sin(sin a)) cos(sin a) cos a
+  ex expected = cos(sin(sin(v.a))) * cos(sin(v.a)) * cos(v.a);
+  for (double a : {-1.3, 0.2, 0.9, 2.4}) {
+    double got = ex_to<numeric>(evalf(d.subs(v.a == a))).to_double();
+    double want = ex_to<numeric>(evalf(expected.subs(v.a == a))).to_double();
+    EXPECT_NEAR(got, want, 1e-12) << "a = " << a;
+  }
+  std::string deep = "a";
+  for (int i = 0; i < 16; ++i) deep = "sin(" + deep + ")";
+  EXPECT_NO_THROW(t.diff(t.to_sc(v.parse(deep)), v.a));
+}
+
+// The parser's bounds (docs/spec-format.md, Limits), at and past each limit.
+TEST(Parser, BoundsAtTheLimit) {
+  Vars v;
+  std::string ok = std::string(100, '(') + "x" + std::string(100, ')');
+  EXPECT_TRUE((v.parse(ok) - v.x).is_zero());
+  EXPECT_THROW(v.parse("(" + ok + ")"), SpecError);
+  EXPECT_TRUE((v.parse(std::string(10001, '-') + "x") + v.x).is_zero());  // odd count: -x, no recursion
+  EXPECT_TRUE((v.parse("x^1000") - pow(v.x, 1000)).is_zero());
+  EXPECT_THROW(v.parse("x^1001"), SpecError);
+  EXPECT_TRUE((v.parse("1.7e308") - numeric(17) * pow(numeric(10), 307)).is_zero());
+  EXPECT_THROW(v.parse("1.8e308"), SpecError);  // DBL_MAX is 1.797...e308
+  EXPECT_TRUE((v.parse("3e-308") - numeric(3) / pow(numeric(10), 308)).is_zero());
+  EXPECT_THROW(v.parse("2e-308"), SpecError);   // below DBL_MIN = 2.225e-308
+  EXPECT_TRUE(v.parse("0e999999").is_zero());
+  EXPECT_THROW(v.parse("exp(710)"), SpecError);
+  EXPECT_NO_THROW(v.parse("exp(709)"));
+  EXPECT_THROW(v.parse("x^2^3"), SpecError);
+  EXPECT_TRUE((v.parse("(x^2)^3") - pow(v.x, 6)).is_zero());
+  EXPECT_TRUE((v.parse("2*-x") + 2 * v.x).is_zero());
+  EXPECT_TRUE((v.parse("x^-2") - pow(v.x, -2)).is_zero());
+  EXPECT_TRUE((v.parse("-2^2") + 4).is_zero());  // -(2^2), as GiNaC's parser read it
+  EXPECT_THROW(v.parse(std::string(20001, 'x')), SpecError);
+}
+
 TEST(Printer, ReadsBackAndFollowsTheRules) {
   Vars v;
   TrigForm t;

@@ -31,9 +31,18 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
     report.constraints = nhgen::check_constraints(sys);
   }
   // a proposed chained form that fails is a spec error: checked before any output
-  if (sys.chained_form) report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
-  report.larc = nhgen::check_larc(sys, opt);
-  if (find_chained) report.candidates = nhgen::find_chained_forms(sys);
+  if (sys.chained_form) {
+    nhgen::WorkStep step("the chained form");
+    report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
+  }
+  {
+    nhgen::WorkStep step("the LARC check");
+    report.larc = nhgen::check_larc(sys, opt);
+  }
+  if (find_chained) {
+    nhgen::WorkStep step("the search for chained forms");
+    report.candidates = nhgen::find_chained_forms(sys);
+  }
   std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));
   return 0;
 }
@@ -41,9 +50,10 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
 int chained(const std::string& path, bool json) {
   nhgen::System sys = nhgen::load_system(path);
   if (!sys.chained_form)
-    throw nhgen::SpecError({path, 0, 0}, "chained_form",
+    throw nhgen::SpecError({path, 1, 1}, "chained_form",
                            "the spec has no chained_form (use 'nhgen analyze --find-chained' to search for one)");
   nhgen::AnalysisReport report;
+  nhgen::WorkStep step("the chained form");
   report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
   std::cout << (json ? nhgen::json_chained(sys, *report.chained) : nhgen::text_chained(sys, *report.chained));
   return 0;
@@ -85,6 +95,7 @@ int main(int argc, char** argv) {
   CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
   app.set_version_flag("--version", std::string("nhgen ") + NHGEN_VERSION);
   app.require_subcommand(1);
+  app.fallthrough();  // the global limits may follow the subcommand too
   nhgen::WorkLimits limits;
   app.add_option("--time-limit", limits.seconds, "seconds of symbolic work before nhgen gives up (0: no limit)")
       ->check(CLI::Range(0.0, 1e7));
