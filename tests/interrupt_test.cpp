@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -165,8 +164,10 @@ bool is_simulator(const std::string& comm) { return comm.rfind("sim-", 0) == 0; 
 // One interrupt of `nhgen run` while its simulator runs: the exit status, one
 // line on stderr, no child left (the simulator's process group is gone).
 void interrupt_mid_run(const fs::path& spec, const fs::path& out, const fs::path& logs, int sig, int expected,
-                       const std::string& tag) {
-  Nhgen n({"run", spec.string(), "--out", out.string()}, logs, tag);
+                       const std::string& tag, const std::vector<std::string>& command = {"run"}) {
+  std::vector<std::string> args = command;
+  args.insert(args.begin() + 1, {spec.string(), "--out", out.string()});
+  Nhgen n(args, logs, tag);
   const auto sim = wait_for_child(n.pid, is_simulator, 400);
   ASSERT_TRUE(sim) << "the simulator never started: " << n.err();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // mid-run: it is writing its CSV
@@ -219,6 +220,16 @@ TEST(Interrupt, SignalsMidRunLeaveNoPartialOutput) {
     EXPECT_NE(slurp(out / "code" / "meta.hpp").find("t_final = 3"), std::string::npos) << "code/ of the long run";
     EXPECT_EQ(temporaries(s.root), std::vector<std::string>{});
   }
+}
+
+// A sweep (a simulator with worker threads) stops the same way.
+TEST(Interrupt, SigintStopsASweep) {
+  Scratch s("sweep");
+  const fs::path spec = s.car_spec("car.yaml", "2000");  // 2e6 steps per sample, 10^4 samples
+  const fs::path out = s.root / "out";
+  interrupt_mid_run(spec, out, s.root, SIGINT, 130, "sweep", {"sweep", "--samples", "10000", "--threads", "2"});
+  EXPECT_FALSE(fs::exists(out)) << "a partial output folder";
+  EXPECT_EQ(temporaries(s.root), std::vector<std::string>{});
 }
 
 // SIGINT while the compiler runs: 130, the compiler's group gone, no partial
@@ -277,13 +288,17 @@ TEST(Interrupt, TooLongARunIsASpecError) {
   Scratch s("toolong");
   const fs::path spec = s.car_spec("car.yaml", "1e7");
   const fs::path out = s.root / "out";
-  const auto t0 = Clock::now();
-  auto r = test::run_nhgen(fmt::format("run {} --out {}", spec.string(), out.string()));
+  Nhgen n({"run", spec.string(), "--out", out.string()}, s.root / "..", fmt::format("nhgen_toolong_{}", ::getpid()));
+  ASSERT_TRUE(n.wait(60)) << "not refused: it runs";  // (the destructor ends it)
+  test::CommandResult r{n.status, "", n.err()};
+  fs::remove(n.err_file);
+  fs::remove(n.out_file);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(car\.yaml:[0-9]+:[0-9]+: error: simulation\.t_final: )"))) << r.err;
+  // at the value of t_final (line 28 of the car's spec)
+  EXPECT_NE(r.err.find("car.yaml:28:12: error: simulation.t_final: t_final / step = 1e+07 / 0.001 = 1e+10 "), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("1e+08"), std::string::npos) << "the limit: " << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 60.0);
   EXPECT_FALSE(fs::exists(out));
   auto sw = test::run_nhgen(fmt::format("sweep {} --out {} --samples 2", spec.string(), out.string()));
   EXPECT_EQ(sw.status, 2) << sw.err;
@@ -339,6 +354,9 @@ TEST(Interrupt, OutputFolderIsReplacedOnlyWhenItIsNhgens) {
   ASSERT_EQ(r.status, 0) << r.err;
   std::ofstream(out / "meta.hpp") << "stale\n";
   std::ofstream(out / "sim-0123").put('x');  // a binary of an earlier layout: nhgen's
+  // what an nhgen killed by SIGKILL left (its pid no longer runs) goes with the next command
+  fs::create_directories(s.root / ".gen.tmp.4194000" / "code");
+  ASSERT_NE(::kill(4194000, 0), 0);
   r = test::run_nhgen(fmt::format("generate {} -o {}", test::example("four_wheel_car"), out.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(slurp(out / "meta.hpp"), "stale\n");

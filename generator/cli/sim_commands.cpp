@@ -104,7 +104,14 @@ OutputTarget resolve_output(const std::string& out) {
   return {p, p.parent_path(), p.filename().string()};
 }
 
-bool is_leftover(const std::string& name) { return name.find(".tmp") != std::string::npos; }
+// A temporary of an earlier nhgen or simulator: <file>.tmp<pid>, <file>.tmp.<pid>.<n>.
+bool is_leftover(const std::string& name) {
+  const size_t at = name.rfind(".tmp");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string rest = name.substr(at + 4);
+  return rest.find_first_of("0123456789") != std::string::npos &&
+         rest.find_first_not_of("0123456789.") == std::string::npos;
+}
 
 bool is_code_file(const std::string& name, const std::vector<EmittedFile>& files) {
   static const std::set<std::string> known = {"plant.hpp", "transform.hpp", "controller.hpp", "meta.hpp",
