@@ -211,3 +211,28 @@ TEST(Verdict, VesselEquilibriumNeedsDepthFour) {
   EXPECT_NE(t.out.find("at the origin (x = 0, y = 0, psi = 0, u = 0, v = 0, r = 0): rank 6 at depth 4 (exact over Q)"),
             std::string::npos) << t.out;
 }
+
+// h = x^2 + y^2 - 1 cannot be solved for one state: the invariance proof is the
+// exact division L_g2 h = 2 (x^2 + y^2) h (and L_g1 h = 0).
+TEST(Verdict, InvariantCircleFailsByExactDivision) {
+  LarcReport r = analyze("invariant_circle");
+  EXPECT_EQ(r.verdict, Verdict::kFails);
+  const SingularFactor* f = factor(r, "x^2 + y^2 - 1");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->in_domain, true);
+  EXPECT_TRUE(f->invariant);
+  EXPECT_NE(f->proof.find("exact polynomial division"), std::string::npos) << f->proof;
+}
+
+// 1 - cos(x): every L_g h vanishes on x = 0 only because dh does; no false
+// proof of failure, and [g1, [g1, g2]] = (0, 1) there resolves it at depth 3.
+TEST(Verdict, FactorWithVanishingDifferentialIsNotAFalseProof) {
+  LarcReport r = analyze("one_minus_cos");
+  EXPECT_EQ(r.verdict, Verdict::kHolds) << r.reason;
+  ASSERT_EQ(r.singular.size(), 1u);
+  const SingularFactor& f = r.singular[0];
+  EXPECT_FALSE(f.invariant);
+  EXPECT_TRUE(f.resolved);
+  EXPECT_EQ(f.resolved_depth, 3);
+  EXPECT_EQ(f.restored_by, (std::vector<std::string>{"[g1,[g1,g2]]"}));
+}

@@ -537,20 +537,37 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       WorkStep step("LARC: is " + fname + " = 0 invariant under every field");
       bool invariant = true;
       std::string how;
+      // Substituting the solution proves tangency only where dh != 0 on the
+      // branch (for 1 - cos(a), dh = sin(a) da vanishes on a = 0 and every
+      // L_g h would); the division L_g h = q h proves invariance of the set
+      // itself (h(t) = h(0) exp(int q) along every field), whatever dh does.
+      bool regular = !branches.empty();
+      for (const exmap& b : branches) {
+        bool some = false;
+        for (const symbol& x : sys.state) some = some || !vanishes_on_branch(trig.diff(f.sc, x), b, trig);
+        regular = regular && some;
+      }
       for (size_t gi = 0; gi < gens.size() && invariant; ++gi) {
         ex lg = trig.canonical(calc.lie_derivative(f.sc, gens[gi]));
         check_work(lg);
         if (lg.is_zero()) continue;
         bool zero_on = false;
-        if (!branches.empty()) {
+        if (regular) {
           zero_on = true;
           for (const exmap& b : branches) zero_on = zero_on && vanishes_on_branch(lg, b, trig);
-          how = "substituting the exact solution of the factor";
-        } else {
+          if (zero_on && how.find("substituting") == std::string::npos)
+            how += std::string(how.empty() ? "" : " and ") + "substituting the exact solution of the factor, where dh != 0";
+        }
+        if (!zero_on) {
           // L_g h = q h / den exactly: zero wherever h = 0 (and g is defined)
           ex nd = lg.numer_denom(), q;
-          zero_on = divide(expand(nd.op(0)), expand(f.sc), q);
-          how = "exact polynomial division by the factor";
+          try {
+            zero_on = divide(expand(nd.op(0)), expand(f.sc), q);
+          } catch (const std::exception&) {
+            zero_on = false;  // not a polynomial over Q (exp, sqrt, ...): no proof
+          }
+          if (zero_on && how.find("division") == std::string::npos)
+            how += std::string(how.empty() ? "" : " and ") + "exact polynomial division by the factor";
         }
         invariant = zero_on;
       }
