@@ -251,6 +251,8 @@ TEST(Interrupt, SigintDuringTheCompile) {
   EXPECT_EQ(temporaries(s.root), std::vector<std::string>{});
   for (const auto& e : fs::recursive_directory_iterator(s.root))
     EXPECT_NE(e.path().filename().string().rfind("sim-", 0), 0u) << "a simulator binary after the interrupt: " << e.path();
+  // beside the spec only the logs of this test: no (empty) compile cache
+  EXPECT_EQ(std::distance(fs::directory_iterator(s.root), fs::directory_iterator()), 3);
 }
 
 // Two runs into one folder at the same time: one compiles, the other waits and

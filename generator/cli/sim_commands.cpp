@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -297,6 +298,13 @@ class CacheLock {
     std::error_code ec;
     fs::remove_all(cache_, ec);
   }
+  // The same when it holds no binary (a compile that failed or was interrupted).
+  void remove_cache_if_empty() {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(cache_, ec))
+      if (e.path().filename() != "lock") return;
+    remove_cache();
+  }
 
  private:
   fs::path cache_;
@@ -420,6 +428,13 @@ fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const 
   const fs::path cache = t.sibling("nhgen-cache");
   const fs::path cached = cache / name, in_dir = t.final / "code" / name, bin = code_dir / name;
   CacheLock lock(cache, fmt::format("nhgen: waiting for another nhgen compiling for {}\n", t.final.string()), quiet);
+  struct DropEmptyCache {  // on the way out by an exception: no empty cache folder left beside DIR
+    CacheLock& lock;
+    int exceptions = std::uncaught_exceptions();
+    ~DropEmptyCache() {
+      if (std::uncaught_exceptions() > exceptions) lock.remove_cache_if_empty();
+    }
+  } drop{lock};
   std::error_code ec;
   fs::path found;
   if (fs::exists(cached, ec)) found = cached;        // compiled by a run not (yet) complete
