@@ -255,6 +255,8 @@ ChildStatus run_child(const std::vector<std::string>& argv) {
   ChildStatus r;
   if (WIFEXITED(st)) r.exit_code = WEXITSTATUS(st);
   if (WIFSIGNALED(st)) r.signal = WTERMSIG(st);
+  // the child's group interrupted directly (kill -INT -- -PGID): an interrupt too
+  if (r.signal == SIGINT || r.signal == SIGTERM || r.signal == SIGHUP) throw Interrupted(r.signal);
   return r;
 }
 

@@ -85,8 +85,9 @@ struct ChildStatus {
 // Runs argv[0] (searched in PATH when it has no '/') with argv, no shell, in a
 // new process group, stdin from /dev/null, stdout and stderr inherited, and
 // waits for it. Throws Interrupted when an interrupt came meanwhile (after the
-// child's group was signalled and the child waited for), std::runtime_error
-// when it cannot be started.
+// child's group was signalled and the child waited for) or when SIGINT,
+// SIGTERM or SIGHUP ended the child, std::runtime_error when it cannot be
+// started.
 ChildStatus run_child(const std::vector<std::string>& argv);
 
 // The command line as a user would type it (for messages).
