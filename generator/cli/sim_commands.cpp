@@ -136,7 +136,7 @@ bool is_run_file(const std::string& name) {
   return numbered(".csv") || numbered(".svg");
 }
 
-// Refuses (exit 2, before any work) a DIR that holds anything nhgen does not write.
+// Refuses (exit 2, before anything is written) a DIR that holds anything nhgen does not write.
 void check_replaceable(const OutputTarget& t, bool code_only, const std::vector<EmittedFile>& files) {
   std::error_code ec;
   const auto st = fs::symlink_status(t.final, ec);
