@@ -167,7 +167,7 @@ if nh5 is None:
 else:
     L5 = nh5_json["larc"]
     print(f"  nhgen analyze       {nh5:8.3f} s  (one run; generic rank {L5['generic_rank']} at depth {L5['depth']}, "
-          f"LARC {'holds' if L5['holds'] else 'FAILS'})")
+          f"LARC {L5.get('verdict', 'holds' if L5['holds'] else 'fails')})")
 print(f"  goal < 10 s: {'PASS' if nh5 is not None and nh5 < 10 else 'FAIL'}")
 print(f"  (info) LARC only, spec without chained_form: nhgen {secs(nh5_larc)} (one run)")
 EOF

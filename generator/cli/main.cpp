@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
   CLI::App* an = app.add_subcommand("analyze", "Lie brackets, LARC / accessibility rank, singular set");
   an->add_option("spec", spec, "the system's YAML spec")->required();
   an->add_flag("--json", json, "one JSON object on stdout");
-  an->add_option("--depth", opt.max_depth, "maximum bracket depth (default: n, at most 12)")->check(CLI::Range(1, 20));
+  an->add_option("--depth", opt.max_depth, "maximum bracket depth, and the bound of the deeper search on singular factors and rest points "
+                                      "(default: n for the generic rank, deepening up to min(n + 4, 12))")->check(CLI::Range(1, 20));
   an->add_option("--samples", opt.samples, "domain samples for the numerical backing")->check(CLI::Range(0, 10000000));
   an->add_option("--seed", opt.seed, "seed of every random choice (reported)");
   an->add_flag("--find-chained", find_chained, "try every state as generator and chain end of a chained form");

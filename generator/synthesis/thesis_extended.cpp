@@ -162,7 +162,10 @@ Applicability thesis_extended_applies(const SynthesisInput& in) {
   if (!why.empty()) return {false, why};
   if (p == 1) {
     if (sys.has_drift()) return {false, "first-order Method-1 is for driftless systems (4.1)"};
-    if (!in.larc.holds) return {false, "the Lie algebra rank condition does not hold (Assumption 4.2)"};
+    if (!in.larc.holds)
+      return {false, in.larc.verdict == Verdict::kUndecided
+                         ? "the Lie algebra rank condition is undecided (Assumption 4.2 needs it to hold)"
+                         : "the Lie algebra rank condition does not hold (Assumption 4.2)"};
     if (!in.larc.has_determinant || in.larc.basis.size() != sys.n())
       return {false, "the analysis found no basis of n fields for G"};
     if (!in.controller.poles.empty()) return {false, "first-order Method-1 has S0 = x: no surface poles to place"};
