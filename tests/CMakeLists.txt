@@ -9,6 +9,7 @@ add_executable(nhgen_tests
   cli_test.cpp
   chained_form_test.cpp
   emit_test.cpp
+  emit_names_test.cpp
   thesis_methods_test.cpp
   synthesis_test.cpp
   generated_code_test.cpp

@@ -40,7 +40,8 @@ struct TestFunction {
 
 std::string function_source(const TestFunction& f) {
   std::vector<EmitBinding> in;
-  for (size_t i = 0; i < f.inputs.size(); ++i) in.push_back({f.inputs[i], "in[" + std::to_string(i) + "]"});
+  for (size_t i = 0; i < f.inputs.size(); ++i)
+    in.push_back({f.inputs[i], "in[" + std::to_string(i) + "]", spec_identifier(f.inputs[i].get_name())});
   std::vector<EmitOutput> out;
   for (size_t k = 0; k < f.outputs.size(); ++k) out.push_back({"out[" + std::to_string(k) + "]", f.outputs[k]});
   return "void " + f.name + "([[maybe_unused]] const double* in, double* out) {\n" + emit_body(in, out) + "}\n";
@@ -102,7 +103,7 @@ int main() {{
 std::string compile_program(const std::string& source, const std::string& dir) {
   const std::string src = dir + "/emitted.cpp", exe = dir + "/emitted", log = dir + "/compile.log";
   std::ofstream(src) << source;
-  const std::string cmd = "c++ -std=c++17 -O2 -Wall -Wextra -Werror -pedantic -I" + std::string(NHGEN_SOURCE_DIR) +
+  const std::string cmd = "c++ -std=c++17 -O2 -Wall -Wextra -Wshadow -Wconversion -Werror -pedantic -I" + std::string(NHGEN_SOURCE_DIR) +
                           "/runtime " + src + " -o " + exe + " 2>" + log;
   if (std::system(cmd.c_str()) != 0)
     throw std::runtime_error("emitted code does not compile:\n" + read_file(log) + "\n" + source);
@@ -174,7 +175,7 @@ void expect_agreement(const std::vector<TestFunction>& fns, int points, unsigned
 
 std::vector<EmitBinding> bind_inputs(const std::vector<symbol>& xs) {
   std::vector<EmitBinding> b;
-  for (size_t i = 0; i < xs.size(); ++i) b.push_back({xs[i], "in[" + std::to_string(i) + "]"});
+  for (size_t i = 0; i < xs.size(); ++i) b.push_back({xs[i], "in[" + std::to_string(i) + "]", xs[i].get_name()});
   return b;
 }
 
@@ -276,8 +277,8 @@ TEST(EmitStraightline, PowersReuseSquares) {
   Straightline sl = eliminate_common({pow(x, 2), pow(x, 3), pow(x, 6), pow(x, -2)}, {x});
   EXPECT_EQ(sl.temps.size(), 4u);
   std::string body = emit_body(bind_inputs({x}), to_outputs({pow(x, 2), pow(x, 3), pow(x, 6), pow(x, -2)}));
-  EXPECT_NE(body.find("const double t0 = x*x;"), std::string::npos) << body;
-  EXPECT_NE(body.find("= 1.0/t0;"), std::string::npos) << body;
+  EXPECT_NE(body.find("const double tmp0 = x*x;"), std::string::npos) << body;
+  EXPECT_NE(body.find("= 1.0/tmp0;"), std::string::npos) << body;
   EXPECT_EQ(body.find("pow"), std::string::npos) << body;
 }
 
@@ -304,9 +305,18 @@ TEST(EmitStraightline, RejectsWhatItCannotEmit) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("zeta"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(emit_body({{x, "a"}, {x, "b"}}, to_outputs({x})), std::invalid_argument);  // bound twice
-  EXPECT_THROW(emit_body({{x, "t3[0]"}}, to_outputs({sin(x)})), std::invalid_argument);   // clashes with temps
-  EXPECT_NO_THROW(emit_body({{x, "p.t3"}}, to_outputs({sin(x)})));                        // a member does not
+  EXPECT_THROW(emit_body({{x, "a", ""}, {x, "b", ""}}, to_outputs({x})), std::invalid_argument);  // bound twice
+  EXPECT_THROW(emit_body({{x, "tmp3[0]", ""}}, to_outputs({sin(x)})), std::invalid_argument);  // clashes with temps
+  EXPECT_NO_THROW(emit_body({{x, "p.tmp3", ""}}, to_outputs({sin(x)})));                       // a member does not
+  EXPECT_NO_THROW(emit_body({{x, "t3[0]", "x"}}, to_outputs({sin(x)})));                   // t3 is no temp's shape
+  // locals: an identifier, not reserved, not a temp's shape, given once, naming no binding or lhs
+  symbol y("y");
+  for (const char* bad : {"x y", "3d", "int", "std", "and", "tmp0", "in"})
+    EXPECT_THROW(emit_body({{x, "in[0]", bad}}, to_outputs({sin(x)})), std::invalid_argument) << bad;
+  EXPECT_THROW(emit_body({{x, "in[0]", "a"}, {y, "in[1]", "a"}}, to_outputs({x + y})), std::invalid_argument);
+  EXPECT_THROW(emit_body({{x, "in[0]", "out"}}, to_outputs({x})), std::invalid_argument);  // the lhs' array
+  EXPECT_THROW(spec_identifier("x y"), std::invalid_argument);
+  EXPECT_THROW(generated_identifier(""), std::invalid_argument);
   // the printer takes one flat operation, never a tree
   EXPECT_THROW(cpp_operation(sin(x + 1), [](const symbol& s) { return s.get_name(); }), std::invalid_argument);
 }
@@ -346,8 +356,8 @@ TEST(EmitPrinter, Rules) {
   std::string body = emit_body(bind_inputs({x, y, th}), to_outputs(es));
   std::istringstream lines(body);
   std::string line;
-  const std::regex temp_line(R"(^  const double t[0-9]+ = (.*);$)"),
-      input_line(R"(^  const double \w+ = in\[[0-9]\];$)"), output_line(R"(^  out\[[0-9]\] = t[0-9]+;$)");
+  const std::regex temp_line(R"(^  const double tmp[0-9]+ = (.*);$)"),
+      input_line(R"(^  const double \w+ = in\[[0-9]\];$)"), output_line(R"(^  out\[[0-9]\] = tmp[0-9]+;$)");
   // a number token (not part of an identifier); group 2 must be floating
   const std::regex number(R"((^|[^A-Za-z0-9_.])([0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?))");
   const std::regex int_pow(R"(pow\([^,]*, \(?-?[0-9]+(\.0)?\)?\))");
@@ -377,26 +387,35 @@ TEST(EmitPrinter, Rules) {
   EXPECT_NE(body.find("std::sqrt(x)"), std::string::npos) << body;
   EXPECT_NE(body.find("std::sqrt(y)"), std::string::npos) << body;
   // 2x + 3y/2 - xy/3 + 2: terms by name, a dyadic coefficient one literal, the constant last
-  EXPECT_TRUE(std::regex_search(body, std::regex(R"(= -t[0-9]+/3\.0 \+ 2\.0\*x \+ 1\.5\*y \+ 2\.0;)"))) << body;
+  EXPECT_TRUE(std::regex_search(body, std::regex(R"(= -tmp[0-9]+/3\.0 \+ 2\.0\*x \+ 1\.5\*y \+ 2\.0;)"))) << body;
   EXPECT_NE(body.find("3.141592653589793*x"), std::string::npos) << body;
   EXPECT_NE(body.find("= -3.0*theta*x;"), std::string::npos) << body;
   EXPECT_EQ(body.find("pow"), std::string::npos) << body;
 }
 
-TEST(EmitPrinter, LoadsOnlyUsedInputsUnderSafeNames) {
-  symbol x("x"), y("y"), in("in"), t0("t0"), kw("int"), sp("x y"), pr("theta'"), us("_Z"), dig("3d"), st("std");
-  std::vector<EmitBinding> b = {{x, "in[0]"},  {y, "in[1]"},  {in, "in[2]"}, {t0, "in[3]"},  {kw, "in[4]"},
-                                {sp, "in[5]"}, {pr, "in[6]"}, {us, "in[7]"}, {dig, "in[8]"}, {st, "in[9]"}};
-  std::string body = emit_body(b, {{"out[0]", x * in + t0 * sin(kw) + sp - pr * us * dig + st}});
+TEST(EmitPrinter, LoadsOnlyUsedInputsUnderTheirLocals) {
+  symbol x("x"), y("y"), in("in"), t0("t0"), kw("int"), st("std"), l("l");
+  std::vector<EmitBinding> b = {{x, "in[0]", spec_identifier("x")},  {y, "in[1]", spec_identifier("y")},
+                                {in, "in[2]", spec_identifier("in")}, {t0, "in[3]", generated_identifier("t0")},
+                                {kw, "in[4]", spec_identifier("int")}, {st, "in[5]", spec_identifier("std")},
+                                {l, "plant::s_l", ""}};
+  std::string body = emit_body(b, {{"out[0]", x * in + t0 * sin(kw) + st * l}});
   EXPECT_EQ(body.find("= in[1];"), std::string::npos) << body;  // y unused
+  for (const char* decl : {"double s_x = in[0];", "double s_in = in[2];", "double g_t0 = in[3];",
+                           "double s_int = in[4];", "double s_std = in[5];"})
+    EXPECT_NE(body.find(decl), std::string::npos) << decl << " in\n" << body;
+  // a binding without a local is read in place
+  EXPECT_EQ(body.find("= plant::s_l;"), std::string::npos) << body;
+  EXPECT_NE(body.find("plant::s_l*s_std"), std::string::npos) << body;
   // a member or a qualified name is not shadowed by a local of its name
-  std::string members = emit_body({{x, "p.x"}, {y, "q->y"}}, {{"out[0]", x * y}});
+  std::string members = emit_body({{x, "p.x", "x"}, {y, "q->y", "y"}}, {{"out[0]", x * y}});
   EXPECT_NE(members.find("const double x = p.x;"), std::string::npos) << members;
   EXPECT_NE(members.find("const double y = q->y;"), std::string::npos) << members;
-  for (const char* decl : {"double x = in[0];", "double in_2 = in[2];", "double t0_2 = in[3];", "double int_2 = in[4];",
-                           "double x_y = in[5];", "double theta_ = in[6];", "double Z = in[7];", "double v3d = in[8];",
-                           "double std_2 = in[9];"})
-    EXPECT_NE(body.find(decl), std::string::npos) << decl << " in\n" << body;
+  EXPECT_EQ(spec_identifier("theta"), "s_theta");
+  EXPECT_EQ(generated_identifier("xi1_2"), "g_xi1_2");
+  EXPECT_TRUE(is_reserved_identifier("int") && is_reserved_identifier("not") && is_reserved_identifier("std") &&
+              is_reserved_identifier("linux") && is_reserved_identifier("errno"));
+  EXPECT_FALSE(is_reserved_identifier("four_wheel_car") || is_reserved_identifier("s_int"));
 }
 
 // The numbers: one strict compile of every function, 100 points each.
@@ -448,11 +467,12 @@ TEST(EmitCompiled, AgreesWithGiNaC) {
                  {{0.5, 2}, {0.5, 2}},
                  {1 / (x + 1 / (y + 1 / (x * y + 2))), (pow(x, 2) - y) / pow(x * y + 1, 2),
                   x / 3 + 2 * y / 7 - 3 * x * y, numeric(1, 3), numeric(-5, 2), x, 0}});
-  symbol in("in"), t0("t0"), kw("int"), sp("x y"), st("std");
+  // names that are C++ keywords, std, temps or locals of the harness: s_<name> locals
+  symbol in("in"), t0("t0"), kw("int"), tmp("tmp0"), st("std"), out("out"), nw("new");
   fns.push_back({"names",
-                 {in, t0, kw, sp, st},
-                 {{0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}},
-                 {in * t0 + kw * sin(st), sp / in - pow(t0, 3)}});
+                 {in, t0, kw, tmp, st, out, nw},
+                 {{0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}, {0.5, 1.5}},
+                 {in * t0 + kw * sin(st), tmp / in - pow(t0, 3) + out * nw, nw - kw * out}});
   expect_agreement(fns, 100, 20240611u);
 }
 

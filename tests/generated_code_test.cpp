@@ -2,7 +2,7 @@
 // by GiNaC (40 digits at exact rational points), at 100 seeded random points:
 // the real plant, the transformation and both input maps, and the controller
 // (reset, mode logic, inputs). The code is compiled with -Wall -Wextra
-// -Werror -pedantic.
+// -Wshadow -Wconversion -Werror -pedantic.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -146,10 +146,10 @@ void check_example(const std::string& name, const std::string& method = "", cons
   for (const auto& f : emit_system(p.sys, cf, law, o)) std::ofstream(dir / f.name) << f.text;
   const size_t nx = p.sys.n(), nu = p.sys.m(), nz = cf ? cf->coordinates.size() : 0;
   std::string src = driver_source(nx, nu, nz);
-  src.replace(src.find("SYSTEM"), 6, p.sys.name);
+  src.replace(src.find("SYSTEM"), 6, system_namespace(p.sys.name));
   std::ofstream(dir / "driver.cpp") << src;
   const std::string cmd =
-      fmt::format("c++ -std=c++17 -O1 -Wall -Wextra -Werror -pedantic -I{} -I{} -I/usr/include/eigen3 {} -o {} 2>&1",
+      fmt::format("c++ -std=c++17 -O1 -Wall -Wextra -Wshadow -Wconversion -Werror -pedantic -I{} -I{} {} -o {} 2>&1",
                   dir.string(), test::source_path("runtime"), (dir / "driver.cpp").string(), (dir / "driver").string());
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   // points: the state in the domain, inputs and chained inputs in [-2, 2], t in [0, 10]

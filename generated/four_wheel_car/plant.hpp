@@ -11,26 +11,25 @@
 namespace nhgen_gen::four_wheel_car {
 
 struct plant {
-  static constexpr double l = 1.0;
+  static constexpr double s_l = 1.0;
   // x' = f(t, x, u): the model of the spec, perturbations included
   static void rhs(double t, const double* x, const double* u, double* dx) {
     (void)t;
     (void)u;
-    const double theta = x[2];
-    const double phi = x[3];
-    const double l = plant::l;
-    const double u1 = u[0];
-    const double u2 = u[1];
-    const double t0 = std::cos(theta);
-    const double t1 = t0*u1;
-    const double t2 = std::sin(theta);
-    const double t3 = t2*u1;
-    const double t4 = std::tan(phi);
-    const double t5 = t4*u1/l;
-    dx[0] = t1;
-    dx[1] = t3;
-    dx[2] = t5;
-    dx[3] = u2;
+    const double s_theta = x[2];
+    const double s_phi = x[3];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::cos(s_theta);
+    const double tmp1 = s_u1*tmp0;
+    const double tmp2 = std::sin(s_theta);
+    const double tmp3 = s_u1*tmp2;
+    const double tmp4 = std::tan(s_phi);
+    const double tmp5 = s_u1*tmp4/plant::s_l;
+    dx[0] = tmp1;
+    dx[1] = tmp3;
+    dx[2] = tmp5;
+    dx[3] = s_u2;
 
   }
   // inside the spec's open domain box
@@ -43,14 +42,13 @@ struct plant {
     (void)x;
     double m = std::numeric_limits<double>::infinity();
     double f[3];
-    const double theta = x[2];
-    const double phi = x[3];
-    const double l = plant::l;
-    const double t0 = std::cos(theta);
-    const double t1 = std::cos(phi);
-    f[0] = t0;
-    f[1] = t1;
-    f[2] = l;
+    const double s_theta = x[2];
+    const double s_phi = x[3];
+    const double tmp0 = std::cos(s_theta);
+    const double tmp1 = std::cos(s_phi);
+    f[0] = tmp0;
+    f[1] = tmp1;
+    f[2] = plant::s_l;
     for (int k = 0; k < 3; ++k) m = std::fmin(m, std::fabs(f[k]));
     return m;
   }

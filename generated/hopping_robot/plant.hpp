@@ -16,15 +16,15 @@ struct plant {
   static void rhs(double t, const double* x, const double* u, double* dx) {
     (void)t;
     (void)u;
-    const double x2 = x[1];
-    const double u1 = u[0];
-    const double u2 = u[1];
-    const double t0 = x2*x2;
-    const double t1 = t0 + 1.0;
-    const double t2 = -t0*u1/t1;
-    dx[0] = u1;
-    dx[1] = u2;
-    dx[2] = t2;
+    const double s_x2 = x[1];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = s_x2*s_x2;
+    const double tmp1 = tmp0 + 1.0;
+    const double tmp2 = -s_u1*tmp0/tmp1;
+    dx[0] = s_u1;
+    dx[1] = s_u2;
+    dx[2] = tmp2;
 
   }
   // inside the spec's open domain box

@@ -11,29 +11,28 @@
 namespace nhgen_gen::manipulator_3dof {
 
 struct plant {
-  static constexpr double lambda = 2.1666666666666665;
+  static constexpr double s_lambda = 2.1666666666666665;
   // x' = f(t, x, u): the model of the spec, perturbations included
   static void rhs(double t, const double* x, const double* u, double* dx) {
     (void)t;
     (void)u;
-    const double theta = x[2];
-    const double x_dot = x[3];
-    const double y_dot = x[4];
-    const double theta_dot = x[5];
-    const double lambda = plant::lambda;
-    const double u1 = u[0];
-    const double u2 = u[1];
-    const double t0 = std::sin(theta);
-    const double t1 = t0*u1/lambda;
-    const double t2 = std::cos(theta);
-    const double t3 = t2*u2/lambda;
-    const double t4 = t1 - t3;
-    dx[0] = x_dot;
-    dx[1] = y_dot;
-    dx[2] = theta_dot;
-    dx[3] = u1;
-    dx[4] = u2;
-    dx[5] = t4;
+    const double s_theta = x[2];
+    const double s_x_dot = x[3];
+    const double s_y_dot = x[4];
+    const double s_theta_dot = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::sin(s_theta);
+    const double tmp1 = s_u1*tmp0/plant::s_lambda;
+    const double tmp2 = std::cos(s_theta);
+    const double tmp3 = s_u2*tmp2/plant::s_lambda;
+    const double tmp4 = tmp1 - tmp3;
+    dx[0] = s_x_dot;
+    dx[1] = s_y_dot;
+    dx[2] = s_theta_dot;
+    dx[3] = s_u1;
+    dx[4] = s_u2;
+    dx[5] = tmp4;
 
   }
   // inside the spec's open domain box
@@ -46,11 +45,10 @@ struct plant {
     (void)x;
     double m = std::numeric_limits<double>::infinity();
     double f[2];
-    const double theta = x[2];
-    const double lambda = plant::lambda;
-    const double t0 = std::cos(theta);
-    f[0] = t0;
-    f[1] = lambda;
+    const double s_theta = x[2];
+    const double tmp0 = std::cos(s_theta);
+    f[0] = tmp0;
+    f[1] = plant::s_lambda;
     for (int k = 0; k < 2; ++k) m = std::fmin(m, std::fabs(f[k]));
     return m;
   }

@@ -16,26 +16,26 @@ struct plant {
   static void rhs(double t, const double* x, const double* u, double* dx) {
     (void)t;
     (void)u;
-    const double theta = x[1];
-    const double x_dot = x[3];
-    const double theta_dot = x[4];
-    const double y_dot = x[5];
-    const double x_ddot = x[6];
-    const double theta_ddot = x[7];
-    const double y_ddot = x[8];
-    const double u1 = u[0];
-    const double u2 = u[1];
-    const double t0 = std::tan(theta);
-    const double t1 = t0*u1;
-    dx[0] = x_dot;
-    dx[1] = theta_dot;
-    dx[2] = y_dot;
-    dx[3] = x_ddot;
-    dx[4] = theta_ddot;
-    dx[5] = y_ddot;
-    dx[6] = u1;
-    dx[7] = u2;
-    dx[8] = t1;
+    const double s_theta = x[1];
+    const double s_x_dot = x[3];
+    const double s_theta_dot = x[4];
+    const double s_y_dot = x[5];
+    const double s_x_ddot = x[6];
+    const double s_theta_ddot = x[7];
+    const double s_y_ddot = x[8];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::tan(s_theta);
+    const double tmp1 = s_u1*tmp0;
+    dx[0] = s_x_dot;
+    dx[1] = s_theta_dot;
+    dx[2] = s_y_dot;
+    dx[3] = s_x_ddot;
+    dx[4] = s_theta_ddot;
+    dx[5] = s_y_ddot;
+    dx[6] = s_u1;
+    dx[7] = s_u2;
+    dx[8] = tmp1;
 
   }
   // inside the spec's open domain box
@@ -48,9 +48,9 @@ struct plant {
     (void)x;
     double m = std::numeric_limits<double>::infinity();
     double f[1];
-    const double theta = x[1];
-    const double t0 = std::cos(theta);
-    f[0] = t0;
+    const double s_theta = x[1];
+    const double tmp0 = std::cos(s_theta);
+    f[0] = tmp0;
     for (int k = 0; k < 1; ++k) m = std::fmin(m, std::fabs(f[k]));
     return m;
   }

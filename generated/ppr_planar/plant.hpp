@@ -11,31 +11,29 @@
 namespace nhgen_gen::ppr_planar {
 
 struct plant {
-  static constexpr double a5 = 0.6666666666666666;
-  static constexpr double a6 = 0.0;
+  static constexpr double s_a5 = 0.6666666666666666;
+  static constexpr double s_a6 = 0.0;
   // x' = f(t, x, u): the model of the spec, perturbations included
   static void rhs(double t, const double* x, const double* u, double* dx) {
     (void)t;
     (void)u;
-    const double q3 = x[2];
-    const double q1_dot = x[3];
-    const double q2_dot = x[4];
-    const double q3_dot = x[5];
-    const double a5 = plant::a5;
-    const double a6 = plant::a6;
-    const double u1 = u[0];
-    const double u2 = u[1];
-    const double t0 = std::tan(q3);
-    const double t1 = a5*t0*u1;
-    const double t2 = std::cos(q3);
-    const double t3 = a6*u2/t2;
-    const double t4 = t1 + t3;
-    dx[0] = q1_dot;
-    dx[1] = q2_dot;
-    dx[2] = q3_dot;
-    dx[3] = t4;
-    dx[4] = u1;
-    dx[5] = u2;
+    const double s_q3 = x[2];
+    const double s_q1_dot = x[3];
+    const double s_q2_dot = x[4];
+    const double s_q3_dot = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::tan(s_q3);
+    const double tmp1 = plant::s_a5*s_u1*tmp0;
+    const double tmp2 = std::cos(s_q3);
+    const double tmp3 = plant::s_a6*s_u2/tmp2;
+    const double tmp4 = tmp1 + tmp3;
+    dx[0] = s_q1_dot;
+    dx[1] = s_q2_dot;
+    dx[2] = s_q3_dot;
+    dx[3] = tmp4;
+    dx[4] = s_u1;
+    dx[5] = s_u2;
 
   }
   // inside the spec's open domain box
@@ -48,12 +46,11 @@ struct plant {
     (void)x;
     double m = std::numeric_limits<double>::infinity();
     double f[3];
-    const double q3 = x[2];
-    const double a5 = plant::a5;
-    const double t0 = std::cos(q3);
-    f[0] = a5;
-    f[1] = t0;
-    f[2] = a5;
+    const double s_q3 = x[2];
+    const double tmp0 = std::cos(s_q3);
+    f[0] = plant::s_a5;
+    f[1] = tmp0;
+    f[2] = plant::s_a5;
     for (int k = 0; k < 3; ++k) m = std::fmin(m, std::fabs(f[k]));
     return m;
   }

@@ -237,21 +237,32 @@ const std::set<std::string>& reserved_words() {
       "signed", "sizeof", "static", "static_assert", "static_cast", "struct", "switch", "template", "this",
       "thread_local", "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual",
       "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
-      // namespaces the body names, and macros of the standard headers a unit includes
-      "std", "nhgen", "errno", "assert", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "EOF", "NULL", "M_PI",
-      "M_E"};
+      // namespaces emitted code names
+      "std", "nhgen", "nhgen_gen",
+      // macros of the standard headers a unit includes (object-like or function-like)
+      "errno", "assert", "stdin", "stdout", "stderr", "math_errhandling", "offsetof", "setjmp", "va_arg", "va_copy",
+      "va_end", "va_start", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "EOF", "NULL", "M_PI", "M_E",
+      // macros of GNU modes (-std=gnu++17)
+      "linux", "unix", "i386"};
   return words;
 }
 
-std::string identifier_of(const std::string& name) {
-  std::string s;
-  for (char c : name) {
-    char k = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    if (k == '_' && (s.empty() || s.back() == '_')) continue;  // no leading '_', no "__" (reserved)
-    s += k;
-  }
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) s = "v" + s;
-  return s;
+bool is_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+std::string prefixed(const char* prefix, const std::string& name) {
+  if (!is_name(name)) throw std::invalid_argument("emit: '" + name + "' is not a name ([A-Za-z0-9_]+)");
+  return prefix + name;
+}
+
+// tmp0, tmp1, ...: no s_<name> or g_<name> has this shape.
+bool is_temp_name(const std::string& s) {
+  if (s.size() < 4 || s.compare(0, 3, "tmp") != 0) return false;
+  return std::all_of(s.begin() + 3, s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
 void collect_symbols(const ex& e, std::unordered_set<ex, std::hash<ex>, ex_is_equal>& out) {
@@ -262,6 +273,10 @@ void collect_symbols(const ex& e, std::unordered_set<ex, std::hash<ex>, ex_is_eq
 }  // namespace
 
 std::string cpp_literal(const numeric& v) { return literal(v); }
+
+std::string spec_identifier(const std::string& name) { return prefixed("s_", name); }
+std::string generated_identifier(const std::string& name) { return prefixed("g_", name); }
+bool is_reserved_identifier(const std::string& name) { return reserved_words().count(name) > 0; }
 
 std::string cpp_operation(const ex& value, const NameOf& name_of) {
   if (is_a<symbol>(value) || is_a<numeric>(value) || is_a<constant>(value)) return atom_text(value, name_of);
@@ -279,7 +294,7 @@ std::string cpp_operation(const ex& value, const NameOf& name_of) {
 }
 
 std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<EmitOutput>& outputs,
-                      const std::string& indent, const std::string& temp_prefix) {
+                      const std::string& indent) {
   std::vector<symbol> symbols;
   std::unordered_set<ex, std::hash<ex>, ex_is_equal> bound;
   for (const EmitBinding& b : inputs) {
@@ -291,13 +306,10 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   for (const EmitOutput& o : outputs) values.push_back(o.value);
   const Straightline sl = eliminate_common(values, symbols);
 
-  // Identifiers already in use: locals must not shadow what the bindings and
-  // the lhs expressions name (a local x would break "x[0]").
-  std::set<std::string> taken = reserved_words();
+  // Identifiers the bindings and the lhs expressions name: a local must not
+  // shadow them (a local x would break "x[0]"), and none may be a temp.
   static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
-  if (!std::regex_match(temp_prefix, identifier))
-    throw std::invalid_argument("emit_body: temp prefix '" + temp_prefix + "' is not an identifier");
-  const std::regex temp_name(temp_prefix + "[0-9]+");
+  std::set<std::string> taken;
   auto reserve = [&](const std::string& text) {
     for (std::sregex_iterator it(text.begin(), text.end(), identifier), end; it != end; ++it) {
       // members (p.l, p->l), qualified names (a::b) and exponents (1e5) are no locals' business
@@ -307,9 +319,9 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
       if (before.size() >= 2 &&
           (before.compare(before.size() - 2, 2, "->") == 0 || before.compare(before.size() - 2, 2, "::") == 0))
         continue;
-      if (std::regex_match(it->str(), temp_name))
-        throw std::invalid_argument("emit_body: '" + it->str() + "' in '" + text + "' clashes with the temps " +
-                                    temp_prefix + "0, " + temp_prefix + "1, ...");
+      if (is_temp_name(it->str()))
+        throw std::invalid_argument("emit_body: '" + it->str() + "' in '" + text +
+                                    "' clashes with the temps tmp0, tmp1, ...");
       taken.insert(it->str());
     }
   };
@@ -321,16 +333,24 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   for (const ex& o : sl.outputs) collect_symbols(o, used);
 
   std::unordered_map<ex, std::string, std::hash<ex>, ex_is_equal> names;
-  for (size_t i = 0; i < sl.temps.size(); ++i) names.emplace(sl.temps[i].symbol, temp_prefix + std::to_string(i));
+  for (size_t i = 0; i < sl.temps.size(); ++i) names.emplace(sl.temps[i].symbol, "tmp" + std::to_string(i));
+  std::set<std::string> locals;
   std::string body;
   for (const EmitBinding& b : inputs) {
-    if (!used.count(b.symbol)) continue;
-    const std::string base = identifier_of(b.symbol.get_name());
-    std::string name = base;
-    for (int k = 2; taken.count(name) || std::regex_match(name, temp_name); ++k) name = base + "_" + std::to_string(k);
-    taken.insert(name);
+    if (b.local.empty()) {
+      names.emplace(b.symbol, b.cpp);
+      continue;
+    }
+    const std::string& name = b.local;
+    const char* why = !std::regex_match(name, identifier) ? "is not an identifier"
+                      : is_reserved_identifier(name)      ? "is reserved"
+                      : is_temp_name(name)                ? "has the shape of a temp"
+                      : !locals.insert(name).second       ? "is given twice"
+                      : taken.count(name)                 ? "is named by a binding or an output"
+                                                          : nullptr;
+    if (why) throw std::invalid_argument("emit_body: the local '" + name + "' of '" + b.symbol.get_name() + "' " + why);
     names.emplace(b.symbol, name);
-    body += indent + "const double " + name + " = " + b.cpp + ";\n";
+    if (used.count(b.symbol)) body += indent + "const double " + name + " = " + b.cpp + ";\n";
   }
   const NameOf name_of = [&](const symbol& s) { return names.at(s); };
   for (size_t i = 0; i < sl.temps.size(); ++i)

@@ -32,9 +32,32 @@ std::string cpp_literal(const GiNaC::numeric& v);
 // emitter does not know.
 std::string cpp_operation(const GiNaC::ex& value, const std::function<std::string(const GiNaC::symbol&)>& name_of);
 
+// Identifiers of emitted code live in namespaces of their own, so that no
+// name a spec accepts can collide with a C++ keyword, a standard or runtime
+// name, a macro, a local of the templates or a temp:
+//   s_<name>   a name the spec declares (states, inputs, parameters) or the
+//              spec's time t: `s_theta`, `s_l`, `s_t`, `s_int`
+//   g_<name>   a name nhgen made (the law's definitions, internal and latched
+//              values, the chained inputs v1..vm): `g_t0`, `g_xi1_2`, `g_v1`
+//   tmp<N>     temps of the common-subexpression pass: `tmp0`, `tmp1`, ...
+// Everything else the emitter and the templates write (x, u, dx, t, z, v, r,
+// g, m, f, k, hop, nl_, M0, b0, members ending in '_', nhgen::, std::) has
+// none of these shapes. The names the user reads as text (meta.hpp's name
+// tables, CSV headers, JSON keys) stay the spec's names.
+// Both throw std::invalid_argument for a name that is not [A-Za-z0-9_]+.
+std::string spec_identifier(const std::string& name);
+std::string generated_identifier(const std::string& name);
+
+// C++ keywords (C++20, so the emitted code stays valid in later modes),
+// alternative tokens (and, or, not, ...), the namespaces emitted code names
+// (std, nhgen, nhgen_gen) and the lower-case macros of the standard headers and
+// of GNU modes (errno, stdin, linux, unix, ...): what no emitted identifier may be.
+bool is_reserved_identifier(const std::string& name);
+
 struct EmitBinding {
   GiNaC::symbol symbol;
-  std::string cpp;  // how the body reads it, e.g. "x[0]"
+  std::string cpp;    // how the body reads it, e.g. "x[0]" or "plant::s_l"
+  std::string local;  // the local it is loaded into, e.g. "s_theta"; empty: the body reads `cpp` in place
 };
 struct EmitOutput {
   std::string lhs;  // e.g. "dx[2]"
@@ -42,18 +65,17 @@ struct EmitOutput {
 };
 
 // A function body, each line prefixed by indent:
-//   const double theta = x[2];          each input used, in the order given
-//   const double t0 = std::cos(theta);  temps <temp_prefix>0, 1, ... (eliminate_common)
-//   dx[0] = t3;                          outputs in the order given
-// Input locals are the symbol names made identifiers ([A-Za-z0-9_], no
-// leading digit or underscore, no "__"), renamed name_2, name_3, ... when they
-// would be a C++ keyword, std, nhgen, a temp name or an identifier of a binding
-// or an lhs. Inputs no output uses are not loaded, so the body is clean under
-// -Wall -Wextra -Werror. Throws std::invalid_argument for a symbol without a
-// binding, a symbol bound twice, or a temp_prefix that clashes with an
-// identifier of a binding or lhs.
+//   const double s_theta = x[2];          each input used that has a local, in the order given
+//   const double tmp0 = std::cos(s_theta); temps tmp0, tmp1, ... (eliminate_common)
+//   dx[0] = tmp3;                          outputs in the order given
+// Inputs no output uses are not loaded, so the body is clean under
+// -Wall -Wextra -Wshadow -Wconversion -Werror -pedantic. Throws
+// std::invalid_argument for a symbol without a binding, a symbol bound twice,
+// a local that is not an identifier, is reserved (is_reserved_identifier), has
+// the shape of a temp, is given twice or names an identifier of a binding's
+// cpp or an lhs, and for a binding or lhs whose text names a temp.
 std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<EmitOutput>& outputs,
-                      const std::string& indent = "  ", const std::string& temp_prefix = "t");
+                      const std::string& indent = "  ");
 
 // Sizes of the code emit_body prints for the same arguments (for benches and
 // tests); operations as counted by emit/straightline.h, before (every output a

@@ -39,8 +39,11 @@ class UnitEmitter {
  public:
   UnitEmitter(const System& sys, const ChainedForm* cf, const ControlLaw& law, const EmitOptions& opt)
       : sys_(sys), cf_(cf), law_(law), opt_(opt) {
-    for (size_t i = 0; i < sys.n(); ++i) state_.push_back({sys.state[i], fmt::format("x[{}]", i)});
-    for (const auto& p : sys.parameters) params_.push_back({p.symbol, "plant::" + p.name});
+    // spec names are s_<name>, names nhgen made g_<name> (emit/cpp_printer.h);
+    // parameters are constants, read in place
+    for (size_t i = 0; i < sys.n(); ++i)
+      state_.push_back({sys.state[i], fmt::format("x[{}]", i), spec_identifier(sys.state_names[i])});
+    for (const auto& p : sys.parameters) params_.push_back({p.symbol, "plant::" + spec_identifier(p.name), ""});
   }
 
   std::vector<EmittedFile> files() {
@@ -78,7 +81,8 @@ class UnitEmitter {
   data base() {
     data d;
     d.set("header", header_);
-    d.set("system", sys_.name);
+    d.set("system", system_namespace(sys_.name));
+    d.set("system_name", sys_.name);
     d.set("method", law_.method);
     return d;
   }
@@ -96,7 +100,14 @@ class UnitEmitter {
     }
     return l;
   }
-  std::vector<EmitBinding> one(const symbol& s, const std::string& cpp) { return {{s, cpp}}; }
+  // the time: the spec's t (s_t), bound to the function's t
+  std::vector<EmitBinding> time(const symbol& s) { return {{s, "t", spec_identifier(s.get_name())}}; }
+  std::vector<EmitBinding> inputs() {
+    std::vector<EmitBinding> b;
+    for (size_t j = 0; j < sys_.m(); ++j)
+      b.push_back({sys_.inputs[j], fmt::format("u[{}]", j), spec_identifier(sys_.input_names[j])});
+    return b;
+  }
 
   data meta() {
     data d = base();
@@ -126,14 +137,13 @@ class UnitEmitter {
     list ps;
     for (const auto& p : sys_.parameters) {
       data pd;
-      pd.set("name", p.name);
+      pd.set("name", spec_identifier(p.name));
       pd.set("value", literal(p.value));
       ps.push_back(pd);
     }
     d.set("parameters", ps);
     PlantModel pm = plant_model(sys_, cf_);
-    std::vector<EmitBinding> in = bindings({state_, params_, one(sys_.time, "t")});
-    for (size_t j = 0; j < sys_.m(); ++j) in.push_back({sys_.inputs[j], fmt::format("u[{}]", j)});
+    std::vector<EmitBinding> in = bindings({state_, params_, time(sys_.time), inputs()});
     std::vector<EmitOutput> outs;
     for (size_t i = 0; i < sys_.n(); ++i) outs.push_back({fmt::format("dx[{}]", i), pm.rhs[i]});
     d.set("rhs_body", emit_body(in, outs, "    "));
@@ -166,12 +176,12 @@ class UnitEmitter {
       std::vector<EmitOutput> zo, vo, uo;
       for (size_t i = 0; i < cf_->coordinates.size(); ++i) zo.push_back({fmt::format("z[{}]", i), cf_->coordinates[i]});
       to_z = emit_body(bindings({state_, params_}), zo, "    ");
-      std::vector<EmitBinding> uin = bindings({state_, params_});
-      for (size_t j = 0; j < sys_.m(); ++j) uin.push_back({sys_.inputs[j], fmt::format("u[{}]", j)});
+      std::vector<EmitBinding> uin = bindings({state_, params_, inputs()});
       for (size_t r = 0; r < cf_->inputs.size(); ++r) vo.push_back({fmt::format("v[{}]", r), cf_->inputs[r]});
       v_of_u = emit_body(uin, vo, "    ");
       std::vector<EmitBinding> vin = bindings({state_, params_});
-      for (size_t r = 0; r < cf_->v.size(); ++r) vin.push_back({cf_->v[r], fmt::format("v[{}]", r)});
+      for (size_t r = 0; r < cf_->v.size(); ++r)
+        vin.push_back({cf_->v[r], fmt::format("v[{}]", r), generated_identifier(cf_->v[r].get_name())});
       for (size_t j = 0; j < cf_->inverse_inputs.size(); ++j)
         uo.push_back({fmt::format("u[{}]", j), cf_->inverse_inputs[j]});
       u_of_v = emit_body(vin, uo, "    ");
@@ -185,11 +195,12 @@ class UnitEmitter {
   // with_common: the law's common definitions are read from defs_ (computed
   // once per step by common_(), so each mode function does not recompute them)
   std::vector<EmitBinding> controller_inputs(bool with_common = false) {
-    std::vector<EmitBinding> b = bindings({state_, params_, one(law_.time, "t")});
+    std::vector<EmitBinding> b = bindings({state_, params_, time(law_.time)});
+    auto add = [&](const symbol& s, const std::string& cpp) { b.push_back({s, cpp, generated_identifier(s.get_name())}); };
     if (with_common)
-      for (size_t i = 0; i < law_.common.size(); ++i) b.push_back({law_.common[i].symbol, fmt::format("defs_[{}]", i)});
-    for (size_t i = 0; i < law_.internal.size(); ++i) b.push_back({law_.internal[i].symbol, fmt::format("internal_[{}]", i)});
-    for (size_t i = 0; i < law_.latched.size(); ++i) b.push_back({law_.latched[i].symbol, fmt::format("latched_[{}]", i)});
+      for (size_t i = 0; i < law_.common.size(); ++i) add(law_.common[i].symbol, fmt::format("defs_[{}]", i));
+    for (size_t i = 0; i < law_.internal.size(); ++i) add(law_.internal[i].symbol, fmt::format("internal_[{}]", i));
+    for (size_t i = 0; i < law_.latched.size(); ++i) add(law_.latched[i].symbol, fmt::format("latched_[{}]", i));
     return b;
   }
 
@@ -210,11 +221,11 @@ class UnitEmitter {
     for (size_t i = 0; i < law_.latched.size(); ++i)
       init.push_back({fmt::format("latched_[{}]", i), common(law_.latched[i].initial)});
     // reset reads x0 and t0 through the locals x and t of the template
-    d.set("reset_body", init.empty() ? "" : emit_body(controller_inputs(), init, "    ", "r"));
+    d.set("reset_body", init.empty() ? "" : emit_body(controller_inputs(), init, "    "));
     d.set("nd", std::to_string(law_.common.size()));
     std::vector<EmitOutput> defs;
     for (size_t i = 0; i < law_.common.size(); ++i) defs.push_back({fmt::format("defs_[{}]", i), common(law_.common[i].symbol)});
-    d.set("common_body", defs.empty() ? "" : emit_body(controller_inputs(), defs, "    ", "c"));
+    d.set("common_body", defs.empty() ? "" : emit_body(controller_inputs(), defs, "    "));
     list modes;
     for (size_t mi = 0; mi < law_.modes.size(); ++mi) {
       const Mode& md = law_.modes[mi];
@@ -243,11 +254,12 @@ class UnitEmitter {
         data td;
         td.set("k", std::to_string(k));
         td.set("target", std::to_string(law_.mode_index(tr.target)));
-        td.set("latch_body", pre + (lo.empty() ? "" : emit_body(controller_inputs(true), lo, "      ", "l")) + post);
+        td.set("latch_body", pre + (lo.empty() ? "" : emit_body(controller_inputs(true), lo, "      ")) + post);
         trs.push_back(td);
       }
       m.set("nguards", std::to_string(guards.size()));
-      m.set("guards_body", guards.empty() ? "" : emit_body(controller_inputs(true), guards, "    ", "q"));
+      // in a block of its own: the latch bodies load the same locals
+      m.set("guards_body", guards.empty() ? "" : emit_body(controller_inputs(true), guards, "      "));
       m.set("transitions", trs);
       std::vector<EmitOutput> outs;
       for (size_t j = 0; j < md.inputs.size(); ++j) outs.push_back({fmt::format("u[{}]", j), f(md.inputs[j])});
@@ -295,6 +307,10 @@ class UnitEmitter {
 };
 
 }  // namespace
+
+std::string system_namespace(const std::string& system_name) {
+  return is_reserved_identifier(system_name) ? spec_identifier(system_name) : system_name;
+}
 
 std::vector<EmittedFile> emit_system(const System& sys, const ChainedForm* chained, const ControlLaw& law,
                                      const EmitOptions& options) {

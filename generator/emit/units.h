@@ -28,6 +28,12 @@ struct EmitOptions {
 std::vector<EmittedFile> emit_system(const System& sys, const ChainedForm* chained, const ControlLaw& law,
                                      const EmitOptions& options);
 
+// The namespace of the emitted code is nhgen_gen::<system_namespace(name)>:
+// the system's name, or s_<name> when the name is reserved in C++
+// (is_reserved_identifier in emit/cpp_printer.h: int, std, new, and, linux, ...).
+// Two systems named `int` and `s_int` therefore share a namespace.
+std::string system_namespace(const std::string& system_name);
+
 // FNV-1a 64 of the text, as 16 hex digits.
 std::string content_hash(const std::string& text);
 
