@@ -52,7 +52,12 @@ TEST(SpecErrorsCli, MissingFileAndBadUsage) {
   test::CommandResult r = test::run_nhgen("analyze /nonexistent/spec.yaml");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "/nonexistent/spec.yaml: error: cannot read the spec file\n");
-  EXPECT_EQ(test::run_nhgen("analyze").status, 2);
+  test::CommandResult usage = test::run_nhgen("analyze");
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_EQ(usage.err, "nhgen: error: spec is required (see nhgen --help)\n");  // one line, as every refusal
+  test::CommandResult dir = test::run_nhgen("analyze /tmp");
+  EXPECT_EQ(dir.status, 2);
+  EXPECT_EQ(dir.err, "/tmp: error: cannot read the spec file (a directory)\n");
   EXPECT_EQ(test::run_nhgen("frobnicate x").status, 2);
   EXPECT_EQ(test::run_nhgen("analyze " + test::example("four_wheel_car") + " --depth 0").status, 2);
 }

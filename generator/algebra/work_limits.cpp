@@ -87,6 +87,12 @@ void set_work_limits(const WorkLimits& limits) {
 
 const WorkLimits& work_limits() { return state().limits; }
 
+void end_symbolic_work() {
+  State& s = state();
+  std::lock_guard<std::mutex> lock(s.mu);
+  s.limits.seconds = 0;
+}
+
 WorkStep::WorkStep(std::string what) {
   State& s = state();
   std::lock_guard<std::mutex> lock(s.mu);
@@ -104,7 +110,11 @@ void check_deadline() {
   std::lock_guard<std::mutex> lock(s.mu);
   if (s.limits.seconds <= 0) return;
   double elapsed = std::chrono::duration<double>(Clock::now() - s.start).count();
-  if (elapsed > s.limits.seconds) throw WorkLimitError(time_message(s).substr(std::string("nhgen: error: ").size()));
+  if (elapsed > s.limits.seconds) {
+    std::string msg = time_message(s).substr(std::string("nhgen: error: ").size());
+    s.limits.seconds = 0;  // reported here: the watchdog must not report it again while the stack unwinds
+    throw WorkLimitError(msg);
+  }
 }
 
 size_t expression_nodes(const ex& e, size_t cap) {

@@ -30,6 +30,9 @@ constexpr int kExitWorkLimit = 4;
 // Process-wide: set once by the command line; starts the clock and the watchdog.
 void set_work_limits(const WorkLimits& limits);
 const WorkLimits& work_limits();
+// The symbolic work is over (its result is being printed, or an error is):
+// the watchdog stands down, so that slow destructors or output never trip it.
+void end_symbolic_work();
 
 // Names the step in progress for messages ("bracket [g1,[g1,g2]]"); nests.
 class WorkStep {

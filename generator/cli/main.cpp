@@ -43,6 +43,7 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
     nhgen::WorkStep step("the search for chained forms");
     report.candidates = nhgen::find_chained_forms(sys);
   }
+  nhgen::end_symbolic_work();
   std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));
   return 0;
 }
@@ -55,6 +56,7 @@ int chained(const std::string& path, bool json) {
   nhgen::AnalysisReport report;
   nhgen::WorkStep step("the chained form");
   report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
+  nhgen::end_symbolic_work();
   std::cout << (json ? nhgen::json_chained(sys, *report.chained) : nhgen::text_chained(sys, *report.chained));
   return 0;
 }
@@ -68,6 +70,7 @@ int synthesize(const std::string& path, const std::string& method, bool json) {
     return 0;
   }
   nhgen::ControlLaw law = nhgen::synthesize_law(p, method);
+  nhgen::end_symbolic_work();
   std::cout << (json ? nhgen::law_json(p.sys, law).dump(2) + "\n" : nhgen::law_text(p.sys, law));
   return 0;
 }
@@ -87,6 +90,33 @@ void ensure_deterministic_layout(char** argv) {
   }
   std::cerr << "nhgen: warning: address-space randomization could not be turned off here; emitted files may "
                "differ in term order from run to run (the expressions are the same)\n";
+}
+
+// One line on stderr and the exit status for whatever ended a command
+// (docs/reliability.md); called from a catch block.
+int report_failure() {
+  nhgen::end_symbolic_work();  // reported once: the watchdog stands down
+  try {
+    throw;
+  } catch (const nhgen::Interrupted& e) {
+    std::cerr << "nhgen: interrupted\n";
+    return e.exit_status();
+  } catch (const nhgen::SpecError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "nhgen: " << e.what() << "\n";  // an output path the user gave
+    return 2;
+  } catch (const nhgen::WorkLimitError& e) {
+    std::cerr << "nhgen: error: " << e.what() << "\n";
+    return nhgen::kExitWorkLimit;
+  } catch (const nhgen::InternalError& e) {
+    std::cerr << "nhgen: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "nhgen: internal error: " << e.what() << "\n";
+    return 3;
+  }
 }
 
 int main(int argc, char** argv) {
@@ -157,8 +187,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // one line, like every other refusal
+    std::cerr << "nhgen: error: " << e.what() << " (see nhgen --help)\n";
+    return 2;
   }
   nhgen::set_work_limits(limits);
   try {
@@ -168,24 +200,8 @@ int main(int argc, char** argv) {
     if (*ge) return nhgen::generate_command(gen);
     if (*ru) return nhgen::run_command(run);
     if (*sw) return nhgen::sweep_command(sweep);
-  } catch (const nhgen::Interrupted& e) {
-    std::cerr << "nhgen: interrupted\n";
-    return e.exit_status();
-  } catch (const nhgen::SpecError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "nhgen: " << e.what() << "\n";  // an output path the user gave
-    return 2;
-  } catch (const nhgen::WorkLimitError& e) {
-    std::cerr << "nhgen: error: " << e.what() << "\n";
-    return nhgen::kExitWorkLimit;
-  } catch (const nhgen::InternalError& e) {
-    std::cerr << "nhgen: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "nhgen: internal error: " << e.what() << "\n";
-    return 3;
+  } catch (...) {
+    return report_failure();
   }
   return 0;
 }
