@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <random>
 #include <sstream>
 #include <string>
@@ -68,7 +69,10 @@ const std::vector<std::string> kOwnNames = {
     "math_errhandling", "offsetof", "linux", "unix", "i386", "NAN", "INFINITY", "HUGE_VAL", "EOF", "NULL", "M_PI",
     "M_E", "EXIT_SUCCESS", "RAND_MAX", "NDEBUG",
     // names the synthesis gives the law's values
-    "c", "s", "w", "dir", "tau", "tk", "x1k", "rhok", "c1_1", "xi1_1", "lambda", "Delta1", "v1", "z1", "w1"};
+    "c", "s", "w", "dir", "tau", "tk", "x1k", "rhok", "c1_1", "xi1_1", "lambda", "Delta1", "v1", "z1", "w1",
+    // underscores the spec allows (s__Z: reserved by the standard, accepted by compilers; no implementation
+    // name begins with s_)
+    "_Z", "__x", "a__b", "b_"};
 
 struct Car {
   std::string system = "four_wheel_car";
@@ -182,12 +186,19 @@ TEST(EmitNames, AnySpecNameCompilesAndKeepsTheNumbers) {
   // one driver: every system's plant, transform and controller at the same
   // random points, one line per system and point
   std::string includes, calls;
-  for (size_t k = 0; k < all.size(); ++k) {
-    const Car& c = all[k];
+  // the generations run at once (each is a process of its own)
+  std::vector<std::future<test::CommandResult>> generated;
+  for (const Car& c : all) {
     const fs::path spec = dir.path / (c.system + ".yaml"), out = dir.path / c.system;
     std::ofstream(spec) << car_spec(c);
-    auto r = test::run_nhgen("generate " + spec.string() + " -o " + out.string() + " --runtime-dir " +
-                             test::source_path("runtime") + (c.method.empty() ? "" : " --method " + c.method));
+    generated.push_back(std::async(std::launch::async, test::run_nhgen,
+                                   "generate " + spec.string() + " -o " + out.string() + " --runtime-dir " +
+                                       test::source_path("runtime") + (c.method.empty() ? "" : " --method " + c.method)));
+  }
+  for (size_t k = 0; k < all.size(); ++k) {
+    const Car& c = all[k];
+    const fs::path out = dir.path / c.system;
+    const test::CommandResult r = generated[k].get();
     ASSERT_EQ(r.status, 0) << c.system << ": " << r.err << "\n" << car_spec(c);
     // the names users read stay the spec's
     const std::string meta = read(out / "meta.hpp");
@@ -243,12 +254,14 @@ int main() {
   const std::string build = fmt::format("c++ {} -O0 -I{} -I{} {} -o {} > {} 2>&1", kStrict, dir.path.string(),
                                         test::source_path("runtime"), (dir.path / "driver.cpp").string(),
                                         (dir.path / "driver").string(), (dir.path / "build.log").string());
-  ASSERT_EQ(std::system(build.c_str()), 0) << read(dir.path / "build.log").substr(0, 20000);
   // the simulator's main.cpp of a system named after a keyword, with the runtime's command line
   const std::string main_cpp = fmt::format("c++ {} -fsyntax-only -I{} -I{} {} > {} 2>&1", kStrict,
                                            (dir.path / "int").string(), test::source_path("runtime"),
                                            (dir.path / "int" / "main.cpp").string(), (dir.path / "main.log").string());
-  EXPECT_EQ(std::system(main_cpp.c_str()), 0) << read(dir.path / "main.log").substr(0, 20000);
+  auto main_status = std::async(std::launch::async, [&] { return std::system(main_cpp.c_str()); });
+  const int build_status = std::system(build.c_str());
+  EXPECT_EQ(main_status.get(), 0) << read(dir.path / "main.log").substr(0, 20000);
+  ASSERT_EQ(build_status, 0) << read(dir.path / "build.log").substr(0, 20000);
 
   FILE* out = popen((dir.path / "driver").string().c_str(), "r");
   ASSERT_NE(out, nullptr);
