@@ -3,7 +3,8 @@
 // model, x, u, dx, r, m, f, t0, tmp0, nl_, ...) and macro names, as parameters,
 // states, inputs and system names. The car is generated through the CLI under
 // those names, every unit is compiled in one translation unit with the strict
-// flags (-Wall -Wextra -Wshadow -Wconversion -Werror -pedantic), and the
+// flags (-Wall -Wextra -Wshadow -Wconversion -Werror -pedantic; by GCC, and by
+// Clang too where it is installed), and the
 // renamed plants, transforms and controllers give the original car's numbers
 // at random points: the mangling is consistent, not just syntax
 // (templates/README.md, "Names in the emitted code").
@@ -259,8 +260,15 @@ int main() {
                                            (dir.path / "int").string(), test::source_path("runtime"),
                                            (dir.path / "int" / "main.cpp").string(), (dir.path / "main.log").string());
   auto main_status = std::async(std::launch::async, [&] { return std::system(main_cpp.c_str()); });
+  // Clang's -Wconversion also has -Wsign-conversion, and it has -Wunused-private-field: where it is installed
+  const std::string clang = fmt::format(
+      "if command -v clang++ >/dev/null; then clang++ {} -fsyntax-only -I{} -I{} {} > {} 2>&1; fi", kStrict,
+      dir.path.string(), test::source_path("runtime"), (dir.path / "driver.cpp").string(),
+      (dir.path / "clang.log").string());
+  auto clang_status = std::async(std::launch::async, [&] { return std::system(clang.c_str()); });
   const int build_status = std::system(build.c_str());
   EXPECT_EQ(main_status.get(), 0) << read(dir.path / "main.log").substr(0, 20000);
+  EXPECT_EQ(clang_status.get(), 0) << read(dir.path / "clang.log").substr(0, 20000);
   ASSERT_EQ(build_status, 0) << read(dir.path / "build.log").substr(0, 20000);
 
   FILE* out = popen((dir.path / "driver").string().c_str(), "r");

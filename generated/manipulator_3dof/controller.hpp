@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -23,6 +24,9 @@ class controller {
     const double* x = x0;
     (void)t;
     (void)x;
+    internal_.fill(0.0);
+    latched_.fill(0.0);
+    defs_.fill(0.0);
     const double s_x = x[0];
     const double s_theta = x[2];
     const double s_x_dot = x[3];
@@ -61,7 +65,7 @@ class controller {
       case 2: outputs_2(t, x, u, r.data()); break;
       default: break;
     }
-    for (int i = 0; i < ni; ++i) internal_[i] += 0.001 * r[i];
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
