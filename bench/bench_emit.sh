@@ -189,7 +189,7 @@ def count(files_funcs, params):
             stmts += 1
             if is_const:
                 const[lhs] = val
-            # a parameter read (const double l = plant::l) is constant
+            # a parameter read (const double l = plant::s_l) is constant
             if node[0] == "name" and node[1] in const:
                 const[lhs] = const[node[1]]
     return {"operations": raw, "folded": folded, "calls": calls, "statements": stmts}
@@ -203,6 +203,8 @@ def walk(n, const):
         if n[1] in const:
             return 0, 0, 0, const[n[1]], True
         name = n[1].split("::")[-1]
+        if name.startswith("s_"):  # spec names are emitted as s_<name> (templates/README.md)
+            name = name[2:]
         if n[1].startswith("plant::") and name in const:
             return 0, 0, 0, const[name], True
         return 0, 0, 0, None, False

@@ -289,7 +289,7 @@ if have c; then
       gens+=("$t")
       # the command nhgen runs (generator/cli/sim_commands.cpp, rk4 only: NHGEN_NO_ODEINT)
       t="$(timed "$tmp/c_cc.log" "$cxx" -std=c++17 -O2 -DNDEBUG -pthread -DNHGEN_NO_ODEINT -I"$d/gen" \
-        -I"$root/runtime" -I/usr/include/eigen3 "$d/gen/main.cpp" -o "$d/gen/sim")"
+        -I"$root/runtime" "$d/gen/main.cpp" -o "$d/gen/sim")"
       ccs+=("$t")
       t="$(timed "$tmp/c_sim.log" "$d/gen/sim" run --out "$d/simrun")"
       sims+=("$t")

@@ -28,10 +28,10 @@ add_dependencies(nhgen_tests nhgen)
 include(GoogleTest)
 gtest_discover_tests(nhgen_tests DISCOVERY_TIMEOUT 60)
 
-# The header-only runtime, tested on a hand-written model (std + Eigen + Boost.Odeint only).
+# The header-only runtime, tested on a hand-written model (std + Boost.Odeint only).
 find_package(Threads REQUIRED)
 find_package(Boost REQUIRED)  # headers only: Boost.Odeint
 add_executable(runtime_tests runtime_test.cpp)
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(runtime_tests PRIVATE Eigen3::Eigen Boost::headers GTest::gtest_main Threads::Threads)
+target_link_libraries(runtime_tests PRIVATE Boost::headers GTest::gtest_main Threads::Threads)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)

@@ -18,13 +18,12 @@ endif()
 if(POLICY CMP0167)
   cmake_policy(SET CMP0167 NEW)     # Boost's own BoostConfig.cmake (Boost >= 1.70), not FindBoost
 endif()
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)        # headers only: Boost.Odeint
 find_package(Threads REQUIRED)      # std::thread of `sim sweep`
 
 add_executable(sim main.cpp)
 target_include_directories(sim PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
-target_link_libraries(sim PRIVATE Eigen3::Eigen Boost::headers Threads::Threads)
+target_link_libraries(sim PRIVATE Boost::headers Threads::Threads)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sim PRIVATE -O2)   # after the build type's -O3: the last one wins
 elseif(MSVC)
