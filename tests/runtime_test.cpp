@@ -886,6 +886,7 @@ std::string render(const fs::path& tmpl, const mu::data& d) {
 TEST(RuntimeTemplate, SimMainRendersToTheCheckedInFile) {
   mu::data d;
   d.set("system", "sigma3");
+  d.set("system_name", "sigma3");
   d.set("includes", literals({"runtime/sigma3_model.hpp"}));
   mu::list ics;
   mu::data ic1, ic2;
@@ -909,12 +910,13 @@ TEST(RuntimeTemplate, SimMainRendersToTheCheckedInFile) {
 
 TEST(RuntimeTemplate, CMakeListsRenders) {
   mu::data d;
-  d.set("system", "sigma3");
+  d.set("system_name", "sigma3");
   d.set("runtime_dir", "/opt/nhgen/runtime");
   const std::string r = render(kSourceDir / "templates" / "CMakeLists.txt.mustache", d);
   EXPECT_EQ(r.find("{{"), std::string::npos);
   EXPECT_NE(r.find("project(sigma3_sim LANGUAGES CXX)"), std::string::npos);
   EXPECT_NE(r.find("\"/opt/nhgen/runtime\""), std::string::npos);
   EXPECT_NE(r.find("add_executable(sim main.cpp)"), std::string::npos);
+  EXPECT_EQ(r.find("Eigen"), std::string::npos);  // nothing generated uses it
 }
 #endif
