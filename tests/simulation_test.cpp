@@ -218,9 +218,11 @@ TEST(Simulator, SweepWithoutABoxIsASpecError) {
   fs::remove_all(out);
   auto r = test::run_nhgen(fmt::format("sweep {} --out {} --samples 5", test::example("ppr_jerk"), out.string()));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("ppr_jerk.yaml: error: simulation.sweep.box: a sweep needs simulation.sweep.box"),
+  // at the simulation block (its first key: line 29, column 3 of the example)
+  EXPECT_NE(r.err.find("ppr_jerk.yaml:29:3: error: simulation.sweep.box: a sweep needs simulation.sweep.box"),
             std::string::npos)
       << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

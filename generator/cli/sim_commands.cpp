@@ -486,7 +486,7 @@ Prepared prepare(const SimCommand& c, bool needs_box) {
   p.e = emit_for(c, p.target.final / "code");  // a bad spec fails here, before anything is written
   const auto& sim = p.e.sys.simulation;
   if (needs_box && (!sim || !sim->sweep || sim->sweep->box.empty()))
-    throw SpecError({p.e.sys.source_file, 0, 0}, "simulation.sweep.box",
+    throw SpecError(sim ? sim->where : SourceLocation{p.e.sys.source_file, 1, 1}, "simulation.sweep.box",
                     "a sweep needs simulation.sweep.box (the ranges of the initial conditions to sample)");
   check_replaceable(p.target, false, p.e.files);
   // the symbolic work is done: a long compile or simulation is not cut by its time limit
