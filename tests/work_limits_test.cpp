@@ -39,7 +39,7 @@ TEST(WorkLimits, CountsNodesOfATree) {
 
 TEST(WorkLimits, TimeLimitEndsNestedFunctionsWithStatusFour) {
   std::string nested = "theta";
-  for (int i = 0; i < 15; ++i) nested = "sin(" + nested + ")";
+  for (int i = 0; i < 25; ++i) nested = "sin(" + nested + ")";  // its determinant alone takes minutes
   std::string spec = write_spec("time", nested + "*v");
   auto t0 = std::chrono::steady_clock::now();
   test::CommandResult r = test::run_nhgen("--time-limit 2 analyze '" + spec + "'");

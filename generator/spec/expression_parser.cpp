@@ -23,20 +23,6 @@ const std::vector<std::pair<std::string, int>>& supported_functions() {
   return table;
 }
 
-std::string shown_text(const std::string& text, size_t max) {
-  std::string r;
-  for (char c : text) {
-    if (r.size() >= max) return r + "...";
-    unsigned char u = static_cast<unsigned char>(c);
-    if (c == '\n') r += "\\n";
-    else if (c == '\t') r += "\\t";
-    else if (c == '\r') r += "\\r";
-    else if (u < 0x20 || u == 0x7f) r += fmt::format("\\x{:02x}", u);
-    else r += c;
-  }
-  return r;
-}
-
 numeric exact_number(const std::string& literal) {
   // mantissa digits, optional fraction, optional exponent
   size_t epos = literal.find_first_of("eE");

@@ -39,8 +39,4 @@ GiNaC::ex parse_expression(const std::string& text, const NameTable& table,
 // std::out_of_range when the literal is outside the range of a double.
 GiNaC::numeric exact_number(const std::string& literal);
 
-// A text as it appears inside a one-line message: control characters escaped,
-// at most `max` characters (then "...").
-std::string shown_text(const std::string& text, size_t max = 80);
-
 }  // namespace nhgen

@@ -4,14 +4,14 @@
 
 namespace nhgen {
 
-// One line, whatever the spec held: control characters are escaped.
-static std::string one_line(const std::string& s) {
+std::string shown_text(const std::string& text, size_t max) {
   std::string r;
-  for (char c : s) {
+  for (char c : text) {
+    if (r.size() >= max) return r + "...";
     unsigned char u = static_cast<unsigned char>(c);
     if (c == '\n') r += "\\n";
-    else if (c == '\r') r += "\\r";
     else if (c == '\t') r += "\\t";
+    else if (c == '\r') r += "\\r";
     else if (u < 0x20 || u == 0x7f) r += fmt::format("\\x{:02x}", u);
     else r += c;
   }
@@ -20,7 +20,8 @@ static std::string one_line(const std::string& s) {
 
 static std::string format_spec_error(const SourceLocation& w, const std::string& key_text,
                                      const std::string& message_text) {
-  const std::string key = one_line(key_text), message = one_line(message_text);
+  // one line, whatever the spec held
+  const std::string key = shown_text(key_text, std::string::npos), message = shown_text(message_text, std::string::npos);
   std::string where = w.file;
   if (w.line > 0) where += fmt::format(":{}:{}", w.line, w.column > 0 ? w.column : 1);
   if (key.empty()) return fmt::format("{}: error: {}", where, message);

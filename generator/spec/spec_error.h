@@ -33,6 +33,10 @@ class InternalError : public std::logic_error {
 
 [[noreturn]] void internal_error(const char* file, int line, const std::string& what);
 
+// A text as it appears inside a one-line message: control characters escaped
+// (\n, \t, \x01), at most `max` characters (then "...").
+std::string shown_text(const std::string& text, size_t max = 80);
+
 }  // namespace nhgen
 
 #define NHGEN_ASSERT(cond, msg)                                  \
