@@ -20,7 +20,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-#include <type_traits>
 
 #include "algebra/work_limits.h"
 #include "cli/child_process.h"
@@ -359,23 +358,9 @@ bool same_code(const fs::path& dir, const std::vector<EmittedFile>& files) {
 
 // ------------------------------------------------------------ how big a run is
 
-// SimulationSpec may carry the source locations of t_final (newer spec
-// loaders); without them the refusal points at the spec's first line.
-template <class S, class = void>
-struct has_t_final_where : std::false_type {};
-template <class S>
-struct has_t_final_where<S, std::void_t<decltype(std::declval<const S&>().t_final_where)>> : std::true_type {};
-
-template <class S>
-SourceLocation t_final_location(const S& sim, const std::string& file) {
-  if constexpr (has_t_final_where<S>::value) {
-    SourceLocation w = sim.t_final_where;
-    if (w.line > 0) {
-      if (w.file.empty()) w.file = file;
-      return w;
-    }
-  }
-  return {file, 1, 1};
+// t_final's location; the spec's first line when it has no simulation block.
+SourceLocation t_final_location(const SimulationSpec& sim, const std::string& file) {
+  return sim.t_final_where.line > 0 ? sim.t_final_where : SourceLocation{file, 1, 1};
 }
 
 // Refuses a run past kMaxStepsPerRun; returns the CSV log stride that keeps a
