@@ -23,7 +23,6 @@ struct Parameter {
 struct Interval {
   GiNaC::ex lo, hi;  // exact constants
   double lo_value = 0, hi_value = 0;
-  SourceLocation where;
 };
 
 // A Pfaffian constraint sum_j A_j(q) q_dot_j = 0.
