@@ -4,6 +4,8 @@
 // the spec's comment or below, or by the SymPy scripts in tests/specs/.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "algebra/expr_printer.h"
@@ -120,6 +122,28 @@ TEST(Verdict, CliSaysUndecidedWithHoldsNullAndExitZero) {
   EXPECT_EQ(T["holds"], false);
   EXPECT_EQ(T["verdict"], "fails");
   EXPECT_EQ(T["singular_factors"][0]["status"], "fails");
+}
+
+// fuzz/findings.md F2: E = exp nested 10 deep overflows CLN at every sampled
+// theta. The system is controllable (det(g1, g2, [g1, g2]) = -(E' cos + E sin),
+// see the spec), so the only honest answers are "undecided" or a work limit:
+// before the fix the overflow escaped as exit 3, and treating it as a pole gave
+// a false "fails".
+TEST(Verdict, FieldsThatOverflowAtEverySampleAreNoEvidence) {
+  LarcReport r = analyze("exp_tower_unicycle");
+  EXPECT_EQ(r.verdict, Verdict::kUndecided) << r.reason;
+  EXPECT_FALSE(r.generic_closed);
+  EXPECT_GT(r.overflowed_evaluations, 0);
+  EXPECT_NE(r.reason.find("left the floating-point range"), std::string::npos) << r.reason;
+  const std::string spec = "'" + test::source_path("tests/specs/exp_tower_unicycle.yaml") + "'";
+  test::CommandResult a = test::run_nhgen("analyze " + spec + " --json --samples 10");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_TRUE(json::parse(a.out)["larc"]["holds"].is_null());
+  // the chained-form search cannot decide a rank either: a work limit, one line
+  test::CommandResult c = test::run_nhgen("analyze " + spec + " --find-chained --samples 10");
+  EXPECT_EQ(c.status, 4) << c.err;
+  EXPECT_NE(c.err.find("floating-point range"), std::string::npos) << c.err;
+  EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
 }
 
 // z1' = u1, z2' = u2, z_k' = z_(k-1) u1 (n = 5): ad_g1^k g2 = +-e_(k+2), so the

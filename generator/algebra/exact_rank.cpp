@@ -1,6 +1,7 @@
 #include "algebra/exact_rank.h"
 
 #include <algorithm>
+#include <cln/exception.h>
 #include <stdexcept>
 
 namespace nhgen {
@@ -79,15 +80,19 @@ SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& f
       p.values[a.C] = (1 - t * t) / (1 + t * t);
     } else {
       Digits = 40;
-      ex arg = a.arg.subs(p.values);
-      ex s = sin(arg).eval(), c = cos(arg).eval();
-      if (!is_a<numeric>(s) || !ex_to<numeric>(s).is_rational()) {
-        s = evalf(s);
-        c = evalf(c);
-        p.exact = false;
+      try {
+        ex arg = a.arg.subs(p.values);
+        ex s = sin(arg).eval(), c = cos(arg).eval();
+        if (!is_a<numeric>(s) || !ex_to<numeric>(s).is_rational()) {
+          s = evalf(s);
+          c = evalf(c);
+          p.exact = false;
+        }
+        p.values[a.S] = s;
+        p.values[a.C] = c;
+      } catch (const cln::runtime_exception&) {
+        p.overflowed = true;
       }
-      p.values[a.S] = s;
-      p.values[a.C] = c;
       Digits = 17;
     }
   }
@@ -98,22 +103,35 @@ void PointSampler::extend(SamplePoint& p) const {
   for (const auto& a : trig_.angles()) {
     if (p.values.count(a.S)) continue;
     Digits = 40;
-    ex arg = a.arg.subs(p.values);
-    ex s = evalf(sin(arg)), c = evalf(cos(arg));
+    try {
+      ex arg = a.arg.subs(p.values);
+      ex s = evalf(sin(arg)), c = evalf(cos(arg));
+      p.values[a.S] = s;
+      p.values[a.C] = c;
+    } catch (const cln::runtime_exception&) {
+      p.overflowed = true;
+    }
     Digits = 17;
-    p.values[a.S] = s;
-    p.values[a.C] = c;
     p.exact = false;
   }
 }
 
 NumericColumn evaluate_field(const VectorField& f, const SamplePoint& p) {
+  if (p.overflowed) throw EvaluationOverflow("the sample point itself overflowed");
   NumericColumn c;
   c.reserve(f.size());
   Digits = 40;
   for (const ex& e : f) {
-    ex v = e.is_zero() ? ex(0) : e.subs(p.values);
-    if (!is_a<numeric>(v)) v = evalf(v);
+    ex v;
+    try {
+      v = e.is_zero() ? ex(0) : e.subs(p.values);
+      if (!is_a<numeric>(v)) v = evalf(v);
+    } catch (const cln::runtime_exception&) {
+      Digits = 17;
+      // CLN's floating-point overflow, or exp of a float so large that CLN
+      // cannot allocate its integer part ("Out of virtual memory")
+      throw EvaluationOverflow("a field's value left the floating-point range");
+    }
     if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
       Digits = 17;
       throw std::domain_error("field not defined at the sample point");

@@ -14,9 +14,11 @@
 
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "algebra/trig_form.h"
+#include "algebra/work_limits.h"
 #include "spec/system.h"
 
 namespace nhgen {
@@ -24,6 +26,15 @@ namespace nhgen {
 struct SamplePoint {
   GiNaC::exmap values;  // states, parameters and angle symbols -> numbers
   bool exact = true;
+  bool overflowed = false;  // an angle's value left the floating-point range
+};
+
+// The value of a field at a point left CLN's floating-point range (exp nested
+// deeply): unlike a pole, this says nothing about the rank there, so a caller
+// must not count the point as evidence either way. Where a step has no point
+// left, it ends as a work limit (exit 4), never as a verdict.
+struct EvaluationOverflow : WorkLimitError {
+  using WorkLimitError::WorkLimitError;
 };
 
 class PointSampler {
@@ -50,7 +61,8 @@ class PointSampler {
 
 using NumericColumn = std::vector<GiNaC::numeric>;
 
-// Evaluates an sc-form vector field at a point; throws std::domain_error at a pole.
+// Evaluates an sc-form vector field at a point; throws std::domain_error at a
+// pole and EvaluationOverflow past the floating-point range.
 NumericColumn evaluate_field(const VectorField& f, const SamplePoint& p);
 
 // Gaussian elimination that keeps a reduced echelon basis, so columns can be

@@ -141,12 +141,25 @@ ConstraintReport check_constraints(const System& sys) {
   for (const auto& f : all) comps.insert(comps.end(), f.begin(), f.end());
   PointSampler sampler(trig, sys.state, sys.parameter_values(), 7);
   size_t best = 0;
+  bool overflowed = false;
   for (int p = 0; p < 3; ++p) {
     SamplePoint pt = sampler.draw(comps);
     std::vector<NumericColumn> cols;
-    for (const auto& f : all) cols.push_back(evaluate_field(f, pt));
+    // a pole or an overflow at a random point is not the generic rank: skip it
+    try {
+      for (const auto& f : all) cols.push_back(evaluate_field(f, pt));
+    } catch (const std::domain_error&) {
+      continue;
+    } catch (const EvaluationOverflow&) {
+      overflowed = true;
+      continue;
+    }
     best = std::max(best, rank_of(cols, n));
   }
+  // rank above the fields' count proves non-integrable; anything less needs every point
+  if (best <= fields.size() && overflowed)
+    throw EvaluationOverflow("constraints: the fields' values at the sample points leave the 40-digit floating-point "
+                             "range, so whether the constraints are integrable cannot be decided");
   rep.distribution_rank = best;
   rep.set_integrable = best == fields.size();
   return rep;

@@ -306,6 +306,9 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
           c = evaluate_field(table.field(next), p);
         } catch (const std::domain_error&) {
           continue;
+        } catch (const EvaluationOverflow&) {
+          ++rep.overflowed_evaluations;
+          continue;
         }
         if (ranks[k].add(c)) chosen_at[k].push_back(next);
       }
@@ -338,13 +341,18 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
         for (size_t i : basis) r.add(evaluate_field(table.field(i), points[k]));
       } catch (const std::domain_error&) {
         continue;
+      } catch (const EvaluationOverflow&) {
+        ++rep.overflowed_evaluations;
+        continue;
       }
       if (r.rank() != basis.size()) continue;
       base.push_back(r);
       at.push_back(k);
       ++usable;
     }
-    if (usable == 0) return false;
+    // a field that overflowed at a rank point may be the one that raises the
+    // rank: the generic rank is then a lower bound only, and proves nothing
+    if (usable == 0 || rep.overflowed_evaluations > 0) return false;
     for (size_t gi = 0; gi < gens.size(); ++gi)
       for (size_t i : basis) {
         VectorField b = calc.bracket(gens[gi], table.field(i));
@@ -357,9 +365,11 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
             if (r.add(evaluate_field(b, points[at[k]]))) return false;
             ++evaluated;
           } catch (const std::domain_error&) {
+          } catch (const EvaluationOverflow&) {
+            ++rep.overflowed_evaluations;
           }
         }
-        if (evaluated == 0) return false;
+        if (evaluated == 0 || rep.overflowed_evaluations > 0) return false;
       }
     return true;
   };
@@ -368,6 +378,8 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   bool full = generic_search(max_depth);
   if (!full) {
     rep.rank_by_depth.emplace_back(depth, best_rank);
+    // the generic rank before the last level searched
+    size_t rank_before = rep.rank_by_depth.size() > 1 ? rep.rank_by_depth[rep.rank_by_depth.size() - 2].second : 0;
     // closed: a proof of failure; else deeper, up to the bound
     for (;;) {
       if (closed_under_generators(basis_now())) {
@@ -375,6 +387,13 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
         break;
       }
       if (table.levels() >= bound || !budget_left()) break;
+      // past an overflow, deeper brackets of the same functions overflow too:
+      // go on only while a level still raises the rank somewhere
+      if (rep.overflowed_evaluations > 0 && best_rank == rank_before) {
+        rep.stopped = "the fields overflow at the sample points and the last level raised the rank nowhere";
+        break;
+      }
+      rank_before = best_rank;
       int level = table.levels() + 1;
       full = generic_search(level);
       if (full) break;
@@ -482,6 +501,8 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
           try {
             added = p.exact_rank.add(evaluate_field(table.field(i), p.exact_point));
           } catch (const std::domain_error&) {
+          } catch (const EvaluationOverflow&) {
+            ++rep.overflowed_evaluations;
           }
         }
         if (added) p.chosen.push_back(i);
@@ -757,6 +778,10 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       fails.push_back(fmt::format("generic rank {} < n = {}: the fields {} span a distribution closed under the brackets "
                                   "with every generator (checked at {} sample points), so every bracket lies in it",
                                   rep.generic_rank, n, names, rep.rank_points));
+    else if (rep.overflowed_evaluations > 0)
+      undecided.push_back(fmt::format("generic rank at least {} (n = {}) up to depth {}: {} field evaluation(s) at the sample "
+                                      "points left the floating-point range, so the rank there is unknown",
+                                      rep.generic_rank, n, rep.depth_reached, rep.overflowed_evaluations));
     else
       undecided.push_back(fmt::format("generic rank {} < n = {} up to depth {}{}, and the distribution is not closed", rep.generic_rank, n,
                                       rep.depth_reached, rep.stopped.empty() ? "" : " (" + rep.stopped + ")"));
@@ -790,6 +815,10 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     rep.notes.push_back(fmt::format("{} zero test(s) involved functions beyond rational trigonometry and were decided by "
                                     "40-digit evaluation at up to 6 random points (probabilistic)",
                                     trig.probabilistic_tests()));
+  if (rep.overflowed_evaluations > 0)
+    rep.notes.push_back(fmt::format("{} field evaluation(s) at sample points left the 40-digit floating-point range and "
+                                    "were not counted as evidence",
+                                    rep.overflowed_evaluations));
   if (!rep.rank_exact)
     rep.notes.push_back("the rank was computed in 40-digit arithmetic (not every entry is rational at the sample points)");
   return rep;

@@ -91,6 +91,7 @@ struct LarcReport {
   std::vector<SingularFactor> singular;  // zeros and poles
   std::vector<PointCheck> equilibria;    // with drift: named rest points in the domain
   bool rank_exact = true;                // all rank points evaluated exactly over Q
+  int overflowed_evaluations = 0;        // field values past the floating-point range (no evidence)
   int rank_points = 0;
   uint64_t seed = 0;
   NumericBacking samples;

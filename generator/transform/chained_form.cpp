@@ -49,6 +49,7 @@ bool rank_is(Context& c, const std::vector<VectorField>& cols, size_t expected, 
   for (const auto& f : cols) comps.insert(comps.end(), f.begin(), f.end());
   PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(), 11);
   size_t best = 0;
+  int overflowed = 0;
   for (int p = 0; p < 3; ++p) {
     SamplePoint pt = sampler.draw(comps);
     std::vector<NumericColumn> num;
@@ -56,9 +57,16 @@ bool rank_is(Context& c, const std::vector<VectorField>& cols, size_t expected, 
       for (const auto& f : cols) num.push_back(evaluate_field(f, pt));
     } catch (const std::domain_error&) {
       continue;
+    } catch (const EvaluationOverflow&) {
+      ++overflowed;
+      continue;
     }
     best = std::max(best, rank_of(num, n));
   }
+  // a rank short of `expected` is only known where no point overflowed
+  if (best < expected && overflowed > 0)
+    throw EvaluationOverflow("chained form: the fields' values at the sample points leave the 40-digit floating-point "
+                             "range, so the rank of a distribution cannot be decided");
   return best == expected;
 }
 
