@@ -8,7 +8,7 @@
 #include "algebra/readable.h"
 #include "algebra/trig_factor.h"
 #include "algebra/trig_form.h"
-#include "numeric/interval.h"
+#include "eval/interval.h"
 #include "spec/expression_parser.h"
 
 using namespace nhgen;

@@ -11,7 +11,7 @@
 
 #include "algebra/expr_printer.h"
 #include "algebra/trig_form.h"
-#include "numeric/compiled_expr.h"
+#include "eval/compiled_expr.h"
 #include "spec/expression_parser.h"
 #include "spec/spec_loader.h"
 #include "test_support.h"

@@ -20,7 +20,7 @@
 #include "emit/cpp_printer.h"
 #include "emit/straightline.h"
 #include "emit/template_renderer.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 namespace {
 using namespace GiNaC;

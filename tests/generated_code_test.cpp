@@ -14,10 +14,10 @@
 #include <random>
 #include <sstream>
 
-#include "cli/pipeline.h"
+#include "synthesis/analysed_system.h"
 #include "emit/units.h"
-#include "numeric/plant_model.h"
-#include "synthesis/nonsmooth.h"
+#include "transform/plant_model.h"
+#include "algebra/nonsmooth.h"
 #include "test_support.h"
 
 namespace nhgen {
@@ -129,7 +129,7 @@ bool close(double a, double b, double tol = 1e-12) {
 }
 
 void check_example(const std::string& name, const std::string& method = "", const std::string& robust = "") {
-  Pipeline p = analyse_for_synthesis(test::example(name));
+  AnalysedSystem p = analyse_system(test::example(name));
   if (!robust.empty()) {
     if (!p.sys.controller) p.sys.controller = ControllerSpec{};
     p.sys.controller->robust = robust;

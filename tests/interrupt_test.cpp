@@ -22,7 +22,7 @@
 #include <sstream>
 #include <thread>
 
-#include "cli/sim_commands.h"
+#include "sim/simulation_plan.h"
 #include "test_support.h"
 
 namespace nhgen {

@@ -9,7 +9,6 @@
 #include "algebra/determinant.h"
 #include "algebra/expr_printer.h"
 #include "algebra/lie.h"
-#include "analysis/constraints.h"
 #include "analysis/larc.h"
 #include "spec/expression_parser.h"
 #include "spec/spec_loader.h"
@@ -22,7 +21,6 @@ namespace {
 
 LarcReport analyze(const std::string& path, System* out = nullptr) {
   System s = load_system(path);
-  if (s.from_constraints) s = with_admissible_fields(s);
   LarcOptions opt;
   opt.samples = 200;
   LarcReport r = check_larc(s, opt);

@@ -8,7 +8,6 @@
 
 #include "algebra/expr_printer.h"
 #include "algebra/lie.h"
-#include "analysis/constraints.h"
 #include "analysis/larc.h"
 #include "spec/expression_parser.h"
 #include "spec/spec_loader.h"
@@ -21,7 +20,6 @@ namespace {
 
 System load(const std::string& path) {
   System s = load_system(path);
-  if (s.from_constraints) s = with_admissible_fields(s);
   return s;
 }
 

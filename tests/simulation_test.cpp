@@ -13,8 +13,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "cli/pipeline.h"
-#include "numeric/law_simulator.h"
+#include "synthesis/analysed_system.h"
+#include "sim/law_simulator.h"
 #include "test_support.h"
 
 namespace nhgen {
@@ -30,7 +30,7 @@ std::vector<double> numbers(const std::vector<GiNaC::ex>& v) {
 
 TEST(DefaultMethod, ConvergesOnEveryFirstOrderExample) {
   for (const char* name : {"four_wheel_car", "fire_truck", "underwater_vehicle", "underwater_vehicle_case2"}) {
-    Pipeline p = analyse_for_synthesis(test::example(name));
+    AnalysedSystem p = analyse_system(test::example(name));
     if (p.sys.controller) p.sys.controller->method.clear();  // the default, not the spec's thesis method
     ControlLaw law = synthesize_law(p, "");
     const SimulationSpec& sim = *p.sys.simulation;
@@ -65,7 +65,7 @@ TEST(DefaultMethod, ConvergesOnEveryFirstOrderExample) {
 // nonzero) needs most of the 20 s and peaks at |u| ~ 3e5: checked over 25 s.
 TEST(DefaultMethod, ConvergesOnTheOrderPExamples) {
   for (const char* name : {"manipulator_3dof", "ppr_planar", "ppr_jerk"}) {
-    Pipeline p = analyse_for_synthesis(test::example(name));
+    AnalysedSystem p = analyse_system(test::example(name));
     ControlLaw law = synthesize_law(p, "");
     EXPECT_EQ(law.method, "sigma-process-p");
     const SimulationSpec& sim = *p.sys.simulation;
@@ -93,7 +93,7 @@ void expect_run_matches_reference(const std::string& name, const std::string& me
                                        method.empty() ? "" : " --method " + method));
   ASSERT_EQ(r.status, 0) << r.err;
   nlohmann::json s = read_json(out / "summary.json");
-  Pipeline p = analyse_for_synthesis(spec);
+  AnalysedSystem p = analyse_system(spec);
   ControlLaw law = synthesize_law(p, method);
   EXPECT_EQ(s["method"], law.method);
   LawSimOptions o;
@@ -189,7 +189,7 @@ TEST(Simulator, ThesisMethodsTrueOutcome) {
     ASSERT_EQ(r.status, 0) << r.err;
     nlohmann::json s = read_json(out / "summary.json");
     EXPECT_EQ(s["method"], "thesis-extended");
-    Pipeline p = analyse_for_synthesis(spec);
+    AnalysedSystem p = analyse_system(spec);
     ControlLaw law = synthesize_law(p, "");
     ASSERT_TRUE(law.thesis_reproduction);
     LawSimOptions o;

@@ -9,8 +9,8 @@
 #include <unsupported/Eigen/KroneckerProduct>
 #include <cmath>
 
-#include "cli/pipeline.h"
-#include "numeric/law_simulator.h"
+#include "synthesis/analysed_system.h"
+#include "sim/law_simulator.h"
 #include "spec/spec_error.h"
 #include "synthesis/linear_design.h"
 #include "synthesis/method.h"
@@ -24,9 +24,9 @@ struct Measured {
   double settle = 0;
 };
 
-Pipeline pipeline(const std::string& path, const std::map<std::string, double>& gains = {},
+AnalysedSystem pipeline(const std::string& path, const std::map<std::string, double>& gains = {},
                   const std::vector<double>& poles = {}) {
-  Pipeline p = analyse_for_synthesis(path);
+  AnalysedSystem p = analyse_system(path);
   ControllerSpec c = p.sys.controller ? *p.sys.controller : ControllerSpec{};
   for (const auto& [k, v] : gains) c.gains[k] = v;
   if (!poles.empty()) c.poles = poles;
@@ -34,7 +34,7 @@ Pipeline pipeline(const std::string& path, const std::map<std::string, double>& 
   return p;
 }
 
-Measured run(const Pipeline& p, const std::string& method, const std::vector<double>& x0, double t_final,
+Measured run(const AnalysedSystem& p, const std::string& method, const std::vector<double>& x0, double t_final,
              double radius = 1e-3) {
   ControlLaw law = synthesize_law(p, method);
   LawSimOptions o;
@@ -250,7 +250,7 @@ TEST(MccloskeyMurrayReference, FiniteAtAndNearTheOrigin) {
 
 TEST(MccloskeyMurrayReference, WrongSignDiverges) {
   // note 2.2: with x3' = x2 u1 the u2 term needs '+'; the same law with '-' diverges
-  Pipeline p = pipeline(data("chained_n3"), {{"k_z", 1}});
+  AnalysedSystem p = pipeline(data("chained_n3"), {{"k_z", 1}});
   ControlLaw law = synthesize_law(p, "mccloskey-murray");
   ControlLaw flipped = law;
   GiNaC::symbol t = p.sys.time;
@@ -272,7 +272,7 @@ struct IsmCase {
 };
 IsmCase run_ism(const std::string& method, const std::string& robust, const std::string& switching,
                 const std::map<std::string, double>& gains = {}, const std::string& spec = "chained_n4_matched") {
-  Pipeline p = pipeline(data(spec), gains);
+  AnalysedSystem p = pipeline(data(spec), gains);
   p.sys.controller->robust = robust;
   p.sys.controller->robust_given = true;
   p.sys.controller->switching = switching;
@@ -335,7 +335,7 @@ TEST(Certificates, EveryWorkingMethodOnEveryExample) {
   int checked = 0;
   for (const char* name : {"four_wheel_car", "fire_truck", "underwater_vehicle", "underwater_vehicle_case2",
                            "manipulator_3dof", "ppr_planar", "ppr_jerk"}) {
-    Pipeline p = pipeline(test::example(name));
+    AnalysedSystem p = pipeline(test::example(name));
     p.sys.controller->method.clear();
     for (const std::string robust : {"none", "ism"}) {
       p.sys.controller->robust = robust;
@@ -359,7 +359,7 @@ TEST(Certificates, EveryWorkingMethodOnEveryExample) {
 
 TEST(Certificates, DefaultMethods) {
   auto default_for = [](const char* name) {
-    Pipeline p = analyse_for_synthesis(test::example(name));
+    AnalysedSystem p = analyse_system(test::example(name));
     SynthesisInput in{p.sys, p.larc, p.chained ? &*p.chained : nullptr, ControllerSpec{}};
     return default_method(in);
   };
@@ -370,12 +370,12 @@ TEST(Certificates, DefaultMethods) {
 }
 
 TEST(SynthesisErrors, UnknownMethodGainAndPoleCount) {
-  Pipeline p = pipeline(data("chained_n3"));
+  AnalysedSystem p = pipeline(data("chained_n3"));
   EXPECT_THROW(synthesize_law(p, "no-such-method"), SpecError);
   EXPECT_THROW(synthesize_law(p, "sigma-process-p"), SpecError);  // does not apply to first order
-  Pipeline g = pipeline(data("chained_n3"), {{"no_such_gain", 1}});
+  AnalysedSystem g = pipeline(data("chained_n3"), {{"no_such_gain", 1}});
   EXPECT_THROW(synthesize_law(g, "sigma-process"), SpecError);
-  Pipeline q = pipeline(data("chained_n3"), {}, {-1, -2, -3});
+  AnalysedSystem q = pipeline(data("chained_n3"), {}, {-1, -2, -3});
   EXPECT_THROW(synthesize_law(q, "sigma-process"), SpecError);
 }
 

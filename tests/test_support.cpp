@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "analysis/singular_set.h"
-#include "numeric/compiled_expr.h"
+#include "eval/compiled_expr.h"
 
 namespace nhgen::test {
 

@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "analysis/larc.h"
-#include "numeric/law_simulator.h"
+#include "sim/law_simulator.h"
 #include "spec/spec_loader.h"
 #include "synthesis/certificate.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 #include "synthesis/thesis_chain.h"
 #include "synthesis/thesis_extended.h"
 #include "test_support.h"

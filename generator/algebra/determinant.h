@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "algebra/trig_form.h"
-#include "spec/system.h"
+#include "algebra/vector_field.h"
 
 namespace nhgen {
 

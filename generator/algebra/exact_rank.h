@@ -19,7 +19,7 @@
 
 #include "algebra/trig_form.h"
 #include "algebra/work_limits.h"
-#include "spec/system.h"
+#include "algebra/vector_field.h"
 
 namespace nhgen {
 

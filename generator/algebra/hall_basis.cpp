@@ -1,6 +1,6 @@
 #include "algebra/hall_basis.h"
 
-#include "spec/spec_error.h"
+#include "algebra/internal_error.h"
 
 namespace nhgen {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <random>
 
-#include "spec/spec_error.h"
+#include "algebra/internal_error.h"
 
 namespace nhgen {
 using namespace GiNaC;

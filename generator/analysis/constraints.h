@@ -1,4 +1,5 @@
-// Pfaffian constraints A(q) q' = 0: integrability, and the admissible fields.
+// Pfaffian constraints A(q) q' = 0: integrability of each and of the set (the
+// admissible fields themselves come from the loader, spec/admissible_fields.h).
 #pragma once
 #include <string>
 #include <vector>
@@ -21,10 +22,6 @@ struct ConstraintReport {
   size_t distribution_rank = 0;     // rank of the fields and their first brackets
   size_t admissible_dimension = 0;  // n - (number of independent constraints)
 };
-
-// The admissible fields: a basis of the null space of A(q) (A g = 0), cleared
-// of denominators. Sets input_fields and names the inputs u1..u_{n-k}.
-System with_admissible_fields(const System& sys);
 
 ConstraintReport check_constraints(const System& sys_with_fields);
 

@@ -18,8 +18,8 @@
 #include "algebra/hall_basis.h"
 #include "algebra/readable.h"
 #include "algebra/work_limits.h"
-#include "numeric/compiled_expr.h"
-#include "numeric/interval.h"
+#include "eval/compiled_expr.h"
+#include "eval/interval.h"
 
 namespace nhgen {
 using namespace GiNaC;

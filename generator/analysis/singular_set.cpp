@@ -8,7 +8,7 @@
 #include "algebra/expr_printer.h"
 #include "algebra/readable.h"
 #include "algebra/trig_factor.h"
-#include "numeric/interval.h"
+#include "eval/interval.h"
 
 namespace nhgen {
 using namespace GiNaC;

@@ -12,11 +12,11 @@
 #include "analysis/constraints.h"
 #include "analysis/larc.h"
 #include "algebra/work_limits.h"
-#include "analysis/report.h"
-#include "cli/child_process.h"
-#include "cli/pipeline.h"
+#include "report/analysis_report.h"
+#include "build/child_process.h"
+#include "synthesis/analysed_system.h"
 #include "cli/sim_commands.h"
-#include "synthesis/law_report.h"
+#include "report/law_report.h"
 #include "synthesis/method.h"
 #include "spec/spec_loader.h"
 #include "transform/chained_form.h"
@@ -27,7 +27,6 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
   nhgen::System sys = nhgen::load_system(path);
   nhgen::AnalysisReport report;
   if (sys.from_constraints) {
-    sys = nhgen::with_admissible_fields(sys);
     report.constraints = nhgen::check_constraints(sys);
   }
   // a proposed chained form that fails is a spec error: checked before any output
@@ -62,7 +61,7 @@ int chained(const std::string& path, bool json) {
 }
 
 int synthesize(const std::string& path, const std::string& method, bool json) {
-  nhgen::Pipeline p = nhgen::analyse_for_synthesis(path);
+  nhgen::AnalysedSystem p = nhgen::analyse_system(path);
   if (method == "list") {
     nhgen::SynthesisInput in{p.sys, p.larc, p.chained ? &*p.chained : nullptr,
                              p.sys.controller ? *p.sys.controller : nhgen::ControllerSpec{}};

@@ -1,6 +1,6 @@
 // nhgen generate / run / sweep: emit a system's code, compile it (cached by
 // content hash), and run the standalone simulator it builds. The compiler and
-// the simulator run as children (cli/child_process.h): interrupts reach them.
+// the simulator run as children (build/child_process.h): interrupts reach them.
 // Each command's output folder appears complete or not at all (written into a
 // temporary sibling and swapped into place); docs/simulation.md.
 #pragma once
@@ -18,19 +18,8 @@ struct SimCommand {
   bool quiet = false;   // no compiler/progress chatter on stderr
 };
 
-// The documented limits of one simulation (docs/simulation.md): a spec whose
-// t_final / step passes kMaxStepsPerRun is refused (exit 2, at
-// simulation.t_final); the CSV of a run keeps one step in k so that it has at
-// most kMaxCsvRows rows (summary.json says k as log_stride).
-constexpr double kMaxStepsPerRun = 1e8;
-constexpr long long kMaxCsvRows = 100000;
-
 int generate_command(const SimCommand& c);
 int run_command(const SimCommand& c);
 int sweep_command(const SimCommand& c);
-
-// Where templates/ and runtime/ are: $NHGEN_HOME, else the source tree nhgen
-// was built from.
-std::string nhgen_home();
 
 }  // namespace nhgen

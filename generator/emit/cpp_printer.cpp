@@ -13,7 +13,7 @@
 #include <unordered_set>
 
 #include "emit/straightline.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 namespace nhgen {
 using namespace GiNaC;

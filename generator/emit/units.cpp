@@ -7,7 +7,7 @@
 #include "algebra/expr_printer.h"
 #include "emit/cpp_printer.h"
 #include "emit/template_renderer.h"
-#include "numeric/plant_model.h"
+#include "transform/plant_model.h"
 #include "spec/spec_error.h"
 
 using namespace GiNaC;

@@ -34,8 +34,4 @@ SpecError::SpecError(SourceLocation where, std::string key, std::string message)
       key_(std::move(key)),
       message_(std::move(message)) {}
 
-void internal_error(const char* file, int line, const std::string& what) {
-  throw InternalError(fmt::format("internal error ({}:{}): {}", file, line, what));
-}
-
 }  // namespace nhgen

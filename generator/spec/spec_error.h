@@ -1,8 +1,10 @@
 // User errors in a spec: where (file:line:col), which key, what was expected.
-// Internal bugs use NHGEN_ASSERT instead; the two never mix.
+// Internal bugs use NHGEN_ASSERT (algebra/internal_error.h); the two never mix.
 #pragma once
 #include <stdexcept>
 #include <string>
+
+#include "algebra/internal_error.h"
 
 namespace nhgen {
 
@@ -25,21 +27,8 @@ class SpecError : public std::runtime_error {
   std::string message_;
 };
 
-// An error in nhgen itself (a broken invariant), never the user's fault.
-class InternalError : public std::logic_error {
- public:
-  using std::logic_error::logic_error;
-};
-
-[[noreturn]] void internal_error(const char* file, int line, const std::string& what);
-
 // A text as it appears inside a one-line message: control characters escaped
 // (\n, \t, \x01), at most `max` characters (then "...").
 std::string shown_text(const std::string& text, size_t max = 80);
 
 }  // namespace nhgen
-
-#define NHGEN_ASSERT(cond, msg)                                  \
-  do {                                                           \
-    if (!(cond)) ::nhgen::internal_error(__FILE__, __LINE__, msg); \
-  } while (0)

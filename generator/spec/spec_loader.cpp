@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "spec/admissible_fields.h"
 #include "spec/expression_parser.h"
 
 namespace nhgen {
@@ -260,6 +261,7 @@ System Loader::load(const YAML::Node& root) {
     read_dynamics(root["dynamics"]);
   } else {
     read_constraints(root["constraints"]);
+    sys_ = with_admissible_fields(sys_);  // inputs u1..u_{n-k}: later keys may name them
   }
   if (root["domain"]) read_domain(root["domain"]);
   if (root["chained_form"]) read_chained_form(root["chained_form"]);

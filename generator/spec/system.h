@@ -8,11 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "algebra/vector_field.h"
 #include "spec/spec_error.h"
 
 namespace nhgen {
-
-using VectorField = std::vector<GiNaC::ex>;
 
 struct Parameter {
   std::string name;

@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 using namespace GiNaC;
 

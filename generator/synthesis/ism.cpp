@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 
 #include "algebra/expr_printer.h"
-#include "numeric/plant_model.h"
+#include "transform/plant_model.h"
 #include "spec/spec_error.h"
 #include "synthesis/certificate.h"
 #include "synthesis/chained_frame.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 using namespace GiNaC;
 

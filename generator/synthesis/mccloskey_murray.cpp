@@ -5,7 +5,7 @@
 #include "synthesis/certificate.h"
 #include "synthesis/chained_frame.h"
 #include "synthesis/gains.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 using namespace GiNaC;
 

@@ -6,7 +6,7 @@
 
 #include "synthesis/chained_frame.h"
 #include "synthesis/gains.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 using namespace GiNaC;
 

@@ -7,7 +7,7 @@
 #include "synthesis/chained_frame.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 using namespace GiNaC;
 

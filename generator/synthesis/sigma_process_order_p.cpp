@@ -11,7 +11,7 @@
 #include "synthesis/chained_frame.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 #include "synthesis/sigma_process.h"
 
 using namespace GiNaC;

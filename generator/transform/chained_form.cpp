@@ -16,7 +16,7 @@
 #include "algebra/lie.h"
 #include "algebra/readable.h"
 #include "algebra/trig_form.h"
-#include "numeric/compiled_expr.h"
+#include "eval/compiled_expr.h"
 
 namespace nhgen {
 using namespace GiNaC;

@@ -1,4 +1,4 @@
-#include "synthesis/law_report.h"
+#include "report/law_report.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "numeric/interval.h"
+#include "eval/interval.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "numeric/compiled_expr.h"
+#include "eval/compiled_expr.h"
 
 namespace nhgen {
 using namespace GiNaC;

@@ -1,4 +1,4 @@
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "cli/run_plots.h"
+#include "report/run_plots.h"
 
 #include <fmt/format.h>
 #include <unistd.h>

@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "algebra/expr_printer.h"
-#include "analysis/report.h"
+#include "report/analysis_report.h"
 
 namespace nhgen {
 

@@ -1,4 +1,4 @@
-#include "numeric/compiled_expr.h"
+#include "eval/compiled_expr.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "synthesis/nonsmooth.h"
+#include "algebra/nonsmooth.h"
 
 namespace nhgen {
 using namespace GiNaC;

@@ -1,4 +1,4 @@
-#include "numeric/plant_model.h"
+#include "transform/plant_model.h"
 
 #include "spec/spec_error.h"
 

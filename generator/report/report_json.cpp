@@ -1,7 +1,7 @@
 #include <nlohmann/json.hpp>
 
 #include "algebra/expr_printer.h"
-#include "analysis/report.h"
+#include "report/analysis_report.h"
 
 namespace nhgen {
 

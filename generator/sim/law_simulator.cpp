@@ -1,12 +1,12 @@
-#include "numeric/law_simulator.h"
+#include "sim/law_simulator.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "numeric/compiled_expr.h"
-#include "numeric/plant_model.h"
+#include "eval/compiled_expr.h"
+#include "transform/plant_model.h"
 #include "spec/spec_error.h"
 
 using namespace GiNaC;
