@@ -130,6 +130,22 @@ TEST(Parser, BoundsAtTheLimit) {
   EXPECT_THROW(v.parse(std::string(20001, 'x')), SpecError);
 }
 
+// Constant values are checked where they are formed (fuzz campaign 6: chains
+// like 116444488^asin(884^889.8*...) spent minutes in CLN). By hand: asin is
+// real only on [-1, 1]; 884^889.8 = 10^(889.8 log10 884) = 10^2621.8 > 1.8e308;
+// 2^0.5 and asin(1/2) = pi/6 are ordinary reals; an exact 10^400 keeps its
+// own bound (kMaxExactBits) and folds back into range.
+TEST(Parser, ConstantValuesMustBeRealAndInRangeWhereFormed) {
+  Vars v;
+  EXPECT_THROW(v.parse("asin(2)"), SpecError);
+  EXPECT_THROW(v.parse("x + acos(-1.5)"), SpecError);
+  EXPECT_THROW(v.parse("(-8)^0.5*x"), SpecError);
+  EXPECT_THROW(v.parse("x*884^889.8/10^2600"), SpecError);
+  EXPECT_NEAR(ex_to<numeric>(evalf(v.parse("2^0.5"))).to_double(), 1.4142135623730951, 1e-15);
+  EXPECT_NEAR(ex_to<numeric>(evalf(v.parse("6*asin(1/2)"))).to_double(), 3.141592653589793, 1e-15);
+  EXPECT_TRUE((v.parse("10^400/10^399*x") - 10 * v.x).is_zero());
+}
+
 TEST(Printer, ReadsBackAndFollowsTheRules) {
   Vars v;
   TrigForm t;

@@ -83,8 +83,10 @@ bool TrigForm::express_in_basis(const std::map<ex, numeric, ex_is_less>& form, s
   std::vector<ex> vars;
   for (const auto& [x, c] : form) vars.push_back(x);
   for (size_t b : basis_)
-    for (const auto& [x, c] : basis_coeffs_[b])
+    for (const auto& entry : basis_coeffs_[b]) {
+      const ex& x = entry.first;  // not a structured binding: C++17 lambdas cannot capture one (clang)
       if (std::find_if(vars.begin(), vars.end(), [&](const ex& v) { return v.is_equal(x); }) == vars.end()) vars.push_back(x);
+    }
   const size_t nb = basis_.size(), nv = vars.size();
   // rows: variables; columns: basis forms, then the target
   std::vector<std::vector<numeric>> M(nv, std::vector<numeric>(nb + 1, 0));

@@ -288,6 +288,7 @@ class ExpressionReader {
       if (at(Tok::Caret))
         fail(tokens_[pos_].at, fmt::format("'a^b^c' is ambiguous in '{}': write a^(b^c) or (a^b)^c", shown()));
       base = bounded_power(base, e, caret);
+      check_constant_value(base, caret);
     }
     return s < 0 ? -base : base;
   }
@@ -356,7 +357,9 @@ class ExpressionReader {
                                  args.size()));
         check_constant_arguments(t, args);
         check_poles(t, args);
-        return apply_function(t.text, args);
+        ex value = apply_function(t.text, args);
+        check_constant_value(value, t.at);
+        return value;
       }
       default:
         fail(t.at, fmt::format("expected an operand before '{}' in '{}'", t.text, shown()));
@@ -388,6 +391,29 @@ class ExpressionReader {
         fail(t.at, fmt::format("the argument {} of {}() is too large for an accurate value in '{}'",
                                shown_text(to_text(a), 40), f, shown()));
     }
+  }
+
+  // A constant power or function value is refused where it is formed when it is
+  // complex (asin(2), (-8)^(1/3) in floating point) or an inexact value past
+  // the double range (884^889.8): such values are refused at the end anyway,
+  // and a parent evaluating them (116444488^asin(10^2600)) can spend minutes
+  // in CLN. Exact rationals keep their own bound (kMaxExactBits).
+  void check_constant_value(const ex& value, size_t at) const {
+    if (is_a<numeric>(value) && ex_to<numeric>(value).is_rational()) return;
+    for (const_preorder_iterator it = value.preorder_begin(); it != value.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) return;
+    ex v;
+    try {
+      v = evalf(value);
+    } catch (const std::exception&) {
+      return;  // reported when the whole expression is evaluated
+    }
+    if (!is_a<numeric>(v)) return;
+    const numeric& x = ex_to<numeric>(v);
+    if (!x.is_real())
+      fail(at, fmt::format("'{}' has a complex value (e.g. sqrt of a negative number); expected real expressions", shown()));
+    if (abs(x) > numeric(DBL_MAX))
+      fail(at, fmt::format("a constant in '{}' is outside the range of a double (about 1.8e308)", shown()));
   }
 
   // Poles GiNaC would find by throwing from eval(), which leaks the object
