@@ -32,7 +32,19 @@ if(NHGEN_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
+# kainjow mustache (header only, Debian: libkainjow-mustache-dev) is required:
+# the emitter renders templates/ with it, and the template golden tests in
+# tests/runtime_test.cpp compare its rendering with checked-in files. Missing,
+# it is a configure error (those tests once vanished silently without it).
+find_path(NHGEN_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp
+          DOC "directory holding kainjow/mustache.hpp")
+if(NOT NHGEN_MUSTACHE_INCLUDE_DIR)
+  message(FATAL_ERROR "kainjow/mustache.hpp not found: install libkainjow-mustache-dev "
+                      "or set NHGEN_MUSTACHE_INCLUDE_DIR")
+endif()
+
 add_subdirectory(generator)
+target_include_directories(nhgen_core SYSTEM PUBLIC ${NHGEN_MUSTACHE_INCLUDE_DIR})
 
 include(CTest)
 if(BUILD_TESTING)

@@ -19,19 +19,95 @@ add_executable(nhgen_tests
   fuzz_regression_test.cpp
   interrupt_test.cpp
   work_limits_test.cpp
+  numeric_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
 target_compile_definitions(nhgen_tests PRIVATE
   NHGEN_BINARY="$<TARGET_FILE:nhgen>")
 add_dependencies(nhgen_tests nhgen)
+
+# ---------------------------------------------------------------- tiers
+# Every test has exactly one label (README.md, "Test tiers"):
+#   unit         in-process: no nhgen subprocess, no compiler; each well under a few seconds
+#   integration  runs the nhgen binary or compiles generated code
+#   slow         over about 10 s (Release, 2 cores), whatever it runs
+# The lists below name the integration and slow tests (gtest patterns); every
+# other test is unit. The tiers partition the tests by construction: each is
+# discovered with a gtest filter, unit = all - integration - slow, integration
+# = integration - slow. A test that runs nhgen or a compiler under the unit
+# label fails (NHGEN_TEST_TIER, checked in test_support.cpp), so a missing
+# entry here cannot go unnoticed. A hang fails at the tier's TIMEOUT instead of
+# blocking CI; NHGEN_TEST_TIMEOUT_SCALE multiplies them (the sanitizer build).
+if(CMAKE_VERSION VERSION_LESS 3.22)
+  message(FATAL_ERROR "the test tiers need gtest_discover_tests(TEST_FILTER), CMake >= 3.22 (have ${CMAKE_VERSION})")
+endif()
+set(NHGEN_TEST_TIMEOUT_SCALE 1 CACHE STRING "Multiplies every test's TIMEOUT (e.g. 4 for sanitizer builds)")
+
+set(NHGEN_INTEGRATION_TESTS
+  Cli.*
+  SpecErrorsCli.*
+  Cases/SpecErrors.*
+  Cases/SynthesisErrors.*
+  Verdict.CliSaysUndecidedWithHoldsNullAndExitZero
+  Verdict.FieldsThatOverflowAtEverySampleAreNoEvidence
+  Verdict.VesselEquilibriumNeedsDepthFour
+  WorkLimits.TimeLimitEndsNestedFunctionsWithStatusFour
+  WorkLimits.SizeLimitNamesTheStep
+  EmitCompiled.*
+  EmitNames.*
+  GeneratedCode.*
+  GeneratedFiles.*
+  Simulator.*
+  Interrupt.*
+)
+set(NHGEN_SLOW_TESTS
+)
+set(RUNTIME_SLOW_TESTS
+)
+
+# nhgen_add_tiers(TARGET INTEGRATION_PATTERNS SLOW_PATTERNS): discovers TARGET's
+# tests three times, once per tier, with the tier's label, timeout and
+# NHGEN_TEST_TIER.
+function(nhgen_add_tiers target integration slow)
+  list(JOIN integration ":" int)
+  list(JOIN slow ":" slw)
+  math(EXPR unit_timeout "60 * ${NHGEN_TEST_TIMEOUT_SCALE}")
+  math(EXPR integration_timeout "300 * ${NHGEN_TEST_TIMEOUT_SCALE}")
+  math(EXPR slow_timeout "900 * ${NHGEN_TEST_TIMEOUT_SCALE}")
+  set(excluded "${int}")
+  if(slw)
+    string(APPEND excluded ":${slw}")
+  endif()
+  set(unit_filter "*")
+  if(excluded)
+    set(unit_filter "-${excluded}")
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${unit_filter}"
+    PROPERTIES LABELS unit TIMEOUT ${unit_timeout} ENVIRONMENT NHGEN_TEST_TIER=unit)
+  if(int)
+    set(integration_filter "${int}")
+    if(slw)
+      string(APPEND integration_filter "-${slw}")
+    endif()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${integration_filter}"
+      PROPERTIES LABELS integration TIMEOUT ${integration_timeout} ENVIRONMENT NHGEN_TEST_TIER=integration)
+  endif()
+  if(slw)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slw}"
+      PROPERTIES LABELS slow TIMEOUT ${slow_timeout} ENVIRONMENT NHGEN_TEST_TIER=slow)
+  endif()
+endfunction()
+
 include(GoogleTest)
-gtest_discover_tests(nhgen_tests DISCOVERY_TIMEOUT 60)
+nhgen_add_tiers(nhgen_tests "${NHGEN_INTEGRATION_TESTS}" "${NHGEN_SLOW_TESTS}")
 
 # The header-only runtime, tested on a hand-written model (std + Boost.Odeint only).
 find_package(Threads REQUIRED)
 find_package(Boost REQUIRED)  # headers only: Boost.Odeint
 add_executable(runtime_tests runtime_test.cpp)
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(runtime_tests SYSTEM PRIVATE ${NHGEN_MUSTACHE_INCLUDE_DIR})  # the template golden tests
 target_link_libraries(runtime_tests PRIVATE Boost::headers GTest::gtest_main Threads::Threads)
-gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
+# in-process only: no integration tests
+nhgen_add_tiers(runtime_tests "" "${RUNTIME_SLOW_TESTS}")

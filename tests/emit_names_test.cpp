@@ -261,14 +261,19 @@ int main() {
                                            (dir.path / "int" / "main.cpp").string(), (dir.path / "main.log").string());
   auto main_status = std::async(std::launch::async, [&] { return std::system(main_cpp.c_str()); });
   // Clang's -Wconversion also has -Wsign-conversion, and it has -Wunused-private-field: where it is installed
+  // (as clang++, or versioned only: Debian's clang-14 package, which .ci/run installs, has no clang++)
   const std::string clang = fmt::format(
-      "if command -v clang++ >/dev/null; then clang++ {} -fsyntax-only -I{} -I{} {} > {} 2>&1; fi", kStrict,
-      dir.path.string(), test::source_path("runtime"), (dir.path / "driver.cpp").string(),
-      (dir.path / "clang.log").string());
+      "cxx=$(command -v clang++ || command -v clang++-19 || command -v clang++-18 || command -v clang++-17 || "
+      "command -v clang++-16 || command -v clang++-15 || command -v clang++-14); "
+      "if [ -n \"$cxx\" ]; then \"$cxx\" {} -fsyntax-only -I{} -I{} {} > {} 2>&1; "
+      "else echo 'no clang++ found: the Clang check did not run' > {}; fi",
+      kStrict, dir.path.string(), test::source_path("runtime"), (dir.path / "driver.cpp").string(),
+      (dir.path / "clang.log").string(), (dir.path / "clang.log").string());
   auto clang_status = std::async(std::launch::async, [&] { return std::system(clang.c_str()); });
   const int build_status = std::system(build.c_str());
   EXPECT_EQ(main_status.get(), 0) << read(dir.path / "main.log").substr(0, 20000);
   EXPECT_EQ(clang_status.get(), 0) << read(dir.path / "clang.log").substr(0, 20000);
+  if (read(dir.path / "clang.log").rfind("no clang++", 0) == 0) std::printf("[ note     ] %s", read(dir.path / "clang.log").c_str());
   ASSERT_EQ(build_status, 0) << read(dir.path / "build.log").substr(0, 20000);
 
   FILE* out = popen((dir.path / "driver").string().c_str(), "r");

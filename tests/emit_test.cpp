@@ -21,6 +21,7 @@
 #include "emit/straightline.h"
 #include "emit/template_renderer.h"
 #include "synthesis/nonsmooth.h"
+#include "test_support.h"
 
 namespace {
 using namespace GiNaC;
@@ -101,6 +102,7 @@ int main() {{
 // Builds the program in dir with the flags generated code must survive;
 // throws with the compiler's messages (and the source) when it does not.
 std::string compile_program(const std::string& source, const std::string& dir) {
+  test::forbid_in_unit_tier("the C++ compiler");
   const std::string src = dir + "/emitted.cpp", exe = dir + "/emitted", log = dir + "/compile.log";
   std::ofstream(src) << source;
   const std::string cmd = "c++ -std=c++17 -O2 -Wall -Wextra -Wshadow -Wconversion -Werror -pedantic -I" + std::string(NHGEN_SOURCE_DIR) +

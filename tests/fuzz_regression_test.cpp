@@ -130,4 +130,13 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
 INSTANTIATE_TEST_SUITE_P(Inputs, FuzzRegression, ::testing::ValuesIn(regression_files()), test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(FuzzRegression);
 
+// The replays above are generated from the directory: without it (or with it
+// emptied) they would vanish and the suite would pass with nothing run.
+// 17 inputs are checked in (fuzz/findings.md); the corpus only grows.
+TEST(FuzzRegressionCorpus, IsPresent) {
+  const fs::path dir = fs::path(NHGEN_SOURCE_DIR) / "fuzz" / "regressions";
+  ASSERT_TRUE(fs::is_directory(dir)) << dir;
+  EXPECT_GE(regression_files().size(), 17u) << dir;
+}
+
 }  // namespace

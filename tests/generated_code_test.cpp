@@ -151,6 +151,7 @@ void check_example(const std::string& name, const std::string& method = "", cons
   const std::string cmd =
       fmt::format("c++ -std=c++17 -O1 -Wall -Wextra -Wshadow -Wconversion -Werror -pedantic -I{} -I{} {} -o {} 2>&1",
                   dir.string(), test::source_path("runtime"), (dir / "driver.cpp").string(), (dir / "driver").string());
+  test::forbid_in_unit_tier("the C++ compiler");
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   // points: the state in the domain, inputs and chained inputs in [-2, 2], t in [0, 10]
   std::mt19937_64 rng(42);

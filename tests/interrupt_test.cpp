@@ -78,6 +78,7 @@ struct Nhgen {
 
   Nhgen(const std::vector<std::string>& args, const fs::path& logs, const std::string& tag)
       : out_file(logs / (tag + ".out")), err_file(logs / (tag + ".err")) {
+    test::forbid_in_unit_tier("nhgen");
     std::vector<std::string> argv = {NHGEN_BINARY};
     argv.insert(argv.end(), args.begin(), args.end());
     pid = ::fork();

@@ -22,10 +22,9 @@
 #include "runtime/test_models.hpp"
 #include "runtime/unicycle_model.hpp"
 
-#if __has_include(<kainjow/mustache.hpp>)
+// Required (CMakeLists.txt: a configure error without it), so that the template
+// golden tests below always build and run.
 #include <kainjow/mustache.hpp>
-#define NHGEN_HAVE_MUSTACHE 1
-#endif
 
 // The checked-in rendering of templates/sim_main.cpp.mustache for sigma3, compiled
 // here under another name so the test proves the rendered template builds and runs.
@@ -355,7 +354,9 @@ TEST(RuntimeAdaptive, ClosedLoopMatchesRk4) {
   EXPECT_NEAR(a.control_effort, b.control_effort, 1e-8);
   EXPECT_NEAR(a.chattering, b.chattering, 1e-8);
   EXPECT_DOUBLE_EQ(*a.settling_time, *b.settling_time);
-  EXPECT_EQ(b.rejected_steps >= 0, true);
+  EXPECT_EQ(a.rejected_steps, 0);                 // RK4 rejects nothing
+  EXPECT_EQ(a.integrator_steps, a.steps);         // one RK4 step per period (no substeps)
+  EXPECT_GE(b.integrator_steps, b.steps);         // at least one accepted step per period
 }
 
 // ---------------------------------------------------------------- metrics and checks
@@ -868,7 +869,6 @@ TEST(RuntimeTemplate, RenderedMainRuns) {
   EXPECT_EQ(c.samples, 500);
 }
 
-#ifdef NHGEN_HAVE_MUSTACHE
 namespace {
 namespace mu = kainjow::mustache;
 mu::list literals(std::initializer_list<const char*> v) {
@@ -903,7 +903,11 @@ TEST(RuntimeTemplate, SimMainRendersToTheCheckedInFile) {
   d.set("spec_hash", "test");
   const std::string rendered = render(kSourceDir / "templates" / "sim_main.cpp.mustache", d);
   const fs::path golden = kSourceDir / "tests" / "runtime" / "sim_main_sigma3.cpp";
-  if (std::getenv("NHGEN_UPDATE_GOLDEN")) nhgen::write_file_atomic(golden, rendered);
+  if (std::getenv("NHGEN_UPDATE_GOLDEN")) {
+    // an update run compares the rendering with itself: it proves nothing, so it does not pass
+    ASSERT_TRUE(nhgen::write_file_atomic(golden, rendered));
+    FAIL() << "NHGEN_UPDATE_GOLDEN is set: rewrote " << golden << "; review the diff and rerun without it";
+  }
   EXPECT_EQ(rendered, read_file(golden)) << "re-render with NHGEN_UPDATE_GOLDEN=1 if the template changed";
   EXPECT_EQ(rendered.find("{{"), std::string::npos);
 }
@@ -919,4 +923,3 @@ TEST(RuntimeTemplate, CMakeListsRenders) {
   EXPECT_NE(r.find("add_executable(sim main.cpp)"), std::string::npos);
   EXPECT_EQ(r.find("Eigen"), std::string::npos);  // nothing generated uses it
 }
-#endif

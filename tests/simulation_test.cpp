@@ -192,6 +192,7 @@ TEST(Simulator, ThesisMethodsTrueOutcome) {
     Pipeline p = analyse_for_synthesis(spec);
     ControlLaw law = synthesize_law(p, "");
     ASSERT_TRUE(law.thesis_reproduction);
+    ASSERT_EQ(s["runs"].size(), p.sys.simulation->initial_conditions.size()) << name;  // no run: nothing checked
     LawSimOptions o;
     o.t_final = p.sys.simulation->t_final;
     for (size_t k = 0; k < s["runs"].size(); ++k) {

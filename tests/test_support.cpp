@@ -3,11 +3,15 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include "analysis/singular_set.h"
 #include "numeric/compiled_expr.h"
@@ -17,7 +21,15 @@ namespace nhgen::test {
 std::string source_path(const std::string& relative) { return std::string(NHGEN_SOURCE_DIR) + "/" + relative; }
 std::string example(const std::string& name) { return source_path("examples/" + name + ".yaml"); }
 
+void forbid_in_unit_tier(const std::string& what) {
+  const char* tier = std::getenv("NHGEN_TEST_TIER");
+  if (tier && std::strcmp(tier, "unit") == 0)
+    ADD_FAILURE() << "a unit-tier test runs " << what
+                  << ": list it in NHGEN_INTEGRATION_TESTS (or NHGEN_SLOW_TESTS) in tests/CMakeLists.txt";
+}
+
 CommandResult run_nhgen(const std::string& args) {
+  forbid_in_unit_tier("nhgen (" + args.substr(0, 60) + ")");
   CommandResult r;
   char name[] = "/tmp/nhgen_test_stderr_XXXXXX";
   int fd = mkstemp(name);
@@ -25,6 +37,11 @@ CommandResult run_nhgen(const std::string& args) {
   std::string err_file = name;
   std::string cmd = std::string(NHGEN_BINARY) + " " + args + " 2>" + err_file;
   FILE* p = popen(cmd.c_str(), "r");
+  if (!p) {
+    ADD_FAILURE() << "popen failed: " << cmd;
+    std::remove(err_file.c_str());
+    return r;
+  }
   std::array<char, 4096> buf{};
   size_t k;
   while ((k = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), k);

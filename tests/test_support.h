@@ -12,11 +12,17 @@ namespace nhgen::test {
 std::string source_path(const std::string& relative);  // under the repository root
 std::string example(const std::string& name);          // examples/<name>.yaml
 
+// Fails the running test when it is in the unit tier (ctest sets
+// NHGEN_TEST_TIER from the test's label, tests/CMakeLists.txt): a unit test
+// runs no nhgen subprocess and no compiler. `what` names what it tried to run.
+// Outside ctest (the variable unset) it checks nothing.
+void forbid_in_unit_tier(const std::string& what);
+
 struct CommandResult {
   int status = -1;
   std::string out, err;
 };
-// Runs build/nhgen with the arguments (shell-quoted by the caller).
+// Runs build/nhgen with the arguments (shell-quoted by the caller); not in the unit tier.
 CommandResult run_nhgen(const std::string& args);
 
 // Every field of the system (drift first when present), as compiled doubles.

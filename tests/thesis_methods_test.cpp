@@ -304,7 +304,8 @@ TEST(ThesisExtended, HoppingRobotMatrices) {
   EXPECT_TRUE(thesis.det.subs(x2 == 1 / sqrt(ex(3))).evalf().is_zero());
   EXPECT_FALSE(thesis.det.subs(x2 == 0).is_zero());
   ASSERT_EQ(thesis.zeros.size(), 1u);
-  EXPECT_TRUE(thesis.zeros[0].in_domain.value_or(true));
+  ASSERT_TRUE(thesis.zeros[0].in_domain.has_value()) << "x2^2 = 1/3 meets |x2| < ...: decidable";
+  EXPECT_TRUE(*thesis.zeros[0].in_domain);
   // the law says so
   ControlLaw law = thesis_extended(l.input());
   bool noted = false;

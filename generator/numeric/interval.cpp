@@ -61,6 +61,22 @@ Interval1 isin(Interval1 a) {
   return {std::max(r.lo, -1.0), std::min(r.hi, 1.0)};
 }
 
+// cos over [lo, hi] the same way, from cos at the endpoints (not sin(x + pi/2):
+// rounding x + pi/2 moves cos near its zeros by up to an ulp of pi, far more
+// than the one-ulp widening of a value near 0; tests/numeric_test.cpp).
+Interval1 icos(Interval1 a) {
+  if (!std::isfinite(a.lo) || !std::isfinite(a.hi) || a.hi - a.lo >= 2 * M_PI) return {-1, 1};
+  double l = std::cos(a.lo), h = std::cos(a.hi);
+  double lo = std::min(l, h), hi = std::max(l, h);
+  // maxima at 2k pi, minima at pi + 2k pi
+  double kmax = std::ceil(a.lo / (2 * M_PI));
+  if (2 * M_PI * kmax <= a.hi) hi = 1;
+  double kmin = std::ceil((a.lo - M_PI) / (2 * M_PI));
+  if (M_PI + 2 * M_PI * kmin <= a.hi) lo = -1;
+  Interval1 r = widen(lo, hi);
+  return {std::max(r.lo, -1.0), std::min(r.hi, 1.0)};
+}
+
 Interval1 monotone(Interval1 a, double (*f)(double)) { return widen(f(a.lo), f(a.hi)); }
 
 Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<Interval1>& box) {
@@ -104,7 +120,7 @@ Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<I
     std::string name = ex_to<function>(e).get_name();
     Interval1 a = eval(e.op(0), vars, box);
     if (name == "sin") return isin(a);
-    if (name == "cos") return isin({a.lo + M_PI / 2, a.hi + M_PI / 2});
+    if (name == "cos") return icos(a);
     if (name == "tan") {
       if (!std::isfinite(a.lo) || !std::isfinite(a.hi)) return entire();
       double k = std::ceil((a.lo - M_PI / 2) / M_PI);
