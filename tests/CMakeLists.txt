@@ -61,15 +61,23 @@ set(NHGEN_INTEGRATION_TESTS
   Simulator.*
   Interrupt.*
 )
+# measured with ctest -j1 (Release, 2 shared cores, load about 6): 24, 23, 13, 11 s;
+# next below: Interrupt.ConcurrentRunsCompileOnce 9 s, Interrupt.LongRunsGetAThinnedCsv 9 s
 set(NHGEN_SLOW_TESTS
+  Interrupt.SignalsMidRunLeaveNoPartialOutput
+  EmitNames.AnySpecNameCompilesAndKeepsTheNumbers
+  Simulator.ThesisMethodsTrueOutcome
+  Interrupt.SigintStopsASweep
 )
 set(RUNTIME_SLOW_TESTS
 )
 
 # nhgen_add_tiers(TARGET INTEGRATION_PATTERNS SLOW_PATTERNS): discovers TARGET's
 # tests three times, once per tier, with the tier's label, timeout and
-# NHGEN_TEST_TIER.
+# NHGEN_TEST_TIER. Discovery runs after TARGET links, so TARGET relinks when
+# this file (the lists) changes.
 function(nhgen_add_tiers target integration slow)
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_LIST_FILE})
   list(JOIN integration ":" int)
   list(JOIN slow ":" slw)
   math(EXPR unit_timeout "60 * ${NHGEN_TEST_TIMEOUT_SCALE}")
