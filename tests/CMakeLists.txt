@@ -37,7 +37,8 @@ add_dependencies(nhgen_tests nhgen)
 # discovered with a gtest filter, unit = all - integration - slow, integration
 # = integration - slow. A test that runs nhgen or a compiler under the unit
 # label fails (NHGEN_TEST_TIER, checked in test_support.cpp), so a missing
-# entry here cannot go unnoticed. A hang fails at the tier's TIMEOUT instead of
+# entry here cannot go unnoticed, and Tiers.<target>PatternsNameTests fails
+# when a pattern matches no test (check_tiers.cmake). A hang fails at the tier's TIMEOUT instead of
 # blocking CI; NHGEN_TEST_TIMEOUT_SCALE multiplies them (the sanitizer build).
 if(CMAKE_VERSION VERSION_LESS 3.22)
   message(FATAL_ERROR "the test tiers need gtest_discover_tests(TEST_FILTER), CMake >= 3.22 (have ${CMAKE_VERSION})")
@@ -104,6 +105,20 @@ function(nhgen_add_tiers target integration slow)
   if(slw)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slw}"
       PROPERTIES LABELS slow TIMEOUT ${slow_timeout} ENVIRONMENT NHGEN_TEST_TIER=slow)
+  endif()
+  # every pattern of the lists names at least one test (a renamed test must not change tier silently)
+  set(patterns "${int}")
+  if(slw)
+    if(patterns)
+      string(APPEND patterns ":")
+    endif()
+    string(APPEND patterns "${slw}")
+  endif()
+  if(patterns)
+    add_test(NAME Tiers.${target}PatternsNameTests
+             COMMAND ${CMAKE_COMMAND} -DTEST_BINARY=$<TARGET_FILE:${target}> -DPATTERNS=${patterns}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tiers.cmake)
+    set_tests_properties(Tiers.${target}PatternsNameTests PROPERTIES LABELS unit TIMEOUT ${unit_timeout})
   endif()
 endfunction()
 
