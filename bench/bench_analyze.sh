@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark of `nhgen analyze` on the N-trailer family, against SymPy in the same run.
 #
-#   ntrailer_2: nhgen (median of 5 wall times) vs shared/bench/sympy_peer.py (once);
+#   ntrailer_2: nhgen (median of 5 wall times) vs bench/peer/sympy_peer.py (once);
 #               goal: sympy/nhgen >= 20x (aim 100x); both must agree on rank and depth
 #   ntrailer_5: nhgen once; goal < 10 s
 # The generated specs carry `chained_form`, which `nhgen analyze` builds and proves
@@ -17,8 +17,8 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
-shared_bench="$(cd "$(dirname "$0")/../../shared/bench" 2>/dev/null && pwd)" || {
-  echo "error: shared benchmark folder not found at $(dirname "$0")/../../shared/bench" >&2
+shared_bench="$(cd "$(dirname "$0")/peer" 2>/dev/null && pwd)" || {
+  echo "error: the SymPy peer folder not found at $(dirname "$0")/peer" >&2
   exit 1
 }
 nhgen="${NHGEN:-$root/build/nhgen}"

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Chained-form construction for the car with 1 and 2 trailers: nhgen against the
-# SymPy peer (../shared/bench/sympy_peer.py chained), in the same run, and the
+# SymPy peer (bench/peer/sympy_peer.py chained), in the same run, and the
 # coordinates of both compared numerically at 50 random points of the domain.
 # usage: bench/bench_chained.sh [N ...]   (default 1 2; after the README build command)
 # SymPy needs seconds for one trailer but more than 15 minutes for two (2 cores).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-peer="$(cd "$root/../shared/bench" 2>/dev/null && pwd)" || { echo "missing ../shared/bench beside the repository" >&2; exit 1; }
+peer="$(cd "$root/bench/peer" 2>/dev/null && pwd)" || { echo "missing bench/peer/" >&2; exit 1; }
 nhgen="$root/build/nhgen"
 [ -x "$nhgen" ] || { echo "build/nhgen is missing: run cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build" >&2; exit 1; }
 tmp="$(mktemp -d)"

@@ -5,7 +5,7 @@
 # For each spec:
 #   time   nhgen generate SPEC (the whole system: analysis, chained form, law, all files),
 #          median of $REPEAT wall times; `nhgen chained` (chained form only) for information;
-#          shared/bench/sympy_peer.py codegen: its own 'seconds' (z = Phi(x) and the full
+#          bench/peer/sympy_peer.py codegen: its own 'seconds' (z = Phi(x) and the full
 #          B(x) = dPhi/dx G, cse, C printing), once, capped at $PEER_TIMEOUT.
 #   ops    operations of nhgen's transform.hpp, to_chained + chained_inputs bodies (z and
 #          v = v(x, u)) against the peer: its own count (sympy count_ops after cse) and the
@@ -32,8 +32,8 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
-shared_bench="$(cd "$(dirname "$0")/../../shared/bench" 2>/dev/null && pwd)" || {
-  echo "error: shared benchmark folder not found at $(dirname "$0")/../../shared/bench" >&2
+shared_bench="$(cd "$(dirname "$0")/peer" 2>/dev/null && pwd)" || {
+  echo "error: the SymPy peer folder not found at $(dirname "$0")/peer" >&2
   exit 1
 }
 nhgen_src="${NHGEN:-$root/build/nhgen}"
