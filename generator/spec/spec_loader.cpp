@@ -393,6 +393,13 @@ void Loader::read_constraints(const YAML::Node& node) {
   for (size_t c = 0; c < node.size(); ++c) {
     std::string key = fmt::format("constraints[{}]", c);
     ex e = expression(node[c], key, t);
+    // polynomial of degree <= 1 in each velocity before anything is substituted
+    // (cos(theta)/y_dot at y_dot = 0 would be a pole)
+    for (const symbol& v : sys_.velocities)
+      if (!e.is_polynomial(v) || e.degree(v) > 1)
+        fail(node[c], key, fmt::format("'{}' is not linear in the velocities (expected sum A_j(q) q_dot_j; {} enters "
+                                       "otherwise)",
+                                       shown_text(node[c].Scalar()), v.get_name()));
     exmap zero;
     for (const symbol& v : sys_.velocities) zero[v] = 0;
     if (!normal(e.subs(zero)).is_zero())

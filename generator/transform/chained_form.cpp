@@ -293,7 +293,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
     for (size_t j = 0; j < m; ++j) {
       ex e = 0;
       for (size_t k = 0; k < m; ++k) e += B(r, k) * Binv(k, j);
-      if (!c.zero(c.trig.canonical(e - (r == j ? 1 : 0)))) c.fail("internal: the inverse input map does not invert B");
+      NHGEN_ASSERT(c.zero(c.trig.canonical(e - (r == j ? 1 : 0))), "the inverse input map does not invert B");
     }
   std::vector<ex> full;
   for (int k = 0; k < p; ++k)
@@ -469,7 +469,7 @@ void to_power_form(Context& c, ChainedForm& cf, const std::vector<ex>& z_sc) {
   ex v2 = rate(z_sc[1]);
   for (size_t k = 3; k <= n; ++k) {
     ex res = c.trig.canonical(rate(xi[k - 1]) - pow(xi[0], static_cast<int>(k - 2)) / factorial(static_cast<int>(k - 2)) * v2);
-    if (!c.zero(res)) c.fail(fmt::format("internal: the power-form relation for xi{} does not hold: residual {}", k, c.show(res)));
+    NHGEN_ASSERT(c.zero(res), fmt::format("the power-form relation for xi{} does not hold: residual {}", k, c.show(res)));
     ++cf.relations_checked;
   }
   cf.method += "+power";

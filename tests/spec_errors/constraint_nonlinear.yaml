@@ -1,4 +1,4 @@
-# expect: 5:5: error: constraints[0]: 'sin(theta)*x_dot^2 - cos(theta)*y_dot' is not linear in the velocities (expected sum A_j(q) q_dot_j)
+# expect: 5:5: error: constraints[0]: 'sin(theta)*x_dot^2 - cos(theta)*y_dot' is not linear in the velocities (expected sum A_j(q) q_dot_j; x_dot enters otherwise)
 name: unicycle
 states: [x, y, theta]
 constraints:
