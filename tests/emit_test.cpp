@@ -506,6 +506,43 @@ TEST(EmitTemplate, ErrorsNameTheTemplate) {
   }
 }
 
+// Mustache renders an unknown name as empty text; nhgen refuses it instead,
+// with the template's name and line, resolving names the way mustache does
+// (innermost context first, `.` the current element, `a.b` inside `a`).
+TEST(EmitTemplate, UnknownNamesAreErrors) {
+  using kainjow::mustache::data;
+  data d;
+  d.set("system", "car");
+  data obj;
+  obj.set("nx", "4");
+  d.set("meta", obj);
+  data list{data::type::list};
+  list.push_back(data("name", "a"));
+  list.push_back(data("name", "b"));
+  d.set("modes", list);
+  d.set("none", data{data::type::list});
+  d.set("flag", data{data::type::bool_true});
+  // defined names: outer names inside a section, dotted names, '.', an empty
+  // list's body (its elements' names cannot be known), inverted sections
+  EXPECT_EQ(render_template("{{system}}:{{meta.nx}};{{#modes}}{{name}}@{{system}},{{/modes}}{{#none}}{{whatever}}{{/none}}"
+                            "{{^none}}empty{{/none}}{{#flag}}!{{/flag}}{{! a comment }}",
+                            d, "t"),
+            "car:4;a@car,b@car,empty!");
+  auto message = [&](const std::string& text) {
+    try {
+      render_template(text, d, "controller.hpp.mustache");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(rendered)");
+  };
+  EXPECT_EQ(message("line 1\n{{{sytem}}}"),
+            "template controller.hpp.mustache:2: 'sytem' is not defined by the emitter (mustache would render it as empty text)");
+  EXPECT_NE(message("{{#modes}}{{nmae}}{{/modes}}").find("'nmae' is not defined"), std::string::npos);
+  EXPECT_NE(message("{{meta.ny}}").find("'meta.ny' is not defined"), std::string::npos);
+  EXPECT_NE(message("{{#missing}}x{{/missing}}").find("'missing' is not defined"), std::string::npos);
+}
+
 TEST(EmitTemplate, RendersFile) {
   TempDir dir;
   const std::string path = dir.path + "/unit.hpp.mustache";
