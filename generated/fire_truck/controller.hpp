@@ -220,6 +220,7 @@ class controller {
     mon_[17] = tmp59;
 
   }
+
 };
 
 }  // namespace nhgen_gen::fire_truck

@@ -134,16 +134,12 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 1;
       return true;
     }
     if (g[1] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 1;
       return true;
     }
@@ -207,35 +203,13 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 2;
       return true;
     }
     if (g[1] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
-      const double s_t = t;
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double tmp0 = std::fabs(g_z2);
-      const double tmp1 = std::fabs(g_z3);
-      const double tmp2 = std::sqrt(tmp1);
-      const double tmp3 = nhgen::max2(tmp0, tmp2);
-      const double tmp4 = std::fabs(g_z4);
-      const double tmp5 = std::pow(tmp4, (1.0/3.0));
-      const double tmp6 = nhgen::max2(tmp3, tmp5);
-      const double tmp7 = 2.0*tmp6;
-      const double tmp8 = nhgen::max2(1.0, tmp7);
-      const double tmp9 = nhgen::sgn(g_z1);
-      const double tmp10 = tmp9*tmp9;
-      const double tmp11 = tmp9 - tmp10 + 1.0;
-      nl_[0] = s_t;
-      nl_[1] = tmp8;
-      nl_[2] = tmp11;
-
+      latch_0(t, x, nl_);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -303,27 +277,7 @@ class controller {
     }
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
-      const double s_t = t;
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double tmp0 = std::fabs(g_z2);
-      const double tmp1 = std::fabs(g_z3);
-      const double tmp2 = std::sqrt(tmp1);
-      const double tmp3 = nhgen::max2(tmp0, tmp2);
-      const double tmp4 = std::fabs(g_z4);
-      const double tmp5 = std::pow(tmp4, (1.0/3.0));
-      const double tmp6 = nhgen::max2(tmp3, tmp5);
-      const double tmp7 = 2.0*tmp6;
-      const double tmp8 = nhgen::max2(1.0, tmp7);
-      const double tmp9 = nhgen::sgn(g_z1);
-      const double tmp10 = tmp9*tmp9;
-      const double tmp11 = tmp9 - tmp10 + 1.0;
-      nl_[0] = s_t;
-      nl_[1] = tmp8;
-      nl_[2] = tmp11;
-
+      latch_0(t, x, nl_);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -348,6 +302,32 @@ class controller {
     u[0] = 0.0;
     u[1] = 0.0;
     mon_[0] = tmp6;
+
+  }
+  // latch 0: sigma -> open-loop, hold -> open-loop
+  void latch_0(double t, const double* x, std::array<double, nl + 1>& nl_) {
+    (void)t;
+    (void)x;
+    const double s_t = t;
+    const double g_z1 = defs_[0];
+    const double g_z2 = defs_[1];
+    const double g_z3 = defs_[2];
+    const double g_z4 = defs_[3];
+    const double tmp0 = std::fabs(g_z2);
+    const double tmp1 = std::fabs(g_z3);
+    const double tmp2 = std::sqrt(tmp1);
+    const double tmp3 = nhgen::max2(tmp0, tmp2);
+    const double tmp4 = std::fabs(g_z4);
+    const double tmp5 = std::pow(tmp4, (1.0/3.0));
+    const double tmp6 = nhgen::max2(tmp3, tmp5);
+    const double tmp7 = 2.0*tmp6;
+    const double tmp8 = nhgen::max2(1.0, tmp7);
+    const double tmp9 = nhgen::sgn(g_z1);
+    const double tmp10 = tmp9*tmp9;
+    const double tmp11 = tmp9 - tmp10 + 1.0;
+    nl_[0] = s_t;
+    nl_[1] = tmp8;
+    nl_[2] = tmp11;
 
   }
 };

@@ -146,6 +146,7 @@ class controller {
     mon_[8] = tmp22;
 
   }
+
 };
 
 }  // namespace nhgen_gen::hopping_robot

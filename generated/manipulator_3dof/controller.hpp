@@ -131,9 +131,7 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 1;
       return true;
     }
@@ -216,9 +214,7 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 2;
       return true;
     }
@@ -325,6 +321,7 @@ class controller {
     mon_[0] = tmp25;
 
   }
+
 };
 
 }  // namespace nhgen_gen::manipulator_3dof

@@ -129,9 +129,7 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 1;
       return true;
     }
@@ -229,9 +227,7 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 2;
       return true;
     }
@@ -356,6 +352,7 @@ class controller {
     mon_[0] = tmp25;
 
   }
+
 };
 
 }  // namespace nhgen_gen::ppr_jerk

@@ -139,9 +139,7 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 1;
       return true;
     }
@@ -222,9 +220,7 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 2;
       return true;
     }
@@ -328,6 +324,7 @@ class controller {
     mon_[0] = tmp23;
 
   }
+
 };
 
 }  // namespace nhgen_gen::ppr_planar

@@ -165,16 +165,12 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 1;
       return true;
     }
     if (g[1] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 1;
       return true;
     }
@@ -311,41 +307,13 @@ class controller {
 
     }
     if (g[0] >= 0.0) {
-      std::array<double, nl + 1> nl_ = latched_;
 
-      latched_ = nl_;
       mode_ = 2;
       return true;
     }
     if (g[1] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
-      const double s_t = t;
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double g_z6 = defs_[5];
-      const double tmp0 = std::fabs(g_z2);
-      const double tmp1 = std::fabs(g_z3);
-      const double tmp2 = std::sqrt(tmp1);
-      const double tmp3 = nhgen::max2(tmp0, tmp2);
-      const double tmp4 = std::fabs(g_z4);
-      const double tmp5 = nhgen::max2(tmp3, tmp4);
-      const double tmp6 = std::fabs(g_z5);
-      const double tmp7 = std::sqrt(tmp6);
-      const double tmp8 = nhgen::max2(tmp5, tmp7);
-      const double tmp9 = std::fabs(g_z6);
-      const double tmp10 = nhgen::max2(tmp8, tmp9);
-      const double tmp11 = 2.0*tmp10;
-      const double tmp12 = nhgen::max2(1.0, tmp11);
-      const double tmp13 = nhgen::sgn(g_z1);
-      const double tmp14 = tmp13*tmp13;
-      const double tmp15 = tmp13 - tmp14 + 1.0;
-      nl_[0] = s_t;
-      nl_[1] = tmp12;
-      nl_[2] = tmp15;
-
+      latch_0(t, x, nl_);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -480,33 +448,7 @@ class controller {
     }
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
-      const double s_t = t;
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double g_z6 = defs_[5];
-      const double tmp0 = std::fabs(g_z2);
-      const double tmp1 = std::fabs(g_z3);
-      const double tmp2 = std::sqrt(tmp1);
-      const double tmp3 = nhgen::max2(tmp0, tmp2);
-      const double tmp4 = std::fabs(g_z4);
-      const double tmp5 = nhgen::max2(tmp3, tmp4);
-      const double tmp6 = std::fabs(g_z5);
-      const double tmp7 = std::sqrt(tmp6);
-      const double tmp8 = nhgen::max2(tmp5, tmp7);
-      const double tmp9 = std::fabs(g_z6);
-      const double tmp10 = nhgen::max2(tmp8, tmp9);
-      const double tmp11 = 2.0*tmp10;
-      const double tmp12 = nhgen::max2(1.0, tmp11);
-      const double tmp13 = nhgen::sgn(g_z1);
-      const double tmp14 = tmp13*tmp13;
-      const double tmp15 = tmp13 - tmp14 + 1.0;
-      nl_[0] = s_t;
-      nl_[1] = tmp12;
-      nl_[2] = tmp15;
-
+      latch_0(t, x, nl_);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -608,6 +550,38 @@ class controller {
     mon_[2] = g_s2;
     mon_[3] = g_s3;
     mon_[4] = g_s4;
+
+  }
+  // latch 0: sigma -> open-loop, hold -> open-loop
+  void latch_0(double t, const double* x, std::array<double, nl + 1>& nl_) {
+    (void)t;
+    (void)x;
+    const double s_t = t;
+    const double g_z1 = defs_[0];
+    const double g_z2 = defs_[1];
+    const double g_z3 = defs_[2];
+    const double g_z4 = defs_[3];
+    const double g_z5 = defs_[4];
+    const double g_z6 = defs_[5];
+    const double tmp0 = std::fabs(g_z2);
+    const double tmp1 = std::fabs(g_z3);
+    const double tmp2 = std::sqrt(tmp1);
+    const double tmp3 = nhgen::max2(tmp0, tmp2);
+    const double tmp4 = std::fabs(g_z4);
+    const double tmp5 = nhgen::max2(tmp3, tmp4);
+    const double tmp6 = std::fabs(g_z5);
+    const double tmp7 = std::sqrt(tmp6);
+    const double tmp8 = nhgen::max2(tmp5, tmp7);
+    const double tmp9 = std::fabs(g_z6);
+    const double tmp10 = nhgen::max2(tmp8, tmp9);
+    const double tmp11 = 2.0*tmp10;
+    const double tmp12 = nhgen::max2(1.0, tmp11);
+    const double tmp13 = nhgen::sgn(g_z1);
+    const double tmp14 = tmp13*tmp13;
+    const double tmp15 = tmp13 - tmp14 + 1.0;
+    nl_[0] = s_t;
+    nl_[1] = tmp12;
+    nl_[2] = tmp15;
 
   }
 };

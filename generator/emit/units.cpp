@@ -227,6 +227,19 @@ class UnitEmitter {
     for (size_t i = 0; i < law_.common.size(); ++i) defs.push_back({fmt::format("defs_[{}]", i), common(law_.common[i].symbol)});
     d.set("common_body", defs.empty() ? "" : emit_body(controller_inputs(), defs, "    "));
     list modes;
+    // one function per distinct latch body: transitions that latch the same
+    // values (often every transition into one mode) call the same function
+    std::vector<std::string> latch_bodies;
+    std::vector<std::vector<std::string>> latch_users;
+    auto latch_function = [&](const std::string& body, const std::string& user) {
+      size_t j = std::find(latch_bodies.begin(), latch_bodies.end(), body) - latch_bodies.begin();
+      if (j == latch_bodies.size()) {
+        latch_bodies.push_back(body);
+        latch_users.emplace_back();
+      }
+      latch_users[j].push_back(user);
+      return j;
+    };
     for (size_t mi = 0; mi < law_.modes.size(); ++mi) {
       const Mode& md = law_.modes[mi];
       DefinitionSubstitution f;  // common definitions stay symbols, bound to defs_
@@ -245,16 +258,19 @@ class UnitEmitter {
         for (size_t s = 0; s < tr.solves.size(); ++s) {
           const LatchSolve& ls = tr.solves[s];
           const size_t K = ls.rhs.size();
-          pre += fmt::format("      double M{0}[{1}];\n      double b{0}[{2}];\n", s, K * K, K);
+          pre += fmt::format("    double M{0}[{1}];\n    double b{0}[{2}];\n", s, K * K, K);
           for (size_t q = 0; q < K * K; ++q) lo.push_back({fmt::format("M{}[{}]", s, q), f(ls.matrix[q])});
           for (size_t q = 0; q < K; ++q) lo.push_back({fmt::format("b{}[{}]", s, q), f(ls.rhs[q])});
-          post += fmt::format("\n      nhgen::solve_dense<{}>(M{}, b{});", K, s, s);
-          for (size_t q = 0; q < K; ++q) post += fmt::format("\n      nl_[{}] = b{}[{}];", ls.targets[q], s, q);
+          post += fmt::format("\n    nhgen::solve_dense<{}>(M{}, b{});", K, s, s);
+          for (size_t q = 0; q < K; ++q) post += fmt::format("\n    nl_[{}] = b{}[{}];", ls.targets[q], s, q);
         }
         data td;
         td.set("k", std::to_string(k));
         td.set("target", std::to_string(law_.mode_index(tr.target)));
-        td.set("latch_body", pre + (lo.empty() ? "" : emit_body(controller_inputs(true), lo, "      ")) + post);
+        const std::string body = pre + (lo.empty() ? "" : emit_body(controller_inputs(true), lo, "    ")) + post;
+        td.set("has_latch", body.empty() ? data::type::bool_false : data::type::bool_true);
+        td.set("latch", body.empty() ? std::string()
+                                     : std::to_string(latch_function(body, fmt::format("{} -> {}", md.name, tr.target))));
         trs.push_back(td);
       }
       m.set("nguards", std::to_string(guards.size()));
@@ -270,6 +286,17 @@ class UnitEmitter {
       modes.push_back(m);
     }
     d.set("modes", modes);
+    list latches;
+    for (size_t j = 0; j < latch_bodies.size(); ++j) {
+      data l;
+      l.set("index", std::to_string(j));
+      std::string users;
+      for (const auto& u : latch_users[j]) users += (users.empty() ? "" : ", ") + u;
+      l.set("users", users);
+      l.set("body", latch_bodies[j]);
+      latches.push_back(l);
+    }
+    d.set("latches", latches);
     return d;
   }
 
