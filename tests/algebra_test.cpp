@@ -144,6 +144,11 @@ TEST(Parser, ConstantValuesMustBeRealAndInRangeWhereFormed) {
   EXPECT_NEAR(ex_to<numeric>(evalf(v.parse("2^0.5"))).to_double(), 1.4142135623730951, 1e-15);
   EXPECT_NEAR(ex_to<numeric>(evalf(v.parse("6*asin(1/2)"))).to_double(), 3.141592653589793, 1e-15);
   EXPECT_TRUE((v.parse("10^400/10^399*x") - 10 * v.x).is_zero());
+  // zero to a non-positive constant power (fuzz campaign 8: 0^-pi leaked from
+  // GiNaC's evalf); 0^pi = 0 is fine
+  EXPECT_THROW(v.parse("pi/0^-pi"), SpecError);
+  EXPECT_THROW(v.parse("x*0^(-sqrt(2))"), SpecError);
+  EXPECT_NO_THROW(v.parse("0^pi*x"));
 }
 
 TEST(Printer, ReadsBackAndFollowsTheRules) {

@@ -296,6 +296,18 @@ class ExpressionReader {
   // A power whose exact value would be astronomically large (10^(10^10)) or
   // whose expansion would be (x^1000000) is refused before GiNaC computes it.
   ex bounded_power(const ex& base, const ex& e, size_t at) const {
+    // 0^(-pi) or 0^(pi - pi): GiNaC's evalf would throw a pole from inside
+    // power::evalf, which leaks; decided here from the exponent's value
+    if (base.is_zero() && !is_a<numeric>(e) && is_constant(e)) {
+      ex v;
+      try {
+        v = evalf(e);
+      } catch (const std::exception&) {
+        v = e;
+      }
+      if (is_a<numeric>(v) && ex_to<numeric>(v).is_real() && !ex_to<numeric>(v).is_positive())
+        fail(at, fmt::format(ex_to<numeric>(v).is_zero() ? "0^0 is undefined in '{}'" : "division by zero in '{}'", shown()));
+    }
     if (!is_a<numeric>(e)) return pow(base, e);
     const numeric& k = ex_to<numeric>(e);
     if (!k.is_real()) return pow(base, e);  // refused as complex by the caller
@@ -320,6 +332,12 @@ class ExpressionReader {
       fail(at, fmt::format("the exponent {} is larger than {} in magnitude in '{}'", shown_text(to_text(e), 40),
                            kMaxSymbolicExponent, shown()));
     return pow(base, e);
+  }
+
+  static bool is_constant(const ex& e) {
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) return false;
+    return true;
   }
 
   static std::string to_text(const ex& e) {
