@@ -182,31 +182,67 @@ std::string section(int p, bool bounded, bool estimated) {
   return bounded || estimated ? "6.2.2.1" : "6.1.5";
 }
 
-}  // namespace
-
-Applicability thesis_chain_applies(const SynthesisInput& in) {
-  if (!in.chained) return {false, "needs a chained form (the spec has no chained_form)"};
-  if (!in.chained->verified) return {false, "the chained form is not verified"};
-  const int p = in.chained->order;
-  if (p < 1 || p > 3) return {false, fmt::format("the thesis gives Method-2 for orders 1 to 3, not {}", p)};
-  bool follower = false;
-  for (const auto& c : in.chained->chains) follower = follower || c.size() > 1;
-  if (!follower) return {false, "no chain has a follower: nothing nonholonomic to reproduce"};
-  std::string why = thesis::switching_problem(in.controller);
-  if (why.empty()) why = thesis::poles_problem(in.controller, in.chained->coordinates.size() - 1);
-  if (!why.empty()) return {false, why};
-  return {true, fmt::format("chained form of order {} with {} chain(s): the thesis' integrator chain applies", p,
-                            in.chained->chains.size())};
-}
-
-ControlLaw thesis_chain(const SynthesisInput& in) {
-  const System& sys = in.sys;
-  const ChainedFrame f = chained_frame(sys, *in.chained);
-  const int p = f.order;
-  const IntegratorChain ch = integrator_chain(f);
-  const size_t N = ch.X.size(), m = f.v.size();
-  const std::vector<ChainPerturbation> pert = chain_perturbations(sys, f);
+// Everything the thesis' Method-2 design derives before the law is
+// assembled: the chain, the gains, the surface, the remainder terms and the
+// inputs, and the adaptation of the regressor estimates.
+struct ChainDesign {
+  // members in creation order: GiNaC orders terms by symbol creation, so the
+  // frame's symbols come first, then s0, s, zeta, v0, v, as the design reads
+  explicit ChainDesign(const SynthesisInput& in)
+      : sys(&in.sys),
+        f(chained_frame(in.sys, *in.chained)),
+        p(f.order),
+        ch(integrator_chain(f)),
+        N(ch.X.size()),
+        m(f.v.size()),
+        pert(chain_perturbations(in.sys, f)),
+        spec(in.controller) {}
+  ChainDesign(const ChainDesign&) = delete;  // est points into pert
+  ChainDesign& operator=(const ChainDesign&) = delete;
+  const System* sys;
+  ChainedFrame f;
+  int p;
+  IntegratorChain ch;
+  size_t N, m;
+  std::vector<ChainPerturbation> pert;
   bool bounded = false, estimated = false;
+  std::vector<Gain> gains;
+  numeric k, eta, kF, l;
+  ControllerSpec spec;
+  std::vector<numeric> c;  // surface coefficients
+  symbol s0{"s0"}, s{"s"}, zeta{"zeta"}, v0{"v0"}, vd{"v"};
+  ex s0_val, chain_rate;  // chain_rate: the nominal s0' without v0
+  std::vector<Definition> defs;
+  std::vector<size_t> Fpos;   // chain positions with a remainder term
+  std::vector<symbol> F, Fhat;
+  std::vector<symbol> w;      // placeholders of the chained inputs
+  std::vector<ex> rates_w;    // the chained rates in w
+  std::vector<ex> v_applied;  // the chained inputs applied
+  std::vector<symbol> theta_hat;
+  std::vector<ex> theta_rates;
+  std::vector<const ChainPerturbation*> est;
+
+  // d s / d v_r along the chained form (linear in v): the coefficient of
+  // whatever enters input r in s'
+  ex ds_dv(size_t r) const {
+    ex d = 0;
+    for (size_t a = 0; a < N; ++a) d += c[a] * rates_w[ch.index[a]].diff(w[r]);
+    return d;
+  }
+};
+
+// The surface s0 = sum c_a x_a, s = s0 + zeta, the remainder terms F_a, the
+// nominal input v0 and the design input v = v0 + v_s, and the adaptive
+// theta^ of regressor perturbations (thesis sections 4.3.4 to 6.2.2.1).
+void design_chain(ChainDesign& d, const SynthesisInput& in) {
+  const System& sys = in.sys;
+  const ChainedFrame& f = d.f;
+  const int p = d.p;
+  const IntegratorChain& ch = d.ch;
+  const size_t N = d.N, m = d.m;
+  const std::vector<ChainPerturbation>& pert = d.pert;
+  bool& bounded = d.bounded;
+  bool& estimated = d.estimated;
   double bound_sum = 0;
   for (const auto& c : sys.perturbations)
     if (c.input[0] == 'v' && c.expr) bound_sum += c.bound.value_or(0.0);
@@ -216,28 +252,31 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
   }
 
   GainReader g(in.controller);
-  const numeric k = to_rational(g.get("k", 1.0, "nominal gain: v0 = -sum c_a x_(a+1) - k s0"));
-  const numeric eta = to_rational(g.get("eta", 0.5 + bound_sum,
+  const numeric k = d.k = to_rational(g.get("k", 1.0, "nominal gain: v0 = -sum c_a x_(a+1) - k s0"));
+  const numeric eta = d.eta = to_rational(g.get("eta", 0.5 + bound_sum,
                                         "switching gain: v_s = -sum c_a F^_a - eta sgn(s); default 0.5 plus the "
                                         "spec's perturbation bounds (the thesis needs eta > M)"));
-  const numeric kF = to_rational(g.get("kF", 1.0, "leakage of the remainder estimates: F~' = -c s - kF F~"));
-  const numeric l =
+  const numeric kF = d.kF = to_rational(g.get("kF", 1.0, "leakage of the remainder estimates: F~' = -c s - kF F~"));
+  const numeric l = d.l =
       estimated ? to_rational(g.get("l", 1.0, "leakage of the parameter estimates: theta~' = -b s - l theta~")) : 0;
   g.reject_unknown("thesis-chain");
-  const std::vector<numeric> c = thesis::surface_coefficients(in.controller, N - 1, thesis::binomial(N - 1));
-  const ControllerSpec& spec = in.controller;
+  d.gains = g.used();
+  d.c = thesis::surface_coefficients(in.controller, N - 1, thesis::binomial(N - 1));
+  const std::vector<numeric>& c = d.c;
+  const ControllerSpec& spec = d.spec;
 
   // sliding surface, remainder terms, nominal and compensating inputs
-  symbol s0("s0"), s("s"), zeta("zeta"), v0("v0"), vd("v");
-  ex s0_val = 0, chain_rate = 0;  // chain_rate: the nominal s0' without v0
+  const symbol &s0 = d.s0, &s = d.s, &zeta = d.zeta, &v0 = d.v0, &vd = d.vd;
+  ex &s0_val = d.s0_val, &chain_rate = d.chain_rate;
+  s0_val = chain_rate = 0;
   for (size_t a = 0; a < N; ++a) s0_val += c[a] * ch.X[a];
   for (size_t a = 0; a + 1 < N; ++a) chain_rate += c[a] * ch.X[a + 1];
   // 6.1.5 prints -k sgn(s0) in the unperturbed third-order v0; 6.2.2.1 and every other section -k s0
   const ex nominal_term = p == 3 && pert.empty() ? thesis::switching(spec, s0) : ex(s0);
-  std::vector<Definition> defs = {{s0, s0_val, "nominal sliding surface s0 = sum c_a x_a"},
-                                  {s, s0 + zeta, "sliding variable s = s0 + zeta"}};
-  std::vector<size_t> Fpos;
-  std::vector<symbol> F, Fhat;
+  std::vector<Definition>& defs = d.defs;
+  defs = {{s0, s0_val, "nominal sliding surface s0 = sum c_a x_a"}, {s, s0 + zeta, "sliding variable s = s0 + zeta"}};
+  std::vector<size_t>& Fpos = d.Fpos;
+  std::vector<symbol> &F = d.F, &Fhat = d.Fhat;
   for (size_t a = 0; a < N; ++a) {
     if (ch.prev[a] < 0) continue;
     Fpos.push_back(a);
@@ -253,79 +292,102 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
   defs.push_back({v0, -chain_rate - k * nominal_term, "nominal input: s0' = -k s0 on the nominal chain"});
   defs.push_back({vd, v0 + compensation, "design input v = v0 + v_s"});
 
-  // d s / d v_k along the chained form (linear in v): the coefficient of
-  // whatever enters input k in s'
-  std::vector<symbol> w;
-  for (size_t r = 0; r < m; ++r) w.emplace_back(fmt::format("w{}", r + 1));
-  std::vector<ex> rates_w = f.canonical_rates(std::vector<ex>(w.begin(), w.end()));
-  auto ds_dv = [&](size_t r) {
-    ex d = 0;
-    for (size_t a = 0; a < N; ++a) d += c[a] * rates_w[ch.index[a]].diff(w[r]);
-    return d;
-  };
+  for (size_t r = 0; r < m; ++r) d.w.emplace_back(fmt::format("w{}", r + 1));
+  d.rates_w = f.canonical_rates(std::vector<ex>(d.w.begin(), d.w.end()));
 
-  std::vector<ex> v_applied(m);
+  std::vector<ex>& v_applied = d.v_applied;
+  v_applied.resize(m);
   for (size_t r = 0; r < m; ++r) v_applied[r] = r == ch.design ? ex(vd) : ch.v_set[r];
-  std::vector<symbol> theta_hat;
-  std::vector<ex> theta_rates;
-  std::vector<const ChainPerturbation*> est;
+  std::vector<symbol>& theta_hat = d.theta_hat;
+  std::vector<ex>& theta_rates = d.theta_rates;
+  std::vector<const ChainPerturbation*>& est = d.est;
   for (const auto& c_p : pert) {
     if (c_p.regressor.is_zero()) continue;
     est.push_back(&c_p);
     theta_hat.emplace_back(fmt::format("theta{}_hat", c_p.input + 1));
     v_applied[c_p.input] -= c_p.regressor * theta_hat.back();
     // theta~' = -b s - l theta~ with b the coefficient of theta~ in s'; theta^' = -theta~'
-    theta_rates.push_back(c_p.regressor * ds_dv(c_p.input) * s + l * (c_p.theta - theta_hat.back()));
+    theta_rates.push_back(c_p.regressor * d.ds_dv(c_p.input) * s + l * (c_p.theta - theta_hat.back()));
   }
+  (void)sys;
+}
 
+// The law: its internal states, the one mode with its inputs and rates, the
+// monitors.
+ControlLaw chain_law(const ChainDesign& d) {
+  const System& sys = *d.sys;
+  const ChainedFrame& f = d.f;
+  const std::vector<size_t>& Fpos = d.Fpos;
+  const std::vector<symbol> &F = d.F, &Fhat = d.Fhat, &theta_hat = d.theta_hat;
+  const auto& est = d.est;
+  const symbol &zeta = d.zeta, &v0 = d.v0;
+  const auto& c = d.c;
   ControlLaw law;
   law.method = "thesis-chain";
   law.title = fmt::format("thesis Method-2 (section {}): adaptive integral sliding mode on a chain of integrators",
-                          section(p, bounded, estimated));
+                          section(d.p, d.bounded, d.estimated));
   law.thesis_reproduction = true;
   law.claim = "thesis: s -> 0 and F~ -> 0, hence x -> 0; the last step is false (Brockett; v1 is set to a state)";
-  law.order = p;
+  law.order = d.p;
   law.state = sys.state;
   law.time = sys.time;
   law.common = f.definitions;
   if (!f.origin_note.empty()) law.notes.push_back(f.origin_note);
-  law.internal.push_back({zeta, -s0_val, "integral term, zeta(0) = -s0(x(0)) so that s(0) = 0"});
+  law.internal.push_back({zeta, -d.s0_val, "integral term, zeta(0) = -s0(x(0)) so that s(0) = 0"});
   for (size_t i = 0; i < Fpos.size(); ++i)
     law.internal.push_back({Fhat[i], 0, "estimate of " + F[i].get_name() + " (a filter of that known signal)"});
   for (size_t i = 0; i < est.size(); ++i)
     law.internal.push_back({theta_hat[i], 0, fmt::format("estimate of theta{}", est[i]->input + 1)});
 
   Mode mode = make_mode("aismc", "v1 and the heads set to states, v = v0 + v_s on the last input, adaptive F^ and theta^",
-                        defs);
-  mode.chained_inputs = v_applied;
-  mode.inputs = f.physical_inputs(v_applied);
-  mode.internal_rates.push_back(-chain_rate - v0);  // zeta' = -sum c_a x_(a+1) - v0, as printed
-  for (size_t i = 0; i < Fpos.size(); ++i) mode.internal_rates.push_back(c[Fpos[i]] * s + kF * (F[i] - Fhat[i]));
-  for (const ex& r : theta_rates) mode.internal_rates.push_back(r);
+                        d.defs);
+  mode.chained_inputs = d.v_applied;
+  mode.inputs = f.physical_inputs(d.v_applied);
+  mode.internal_rates.push_back(-d.chain_rate - v0);  // zeta' = -sum c_a x_(a+1) - v0, as printed
+  for (size_t i = 0; i < Fpos.size(); ++i) mode.internal_rates.push_back(c[Fpos[i]] * d.s + d.kF * (F[i] - Fhat[i]));
+  for (const ex& r : d.theta_rates) mode.internal_rates.push_back(r);
   law.modes = {mode};
   law.initial_mode = mode.name;
-  law.gains = g.used();
-  law.monitors.push_back({"s", s});
+  law.gains = d.gains;
+  law.monitors.push_back({"s", d.s});
   for (size_t i = 0; i < Fpos.size(); ++i) {
     law.monitors.push_back({F[i].get_name(), F[i]});
     law.monitors.push_back({Fhat[i].get_name(), Fhat[i]});
   }
   for (size_t i = 0; i < est.size(); ++i) law.monitors.push_back({theta_hat[i].get_name(), theta_hat[i]});
+  return law;
+}
 
-  // certificate: V = s^2/2 + sum F~^2/2 + sum theta~^2/2 along the thesis'
-  // model (F_a unknown constants, Delta exogenous), derived from the law
+// V = s^2/2 + sum F~^2/2 + sum theta~^2/2 along the thesis' model (F_a
+// unknown constants, Delta exogenous), derived from the law, with the checks
+// of what holds along the real plant.
+Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
+  const System& sys = *d.sys;
+  const ChainedFrame& f = d.f;
+  const IntegratorChain& ch = d.ch;
+  const size_t N = d.N, m = d.m;
+  const auto& pert = d.pert;
+  const auto& c = d.c;
+  const ControllerSpec& spec = d.spec;
+  const std::vector<size_t>& Fpos = d.Fpos;
+  const std::vector<symbol> &F = d.F, &Fhat = d.Fhat, &theta_hat = d.theta_hat;
+  const auto& est = d.est;
+  const auto& defs = d.defs;
+  const symbol &s = d.s, &zeta = d.zeta;
+  const numeric &eta = d.eta, &kF = d.kF, &l = d.l;
+  const Mode& mode = law.modes.front();
   std::vector<symbol> vars(f.z.begin(), f.z.end());
   vars.push_back(zeta);
   vars.insert(vars.end(), Fhat.begin(), Fhat.end());
   vars.insert(vars.end(), theta_hat.begin(), theta_hat.end());
   std::vector<ex> v_plant(m);
-  for (size_t r = 0; r < m; ++r) v_plant[r] = thesis::flatten(v_applied[r], defs);
+  for (size_t r = 0; r < m; ++r) v_plant[r] = thesis::flatten(d.v_applied[r], defs);
   ex drive = 0;  // s times what Delta adds to s'
   for (const auto& c_p : pert) {
     v_plant[c_p.input] += c_p.regressor * c_p.theta;
     if (c_p.has_delta) {
       v_plant[c_p.input] += c_p.delta;
-      drive += ds_dv(c_p.input) * c_p.delta;
+      drive += d.ds_dv(c_p.input) * c_p.delta;
     }
   }
   const std::vector<ex> true_rates = f.canonical_rates(v_plant);
@@ -358,8 +420,8 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
   std::vector<ex> rates;
   build(std::vector<ex>(Fc.begin(), Fc.end()), V, rates, claimed);
   std::string dynamics = "the thesis' model: x_a' = x_(a+1) (+ F_a at a follower's top jet, F_a an unknown constant)";
-  if (estimated) dynamics += ", regressor terms on the perturbed inputs with constant theta";
-  if (bounded) dynamics += ", Delta an exogenous disturbance";
+  if (d.estimated) dynamics += ", regressor terms on the perturbed inputs with constant theta";
+  if (d.bounded) dynamics += ", Delta an exogenous disturbance";
   Certificate cert = lyapunov_certificate(
       "sliding variable and estimation errors", V, vars, rates, claimed, dynamics,
       "covers s and the estimation errors F~ = F - F^ (and theta~ = theta - theta^) under the thesis' assumption "
@@ -376,16 +438,16 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
     for (size_t q = 0; q < f.z.size(); ++q) sdot += s_x.diff(f.z[q]) * true_rates[q];
     for (size_t i = 0; i < Fpos.size(); ++i) expected += c[Fpos[i]] * (F_x[i] - Fhat[i]);
     for (size_t i = 0; i < est.size(); ++i)
-      expected += est[i]->regressor * ds_dv(est[i]->input) * (est[i]->theta - theta_hat[i]);
+      expected += est[i]->regressor * d.ds_dv(est[i]->input) * (est[i]->theta - theta_hat[i]);
     const bool exact = identically_zero(sdot - expected).zero;
     NHGEN_ASSERT(exact, "thesis-chain: s' along the plant differs from the design");
     cert.checks.push_back("s' = sum c_a F~_a + sum b_k theta~_k (+ Delta terms) - eta sgn(s) along the real plant: "
                           "exact; only F~' = -F^' needs the assumption F_a' = 0");
   }
-  if (estimated) cert.checks.push_back("theta~' = -theta^' exactly: theta is constant (no assumption needed there)");
+  if (d.estimated) cert.checks.push_back("theta~' = -theta^' exactly: theta is constant (no assumption needed there)");
   for (const auto& c_p : pert) {
     if (!c_p.has_delta) continue;
-    const ex D = ds_dv(c_p.input);
+    const ex D = d.ds_dv(c_p.input);
     const auto& sp = sys.perturbations;
     auto it = std::find_if(sp.begin(), sp.end(), [&](const Perturbation& q) {
       return q.input == fmt::format("v{}", c_p.input + 1) && q.expr;
@@ -417,21 +479,35 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
     cert.checks.push_back(thesis::true_loop_residual(sys, residual, at, "the F_a are functions of the state") +
                           "; the difference is sum F~_a F_a'");
   }
-  law.certificates.push_back(cert);
+  return cert;
+}
 
-  // notes: the chain, the known remainder terms, what the thesis leaves open
+// What the law's reader needs beside the equations: the chain, the known
+// remainder terms, what the thesis leaves open, why the plant does not converge.
+void add_chain_notes(const ChainDesign& d, ControlLaw& law) {
+  const System& sys = *d.sys;
+  const ChainedFrame& f = d.f;
+  const IntegratorChain& ch = d.ch;
+  const size_t N = d.N, m = d.m;
+  const int p = d.p;
+  const auto& c = d.c;
+  const std::vector<size_t>& Fpos = d.Fpos;
+  const std::vector<symbol>& F = d.F;
+  const auto& est = d.est;
+  std::vector<ex> F_x;
+  for (size_t i = 0; i < Fpos.size(); ++i) F_x.push_back(thesis::flatten(F[i], d.defs));
   std::string chain, sets;
   for (size_t a = 0; a < N; ++a) chain += (a ? ", " : "") + ch.X[a].get_name();
   for (size_t r = 0; r < m; ++r)
     sets += (r ? ", " : "") + f.v[r].get_name() + " = " +
-            (r == ch.design ? vd.get_name() : to_spec_string(ch.v_set[r]));
+            (r == ch.design ? d.vd.get_name() : to_spec_string(ch.v_set[r]));
   law.notes.push_back(fmt::format("integrator chain x1..x{} = ({}); {} (the thesis' Step 1)", N, chain, sets));
   for (size_t i = 0; i < Fpos.size(); ++i)
     law.notes.push_back(fmt::format("{0} = {1} is a known function of the state: the 'estimate' {0}_hat' = {2} s + kF "
                                     "({0} - {0}_hat) is a first-order filter of a known signal",
                                     F[i].get_name(), to_spec_string(F_x[i]), to_spec_string(c[Fpos[i]])));
   if (p > 1)
-    law.notes.push_back("function approximation F = w^T phi (" + section(p, bounded, estimated) +
+    law.notes.push_back("function approximation F = w^T phi (" + section(p, d.bounded, d.estimated) +
                         "): the thesis leaves the basis phi open; read as phi = 1, so w^ = F^");
   if (!est.empty())
     law.notes.push_back("theta^' = b s + l (theta - theta^) as printed (theta^' = -theta~'): the leakage term uses the "
@@ -444,6 +520,31 @@ ControlLaw thesis_chain(const SynthesisInput& in) {
   law.notes.push_back(fmt::format("with v1 = {} the chain moves only while {} != 0, and no time-invariant feedback "
                                   "stabilizes a chained form (Brockett): expect the plant to stop away from the origin",
                                   ch.X[p].get_name(), ch.X[p].get_name()));
+}
+
+}  // namespace
+
+Applicability thesis_chain_applies(const SynthesisInput& in) {
+  if (!in.chained) return {false, "needs a chained form (the spec has no chained_form)"};
+  if (!in.chained->verified) return {false, "the chained form is not verified"};
+  const int p = in.chained->order;
+  if (p < 1 || p > 3) return {false, fmt::format("the thesis gives Method-2 for orders 1 to 3, not {}", p)};
+  bool follower = false;
+  for (const auto& c : in.chained->chains) follower = follower || c.size() > 1;
+  if (!follower) return {false, "no chain has a follower: nothing nonholonomic to reproduce"};
+  std::string why = thesis::switching_problem(in.controller);
+  if (why.empty()) why = thesis::poles_problem(in.controller, in.chained->coordinates.size() - 1);
+  if (!why.empty()) return {false, why};
+  return {true, fmt::format("chained form of order {} with {} chain(s): the thesis' integrator chain applies", p,
+                            in.chained->chains.size())};
+}
+
+ControlLaw thesis_chain(const SynthesisInput& in) {
+  ChainDesign d(in);
+  design_chain(d, in);
+  ControlLaw law = chain_law(d);
+  law.certificates.push_back(chain_certificate(d, law));
+  add_chain_notes(d, law);
   return law;
 }
 
