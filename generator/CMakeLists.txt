@@ -12,6 +12,7 @@ add_library(nhgen_core STATIC
   algebra/lie.cpp
   algebra/hall_basis.cpp
   algebra/exact_rank.cpp
+  algebra/structural_order.cpp
   algebra/expr_printer.cpp
   algebra/readable.cpp
   algebra/trig_factor.cpp

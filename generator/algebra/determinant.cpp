@@ -58,7 +58,10 @@ FactoredDeterminant factored_determinant(const std::vector<VectorField>& cols, c
       for (size_t j = 0; j < n; ++j) {
         if (row_done[i] || col_done[j] || A[i][j].is_zero()) continue;
         size_t cost = (row_count[i] - 1) * (col_count[j] - 1);
-        size_t size = is_a<numeric>(A[i][j]) ? 0 : A[i][j].nops() + 1;
+        // operands without a numeric coefficient: GiNaC writes c*(a - b) as
+        // (-c)*(b - a) or, for c = -1, as 1*(b - a) depending on addresses
+        const ex& a = A[i][j];
+        size_t size = is_a<numeric>(a) ? 0 : a.nops() + 1 - (is_a<mul>(a) && is_a<numeric>(a.op(a.nops() - 1)) ? 1 : 0);
         if (pr == n || cost < best_cost || (cost == best_cost && size < best_size)) {
           pr = i;
           pc = j;

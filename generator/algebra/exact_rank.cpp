@@ -1,5 +1,7 @@
 #include "algebra/exact_rank.h"
 
+#include "algebra/structural_order.h"
+
 #include <algorithm>
 #include <cln/exception.h>
 #include <stdexcept>
@@ -26,7 +28,7 @@ SamplePoint PointSampler::draw(const std::vector<ex>& exprs) { return draw_with(
 SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& fixed) {
   SamplePoint p;
   // which linear-base angle symbols also occur plainly
-  exset plain;
+  StructuralSet plain;
   for (const ex& e : exprs)
     for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
       if (is_a<symbol>(*it)) plain.insert(*it);
@@ -43,7 +45,7 @@ SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& f
       if (is_a<symbol>(*it)) v.push_back(*it);
     return v;
   };
-  exset pinned;
+  StructuralSet pinned;
   for (const symbol& x : state_)
     if (plain.count(x) || fixed.count(x)) pinned.insert(x);
   std::vector<bool> free_angle(angles.size(), false);

@@ -1,11 +1,14 @@
 #include "algebra/expr_printer.h"
 
+#include "algebra/structural_order.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 namespace nhgen {
@@ -65,25 +68,16 @@ Printed print_mul(const ex& e) {
     for (size_t i = 0; i < e.nops(); ++i) absorb(e.op(i));
   else
     absorb(e);
-  // -(-a + b) reads worse than (a - b): absorb the sign into a single sum factor
-  if (coeff.is_negative()) {
-    int sums = 0;
-    size_t which = 0;
-    for (size_t i = 0; i < factors.size(); ++i)
-      if (is_a<add>(factors[i].first) && factors[i].second.is_equal(1)) {
-        ++sums;
-        which = i;
-      }
-    if (sums == 1) {
-      ex negated = expand(-factors[which].first);
-      if (!print(negated).negative) {
-        factors[which].first = negated;
-        coeff = -coeff;
-      }
+  // c*(a - b) and (-c)*(b - a) are one value, and GiNaC's normal() and
+  // factor() pick either by its hash order: a sum factor (integer exponent) is
+  // printed with its first term positive, its sign moving into the coefficient.
+  for (auto& [b, x] : factors)
+    if (is_a<add>(b) && is_a<numeric>(x) && ex_to<numeric>(x).is_integer() && print(b).negative) {
+      b = -b;
+      if (ex_to<numeric>(x).is_odd()) coeff = -coeff;
     }
-  }
   // tan and sec: match sin(a)^p with cos(a)^q, q < 0
-  std::map<ex, std::pair<int, int>, ex_is_less> trig;  // arg -> (index of sin, index of cos)
+  StructuralMap<std::pair<int, int>> trig;  // arg -> (index of sin, index of cos)
   for (size_t i = 0; i < factors.size(); ++i) {
     const ex& b = factors[i].first;
     if (!is_a<numeric>(factors[i].second) || !ex_to<numeric>(factors[i].second).is_integer()) continue;
@@ -147,7 +141,22 @@ Printed print_mul(const ex& e) {
   return {text, kMul};
 }
 
+// Results of print() during one to_spec_string(): a subexpression prints once
+// (the sign rules print a sum and its negation).
+thread_local std::unordered_map<ex, Printed, std::hash<ex>, ex_is_equal>* printed_cache = nullptr;
+
+Printed print_uncached(const ex& e);
+
 Printed print(const ex& e) {
+  if (e.nops() == 0 || !printed_cache) return print_uncached(e);
+  auto it = printed_cache->find(e);
+  if (it != printed_cache->end()) return it->second;
+  Printed p = print_uncached(e);
+  printed_cache->emplace(e, p);
+  return p;
+}
+
+Printed print_uncached(const ex& e) {
   if (is_a<numeric>(e)) return print_numeric(ex_to<numeric>(e));
   if (is_a<symbol>(e)) return {ex_to<symbol>(e).get_name(), kAtom};
   if (is_a<constant>(e)) {
@@ -193,6 +202,12 @@ Printed print(const ex& e) {
   if (is_a<power>(e)) {
     const ex& x = e.op(1);
     if (is_a<numeric>(x) && (ex_to<numeric>(x).is_negative() || x.is_equal(numeric(1, 2)))) return print_mul(e);
+    // (b - a)^2 prints as (a - b)^2, (b - a)^3 as -(a - b)^3 (see print_mul)
+    if (is_a<add>(e.op(0)) && is_a<numeric>(x) && ex_to<numeric>(x).is_integer() && print(e.op(0)).negative) {
+      std::string text = wrap(print(-e.op(0)), kAtom) + "^" + wrap(print(x), kAtom);
+      if (ex_to<numeric>(x).is_odd()) return {"-" + text, kUnary, true};
+      return {text, kPow};
+    }
     return {wrap(print(e.op(0)), kAtom) + "^" + wrap(print(x), kAtom), kPow};
   }
   std::ostringstream os;
@@ -202,6 +217,19 @@ Printed print(const ex& e) {
 
 }  // namespace
 
-std::string to_spec_string(const ex& e) { return print(e).text; }
+std::string to_spec_string(const ex& e) {
+  std::unordered_map<ex, Printed, std::hash<ex>, ex_is_equal> cache;
+  auto* outer = printed_cache;
+  if (!outer) printed_cache = &cache;
+  std::string text;
+  try {
+    text = print(e).text;
+  } catch (...) {
+    printed_cache = outer;
+    throw;
+  }
+  printed_cache = outer;
+  return text;
+}
 
 }  // namespace nhgen

@@ -1,5 +1,7 @@
 #include "algebra/readable.h"
 
+#include "algebra/structural_order.h"
+
 #include "algebra/expr_printer.h"
 #include "algebra/trig_factor.h"
 
@@ -34,7 +36,7 @@ ex light_factor(const ex& poly, const TrigForm& trig) {
     p = expand(p / content);
   }
   // common monomial factors
-  exset syms;
+  StructuralSet syms;
   for (const_preorder_iterator it = p.preorder_begin(); it != p.preorder_end(); ++it)
     if (is_a<symbol>(*it)) syms.insert(*it);
   for (const ex& s : syms) {

@@ -1,5 +1,7 @@
 #include "algebra/trig_factor.h"
 
+#include "algebra/structural_order.h"
+
 #include <map>
 #include <random>
 
@@ -154,9 +156,9 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
       if (a != 0 && a != b && a != -b) return numeric(a, b);
     }
   };
-  exmap base;  // a random point for every other symbol and angle
-  for (const_preorder_iterator it = P.preorder_begin(); it != P.preorder_end(); ++it)
-    if (is_a<symbol>(*it) && trig.angle_of_symbol(ex_to<symbol>(*it)) < 0) base[*it] = rnd();
+  exmap base;  // a random point for every other symbol and angle (symbols in the structural order)
+  for (const symbol& x : structural_symbols(P))
+    if (trig.angle_of_symbol(x) < 0) base[x] = rnd();
   for (size_t k = 0; k < h.angle.size(); ++k) {
     const auto& a = trig.angles()[h.angle[k]];
     numeric t = rnd();
@@ -263,17 +265,23 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
     ex gg = expand(g);
     numeric c = gg.integer_content();
     if (!c.is_zero() && !c.is_equal(1)) g = expand(gg / c);
+    // the sign factor() gave follows its hash order: canonical instead (the
+    // constant below takes the sign)
+    if (!sum_sign_is_canonical(g)) g = expand(-g);
   }
+  // in the structural order, not in the order of factor()'s product
+  std::stable_sort(out.factors.begin(), out.factors.end(), [](const auto& a, const auto& b) {
+    if (int c = structural_compare(a.first, b.first)) return c < 0;
+    return a.second < b.second;
+  });
   // the constant, from one exact point, then an exact check of the identity
   ex prod = 1;
   for (const auto& [f, k] : out.factors) prod *= pow(f, k);
   exmap pt;
   std::mt19937 rng(17);
-  exset syms;
-  for (const_preorder_iterator it = P.preorder_begin(); it != P.preorder_end(); ++it)
-    if (is_a<symbol>(*it)) syms.insert(*it);
+  const std::vector<symbol> syms = structural_symbols(P);
   for (int attempt = 0; attempt < 5; ++attempt) {
-    for (const ex& s : syms) pt[s] = numeric(static_cast<int>(rng() % 181) - 90, 37 + static_cast<int>(rng() % 50));
+    for (const symbol& s : syms) pt[s] = numeric(static_cast<int>(rng() % 181) - 90, 37 + static_cast<int>(rng() % 50));
     for (size_t j = 0; j < h.t.size(); ++j) {
       const auto& a = trig.angles()[h.angle[j]];
       numeric t(static_cast<int>(rng() % 181) - 90, 41 + static_cast<int>(rng() % 50));

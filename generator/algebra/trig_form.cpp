@@ -61,8 +61,8 @@ int TrigForm::angle_of_symbol(const symbol& s) const {
 
 // Coefficients of a linear form over its symbols; false if not linear with
 // rational coefficients. `constant` receives the symbol-free part.
-static bool linear_coefficients(const ex& arg, std::map<ex, numeric, ex_is_less>& coeffs, ex& constant) {
-  exset syms;
+static bool linear_coefficients(const ex& arg, StructuralMap<numeric>& coeffs, ex& constant) {
+  StructuralSet syms;
   for (const_preorder_iterator it = arg.preorder_begin(); it != arg.preorder_end(); ++it)
     if (is_a<symbol>(*it)) syms.insert(*it);
   if (has_function_call(arg)) return false;
@@ -78,7 +78,7 @@ static bool linear_coefficients(const ex& arg, std::map<ex, numeric, ex_is_less>
   return true;
 }
 
-bool TrigForm::express_in_basis(const std::map<ex, numeric, ex_is_less>& form, std::vector<numeric>& k) const {
+bool TrigForm::express_in_basis(const StructuralMap<numeric>& form, std::vector<numeric>& k) const {
   // solve sum_b k_b basis_b = form over Q by Gaussian elimination
   std::vector<ex> vars;
   for (const auto& [x, c] : form) vars.push_back(x);
@@ -122,7 +122,7 @@ bool TrigForm::express_in_basis(const std::map<ex, numeric, ex_is_less>& form, s
 
 std::pair<ex, ex> TrigForm::phasor(const ex& raw_arg) {
   ex arg = expand(raw_arg);
-  std::map<ex, numeric, ex_is_less> coeffs;
+  StructuralMap<numeric> coeffs;
   ex constant;
   if (!linear_coefficients(arg, coeffs, constant)) {
     const Angle& a = angles_[angle_for(arg, false)];
@@ -210,7 +210,7 @@ void TrigForm::declare_angles(const std::vector<ex>& exprs) {
   for (const ex& e : exprs)
     for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
       if (is_ex_the_function(*it, sin) || is_ex_the_function(*it, cos) || is_ex_the_function(*it, tan)) {
-        std::map<ex, numeric, ex_is_less> coeffs;
+        StructuralMap<numeric> coeffs;
         ex constant;
         if (linear_coefficients(expand(it->op(0)), coeffs, constant) && !coeffs.empty())
           forms.push_back(expand(it->op(0) - constant));
@@ -220,7 +220,13 @@ void TrigForm::declare_angles(const std::vector<ex>& exprs) {
     for (const_preorder_iterator it = f.preorder_begin(); it != f.preorder_end(); ++it) k += is_a<symbol>(*it);
     return k;
   };
-  std::stable_sort(forms.begin(), forms.end(), [&](const ex& a, const ex& b) { return symbols_in(a) < symbols_in(b); });
+  // ties in the structural order, not in the order the traversal met them
+  // (GiNaC's operand order): which forms become the basis depends on it
+  std::stable_sort(forms.begin(), forms.end(), [&](const ex& a, const ex& b) {
+    const size_t na = symbols_in(a), nb = symbols_in(b);
+    if (na != nb) return na < nb;
+    return structural_compare(a, b) < 0;
+  });
   for (const ex& f : forms) phasor(f);
 }
 
@@ -335,7 +341,7 @@ ZeroTest TrigForm::is_zero(const ex& e) const {
   // Beyond the exact class: evaluate at random points, 40 digits.
   z.exact = false;
   ex orig = from_sc(n);
-  exset syms;
+  StructuralSet syms;
   for (const_preorder_iterator it = orig.preorder_begin(); it != orig.preorder_end(); ++it)
     if (is_a<symbol>(*it)) syms.insert(*it);
   std::mt19937_64 rng(12345);

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "algebra/structural_order.h"
+
 namespace nhgen {
 
 struct ZeroTest {
@@ -66,16 +68,16 @@ class TrigForm {
  private:
   std::vector<Angle> angles_;
   mutable int probabilistic_tests_ = 0;
-  std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_arg_;
-  std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_symbol_;  // S or C -> angle
+  StructuralMap<size_t> by_arg_;
+  StructuralMap<size_t> by_symbol_;  // S or C -> angle
 
   // Angles are kept as the linear forms the model itself uses (theta0 - theta1
   // rather than its expansion), as long as those forms are linearly independent:
   // then they are independent coordinates and the circle reduction stays exact.
   // A form in their span with integer coefficients is expanded in them.
   std::vector<size_t> basis_;
-  std::vector<std::map<GiNaC::ex, GiNaC::numeric, GiNaC::ex_is_less>> basis_coeffs_;
-  bool express_in_basis(const std::map<GiNaC::ex, GiNaC::numeric, GiNaC::ex_is_less>& form,
+  std::vector<StructuralMap<GiNaC::numeric>> basis_coeffs_;
+  bool express_in_basis(const StructuralMap<GiNaC::numeric>& form,
                         std::vector<GiNaC::numeric>& k) const;
   size_t angle_for(const GiNaC::ex& arg, bool linear_base);
   std::pair<GiNaC::ex, GiNaC::ex> phasor(const GiNaC::ex& arg);  // (cos, sin)

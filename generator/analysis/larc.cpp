@@ -1,5 +1,7 @@
 #include "analysis/larc.h"
 
+#include "algebra/structural_order.h"
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -180,20 +182,20 @@ struct RankProbe {
 bool fixing_angle_is_consistent(int ai, const TrigForm& trig, const System& sys, const std::vector<ex>& comps) {
   const auto& angles = trig.angles();
   auto states_of = [&](const ex& arg) {
-    std::set<ex, ex_is_less> v;
+    StructuralSet v;
     for (const_preorder_iterator it = arg.preorder_begin(); it != arg.preorder_end(); ++it)
       if (is_a<symbol>(*it)) v.insert(*it);
     return v;
   };
   auto is_state = [&](const ex& s) { return std::find(sys.state.begin(), sys.state.end(), s) != sys.state.end(); };
-  std::set<ex, ex_is_less> states = states_of(angles[ai].arg);
+  StructuralSet states = states_of(angles[ai].arg);
   std::vector<bool> in(angles.size(), false);
   in[ai] = true;
   for (bool grown = true; grown;) {
     grown = false;
     for (size_t k = 0; k < angles.size(); ++k) {
       if (in[k]) continue;
-      std::set<ex, ex_is_less> sk = states_of(angles[k].arg);
+      StructuralSet sk = states_of(angles[k].arg);
       bool shares = false;
       for (const ex& x : sk) shares = shares || states.count(x);
       if (!shares) continue;

@@ -3,9 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <sys/personality.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <iostream>
 
@@ -77,21 +74,6 @@ int synthesize(const std::string& path, const std::string& method, bool json) {
 
 }  // namespace
 
-// GiNaC orders terms by hashes that mix in the address of type information,
-// so with address-space randomization the same spec could give differently
-// ordered (equal) expressions from run to run. Emitted code must be
-// byte-identical for the same spec: run without randomization.
-void ensure_deterministic_layout(char** argv) {
-  const int current = personality(0xffffffff);
-  if (current != -1 && (current & ADDR_NO_RANDOMIZE)) return;
-  if (current != -1 && personality(current | ADDR_NO_RANDOMIZE) != -1) {
-    execv("/proc/self/exe", argv);  // returns only on failure
-    personality(current);
-  }
-  std::cerr << "nhgen: warning: address-space randomization could not be turned off here; emitted files may "
-               "differ in term order from run to run (the expressions are the same)\n";
-}
-
 // One line on stderr and the exit status for whatever ended a command
 // (docs/reliability.md); called from a catch block.
 int report_failure() {
@@ -120,7 +102,6 @@ int report_failure() {
 }
 
 int main(int argc, char** argv) {
-  ensure_deterministic_layout(argv);
   nhgen::install_interrupt_handling();  // before any thread: SIGINT/SIGTERM reach children, exit 130/143
   CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
   app.set_version_flag("--version", std::string("nhgen ") + NHGEN_VERSION);

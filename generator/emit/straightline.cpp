@@ -1,5 +1,7 @@
 #include "emit/straightline.h"
 
+#include "algebra/structural_order.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <functional>
@@ -47,62 +49,6 @@ std::optional<numeric> fold(const ex& e) {
   if (!ex_to<numeric>(v).is_real()) throw std::invalid_argument("eliminate_common: " + text_of(e) + " is not real");
   return ex_to<numeric>(v);
 }
-
-// FNV-1a over names and structure: an operand order that is the same in every
-// run. GiNaC's own order follows hashes seeded by symbol serial numbers and
-// type-info addresses, which change between runs and between equal expressions
-// built from fresh symbols.
-class StructuralHash {
- public:
-  std::uint64_t operator()(const ex& e) {
-    auto it = memo_.find(e);
-    if (it != memo_.end()) return it->second;
-    std::uint64_t h = kOffset;
-    if (is_a<symbol>(e)) {
-      mix(h, "s" + ex_to<symbol>(e).get_name());
-    } else if (is_a<numeric>(e) || is_a<constant>(e)) {
-      mix(h, "n" + text_of(e));
-    } else if (is_a<function>(e)) {
-      mix(h, "f" + ex_to<function>(e).get_name());
-      for (size_t i = 0; i < e.nops(); ++i) mix(h, (*this)(e.op(i)));
-    } else if (is_a<add>(e) || is_a<mul>(e) || is_a<power>(e)) {
-      mix(h, is_a<add>(e) ? "a" : is_a<mul>(e) ? "m" : "p");
-      std::vector<std::uint64_t> ops;
-      for (size_t i = 0; i < e.nops(); ++i) ops.push_back((*this)(e.op(i)));
-      if (!is_a<power>(e)) std::sort(ops.begin(), ops.end());  // sums and products commute
-      for (std::uint64_t o : ops) mix(h, o);
-    } else {
-      mix(h, "o" + text_of(e));
-    }
-    memo_.emplace(e, h);
-    return h;
-  }
-
-  // e's operands in the deterministic order; ties (a hash collision, or two
-  // distinct symbols sharing a name) fall back to GiNaC's order.
-  std::vector<ex> sorted_operands(const ex& e) {
-    std::vector<std::pair<std::uint64_t, ex>> ops;
-    for (size_t i = 0; i < e.nops(); ++i) ops.emplace_back((*this)(e.op(i)), e.op(i));
-    std::stable_sort(ops.begin(), ops.end(), [](const auto& a, const auto& b) {
-      if (a.first != b.first) return a.first < b.first;
-      return ex_is_less()(a.second, b.second);
-    });
-    std::vector<ex> out;
-    for (auto& o : ops) out.push_back(o.second);
-    return out;
-  }
-
- private:
-  static constexpr std::uint64_t kOffset = 14695981039346656037ull, kPrime = 1099511628211ull;
-  static void mix(std::uint64_t& h, const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * kPrime;
-    h = (h ^ 0xff) * kPrime;  // separator: "ab"+"c" differs from "a"+"bc"
-  }
-  static void mix(std::uint64_t& h, std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * kPrime;
-  }
-  ExMap memo_;
-};
 
 struct Atom {
   enum class Kind { Number, Input, Temp } kind = Kind::Number;
@@ -183,8 +129,8 @@ class Lowering {
     } else if (is_a<mul>(e)) {
       a = lower_mul(e);
     } else if (is_a<power>(e)) {
-      auto [p, sign] = lower_power(e.op(0), e.op(1));
-      a = sign > 0 ? p : product(numeric(1), {{p, numeric(1), -1}});
+      auto [c, factors] = split_product(e);
+      a = product(c, factors);
     } else if (is_a<function>(e)) {
       a = lower_function(e);
     } else {
@@ -269,21 +215,26 @@ class Lowering {
   // x^k as (atom, sign): the atom holds x^|k|, sign -1 means its reciprocal.
   using Signed = std::pair<Atom, int>;
 
+  // A sum's terms and a product's factors are taken in the order of their
+  // canonical keys, and every sum factor in its canonical sign (the sign moves
+  // to the coefficient): GiNaC's own order and signs follow addresses.
   Atom lower_add(const ex& e) {
     numeric constant(0);
     std::map<std::string, Term> terms;
-    for (const ex& t : hash_.sorted_operands(e)) {
-      numeric c(1);
-      ex rest = t;
+    for (const ex& t : keys_.sorted_operands(e)) {
       if (is_a<numeric>(t)) {
         constant += number_atom(ex_to<numeric>(t)).number;
         continue;
       }
-      if (is_a<mul>(t) && is_a<numeric>(t.op(t.nops() - 1))) {
-        c = number_atom(ex_to<numeric>(t.op(t.nops() - 1))).number;
-        rest = t / c;
+      auto [c, factors] = split_product(t);
+      Atom p;
+      int sign = 1;
+      if (factors.size() == 1) {
+        p = factors[0].atom;
+        sign = factors[0].exponent;
+      } else {
+        p = product(numeric(1), factors);
       }
-      auto [p, sign] = lower_factor(rest);
       if (p.is_number()) {
         constant += c * (sign > 0 ? p.number : p.number.inverse());
         continue;
@@ -309,17 +260,33 @@ class Lowering {
     return intern(std::move(n));
   }
 
-  Atom lower_mul(const ex& e) {
+  // e (a product, or one factor) as coefficient * factors, sum factors with an
+  // integer exponent in canonical sign.
+  std::pair<numeric, std::vector<Term>> split_product(const ex& e) {
     numeric coeff(1);
     std::vector<Term> factors;
-    for (const ex& f : hash_.sorted_operands(e)) {
+    const exvector ops = is_a<mul>(e) ? keys_.sorted_operands(e) : exvector{e};
+    for (ex f : ops) {
       if (is_a<numeric>(f)) {
         coeff *= number_atom(ex_to<numeric>(f)).number;
+        continue;
+      }
+      const ex base = is_a<power>(f) ? f.op(0) : f, k = is_a<power>(f) ? f.op(1) : ex(1);
+      if (is_a<add>(base) && is_a<numeric>(k) && ex_to<numeric>(k).is_integer() && !keys_.canonical_sign(base)) {
+        // (-s)^k lowered from the atom of -s: GiNaC's pow() would put the sign back
+        if (ex_to<numeric>(k).is_odd()) coeff = -coeff;
+        auto [p, sign] = power_of(lower(-base), k);
+        factors.push_back({p, numeric(1), sign});
         continue;
       }
       auto [p, sign] = lower_factor(f);
       factors.push_back({p, numeric(1), sign});
     }
+    return {coeff, factors};
+  }
+
+  Atom lower_mul(const ex& e) {
+    auto [coeff, factors] = split_product(e);
     return product(coeff, factors);
   }
 
@@ -362,8 +329,9 @@ class Lowering {
     return {lower(f), 1};
   }
 
-  Signed lower_power(const ex& base, const ex& exponent) {
-    Atom b = lower(base);
+  Signed lower_power(const ex& base, const ex& exponent) { return power_of(lower(base), exponent); }
+
+  Signed power_of(const Atom& b, const ex& exponent) {
     if (!is_a<numeric>(exponent)) return {power_node(b, lower(exponent)), 1};
     const numeric& k = ex_to<numeric>(exponent);
     const numeric limit(kMaxExpandedPower);
@@ -602,7 +570,7 @@ class Lowering {
   std::unordered_map<ex, Atom, std::hash<ex>, ex_is_equal> memo_;
   std::unordered_map<std::string, std::size_t> interned_;
   std::vector<Node> nodes_;
-  StructuralHash hash_;
+  CanonicalKeys keys_;  // operand order and sum signs, the same in every run
 };
 
 // Operations of e as printed without sharing; memo holds totals per subtree so
@@ -671,6 +639,7 @@ std::uint64_t operations(const ex& e, ExMap& memo) {
 Straightline eliminate_common(const std::vector<ex>& outputs, const std::vector<symbol>& inputs) {
   Lowering lowering(inputs);
   std::vector<Atom> atoms;
+  // sum factors in one sign, whichever GiNaC's hash order picked upstream
   for (const ex& e : outputs) atoms.push_back(lowering.lower(e));
   return lowering.finish(atoms);
 }

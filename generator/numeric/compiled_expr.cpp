@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "algebra/structural_order.h"
 #include "synthesis/nonsmooth.h"
 
 namespace nhgen {
@@ -48,10 +49,11 @@ double (*unary_function(const std::string& name))(double) {
 }  // namespace
 
 CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs) {
-  for (const ex& e : outputs) outputs_.push_back(emit(e, inputs));
+  CanonicalKeys keys;
+  for (const ex& e : outputs) outputs_.push_back(emit(e, inputs, keys));
 }
 
-int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs) {
+int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs, CanonicalKeys& keys) {
   auto it = numbering_.find(e);
   if (it != numbering_.end()) return it->second;
   Node n;
@@ -67,12 +69,16 @@ int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs) {
       if (inputs[i] == e) n.a = static_cast<int>(i);
     if (n.a < 0) throw std::invalid_argument("CompiledExprs: free symbol " + ex_to<symbol>(e).get_name());
   } else if (is_a<add>(e) || is_a<mul>(e)) {
-    int acc = emit(e.op(0), inputs);
-    for (size_t i = 1; i < e.nops(); ++i) {
+    // operands in the order of their canonical keys: the rounding is the same
+    // in every run (GiNaC's order follows addresses), and for every re-signed
+    // variant of e (the same value to the last bit)
+    const exvector ops = keys.sorted_operands(e);
+    int acc = emit(ops[0], inputs, keys);
+    for (size_t i = 1; i < ops.size(); ++i) {
       Node step;
       step.op = is_a<add>(e) ? Op::Add : Op::Mul;
       step.a = acc;
-      step.b = emit(e.op(i), inputs);
+      step.b = emit(ops[i], inputs, keys);
       nodes_.push_back(step);
       acc = static_cast<int>(nodes_.size()) - 1;
     }
@@ -80,7 +86,7 @@ int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs) {
     return acc;
   } else if (is_a<power>(e)) {
     const ex& x = e.op(1);
-    int base = emit(e.op(0), inputs);
+    int base = emit(e.op(0), inputs, keys);
     if (is_a<numeric>(x) && ex_to<numeric>(x).is_integer()) {
       long k = ex_to<numeric>(x).to_long();
       n.op = Op::PowInt;
@@ -93,19 +99,19 @@ int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs) {
     } else {
       n.op = Op::Pow;
       n.a = base;
-      n.b = emit(x, inputs);
+      n.b = emit(x, inputs, keys);
     }
   } else if (is_a<function>(e)) {
     std::string name = ex_to<function>(e).get_name();
     if (name == "atan2" || name == "max2" || name == "min2") {
       n.op = name == "atan2" ? Op::Atan2 : (name == "max2" ? Op::Max : Op::Min);
-      n.a = emit(e.op(0), inputs);
-      n.b = emit(e.op(1), inputs);
+      n.a = emit(e.op(0), inputs, keys);
+      n.b = emit(e.op(1), inputs, keys);
     } else {
       n.fn = unary_function(name);
       if (!n.fn) throw std::invalid_argument("CompiledExprs: unsupported function " + name);
       n.op = Op::Fn1;
-      n.a = emit(e.op(0), inputs);
+      n.a = emit(e.op(0), inputs, keys);
     }
   } else {
     throw std::invalid_argument("CompiledExprs: unsupported expression");

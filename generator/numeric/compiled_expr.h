@@ -12,6 +12,8 @@
 
 namespace nhgen {
 
+class CanonicalKeys;
+
 class CompiledExprs {
  public:
   CompiledExprs(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
@@ -33,7 +35,7 @@ class CompiledExprs {
   std::vector<Node> nodes_;
   std::vector<int> outputs_;
   mutable std::vector<double> values_;  // scratch of eval (an object is not shared between threads)
-  int emit(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& inputs);
+  int emit(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& inputs, CanonicalKeys& keys);
   std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> numbering_;
 };
 

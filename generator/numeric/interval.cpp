@@ -7,7 +7,9 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <unordered_map>
 
+#include "algebra/structural_order.h"
 #include "numeric/compiled_expr.h"
 
 namespace nhgen {
@@ -63,7 +65,20 @@ Interval1 isin(Interval1 a) {
 
 Interval1 monotone(Interval1 a, double (*f)(double)) { return widen(f(a.lo), f(a.hi)); }
 
-Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<Interval1>& box) {
+// Sums' and products' operands in the order of their canonical keys (the same
+// rounding in every run), sorted once per search.
+struct OperandCache {
+  CanonicalKeys keys;
+  std::unordered_map<ex, exvector, std::hash<ex>, ex_is_equal> sorted;
+};
+
+const exvector& ordered_operands(const ex& e, OperandCache& cache) {
+  auto it = cache.sorted.find(e);
+  if (it == cache.sorted.end()) it = cache.sorted.emplace(e, cache.keys.sorted_operands(e)).first;
+  return it->second;
+}
+
+Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<Interval1>& box, OperandCache& cache) {
   if (is_a<numeric>(e)) {
     double v = ex_to<numeric>(e).to_double();
     return widen(v, v);
@@ -79,19 +94,19 @@ Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<I
   }
   if (is_a<add>(e)) {
     Interval1 r{0, 0};
-    for (size_t i = 0; i < e.nops(); ++i) {
-      Interval1 t = eval(e.op(i), vars, box);
+    for (const ex& op : ordered_operands(e, cache)) {
+      Interval1 t = eval(op, vars, box, cache);
       r = widen(r.lo + t.lo, r.hi + t.hi);
     }
     return r;
   }
   if (is_a<mul>(e)) {
     Interval1 r{1, 1};
-    for (size_t i = 0; i < e.nops(); ++i) r = imul(r, eval(e.op(i), vars, box));
+    for (const ex& op : ordered_operands(e, cache)) r = imul(r, eval(op, vars, box, cache));
     return r;
   }
   if (is_a<power>(e)) {
-    Interval1 b = eval(e.op(0), vars, box);
+    Interval1 b = eval(e.op(0), vars, box, cache);
     const ex& x = e.op(1);
     if (is_a<numeric>(x) && ex_to<numeric>(x).is_integer()) return ipow(b, ex_to<numeric>(x).to_long());
     if (x.is_equal(numeric(1, 2))) {
@@ -102,7 +117,7 @@ Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<I
   }
   if (is_a<function>(e)) {
     std::string name = ex_to<function>(e).get_name();
-    Interval1 a = eval(e.op(0), vars, box);
+    Interval1 a = eval(e.op(0), vars, box, cache);
     if (name == "sin") return isin(a);
     if (name == "cos") return isin({a.lo + M_PI / 2, a.hi + M_PI / 2});
     if (name == "tan") {
@@ -131,7 +146,8 @@ Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<I
 }  // namespace
 
 Interval1 eval_interval(const ex& e, const std::vector<symbol>& vars, const std::vector<Interval1>& box) {
-  return eval(e, vars, box);
+  OperandCache cache;
+  return eval(e, vars, box, cache);
 }
 
 ZeroSearch find_zero(const ex& f, const std::vector<symbol>& vars, std::vector<Interval1> box, int budget,
@@ -194,6 +210,7 @@ ZeroSearch find_zero(const ex& f, const std::vector<symbol>& vars, std::vector<I
   }
   // branch and bound: prove there is no zero, box by box
   std::vector<std::vector<Interval1>> stack{box};
+  OperandCache cache;
   bool touching = false;  // a box too small to split still reaches 0
   while (!stack.empty()) {
     if (out.boxes >= budget) {
@@ -206,7 +223,7 @@ ZeroSearch find_zero(const ex& f, const std::vector<symbol>& vars, std::vector<I
     ++out.boxes;
     Interval1 r;
     try {
-      r = eval(f, vars, b);
+      r = eval(f, vars, b, cache);
     } catch (const std::invalid_argument& e) {
       out.verdict = ZeroVerdict::kUnknown;
       out.evidence = std::string("interval arithmetic cannot bound the factor: ") + e.what();

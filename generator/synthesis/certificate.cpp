@@ -1,5 +1,7 @@
 #include "synthesis/certificate.h"
 
+#include "algebra/structural_order.h"
+
 #include <map>
 
 #include "synthesis/nonsmooth.h"
@@ -17,7 +19,7 @@ bool is_nonsmooth(const ex& e) {
 }
 
 struct Freezer : public map_function {
-  std::map<ex, symbol, ex_is_less> frozen;
+  StructuralMap<symbol> frozen;
   ex operator()(const ex& e) override {
     if (is_nonsmooth(e)) {
       auto it = frozen.find(e);

@@ -1,5 +1,7 @@
 #include "transform/chained_form.h"
 
+#include "algebra/structural_order.h"
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -336,7 +338,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   // poles: Lie derivatives only raise the powers of existing denominators, so
   // every pole of Phi, a and B lies where the proposed coordinates or the fields
   // themselves are undefined; those small denominators are factored, once each
-  std::set<ex, ex_is_less> denominators;
+  StructuralSet denominators;
   // each multiplicative piece of a denominator separately (cos(a)^3 * L -> cos(a), L)
   std::function<void(const ex&)> add_denominator = [&](const ex& d) {
     if (is_a<numeric>(d)) return;
