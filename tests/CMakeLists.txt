@@ -14,6 +14,7 @@ add_executable(nhgen_tests
   synthesis_test.cpp
   generated_code_test.cpp
   generated_files_test.cpp
+  determinism_test.cpp
   simulation_test.cpp
   synthesis_errors_test.cpp
   fuzz_regression_test.cpp

@@ -25,11 +25,13 @@ std::string read(const fs::path& p) {
 }
 
 // The files `nhgen generate` writes for an example, as generated/ has them
-// (the nhgen binary itself: emission is deterministic per binary and spec).
-std::map<std::string, std::string> emit(const std::string& name, const std::string& tag) {
+// (whatever flags nhgen was built with, in whatever address layout it runs:
+// emission is deterministic per spec), in address layout `layout`.
+std::map<std::string, std::string> emit(const std::string& name, const std::string& tag, int layout = 0) {
   const fs::path dir = fs::temp_directory_path() / ("nhgen_regen_" + tag + "_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  auto r = test::run_nhgen("generate " + test::example(name) + " -o " + dir.string() + " --runtime-dir ../../runtime");
+  auto r = test::run_nhgen_in_layout(layout, "generate " + test::example(name) + " -o " + dir.string() +
+                                                 " --runtime-dir ../../runtime");
   EXPECT_EQ(r.status, 0) << r.err;
   std::map<std::string, std::string> files;
   for (const auto& f : fs::directory_iterator(dir)) files[f.path().filename().string()] = read(f.path());
@@ -55,10 +57,14 @@ TEST(GeneratedFiles, UpToDate) {
   EXPECT_GE(folders, 6);
 }
 
+// Separate processes whose address layouts differ (GiNaC's term order follows
+// addresses; test::run_nhgen_in_layout moves libginac even where address
+// randomization is off): the same bytes.
 TEST(GeneratedFiles, Deterministic) {
-  auto a = emit("ppr_planar", "a"), b = emit("ppr_planar", "b");
+  auto a = emit("ppr_planar", "a");
   EXPECT_EQ(a.size(), 7u);
-  EXPECT_EQ(a, b);
+  for (int layout = 1; layout < test::kLayouts; ++layout)
+    EXPECT_EQ(a, emit("ppr_planar", "b" + std::to_string(layout), layout)) << "address layout " << layout;
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <vector>
+#include <sys/personality.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,13 +19,30 @@ namespace nhgen::test {
 std::string source_path(const std::string& relative) { return std::string(NHGEN_SOURCE_DIR) + "/" + relative; }
 std::string example(const std::string& name) { return source_path("examples/" + name + ".yaml"); }
 
-CommandResult run_nhgen(const std::string& args) {
+namespace {
+
+// Paths of the shared libraries mapped into this process whose file name
+// starts with `stem` (the test links what nhgen links).
+std::string mapped_library(const std::string& stem) {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    const size_t slash = line.find('/');
+    if (slash == std::string::npos) continue;
+    const std::string path = line.substr(slash);
+    const std::string file = path.substr(path.rfind('/') + 1);
+    if (file.compare(0, stem.size(), stem) == 0 && file.find(".so") != std::string::npos) return path;
+  }
+  return "";
+}
+
+CommandResult run_command(const std::string& prefix, const std::string& args) {
   CommandResult r;
   char name[] = "/tmp/nhgen_test_stderr_XXXXXX";
   int fd = mkstemp(name);
   if (fd >= 0) close(fd);
   std::string err_file = name;
-  std::string cmd = std::string(NHGEN_BINARY) + " " + args + " 2>" + err_file;
+  std::string cmd = prefix + std::string(NHGEN_BINARY) + " " + args + " 2>" + err_file;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};
   size_t k;
@@ -36,6 +55,33 @@ CommandResult run_nhgen(const std::string& args) {
   r.err = ss.str();
   std::remove(err_file.c_str());
   return r;
+}
+
+}  // namespace
+
+CommandResult run_nhgen(const std::string& args) { return run_command("", args); }
+
+CommandResult run_nhgen_in_layout(int layout, const std::string& args) {
+  if (layout == 0) return run_command("", args);
+  // randomization back on for the children (a parent such as setarch -R or a
+  // debugger may have turned it off; the layouts below differ either way)
+  const int persona = personality(0xffffffff);
+  if (persona != -1 && (persona & ADDR_NO_RANDOMIZE)) personality(persona & ~ADDR_NO_RANDOMIZE);
+  // a sanitizer's runtime must stay first among the preloaded libraries
+  std::string sanitizer;
+  for (const char* stem : {"libasan", "libtsan", "libubsan", "liblsan"})
+    if (sanitizer.empty()) sanitizer = mapped_library(stem);
+  const std::string cln = mapped_library("libcln"), ginac = mapped_library("libginac");
+  std::vector<std::string> preload;
+  if (layout == 2) preload = {cln};
+  if (layout == 3) preload = {cln, ginac};
+  std::string list = sanitizer;
+  for (const std::string& lib : preload)
+    if (!lib.empty()) list += (list.empty() ? "" : ":") + lib;
+  const std::string pad(static_cast<size_t>(layout) * 3001, 'x');
+  std::string prefix = "env NHGEN_TEST_LAYOUT_PAD=" + pad + " ";
+  if (!preload.empty() && list != sanitizer) prefix += "LD_PRELOAD=" + list + " ";
+  return run_command(prefix, args);
 }
 
 std::vector<VectorField> generator_fields(const System& sys) {

@@ -18,6 +18,13 @@ struct CommandResult {
 };
 // Runs build/nhgen with the arguments (shell-quoted by the caller).
 CommandResult run_nhgen(const std::string& args);
+// The same in address layout number `layout` (0, 1, ...): each has its own
+// environment size and libraries preloaded (GiNaC's own dependencies, in a
+// different order), so libginac and its type names lie at other addresses
+// even where address randomization is off; randomization is turned back on
+// for the child where the test process runs without it. Layout 0 is run_nhgen.
+CommandResult run_nhgen_in_layout(int layout, const std::string& args);
+constexpr int kLayouts = 4;
 
 // Every field of the system (drift first when present), as compiled doubles.
 std::vector<VectorField> generator_fields(const System& sys);

@@ -115,10 +115,10 @@ class controller {
     const double tmp8 = s_x2*s_x2;
     const double tmp9 = tmp8 + 1.0;
     const double tmp10 = tmp9*tmp9;
-    const double tmp11 = -2.0*g_v1_hat + 2.0*s_x1 + tmp1;
-    const double tmp12 = s_x2*tmp8;
-    const double tmp13 = s_x2 + tmp12;
-    const double tmp14 = tmp11*tmp13;
+    const double tmp11 = s_x2*tmp8;
+    const double tmp12 = s_x2 + tmp11;
+    const double tmp13 = -2.0*g_v1_hat + 2.0*s_x1 + tmp1;
+    const double tmp14 = tmp12*tmp13;
     const double tmp15 = g_R3 + s_x3;
     const double tmp16 = nhgen::sgn(tmp15);
     const double tmp17 = -2.0*g_v3_hat + 2.0*s_x3 + tmp16;

@@ -22,11 +22,11 @@ struct plant {
     const double s_theta_dot = x[5];
     const double s_u1 = u[0];
     const double s_u2 = u[1];
-    const double tmp0 = std::sin(s_theta);
-    const double tmp1 = s_u1*tmp0/plant::s_lambda;
-    const double tmp2 = std::cos(s_theta);
-    const double tmp3 = s_u2*tmp2/plant::s_lambda;
-    const double tmp4 = tmp1 - tmp3;
+    const double tmp0 = std::cos(s_theta);
+    const double tmp1 = s_u2*tmp0/plant::s_lambda;
+    const double tmp2 = std::sin(s_theta);
+    const double tmp3 = s_u1*tmp2/plant::s_lambda;
+    const double tmp4 = -tmp1 + tmp3;
     dx[0] = s_x_dot;
     dx[1] = s_y_dot;
     dx[2] = s_theta_dot;

@@ -23,10 +23,10 @@ struct plant {
     const double s_q3_dot = x[5];
     const double s_u1 = u[0];
     const double s_u2 = u[1];
-    const double tmp0 = std::tan(s_q3);
-    const double tmp1 = plant::s_a5*s_u1*tmp0;
-    const double tmp2 = std::cos(s_q3);
-    const double tmp3 = plant::s_a6*s_u2/tmp2;
+    const double tmp0 = std::cos(s_q3);
+    const double tmp1 = plant::s_a6*s_u2/tmp0;
+    const double tmp2 = std::tan(s_q3);
+    const double tmp3 = plant::s_a5*s_u1*tmp2;
     const double tmp4 = tmp1 + tmp3;
     dx[0] = s_q1_dot;
     dx[1] = s_q2_dot;

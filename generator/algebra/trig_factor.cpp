@@ -149,7 +149,7 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
     ex sc;
     std::vector<exmap> zeros;
   };
-  std::mt19937 prng(23);
+  std::mt19937 prng(static_cast<std::uint32_t>(derive_seed(trig.seed(), SeedStream::kTrigFactorAtoms)));
   auto rnd = [&]() {
     for (;;) {
       int a = static_cast<int>(prng() % 181) - 90, b = 29 + static_cast<int>(prng() % 60);
@@ -278,7 +278,7 @@ TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
   ex prod = 1;
   for (const auto& [f, k] : out.factors) prod *= pow(f, k);
   exmap pt;
-  std::mt19937 rng(17);
+  std::mt19937 rng(static_cast<std::uint32_t>(derive_seed(trig.seed(), SeedStream::kTrigFactorConstant)));
   const std::vector<symbol> syms = structural_symbols(P);
   for (int attempt = 0; attempt < 5; ++attempt) {
     for (const symbol& s : syms) pt[s] = numeric(static_cast<int>(rng() % 181) - 90, 37 + static_cast<int>(rng() % 50));

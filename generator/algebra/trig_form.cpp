@@ -344,7 +344,7 @@ ZeroTest TrigForm::is_zero(const ex& e) const {
   StructuralSet syms;
   for (const_preorder_iterator it = orig.preorder_begin(); it != orig.preorder_end(); ++it)
     if (is_a<symbol>(*it)) syms.insert(*it);
-  std::mt19937_64 rng(12345);
+  std::mt19937_64 rng(derive_seed(seed_, SeedStream::kZeroTest));
   std::uniform_int_distribution<int> dist(-900, 900);
   Digits = 40;
   numeric tiny(1);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/seeds.h"
 #include "algebra/structural_order.h"
 
 namespace nhgen {
@@ -31,6 +32,11 @@ struct ZeroTest {
 
 class TrigForm {
  public:
+  // seed: of the random points of zero tests beyond the exact class and of
+  // factor_sc (algebra/seeds.h)
+  explicit TrigForm(std::uint64_t seed = kDefaultSeed) : seed_(seed) {}
+  std::uint64_t seed() const { return seed_; }
+
   struct Angle {
     GiNaC::ex arg;       // the angle, in the original variables
     GiNaC::symbol S, C;  // sin(arg), cos(arg)
@@ -66,6 +72,7 @@ class TrigForm {
   int angle_of_symbol(const GiNaC::symbol& s) const;
 
  private:
+  std::uint64_t seed_;
   std::vector<Angle> angles_;
   mutable int probabilistic_tests_ = 0;
   StructuralMap<size_t> by_arg_;

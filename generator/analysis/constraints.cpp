@@ -12,10 +12,10 @@
 namespace nhgen {
 using namespace GiNaC;
 
-System with_admissible_fields(const System& in) {
+System with_admissible_fields(const System& in, std::uint64_t seed) {
   System sys = in;
   const size_t n = sys.n(), k = sys.constraints.size();
-  TrigForm trig;
+  TrigForm trig(seed);
   std::vector<std::vector<ex>> R(k, std::vector<ex>(n));
   for (size_t r = 0; r < k; ++r)
     for (size_t j = 0; j < n; ++j) R[r][j] = trig.canonical(trig.to_sc(sys.constraints[r].covector[j]));
@@ -101,10 +101,10 @@ System with_admissible_fields(const System& in) {
   return sys;
 }
 
-ConstraintReport check_constraints(const System& sys) {
+ConstraintReport check_constraints(const System& sys, std::uint64_t seed) {
   ConstraintReport rep;
   const size_t n = sys.n();
-  TrigForm trig;
+  TrigForm trig(seed);
   FieldCalculus calc(trig, sys.state);
   for (const auto& c : sys.constraints) {
     ConstraintCheck chk;

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/seeds.h"
 #include "spec/system.h"
 
 namespace nhgen {
@@ -24,8 +25,8 @@ struct ConstraintReport {
 
 // The admissible fields: a basis of the null space of A(q) (A g = 0), cleared
 // of denominators. Sets input_fields and names the inputs u1..u_{n-k}.
-System with_admissible_fields(const System& sys);
+System with_admissible_fields(const System& sys, std::uint64_t seed = kDefaultSeed);
 
-ConstraintReport check_constraints(const System& sys_with_fields);
+ConstraintReport check_constraints(const System& sys_with_fields, std::uint64_t seed = kDefaultSeed);
 
 }  // namespace nhgen

@@ -243,7 +243,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
   rep.with_drift = sys.has_drift();
   rep.seed = opt.seed;
   rep.rank_points = opt.rank_points;
-  TrigForm trig;
+  TrigForm trig(opt.seed);
   FieldCalculus calc(trig, sys.state);
   std::vector<std::string> names = generator_names(sys);
   std::vector<VectorField> gens;

@@ -85,9 +85,9 @@ static ZeroSearch search_zero(const SingularFactor& f, const System& sys, unsign
   return find_zero(g, vars, box, budget, seed);
 }
 
-void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm&) {
+void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig) {
   std::vector<size_t> used;
-  ZeroSearch z = search_zero(f, sys, 1, 20000, &used);
+  ZeroSearch z = search_zero(f, sys, static_cast<unsigned>(derive_seed(trig.seed(), SeedStream::kClassifyZero)), 20000, &used);
   f.domain_evidence = z.evidence;
   if (z.verdict == ZeroVerdict::kNoZero) f.in_domain = false;
   if (z.verdict == ZeroVerdict::kHasZero) {
@@ -99,7 +99,9 @@ void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm&) {
 std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, const System& sys, unsigned seed,
                                                      uint64_t fill_seed) {
   std::vector<size_t> used;
-  ZeroSearch z = search_zero(f, sys, seed, 2000, &used);
+  // search k of the LARC seed (algebra/seeds.h); fill_seed 0 (no seed given): k itself
+  const unsigned search = fill_seed == 0 ? seed : static_cast<unsigned>(derive_seed(fill_seed, seed));
+  ZeroSearch z = search_zero(f, sys, search, 2000, &used);
   if (z.verdict != ZeroVerdict::kHasZero || z.witness.empty()) return std::nullopt;
   // the other states: random in the box ([-2, 2] where unbounded), or its centre
   auto dbox = domain_box(sys);

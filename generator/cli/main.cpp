@@ -24,13 +24,13 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
   nhgen::System sys = nhgen::load_system(path);
   nhgen::AnalysisReport report;
   if (sys.from_constraints) {
-    sys = nhgen::with_admissible_fields(sys);
-    report.constraints = nhgen::check_constraints(sys);
+    sys = nhgen::with_admissible_fields(sys, opt.seed);
+    report.constraints = nhgen::check_constraints(sys, opt.seed);
   }
   // a proposed chained form that fails is a spec error: checked before any output
   if (sys.chained_form) {
     nhgen::WorkStep step("the chained form");
-    report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
+    report.chained = nhgen::build_chained_form(sys, *sys.chained_form, opt.seed);
   }
   {
     nhgen::WorkStep step("the LARC check");
@@ -38,7 +38,7 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
   }
   if (find_chained) {
     nhgen::WorkStep step("the search for chained forms");
-    report.candidates = nhgen::find_chained_forms(sys);
+    report.candidates = nhgen::find_chained_forms(sys, opt.seed);
   }
   nhgen::end_symbolic_work();
   std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));

@@ -9,13 +9,13 @@ namespace nhgen {
 
 Pipeline analyse_for_synthesis(const std::string& spec_path) {
   Pipeline p;
+  LarcOptions opt;  // seed 1: every random choice derives from it (algebra/seeds.h)
   p.sys = load_system(spec_path);
-  if (p.sys.from_constraints) p.sys = with_admissible_fields(p.sys);
+  if (p.sys.from_constraints) p.sys = with_admissible_fields(p.sys, opt.seed);
   if (p.sys.chained_form) {
     WorkStep step("the chained form");
-    p.chained = build_chained_form(p.sys, *p.sys.chained_form);
+    p.chained = build_chained_form(p.sys, *p.sys.chained_form, opt.seed);
   }
-  LarcOptions opt;
   opt.samples = 200;  // the law needs the basis; the full numerical backing is `analyze`'s job
   WorkStep step("the LARC check");
   p.larc = check_larc(p.sys, opt);

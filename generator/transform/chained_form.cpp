@@ -34,7 +34,8 @@ struct Context {
   std::vector<VectorField> g;
   SourceLocation where;
 
-  Context(const System& s, const SourceLocation& w) : sys(s), calc(trig, s.state), where(w) {
+  Context(const System& s, const SourceLocation& w, std::uint64_t seed)
+      : sys(s), trig(seed), calc(trig, s.state), where(w) {
     std::vector<ex> all(s.drift.begin(), s.drift.end());
     for (const auto& f : s.input_fields) all.insert(all.end(), f.begin(), f.end());
     trig.declare_angles(all);
@@ -162,7 +163,7 @@ bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const s
     for (const ex& e : col) entries.push_back(c.trig.from_sc(e).subs(sys.parameter_values()));
   CompiledExprs eval(entries, sys.state);
   auto box = domain_box(sys);
-  std::mt19937_64 rng(5);
+  std::mt19937_64 rng(derive_seed(c.trig.seed(), SeedStream::kChainedDeterminant));
   std::vector<double> x(sys.n()), v(entries.size());
   int pos = 0, neg = 0;
   double min_abs = std::numeric_limits<double>::infinity();
@@ -485,8 +486,8 @@ void to_power_form(Context& c, ChainedForm& cf, const std::vector<ex>& z_sc) {
 
 }  // namespace
 
-ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec) {
-  Context c(sys, spec.where);
+ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec, std::uint64_t seed) {
+  Context c(sys, spec.where, seed);
   std::vector<ex> phi;
   ChainedForm cf;
   if (spec.generator) {
@@ -499,7 +500,7 @@ ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec) {
   return cf;
 }
 
-std::vector<ChainedCandidate> find_chained_forms(const System& sys) {
+std::vector<ChainedCandidate> find_chained_forms(const System& sys, std::uint64_t seed) {
   std::vector<ChainedCandidate> out;
   if (sys.order != 1 || sys.has_drift() || sys.m() < 2) return out;
   const size_t n = sys.n(), k = sys.m() - 1;
@@ -520,7 +521,7 @@ std::vector<ChainedCandidate> find_chained_forms(const System& sys) {
           cand.chains.push_back(sys.state_names[i]);
         }
         try {
-          ChainedForm cf = build_chained_form(sys, spec);
+          ChainedForm cf = build_chained_form(sys, spec, seed);
           cand.works = cf.verified;
           cand.valid_in_domain = cf.valid_in_domain;
           std::string s;
