@@ -14,9 +14,13 @@
 //     number, which follows the order nhgen creates them in);
 //   * functions by name, then arguments in order; powers by base, then
 //     exponent;
-//   * sums and products by their number of operands, then their operands
-//     sorted by this same order, compared one by one;
+//   * sums and products by their number of operands other than the number
+//     (coefficient, constant), then those operands sorted by this same order,
+//     compared one by one, then the number;
 //   * other classes by class name, then operands in order.
+// structural_compare orders the keys of sets and maps (symbols, angles, linear
+// forms) and breaks ties; it sees GiNaC's signs of sum factors (below), so
+// operand orders and sign choices use CanonicalKeys.
 //
 // A sum that is a factor (of a product, or the base of an integer power) is
 // also ambiguous in sign: c*(a - b) and (-c)*(b - a) are equal, and GiNaC
