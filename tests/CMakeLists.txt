@@ -14,6 +14,7 @@ add_executable(nhgen_tests
   synthesis_test.cpp
   generated_code_test.cpp
   generated_files_test.cpp
+  determinism_test.cpp
   simulation_test.cpp
   synthesis_errors_test.cpp
   fuzz_regression_test.cpp
@@ -61,6 +62,7 @@ set(NHGEN_INTEGRATION_TESTS
   GeneratedFiles.*
   Simulator.*
   Interrupt.*
+  Examples/Determinism.*
 )
 # measured with ctest -j1 (Release, 2 shared cores, load about 6): 24, 23, 13, 11 s;
 # next below: Interrupt.ConcurrentRunsCompileOnce 9 s, Interrupt.LongRunsGetAThinnedCsv 9 s

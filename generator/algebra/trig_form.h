@@ -19,6 +19,9 @@
 #include <string>
 #include <vector>
 
+#include "algebra/seeds.h"
+#include "algebra/structural_order.h"
+
 namespace nhgen {
 
 struct ZeroTest {
@@ -29,6 +32,11 @@ struct ZeroTest {
 
 class TrigForm {
  public:
+  // seed: of the random points of zero tests beyond the exact class and of
+  // factor_sc (algebra/seeds.h)
+  explicit TrigForm(std::uint64_t seed = kDefaultSeed) : seed_(seed) {}
+  std::uint64_t seed() const { return seed_; }
+
   struct Angle {
     GiNaC::ex arg;       // the angle, in the original variables
     GiNaC::symbol S, C;  // sin(arg), cos(arg)
@@ -64,18 +72,19 @@ class TrigForm {
   int angle_of_symbol(const GiNaC::symbol& s) const;
 
  private:
+  std::uint64_t seed_;
   std::vector<Angle> angles_;
   mutable int probabilistic_tests_ = 0;
-  std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_arg_;
-  std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> by_symbol_;  // S or C -> angle
+  StructuralMap<size_t> by_arg_;
+  StructuralMap<size_t> by_symbol_;  // S or C -> angle
 
   // Angles are kept as the linear forms the model itself uses (theta0 - theta1
   // rather than its expansion), as long as those forms are linearly independent:
   // then they are independent coordinates and the circle reduction stays exact.
   // A form in their span with integer coefficients is expanded in them.
   std::vector<size_t> basis_;
-  std::vector<std::map<GiNaC::ex, GiNaC::numeric, GiNaC::ex_is_less>> basis_coeffs_;
-  bool express_in_basis(const std::map<GiNaC::ex, GiNaC::numeric, GiNaC::ex_is_less>& form,
+  std::vector<StructuralMap<GiNaC::numeric>> basis_coeffs_;
+  bool express_in_basis(const StructuralMap<GiNaC::numeric>& form,
                         std::vector<GiNaC::numeric>& k) const;
   size_t angle_for(const GiNaC::ex& arg, bool linear_base);
   std::pair<GiNaC::ex, GiNaC::ex> phasor(const GiNaC::ex& arg);  // (cos, sin)

@@ -12,10 +12,10 @@
 namespace nhgen {
 using namespace GiNaC;
 
-ConstraintReport check_constraints(const System& sys) {
+ConstraintReport check_constraints(const System& sys, std::uint64_t seed) {
   ConstraintReport rep;
   const size_t n = sys.n();
-  TrigForm trig;
+  TrigForm trig(seed);
   FieldCalculus calc(trig, sys.state);
   for (const auto& c : sys.constraints) {
     ConstraintCheck chk;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/seeds.h"
 #include "spec/system.h"
 
 namespace nhgen {
@@ -23,6 +24,6 @@ struct ConstraintReport {
   size_t admissible_dimension = 0;  // n - (number of independent constraints)
 };
 
-ConstraintReport check_constraints(const System& sys_with_fields);
+ConstraintReport check_constraints(const System& sys_with_fields, std::uint64_t seed = kDefaultSeed);
 
 }  // namespace nhgen

@@ -3,9 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <sys/personality.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <iostream>
 
@@ -27,12 +24,12 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
   nhgen::System sys = nhgen::load_system(path);
   nhgen::AnalysisReport report;
   if (sys.from_constraints) {
-    report.constraints = nhgen::check_constraints(sys);
+    report.constraints = nhgen::check_constraints(sys, opt.seed);
   }
   // a proposed chained form that fails is a spec error: checked before any output
   if (sys.chained_form) {
     nhgen::WorkStep step("the chained form");
-    report.chained = nhgen::build_chained_form(sys, *sys.chained_form);
+    report.chained = nhgen::build_chained_form(sys, *sys.chained_form, opt.seed);
   }
   {
     nhgen::WorkStep step("the LARC check");
@@ -40,7 +37,7 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
   }
   if (find_chained) {
     nhgen::WorkStep step("the search for chained forms");
-    report.candidates = nhgen::find_chained_forms(sys);
+    report.candidates = nhgen::find_chained_forms(sys, opt.seed);
   }
   nhgen::end_symbolic_work();
   std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));
@@ -76,21 +73,6 @@ int synthesize(const std::string& path, const std::string& method, bool json) {
 
 }  // namespace
 
-// GiNaC orders terms by hashes that mix in the address of type information,
-// so with address-space randomization the same spec could give differently
-// ordered (equal) expressions from run to run. Emitted code must be
-// byte-identical for the same spec: run without randomization.
-void ensure_deterministic_layout(char** argv) {
-  const int current = personality(0xffffffff);
-  if (current != -1 && (current & ADDR_NO_RANDOMIZE)) return;
-  if (current != -1 && personality(current | ADDR_NO_RANDOMIZE) != -1) {
-    execv("/proc/self/exe", argv);  // returns only on failure
-    personality(current);
-  }
-  std::cerr << "nhgen: warning: address-space randomization could not be turned off here; emitted files may "
-               "differ in term order from run to run (the expressions are the same)\n";
-}
-
 // One line on stderr and the exit status for whatever ended a command
 // (docs/reliability.md); called from a catch block.
 int report_failure() {
@@ -119,7 +101,6 @@ int report_failure() {
 }
 
 int main(int argc, char** argv) {
-  ensure_deterministic_layout(argv);
   nhgen::install_interrupt_handling();  // before any thread: SIGINT/SIGTERM reach children, exit 130/143
   CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
   app.set_version_flag("--version", std::string("nhgen ") + NHGEN_VERSION);

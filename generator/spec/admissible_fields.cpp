@@ -9,10 +9,10 @@
 namespace nhgen {
 using namespace GiNaC;
 
-System with_admissible_fields(const System& in) {
+System with_admissible_fields(const System& in, std::uint64_t seed) {
   System sys = in;
   const size_t n = sys.n(), k = sys.constraints.size();
-  TrigForm trig;
+  TrigForm trig(seed);
   std::vector<std::vector<ex>> R(k, std::vector<ex>(n));
   for (size_t r = 0; r < k; ++r)
     for (size_t j = 0; j < n; ++j) R[r][j] = trig.canonical(trig.to_sc(sys.constraints[r].covector[j]));

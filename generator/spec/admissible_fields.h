@@ -1,6 +1,9 @@
 // A first-order system given by Pfaffian constraints A(q) q' = 0 becomes a
 // driftless system: its admissible fields span the null space of A(q).
 #pragma once
+#include <cstdint>
+
+#include "algebra/seeds.h"
 #include "spec/system.h"
 
 namespace nhgen {
@@ -10,6 +13,8 @@ namespace nhgen {
 // input_fields and names the inputs u1..u_{n-k}. The loader applies it to every
 // spec with `constraints`, so later stages see fields and inputs as for
 // `dynamics`.
-System with_admissible_fields(const System& sys);
+// The loader uses the default seed (the zero tests of the elimination draw
+// their points from it, algebra/seeds.h).
+System with_admissible_fields(const System& sys, std::uint64_t seed = kDefaultSeed);
 
 }  // namespace nhgen

@@ -8,12 +8,12 @@ namespace nhgen {
 
 AnalysedSystem analyse_system(const std::string& spec_path) {
   AnalysedSystem a;
+  LarcOptions opt;  // the default seed: every random choice derives from it (algebra/seeds.h)
   a.sys = load_system(spec_path);
   if (a.sys.chained_form) {
     WorkStep step("the chained form");
-    a.chained = build_chained_form(a.sys, *a.sys.chained_form);
+    a.chained = build_chained_form(a.sys, *a.sys.chained_form, opt.seed);
   }
-  LarcOptions opt;
   opt.samples = 200;
   WorkStep step("the LARC check");
   a.larc = check_larc(a.sys, opt);

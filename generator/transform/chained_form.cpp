@@ -1,5 +1,7 @@
 #include "transform/chained_form.h"
 
+#include "algebra/structural_order.h"
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -32,7 +34,8 @@ struct Context {
   std::vector<VectorField> g;
   SourceLocation where;
 
-  Context(const System& s, const SourceLocation& w) : sys(s), calc(trig, s.state), where(w) {
+  Context(const System& s, const SourceLocation& w, std::uint64_t seed)
+      : sys(s), trig(seed), calc(trig, s.state), where(w) {
     std::vector<ex> all(s.drift.begin(), s.drift.end());
     for (const auto& f : s.input_fields) all.insert(all.end(), f.begin(), f.end());
     trig.declare_angles(all);
@@ -160,7 +163,7 @@ bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const s
     for (const ex& e : col) entries.push_back(c.trig.from_sc(e).subs(sys.parameter_values()));
   CompiledExprs eval(entries, sys.state);
   auto box = domain_box(sys);
-  std::mt19937_64 rng(5);
+  std::mt19937_64 rng(derive_seed(c.trig.seed(), SeedStream::kChainedDeterminant));
   std::vector<double> x(sys.n()), v(entries.size());
   int pos = 0, neg = 0;
   double min_abs = std::numeric_limits<double>::infinity();
@@ -336,7 +339,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   // poles: Lie derivatives only raise the powers of existing denominators, so
   // every pole of Phi, a and B lies where the proposed coordinates or the fields
   // themselves are undefined; those small denominators are factored, once each
-  std::set<ex, ex_is_less> denominators;
+  StructuralSet denominators;
   // each multiplicative piece of a denominator separately (cos(a)^3 * L -> cos(a), L)
   std::function<void(const ex&)> add_denominator = [&](const ex& d) {
     if (is_a<numeric>(d)) return;
@@ -483,8 +486,8 @@ void to_power_form(Context& c, ChainedForm& cf, const std::vector<ex>& z_sc) {
 
 }  // namespace
 
-ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec) {
-  Context c(sys, spec.where);
+ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec, std::uint64_t seed) {
+  Context c(sys, spec.where, seed);
   std::vector<ex> phi;
   ChainedForm cf;
   if (spec.generator) {
@@ -497,7 +500,7 @@ ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec) {
   return cf;
 }
 
-std::vector<ChainedCandidate> find_chained_forms(const System& sys) {
+std::vector<ChainedCandidate> find_chained_forms(const System& sys, std::uint64_t seed) {
   std::vector<ChainedCandidate> out;
   if (sys.order != 1 || sys.has_drift() || sys.m() < 2) return out;
   const size_t n = sys.n(), k = sys.m() - 1;
@@ -518,7 +521,7 @@ std::vector<ChainedCandidate> find_chained_forms(const System& sys) {
           cand.chains.push_back(sys.state_names[i]);
         }
         try {
-          ChainedForm cf = build_chained_form(sys, spec);
+          ChainedForm cf = build_chained_form(sys, spec, seed);
           cand.works = cf.verified;
           cand.valid_in_domain = cf.valid_in_domain;
           std::string s;
