@@ -1,0 +1,137 @@
+#include "build/simulator_build.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "build/child_process.h"
+
+namespace fs = std::filesystem;
+
+namespace nhgen {
+
+std::vector<std::string> compiler_command() {
+  const char* env = std::getenv("CXX");
+  std::vector<std::string> cmd;
+  std::istringstream words(env && *env ? env : "c++");  // "ccache g++" works as with a shell
+  for (std::string w; words >> w;) cmd.push_back(w);
+  if (cmd.empty()) cmd.push_back("c++");
+  return cmd;
+}
+
+CacheLock::CacheLock(const fs::path& cache, const std::string& waiting_message, bool quiet) : cache_(cache) {
+  const fs::path path = cache / "lock";
+  bool told = false;
+  for (;;) {
+    {
+      OutputSection s;
+      fs::create_directories(cache);
+    }
+    check_interrupt();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      if (errno == ENOENT) continue;  // the folder went meanwhile
+      throw fs::filesystem_error("cannot open the lock file", path, std::error_code(errno, std::generic_category()));
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (!quiet && !told) std::cerr << waiting_message << std::flush;
+      told = true;
+      // an interrupt while waiting ends nhgen from the interrupt thread
+      while (::flock(fd_, LOCK_EX) != 0)
+        if (errno != EINTR) throw fs::filesystem_error("cannot lock", path, std::error_code(errno, std::generic_category()));
+    }
+    struct stat held {}, named {};
+    if (::fstat(fd_, &held) == 0 && ::stat(path.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
+        held.st_ino == named.st_ino)
+      return;
+    ::close(fd_);  // removed by the previous holder: lock the new one
+    fd_ = -1;
+  }
+}
+
+CacheLock::~CacheLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CacheLock::remove_cache() {
+  std::error_code ec;
+  fs::remove_all(cache_, ec);
+}
+
+void CacheLock::remove_cache_if_empty() {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(cache_, ec))
+    if (e.path().filename() != "lock") return;
+  remove_cache();
+}
+
+fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const std::vector<EmittedFile>& files,
+                         const fs::path& runtime, bool adaptive, bool quiet) {
+  const std::vector<std::string> cxx = compiler_command();
+  // Boost.Odeint only when the adaptive integrator is asked for: it is half the compile time.
+  // No Eigen: the runtime and the emitted code use std::array only.
+  std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-pthread"};
+  if (!adaptive) flags.push_back("-DNHGEN_NO_ODEINT");
+  // the key: compiler, flags, every runtime header and every emitted file
+  std::string all;
+  for (const auto& w : cxx) all += (all.empty() ? "" : " ") + w;
+  all += '\0';
+  for (size_t k = 0; k < flags.size(); ++k) all += (k ? " " : "") + flags[k];
+  std::vector<fs::path> headers;
+  for (const auto& h : fs::directory_iterator(runtime / "nhgen")) headers.push_back(h.path());
+  std::sort(headers.begin(), headers.end());
+  for (const auto& h : headers) all += h.filename().string() + '\0' + read_file(h.string());
+  for (const auto& f : files) all += f.name + '\0' + f.text;
+  const std::string name = "sim-" + content_hash(all);
+  const fs::path cache = t.sibling("nhgen-cache");
+  const fs::path cached = cache / name, in_dir = t.final / "code" / name, bin = code_dir / name;
+  CacheLock lock(cache, fmt::format("nhgen: waiting for another nhgen compiling for {}\n", t.final.string()), quiet);
+  struct DropEmptyCache {  // on the way out by an exception: no empty cache folder left beside DIR
+    CacheLock& lock;
+    int exceptions = std::uncaught_exceptions();
+    ~DropEmptyCache() {
+      if (std::uncaught_exceptions() > exceptions) lock.remove_cache_if_empty();
+    }
+  } drop{lock};
+  std::error_code ec;
+  fs::path found;
+  if (fs::exists(cached, ec)) found = cached;        // compiled by a run not (yet) complete
+  else if (fs::exists(in_dir, ec)) found = in_dir;   // in the complete DIR
+  if (!found.empty()) {
+    if (!quiet) std::cerr << "nhgen: simulator up to date (" << name << ")\n";
+  } else {
+    TemporaryPath tmp(cache / fmt::format("{}.tmp.{}", name, ::getpid()));
+    std::vector<std::string> cmd = cxx;
+    cmd.insert(cmd.end(), flags.begin(), flags.end());
+    for (const std::string& a : {std::string("-I"), code_dir.string(), std::string("-I"), runtime.string(),
+                                 (code_dir / "main.cpp").string(), std::string("-o"), tmp.path().string()})
+      cmd.push_back(a);
+    if (!quiet) std::cerr << "nhgen: compiling the simulator\n";
+    const ChildStatus st = run_child(cmd);
+    if (!st.ok())
+      throw std::runtime_error(fmt::format("compiling the generated simulator failed ({}): {}", st.describe(),
+                                           command_line(cmd)));
+    OutputSection s;
+    fs::rename(tmp.path(), cached);
+    tmp.release();
+    found = cached;
+  }
+  {
+    OutputSection s;
+    link_or_copy(found, bin);
+  }
+  check_interrupt();
+  return bin;
+}
+
+}  // namespace nhgen

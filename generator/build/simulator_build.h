@@ -1,0 +1,46 @@
+// The simulator a spec's emitted code builds: compiled with $CXX (default c++)
+// once per content hash of the compiler, the flags, the runtime headers and
+// every emitted file, against the runtime headers of this nhgen
+// (build/install_layout.h), never a path fixed at build time.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "build/output_folder.h"
+
+namespace nhgen {
+
+// $CXX split into words ("ccache g++" works as with a shell), else c++.
+std::vector<std::string> compiler_command();
+
+// The compile cache of DIR, .<name>.nhgen-cache beside it: sim-<hash>
+// binaries compiled but not yet in a complete DIR (a run still going, or one
+// that was interrupted or failed), and `lock`, held (flock) to look up or
+// compile a binary and to put DIR in place. A commit removes the folder (its
+// binary is then in DIR/code, where the next run finds it), so nothing stays
+// beside DIR after a complete run. The lock file may be removed by its holder:
+// a waiter checks that the file it locked is still the one at the path.
+class CacheLock {
+ public:
+  CacheLock(const std::filesystem::path& cache, const std::string& waiting_message, bool quiet);
+  ~CacheLock();
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(const CacheLock&) = delete;
+  // Removes the cache folder (lock included); the lock is held until destruction.
+  void remove_cache();
+  // The same when it holds no binary (a compile that failed or was interrupted).
+  void remove_cache_if_empty();
+
+ private:
+  std::filesystem::path cache_;
+  int fd_ = -1;
+};
+
+// Compiles code_dir/main.cpp (cached); returns the binary inside code_dir.
+// `runtime_include`: the folder holding nhgen/*.hpp.
+std::filesystem::path build_simulator(const OutputTarget& t, const std::filesystem::path& code_dir,
+                                      const std::vector<EmittedFile>& files, const std::filesystem::path& runtime_include,
+                                      bool adaptive, bool quiet);
+
+}  // namespace nhgen
