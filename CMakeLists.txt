@@ -43,8 +43,26 @@ if(NOT NHGEN_MUSTACHE_INCLUDE_DIR)
                       "or set NHGEN_MUSTACHE_INCLUDE_DIR")
 endif()
 
+# The simulator application of generated code (runtime/simulator/): a static
+# library that `nhgen run` links each spec's main.cpp against, so a spec's
+# compile compiles only what was emitted for it. Written where install_layout
+# finds it beside the executable (build/lib/nhgen/, as <prefix>/lib/nhgen/ in an
+# install). Built with its own flags only (no sanitizer: generated code that
+# links it is compiled without one).
+add_subdirectory(runtime/simulator)
+set_target_properties(nhgen_simulator PROPERTIES
+  ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/nhgen
+  COMPILE_OPTIONS "-Wall;-Wextra;-Werror;-pedantic")
+
 add_subdirectory(generator)
+add_dependencies(nhgen nhgen_simulator)
+target_compile_definitions(nhgen_build PRIVATE NHGEN_SIMULATOR_LIBRARY="$<TARGET_FILE:nhgen_simulator>")
 target_include_directories(nhgen_emit SYSTEM PUBLIC ${NHGEN_MUSTACHE_INCLUDE_DIR})
+
+install(TARGETS nhgen RUNTIME DESTINATION bin)
+install(TARGETS nhgen_simulator ARCHIVE DESTINATION lib/nhgen)
+install(DIRECTORY runtime/ DESTINATION share/nhgen/runtime)
+install(DIRECTORY templates/ DESTINATION share/nhgen/templates)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -20,6 +20,7 @@ add_executable(nhgen_tests
   interrupt_test.cpp
   work_limits_test.cpp
   numeric_test.cpp
+  runtime_split_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
@@ -61,6 +62,9 @@ set(NHGEN_INTEGRATION_TESTS
   GeneratedFiles.*
   Simulator.*
   Interrupt.*
+  RuntimeSplit.HeadersIncludeOnlyTheStandardLibraryAndEachCompilesAlone
+  RuntimeSplit.EmittedCodeCompilesOnlyItselfAndRuntimeNhgen
+  RuntimeSplit.StandaloneCMakeProjectBuildsTheSimulator
 )
 # measured with ctest -j1 (Release, 2 shared cores, load about 6): 24, 23, 13, 11 s;
 # next below: Interrupt.ConcurrentRunsCompileOnce 9 s, Interrupt.LongRunsGetAThinnedCsv 9 s
@@ -125,12 +129,14 @@ endfunction()
 include(GoogleTest)
 nhgen_add_tiers(nhgen_tests "${NHGEN_INTEGRATION_TESTS}" "${NHGEN_SLOW_TESTS}")
 
-# The header-only runtime, tested on a hand-written model (std + Boost.Odeint only).
+# The runtime, tested on a hand-written model: the headers emitted code includes
+# (runtime/nhgen, std only), the adaptive integrator (runtime/nhgen_odeint,
+# Boost.Odeint) and the simulator application library (runtime/simulator).
 find_package(Threads REQUIRED)
 find_package(Boost REQUIRED)  # headers only: Boost.Odeint
 add_executable(runtime_tests runtime_test.cpp)
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(runtime_tests SYSTEM PRIVATE ${NHGEN_MUSTACHE_INCLUDE_DIR})  # the template golden tests
-target_link_libraries(runtime_tests PRIVATE Boost::headers GTest::gtest_main Threads::Threads)
+target_link_libraries(runtime_tests PRIVATE nhgen_simulator Boost::headers GTest::gtest_main Threads::Threads)
 # in-process only: no integration tests
 nhgen_add_tiers(runtime_tests "" "${RUNTIME_SLOW_TESTS}")

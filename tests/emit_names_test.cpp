@@ -60,7 +60,8 @@ const std::vector<std::string> kOwnNames = {
     "singular_margin", "to_chained", "chained_inputs", "physical_inputs", "reset", "step", "mode", "monitors",
     "internal", "common", "transition", "ni", "nl", "nd", "nx", "nu", "nz", "nmon", "nmodes", "dt", "t_final",
     "system", "method", "state_names", "success_radius", "singular_threshold", "internal_", "latched_", "defs_",
-    "mon_", "mode_", "sim_main", "SimConfig", "Model", "config", "solve_dense", "sgn", "sat", "max2", "min2",
+    "mon_", "mode_", "sim_main", "SimConfig", "Model", "config", "CompiledModel", "compiled_model", "model_info",
+    "simulate_adaptive_from", "solve_dense", "sgn", "sat", "max2", "min2",
     // locals and parameters of the templates and the bodies
     "r", "m", "u", "dx", "f", "k", "g", "z", "v", "i", "hop", "nl_", "x0", "t0", "M0", "b0", "M1", "b1", "in", "out",
     // temps, old and new shapes, and the shapes of mangled names

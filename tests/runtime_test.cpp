@@ -1,6 +1,9 @@
-// Tests of the header-only runtime (runtime/nhgen) on hand-written models in the
-// generated-code shape (tests/runtime/): integrators, checks and metrics,
-// CSV / JSON output, statistics, the sweep, the command line and the template.
+// Tests of the runtime on hand-written models in the generated-code shape
+// (tests/runtime/): the headers emitted code includes (runtime/nhgen: integrators,
+// checks and metrics, the CompiledModel interface), the adaptive integrator
+// (runtime/nhgen_odeint), and the simulator application library
+// (runtime/simulator: CSV / JSON output, statistics, the sweep, the command
+// line), and the template.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -16,7 +19,21 @@
 #include <string>
 #include <vector>
 
-#include "nhgen/runtime.hpp"
+#include "nhgen/dense_solve.hpp"
+#include "nhgen/math.hpp"
+#include "nhgen/model.hpp"
+#include "nhgen/options.hpp"
+#include "nhgen/result.hpp"
+#include "nhgen/rk4.hpp"
+#include "nhgen/simulate.hpp"
+#include "nhgen/simulator.hpp"
+#include "nhgen_odeint/adaptive.hpp"
+#include "nhgen_sim/atomic_file.hpp"
+#include "nhgen_sim/csv.hpp"
+#include "nhgen_sim/json.hpp"
+#include "nhgen_sim/stats.hpp"
+#include "nhgen_sim/summary.hpp"
+#include "nhgen_sim/sweep.hpp"
 #include "runtime/car4_model.hpp"
 #include "runtime/sigma3_model.hpp"
 #include "runtime/test_models.hpp"
@@ -242,6 +259,13 @@ std::string slurp(std::FILE* f) {
   return s;
 }
 
+// simulate<Model> (RK4) or simulate_adaptive<Model>, by opt.integrator, as a CompiledModel does.
+template <class Model>
+RunResult simulate_any(const typename nhgen::model_traits<Model>::state& x0, const SimOptions& opt) {
+  return opt.integrator == nhgen::Integrator::adaptive ? nhgen::simulate_adaptive<Model>(x0, opt)
+                                                       : nhgen::simulate<Model>(x0, opt);
+}
+
 int run_sim(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -252,7 +276,8 @@ int run_sim(std::vector<std::string> args) {
   cfg.sweep_hi = {1.5, 1, 1};
   cfg.seed = 7;
   cfg.samples = 20;
-  return nhgen::sim_main<Sigma3>(static_cast<int>(args.size()), argv.data(), cfg);
+  return nhgen::sim_main(static_cast<int>(args.size()), argv.data(),
+                         nhgen::compiled_model<Sigma3>(&nhgen::simulate_adaptive_from<Sigma3>), cfg);
 }
 
 }  // namespace
@@ -348,7 +373,7 @@ TEST(RuntimeAdaptive, ClosedLoopMatchesRk4) {
   ad.integrator = nhgen::Integrator::adaptive;
   ad.adaptive.abs_tol = ad.adaptive.rel_tol = 1e-12;
   const RunResult a = nhgen::simulate<Sigma3>({1, 1, 1}, rk4);
-  const RunResult b = nhgen::simulate<Sigma3>({1, 1, 1}, ad);
+  const RunResult b = simulate_any<Sigma3>({1, 1, 1}, ad);
   ASSERT_TRUE(a.converged && b.converged);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.final_state[i], b.final_state[i], 1e-10);
   EXPECT_NEAR(a.control_effort, b.control_effort, 1e-8);
@@ -357,6 +382,45 @@ TEST(RuntimeAdaptive, ClosedLoopMatchesRk4) {
   EXPECT_EQ(a.rejected_steps, 0);                 // RK4 rejects nothing
   EXPECT_EQ(a.integrator_steps, a.steps);         // one RK4 step per period (no substeps)
   EXPECT_GE(b.integrator_steps, b.steps);         // at least one accepted step per period
+}
+
+TEST(RuntimeAdaptive, OnlyThroughItsOwnHeader) {
+  // nhgen/simulate.hpp is RK4 only (standard library only); the adaptive loop is nhgen_odeint/adaptive.hpp
+  SimOptions ad;
+  ad.integrator = nhgen::Integrator::adaptive;
+  EXPECT_THROW(nhgen::simulate<Sigma3>({1, 1, 1}, ad), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- the CompiledModel interface
+TEST(RuntimeCompiledModel, InfoIsTheMeta) {
+  const nhgen::ModelInfo i = nhgen::model_info<Car4>();
+  using M = Car4::meta;
+  EXPECT_EQ(i.system, M::system);
+  EXPECT_EQ(i.nx, 4u);
+  EXPECT_EQ(i.nu, static_cast<std::size_t>(M::nu));
+  EXPECT_EQ(i.nz, static_cast<std::size_t>(M::nz));
+  EXPECT_EQ(i.dt, M::dt);
+  EXPECT_EQ(i.t_final, M::t_final);
+  ASSERT_EQ(i.state_names.size(), 4u);
+  EXPECT_EQ(i.state_names[0], M::state_names[0]);
+  EXPECT_EQ(i.mode_names.size(), static_cast<std::size_t>(M::nmodes));
+}
+
+TEST(RuntimeCompiledModel, SameRunsAsTheTemplates) {
+  // the function pointers run the very loops simulate<Model> and simulate_adaptive<Model> run: same bits
+  const nhgen::CompiledModel m = nhgen::compiled_model<Sigma3>(&nhgen::simulate_adaptive_from<Sigma3>);
+  const double x0[3] = {0.5, -0.5, 0.2};
+  for (auto integ : {nhgen::Integrator::rk4, nhgen::Integrator::adaptive}) {
+    SimOptions o;
+    o.integrator = integ;
+    const RunResult a = m.simulate(x0, o), b = simulate_any<Sigma3>({0.5, -0.5, 0.2}, o);
+    EXPECT_EQ(a.final_state, b.final_state) << nhgen::to_string(integ);
+    EXPECT_EQ(a.control_effort, b.control_effort);
+    EXPECT_EQ(a.integrator_steps, b.integrator_steps);
+  }
+  SimOptions ad;
+  ad.integrator = nhgen::Integrator::adaptive;
+  EXPECT_THROW(nhgen::compiled_model<Sigma3>().simulate(x0, ad), std::invalid_argument);  // built without it
 }
 
 // ---------------------------------------------------------------- metrics and checks
@@ -441,7 +505,7 @@ TEST(RuntimeSimulate, NonFiniteStateAborts) {
   EXPECT_TRUE(std::isnan(r.final_norm));
   EXPECT_EQ(r.steps, 4);
   // The JSON of such a run is still valid (NaN as null).
-  const std::string j = nhgen::run_summary_json(nhgen::summary_info<nhgen_test::ramp<2>>({}), {r});
+  const std::string j = nhgen::run_summary_json(nhgen::summary_info(nhgen::model_info<nhgen_test::ramp<2>>(), {}), {r});
   const Json doc = parse_json(j);
   EXPECT_EQ(doc["runs"][0]["final_norm"].type, Json::null);
   EXPECT_EQ(doc["runs"][0]["events"][0]["state"][0].type, Json::null);
@@ -452,7 +516,7 @@ TEST(RuntimeSimulate, NonFiniteStateAborts) {
 TEST(RuntimeSimulate, AdaptiveReportsNaNAsState) {
   SimOptions o;
   o.integrator = nhgen::Integrator::adaptive;
-  const RunResult r = nhgen::simulate<nhgen_test::ramp<2>>({0.0, 0.0}, o);
+  const RunResult r = simulate_any<nhgen_test::ramp<2>>({0.0, 0.0}, o);
   ASSERT_TRUE(r.abort_reason);
   EXPECT_TRUE(*r.abort_reason == EventKind::nonfinite_state || *r.abort_reason == EventKind::integrator_failure);
   EXPECT_EQ(r.events.back().t, 0.5);
@@ -502,9 +566,9 @@ TEST(RuntimeSigmaProcess, NoHeapInTheLoop) {
     shortrun.t_final = 1.0;
     longrun.t_final = 8.0;
     const long long a0 = g_allocations;
-    const RunResult s = nhgen::simulate<Sigma3>({1, 1, 1}, shortrun);
+    const RunResult s = simulate_any<Sigma3>({1, 1, 1}, shortrun);
     const long long a1 = g_allocations;
-    const RunResult l = nhgen::simulate<Sigma3>({1, 1, 1}, longrun);
+    const RunResult l = simulate_any<Sigma3>({1, 1, 1}, longrun);
     const long long a2 = g_allocations;
     EXPECT_EQ(s.steps, 1000);
     EXPECT_EQ(l.steps, 8000);
@@ -557,7 +621,7 @@ TEST(RuntimeSigmaProcess, StepsPerSecond) {
 TEST(RuntimeCsv, HeaderAndRowCount) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);
-  auto log = nhgen::CsvLogger::for_model<nhgen_test::prescribed>(f);
+  auto log = nhgen::CsvLogger::for_model(nhgen::model_info<nhgen_test::prescribed>(), f);
   SimOptions o;
   o.log_stride = 7;
   const RunResult r = nhgen::simulate<nhgen_test::prescribed>({0.0}, o, &log);
@@ -579,7 +643,7 @@ TEST(RuntimeCsv, HeaderAndRowCount) {
 
 TEST(RuntimeCsv, ZeroSizeColumnsAndFinalRowOnAbort) {
   std::FILE* f = std::tmpfile();
-  auto log = nhgen::CsvLogger::for_model<nhgen_test::decay>(f);
+  auto log = nhgen::CsvLogger::for_model(nhgen::model_info<nhgen_test::decay>(), f);
   SimOptions o;
   o.log_stride = 100;
   nhgen::simulate<nhgen_test::decay>({1.0}, o, &log);
@@ -589,7 +653,7 @@ TEST(RuntimeCsv, ZeroSizeColumnsAndFinalRowOnAbort) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 2 + 1);  // k = 0, 100, final 200
 
   f = std::tmpfile();
-  auto log2 = nhgen::CsvLogger::for_model<nhgen_test::ramp<0>>(f);
+  auto log2 = nhgen::CsvLogger::for_model(nhgen::model_info<nhgen_test::ramp<0>>(), f);
   nhgen::simulate<nhgen_test::ramp<0>>({0.0, 0.0}, {}, &log2);
   text = slurp(f);
   std::fclose(f);
@@ -640,7 +704,7 @@ TEST(RuntimeJson, RunSummaryHasEveryKey) {
   SimOptions o;
   const std::vector<RunResult> runs = {nhgen::simulate<Sigma3>({1, 1, 1}, o),
                                        nhgen::simulate<Sigma3>({0.5, -0.5, 0.2}, o)};
-  const Json j = parse_json(nhgen::run_summary_json(nhgen::summary_info<Sigma3>(o), runs));
+  const Json j = parse_json(nhgen::run_summary_json(nhgen::summary_info(nhgen::model_info<Sigma3>(), o), runs));
   for (const char* k : {"system", "method", "integrator", "dt", "t_final", "success_radius", "runs"})
     EXPECT_TRUE(j.has(k)) << k;
   EXPECT_EQ(j["system"].s, "sigma3");
@@ -730,9 +794,9 @@ TEST(RuntimeSweep, IdenticalForAnyThreadCount) {
   nhgen::SweepResult first;
   for (int threads : {1, 2, 3}) {
     o.threads = threads;
-    const nhgen::SweepResult s = nhgen::sweep<Unicycle>(lo, hi, o);
+    const nhgen::SweepResult s = nhgen::sweep(nhgen::compiled_model<Unicycle>(), lo, hi, o);
     EXPECT_EQ(s.threads, threads);
-    docs.push_back(nhgen::sweep_summary_json(nhgen::summary_info<Unicycle>(o.sim), s));
+    docs.push_back(nhgen::sweep_summary_json(nhgen::summary_info(nhgen::model_info<Unicycle>(), o.sim), s));
     if (threads == 1) first = s;
   }
   EXPECT_EQ(docs[0], docs[1]);
@@ -771,7 +835,7 @@ TEST(RuntimeSweep, IdenticalForAnyThreadCount) {
 TEST(RuntimeSweep, RejectsWrongBox) {
   nhgen::SweepOptions o;
   o.samples = 1;
-  EXPECT_THROW(nhgen::sweep<Sigma3>({0, 0}, {1, 1}, o), std::invalid_argument);
+  EXPECT_THROW(nhgen::sweep(nhgen::compiled_model<Sigma3>(), {0, 0}, {1, 1}, o), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------- atomic files and the command line

@@ -1,16 +1,45 @@
 #include "build/install_layout.h"
 
 #include <cstdlib>
+#include <system_error>
+
+namespace fs = std::filesystem;
 
 namespace nhgen {
+namespace {
+
+constexpr const char* kSimulatorLibrary = "libnhgen_simulator.a";
+
+// The folder of the running executable (empty when /proc/self/exe is not readable).
+fs::path exe_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+}  // namespace
 
 std::string nhgen_home() {
   const char* env = std::getenv("NHGEN_HOME");
-  return env && *env ? env : NHGEN_SOURCE_DIR;
+  if (env && *env) return env;
+  const fs::path exe = exe_dir();
+  std::error_code ec;
+  if (!exe.empty() && fs::is_directory(exe / ".." / "share" / "nhgen" / "templates", ec))
+    return (exe / ".." / "share" / "nhgen").lexically_normal().string();
+  return NHGEN_SOURCE_DIR;
 }
 
-std::filesystem::path templates_dir() { return std::filesystem::path(nhgen_home()) / "templates"; }
+fs::path templates_dir() { return fs::path(nhgen_home()) / "templates"; }
 
-std::filesystem::path runtime_include_dir() { return std::filesystem::path(nhgen_home()) / "runtime"; }
+fs::path runtime_include_dir() { return fs::path(nhgen_home()) / "runtime"; }
+
+fs::path simulator_library() {
+  const fs::path exe = exe_dir();
+  std::error_code ec;
+  if (!exe.empty())
+    for (const fs::path& p : {exe / "lib" / "nhgen" / kSimulatorLibrary, exe / ".." / "lib" / "nhgen" / kSimulatorLibrary})
+      if (fs::is_regular_file(p, ec)) return p.lexically_normal();
+  return NHGEN_SIMULATOR_LIBRARY;
+}
 
 }  // namespace nhgen

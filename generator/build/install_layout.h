@@ -1,7 +1,17 @@
-// Where this nhgen's templates and runtime headers are: $NHGEN_HOME (a source
-// tree or an install prefix's share/nhgen), else the source tree it was
-// built from. Every path nhgen hands to a compiler or a renderer comes from
-// here, so nothing else names a folder fixed at build time.
+// Where this nhgen's templates, runtime headers and simulator library are.
+// Every path nhgen hands to a compiler or a renderer comes from here, so
+// nothing else names a folder fixed at build time.
+//
+//   templates, runtime headers: $NHGEN_HOME (a source tree or an install's
+//     share/nhgen) if set; else <exe>/../share/nhgen when it is there (an
+//     install tree: <prefix>/bin/nhgen); else the source tree nhgen was built
+//     from (the build-tree fallback).
+//   the simulator library (libnhgen_simulator.a, runtime/simulator/): beside
+//     the executable, <exe>/lib/nhgen/ (the build tree: build/nhgen and
+//     build/lib/nhgen/), else <exe>/../lib/nhgen/ (an install tree); else the
+//     archive this nhgen was built with (the build-tree fallback: a test
+//     binary that links the stages, elsewhere in the build tree).
+// <exe> is the folder of the running executable (/proc/self/exe).
 #pragma once
 #include <filesystem>
 #include <string>
@@ -10,6 +20,7 @@ namespace nhgen {
 
 std::string nhgen_home();
 std::filesystem::path templates_dir();        // mustache templates of the emitted files
-std::filesystem::path runtime_include_dir();  // holds nhgen/*.hpp, what emitted code includes
+std::filesystem::path runtime_include_dir();  // holds nhgen/*.hpp (what emitted code includes) and simulator/
+std::filesystem::path simulator_library();    // libnhgen_simulator.a, linked with each compiled main.cpp
 
 }  // namespace nhgen

@@ -75,24 +75,45 @@ void CacheLock::remove_cache_if_empty() {
   remove_cache();
 }
 
-fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const std::vector<EmittedFile>& files,
-                         const fs::path& runtime, bool adaptive, bool quiet) {
-  const std::vector<std::string> cxx = compiler_command();
+std::vector<std::string> simulator_flags(bool adaptive) {
   // Boost.Odeint only when the adaptive integrator is asked for: it is half the compile time.
-  // No Eigen: the runtime and the emitted code use std::array only.
+  // No Eigen: the runtime and the emitted code use std::array only. The simulator
+  // application (command line, sweeps, outputs) is not compiled here: it is the library.
   std::vector<std::string> flags = {"-std=c++17", "-O2", "-DNDEBUG", "-pthread"};
   if (!adaptive) flags.push_back("-DNHGEN_NO_ODEINT");
-  // the key: compiler, flags, every runtime header and every emitted file
+  return flags;
+}
+
+std::string simulator_name(const std::vector<std::string>& cxx, const std::vector<std::string>& flags,
+                           const fs::path& runtime, const fs::path& library, const std::vector<EmittedFile>& files) {
+  std::error_code lib_ec;
+  if (!fs::is_regular_file(library, lib_ec))
+    throw std::runtime_error(fmt::format("the simulator library {} is missing (build the target nhgen_simulator)",
+                                         library.string()));
+  // the key: compiler, flags, every runtime header, the library and every emitted file
   std::string all;
   for (const auto& w : cxx) all += (all.empty() ? "" : " ") + w;
   all += '\0';
   for (size_t k = 0; k < flags.size(); ++k) all += (k ? " " : "") + flags[k];
   std::vector<fs::path> headers;
-  for (const auto& h : fs::directory_iterator(runtime / "nhgen")) headers.push_back(h.path());
+  for (const char* dir : {"nhgen", "nhgen_odeint"}) {
+    std::error_code dir_ec;  // a folder that is not there has no headers to key
+    for (const auto& h : fs::directory_iterator(runtime / dir, dir_ec)) headers.push_back(h.path());
+  }
   std::sort(headers.begin(), headers.end());
-  for (const auto& h : headers) all += h.filename().string() + '\0' + read_file(h.string());
+  for (const auto& h : headers)
+    all += h.parent_path().filename().string() + "/" + h.filename().string() + '\0' + read_file(h.string());
+  // the library by content: a rebuilt nhgen_simulator recompiles
+  all += std::string("libnhgen_simulator.a") + '\0' + read_file(library.string());
   for (const auto& f : files) all += f.name + '\0' + f.text;
-  const std::string name = "sim-" + content_hash(all);
+  return "sim-" + content_hash(all);
+}
+
+fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const std::vector<EmittedFile>& files,
+                         const fs::path& runtime, const fs::path& library, bool adaptive, bool quiet) {
+  const std::vector<std::string> cxx = compiler_command();
+  const std::vector<std::string> flags = simulator_flags(adaptive);
+  const std::string name = simulator_name(cxx, flags, runtime, library, files);
   const fs::path cache = t.sibling("nhgen-cache");
   const fs::path cached = cache / name, in_dir = t.final / "code" / name, bin = code_dir / name;
   CacheLock lock(cache, fmt::format("nhgen: waiting for another nhgen compiling for {}\n", t.final.string()), quiet);
@@ -114,7 +135,8 @@ fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const 
     std::vector<std::string> cmd = cxx;
     cmd.insert(cmd.end(), flags.begin(), flags.end());
     for (const std::string& a : {std::string("-I"), code_dir.string(), std::string("-I"), runtime.string(),
-                                 (code_dir / "main.cpp").string(), std::string("-o"), tmp.path().string()})
+                                 (code_dir / "main.cpp").string(), library.string(), std::string("-o"),
+                                 tmp.path().string()})
       cmd.push_back(a);
     if (!quiet) std::cerr << "nhgen: compiling the simulator\n";
     const ChildStatus st = run_child(cmd);

@@ -1,7 +1,9 @@
-// The simulator a spec's emitted code builds: compiled with $CXX (default c++)
-// once per content hash of the compiler, the flags, the runtime headers and
-// every emitted file, against the runtime headers of this nhgen
-// (build/install_layout.h), never a path fixed at build time.
+// The simulator a spec's emitted code builds: its main.cpp compiled with $CXX
+// (default c++) and linked with the precompiled simulator application
+// (libnhgen_simulator.a), once per content hash of the compiler, the flags,
+// the runtime headers, the library and every emitted file, against the
+// runtime and the library of this nhgen (build/install_layout.h), never a
+// path fixed at build time.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -37,10 +39,20 @@ class CacheLock {
   int fd_ = -1;
 };
 
-// Compiles code_dir/main.cpp (cached); returns the binary inside code_dir.
-// `runtime_include`: the folder holding nhgen/*.hpp.
+// The flags of the compile (C++17, -O2; -DNHGEN_NO_ODEINT unless adaptive).
+std::vector<std::string> simulator_flags(bool adaptive);
+
+// sim-<hash>: the cache key of a compile, the content hash of the compiler
+// command, the flags, every header of runtime/nhgen and runtime/nhgen_odeint,
+// the library's bytes and every emitted file. Throws when the library is missing.
+std::string simulator_name(const std::vector<std::string>& cxx, const std::vector<std::string>& flags,
+                           const std::filesystem::path& runtime_include, const std::filesystem::path& library,
+                           const std::vector<EmittedFile>& files);
+
+// Compiles code_dir/main.cpp and links it with `library` (cached); returns
+// the binary inside code_dir. `runtime_include`: the folder holding nhgen/*.hpp.
 std::filesystem::path build_simulator(const OutputTarget& t, const std::filesystem::path& code_dir,
                                       const std::vector<EmittedFile>& files, const std::filesystem::path& runtime_include,
-                                      bool adaptive, bool quiet);
+                                      const std::filesystem::path& library, bool adaptive, bool quiet);
 
 }  // namespace nhgen

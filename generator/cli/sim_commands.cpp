@@ -126,7 +126,8 @@ int run_command(const SimCommand& c) {
   const fs::path code = staged.dir() / "code";
   write_all(code, p.e.files);
   check_interrupt();
-  const fs::path bin = build_simulator(p.target, code, p.e.files, runtime_include_dir(), c.integrator == "adaptive", c.quiet);
+  const fs::path bin = build_simulator(p.target, code, p.e.files, runtime_include_dir(), simulator_library(),
+                                       c.integrator == "adaptive", c.quiet);
   if (!c.quiet && p.log_stride > 1)
     std::cerr << fmt::format("nhgen: the CSV keeps one step in {} (at most {} rows per run)\n", p.log_stride,
                              kMaxCsvRows);
@@ -160,7 +161,8 @@ int sweep_command(const SimCommand& c) {
   const fs::path code = staged.dir() / "code";
   write_all(code, p.e.files);
   check_interrupt();
-  const fs::path bin = build_simulator(p.target, code, p.e.files, runtime_include_dir(), c.integrator == "adaptive", c.quiet);
+  const fs::path bin = build_simulator(p.target, code, p.e.files, runtime_include_dir(), simulator_library(),
+                                       c.integrator == "adaptive", c.quiet);
   std::vector<std::string> args = {bin.string(), "sweep", "--out", staged.dir().string(), "--integrator", c.integrator};
   if (c.samples > 0) args.insert(args.end(), {"--samples", std::to_string(c.samples)});
   args.insert(args.end(), {"--threads", std::to_string(c.threads > 0 ? c.threads

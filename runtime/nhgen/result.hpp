@@ -3,12 +3,9 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "nhgen/stats.hpp"
 
 namespace nhgen {
 
@@ -74,46 +71,6 @@ struct RunResult {
     if (abort_reason) return to_string(*abort_reason);
     return "not_settled";
   }
-};
-
-/// One failed sample of a sweep (its initial condition is re-derived from (seed, index)).
-struct SweepFailure {
-  long long index = 0;
-  std::vector<double> initial_condition;
-  double final_norm = 0;
-  double t_end = 0;
-  std::string reason;  // RunResult::failure_reason()
-};
-
-/// How the samples of a sweep ended, by RunResult::failure_reason().
-struct OutcomeCounts {
-  long long converged = 0, not_settled = 0, nonfinite_state = 0, left_domain = 0, nonfinite_input = 0,
-            integrator_failure = 0;
-};
-
-/// A Monte Carlo sweep: counts and statistics, no per-run details. Everything
-/// but wall_seconds and threads is a function of (model, options, box, seed,
-/// samples) alone, whatever the thread count.
-struct SweepResult {
-  long long samples = 0;
-  std::uint64_t seed = 0;
-  std::vector<double> box_lo, box_hi;
-  long long successes = 0;       // converged runs
-  double success_rate = 0;       // successes / samples
-  Interval ci95;                 // Wilson score interval of the success rate
-  OutcomeCounts outcomes;
-  long long failures_total = 0;
-  std::vector<SweepFailure> failures;  // the lowest-index failures, at most SweepOptions::max_failures
-  Stat settling_time;            // over converged runs
-  Stat control_effort;           // over converged runs
-  Stat max_abs_input;            // over converged runs
-  Stat chattering;               // over converged runs
-  Stat final_norm;               // over runs that were not aborted
-  Stat time_near_singular;       // over all runs
-  long long runs_near_singular = 0;
-  long long steps_total = 0;     // controller periods, all runs
-  double wall_seconds = 0;       // not deterministic: not written to sweep.json
-  int threads = 0;               // likewise
 };
 
 }  // namespace nhgen

@@ -11,12 +11,9 @@
 #include <limits>
 #include <optional>
 
-// NHGEN_NO_ODEINT leaves out the adaptive integrator (and Boost's headers,
-// about half of a simulator's compile time): `nhgen run` builds that way
-// unless --integrator adaptive is asked for.
-#ifndef NHGEN_NO_ODEINT
-#include "nhgen/adaptive.hpp"
-#endif
+// Standard library only: the adaptive integrator (Boost.Odeint) is
+// nhgen_odeint/adaptive.hpp, included by a generated main.cpp only when it is
+// built with it (without -DNHGEN_NO_ODEINT).
 #include "nhgen/config.hpp"
 #include "nhgen/logger.hpp"
 #include "nhgen/model.hpp"
@@ -163,20 +160,26 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
 
 }  // namespace detail
 
-/// Simulates Model's closed loop from x0 over [0, t_final] (see detail::run_loop
-/// for the order of checks). Logging is off unless `log` is given.
+/// Simulates Model's closed loop from x0 over [0, t_final] with a given
+/// integrator (anything with advance/accepted_steps/rejected_steps, see
+/// detail::run_loop). Logging is off unless `log` is given.
+template <class Model, class Integ>
+RunResult simulate_with(const typename model_traits<Model>::state& x0, const SimOptions& opt, Logger* log,
+                        Integ& integ) {
+  return detail::run_loop<Model>(x0, opt, log, integ);
+}
+
+/// Simulates Model's closed loop from x0 over [0, t_final] with RK4
+/// (opt.rk4_substeps steps per period; see detail::run_loop for the order of
+/// checks). Logging is off unless `log` is given. opt.integrator must be rk4:
+/// the adaptive integrator is nhgen::simulate_adaptive (nhgen_odeint/adaptive.hpp).
 template <class Model>
 RunResult simulate(const typename model_traits<Model>::state& x0, const SimOptions& opt = {},
                    Logger* log = nullptr) {
   using T = model_traits<Model>;
-  if (opt.integrator == Integrator::adaptive) {
-#ifndef NHGEN_NO_ODEINT
-    AdaptiveIntegrator<typename T::plant, T::nx, T::nu> integ(opt.adaptive);
-    return detail::run_loop<Model>(x0, opt, log, integ);
-#else
-    throw std::invalid_argument("this simulator was built without the adaptive integrator (NHGEN_NO_ODEINT)");
-#endif
-  }
+  if (opt.integrator != Integrator::rk4)
+    throw std::invalid_argument("nhgen::simulate integrates with RK4 only: the adaptive integrator is "
+                                "nhgen::simulate_adaptive (nhgen_odeint/adaptive.hpp)");
   Rk4Integrator<typename T::plant, T::nx, T::nu> integ(opt.rk4_substeps);
   return detail::run_loop<Model>(x0, opt, log, integ);
 }

@@ -1,4 +1,4 @@
-// nhgen runtime: a Logger writing the trajectory as CSV.
+// nhgen simulator: a Logger writing the trajectory as CSV.
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "nhgen/logger.hpp"
-#include "nhgen/model.hpp"
+#include "nhgen/simulator.hpp"
 
 namespace nhgen {
 
@@ -42,13 +42,9 @@ class CsvLogger : public Logger {
     std::fputs(h.c_str(), out_);
   }
 
-  /// The columns of Model (names from its meta).
-  template <class Model>
-  static CsvLogger for_model(std::FILE* out) {
-    using M = typename Model::meta;
-    auto names = [](const auto& arr) { return std::vector<std::string>(arr.begin(), arr.end()); };
-    return CsvLogger(out, names(M::state_names), names(M::chained_names), names(M::input_names),
-                     names(M::monitor_names));
+  /// The columns of a model (names from its meta).
+  static CsvLogger for_model(const ModelInfo& m, std::FILE* out) {
+    return CsvLogger(out, m.state_names, m.chained_names, m.input_names, m.monitor_names);
   }
 
   void row(double t, const double* x, const double* z, const double* u, const double* monitors,

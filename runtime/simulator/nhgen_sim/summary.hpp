@@ -1,4 +1,4 @@
-// nhgen runtime: summary.json (runs) and sweep.json (Monte Carlo) documents.
+// nhgen simulator: summary.json (runs) and sweep.json (Monte Carlo) documents.
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
@@ -6,11 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "nhgen/json.hpp"
-#include "nhgen/model.hpp"
+#include "nhgen_sim/json.hpp"
 #include "nhgen/options.hpp"
 #include "nhgen/result.hpp"
-#include "nhgen/stats.hpp"
+#include "nhgen/simulator.hpp"
+#include "nhgen_sim/stats.hpp"
+#include "nhgen_sim/sweep.hpp"
 
 namespace nhgen {
 
@@ -22,22 +23,19 @@ struct SummaryInfo {
   std::vector<std::string> state_names, input_names, mode_names;
 };
 
-template <class Model>
-SummaryInfo summary_info(const SimOptions& opt) {
-  using M = typename Model::meta;
-  auto names = [](const auto& arr) { return std::vector<std::string>(arr.begin(), arr.end()); };
+inline SummaryInfo summary_info(const ModelInfo& m, const SimOptions& opt) {
   SummaryInfo s;
-  s.system = M::system;
-  s.method = M::method;
+  s.system = m.system;
+  s.method = m.method;
   s.integrator = to_string(opt.integrator);
-  s.dt = M::dt;
-  s.t_final = opt.t_final ? *opt.t_final : M::t_final;
-  s.success_radius = M::success_radius;
-  s.singular_threshold = M::singular_threshold;
+  s.dt = m.dt;
+  s.t_final = opt.t_final ? *opt.t_final : m.t_final;
+  s.success_radius = m.success_radius;
+  s.singular_threshold = m.singular_threshold;
   s.log_stride = opt.log_stride < 1 ? 1 : opt.log_stride;
-  s.state_names = names(M::state_names);
-  s.input_names = names(M::input_names);
-  s.mode_names = names(M::mode_names);
+  s.state_names = m.state_names;
+  s.input_names = m.input_names;
+  s.mode_names = m.mode_names;
   return s;
 }
 

@@ -1,12 +1,12 @@
-// nhgen runtime: Monte Carlo sweep of initial conditions over a box.
+// nhgen simulator: the Monte Carlo sweep (nhgen_sim/sweep.hpp).
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
-#pragma once
+#include "nhgen_sim/sweep.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -14,45 +14,11 @@
 #include <thread>
 #include <vector>
 
-#include "nhgen/platform.hpp"
-#include "nhgen/result.hpp"
-#include "nhgen/simulate.hpp"
-#include "nhgen/stats.hpp"
+#include "nhgen_sim/platform.hpp"
 
 namespace nhgen {
 
-/// SplitMix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mix.
-inline constexpr std::uint64_t mix64(std::uint64_t z) noexcept {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-/// Sample i's initial condition, a function of (seed, i) alone, so a sweep gives
-/// the same samples in any order and on any number of threads:
-///   s = seed XOR mix64(i);  for j = 0..n-1:  s += 0x9E3779B97F4A7C15,
-///   r_j = mix64(s) (SplitMix64),  u_j = (r_j >> 11) 2^-53 in [0, 1),
-///   x_j = lo_j + (hi_j - lo_j) u_j.
-inline void sample_box(std::uint64_t seed, std::uint64_t i, const double* lo, const double* hi, double* x,
-                       std::size_t n) noexcept {
-  std::uint64_t s = seed ^ mix64(i);
-  for (std::size_t j = 0; j < n; ++j) {
-    s += 0x9E3779B97F4A7C15ULL;
-    const double u = static_cast<double>(mix64(s) >> 11) * 0x1.0p-53;
-    x[j] = lo[j] + (hi[j] - lo[j]) * u;
-  }
-}
-
-struct SweepOptions {
-  long long samples = 1000;
-  std::uint64_t seed = 1;
-  int threads = 0;              // 0: std::thread::hardware_concurrency()
-  SimOptions sim;               // logging is never used in a sweep
-  bool progress = true;         // a bar on stderr, only when stderr is a terminal
-  std::size_t max_failures = 100;  // failures listed (the lowest indices); all are counted
-};
-
-namespace detail {
+namespace {
 
 // What a worker keeps of one run: enough for the counts and statistics.
 struct SampleOutcome {
@@ -72,17 +38,12 @@ inline void print_progress(long long done, long long total, double seconds) {
   std::fflush(stderr);
 }
 
-}  // namespace detail
+}  // namespace
 
-/// Runs `samples` closed loops from initial conditions drawn uniformly from the
-/// box [lo, hi] (sample_box), on `threads` std::threads taking indices from an
-/// atomic counter; each result lands in its index' slot, so the outcome does not
-/// depend on scheduling. Throws std::invalid_argument when the box has the wrong size.
-template <class Model>
-SweepResult sweep(const std::vector<double>& lo, const std::vector<double>& hi, const SweepOptions& opt) {
-  using T = model_traits<Model>;
+SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, const std::vector<double>& hi,
+                  const SweepOptions& opt) {
   using Clock = std::chrono::steady_clock;
-  constexpr std::size_t nx = T::nx;
+  const std::size_t nx = model.info.nx;
   if (lo.size() != nx || hi.size() != nx)
     throw std::invalid_argument("sweep box has " + std::to_string(lo.size()) + "/" +
                                 std::to_string(hi.size()) + " bounds, the model has " +
@@ -91,7 +52,7 @@ SweepResult sweep(const std::vector<double>& lo, const std::vector<double>& hi, 
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = static_cast<int>(std::max(1LL, std::min<long long>(threads < 1 ? 1 : threads, n)));
 
-  std::vector<detail::SampleOutcome> out(static_cast<std::size_t>(n));
+  std::vector<SampleOutcome> out(static_cast<std::size_t>(n));
   std::atomic<long long> next{0}, done{0};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -101,15 +62,15 @@ SweepResult sweep(const std::vector<double>& lo, const std::vector<double>& hi, 
 
   auto worker = [&]() {
     try {
+      std::vector<double> x0(nx);
       for (;;) {
         const long long begin = next.fetch_add(chunk);
         if (begin >= n) return;
         const long long end = std::min(n, begin + chunk);
         for (long long i = begin; i < end; ++i) {
-          typename T::state x0;
           sample_box(opt.seed, static_cast<std::uint64_t>(i), lo.data(), hi.data(), x0.data(), nx);
-          const RunResult r = simulate<Model>(x0, sim);
-          detail::SampleOutcome& o = out[static_cast<std::size_t>(i)];
+          const RunResult r = model.simulate(x0.data(), sim);
+          SampleOutcome& o = out[static_cast<std::size_t>(i)];
           o.final_norm = r.final_norm;
           o.settling = r.settling_time ? *r.settling_time : -1;
           o.effort = r.control_effort;
@@ -137,11 +98,11 @@ SweepResult sweep(const std::vector<double>& lo, const std::vector<double>& hi, 
   if (opt.progress && stderr_is_terminal()) {
     // at most ~10 updates a second: the bar must not cost the workers anything
     while (done.load(std::memory_order_relaxed) < n && !failed.load()) {
-      detail::print_progress(done.load(std::memory_order_relaxed), n,
+      print_progress(done.load(std::memory_order_relaxed), n,
                              std::chrono::duration<double>(Clock::now() - t0).count());
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    detail::print_progress(done.load(), n, std::chrono::duration<double>(Clock::now() - t0).count());
+    print_progress(done.load(), n, std::chrono::duration<double>(Clock::now() - t0).count());
     std::fputc('\n', stderr);
   }
   for (auto& th : pool) th.join();
@@ -156,7 +117,7 @@ SweepResult sweep(const std::vector<double>& lo, const std::vector<double>& hi, 
   res.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   std::vector<double> settle, effort, max_abs, tv, fnorm, near;
   for (long long i = 0; i < n; ++i) {
-    const detail::SampleOutcome& o = out[static_cast<std::size_t>(i)];
+    const SampleOutcome& o = out[static_cast<std::size_t>(i)];
     res.steps_total += o.steps;
     near.push_back(o.near_time);
     if (o.near_time > 0) ++res.runs_near_singular;

@@ -1,4 +1,6 @@
 // nhgen runtime: adaptive Dormand-Prince 5(4) over each controller period (Boost.Odeint).
+// The one runtime header outside nhgen/ (it needs Boost): a generated main.cpp
+// includes it unless built with -DNHGEN_NO_ODEINT.
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
@@ -11,7 +13,9 @@
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "nhgen/model.hpp"
 #include "nhgen/options.hpp"
+#include "nhgen/simulate.hpp"
 
 namespace nhgen {
 
@@ -97,5 +101,23 @@ class AdaptiveIntegrator {
   double h_;
   long long accepted_ = 0, rejected_ = 0;
 };
+
+/// Simulates Model's closed loop from x0 with the adaptive integrator
+/// (opt.adaptive's tolerances; opt.integrator is not read).
+template <class Model>
+RunResult simulate_adaptive(const typename model_traits<Model>::state& x0, const SimOptions& opt = {},
+                            Logger* log = nullptr) {
+  using T = model_traits<Model>;
+  AdaptiveIntegrator<typename T::plant, T::nx, T::nu> integ(opt.adaptive);
+  return detail::run_loop<Model>(x0, opt, log, integ);
+}
+
+/// simulate_adaptive from nx values: the `adaptive` entry of a CompiledModel (nhgen/simulator.hpp).
+template <class Model>
+RunResult simulate_adaptive_from(const double* x0, const SimOptions& opt, Logger* log) {
+  typename model_traits<Model>::state x;
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = x0[i];
+  return simulate_adaptive<Model>(x, opt, log);
+}
 
 }  // namespace nhgen

@@ -1,4 +1,4 @@
-// nhgen runtime: the two operating-system questions the simulator asks.
+// nhgen simulator: the two operating-system questions the simulator asks.
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.

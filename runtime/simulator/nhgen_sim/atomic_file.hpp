@@ -1,4 +1,4 @@
-// nhgen runtime: output files that appear complete or not at all.
+// nhgen simulator: output files that appear complete or not at all.
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
@@ -10,7 +10,7 @@
 #include <string_view>
 #include <system_error>
 
-#include "nhgen/platform.hpp"
+#include "nhgen_sim/platform.hpp"
 
 namespace nhgen {
 

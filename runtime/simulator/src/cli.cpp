@@ -1,4 +1,4 @@
-// nhgen runtime: the command line of a generated standalone simulator.
+// nhgen simulator: the command line of a generated standalone simulator (sim_main, nhgen/simulator.hpp).
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
@@ -14,8 +14,7 @@
 //       the compiled-in initial conditions R times, no logging: controller steps per second
 // Exit status: 0 done (whatever the runs' outcome), 1 an output could not be
 // written, 2 bad command line, 3 internal error (compiled-in data inconsistent).
-// Hand-parsed on purpose: the simulator depends on nothing but the runtime.
-#pragma once
+// Hand-parsed on purpose: the simulator depends on nothing but the standard library.
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -30,29 +29,21 @@
 #include <string_view>
 #include <vector>
 
-#include "nhgen/atomic_file.hpp"
-#include "nhgen/csv.hpp"
-#include "nhgen/model.hpp"
 #include "nhgen/options.hpp"
-#include "nhgen/simulate.hpp"
-#include "nhgen/summary.hpp"
-#include "nhgen/sweep.hpp"
+#include "nhgen/simulator.hpp"
+#include "nhgen_sim/atomic_file.hpp"
+#include "nhgen_sim/csv.hpp"
+#include "nhgen_sim/summary.hpp"
+#include "nhgen_sim/sweep.hpp"
 
 namespace nhgen {
 
-/// What the generator compiles into main.cpp (templates/sim_main.cpp.mustache).
-struct SimConfig {
-  std::vector<std::vector<double>> initial_conditions;  // `sim run`, each of size nx
-  std::vector<double> sweep_lo, sweep_hi;               // `sim sweep` box, size nx each (empty: none)
-  std::uint64_t seed = 1;                               // default --seed
-  long long samples = 1000;                             // default --samples
-};
-
 namespace cli {
+namespace {
 
-inline constexpr int exit_ok = 0, exit_io = 1, exit_usage = 2, exit_internal = 3;
+constexpr int exit_ok = 0, exit_io = 1, exit_usage = 2, exit_internal = 3;
 
-inline const char* usage_text() {
+const char* usage_text() {
   return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]\n"
          "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M]\n"
@@ -68,14 +59,14 @@ struct UsageError {
 };
 
 // Strict number parsing: the whole string, nothing else.
-inline double parse_double(std::string_view opt, const std::string& v) {
+double parse_double(std::string_view opt, const std::string& v) {
   char* end = nullptr;
   const double d = std::strtod(v.c_str(), &end);
   if (v.empty() || *end != '\0' || !std::isfinite(d))
     throw UsageError{std::string(opt) + " expects a number, got '" + v + "'"};
   return d;
 }
-inline long long parse_int(std::string_view opt, const std::string& v, long long min) {
+long long parse_int(std::string_view opt, const std::string& v, long long min) {
   char* end = nullptr;
   errno = 0;
   const long long i = std::strtoll(v.c_str(), &end, 10);
@@ -83,7 +74,7 @@ inline long long parse_int(std::string_view opt, const std::string& v, long long
     throw UsageError{std::string(opt) + " expects an integer >= " + std::to_string(min) + ", got '" + v + "'"};
   return i;
 }
-inline std::uint64_t parse_u64(std::string_view opt, const std::string& v) {
+std::uint64_t parse_u64(std::string_view opt, const std::string& v) {
   char* end = nullptr;
   errno = 0;
   const unsigned long long i = std::strtoull(v.c_str(), &end, 10);
@@ -106,7 +97,7 @@ struct Args {
   long long repeat = 10;
 };
 
-inline Args parse_args(int argc, char** argv) {
+Args parse_args(int argc, char** argv) {
   Args a;
   if (argc < 2) throw UsageError{"missing command (run, sweep or bench)"};
   a.command = argv[1];
@@ -185,7 +176,7 @@ inline Args parse_args(int argc, char** argv) {
   return a;
 }
 
-inline bool make_out_dir(const std::string& dir) {
+bool make_out_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
@@ -196,7 +187,7 @@ inline bool make_out_dir(const std::string& dir) {
   return true;
 }
 
-inline void print_run_line(std::size_t k, const RunResult& r) {
+void print_run_line(std::size_t k, const RunResult& r) {
   if (r.converged)
     std::printf("run %zu: converged, settling time %.6g s, |x(t_final)| = %.3g, effort %.6g, max|u| %.6g\n", k,
                 *r.settling_time, r.final_norm, r.control_effort, r.max_abs_input);
@@ -205,14 +196,13 @@ inline void print_run_line(std::size_t k, const RunResult& r) {
                 r.final_norm);
 }
 
-template <class Model>
-int cmd_run(const Args& a, const std::vector<typename model_traits<Model>::state>& ics) {
+int cmd_run(const Args& a, const CompiledModel& m, const std::vector<std::vector<double>>& ics) {
   namespace fs = std::filesystem;
   if (!make_out_dir(a.out)) return exit_io;
   SimOptions opt = a.sim;
   // without --log-stride a CSV keeps at most max_csv_rows rows (csv.hpp)
   if (!a.log_stride_given)
-    opt.log_stride = static_cast<int>(std::min<long long>(csv_log_stride(period_count<Model>(opt)), 1000000000LL));
+    opt.log_stride = static_cast<int>(std::min<long long>(csv_log_stride(std::llround((opt.t_final ? *opt.t_final : m.info.t_final) / m.info.dt)), 1000000000LL));
   std::vector<RunResult> runs;
   for (std::size_t k = 0; k < ics.size(); ++k) {
     const fs::path csv_path = fs::path(a.out) / ("run_" + std::to_string(k) + ".csv");
@@ -221,8 +211,8 @@ int cmd_run(const Args& a, const std::vector<typename model_traits<Model>::state
       std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path.string().c_str());
       return exit_io;
     }
-    CsvLogger log = CsvLogger::for_model<Model>(f.get());
-    runs.push_back(simulate<Model>(ics[k], opt, &log));
+    CsvLogger log = CsvLogger::for_model(m.info, f.get());
+    runs.push_back(m.simulate(ics[k].data(), opt, &log));
     if (!f.commit()) {
       std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path.string().c_str());
       return exit_io;
@@ -230,15 +220,14 @@ int cmd_run(const Args& a, const std::vector<typename model_traits<Model>::state
     print_run_line(k, runs.back());
   }
   const fs::path summary = fs::path(a.out) / "summary.json";
-  if (!write_file_atomic(summary, run_summary_json(summary_info<Model>(opt), runs))) {
+  if (!write_file_atomic(summary, run_summary_json(summary_info(m.info, opt), runs))) {
     std::fprintf(stderr, "sim: cannot write '%s'\n", summary.string().c_str());
     return exit_io;
   }
   return exit_ok;
 }
 
-template <class Model>
-int cmd_sweep(const Args& a, const SimConfig& cfg) {
+int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg) {
   namespace fs = std::filesystem;
   if (cfg.sweep_lo.empty()) {
     std::fprintf(stderr, "sim: this simulator was generated without a sweep box\n");
@@ -252,9 +241,9 @@ int cmd_sweep(const Args& a, const SimConfig& cfg) {
   so.progress = a.progress;
   so.max_failures = static_cast<std::size_t>(a.max_failures);
   if (!make_out_dir(a.out)) return exit_io;
-  const SweepResult s = sweep<Model>(cfg.sweep_lo, cfg.sweep_hi, so);
+  const SweepResult s = sweep(m, cfg.sweep_lo, cfg.sweep_hi, so);
   const fs::path path = fs::path(a.out) / "sweep.json";
-  if (!write_file_atomic(path, sweep_summary_json(summary_info<Model>(a.sim), s))) {
+  if (!write_file_atomic(path, sweep_summary_json(summary_info(m.info, a.sim), s))) {
     std::fprintf(stderr, "sim: cannot write '%s'\n", path.string().c_str());
     return exit_io;
   }
@@ -264,8 +253,7 @@ int cmd_sweep(const Args& a, const SimConfig& cfg) {
   return exit_ok;
 }
 
-template <class Model>
-int cmd_bench(const Args& a, const std::vector<typename model_traits<Model>::state>& ics) {
+int cmd_bench(const Args& a, const CompiledModel& m, const std::vector<std::vector<double>>& ics) {
   using Clock = std::chrono::steady_clock;
   if (ics.empty()) {
     std::fprintf(stderr, "sim: no initial conditions compiled in\n");
@@ -276,7 +264,7 @@ int cmd_bench(const Args& a, const std::vector<typename model_traits<Model>::sta
   const auto t0 = Clock::now();
   for (long long r = 0; r < a.repeat; ++r)
     for (const auto& x0 : ics) {
-      const RunResult res = simulate<Model>(x0, a.sim);
+      const RunResult res = m.simulate(x0.data(), a.sim);
       steps += res.steps;
       sink += res.final_norm;
     }
@@ -286,30 +274,30 @@ int cmd_bench(const Args& a, const std::vector<typename model_traits<Model>::sta
   return exit_ok;
 }
 
+}  // namespace
 }  // namespace cli
 
-/// main() of a generated simulator: `return nhgen::sim_main<Model>(argc, argv, config);`
-template <class Model>
-int sim_main(int argc, char** argv, const SimConfig& cfg) {
-  using T = model_traits<Model>;
+int sim_main(int argc, char** argv, const CompiledModel& m, const SimConfig& cfg) {
+  const std::size_t nx = m.info.nx;
   // The compiled-in data come from the generator; a mismatch is its bug.
-  std::vector<typename T::state> ics;
-  for (std::size_t k = 0; k < cfg.initial_conditions.size(); ++k) {
-    const auto& v = cfg.initial_conditions[k];
-    if (v.size() != T::nx) {
+  const std::vector<std::vector<double>>& ics = cfg.initial_conditions;
+  for (std::size_t k = 0; k < ics.size(); ++k) {
+    const auto& v = ics[k];
+    if (v.size() != nx) {
       std::fprintf(stderr, "sim: internal error: initial condition %zu has %zu values, the model %zu states\n", k,
-                   v.size(), T::nx);
+                   v.size(), nx);
       return cli::exit_internal;
     }
-    typename T::state x{};
-    for (std::size_t i = 0; i < T::nx; ++i) x[i] = v[i];
-    ics.push_back(x);
+  }
+  if (!m.rk4) {
+    std::fprintf(stderr, "sim: internal error: the model has no RK4 loop\n");
+    return cli::exit_internal;
   }
   if (!cfg.sweep_lo.empty() || !cfg.sweep_hi.empty()) {
-    bool ok = cfg.sweep_lo.size() == T::nx && cfg.sweep_hi.size() == T::nx;
-    for (std::size_t i = 0; ok && i < T::nx; ++i) ok = cfg.sweep_lo[i] <= cfg.sweep_hi[i];
+    bool ok = cfg.sweep_lo.size() == nx && cfg.sweep_hi.size() == nx;
+    for (std::size_t i = 0; ok && i < nx; ++i) ok = cfg.sweep_lo[i] <= cfg.sweep_hi[i];
     if (!ok) {
-      std::fprintf(stderr, "sim: internal error: the sweep box needs %zu bounds lo <= hi on each side\n", T::nx);
+      std::fprintf(stderr, "sim: internal error: the sweep box needs %zu bounds lo <= hi on each side\n", nx);
       return cli::exit_internal;
     }
   }
@@ -325,9 +313,9 @@ int sim_main(int argc, char** argv, const SimConfig& cfg) {
     return cli::exit_ok;
   }
   try {
-    if (a.command == "run") return cli::cmd_run<Model>(a, ics);
-    if (a.command == "sweep") return cli::cmd_sweep<Model>(a, cfg);
-    return cli::cmd_bench<Model>(a, ics);
+    if (a.command == "run") return cli::cmd_run(a, m, ics);
+    if (a.command == "sweep") return cli::cmd_sweep(a, m, cfg);
+    return cli::cmd_bench(a, m, ics);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim: internal error: %s\n", e.what());
     return cli::exit_internal;

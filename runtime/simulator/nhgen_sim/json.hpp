@@ -1,4 +1,4 @@
-// nhgen runtime: a minimal streaming JSON writer (no external library).
+// nhgen simulator: a minimal streaming JSON writer (no external library).
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.

@@ -1,4 +1,4 @@
-// nhgen runtime: the statistics a sweep reports (Wilson interval, order statistics).
+// nhgen simulator: the statistics a sweep reports (Wilson interval, order statistics).
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.

@@ -1,0 +1,202 @@
+// The runtime split (docs/simulation.md, "Runtime"): runtime/nhgen/ holds only
+// what emitted code includes, standard library only, each header compiling
+// alone; a spec's compile compiles only its emitted files and those headers,
+// and links the precompiled simulator application (runtime/simulator/,
+// libnhgen_simulator.a), whose bytes are part of the compile cache key; the
+// emitted CMakeLists.txt still builds a working simulator standalone.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "build/install_layout.h"
+#include "build/output_folder.h"
+#include "build/simulator_build.h"
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+
+namespace nhgen {
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    char tmpl[] = "/tmp/nhgen_split_XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+int shell(const std::string& cmd) {
+  test::forbid_in_unit_tier("a compiler (" + cmd.substr(0, 40) + ")");
+  return std::system(cmd.c_str());
+}
+
+// The files a make-style dependency file names (after "target:"), one per entry.
+std::vector<std::string> dependencies(const fs::path& dep_file) {
+  std::string text = slurp(dep_file);
+  text = std::regex_replace(text, std::regex("\\\\\n"), " ");
+  const auto colon = text.find(": ");
+  std::istringstream words(colon == std::string::npos ? "" : text.substr(colon + 2));
+  std::vector<std::string> deps;
+  for (std::string w; words >> w;) deps.push_back(fs::weakly_canonical(w).string());
+  return deps;
+}
+
+// The C++17 standard library headers (the C++ names; the C library as <c...>).
+const std::set<std::string> kStandardHeaders = {
+    "algorithm", "any", "array", "atomic", "bitset", "cassert", "cctype", "cerrno", "cfenv", "cfloat",
+    "charconv", "chrono", "cinttypes", "climits", "clocale", "cmath", "complex", "condition_variable",
+    "csetjmp", "csignal", "cstdarg", "cstddef", "cstdint", "cstdio", "cstdlib", "cstring", "ctime", "cuchar",
+    "cwchar", "cwctype", "deque", "exception", "execution", "filesystem", "forward_list", "fstream",
+    "functional", "future", "initializer_list", "iomanip", "ios", "iosfwd", "iostream", "istream", "iterator",
+    "limits", "list", "locale", "map", "memory", "memory_resource", "mutex", "new", "numeric", "optional",
+    "ostream", "queue", "random", "ratio", "regex", "scoped_allocator", "set", "shared_mutex", "sstream",
+    "stack", "stdexcept", "streambuf", "string", "string_view", "system_error", "thread", "tuple",
+    "type_traits", "typeindex", "typeinfo", "unordered_map", "unordered_set", "utility", "valarray",
+    "variant", "vector"};
+// What the closed loop has no use for: streams, threads, files (the application's, in the library).
+const std::set<std::string> kApplicationHeaders = {"iostream", "fstream", "sstream", "istream", "ostream",
+                                                   "thread", "mutex", "future", "filesystem", "regex"};
+
+}  // namespace
+
+TEST(RuntimeSplit, HeadersIncludeOnlyTheStandardLibraryAndEachCompilesAlone) {
+  const fs::path runtime = test::source_path("runtime");
+  std::vector<fs::path> headers;
+  for (const auto& e : fs::directory_iterator(runtime / "nhgen")) headers.push_back(e.path());
+  std::sort(headers.begin(), headers.end());
+  ASSERT_GE(headers.size(), 8u);
+  const std::regex include_line("^\\s*#\\s*include\\s*([<\"])([^>\"]+)[>\"]");
+  TempDir d;
+  for (const fs::path& h : headers) {
+    const std::string name = h.filename().string();
+    EXPECT_EQ(h.extension(), ".hpp") << name << ": runtime/nhgen/ holds headers only";
+    // the direct includes: the standard library, or another header of runtime/nhgen/
+    std::istringstream lines(slurp(h));
+    for (std::string line; std::getline(lines, line);) {
+      std::smatch m;
+      if (!std::regex_search(line, m, include_line)) continue;
+      const std::string inc = m[2];
+      if (m[1] == "<") {
+        EXPECT_TRUE(kStandardHeaders.count(inc)) << name << " includes <" << inc << ">: not the standard library";
+        EXPECT_FALSE(kApplicationHeaders.count(inc)) << name << " includes <" << inc << ">: the application's";
+      } else {
+        EXPECT_EQ(inc.rfind("nhgen/", 0), 0u) << name << " includes \"" << inc << "\"";
+        EXPECT_TRUE(fs::exists(runtime / inc)) << name << " includes \"" << inc << "\"";
+      }
+    }
+    // alone, under the strict flags, with nothing on the include path but runtime/
+    const fs::path tu = d.path / (h.stem().string() + ".cpp"), dep = d.path / (h.stem().string() + ".d");
+    std::ofstream(tu) << "#include \"nhgen/" << name << "\"\n";
+    const fs::path log = d.path / (h.stem().string() + ".log");
+    const std::string cmd = fmt::format(
+        "c++ -std=c++17 -Wall -Wextra -Werror -pedantic -I{} -c {} -o {} -MD -MF {} > {} 2>&1", runtime.string(),
+        tu.string(), (d.path / (h.stem().string() + ".o")).string(), dep.string(), log.string());
+    ASSERT_EQ(shell(cmd), 0) << name << " does not compile alone:\n" << slurp(log).substr(0, 4000);
+    for (const std::string& f : dependencies(dep)) {
+      const std::string file = fs::path(f).filename().string();
+      EXPECT_FALSE(kApplicationHeaders.count(file)) << name << " brings in " << f;
+      EXPECT_EQ(f.find("boost"), std::string::npos) << name << " brings in " << f;
+      EXPECT_EQ(f.find("eigen"), std::string::npos) << name << " brings in " << f;
+    }
+  }
+}
+
+TEST(RuntimeSplit, EmittedCodeCompilesOnlyItselfAndRuntimeNhgen) {
+  // the compile `nhgen run` makes (rk4: -DNHGEN_NO_ODEINT) of the checked-in car
+  const fs::path runtime = fs::weakly_canonical(test::source_path("runtime"));
+  const fs::path code = fs::weakly_canonical(test::source_path("generated/four_wheel_car"));
+  TempDir d;
+  const fs::path dep = d.path / "main.d", log = d.path / "log";
+  std::string cmd = "c++";
+  for (const std::string& f : simulator_flags(false)) cmd += " " + f;
+  cmd += fmt::format(" -I{} -I{} -M -MF {} {} > {} 2>&1", code.string(), runtime.string(), dep.string(),
+                     (code / "main.cpp").string(), log.string());
+  ASSERT_EQ(shell(cmd), 0) << slurp(log);
+  std::set<std::string> used;
+  const std::string source = fs::weakly_canonical(test::source_path(".")).string() + "/";
+  for (const std::string& f : dependencies(dep)) {
+    const std::string file = fs::path(f).filename().string();
+    EXPECT_FALSE(kApplicationHeaders.count(file)) << "the car's main.cpp brings in " << f;
+    if (f.rfind(source, 0) != 0) continue;  // the standard library
+    const fs::path parent = fs::path(f).parent_path();
+    EXPECT_TRUE(parent == code || parent == runtime / "nhgen") << "the car's main.cpp compiles " << f;
+    if (parent == runtime / "nhgen") used.insert(file);
+  }
+  // and runtime/nhgen/ holds nothing else
+  for (const auto& e : fs::directory_iterator(runtime / "nhgen"))
+    EXPECT_TRUE(used.count(e.path().filename().string()))
+        << "runtime/nhgen/" << e.path().filename().string() << " is not included by emitted code";
+}
+
+TEST(RuntimeSplit, CacheKeyHasTheLibrarysBytes) {
+  TempDir d;
+  const fs::path lib = d.path / "libnhgen_simulator.a";
+  const std::vector<std::string> cxx = {"c++"}, flags = simulator_flags(false);
+  const std::vector<EmittedFile> files = {{"main.cpp", "int main() {}\n"}};
+  const fs::path runtime = test::source_path("runtime");
+  EXPECT_THROW(simulator_name(cxx, flags, runtime, lib, files), std::runtime_error);  // missing
+  write_file(lib, "one build");
+  const std::string a = simulator_name(cxx, flags, runtime, lib, files);
+  EXPECT_EQ(simulator_name(cxx, flags, runtime, lib, files), a);
+  write_file(lib, "another build");
+  EXPECT_NE(simulator_name(cxx, flags, runtime, lib, files), a);
+  EXPECT_NE(simulator_name(cxx, simulator_flags(true), runtime, lib, files),
+            simulator_name(cxx, flags, runtime, lib, files));
+}
+
+TEST(RuntimeSplit, LibraryIsFound) {
+  // the test binary is not beside build/lib/nhgen: the build-tree fallback, the archive nhgen was built with
+  const fs::path lib = simulator_library();
+  EXPECT_EQ(lib.filename(), "libnhgen_simulator.a");
+  EXPECT_TRUE(fs::is_regular_file(lib)) << lib;
+  EXPECT_TRUE(fs::exists(runtime_include_dir() / "nhgen" / "simulator.hpp"));
+  EXPECT_TRUE(fs::exists(runtime_include_dir() / "simulator" / "CMakeLists.txt"));
+}
+
+TEST(RuntimeSplit, StandaloneCMakeProjectBuildsTheSimulator) {
+  // What a user does with `nhgen generate`: cmake on the emitted folder (its CMakeLists.txt
+  // compiles the simulator application's sources too), then the same numbers as `nhgen run`.
+  TempDir d;
+  const fs::path gen = d.path / "gen", build = d.path / "build";
+  auto g = test::run_nhgen(fmt::format("generate {} -o {}", test::example("four_wheel_car"), gen.string()));
+  ASSERT_EQ(g.status, 0) << g.err;
+  const fs::path log = d.path / "cmake.log";
+  const std::string cmd = fmt::format("cmake -S {} -B {} -DCMAKE_BUILD_TYPE=Release > {} 2>&1 && cmake --build {} -j2 >> {} 2>&1",
+                                      gen.string(), build.string(), log.string(), build.string(), log.string());
+  ASSERT_EQ(shell(cmd), 0) << slurp(log).substr(0, 8000);
+  const fs::path sim = build / "sim";
+  ASSERT_TRUE(fs::exists(sim));
+  ASSERT_EQ(shell(fmt::format("{} run --out {} > /dev/null", sim.string(), (d.path / "cm").string())), 0);
+  ASSERT_EQ(shell(fmt::format("{} run --integrator adaptive --out {} > /dev/null", sim.string(),
+                              (d.path / "cm_adaptive").string())),
+            0);  // Boost.Odeint compiled in: the standalone build has both integrators
+  auto r = test::run_nhgen(fmt::format("run {} --out {} --quiet", test::example("four_wheel_car"), (d.path / "run").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(d.path / "cm" / "summary.json"), slurp(d.path / "run" / "summary.json"));
+  EXPECT_EQ(slurp(d.path / "cm" / "run_0.csv"), slurp(d.path / "run" / "run_0.csv"));
+  EXPECT_NE(slurp(d.path / "cm_adaptive" / "summary.json").find("\"integrator\": \"adaptive\""), std::string::npos);
+}
+
+}  // namespace nhgen
