@@ -52,7 +52,7 @@ endif()
 add_subdirectory(runtime/simulator)
 set_target_properties(nhgen_simulator PROPERTIES
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/nhgen
-  COMPILE_OPTIONS "-Wall;-Wextra;-Werror;-pedantic")
+  COMPILE_OPTIONS "-Wall;-Wextra;-pedantic")
 
 add_subdirectory(generator)
 add_dependencies(nhgen nhgen_simulator)

@@ -14,7 +14,8 @@
 #   c. spec -> compiled simulator: `nhgen run SPEC --out FRESH --quiet` for every example
 #      but surface_vessel (no law), median of $RUN_REPEAT; goal < 5 s each. Its parts are
 #      timed apart: `nhgen generate`, the c++ command nhgen runs (flags of
-#      generator/cli/sim_commands.cpp), and `sim run` of the compiled simulator.
+#      generator/build/simulator_build.cpp: main.cpp compiled and linked with
+#      build/lib/nhgen/libnhgen_simulator.a), and `sim run` of the compiled simulator.
 #
 # usage: bench/bench_sim.sh        (after building: see the message below)
 #   NHGEN=path/to/nhgen overrides build/nhgen (copied to a temp dir first, so a rebuild
@@ -61,9 +62,15 @@ fi
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT TERM
-# a snapshot of the binary: others may rebuild build/nhgen while this runs
+# a snapshot of the binary and of the simulator library beside it (where nhgen
+# looks first, generator/build/install_layout.h): others may rebuild build/ while this runs
 cp "$nhgen_src" "$tmp/nhgen"
 nhgen="$tmp/nhgen"
+simlib_src="$(dirname "$nhgen_src")/lib/nhgen/libnhgen_simulator.a"
+[[ -f "$simlib_src" ]] || die "$simlib_src is missing (the target nhgen_simulator builds it)"
+mkdir -p "$tmp/lib/nhgen"
+cp "$simlib_src" "$tmp/lib/nhgen/"
+simlib="$tmp/lib/nhgen/libnhgen_simulator.a"
 
 # --- helpers ---
 now() { date +%s.%N; }
@@ -287,9 +294,10 @@ if have c; then
       cp "$tmp/c_run.log" "$tmp/c_${name}_outcome"
       t="$(timed "$tmp/c_gen.log" "$nhgen" generate "$spec" -o "$d/gen")"
       gens+=("$t")
-      # the command nhgen runs (generator/cli/sim_commands.cpp, rk4 only: NHGEN_NO_ODEINT)
+      # the command nhgen runs (generator/build/simulator_build.cpp, rk4 only: NHGEN_NO_ODEINT),
+      # linked with the precompiled simulator application
       t="$(timed "$tmp/c_cc.log" "$cxx" -std=c++17 -O2 -DNDEBUG -pthread -DNHGEN_NO_ODEINT -I"$d/gen" \
-        -I"$root/runtime" "$d/gen/main.cpp" -o "$d/gen/sim")"
+        -I"$root/runtime" "$d/gen/main.cpp" "$simlib" -o "$d/gen/sim")"
       ccs+=("$t")
       t="$(timed "$tmp/c_sim.log" "$d/gen/sim" run --out "$d/simrun")"
       sims+=("$t")

@@ -67,12 +67,14 @@ set(NHGEN_INTEGRATION_TESTS
   RuntimeSplit.StandaloneCMakeProjectBuildsTheSimulator
 )
 # measured with ctest -j1 (Release, 2 shared cores, load about 6): 24, 23, 13, 11 s;
-# next below: Interrupt.ConcurrentRunsCompileOnce 9 s, Interrupt.LongRunsGetAThinnedCsv 9 s
+# next below: Interrupt.ConcurrentRunsCompileOnce 9 s, Interrupt.LongRunsGetAThinnedCsv 9 s;
+# RuntimeSplit.StandaloneCMakeProjectBuildsTheSimulator (cmake + build of an emitted folder): 14 s unloaded
 set(NHGEN_SLOW_TESTS
   Interrupt.SignalsMidRunLeaveNoPartialOutput
   EmitNames.AnySpecNameCompilesAndKeepsTheNumbers
   Simulator.ThesisMethodsTrueOutcome
   Interrupt.SigintStopsASweep
+  RuntimeSplit.StandaloneCMakeProjectBuildsTheSimulator
 )
 set(RUNTIME_SLOW_TESTS
 )

@@ -176,15 +176,18 @@ TEST(RuntimeSplit, LibraryIsFound) {
 }
 
 TEST(RuntimeSplit, StandaloneCMakeProjectBuildsTheSimulator) {
-  // What a user does with `nhgen generate`: cmake on the emitted folder (its CMakeLists.txt
-  // compiles the simulator application's sources too), then the same numbers as `nhgen run`.
+  // What a user does with the emitted folder: cmake on it (its CMakeLists.txt compiles the
+  // simulator application's sources too), then the same numbers as `nhgen run` of that code.
+  // (The code of that very run: nhgen's term order may differ between runs, and with it the
+  // last bits; that is issue 10's determinism work, not this test's.)
   TempDir d;
-  const fs::path gen = d.path / "gen", build = d.path / "build";
-  auto g = test::run_nhgen(fmt::format("generate {} -o {}", test::example("four_wheel_car"), gen.string()));
-  ASSERT_EQ(g.status, 0) << g.err;
+  const fs::path run = d.path / "run", build = d.path / "build";
+  auto r = test::run_nhgen(fmt::format("run {} --out {} --quiet", test::example("four_wheel_car"), run.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
   const fs::path log = d.path / "cmake.log";
-  const std::string cmd = fmt::format("cmake -S {} -B {} -DCMAKE_BUILD_TYPE=Release > {} 2>&1 && cmake --build {} -j2 >> {} 2>&1",
-                                      gen.string(), build.string(), log.string(), build.string(), log.string());
+  const std::string cmd = fmt::format(
+      "cmake -S {} -B {} -DCMAKE_BUILD_TYPE=Release > {} 2>&1 && cmake --build {} -j2 >> {} 2>&1",
+      (run / "code").string(), build.string(), log.string(), build.string(), log.string());
   ASSERT_EQ(shell(cmd), 0) << slurp(log).substr(0, 8000);
   const fs::path sim = build / "sim";
   ASSERT_TRUE(fs::exists(sim));
@@ -192,10 +195,8 @@ TEST(RuntimeSplit, StandaloneCMakeProjectBuildsTheSimulator) {
   ASSERT_EQ(shell(fmt::format("{} run --integrator adaptive --out {} > /dev/null", sim.string(),
                               (d.path / "cm_adaptive").string())),
             0);  // Boost.Odeint compiled in: the standalone build has both integrators
-  auto r = test::run_nhgen(fmt::format("run {} --out {} --quiet", test::example("four_wheel_car"), (d.path / "run").string()));
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(slurp(d.path / "cm" / "summary.json"), slurp(d.path / "run" / "summary.json"));
-  EXPECT_EQ(slurp(d.path / "cm" / "run_0.csv"), slurp(d.path / "run" / "run_0.csv"));
+  EXPECT_EQ(slurp(d.path / "cm" / "summary.json"), slurp(run / "summary.json"));
+  EXPECT_EQ(slurp(d.path / "cm" / "run_0.csv"), slurp(run / "run_0.csv"));
   EXPECT_NE(slurp(d.path / "cm_adaptive" / "summary.json").find("\"integrator\": \"adaptive\""), std::string::npos);
 }
 

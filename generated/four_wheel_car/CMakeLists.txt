@@ -9,9 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(NHGEN_RUNTIME_DIR "../../runtime" CACHE PATH "nhgen runtime headers (the folder holding nhgen/)")
+set(NHGEN_RUNTIME_DIR "../../runtime" CACHE PATH "nhgen runtime (the folder holding nhgen/ and simulator/)")
 get_filename_component(NHGEN_RUNTIME_DIR_ABS "${NHGEN_RUNTIME_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-if(NOT EXISTS "${NHGEN_RUNTIME_DIR_ABS}/nhgen/simulate.hpp")
+if(NOT EXISTS "${NHGEN_RUNTIME_DIR_ABS}/nhgen/simulator.hpp" OR NOT EXISTS "${NHGEN_RUNTIME_DIR_ABS}/simulator/CMakeLists.txt")
   message(FATAL_ERROR "nhgen runtime not found in '${NHGEN_RUNTIME_DIR_ABS}' (set NHGEN_RUNTIME_DIR)")
 endif()
 
@@ -19,11 +19,12 @@ if(POLICY CMP0167)
   cmake_policy(SET CMP0167 NEW)     # Boost's own BoostConfig.cmake (Boost >= 1.70), not FindBoost
 endif()
 find_package(Boost REQUIRED)        # headers only: Boost.Odeint
-find_package(Threads REQUIRED)      # std::thread of `sim sweep`
+# the simulator application (command line, sweeps, outputs): the library nhgen_simulator
+add_subdirectory("${NHGEN_RUNTIME_DIR_ABS}/simulator" nhgen_simulator)
 
 add_executable(sim main.cpp)
 target_include_directories(sim PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
-target_link_libraries(sim PRIVATE Boost::headers Threads::Threads)
+target_link_libraries(sim PRIVATE nhgen_simulator Boost::headers)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sim PRIVATE -O2)   # after the build type's -O3: the last one wins
 elseif(MSVC)

@@ -2,11 +2,15 @@
 // SPDX-License-Identifier: MIT
 // This file is generated: it is the user's product, under the MIT licence
 // (free to use, copy, modify and distribute, no warranty); it is compiled
-// against the nhgen runtime (runtime/nhgen, MIT).
+// against the nhgen runtime (runtime/nhgen, MIT) and linked with its simulator
+// application (the library nhgen_simulator, runtime/simulator, MIT).
 #include <vector>
 
 #include "model.hpp"
-#include "nhgen/cli.hpp"
+#include "nhgen/simulator.hpp"
+#ifndef NHGEN_NO_ODEINT
+#include "nhgen_odeint/adaptive.hpp"
+#endif
 
 namespace nhgen_sim_four_wheel_car {
 
@@ -27,5 +31,11 @@ inline nhgen::SimConfig config() {
 }  // namespace nhgen_sim_four_wheel_car
 
 int main(int argc, char** argv) {
-  return nhgen::sim_main<nhgen_sim_four_wheel_car::Model>(argc, argv, nhgen_sim_four_wheel_car::config());
+  using nhgen_sim_four_wheel_car::Model;
+#ifndef NHGEN_NO_ODEINT
+  const nhgen::CompiledModel m = nhgen::compiled_model<Model>(&nhgen::simulate_adaptive_from<Model>);
+#else
+  const nhgen::CompiledModel m = nhgen::compiled_model<Model>();
+#endif
+  return nhgen::sim_main(argc, argv, m, nhgen_sim_four_wheel_car::config());
 }
