@@ -224,157 +224,219 @@ bool vanishes_on_branch(const ex& e, const exmap& branch, const TrigForm& trig) 
   }
 }
 
-}  // namespace
+// One LARC check, phase by phase (docs/analysis.md section 3): the generic
+// rank by greedy sampling and deepening, with a closure proof of failure; the
+// basis, its determinant and the singular set; the rank restored on each zero
+// factor; with drift, the rest points; every field for the report; the
+// verdict. The members are what the phases share.
+class LarcCheck {
+ public:
+  LarcCheck(const System& sys, const LarcOptions& opt);
+  LarcReport run();
 
-const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::kHolds: return "holds";
-    case Verdict::kFails: return "fails";
-    case Verdict::kUndecided: return "undecided";
-  }
-  return "undecided";
-}
-
-LarcReport check_larc(const System& sys, const LarcOptions& opt) {
+ private:
   using Clock = std::chrono::steady_clock;
+  static std::vector<VectorField> generators(const System& sys, TrigForm& trig, FieldCalculus& calc);
+
+  // the phases, in order
+  void find_generic_rank();
+  void basis_and_singular_set();
+  void restore_rank_on_factors();
+  void check_rest_points();
+  void list_fields();
+  void decide_verdict();
+
+  // what the phases use
+  bool budget_left();
+  bool generic_search(int limit);
+  std::vector<size_t> basis_now() const;
+  bool closed_under_generators(const std::vector<size_t>& basis);
+  NamedField named(size_t i);
+  bool raise_rank(std::vector<RankProbe>& probes, const std::string& where, bool hall_order = false);
+  int chosen_depth(const std::vector<RankProbe>& probes) const;
+
+  const System& sys;
+  const LarcOptions& opt;
   LarcReport rep;
-  const size_t n = sys.n();
-  rep.n = n;
-  rep.with_drift = sys.has_drift();
-  rep.seed = opt.seed;
-  rep.rank_points = opt.rank_points;
-  TrigForm trig(opt.seed);
-  FieldCalculus calc(trig, sys.state);
-  std::vector<std::string> names = generator_names(sys);
-  std::vector<VectorField> gens;
+  const size_t n;
+  TrigForm trig;
+  FieldCalculus calc;
+  std::vector<std::string> names;
+  std::vector<VectorField> gens;  // sc form: the drift (if any), then g1..gm
+  std::vector<ex> gen_comps;
+  BracketTable table;
+  int max_depth = 0, bound = 0;  // the generic search's depth, and the deepening's
+  Clock::time_point start;
+  PointSampler sampler;
+  std::vector<SamplePoint> points;             // the rank points
+  std::vector<IncrementalRank> ranks;          // per point
+  std::vector<std::vector<size_t>> chosen_at;  // greedy choice per point
+  int depth = 1;
+  size_t best_rank = 0;
+  size_t next = 0;  // the next Hall element the generic search offers
+  std::vector<size_t> basis_idx;
+  std::vector<VectorField> basis_fields;
+  std::vector<size_t> order;  // the basis first, then every other element in Hall order
+  size_t ordered = 0;         // the elements computed when `order` was made
+  std::string last_stop;      // the budget that stopped the last raise_rank, if one did
+};
+
+std::vector<VectorField> LarcCheck::generators(const System& sys, TrigForm& trig, FieldCalculus& calc) {
   {
     std::vector<ex> all(sys.drift.begin(), sys.drift.end());
     for (const auto& g : sys.input_fields) all.insert(all.end(), g.begin(), g.end());
     trig.declare_angles(all);
   }
-  if (rep.with_drift) gens.push_back(calc.to_sc(sys.drift));
+  std::vector<VectorField> gens;
+  if (sys.has_drift()) gens.push_back(calc.to_sc(sys.drift));
   for (const auto& g : sys.input_fields) gens.push_back(calc.to_sc(g));
-  std::vector<ex> gen_comps;
+  return gens;
+}
+
+LarcCheck::LarcCheck(const System& sys_, const LarcOptions& opt_)
+    : sys(sys_),
+      opt(opt_),
+      n(sys_.n()),
+      trig(opt_.seed),
+      calc(trig, sys_.state),
+      names(generator_names(sys_)),
+      gens(generators(sys_, trig, calc)),
+      table(calc, gens, names),
+      start(Clock::now()),
+      sampler(trig, sys_.state, sys_.parameter_values(), opt_.seed) {
+  rep.n = n;
+  rep.with_drift = sys.has_drift();
+  rep.seed = opt.seed;
+  rep.rank_points = opt.rank_points;
   for (const auto& g : gens) gen_comps.insert(gen_comps.end(), g.begin(), g.end());
-  BracketTable table(calc, gens, names);
   // a single chain of n states needs brackets of length n - 1; allow n
-  int max_depth = opt.max_depth > 0 ? opt.max_depth : std::max<int>(2, std::min<int>(static_cast<int>(n), 12));
+  max_depth = opt.max_depth > 0 ? opt.max_depth : std::max<int>(2, std::min<int>(static_cast<int>(n), 12));
   rep.max_depth = max_depth;
   // where the rank is short within max_depth, the depth is raised up to the
   // bound (an explicit --depth is the bound itself)
-  int bound = opt.depth_bound > 0 ? std::max(opt.depth_bound, max_depth)
-                                  : (opt.max_depth > 0 ? max_depth : std::max(max_depth, std::min<int>(static_cast<int>(n) + 4, 12)));
+  bound = opt.depth_bound > 0 ? std::max(opt.depth_bound, max_depth)
+                              : (opt.max_depth > 0 ? max_depth : std::max(max_depth, std::min<int>(static_cast<int>(n) + 4, 12)));
   rep.depth_bound = bound;
-  const Clock::time_point start = Clock::now();
-  // the deepening's soft budget: false (and the reason in rep.stopped) once spent
-  auto budget_left = [&]() {
-    if (table.computed() > opt.max_brackets) {
-      rep.stopped = fmt::format("the budget of {} Hall elements was spent", opt.max_brackets);
-      return false;
-    }
-    if (opt.deepen_seconds > 0 && std::chrono::duration<double>(Clock::now() - start).count() > opt.deepen_seconds) {
-      rep.stopped = fmt::format("the time budget of {} s was spent", opt.deepen_seconds);
-      return false;
-    }
-    return true;
-  };
-
   // generic rank: greedy at each point, level by level, until rank n or max depth
-  PointSampler sampler(trig, sys.state, sys.parameter_values(), opt.seed);
   std::vector<ex> comps = table.all_components();
-  std::vector<SamplePoint> points;
   for (int k = 0; k < opt.rank_points; ++k) points.push_back(sampler.draw(comps));
-  std::vector<IncrementalRank> ranks(points.size(), IncrementalRank(n));
-  std::vector<std::vector<size_t>> chosen_at(points.size());  // greedy choice per point
-  int depth = 1;
-  size_t best_rank = 0;
-  size_t next = 0;
-  // offers Hall elements in order up to `limit`; false when the level limit stopped it
-  auto generic_search = [&](int limit) {
-    for (;; ++next) {
-      if (!table.ensure(next, limit)) return false;
-      const HallElement& e = table.element(next);
-      if (e.depth > depth) {
-        rep.rank_by_depth.emplace_back(depth, best_rank);
-        depth = e.depth;
-      }
-      if (table.zero(next)) continue;
-      for (size_t k = 0; k < points.size(); ++k) {
-        // points drawn before new angles appeared are topped up lazily
-        SamplePoint& p = points[k];
-        sampler.extend(p);
-        NumericColumn c;
-        try {
-          c = evaluate_field(table.field(next), p);
-        } catch (const std::domain_error&) {
-          continue;
-        } catch (const EvaluationOverflow&) {
-          ++rep.overflowed_evaluations;
-          continue;
-        }
-        if (ranks[k].add(c)) chosen_at[k].push_back(next);
-      }
-      for (const auto& r : ranks) best_rank = std::max(best_rank, r.rank());
-      if (best_rank == n) {
-        ++next;
-        return true;
-      }
+  ranks.assign(points.size(), IncrementalRank(n));
+  chosen_at.resize(points.size());
+}
+
+LarcReport LarcCheck::run() {
+  find_generic_rank();
+  basis_and_singular_set();
+  restore_rank_on_factors();
+  check_rest_points();
+  list_fields();
+  decide_verdict();
+  return rep;
+}
+
+// the deepening's soft budget: false (and the reason in rep.stopped) once spent
+bool LarcCheck::budget_left() {
+  if (table.computed() > opt.max_brackets) {
+    rep.stopped = fmt::format("the budget of {} Hall elements was spent", opt.max_brackets);
+    return false;
+  }
+  if (opt.deepen_seconds > 0 && std::chrono::duration<double>(Clock::now() - start).count() > opt.deepen_seconds) {
+    rep.stopped = fmt::format("the time budget of {} s was spent", opt.deepen_seconds);
+    return false;
+  }
+  return true;
+}
+
+// offers Hall elements in order up to `limit`; false when the level limit stopped it
+bool LarcCheck::generic_search(int limit) {
+  for (;; ++next) {
+    if (!table.ensure(next, limit)) return false;
+    const HallElement& e = table.element(next);
+    if (e.depth > depth) {
+      rep.rank_by_depth.emplace_back(depth, best_rank);
+      depth = e.depth;
     }
-  };
-  // the basis: the greedy choice at the point where the rank is largest (a
-  // field undefined at one point is skipped there, so points can differ)
-  auto basis_now = [&]() {
-    std::vector<size_t> b;
-    for (const auto& c : chosen_at)
-      if (c.size() > b.size()) b = c;
-    return b;
-  };
-  // Generic rank below n proved: the basis fields X span a distribution closed
-  // under the brackets with every generator ([g, X] in span X at every rank
-  // point), so over the rational functions every bracket lies in span X.
-  auto closed_under_generators = [&](const std::vector<size_t>& basis) {
-    WorkStep step("LARC: closure of the generic distribution");
-    int usable = 0;
-    std::vector<IncrementalRank> base;
-    std::vector<size_t> at;
+    if (table.zero(next)) continue;
     for (size_t k = 0; k < points.size(); ++k) {
-      IncrementalRank r(n);
+      // points drawn before new angles appeared are topped up lazily
+      SamplePoint& p = points[k];
+      sampler.extend(p);
+      NumericColumn c;
       try {
-        for (size_t i : basis) r.add(evaluate_field(table.field(i), points[k]));
+        c = evaluate_field(table.field(next), p);
       } catch (const std::domain_error&) {
         continue;
       } catch (const EvaluationOverflow&) {
         ++rep.overflowed_evaluations;
         continue;
       }
-      if (r.rank() != basis.size()) continue;
-      base.push_back(r);
-      at.push_back(k);
-      ++usable;
+      if (ranks[k].add(c)) chosen_at[k].push_back(next);
     }
-    // a field that overflowed at a rank point may be the one that raises the
-    // rank: the generic rank is then a lower bound only, and proves nothing
-    if (usable == 0 || rep.overflowed_evaluations > 0) return false;
-    for (size_t gi = 0; gi < gens.size(); ++gi)
-      for (size_t i : basis) {
-        VectorField b = calc.bracket(gens[gi], table.field(i));
-        for (const ex& c : b) check_work(c);
-        int evaluated = 0;
-        for (size_t k = 0; k < at.size(); ++k) {
-          IncrementalRank r = base[k];
-          sampler.extend(points[at[k]]);
-          try {
-            if (r.add(evaluate_field(b, points[at[k]]))) return false;
-            ++evaluated;
-          } catch (const std::domain_error&) {
-          } catch (const EvaluationOverflow&) {
-            ++rep.overflowed_evaluations;
-          }
+    for (const auto& r : ranks) best_rank = std::max(best_rank, r.rank());
+    if (best_rank == n) {
+      ++next;
+      return true;
+    }
+  }
+}
+
+// the basis: the greedy choice at the point where the rank is largest (a
+// field undefined at one point is skipped there, so points can differ)
+std::vector<size_t> LarcCheck::basis_now() const {
+  std::vector<size_t> b;
+  for (const auto& c : chosen_at)
+    if (c.size() > b.size()) b = c;
+  return b;
+}
+
+// Generic rank below n proved: the basis fields X span a distribution closed
+// under the brackets with every generator ([g, X] in span X at every rank
+// point), so over the rational functions every bracket lies in span X.
+bool LarcCheck::closed_under_generators(const std::vector<size_t>& basis) {
+  WorkStep step("LARC: closure of the generic distribution");
+  int usable = 0;
+  std::vector<IncrementalRank> base;
+  std::vector<size_t> at;
+  for (size_t k = 0; k < points.size(); ++k) {
+    IncrementalRank r(n);
+    try {
+      for (size_t i : basis) r.add(evaluate_field(table.field(i), points[k]));
+    } catch (const std::domain_error&) {
+      continue;
+    } catch (const EvaluationOverflow&) {
+      ++rep.overflowed_evaluations;
+      continue;
+    }
+    if (r.rank() != basis.size()) continue;
+    base.push_back(r);
+    at.push_back(k);
+    ++usable;
+  }
+  // a field that overflowed at a rank point may be the one that raises the
+  // rank: the generic rank is then a lower bound only, and proves nothing
+  if (usable == 0 || rep.overflowed_evaluations > 0) return false;
+  for (size_t gi = 0; gi < gens.size(); ++gi)
+    for (size_t i : basis) {
+      VectorField b = calc.bracket(gens[gi], table.field(i));
+      for (const ex& c : b) check_work(c);
+      int evaluated = 0;
+      for (size_t k = 0; k < at.size(); ++k) {
+        IncrementalRank r = base[k];
+        sampler.extend(points[at[k]]);
+        try {
+          if (r.add(evaluate_field(b, points[at[k]]))) return false;
+          ++evaluated;
+        } catch (const std::domain_error&) {
+        } catch (const EvaluationOverflow&) {
+          ++rep.overflowed_evaluations;
         }
-        if (evaluated == 0 || rep.overflowed_evaluations > 0) return false;
       }
-    return true;
-  };
+      if (evaluated == 0 || rep.overflowed_evaluations > 0) return false;
+    }
+  return true;
+}
+
+void LarcCheck::find_generic_rank() {
   std::optional<WorkStep> phase;  // names the phase in work-limit messages
   phase.emplace("LARC: generic rank");
   bool full = generic_search(max_depth);
@@ -413,7 +475,7 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       else dedup.push_back(e);
     rep.rank_by_depth = dedup;
   }
-  std::vector<size_t> basis_idx = basis_now();
+  basis_idx = basis_now();
   phase.reset();
   rep.generic_rank = best_rank;
   for (const auto& r : ranks) rep.rank_exact = rep.rank_exact && r.exact();
@@ -423,21 +485,25 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       rep.depth = rep.rank_by_depth[k].first;
       break;
     }
+}
 
-  auto named = [&](size_t i) {
-    WorkStep step("LARC: readable form of " + table.element(i).name);
-    NamedField nf;
-    nf.name = table.element(i).name;
-    nf.depth = table.element(i).depth;
-    if (table.element(i).left >= 0) {
-      nf.left = table.element(table.element(i).left).name;
-      nf.right = table.element(table.element(i).right).name;
-    }
-    nf.sc = table.field(i);
-    for (const ex& c : nf.sc) nf.readable.push_back(readable(c, trig));
-    return nf;
-  };
-  std::vector<VectorField> basis_fields;
+NamedField LarcCheck::named(size_t i) {
+  WorkStep step("LARC: readable form of " + table.element(i).name);
+  NamedField nf;
+  nf.name = table.element(i).name;
+  nf.depth = table.element(i).depth;
+  if (table.element(i).left >= 0) {
+    nf.left = table.element(table.element(i).left).name;
+    nf.right = table.element(table.element(i).right).name;
+  }
+  nf.sc = table.field(i);
+  for (const ex& c : nf.sc) nf.readable.push_back(readable(c, trig));
+  return nf;
+}
+
+// The basis and its fields, the model's own poles, the factored determinant
+// and its factors, each classified against the domain.
+void LarcCheck::basis_and_singular_set() {
   for (size_t i : basis_idx) {
     rep.basis.push_back(table.element(i).name);
     basis_fields.push_back(table.field(i));
@@ -470,76 +536,79 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
 
   // the order in which fields are offered on a factor or at a point: the
   // basis first, then every other computed element in Hall order
-  std::vector<size_t> order = basis_idx;
-  const size_t ordered = table.computed();
+  order = basis_idx;
+  ordered = table.computed();
   {
     std::set<size_t> in(order.begin(), order.end());
     for (size_t i = 0; i < ordered; ++i)
       if (!in.count(i)) order.push_back(i);
   }
-  std::string last_stop;  // the budget that stopped the last raise_rank, if one did
-  // Raises the rank at every probe, first over `order`, then over new Hall
-  // elements up to the bound; true when every probe reaches rank n.
-  auto raise_rank = [&](std::vector<RankProbe>& probes, const std::string& where, bool hall_order = false) {
-    std::map<size_t, std::unique_ptr<CompiledExprs>> compiled;
-    exmap pv = sys.parameter_values();
-    auto offer = [&](size_t i) {
-      if (table.zero(i)) return;
-      for (RankProbe& p : probes) {
-        if (p.rank() == n) continue;
-        bool added = false;
-        if (p.numeric) {
-          auto it = compiled.find(i);
-          if (it == compiled.end()) {
-            std::vector<ex> cs;
-            for (const ex& e : table.field(i)) cs.push_back(trig.from_sc(e).subs(pv));
-            it = compiled.emplace(i, std::make_unique<CompiledExprs>(cs, sys.state)).first;
-          }
-          std::vector<double> v(n);
-          it->second->eval(p.x.data(), v.data());
-          added = p.numeric_rank.add(v);
-        } else {
-          sampler.extend(p.exact_point);
-          try {
-            added = p.exact_rank.add(evaluate_field(table.field(i), p.exact_point));
-          } catch (const std::domain_error&) {
-          } catch (const EvaluationOverflow&) {
-            ++rep.overflowed_evaluations;
-          }
-        }
-        if (added) p.chosen.push_back(i);
-      }
-    };
-    auto done = [&]() {
-      for (const RankProbe& p : probes)
-        if (p.rank() < n) return false;
-      return true;
-    };
-    for (size_t k = 0; k < order.size(); ++k) {
-      if (done()) break;
-      offer(hall_order ? k : order[k]);
-    }
-    WorkStep step("LARC: raising the depth " + where);
-    last_stop.clear();
-    for (size_t i = ordered; !done(); ++i) {
-      if (i >= table.computed()) {
-        if (!budget_left()) {
-          last_stop = rep.stopped;
-          break;
-        }
-        if (!table.ensure(i, bound)) break;
-      }
-      offer(i);
-    }
-    return done();
-  };
-  auto chosen_depth = [&](const std::vector<RankProbe>& probes) {
-    int d = 0;
-    for (const RankProbe& p : probes)
-      for (size_t i : p.chosen) d = std::max(d, table.element(i).depth);
-    return d;
-  };
+}
 
+// Raises the rank at every probe, first over `order`, then over new Hall
+// elements up to the bound; true when every probe reaches rank n.
+bool LarcCheck::raise_rank(std::vector<RankProbe>& probes, const std::string& where, bool hall_order) {
+  std::map<size_t, std::unique_ptr<CompiledExprs>> compiled;
+  exmap pv = sys.parameter_values();
+  auto offer = [&](size_t i) {
+    if (table.zero(i)) return;
+    for (RankProbe& p : probes) {
+      if (p.rank() == n) continue;
+      bool added = false;
+      if (p.numeric) {
+        auto it = compiled.find(i);
+        if (it == compiled.end()) {
+          std::vector<ex> cs;
+          for (const ex& e : table.field(i)) cs.push_back(trig.from_sc(e).subs(pv));
+          it = compiled.emplace(i, std::make_unique<CompiledExprs>(cs, sys.state)).first;
+        }
+        std::vector<double> v(n);
+        it->second->eval(p.x.data(), v.data());
+        added = p.numeric_rank.add(v);
+      } else {
+        sampler.extend(p.exact_point);
+        try {
+          added = p.exact_rank.add(evaluate_field(table.field(i), p.exact_point));
+        } catch (const std::domain_error&) {
+        } catch (const EvaluationOverflow&) {
+          ++rep.overflowed_evaluations;
+        }
+      }
+      if (added) p.chosen.push_back(i);
+    }
+  };
+  auto done = [&]() {
+    for (const RankProbe& p : probes)
+      if (p.rank() < n) return false;
+    return true;
+  };
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (done()) break;
+    offer(hall_order ? k : order[k]);
+  }
+  WorkStep step("LARC: raising the depth " + where);
+  last_stop.clear();
+  for (size_t i = ordered; !done(); ++i) {
+    if (i >= table.computed()) {
+      if (!budget_left()) {
+        last_stop = rep.stopped;
+        break;
+      }
+      if (!table.ensure(i, bound)) break;
+    }
+    offer(i);
+  }
+  return done();
+}
+
+int LarcCheck::chosen_depth(const std::vector<RankProbe>& probes) const {
+  int d = 0;
+  for (const RankProbe& p : probes)
+    for (size_t i : p.chosen) d = std::max(d, table.element(i).depth);
+  return d;
+}
+
+void LarcCheck::restore_rank_on_factors() {
   // restore the rank on each zero factor that meets the domain (or may)
   for (auto& f : rep.singular) {
     if (f.kind != SingularFactor::Kind::kZero || f.in_domain == false || rep.generic_rank < n) continue;
@@ -638,8 +707,12 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     f.depth_reached = std::max(table.complete_depth(), chosen_depth(probes));
     f.resolved_depth = chosen_depth(probes);
     if (f.how == "symbolic") {
+      // in the order of the printed text: an exmap iterates in GiNaC's hash order
+      std::vector<std::string> parts;
+      for (const auto& [k, v] : branches[0]) parts.push_back(to_spec_string(trig.from_sc(k)) + " = " + to_spec_string(trig.from_sc(v)));
+      std::sort(parts.begin(), parts.end());
       std::string sol;
-      for (const auto& [k, v] : branches[0]) sol += (sol.empty() ? "" : ", ") + to_spec_string(trig.from_sc(k)) + " = " + to_spec_string(trig.from_sc(v));
+      for (const auto& part : parts) sol += (sol.empty() ? "" : ", ") + part;
       f.detail = fmt::format("solved the factor exactly ({}{}) and evaluated the brackets there, exactly, ", sol,
                              branches.size() > 1 ? fmt::format(", {} branches", branches.size()) : "");
     } else {
@@ -662,7 +735,9 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
                                                last_stop.empty() ? "" : " (" + last_stop + ")");
     }
   }
+}
 
+void LarcCheck::check_rest_points() {
   // with drift: the rest points the spec names, brackets evaluated exactly there
   if (rep.with_drift && rep.generic_rank == n) {
     std::vector<std::pair<std::string, std::vector<ex>>> candidates;
@@ -757,7 +832,9 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
       rep.equilibria.push_back(pc);
     }
   }
+}
 
+void LarcCheck::list_fields() {
   // every field computed, the deeper brackets included
   for (size_t i = 0; i < gens.size(); ++i) rep.generators.push_back(named(i));
   rep.vanishing.clear();
@@ -770,7 +847,9 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
     WorkStep step("LARC: numerical backing");
     numeric_backing(sys, trig, basis_fields, opt, rep.samples);
   }
+}
 
+void LarcCheck::decide_verdict() {
   // the verdict: holds with a proof of full rank, fails with a proof of less
   std::vector<std::string> fails, undecided;
   if (rep.generic_rank < n) {
@@ -823,7 +902,19 @@ LarcReport check_larc(const System& sys, const LarcOptions& opt) {
                                     rep.overflowed_evaluations));
   if (!rep.rank_exact)
     rep.notes.push_back("the rank was computed in 40-digit arithmetic (not every entry is rational at the sample points)");
-  return rep;
 }
+
+}  // namespace
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds: return "holds";
+    case Verdict::kFails: return "fails";
+    case Verdict::kUndecided: return "undecided";
+  }
+  return "undecided";
+}
+
+LarcReport check_larc(const System& sys, const LarcOptions& opt) { return LarcCheck(sys, opt).run(); }
 
 }  // namespace nhgen
