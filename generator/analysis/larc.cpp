@@ -242,6 +242,8 @@ class LarcCheck {
   void find_generic_rank();
   void basis_and_singular_set();
   void restore_rank_on_factors();
+  bool prove_invariant(SingularFactor& f, const std::vector<exmap>& branches, const std::string& fname);
+  std::vector<RankProbe> probes_on(SingularFactor& f, const std::vector<exmap>& branches);
   void check_rest_points();
   void list_fields();
   void decide_verdict();
@@ -608,6 +610,92 @@ int LarcCheck::chosen_depth(const std::vector<RankProbe>& probes) const {
   return d;
 }
 
+// A proof of failure on f = 0 (cheap, so first): every generator tangent to
+// the zero set; sets f.invariant and f.proof.
+bool LarcCheck::prove_invariant(SingularFactor& f, const std::vector<exmap>& branches, const std::string& fname) {
+  WorkStep step("LARC: is " + fname + " = 0 invariant under every field");
+  bool invariant = true;
+  std::string how;
+  // Substituting the solution proves tangency only where dh != 0 on the
+  // branch (for 1 - cos(a), dh = sin(a) da vanishes on a = 0 and every
+  // L_g h would); the division L_g h = q h proves invariance of the set
+  // itself (h(t) = h(0) exp(int q) along every field), whatever dh does.
+  bool regular = !branches.empty();
+  for (const exmap& b : branches) {
+    bool some = false;
+    for (const symbol& x : sys.state) some = some || !vanishes_on_branch(trig.diff(f.sc, x), b, trig);
+    regular = regular && some;
+  }
+  for (size_t gi = 0; gi < gens.size() && invariant; ++gi) {
+    ex lg = trig.canonical(calc.lie_derivative(f.sc, gens[gi]));
+    check_work(lg);
+    if (lg.is_zero()) continue;
+    bool zero_on = false;
+    if (regular) {
+      zero_on = true;
+      for (const exmap& b : branches) zero_on = zero_on && vanishes_on_branch(lg, b, trig);
+      if (zero_on && how.find("substituting") == std::string::npos)
+        how += std::string(how.empty() ? "" : " and ") + "substituting the exact solution of the factor, where dh != 0";
+    }
+    if (!zero_on) {
+      // L_g h = q h / den exactly: zero wherever h = 0 (and g is defined)
+      ex nd = lg.numer_denom(), q;
+      try {
+        zero_on = divide(expand(nd.op(0)), expand(f.sc), q);
+      } catch (const std::exception&) {
+        zero_on = false;  // not a polynomial over Q (exp, sqrt, ...): no proof
+      }
+      if (zero_on && how.find("division") == std::string::npos)
+        how += std::string(how.empty() ? "" : " and ") + "exact polynomial division by the factor";
+    }
+    invariant = zero_on;
+  }
+  if (!invariant) return false;
+  f.invariant = true;
+  f.proof = fmt::format("every field is tangent to {0} = 0 (L_g h vanishes on it for each generator g, by {1}): "
+                        "every bracket is tangent too, so the rank there is at most n - 1 = {2} and no motion leaves it",
+                        fname, how.empty() ? "L_g h = 0 identically" : how, n - 1);
+  return true;
+}
+
+// Where the rank is evaluated on f = 0: the exact solution of each branch,
+// else up to 8 points found by sign changes in the domain; sets f.how.
+std::vector<RankProbe> LarcCheck::probes_on(SingularFactor& f, const std::vector<exmap>& branches) {
+  std::vector<RankProbe> probes;
+  if (!branches.empty()) {
+    for (const exmap& b : branches) {
+      exmap fixed;
+      for (const auto& [k, v] : b)
+        if (is_a<numeric>(v)) fixed[k] = v;
+      SamplePoint p = sampler.draw_with(table.all_components(), fixed);
+      for (const auto& [k, v] : b)
+        if (!is_a<numeric>(v)) {
+          ex val = v.subs(p.values);
+          if (!is_a<numeric>(val)) val = evalf(val);
+          p.values[k] = val;
+        }
+      RankProbe probe;
+      probe.exact_point = p;
+      probe.exact_rank = IncrementalRank(n);
+      probes.push_back(std::move(probe));
+    }
+    f.how = "symbolic";
+  } else {
+    // sampled: points on the zero set found by sign changes in the domain
+    for (unsigned s = 1; s <= 8; ++s) {
+      std::optional<std::vector<double>> point = point_on_zero_set(f, sys, s, opt.seed);
+      if (!point) continue;
+      RankProbe probe;
+      probe.numeric = true;
+      probe.x = *point;
+      probe.numeric_rank = NumericRank(n);
+      probes.push_back(std::move(probe));
+    }
+    f.how = "sampled";
+  }
+  return probes;
+}
+
 void LarcCheck::restore_rank_on_factors() {
   // restore the rank on each zero factor that meets the domain (or may)
   for (auto& f : rep.singular) {
@@ -624,85 +712,8 @@ void LarcCheck::restore_rank_on_factors() {
         }
       if (!consistent) branches.clear();
     }
-    // a proof of failure first (cheap): every generator tangent to the zero set
-    {
-      WorkStep step("LARC: is " + fname + " = 0 invariant under every field");
-      bool invariant = true;
-      std::string how;
-      // Substituting the solution proves tangency only where dh != 0 on the
-      // branch (for 1 - cos(a), dh = sin(a) da vanishes on a = 0 and every
-      // L_g h would); the division L_g h = q h proves invariance of the set
-      // itself (h(t) = h(0) exp(int q) along every field), whatever dh does.
-      bool regular = !branches.empty();
-      for (const exmap& b : branches) {
-        bool some = false;
-        for (const symbol& x : sys.state) some = some || !vanishes_on_branch(trig.diff(f.sc, x), b, trig);
-        regular = regular && some;
-      }
-      for (size_t gi = 0; gi < gens.size() && invariant; ++gi) {
-        ex lg = trig.canonical(calc.lie_derivative(f.sc, gens[gi]));
-        check_work(lg);
-        if (lg.is_zero()) continue;
-        bool zero_on = false;
-        if (regular) {
-          zero_on = true;
-          for (const exmap& b : branches) zero_on = zero_on && vanishes_on_branch(lg, b, trig);
-          if (zero_on && how.find("substituting") == std::string::npos)
-            how += std::string(how.empty() ? "" : " and ") + "substituting the exact solution of the factor, where dh != 0";
-        }
-        if (!zero_on) {
-          // L_g h = q h / den exactly: zero wherever h = 0 (and g is defined)
-          ex nd = lg.numer_denom(), q;
-          try {
-            zero_on = divide(expand(nd.op(0)), expand(f.sc), q);
-          } catch (const std::exception&) {
-            zero_on = false;  // not a polynomial over Q (exp, sqrt, ...): no proof
-          }
-          if (zero_on && how.find("division") == std::string::npos)
-            how += std::string(how.empty() ? "" : " and ") + "exact polynomial division by the factor";
-        }
-        invariant = zero_on;
-      }
-      if (invariant) {
-        f.invariant = true;
-        f.proof = fmt::format("every field is tangent to {0} = 0 (L_g h vanishes on it for each generator g, by {1}): "
-                              "every bracket is tangent too, so the rank there is at most n - 1 = {2} and no motion leaves it",
-                              fname, how.empty() ? "L_g h = 0 identically" : how, n - 1);
-        continue;
-      }
-    }
-    std::vector<RankProbe> probes;
-    if (!branches.empty()) {
-      for (const exmap& b : branches) {
-        exmap fixed;
-        for (const auto& [k, v] : b)
-          if (is_a<numeric>(v)) fixed[k] = v;
-        SamplePoint p = sampler.draw_with(table.all_components(), fixed);
-        for (const auto& [k, v] : b)
-          if (!is_a<numeric>(v)) {
-            ex val = v.subs(p.values);
-            if (!is_a<numeric>(val)) val = evalf(val);
-            p.values[k] = val;
-          }
-        RankProbe probe;
-        probe.exact_point = p;
-        probe.exact_rank = IncrementalRank(n);
-        probes.push_back(std::move(probe));
-      }
-      f.how = "symbolic";
-    } else {
-      // sampled: points on the zero set found by sign changes in the domain
-      for (unsigned s = 1; s <= 8; ++s) {
-        std::optional<std::vector<double>> point = point_on_zero_set(f, sys, s, opt.seed);
-        if (!point) continue;
-        RankProbe probe;
-        probe.numeric = true;
-        probe.x = *point;
-        probe.numeric_rank = NumericRank(n);
-        probes.push_back(std::move(probe));
-      }
-      f.how = "sampled";
-    }
+    if (prove_invariant(f, branches, fname)) continue;
+    std::vector<RankProbe> probes = probes_on(f, branches);
     bool ok = !probes.empty() && raise_rank(probes, "on " + fname + " = 0");
     f.depth_reached = std::max(table.complete_depth(), chosen_depth(probes));
     f.resolved_depth = chosen_depth(probes);
