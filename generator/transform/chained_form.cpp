@@ -188,20 +188,27 @@ bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const s
   return pos && neg;
 }
 
-// The proof and the maps, shared by both ways in: configuration-level
-// coordinates phi (sc form), differentiated `order` times along the dynamics.
-ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std::string& method,
-                               const std::vector<ex>& extra_pole_sources = {}) {
+// The jets of the proposed coordinates along the dynamics: y_i^(k) = L_f^k
+// phi_i for k < p (no input may enter before the p-th derivative), and the
+// p-th derivative a_i + sum_j b_ij u_j.
+struct CoordinateJets {
+  std::vector<std::vector<ex>> jet;  // [i][k], k < p
+  std::vector<ex> a;                 // drift part of the p-th derivative
+  std::vector<std::vector<ex>> b;    // input coefficients of the p-th derivative
+};
+
+CoordinateJets coordinate_jets(Context& c, const std::vector<ex>& phi) {
   const System& sys = c.sys;
   const int p = sys.order;
-  const size_t nq = phi.size(), n = sys.n(), m = sys.m();
-  ChainedForm cf;
-  cf.method = method;
-  cf.order = p;
+  const size_t nq = phi.size(), m = sys.m();
+  CoordinateJets J;
+  std::vector<std::vector<ex>>& jet = J.jet;
+  std::vector<ex>& a = J.a;
+  std::vector<std::vector<ex>>& b = J.b;
   // jets: y_i^(k) = L_f^k phi_i for k < p, inputs may enter only at k = p
-  std::vector<std::vector<ex>> jet(nq, std::vector<ex>(p));
-  std::vector<ex> a(nq);
-  std::vector<std::vector<ex>> b(nq, std::vector<ex>(m));
+  jet.assign(nq, std::vector<ex>(p));
+  a.assign(nq, ex(0));
+  b.assign(nq, std::vector<ex>(m));
   for (size_t i = 0; i < nq; ++i) {
     jet[i][0] = phi[i];
     for (int k = 1; k <= p; ++k) {
@@ -222,7 +229,18 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
       }
     }
   }
-  // chain relations: z_k^(p) = z_{k-1} v1, or z_k starts a new chain (a head)
+  return J;
+}
+
+// The chain relations z_k^(p) = z_{k-1} v1, or z_k starts a new chain (a
+// head); sets cf.chains and returns the heads (the generator first). Refuses
+// coordinates that give another number of chains than the inputs need.
+std::vector<size_t> chain_heads(Context& c, const std::vector<ex>& phi, const CoordinateJets& J, ChainedForm& cf) {
+  const System& sys = c.sys;
+  const int p = sys.order;
+  const size_t nq = phi.size(), m = sys.m();
+  const std::vector<ex>& a = J.a;
+  const std::vector<std::vector<ex>>& b = J.b;
   std::vector<size_t> heads{0};
   std::vector<std::string> first_residual;
   cf.chains.clear();
@@ -261,6 +279,17 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
                        "(expected {} chains)",
                        heads.size() - 1, m, m - 1));
   }
+  return heads;
+}
+
+// The input map v = a + B u of the heads and its inverse, proved to invert;
+// det B factored (n <= 6) or sampled for sign changes.
+std::optional<FactoredDeterminant> input_maps(Context& c, const CoordinateJets& J, const std::vector<size_t>& heads,
+                                              ChainedForm& cf, std::string& detB_note) {
+  const System& sys = c.sys;
+  const size_t n = sys.n(), m = sys.m();
+  const std::vector<ex>& a = J.a;
+  const std::vector<std::vector<ex>>& b = J.b;
   // input map v = a + B u and its inverse
   matrix B(m, m);
   std::vector<ex> av(m);
@@ -273,7 +302,6 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
     for (size_t r = 0; r < m; ++r) bcols[j][r] = B(r, j);
   if (!rank_is(c, bcols, m, m)) c.fail("the input map v = B(x) u is singular everywhere (det B = 0)");
   std::optional<FactoredDeterminant> detB;
-  std::string detB_note;
   if (n <= 6) detB = factored_determinant(bcols, c.trig);
   else cf.sampled_sign_change = sample_determinant(c, bcols, "det B", detB_note);
   matrix Binv = ex_to<matrix>(B.inverse());
@@ -290,14 +318,25 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
     for (size_t r = 0; r < m; ++r) uj += Binv(j, r) * (cf.v[r] - av[r]);
     cf.inverse_inputs.push_back(readable_affine(c.trig.canonical(uj), cf.v, c.trig));
   }
-  // proof: the inverse map really inverts (B B^-1 = I), the relations hold, and
-  // Phi is a local diffeomorphism (det dPhi/dx != 0 generically)
+  // proof: the inverse map really inverts (B B^-1 = I)
   for (size_t r = 0; r < m; ++r)
     for (size_t j = 0; j < m; ++j) {
       ex e = 0;
       for (size_t k = 0; k < m; ++k) e += B(r, k) * Binv(k, j);
       NHGEN_ASSERT(c.zero(c.trig.canonical(e - (r == j ? 1 : 0))), "the inverse input map does not invert B");
     }
+  return detB;
+}
+
+// The chained coordinates with their names, and Phi a local diffeomorphism:
+// det dPhi/dx != 0 generically, factored (n <= 6) or sampled.
+std::optional<FactoredDeterminant> coordinates_and_jacobian(Context& c, const std::vector<ex>& phi,
+                                                            const CoordinateJets& J, ChainedForm& cf,
+                                                            std::string& detJ_note) {
+  const System& sys = c.sys;
+  const int p = sys.order;
+  const size_t nq = phi.size(), n = sys.n();
+  const std::vector<std::vector<ex>>& jet = J.jet;
   std::vector<ex> full;
   for (int k = 0; k < p; ++k)
     for (size_t i = 0; i < nq; ++i) full.push_back(jet[i][k]);
@@ -312,20 +351,23 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
   // det dPhi/dx factored exactly up to n = 6; beyond, its pivots grow too large
   // to factor in reasonable time and the domain is sampled for sign changes
   std::optional<FactoredDeterminant> detJ;
-  std::string detJ_note;
   if (n <= 6) detJ = factored_determinant(jac, c.trig);
   else cf.sampled_sign_change = sample_determinant(c, jac, "det dPhi/dx", detJ_note) || cf.sampled_sign_change;
-  cf.determinants_sampled = !detB || !detJ;
-  for (const std::string& note : {detB_note, detJ_note})
-    if (!note.empty()) cf.sampling_note += (cf.sampling_note.empty() ? "" : "; ") + note;
   for (int k = 0; k < p; ++k)
     for (size_t i = 0; i < nq; ++i) {
       std::string base = fmt::format("z{}", i + 1);
       cf.state_names.push_back(k == 0 ? base : (k == 1 ? base + "_dot" : (k == 2 ? base + "_ddot" : fmt::format("{}_d{}", base, k))));
       cf.coordinates.push_back(readable(jet[i][k], c.trig));
     }
-  cf.verified = true;
-  // singular set: where B or dPhi/dx lose rank, where Phi, a or B are undefined
+  return detJ;
+}
+
+// The singular set: where B or dPhi/dx lose rank, where Phi, a or B are
+// undefined; each factor classified against the domain.
+void chained_singular_set(Context& c, const std::vector<ex>& phi, const std::vector<ex>& extra_pole_sources,
+                          const std::optional<FactoredDeterminant>& detB, const std::optional<FactoredDeterminant>& detJ,
+                          ChainedForm& cf) {
+  const System& sys = c.sys;
   auto merge = [&](std::vector<SingularFactor> fs) {
     for (auto& f : fs) {
       bool dup = false;
@@ -365,6 +407,25 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
     classify_in_domain(f, sys, c.trig);
     cf.valid_in_domain = cf.valid_in_domain && f.in_domain == false;
   }
+}
+
+// The proof and the maps, shared by both ways in: configuration-level
+// coordinates phi (sc form), differentiated `order` times along the dynamics.
+ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std::string& method,
+                               const std::vector<ex>& extra_pole_sources = {}) {
+  ChainedForm cf;
+  cf.method = method;
+  cf.order = c.sys.order;
+  const CoordinateJets J = coordinate_jets(c, phi);
+  const std::vector<size_t> heads = chain_heads(c, phi, J, cf);
+  std::string detB_note, detJ_note;
+  const std::optional<FactoredDeterminant> detB = input_maps(c, J, heads, cf, detB_note);
+  const std::optional<FactoredDeterminant> detJ = coordinates_and_jacobian(c, phi, J, cf, detJ_note);
+  cf.determinants_sampled = !detB || !detJ;
+  for (const std::string& note : {detB_note, detJ_note})
+    if (!note.empty()) cf.sampling_note += (cf.sampling_note.empty() ? "" : "; ") + note;
+  cf.verified = true;
+  chained_singular_set(c, phi, extra_pole_sources, detB, detJ, cf);
   return cf;
 }
 
