@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "emit/cpp_printer.h"
+#include "emit/operation_count.h"
 #include "emit/straightline.h"
 #include "emit/template_renderer.h"
 #include "algebra/nonsmooth.h"

@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "emit/operation_count.h"
 #include "emit/straightline.h"
 #include "algebra/nonsmooth.h"
 

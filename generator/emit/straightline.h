@@ -44,11 +44,4 @@ constexpr long kMaxExpandedPower = 16;
 // that is not add, mul, power, function, symbol, numeric or constant.
 Straightline eliminate_common(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
 
-// Operation counts as printed (each +, -, *, / and call counts one; x^k for
-// integer |k| <= kMaxExpandedPower counts its |k| - 1 multiplications, plus one
-// division when k < 0; any other power one call): the outputs as trees (every
-// occurrence counted) and the same outputs after elimination.
-std::size_t tree_operations(const std::vector<GiNaC::ex>& outputs);
-std::size_t straightline_operations(const Straightline& sl);
-
 }  // namespace nhgen
