@@ -66,10 +66,7 @@ Prepared prepare(const SimCommand& c, bool needs_box) {
   // the size of the run is refused before the (slower) analysis
   p.log_stride = plan_simulation(load_system(c.spec));
   p.e = emit_for(c, p.target.final / "code");  // a bad spec fails here, before anything is written
-  const auto& sim = p.e.sys.simulation;
-  if (needs_box && (!sim || !sim->sweep || sim->sweep->box.empty()))
-    throw SpecError(sim ? sim->where : SourceLocation{p.e.sys.source_file, 1, 1}, "simulation.sweep.box",
-                    "a sweep needs simulation.sweep.box (the ranges of the initial conditions to sample)");
+  if (needs_box) check_sweep_box(p.e.sys);
   check_replaceable(p.target, false, p.e.files);
   // the symbolic work is done: a long compile or simulation is not cut by its time limit
   set_work_limits(WorkLimits{0, work_limits().max_nodes});

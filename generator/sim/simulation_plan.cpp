@@ -28,4 +28,11 @@ long long plan_simulation(const System& sys) {
   return std::max(1LL, (n + kMaxCsvRows - 2) / (kMaxCsvRows - 1));
 }
 
+void check_sweep_box(const System& sys) {
+  const auto& sim = sys.simulation;
+  if (!sim || !sim->sweep || sim->sweep->box.empty())
+    throw SpecError(sim ? sim->where : SourceLocation{sys.source_file, 1, 1}, "simulation.sweep.box",
+                    "a sweep needs simulation.sweep.box (the ranges of the initial conditions to sample)");
+}
+
 }  // namespace nhgen

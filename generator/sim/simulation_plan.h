@@ -13,4 +13,8 @@ constexpr long long kMaxCsvRows = 100000;
 // Throws SpecError past kMaxStepsPerRun; returns the CSV log stride.
 long long plan_simulation(const System& sys);
 
+// A sweep samples simulation.sweep.box: throws SpecError (at the simulation
+// block, or the spec's first line) when the spec has none.
+void check_sweep_box(const System& sys);
+
 }  // namespace nhgen
