@@ -6,7 +6,7 @@
 #include "transform/plant_model.h"
 #include "spec/spec_error.h"
 #include "synthesis/certificate.h"
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
 #include "algebra/nonsmooth.h"
@@ -67,7 +67,7 @@ ControlLaw with_ism(const SynthesisInput& in, ControlLaw law) {
       throw SpecError(in.controller.where, "controller.robust",
                       fmt::format("method '{}' is not designed in chained inputs; the ism wrapper does not apply",
                                   law.method));
-  ChainedFrame f = chained_frame(sys, *in.chained, law);
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained, law);
   const size_t m = sys.m();
   const int p = f.order;
   ChannelModel cm = channel_model(sys, *in.chained);

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "synthesis/certificate.h"
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "algebra/nonsmooth.h"
 
@@ -22,7 +22,7 @@ Applicability mccloskey_murray_applies(const SynthesisInput& in) {
 
 ControlLaw mccloskey_murray(const SynthesisInput& in) {
   const System& sys = in.sys;
-  ChainedFrame f = chained_frame(sys, *in.chained);
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   GainReader g(in.controller);
   const double k = g.positive("k", 1.0, "linear part -k x1, -k x2");
   const double kz = g.get("k_z", 2.0, "time-varying gain on x3 (rate grows with it)");

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "algebra/nonsmooth.h"
 
@@ -85,7 +85,7 @@ std::vector<std::vector<std::vector<double>>> zoh_plan_coefficients(size_t L, do
 
 ControlLaw puol(const SynthesisInput& in) {
   const System& sys = in.sys;
-  ChainedFrame f = chained_frame(sys, *in.chained);
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   GainReader g(in.controller);
   const double T = g.positive("T", 2.0, "re-planning period (s)");
   const double a = g.positive("a", 1.0, "excitation: amplitude of the u1 oscillation per unit of the homogeneous norm");

@@ -4,7 +4,7 @@
 
 #include "spec/spec_error.h"
 #include "synthesis/certificate.h"
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
 #include "algebra/nonsmooth.h"
@@ -49,7 +49,7 @@ std::vector<numeric> chain_poles(const ControllerSpec& spec, size_t chain, size_
 
 ControlLaw sigma_process(const SynthesisInput& in) {
   const System& sys = in.sys;
-  ChainedFrame f = chained_frame(sys, *in.chained);
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   GainReader g(in.controller);
   const bool ism = in.controller.robust == "ism";
   const numeric k = to_rational(g.positive("k", 1.0, "u1 = -k z1: rate of the generator coordinate"));

@@ -8,7 +8,7 @@
 
 #include "spec/spec_error.h"
 #include "synthesis/certificate.h"
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
 #include "algebra/nonsmooth.h"
@@ -39,7 +39,7 @@ numeric binomial_coefficient(int p, int k) { return binomial(numeric(p), numeric
 
 ControlLaw sigma_process_order_p(const SynthesisInput& in) {
   const System& sys = in.sys;
-  ChainedFrame f = chained_frame(sys, *in.chained);
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   const int p = f.order;
   const size_t n = f.n;
   GainReader g(in.controller);

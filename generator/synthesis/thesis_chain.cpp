@@ -7,7 +7,7 @@
 
 #include "algebra/expr_printer.h"
 #include "synthesis/certificate.h"
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
 #include "algebra/nonsmooth.h"
@@ -105,7 +105,7 @@ struct IntegratorChain {
   size_t design = 0;           // the input left to the surface design (the last)
 };
 
-IntegratorChain integrator_chain(const ChainedFrame& f) {
+IntegratorChain integrator_chain(const ChainedCoordinates& f) {
   std::vector<int> coords = {0};
   for (size_t r = 0; r < f.chains.size(); ++r) {
     const auto& c = f.chains[r];
@@ -138,7 +138,7 @@ IntegratorChain integrator_chain(const ChainedFrame& f) {
 }
 
 // The spec's symbols named like chained coordinates, as the frame's symbols.
-ex in_frame(const ex& e, const ChainedFrame& f) {
+ex in_frame(const ex& e, const ChainedCoordinates& f) {
   exmap m;
   for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
     if (!is_a<symbol>(*it)) continue;
@@ -160,7 +160,7 @@ struct ChainPerturbation {
   ex delta_expr;  // the simulated value (for the true-loop evaluation)
 };
 
-std::vector<ChainPerturbation> chain_perturbations(const System& sys, const ChainedFrame& f) {
+std::vector<ChainPerturbation> chain_perturbations(const System& sys, const ChainedCoordinates& f) {
   std::vector<ChainPerturbation> out;
   for (const auto& p : sys.perturbations) {
     if (p.input[0] != 'v') continue;
@@ -190,7 +190,7 @@ struct ChainDesign {
   // frame's symbols come first, then s0, s, zeta, v0, v, as the design reads
   explicit ChainDesign(const SynthesisInput& in)
       : sys(&in.sys),
-        f(chained_frame(in.sys, *in.chained)),
+        f(chained_coordinates(in.sys, *in.chained)),
         p(f.order),
         ch(integrator_chain(f)),
         N(ch.X.size()),
@@ -200,7 +200,7 @@ struct ChainDesign {
   ChainDesign(const ChainDesign&) = delete;  // est points into pert
   ChainDesign& operator=(const ChainDesign&) = delete;
   const System* sys;
-  ChainedFrame f;
+  ChainedCoordinates f;
   int p;
   IntegratorChain ch;
   size_t N, m;
@@ -236,7 +236,7 @@ struct ChainDesign {
 // theta^ of regressor perturbations (thesis sections 4.3.4 to 6.2.2.1).
 void design_chain(ChainDesign& d, const SynthesisInput& in) {
   const System& sys = in.sys;
-  const ChainedFrame& f = d.f;
+  const ChainedCoordinates& f = d.f;
   const int p = d.p;
   const IntegratorChain& ch = d.ch;
   const size_t N = d.N, m = d.m;
@@ -316,7 +316,7 @@ void design_chain(ChainDesign& d, const SynthesisInput& in) {
 // monitors.
 ControlLaw chain_law(const ChainDesign& d) {
   const System& sys = *d.sys;
-  const ChainedFrame& f = d.f;
+  const ChainedCoordinates& f = d.f;
   const std::vector<size_t>& Fpos = d.Fpos;
   const std::vector<symbol> &F = d.F, &Fhat = d.Fhat, &theta_hat = d.theta_hat;
   const auto& est = d.est;
@@ -363,7 +363,7 @@ ControlLaw chain_law(const ChainDesign& d) {
 // of what holds along the real plant.
 Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
   const System& sys = *d.sys;
-  const ChainedFrame& f = d.f;
+  const ChainedCoordinates& f = d.f;
   const IntegratorChain& ch = d.ch;
   const size_t N = d.N, m = d.m;
   const auto& pert = d.pert;
@@ -486,7 +486,7 @@ Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
 // remainder terms, what the thesis leaves open, why the plant does not converge.
 void add_chain_notes(const ChainDesign& d, ControlLaw& law) {
   const System& sys = *d.sys;
-  const ChainedFrame& f = d.f;
+  const ChainedCoordinates& f = d.f;
   const IntegratorChain& ch = d.ch;
   const size_t N = d.N, m = d.m;
   const int p = d.p;

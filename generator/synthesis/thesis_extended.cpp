@@ -10,7 +10,7 @@
 #include "algebra/lie.h"
 #include "algebra/readable.h"
 #include "synthesis/certificate.h"
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
 #include "algebra/nonsmooth.h"
@@ -54,7 +54,7 @@ class FieldsByName {
 // Order p: G of the chained form on the configuration coordinates Y (jets 0):
 // g1 = e_gen + sum y_prev e_follower, g_(r+1) = e_head, then ad_g1^k g_(r+1)
 // along each chain (constant columns +-e_follower).
-void chained_columns(const ChainedFrame& f, TrigForm& trig, std::vector<std::string>& names,
+void chained_columns(const ChainedCoordinates& f, TrigForm& trig, std::vector<std::string>& names,
                      std::vector<VectorField>& cols) {
   std::vector<symbol> Y;
   for (size_t i = 0; i < f.n; ++i) Y.push_back(f.jet(i, 0));
@@ -130,7 +130,7 @@ std::vector<ExtendedMatrix> extended_matrices(const SynthesisInput& in) {
   if (sys.order > 1) {
     std::vector<std::string> names;
     std::vector<VectorField> cols;
-    chained_columns(chained_frame(sys, *in.chained), trig, names, cols);
+    chained_columns(chained_coordinates(sys, *in.chained), trig, names, cols);
     out.push_back(describe(names, cols, trig, sys, false));
     return out;
   }
@@ -193,13 +193,13 @@ ControlLaw thesis_extended(const SynthesisInput& in) {
   TrigForm trig;
   std::vector<std::string> names;
   std::vector<VectorField> cols;
-  std::optional<ChainedFrame> frame;  // order p only
+  std::optional<ChainedCoordinates> frame;  // order p only
   if (p == 1) {
     FieldsByName fields(sys, in.larc, trig);
     names = in.larc.basis;
     for (const auto& nm : names) cols.push_back(fields.get(nm));
   } else {
-    frame = chained_frame(sys, *in.chained);
+    frame = chained_coordinates(sys, *in.chained);
     chained_columns(*frame, trig, names, cols);
   }
   const size_t n = cols.size(), m = sys.m();

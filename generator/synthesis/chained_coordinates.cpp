@@ -1,4 +1,4 @@
-#include "synthesis/chained_frame.h"
+#include "synthesis/chained_coordinates.h"
 
 #include <fmt/format.h>
 
@@ -9,9 +9,9 @@ using namespace GiNaC;
 
 namespace nhgen {
 
-ChainedFrame chained_frame(const System& sys, const ChainedForm& cf) {
-  NHGEN_ASSERT(cf.verified, "chained_frame: the chained form is not verified");
-  ChainedFrame f;
+ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf) {
+  NHGEN_ASSERT(cf.verified, "chained_coordinates: the chained form is not verified");
+  ChainedCoordinates f;
   f.order = cf.order;
   f.n = cf.coordinates.size() / cf.order;
   // The target is the origin of the spec's state. A constant shift of the
@@ -47,12 +47,12 @@ ChainedFrame chained_frame(const System& sys, const ChainedForm& cf) {
     f.chains.push_back(c);
     f.actuated.push_back(c.front());
   }
-  NHGEN_ASSERT(f.actuated.size() == sys.m(), "chained_frame: one head per input");
+  NHGEN_ASSERT(f.actuated.size() == sys.m(), "chained_coordinates: one head per input");
   return f;
 }
 
-ChainedFrame chained_frame(const System& sys, const ChainedForm& cf, const ControlLaw& law) {
-  ChainedFrame f = chained_frame(sys, cf);
+ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf, const ControlLaw& law) {
+  ChainedCoordinates f = chained_coordinates(sys, cf);
   for (size_t i = 0; i < f.z.size(); ++i) {
     bool found = false;
     for (const auto& d : law.common)
@@ -61,12 +61,12 @@ ChainedFrame chained_frame(const System& sys, const ChainedForm& cf, const Contr
         f.definitions[i].symbol = d.symbol;
         found = true;
       }
-    NHGEN_ASSERT(found, "chained_frame: the law does not define " + f.z[i].get_name());
+    NHGEN_ASSERT(found, "chained_coordinates: the law does not define " + f.z[i].get_name());
   }
   return f;
 }
 
-std::vector<ex> ChainedFrame::physical_inputs(const std::vector<ex>& v_values) const {
+std::vector<ex> ChainedCoordinates::physical_inputs(const std::vector<ex>& v_values) const {
   exmap m;
   for (size_t r = 0; r < v.size(); ++r) m[v[r]] = v_values[r];
   std::vector<ex> u;
@@ -74,7 +74,7 @@ std::vector<ex> ChainedFrame::physical_inputs(const std::vector<ex>& v_values) c
   return u;
 }
 
-std::vector<ex> ChainedFrame::canonical_rates(const std::vector<ex>& v_values) const {
+std::vector<ex> ChainedCoordinates::canonical_rates(const std::vector<ex>& v_values) const {
   std::vector<ex> rates(z.size());
   for (size_t i = 0; i < n; ++i)
     for (int k = 0; k + 1 < order; ++k) rates[k * n + i] = jet(i, k + 1);
@@ -86,7 +86,7 @@ std::vector<ex> ChainedFrame::canonical_rates(const std::vector<ex>& v_values) c
   return rates;
 }
 
-std::vector<ex> ChainedFrame::homogeneous_terms() const {
+std::vector<ex> ChainedCoordinates::homogeneous_terms() const {
   std::vector<ex> terms;
   for (const auto& chain : chains)
     for (size_t i = 0; i < chain.size(); ++i)
@@ -94,7 +94,7 @@ std::vector<ex> ChainedFrame::homogeneous_terms() const {
   return terms;
 }
 
-ex ChainedFrame::in_state(const ex& e) const {
+ex ChainedCoordinates::in_state(const ex& e) const {
   exmap m;
   for (const auto& d : definitions) m[d.symbol] = d.value;
   return e.subs(m);

@@ -1,6 +1,9 @@
 // The chained coordinates as seen by a control law: symbols z (the full
 // chained state, jets included for order p), their definitions z = Phi(x),
 // the chained inputs v and the map back to physical inputs u = B(x)^-1 (v - .).
+// Built from a ChainedForm (transform/chained_form.h), which is the verified
+// transformation as reported (readable expressions, 1-based chain indices);
+// here indices are 0-based positions in z.
 #pragma once
 #include <ginac/ginac.h>
 
@@ -12,7 +15,7 @@
 
 namespace nhgen {
 
-struct ChainedFrame {
+struct ChainedCoordinates {
   int order = 1;
   size_t n = 0;                      // configuration-level chained coordinates
   std::vector<GiNaC::symbol> z;      // n * order symbols: jet k of coordinate i at k*n + i
@@ -36,9 +39,9 @@ struct ChainedFrame {
   GiNaC::ex in_state(const GiNaC::ex& e) const;
 };
 
-ChainedFrame chained_frame(const System& sys, const ChainedForm& cf);
+ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf);
 // The frame of an existing law: the same z symbols as the law's definitions
 // (so that wrappers such as ISM can add expressions in them).
-ChainedFrame chained_frame(const System& sys, const ChainedForm& cf, const ControlLaw& law);
+ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf, const ControlLaw& law);
 
 }  // namespace nhgen
