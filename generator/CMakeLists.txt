@@ -2,37 +2,28 @@
 #
 # One static library per stage, each linking only to the stages below it
 # (docs/architecture.md draws the order). Every source includes headers as
-# "<stage>/<file>.h" from this folder; nhgen_check_layering() below refuses,
-# at configure time, a source that includes a header of a stage above its own,
-# so an upward include fails the build instead of growing a cycle.
+# "<stage>/<file>.h" from this folder; nhgen_check_layering()
+# (cmake/check_layering.cmake) refuses, at configure time and again on every
+# build, a source that includes a header of a stage above its own, so an
+# upward include fails the build instead of growing a cycle.
 set(NHGEN_STAGES algebra eval spec analysis transform synthesis sim emit build report cli)
 
-function(nhgen_check_layering)
-  list(LENGTH NHGEN_STAGES count)
-  foreach(stage IN LISTS NHGEN_STAGES)
-    list(FIND NHGEN_STAGES ${stage} own)
-    file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
-    foreach(file IN LISTS files)
-      file(STRINGS ${file} includes REGEX "^#include \"[a-z_]+/")
-      foreach(line IN LISTS includes)
-        string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" used "${line}")
-        list(FIND NHGEN_STAGES ${used} index)
-        if(index GREATER own)
-          file(RELATIVE_PATH shown ${CMAKE_CURRENT_SOURCE_DIR} ${file})
-          message(FATAL_ERROR "generator/${shown}: includes ${used}/, a stage above ${stage}/ "
-                              "(the order is ${NHGEN_STAGES}; docs/architecture.md)")
-        endif()
-      endforeach()
-    endforeach()
-  endforeach()
-endfunction()
-nhgen_check_layering()
+include(${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+nhgen_check_layering(${CMAKE_CURRENT_SOURCE_DIR} ${NHGEN_STAGES})
+# and on every build (an include edited since the configure step): every stage
+# library depends on this check, which reads the sources' include lines only
+string(REPLACE ";" "," NHGEN_STAGE_LIST "${NHGEN_STAGES}")
+add_custom_target(nhgen_layering
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DSTAGES=${NHGEN_STAGE_LIST}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMENT "Checking that every stage includes only the stages below it")
 
 # nhgen_stage(<stage> <stages below it that it links> ... [PACKAGES <libraries>])
 function(nhgen_stage stage)
   cmake_parse_arguments(ARG "" "" "LINKS;PACKAGES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
   add_library(nhgen_${stage} STATIC ${sources})
+  add_dependencies(nhgen_${stage} nhgen_layering)
   target_include_directories(nhgen_${stage} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(nhgen_${stage} PRIVATE -Wall -Wextra)
   foreach(below IN LISTS ARG_LINKS)

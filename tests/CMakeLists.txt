@@ -130,6 +130,20 @@ function(nhgen_add_tiers target integration slow)
   endif()
 endfunction()
 
+# The one-way house (docs/architecture.md): the real generator passes the
+# layering check, and a tree whose algebra/ includes spec/ fails it, naming
+# the file.
+add_test(NAME Layering.GeneratorIsOneWay
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR_DIR=${PROJECT_SOURCE_DIR}/generator
+                 -DSTAGES=algebra,eval,spec,analysis,transform,synthesis,sim,emit,build,report,cli
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+add_test(NAME Layering.UpwardIncludeIsRefused
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/upward
+                 -DSTAGES=algebra,spec -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(Layering.GeneratorIsOneWay PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(Layering.UpwardIncludeIsRefused PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "generator/algebra/reaches_up.h: includes spec/, a stage above algebra/")
+
 include(GoogleTest)
 nhgen_add_tiers(nhgen_tests "${NHGEN_INTEGRATION_TESTS}" "${NHGEN_SLOW_TESTS}")
 

@@ -1,0 +1,3 @@
+// Layering.UpwardIncludeIsRefused: algebra/ may not include spec/.
+#pragma once
+#include "spec/loaded.h"

@@ -1,0 +1,3 @@
+// Layering.UpwardIncludeIsRefused: spec/ may include algebra/ (below it).
+#pragma once
+#include "algebra/reaches_up.h"
