@@ -3,6 +3,7 @@
 #include "algebra/structural_order.h"
 
 #include <algorithm>
+#include <map>
 #include <cln/exception.h>
 #include <stdexcept>
 
@@ -11,6 +12,80 @@ using namespace GiNaC;
 
 PointSampler::PointSampler(const TrigForm& trig, std::vector<symbol> state, exmap parameters, uint64_t seed)
     : trig_(trig), state_(std::move(state)), parameters_(std::move(parameters)), seed_(seed), rng_(seed) {}
+
+namespace {
+
+// Past this, exp, sinh and cosh of a sample value (and a power whose
+// magnitude exponent |k ln|b|| is this large) are not computed: CLN would
+// allocate the integer part of arguments like exp(exp(...)) (tens of GB, which
+// an AddressSanitizer build aborts on and a large machine spends hours on)
+// or overflow. exp(1e5) is already far beyond anything a rank needs.
+const numeric kMaxExponent(100000);
+
+// e with `values` substituted, evaluated bottom-up in floating point where a
+// value is inexact: every function's argument is checked before the function
+// is formed (GiNaC evaluates exp of a float as soon as it is built), shared
+// subexpressions once (memo). Throws EvaluationOverflow past kMaxExponent.
+class BoundedValue {
+ public:
+  explicit BoundedValue(const exmap& values) : values_(values) {}
+
+  ex operator()(const ex& e) {
+    if (is_a<numeric>(e)) return e;
+    auto hit = memo_.find(e);
+    if (hit != memo_.end()) return hit->second;
+    ex r = value(e);
+    memo_.emplace(e, r);
+    return r;
+  }
+
+ private:
+  const exmap& values_;
+  std::map<ex, ex, ex_is_less> memo_;
+
+  static void check_exponent(const ex& x) {
+    if (is_a<numeric>(x) && abs(ex_to<numeric>(x).real()) > kMaxExponent)
+      throw EvaluationOverflow("a field's value at the sample point is beyond exp(1e5)");
+  }
+
+  ex value(const ex& e) {
+    if (is_a<symbol>(e)) {
+      auto it = values_.find(e);
+      return it == values_.end() ? e : it->second;
+    }
+    if (is_a<constant>(e)) return e;
+    exvector ops;
+    for (size_t i = 0; i < e.nops(); ++i) ops.push_back((*this)(e.op(i)));
+    if (is_a<function>(e)) {
+      const std::string name = ex_to<function>(e).get_name();
+      if (name == "exp" || name == "sinh" || name == "cosh") check_exponent(evalf(ops[0]));
+      const ex f = function(ex_to<function>(e).get_serial(), ops);
+      return is_a<numeric>(f) ? f : evalf(f);  // exp(1/3) is a float from here on, checked
+    }
+    if (is_a<power>(e)) {
+      const ex b = evalf(ops[0]), k = evalf(ops[1]);
+      const bool small_integer = is_a<numeric>(ops[1]) && ex_to<numeric>(ops[1]).is_integer() &&
+                                 abs(ex_to<numeric>(ops[1])) <= numeric(64);
+      if (!small_integer && is_a<numeric>(b) && is_a<numeric>(k) && !ex_to<numeric>(b).is_zero())
+        check_exponent(abs(ex_to<numeric>(k)) * abs(log(abs(ex_to<numeric>(b)))));
+      const ex pw = pow(ops[0], ops[1]);
+      return is_a<numeric>(pw) ? pw : evalf(pw);
+    }
+    if (is_a<add>(e)) {
+      ex sum = 0;
+      for (const ex& o : ops) sum += o;
+      return sum;
+    }
+    if (is_a<mul>(e)) {
+      ex product = 1;
+      for (const ex& o : ops) product *= o;
+      return product;
+    }
+    return e.subs(values_);
+  }
+};
+
+}  // namespace
 
 numeric PointSampler::random_rational() {
   // numerators in [-97, 97] over a denominator in [29, 97], never 0 or +-1:
@@ -83,7 +158,7 @@ SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& f
     } else {
       Digits = 40;
       try {
-        ex arg = a.arg.subs(p.values);
+        ex arg = BoundedValue(p.values)(a.arg);
         ex s = sin(arg).eval(), c = cos(arg).eval();
         if (!is_a<numeric>(s) || !ex_to<numeric>(s).is_rational()) {
           s = evalf(s);
@@ -93,6 +168,8 @@ SamplePoint PointSampler::draw_with(const std::vector<ex>& exprs, const exmap& f
         p.values[a.S] = s;
         p.values[a.C] = c;
       } catch (const cln::runtime_exception&) {
+        p.overflowed = true;
+      } catch (const EvaluationOverflow&) {
         p.overflowed = true;
       }
       Digits = 17;
@@ -106,11 +183,13 @@ void PointSampler::extend(SamplePoint& p) const {
     if (p.values.count(a.S)) continue;
     Digits = 40;
     try {
-      ex arg = a.arg.subs(p.values);
+      ex arg = BoundedValue(p.values)(a.arg);
       ex s = evalf(sin(arg)), c = evalf(cos(arg));
       p.values[a.S] = s;
       p.values[a.C] = c;
     } catch (const cln::runtime_exception&) {
+      p.overflowed = true;
+    } catch (const EvaluationOverflow&) {
       p.overflowed = true;
     }
     Digits = 17;
@@ -126,7 +205,7 @@ NumericColumn evaluate_field(const VectorField& f, const SamplePoint& p) {
   for (const ex& e : f) {
     ex v;
     try {
-      v = e.is_zero() ? ex(0) : e.subs(p.values);
+      v = e.is_zero() ? ex(0) : BoundedValue(p.values)(e);
       if (!is_a<numeric>(v)) v = evalf(v);
     } catch (const cln::runtime_exception&) {
       Digits = 17;
