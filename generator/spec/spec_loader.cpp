@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "algebra/work_limits.h"
 #include "spec/admissible_fields.h"
 #include "spec/expression_parser.h"
 
@@ -261,7 +262,21 @@ System Loader::load(const YAML::Node& root) {
     read_dynamics(root["dynamics"]);
   } else {
     read_constraints(root["constraints"]);
-    sys_ = with_admissible_fields(sys_);  // inputs u1..u_{n-k}: later keys may name them
+    // inputs u1..u_{n-k}: later keys may name them. The elimination needs
+    // polynomial or trigonometric coefficients; GiNaC refuses others (abs,
+    // sgn, ...) with an exception that is the spec's problem, not nhgen's.
+    try {
+      sys_ = with_admissible_fields(sys_);
+    } catch (const SpecError&) {
+      throw;
+    } catch (const WorkLimitError&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail(root["constraints"], "constraints",
+           fmt::format("cannot solve the constraints for the admissible fields ({}); expected coefficients "
+                       "polynomial in the states and their sines and cosines",
+                       shown_text(e.what(), 80)));
+    }
   }
   if (root["domain"]) read_domain(root["domain"]);
   if (root["chained_form"]) read_chained_form(root["chained_form"]);
