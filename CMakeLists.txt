@@ -59,10 +59,38 @@ add_dependencies(nhgen nhgen_simulator)
 target_compile_definitions(nhgen_build PRIVATE NHGEN_SIMULATOR_LIBRARY="$<TARGET_FILE:nhgen_simulator>")
 target_include_directories(nhgen_emit SYSTEM PUBLIC ${NHGEN_MUSTACHE_INCLUDE_DIR})
 
-install(TARGETS nhgen RUNTIME DESTINATION bin)
-install(TARGETS nhgen_simulator ARCHIVE DESTINATION lib/nhgen)
-install(DIRECTORY runtime/ DESTINATION share/nhgen/runtime)
+# The runtime headers generated code includes, as a target (nhgen::runtime in the package).
+add_library(nhgen_runtime INTERFACE)
+target_include_directories(nhgen_runtime INTERFACE "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime>"
+                                                   "$<INSTALL_INTERFACE:include>")
+target_compile_features(nhgen_runtime INTERFACE cxx_std_17)
+set_target_properties(nhgen_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(nhgen_simulator PROPERTIES EXPORT_NAME simulator)
+
+# The install (docs/packaging.md): a Debian-style layout that nhgen finds
+# relative to its executable (generator/build/install_layout.h):
+#   bin/nhgen, include/nhgen/ + include/nhgen_odeint/ (runtime headers, MIT),
+#   lib/nhgen/libnhgen_simulator.a, lib/cmake/nhgen/ (the CMake package),
+#   share/nhgen/templates/, share/nhgen/simulator/ (the simulator application's
+#   sources, for generated standalone CMakeLists.txt), share/doc/nhgen/ (licences).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS nhgen EXPORT nhgenTargets RUNTIME DESTINATION bin)
+install(TARGETS nhgen_simulator EXPORT nhgenTargets ARCHIVE DESTINATION lib/nhgen)
+install(TARGETS nhgen_runtime EXPORT nhgenTargets)
+install(DIRECTORY runtime/nhgen runtime/nhgen_odeint DESTINATION include)
+install(DIRECTORY runtime/simulator/ DESTINATION share/nhgen/simulator)
 install(DIRECTORY templates/ DESTINATION share/nhgen/templates)
+install(FILES LICENSE DESTINATION share/doc/nhgen RENAME LICENSE)
+install(FILES runtime/LICENSE DESTINATION share/doc/nhgen RENAME LICENSE.runtime-MIT)
+install(EXPORT nhgenTargets NAMESPACE nhgen:: DESTINATION lib/cmake/nhgen)
+configure_package_config_file(cmake/nhgenConfig.cmake.in ${CMAKE_BINARY_DIR}/cmake/nhgenConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/nhgen)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/nhgenConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/cmake/nhgenConfig.cmake ${CMAKE_BINARY_DIR}/cmake/nhgenConfigVersion.cmake
+              cmake/nhgenGenerate.cmake
+        DESTINATION lib/cmake/nhgen)
 
 include(CTest)
 if(BUILD_TESTING)

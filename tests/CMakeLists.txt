@@ -161,3 +161,27 @@ target_include_directories(runtime_tests SYSTEM PRIVATE ${NHGEN_MUSTACHE_INCLUDE
 target_link_libraries(runtime_tests PRIVATE nhgen_simulator Boost::headers GTest::gtest_main Threads::Threads)
 # in-process only: no integration tests
 nhgen_add_tiers(runtime_tests "" "${RUNTIME_SLOW_TESTS}")
+
+# The package (docs/packaging.md): install, move the prefix, build
+# examples/consumer against it (C++, C and Python), compare the Python
+# module's simulate() with `nhgen run`, and refusals in a user's build
+# (tests/package/install_and_consume.sh). The Python is Debian's, where
+# python3-numpy installs numpy (another python3 may come first on PATH).
+find_program(NHGEN_TEST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH DOC "a Python 3 with numpy and its headers")
+if(NOT NHGEN_TEST_PYTHON)
+  set(NHGEN_TEST_PYTHON python3)
+endif()
+math(EXPR package_timeout "900 * ${NHGEN_TEST_TIMEOUT_SCALE}")
+add_test(NAME Package.InstallAndConsume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_consume.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${NHGEN_TEST_PYTHON})
+set_tests_properties(Package.InstallAndConsume PROPERTIES LABELS slow TIMEOUT ${package_timeout})
+# The C ABI of every bundled example: c_api.h compiles as C99 (strict, warnings
+# as errors) and c_api.cpp as C++17, so the size bound of the opaque struct
+# (a static_assert) holds for every kind of law.
+find_program(NHGEN_TEST_CC NAMES cc gcc clang DOC "a C compiler for the C ABI test")
+math(EXPR capi_timeout "300 * ${NHGEN_TEST_TIMEOUT_SCALE}")
+add_test(NAME Package.CApiOfEveryExampleCompiles
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/c_api_every_example.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CXX_COMPILER} ${NHGEN_TEST_CC})
+set_tests_properties(Package.CApiOfEveryExampleCompiles PROPERTIES LABELS integration TIMEOUT ${capi_timeout})

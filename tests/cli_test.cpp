@@ -1,7 +1,12 @@
 // The command line: text and JSON reports, and JSON expressions that read back.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
+
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "algebra/trig_form.h"
@@ -159,4 +164,42 @@ TEST(Cli, ThesisMethodsKeepTheirOwnSwitchingOnPerturbedSpecs) {
     ASSERT_EQ(d.status, 0) << d.err;
     EXPECT_EQ(nlohmann::json::parse(d.out)["method"], "sigma-process+ism");
   }
+}
+
+// `nhgen name` prints the namespace and include folder nhgen_generate() needs
+// (the spec's name; s_<name> where C++ reserves it), and refuses a bad spec
+// like every command: file:line:col, exit 2, nothing on stdout.
+TEST(Cli, NamePrintsTheNamespaceOfGeneratedCode) {
+  test::CommandResult r = test::run_nhgen("name '" + test::example("four_wheel_car") + "'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "four_wheel_car\n");
+  const std::string dir = ::testing::TempDir() + "nhgen_name_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/int.yaml") << "name: int\nstates: [x, y, z]\ninputs: [u1, u2]\n"
+                                      "dynamics: {x: u1, y: u2, z: x*u2}\n";
+  r = test::run_nhgen("name '" + dir + "/int.yaml'");
+  EXPECT_EQ(r.out, "s_int\n");
+  r = test::run_nhgen("name '" + test::source_path("tests/spec_errors/bad_name.yaml") + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("bad_name.yaml:2:7: error: name:"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+// --python adds python.cpp (the module named after the system) to the files
+// of generate; generating again without it replaces the folder (python.cpp is
+// nhgen's own file, not the user's).
+TEST(Cli, GeneratePythonAddsTheModuleSource) {
+  const std::string out = ::testing::TempDir() + "nhgen_py_" + std::to_string(::getpid());
+  test::CommandResult r = test::run_nhgen("generate '" + test::example("four_wheel_car") + "' -o '" + out + "' --python");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out + "/python.cpp");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("PYBIND11_MODULE(four_wheel_car, m)"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out + "/c_api.h"));
+  r = test::run_nhgen("generate '" + test::example("four_wheel_car") + "' -o '" + out + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/python.cpp"));
+  std::filesystem::remove_all(out);
 }

@@ -62,7 +62,7 @@ TEST(GeneratedFiles, UpToDate) {
 // randomization is off): the same bytes.
 TEST(GeneratedFiles, Deterministic) {
   auto a = emit("ppr_planar", "a");
-  EXPECT_EQ(a.size(), 7u);
+  EXPECT_EQ(a.size(), 9u);  // meta, plant, transform, controller, model, c_api.h, c_api.cpp, main.cpp, CMakeLists.txt
   for (int layout = 1; layout < test::kLayouts; ++layout)
     EXPECT_EQ(a, emit("ppr_planar", "b" + std::to_string(layout), layout)) << "address layout " << layout;
 }

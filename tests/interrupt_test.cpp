@@ -364,7 +364,7 @@ TEST(Interrupt, OutputFolderIsReplacedOnlyWhenItIsNhgens) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(slurp(out / "meta.hpp"), "stale\n");
   EXPECT_FALSE(fs::exists(out / "sim-0123"));
-  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 7);
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 9);
   EXPECT_EQ(temporaries(s.root), std::vector<std::string>{});
   EXPECT_EQ(std::distance(fs::directory_iterator(s.root), fs::directory_iterator()), 1) << "litter beside the folder";
 }

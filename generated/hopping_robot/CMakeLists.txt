@@ -9,10 +9,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(NHGEN_RUNTIME_DIR "../../runtime" CACHE PATH "nhgen runtime (the folder holding nhgen/ and simulator/)")
+set(NHGEN_RUNTIME_DIR "../../runtime" CACHE PATH "nhgen runtime headers (the folder holding nhgen/)")
+set(NHGEN_SIMULATOR_DIR "../../runtime/simulator" CACHE PATH "nhgen simulator application (its CMakeLists.txt)")
 get_filename_component(NHGEN_RUNTIME_DIR_ABS "${NHGEN_RUNTIME_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-if(NOT EXISTS "${NHGEN_RUNTIME_DIR_ABS}/nhgen/simulator.hpp" OR NOT EXISTS "${NHGEN_RUNTIME_DIR_ABS}/simulator/CMakeLists.txt")
-  message(FATAL_ERROR "nhgen runtime not found in '${NHGEN_RUNTIME_DIR_ABS}' (set NHGEN_RUNTIME_DIR)")
+get_filename_component(NHGEN_SIMULATOR_DIR_ABS "${NHGEN_SIMULATOR_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+if(NOT EXISTS "${NHGEN_RUNTIME_DIR_ABS}/nhgen/simulator.hpp")
+  message(FATAL_ERROR "nhgen runtime headers not found in '${NHGEN_RUNTIME_DIR_ABS}' (set NHGEN_RUNTIME_DIR)")
+endif()
+if(NOT EXISTS "${NHGEN_SIMULATOR_DIR_ABS}/CMakeLists.txt")
+  message(FATAL_ERROR "nhgen simulator sources not found in '${NHGEN_SIMULATOR_DIR_ABS}' (set NHGEN_SIMULATOR_DIR)")
 endif()
 
 if(POLICY CMP0167)
@@ -20,7 +25,8 @@ if(POLICY CMP0167)
 endif()
 find_package(Boost REQUIRED)        # headers only: Boost.Odeint
 # the simulator application (command line, sweeps, outputs): the library nhgen_simulator
-add_subdirectory("${NHGEN_RUNTIME_DIR_ABS}/simulator" nhgen_simulator)
+set(NHGEN_SIMULATOR_RUNTIME_DIR "${NHGEN_RUNTIME_DIR_ABS}")
+add_subdirectory("${NHGEN_SIMULATOR_DIR_ABS}" nhgen_simulator)
 
 add_executable(sim main.cpp)
 target_include_directories(sim PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
@@ -30,3 +36,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 elseif(MSVC)
   target_compile_options(sim PRIVATE /O2)
 endif()
+
+# the C ABI (c_api.h): link hopping_robot_c from C, C++ or anything with a C FFI
+add_library(hopping_robot_c STATIC c_api.cpp)
+target_include_directories(hopping_robot_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
+set_target_properties(hopping_robot_c PROPERTIES POSITION_INDEPENDENT_CODE ON)
+

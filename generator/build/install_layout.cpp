@@ -31,7 +31,25 @@ std::string nhgen_home() {
 
 fs::path templates_dir() { return fs::path(nhgen_home()) / "templates"; }
 
-fs::path runtime_include_dir() { return fs::path(nhgen_home()) / "runtime"; }
+namespace {
+
+// A source tree holds runtime/ itself; an install's share/nhgen does not.
+bool is_source_tree(const fs::path& home) {
+  std::error_code ec;
+  return fs::is_regular_file(home / "runtime" / "nhgen" / "simulate.hpp", ec);
+}
+
+}  // namespace
+
+fs::path runtime_include_dir() {
+  const fs::path home = nhgen_home();
+  return is_source_tree(home) ? home / "runtime" : (home / ".." / ".." / "include").lexically_normal();
+}
+
+fs::path simulator_source_dir() {
+  const fs::path home = nhgen_home();
+  return is_source_tree(home) ? home / "runtime" / "simulator" : home / "simulator";
+}
 
 fs::path simulator_library() {
   const fs::path exe = exe_dir();

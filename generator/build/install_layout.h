@@ -2,10 +2,14 @@
 // Every path nhgen hands to a compiler or a renderer comes from here, so
 // nothing else names a folder fixed at build time.
 //
-//   templates, runtime headers: $NHGEN_HOME (a source tree or an install's
-//     share/nhgen) if set; else <exe>/../share/nhgen when it is there (an
-//     install tree: <prefix>/bin/nhgen); else the source tree nhgen was built
-//     from (the build-tree fallback).
+//   home: $NHGEN_HOME (a source tree or an install's share/nhgen) if set;
+//     else <exe>/../share/nhgen when it is there (an install tree:
+//     <prefix>/bin/nhgen); else the source tree nhgen was built from (the
+//     build-tree fallback). The templates are <home>/templates.
+//   runtime headers and the simulator application's sources: <home>/runtime
+//     and <home>/runtime/simulator in a source tree; in an install
+//     <prefix>/include (beside the headers of other packages) and
+//     <home>/simulator.
 //   the simulator library (libnhgen_simulator.a, runtime/simulator/): beside
 //     the executable, <exe>/lib/nhgen/ (the build tree: build/nhgen and
 //     build/lib/nhgen/), else <exe>/../lib/nhgen/ (an install tree); else the
@@ -20,7 +24,8 @@ namespace nhgen {
 
 std::string nhgen_home();
 std::filesystem::path templates_dir();        // mustache templates of the emitted files
-std::filesystem::path runtime_include_dir();  // holds nhgen/*.hpp (what emitted code includes) and simulator/
+std::filesystem::path runtime_include_dir();  // holds nhgen/*.hpp and nhgen_odeint/ (what emitted code includes)
+std::filesystem::path simulator_source_dir(); // the simulator application's CMakeLists.txt and sources
 std::filesystem::path simulator_library();    // libnhgen_simulator.a, linked with each compiled main.cpp
 
 }  // namespace nhgen

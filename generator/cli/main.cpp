@@ -13,6 +13,7 @@
 #include "build/child_process.h"
 #include "synthesis/analysed_system.h"
 #include "cli/sim_commands.h"
+#include "emit/units.h"
 #include "report/law_report.h"
 #include "synthesis/method.h"
 #include "spec/spec_loader.h"
@@ -75,6 +76,13 @@ int synthesize(const std::string& path, const std::string& method, bool json) {
 
 // One line on stderr and the exit status for whatever ended a command
 // (docs/reliability.md); called from a catch block.
+// The namespace and include folder of the system's generated code (what
+// nhgen_generate() needs before the build, cmake/nhgenGenerate.cmake).
+int print_name(const std::string& path) {
+  std::cout << nhgen::system_namespace(nhgen::load_system(path).name) << "\n";
+  return 0;
+}
+
 int report_failure() {
   nhgen::end_symbolic_work();  // reported once: the watchdog stands down
   try {
@@ -145,6 +153,10 @@ int main(int argc, char** argv) {
   ge->add_option("--method", gen.method, "control method (default: the spec's, else the documented default)");
   ge->add_option("--runtime-dir", gen.runtime_dir, "path of the runtime written into CMakeLists.txt (default: "
                                                    "relative path from the output directory to nhgen's runtime/)");
+  ge->add_flag("--python", gen.python, "also python.cpp, a pybind11 module (Controller, Plant, Transform, simulate)");
+  CLI::App* na = app.add_subcommand("name", "print the system's name as generated code uses it: the namespace "
+                                            "nhgen_gen::<name> and the include folder <name>/ (checks the spec)");
+  na->add_option("spec", spec, "the system's YAML spec")->required();
   CLI::App* ru = app.add_subcommand("run", "generate, compile (cached) and simulate every initial condition of "
                                            "the spec on the real plant; writes DIR/summary.json and one CSV per run");
   ru->add_option("spec", run.spec, "the system's YAML spec")->required();
@@ -178,6 +190,7 @@ int main(int argc, char** argv) {
     if (*ch) return chained(spec, chained_json);
     if (*sy) return synthesize(spec, method, synth_json);
     if (*ge) return nhgen::generate_command(gen);
+    if (*na) return print_name(spec);
     if (*ru) return nhgen::run_command(run);
     if (*sw) return nhgen::sweep_command(sweep);
   } catch (...) {

@@ -42,6 +42,11 @@ Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
   fs::path runtime = fs::weakly_canonical(runtime_include_dir());
   fs::path base = fs::weakly_canonical(code_dir);
   o.runtime_dir = c.runtime_dir.empty() ? fs::relative(runtime, base).generic_string() : c.runtime_dir;
+  // --runtime-dir names a source tree's runtime/ (its simulator/ inside), as before
+  o.simulator_dir = c.runtime_dir.empty()
+                        ? fs::relative(fs::weakly_canonical(simulator_source_dir()), base).generic_string()
+                        : (fs::path(c.runtime_dir) / "simulator").generic_string();
+  o.python = c.python;
   o.spec_text = read_file(c.spec);
   o.spec_name = fs::path(c.spec).filename().string();
   return {emit_system(p.sys, p.chained ? &*p.chained : nullptr, law, o), p.sys.name, p.sys, law_text(p.sys, law),

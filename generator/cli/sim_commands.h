@@ -16,6 +16,7 @@ struct SimCommand {
   std::string integrator = "rk4";
   std::string runtime_dir;  // generate: as written into CMakeLists.txt (empty: relative path to runtime/)
   bool quiet = false;   // no compiler/progress chatter on stderr
+  bool python = false;  // generate: also the pybind11 module python.cpp
 };
 
 int generate_command(const SimCommand& c);

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
+
 #include <kainjow/mustache.hpp>
 
 #include "algebra/expr_printer.h"
@@ -62,8 +64,14 @@ class UnitEmitter {
     data m = base();
     out.push_back({"model.hpp", render("model.hpp", m)});
     out.push_back({"main.cpp", render("sim_main.cpp", main_data())});
+    data c = c_api();
+    out.push_back({"c_api.h", render("c_api.h", c)});
+    out.push_back({"c_api.cpp", render("c_api.cpp", c)});
+    if (opt_.python) out.push_back({"python.cpp", render("python.cpp", base())});
     data cm = base();
     cm.set("runtime_dir", opt_.runtime_dir);
+    cm.set("simulator_dir", opt_.simulator_dir);
+    cm.set("python", opt_.python);
     out.push_back({"CMakeLists.txt", render("CMakeLists.txt", cm)});
     return out;
   }
@@ -344,6 +352,42 @@ class UnitEmitter {
     d.set("fields_body", emit_body(bindings({state_, params_}), B, "    "));
     d.set("inputs_body", emit_body(bindings({state_, params_}), G, "    "));
     return d;
+  }
+
+  data c_api() {
+    data d = base();
+    std::string upper = system_namespace(sys_.name);
+    for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    d.set("SYSTEM", upper);
+    const SimulationSpec sim = sys_.simulation ? *sys_.simulation : SimulationSpec{};
+    d.set("nx", std::to_string(sys_.n()));
+    d.set("nu", std::to_string(sys_.m()));
+    d.set("nz", std::to_string(cf_ ? cf_->coordinates.size() : 0));
+    d.set("nmon", std::to_string(law_.monitors.size()));
+    d.set("nmodes", std::to_string(law_.modes.size()));
+    d.set("dt", literal(sim.step));
+    d.set("t_final", literal(sim.t_final));
+    d.set("success_radius", literal(sim.success_radius));
+    d.set("controller_bytes", std::to_string(controller_bytes()));
+    return d;
+  }
+
+  // An upper bound of sizeof(controller), the size of the C ABI's opaque struct
+  // (c_api.h); a static_assert in c_api.cpp checks it against the compiler's.
+  size_t controller_bytes() const {
+    size_t b = 0;
+    if (law_.steering) {
+      // LsSteering's members (runtime/nhgen/ls_steering.hpp): s + 14 tensors of nd doubles,
+      // three plans of nseg segments {int, double, long}, the Hall weights, two tables of
+      // 16 ints, the configuration and counters; the controller's monitors and flag
+      const SteeringPlanner& p = *law_.steering;
+      const size_t s = p.fields.size();
+      b = 8 * p.tensor_dim * (s + 14) + 3 * 24 * p.max_segments + 4 * s + 2 * 64 + 256;
+    } else {
+      // internal_, latched_, defs_ and mon_ (each one longer than its count) and the mode
+      b = 8 * (law_.internal.size() + law_.latched.size() + law_.common.size() + law_.monitors.size() + 4) + 64;
+    }
+    return (b + 63) / 64 * 64;
   }
 
   data main_data() {

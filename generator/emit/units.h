@@ -1,6 +1,7 @@
 // The emitted C++ of one system: meta, plant (the real plant, perturbations
 // included), transform (z = Phi(x), input maps both ways), controller (the
-// ControlLaw as a digital controller), model (the bundle), plus main.cpp and
+// ControlLaw as a digital controller), model (the bundle), the C ABI (c_api.h,
+// c_api.cpp), optionally the Python module (python.cpp), plus main.cpp and
 // CMakeLists.txt of a standalone simulator. Rendered through templates/;
 // the same inputs always give byte-identical files.
 #pragma once
@@ -20,7 +21,9 @@ struct EmittedFile {
 
 struct EmitOptions {
   std::string templates_dir;  // the repository's templates/
-  std::string runtime_dir;    // as written into CMakeLists.txt (relative to the output dir, or absolute)
+  std::string runtime_dir;    // the runtime headers (nhgen/), as written into CMakeLists.txt (relative to the output dir, or absolute)
+  std::string simulator_dir;  // the simulator application's sources, likewise (runtime/simulator in the source tree)
+  bool python = false;        // also python.cpp, the pybind11 module
   std::string spec_text;      // hashed into every header
   std::string spec_name;      // file name shown in the headers
 };

@@ -14,12 +14,19 @@ if(NOT DEFINED PROJECT_NAME)
   project(nhgen_simulator LANGUAGES CXX)
 endif()
 find_package(Threads REQUIRED)
-get_filename_component(NHGEN_SIMULATOR_RUNTIME_DIR "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+# the runtime headers (nhgen/): the parent folder in the source tree, given by an
+# installed package's standalone build
+if(NOT DEFINED NHGEN_SIMULATOR_RUNTIME_DIR)
+  get_filename_component(NHGEN_SIMULATOR_RUNTIME_DIR "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+endif()
 add_library(nhgen_simulator STATIC
   ${CMAKE_CURRENT_LIST_DIR}/src/cli.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/sweep.cpp)
 target_compile_features(nhgen_simulator PUBLIC cxx_std_17)
 set_target_properties(nhgen_simulator PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
 # nhgen/ (what emitted code includes) and nhgen_sim/ (this library's own headers)
-target_include_directories(nhgen_simulator PUBLIC "${NHGEN_SIMULATOR_RUNTIME_DIR}" "${CMAKE_CURRENT_LIST_DIR}")
+# (nhgen_sim/ is not installed: only the library's sources and its tests read it)
+target_include_directories(nhgen_simulator PUBLIC
+  "$<BUILD_INTERFACE:${NHGEN_SIMULATOR_RUNTIME_DIR}>" "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}>"
+  "$<INSTALL_INTERFACE:include>")
 target_link_libraries(nhgen_simulator PUBLIC Threads::Threads)
