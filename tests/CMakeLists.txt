@@ -178,7 +178,7 @@ add_test(NAME Package.InstallAndConsume
 set_tests_properties(Package.InstallAndConsume PROPERTIES LABELS slow TIMEOUT ${package_timeout})
 # The C ABI of every bundled example: c_api.h compiles as C99 (strict, warnings
 # as errors) and c_api.cpp as C++17, so the size bound of the opaque struct
-# (a static_assert) holds for every kind of law.
+# (a static_assert) holds for every kind of law; and the statuses on the car.
 find_program(NHGEN_TEST_CC NAMES cc gcc clang DOC "a C compiler for the C ABI test")
 math(EXPR capi_timeout "300 * ${NHGEN_TEST_TIMEOUT_SCALE}")
 add_test(NAME Package.CApiOfEveryExampleCompiles

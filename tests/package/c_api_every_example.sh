@@ -2,7 +2,8 @@
 # Package.CApiOfEveryExampleCompiles: for every folder of generated/, c_api.h
 # is valid strict C99 (and C++), c_api.cpp compiles as C++17 without warnings
 # (its static_asserts check the opaque struct's size bound against the
-# compiler's sizeof of the controller).
+# compiler's sizeof of the controller). Then the car's C ABI runs
+# c_api_status.c: every status, copies as snapshots, the names.
 # usage: c_api_every_example.sh <source dir> <c++ compiler> <c compiler>
 set -euo pipefail
 src="$(realpath "$1")" cxx="$2" cc="$3"
@@ -21,3 +22,10 @@ for d in "$src"/generated/*/; do
 done
 [ "$n" -ge 10 ] || { echo "FAIL: only $n generated folders"; exit 1; }
 echo "the C ABI of $n examples compiles"
+
+# the statuses on the car (c_api_status.c)
+car="$src/generated/four_wheel_car"
+"$cxx" -std=c++17 -O1 -I "$car" -I "$src/runtime" -c "$car/c_api.cpp" -o "$tmp/car.o"
+"$cc" -std=c99 -Wall -Wextra -Werror -I "$car" -c "$src/tests/package/c_api_status.c" -o "$tmp/status.o"
+"$cxx" "$tmp/status.o" "$tmp/car.o" -o "$tmp/status" -lm
+"$tmp/status"
