@@ -442,6 +442,23 @@ TEST(RuntimeSimulate, MetricsOfPrescribedInput) {
   EXPECT_TRUE(r.events.empty());
 }
 
+// The actuator's range (meta::input_lo/hi) is applied before the plant; the
+// times at and beyond it are counted (closed form in tests/runtime/test_models.hpp).
+TEST(RuntimeSimulate, InputLimitsSaturateThePlantAndAreTimed) {
+  const RunResult r = nhgen::simulate<nhgen_test::saturated>({1.0});
+  EXPECT_FALSE(r.abort_reason);
+  EXPECT_EQ(r.max_abs_input, 1.0);
+  EXPECT_NEAR(r.time_clipped, 0.90, 1e-12);
+  EXPECT_NEAR(r.time_at_limit, 0.91, 1e-12);
+  // from x(0.9) = 0.1 the loop is linear (RK4 with u held: x_k+1 = x_k (1 - 0.1), exactly)
+  EXPECT_NEAR(r.final_state[0], 0.1 * std::pow(0.9, 110), 1e-12);
+  EXPECT_TRUE(nhgen::has_input_limits<nhgen_test::saturated::meta>::value);
+  EXPECT_FALSE(nhgen::has_input_limits<nhgen_test::decay::meta>::value);
+  const nhgen::ModelInfo info = nhgen::model_info<nhgen_test::saturated>();
+  EXPECT_EQ(info.input_lo, std::vector<double>{-1.0});
+  EXPECT_EQ(info.input_hi, std::vector<double>{2.0});
+}
+
 TEST(RuntimeSimulate, SettlingTimeDefinition) {
   // e^-t crosses 0.5 at ln 2 = 0.693: samples k <= 69 are outside, so t_s = 0.70.
   const RunResult r = nhgen::simulate<nhgen_test::decay>({1.0});

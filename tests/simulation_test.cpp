@@ -87,8 +87,9 @@ nlohmann::json read_json(const fs::path& p) {
 // run by run: the car's default (modes, latches), the car with PUOL (latched
 // linear solves at every period) and the underwater vehicle case 2 with its
 // default (ISM integrals, super-twisting states, adaptive estimates).
+// name: an example, or a path to a spec
 void expect_run_matches_reference(const std::string& name, const std::string& method, const fs::path& out) {
-  const std::string spec = test::example(name);
+  const std::string spec = name.find('/') == std::string::npos ? test::example(name) : name;
   auto r = test::run_nhgen(fmt::format("run {} --out {} --quiet{}", spec, out.string(),
                                        method.empty() ? "" : " --method " + method));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -109,6 +110,8 @@ void expect_run_matches_reference(const std::string& name, const std::string& me
     EXPECT_NEAR(run["control_effort"].get<double>(), ref.control_effort, 1e-6 * ref.control_effort);
     EXPECT_NEAR(run["max_abs_input"].get<double>(), ref.max_abs_input, 1e-6 * ref.max_abs_input);
     EXPECT_NEAR(run["chattering"].get<double>(), ref.chattering, 1e-6 * ref.chattering);
+    EXPECT_NEAR(run["time_at_limit"].get<double>(), ref.time_at_limit, 1e-9 + 2 * o.dt);
+    EXPECT_NEAR(run["time_clipped"].get<double>(), ref.time_clipped, 1e-9 + 2 * o.dt);
   }
 }
 
@@ -179,6 +182,23 @@ TEST(Simulator, AdaptiveIsmAgreesWithReference) {
 }
 
 // The surface vessel's stabilizer: generated simulator against the reference.
+// Input limits: the generated meta carries them, the generated simulator
+// saturates at them and reports the time at a bound like the reference; the
+// time-scaled law never asks for more than a bound.
+TEST(Simulator, LimitedCarRunAgreesWithReference) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_limited_{}", ::getpid());
+  fs::remove_all(out);
+  expect_run_matches_reference(test::source_path("tests/specs/car_limited.yaml"), "", out);
+  nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["input_limits"]["lo"], nlohmann::json::parse("[-1, -1]"));
+  EXPECT_EQ(s["input_limits"]["hi"], nlohmann::json::parse("[1, 2]"));
+  const auto& run = s["runs"][0];
+  EXPECT_LE(run["max_abs_input"].get<double>(), 2.0 * (1 + 1e-9));
+  EXPECT_GT(run["time_at_limit"].get<double>(), 1.0);
+  EXPECT_EQ(run["time_clipped"].get<double>(), 0.0);
+  fs::remove_all(out);
+}
+
 TEST(Simulator, SurfaceVesselRunAgreesWithReference) {
   const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_vessel_{}", ::getpid());
   fs::remove_all(out);

@@ -41,4 +41,3 @@ endif()
 add_library(ball_plate_c STATIC c_api.cpp)
 target_include_directories(ball_plate_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
 set_target_properties(ball_plate_c PROPERTIES POSITION_INDEPENDENT_CODE ON)
-

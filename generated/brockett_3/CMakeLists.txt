@@ -41,4 +41,3 @@ endif()
 add_library(brockett_3_c STATIC c_api.cpp)
 target_include_directories(brockett_3_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
 set_target_properties(brockett_3_c PROPERTIES POSITION_INDEPENDENT_CODE ON)
-

@@ -41,4 +41,3 @@ endif()
 add_library(fire_truck_c STATIC c_api.cpp)
 target_include_directories(fire_truck_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
 set_target_properties(fire_truck_c PROPERTIES POSITION_INDEPENDENT_CODE ON)
-

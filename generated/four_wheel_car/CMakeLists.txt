@@ -41,4 +41,3 @@ endif()
 add_library(four_wheel_car_c STATIC c_api.cpp)
 target_include_directories(four_wheel_car_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
 set_target_properties(four_wheel_car_c PROPERTIES POSITION_INDEPENDENT_CODE ON)
-

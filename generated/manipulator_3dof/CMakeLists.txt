@@ -41,4 +41,3 @@ endif()
 add_library(manipulator_3dof_c STATIC c_api.cpp)
 target_include_directories(manipulator_3dof_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
 set_target_properties(manipulator_3dof_c PROPERTIES POSITION_INDEPENDENT_CODE ON)
-

@@ -41,4 +41,3 @@ endif()
 add_library(underwater_vehicle_case2_c STATIC c_api.cpp)
 target_include_directories(underwater_vehicle_case2_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
 set_target_properties(underwater_vehicle_case2_c PROPERTIES POSITION_INDEPENDENT_CODE ON)
-

@@ -132,6 +132,14 @@ class UnitEmitter {
     list target;
     for (double v : sys_.target()) target.push_back(data("value", literal(v)));
     d.set("target", target);
+    d.set("has_limits", sys_.has_limits());
+    list lo, hi;
+    for (const auto& l : sys_.limits) {
+      lo.push_back(data("value", l ? literal(l->lo) : std::string("-std::numeric_limits<double>::infinity()")));
+      hi.push_back(data("value", l ? literal(l->hi) : std::string("std::numeric_limits<double>::infinity()")));
+    }
+    d.set("input_lo", lo);
+    d.set("input_hi", hi);
     d.set("singular_threshold", literal(1e-3));
     d.set("state_names", names(sys_.state_names));
     d.set("input_names", names(sys_.input_names));

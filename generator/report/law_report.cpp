@@ -135,8 +135,9 @@ std::string methods_text(const SynthesisInput& in) {
     Applicability a = m.applies(in);
     s += fmt::format("  {:<17} {:<11} {}{}\n", m.name, a.applies ? "applies" : "no", a.reason,
                      m.name == def ? "  [default]" : "");
-    s += fmt::format("  {:<17} {}{}; {}\n", "", m.summary, m.thesis ? " — not a stabilizer" : "",
-                     m.targets ? "steers to simulation.target" : "to the origin only");
+    s += fmt::format("  {:<17} {}{}\n", "", m.summary, m.thesis ? " — not a stabilizer" : "");
+    s += fmt::format("  {:<17} targets: {}; tracking: {}; limits: {}\n", "",
+                     m.targets ? "yes" : "no (origin only)", m.tracking ? "yes" : "no", to_string(m.limits));
   }
   if (def.empty()) s += "no stabilizing method applies: there is no default\n";
   return s;
@@ -151,7 +152,8 @@ json methods_json(const SynthesisInput& in) {
   for (const auto& m : methods()) {
     Applicability a = m.applies(in);
     j["methods"].push_back({{"name", m.name}, {"applies", a.applies}, {"reason", a.reason}, {"summary", m.summary},
-                            {"thesis_reproduction", m.thesis}, {"targets", m.targets}});
+                            {"thesis_reproduction", m.thesis}, {"targets", m.targets}, {"tracking", m.tracking},
+                            {"limits", to_string(m.limits)}});
   }
   return j;
 }

@@ -232,6 +232,17 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
       res.t_end = t;
       break;
     }
+    // the actuator saturates at the spec's limits (as runtime/nhgen/simulate.hpp's saturate)
+    int at_limit = 0;
+    for (size_t j = 0; j < sys.limits.size(); ++j) {
+      if (!sys.limits[j]) continue;
+      const double lo = sys.limits[j]->lo, hi = sys.limits[j]->hi;
+      if (u[j] > hi + 1e-9 * std::fabs(hi) || u[j] < lo - 1e-9 * std::fabs(lo)) at_limit = 2;
+      else if (at_limit == 0 && (u[j] >= hi - 1e-9 * std::fabs(hi) || u[j] <= lo + 1e-9 * std::fabs(lo))) at_limit = 1;
+      u[j] = std::min(hi, std::max(lo, u[j]));
+    }
+    if (at_limit > 0) res.time_at_limit += opt.dt;
+    if (at_limit > 1) res.time_clipped += opt.dt;
     double un = 0, tv = 0;
     for (size_t j = 0; j < m; ++j) {
       un += u[j] * u[j];

@@ -27,6 +27,8 @@ struct LawSimResult {
   double max_abs_input = 0;
   double control_effort = 0;       // integral of |u|^2 dt
   double chattering = 0;           // total variation of u, sum of |u_k+1 - u_k|_1
+  double time_at_limit = 0;        // dt times the periods with an input at its spec limit (or beyond)
+  double time_clipped = 0;         // ... with the law asking beyond a limit (the actuator saturated)
   std::vector<double> norm_history;  // |x - target| at every step (index k: t = k dt)
   std::vector<std::string> modes_visited;
   std::vector<double> final_monitors;

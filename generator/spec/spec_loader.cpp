@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
@@ -55,7 +56,7 @@ constexpr size_t kMaxYamlNodes = 100000;
 const std::vector<std::string> kTopKeys = {"name",     "title",       "order",        "states",
                                            "inputs",   "parameters",  "dynamics",     "domain",
                                            "constraints", "chained_form", "perturbations", "controller",
-                                           "simulation"};
+                                           "simulation", "limits"};
 
 // [A-Za-z_][A-Za-z0-9_]* (or [a-z][a-z0-9_]* with lower_only), checked by hand:
 // std::regex recurses per character and overflows the stack on long names.
@@ -232,6 +233,7 @@ class Loader {
   void read_perturbations(const YAML::Node& node);
   void read_controller(const YAML::Node& node);
   void read_simulation(const YAML::Node& node);
+  void read_limits(const YAML::Node& node);
   std::pair<double, double> read_range(const YAML::Node& n, const std::string& key,
                                        ex* lo = nullptr, ex* hi = nullptr) const;
   // An initial condition must lie in the open domain: a run starting outside
@@ -290,6 +292,7 @@ System Loader::load(const YAML::Node& root) {
   if (root["perturbations"]) read_perturbations(root["perturbations"]);
   if (root["controller"]) read_controller(root["controller"]);
   if (root["simulation"]) read_simulation(root["simulation"]);
+  if (root["limits"]) read_limits(root["limits"]);
   return sys_;
 }
 
@@ -468,6 +471,28 @@ void Loader::read_domain(const YAML::Node& node) {
     iv.hi_value = b;
     sys_.domain[s] = iv;
   }
+}
+
+void Loader::read_limits(const YAML::Node& node) {
+  expect_map(node, "limits");
+  sys_.limits_where = loc(node);
+  std::vector<std::optional<InputLimit>> limits(sys_.inputs.size());
+  for (const auto& kv : node) {
+    std::string in = key_text(kv.first, "limits");
+    std::string key = "limits." + shown_text(in, 60);
+    auto it = std::find(sys_.input_names.begin(), sys_.input_names.end(), in);
+    if (it == sys_.input_names.end())
+      fail(kv.first, key, fmt::format("'{}' is not an input (expected one of: {})", shown_text(in, 60), join(sys_.input_names)));
+    auto [lo, hi] = read_range(kv.second, key);
+    // the law must be able to stop: u = 0 inside the range, and both signs (a driftless
+    // system that can move one way only cannot come back)
+    if (!(lo < 0 && hi > 0))
+      fail(kv.second, key, fmt::format("expected lo < 0 < hi (the input must be able to stop and reverse), got [{}, {}]",
+                                       shown_text(kv.second[0].Scalar(), 40), shown_text(kv.second[1].Scalar(), 40)));
+    limits[static_cast<size_t>(it - sys_.input_names.begin())] = InputLimit{lo, hi, loc(kv.second)};
+  }
+  if (node.size() == 0) fail(node, "limits", "expected a range [lo, hi] for at least one input");
+  sys_.limits = limits;
 }
 
 void Loader::read_chained_form(const YAML::Node& node) {

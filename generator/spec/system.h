@@ -77,6 +77,12 @@ struct SimulationSpec {
   SourceLocation where, t_final_where, step_where, target_where;  // the simulation block and its keys
 };
 
+// limits.<input>: [lo, hi], lo < 0 < hi: the actuator's range (a real actuator saturates there).
+struct InputLimit {
+  double lo = 0, hi = 0;
+  SourceLocation where;
+};
+
 struct System {
   std::string name, title, source_file;
   int order = 1;
@@ -102,6 +108,8 @@ struct System {
   std::vector<Perturbation> perturbations;
   std::optional<ControllerSpec> controller;
   std::optional<SimulationSpec> simulation;
+  std::vector<std::optional<InputLimit>> limits;  // by input index; empty: no input is bounded
+  SourceLocation limits_where;
 
   size_t n() const { return state.size(); }
   size_t m() const { return inputs.size(); }
@@ -110,6 +118,7 @@ struct System {
   // simulation.target as numbers: the state the laws steer to (the origin when none is given)
   std::vector<double> target() const;
   bool has_target() const { return simulation && !simulation->target.empty(); }
+  bool has_limits() const { return !limits.empty(); }
 };
 
 }  // namespace nhgen

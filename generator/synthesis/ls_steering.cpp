@@ -1,5 +1,7 @@
 #include "synthesis/ls_steering.h"
 
+#include "synthesis/input_limits.h"
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -11,6 +13,7 @@
 #include "algebra/hall_basis.h"
 #include "algebra/internal_error.h"
 #include "synthesis/gains.h"
+#include "synthesis/input_limits.h"
 
 using namespace GiNaC;
 
@@ -167,7 +170,13 @@ Applicability ls_steering_applies(const SynthesisInput& in) {
 ControlLaw ls_steering(const SynthesisInput& in) {
   const System& sys = in.sys;
   GainReader g(in.controller);
-  const double u_max = g.positive("max_input", 10, "|u_i| while a segment runs: a segment of flow time a lasts |a| / max_input");
+  // under limits a segment's |u_i| fits every input's range in both directions
+  const double bound = symmetric_input_bound(sys);
+  const double u_max = g.positive("max_input", std::min(10.0, bound),
+                                  "|u_i| while a segment runs: a segment of flow time a lasts |a| / max_input");
+  if (u_max > bound * (1 + 1e-12))
+    g.reject("max_input", fmt::format("{:g} exceeds what the spec's limits allow every input in both directions "
+                                      "({:g})", u_max, bound));
   const double a_max = g.positive("max_amplitude", 0.8, "largest flow time |a| of one segment (how far one field is followed)");
   const double halvings = g.positive("max_halvings", 10, "the damping lambda goes down to 2^-max_halvings");
   const double plan_steps = g.positive("plan_steps", 100, "RK4 steps of the extended plan's Chen series");

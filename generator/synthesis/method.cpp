@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "synthesis/input_limits.h"
 #include "synthesis/ism.h"
 #include "synthesis/ls_steering.h"
 #include "synthesis/mccloskey_murray.h"
@@ -16,25 +17,34 @@ namespace nhgen {
 const std::vector<MethodEntry>& methods() {
   static const std::vector<MethodEntry> all = {
       {"sigma-process", "Astolfi's sigma-process with supervisor (first order, any number of chains)", false,
-       sigma_process_applies, sigma_process},
+       sigma_process_applies, sigma_process, false, LimitDesign::time_scaling},
       {"sigma-process-p", "order-p sigma-process with Hermite pre-phase (p = 2, 3; n = 3)", false,
        sigma_process_order_p_applies, sigma_process_order_p},
       {"puol", "periodically updated open loop: sinusoidal steering re-planned every period (first order)", false,
-       puol_applies, puol},
+       puol_applies, puol, false, LimitDesign::time_scaling},
       {"ls-steering",
        "repeated Lafferriere-Sussmann steering along the P. Hall fields (any driftless system with a proved LARC)",
-       false, ls_steering_applies, ls_steering, /*targets=*/true},
+       false, ls_steering_applies, ls_steering, /*targets=*/true, LimitDesign::planner},
       {"surface-vessel",
        "sigma-process stabilizer of the underactuated surface vessel (3.18): chained form with an integrator",
        false, surface_vessel_applies, surface_vessel},
       {"mccloskey-murray", "M'Closkey-Murray homogeneous time-varying feedback (three-state chains)", false,
-       mccloskey_murray_applies, mccloskey_murray},
+       mccloskey_murray_applies, mccloskey_murray, false, LimitDesign::time_scaling},
       {"thesis-extended", "the thesis' Method-1: AISMC on the Lie-bracket extended system (reproduction)", true,
        thesis_extended_applies, thesis_extended},
       {"thesis-chain", "the thesis' Method-2: AISMC on a chain of integrators (reproduction)", true,
        thesis_chain_applies, thesis_chain},
   };
   return all;
+}
+
+const char* to_string(LimitDesign d) {
+  switch (d) {
+    case LimitDesign::time_scaling: return "time-scaled";
+    case LimitDesign::planner: return "planned";
+    case LimitDesign::none: break;
+  }
+  return "saturates only";
 }
 
 const MethodEntry* find_method(const std::string& name) {
@@ -69,6 +79,33 @@ SourceLocation where(const SynthesisInput& in) {
   return {in.sys.source_file, 1, 1};
 }
 }  // namespace
+
+// The spec's input limits: the method's own design, or a plain statement that
+// the plant will saturate. The ISM term is not combined with either: its
+// equivalent-control argument needs the unbounded input.
+ControlLaw within_limits(const SynthesisInput& in, const MethodEntry& m, ControlLaw law) {
+  if (in.controller.robust == "ism" && in.controller.robust_given && !m.thesis)
+    throw SpecError(in.controller.where.file.empty() ? where(in) : in.controller.where, "controller.robust",
+                    "robust: ism is not combined with limits (its sliding term needs inputs beyond any bound to "
+                    "reject a disturbance); say robust: none");
+  if (in.controller.robust == "ism" && !m.thesis)
+    law.notes.push_back("no ISM wrapper (the default for perturbed specs): the spec bounds the inputs");
+  switch (m.limits) {
+    case LimitDesign::time_scaling: return time_scaled(in.sys, std::move(law));
+    case LimitDesign::planner:  // the planner read the bound (its max_input)
+      law.notes.push_back(fmt::format("within the limits: every segment runs one input at |u_i| = {:g}, inside every "
+                                      "input's range in both directions; the plans are the same, slower",
+                                      law.steering ? law.steering->max_input : 0.0));
+      return law;
+    case LimitDesign::none: break;
+  }
+  law.notes.push_back(fmt::format("{} is not designed for input limits: the plant saturates each input at its "
+                                  "limit, which changes the law's direction of motion; convergence under the "
+                                  "limits is not claimed (time_clipped in summary.json says how long the law asked "
+                                  "for more)",
+                                  m.name));
+  return law;
+}
 
 ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
   std::string name = requested.empty() ? in.controller.method : requested;
@@ -106,6 +143,7 @@ ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
                                            : ", but does not apply here: " + ls.reason));
   }
   ControlLaw law = m->synthesize(in);
+  if (in.sys.has_limits()) return within_limits(in, *m, std::move(law));
   if (in.controller.robust == "ism" && law.steering) {
     if (in.controller.robust_given)
       throw SpecError(in.controller.where.file.empty() ? where(in) : in.controller.where, "controller.robust",

@@ -26,6 +26,13 @@ struct Applicability {
   std::string reason;  // why it applies or why not
 };
 
+// How a method meets the spec's input limits.
+enum class LimitDesign {
+  none,          // it does not: the plant saturates what the law asks for, convergence is not claimed
+  time_scaling,  // the driftless law is time-scaled (synthesis/input_limits.h): same path, slower
+  planner,       // the run-time planner's segments run at an amplitude inside every range
+};
+
 struct MethodEntry {
   std::string name;
   std::string summary;
@@ -33,7 +40,12 @@ struct MethodEntry {
   std::function<Applicability(const SynthesisInput&)> applies;
   std::function<ControlLaw(const SynthesisInput&)> synthesize;
   bool targets = false;  // steers to simulation.target (else to the origin only)
+  LimitDesign limits = LimitDesign::none;
+  bool tracking = false;  // follows a reference (none does yet)
 };
+
+// "time-scaled", "planned", "saturates only": how --method list says it.
+const char* to_string(LimitDesign d);
 
 const std::vector<MethodEntry>& methods();
 const MethodEntry* find_method(const std::string& name);

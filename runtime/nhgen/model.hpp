@@ -6,7 +6,8 @@
 // A generated system is one struct `nhgen_gen::<system>::model` bundling
 //   meta        sizes (nx, nu, nz, nmon, nmodes), names, dt, t_final, success_radius,
 //               singular_threshold, system and method names; optionally
-//               target (nx values: the state norms are measured from; else the origin)
+//               target (nx values: the state norms are measured from; else the origin),
+//               input_lo, input_hi (nu values: the actuators' ranges; else unbounded)
 //   plant       rhs(t, x, u, dx), in_domain(x), singular_margin(x)   (all static)
 //   transform   to_chained(x, z)                                     (static)
 //   controller  reset(t0, x0), step(t, x, u), mode(), monitors()     (an object)
@@ -34,6 +35,14 @@ constexpr double target_of(std::size_t i) noexcept {
     return 0.0;
   }
 }
+
+// meta::input_lo / input_hi (nu values each, +-infinity where an input is
+// free) when the spec bounds its inputs: the plant saturates there, as a real
+// actuator does. Without them nothing is bounded.
+template <class M, class = void>
+struct has_input_limits : std::false_type {};
+template <class M>
+struct has_input_limits<M, std::void_t<decltype(M::input_lo), decltype(M::input_hi)>> : std::true_type {};
 
 template <class Model>
 struct model_traits {

@@ -60,6 +60,11 @@ struct RunResult {
   double max_abs_input = 0;            // max_k max_i |u_k,i|
   double chattering = 0;               // total variation sum_k |u_k+1 - u_k|_1
   double time_near_singular = 0;       // sum of dt over samples with margin < threshold
+  /// With input limits (meta::input_lo/hi): periods in which some input was at
+  /// its bound (commanded there or beyond), and in which the law commanded beyond
+  /// it, so that the plant saturated what the law asked for; times dt.
+  double time_at_limit = 0;
+  double time_clipped = 0;
   double min_singular_margin = 0;      // min_k singular_margin(x_k) (+inf: no singular set)
   int final_mode = 0;                  // controller mode after the last step
   std::vector<Event> events;           // in time order

@@ -51,6 +51,27 @@ inline double distance2(const std::array<double, N>& x) noexcept {
   return s;
 }
 
+/// The actuator: u clamped to [input_lo, input_hi] in place when the model has
+/// limits. Returns 0 when every input was inside, 1 when one was at a bound
+/// (within 1e-9 relative), 2 when the law asked for more than a bound.
+template <class M, std::size_t N>
+inline int saturate(std::array<double, N>& u) noexcept {
+  if constexpr (has_input_limits<M>::value) {
+    int at = 0;
+    for (std::size_t i = 0; i < N; ++i) {
+      const double lo = M::input_lo[i], hi = M::input_hi[i];
+      const double tol_lo = 1e-9 * std::abs(lo), tol_hi = 1e-9 * std::abs(hi);
+      if (u[i] > hi + tol_hi || u[i] < lo - tol_lo) at = 2;
+      else if (at == 0 && (u[i] >= hi - tol_hi || u[i] <= lo + tol_lo)) at = 1;
+      u[i] = std::min(hi, std::max(lo, u[i]));
+    }
+    return at;
+  } else {
+    (void)u;
+    return 0;
+  }
+}
+
 /// The loop, written once for any integrator with
 /// `bool advance(t, dt, x, u)`, `accepted_steps()`, `rejected_steps()`.
 ///
@@ -58,7 +79,8 @@ inline double distance2(const std::array<double, N>& x) noexcept {
 ///   1. check x_k: finite (else abort), in the domain (else abort), distance to
 ///      the singular set (first approach is an event; dt counted while near);
 ///      |x_k| against the success radius (for the settling time);
-///   2. k = N: done. Otherwise u_k = controller.step(t_k, x_k), checked finite;
+///   2. k = N: done. Otherwise u_k = controller.step(t_k, x_k), checked finite,
+///      then saturated at the model's input limits (the plant gets what the actuator gives);
 ///   3. metrics of u_k, log row, integrate x over [t_k, t_k+1] with u_k held.
 /// No heap, no virtual call (unless a logger is given), no std::function.
 template <class Model, class Integ>
@@ -93,6 +115,7 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
 
   double sum_u2 = 0, max_abs = 0, tv = 0;
   long long near_count = 0;  // samples near the singular set (times dt at the end: no drift)
+  long long limit_count = 0, clipped_count = 0;  // periods at an input bound, and beyond it
   double min_margin = std::numeric_limits<double>::infinity();
   bool was_near = false;
   long long last_outside = -1;  // last k with |x_k| > r
@@ -124,6 +147,9 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
       event(EventKind::nonfinite_input, t);
       break;
     }
+    const int at_limit = saturate<M>(u);
+    if (at_limit > 0) ++limit_count;
+    if (at_limit > 1) ++clipped_count;
     double u2 = 0, du = 0, umax = 0;
     NHGEN_UNROLL for (std::size_t i = 0; i < nu; ++i) {
       u2 += u[i] * u[i];
@@ -155,6 +181,8 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
   res.max_abs_input = max_abs;
   res.chattering = tv;
   res.time_near_singular = static_cast<double>(near_count) * dt;
+  res.time_at_limit = static_cast<double>(limit_count) * dt;
+  res.time_clipped = static_cast<double>(clipped_count) * dt;
   res.min_singular_margin = min_margin;
   res.final_mode = ctl.mode();
   res.converged = !res.abort_reason && res.final_norm <= M::success_radius;

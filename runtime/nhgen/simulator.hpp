@@ -33,6 +33,7 @@ struct ModelInfo {
   std::size_t nx = 0, nu = 0, nz = 0, nmon = 0, nmodes = 0;
   double dt = 0, t_final = 0, success_radius = 0, singular_threshold = 0;
   std::vector<double> target;  // norms are distances to it
+  std::vector<double> input_lo, input_hi;  // the actuators' ranges (+-inf: free); empty: no limits
   std::vector<std::string> state_names, input_names, chained_names, monitor_names, mode_names;
 };
 
@@ -85,6 +86,10 @@ ModelInfo model_info() {
   i.t_final = M::t_final;
   i.success_radius = M::success_radius;
   for (std::size_t k = 0; k < T::nx; ++k) i.target.push_back(target_of<M>(k));
+  if constexpr (has_input_limits<M>::value) {
+    i.input_lo.assign(M::input_lo.begin(), M::input_lo.end());
+    i.input_hi.assign(M::input_hi.begin(), M::input_hi.end());
+  }
   i.singular_threshold = M::singular_threshold;
   i.state_names = names(M::state_names);
   i.input_names = names(M::input_names);

@@ -150,4 +150,40 @@ struct pendulum_plant {
   }
 };
 
+/// x' = u with u = -10 x commanded and the actuator's range [-1, 2] (meta::input_lo/hi):
+/// from x0 = 1 the law asks for -10 x < -1 while x > 0.1, so the plant gets u = -1 and x
+/// falls linearly, x_k = 1 - 0.01 k, reaching 0.1 at k = 90 (0.9 s); then -10 x is inside
+/// and x decays as e^-10t. So 90 periods clipped (-10 x_k < -1 for k < 90; k = 90 is at
+/// the bound, -10 * 0.1 = -1), 91 at the bound, max |u| = 1, x(t) = 0.1 e^(-10 (t - 0.9)).
+struct saturated {
+  struct meta {
+    static constexpr int nx = 1, nu = 1, nz = 0, nmon = 0, nmodes = 0;
+    static constexpr const char* system = "saturated";
+    static constexpr const char* method = "none";
+    static constexpr std::array<const char*, nx> state_names{"x"};
+    static constexpr std::array<const char*, nu> input_names{"u"};
+    static constexpr std::array<const char*, nz> chained_names{};
+    static constexpr std::array<const char*, nmon> monitor_names{};
+    static constexpr std::array<const char*, nmodes> mode_names{};
+    static constexpr double dt = 0.01, t_final = 2.0, success_radius = 1e-3;
+    static constexpr double singular_threshold = 0.0;
+    static constexpr std::array<double, nu> input_lo{-1.0}, input_hi{2.0};
+  };
+  struct plant {
+    static void rhs(double, const double*, const double* u, double* dx) { dx[0] = u[0]; }
+    static bool in_domain(const double*) { return true; }
+    static double singular_margin(const double*) { return inf; }
+  };
+  struct transform {
+    static void to_chained(const double*, double*) {}
+  };
+  class controller {
+   public:
+    void reset(double, const double*) {}
+    void step(double, const double* x, double* u) { u[0] = -10.0 * x[0]; }
+    int mode() const { return 0; }
+    const double* monitors() const { return nullptr; }
+  };
+};
+
 }  // namespace nhgen_test

@@ -21,6 +21,7 @@ struct SummaryInfo {
   double dt = 0, t_final = 0, success_radius = 0, singular_threshold = 0;
   long long log_stride = 1;  // summary.json: the CSVs keep one period in log_stride
   std::vector<double> target;  // every norm and the success test are distances to it
+  std::vector<double> input_lo, input_hi;  // the actuators' ranges; empty: no limits
   std::vector<std::string> state_names, input_names, mode_names;
 };
 
@@ -34,6 +35,8 @@ inline SummaryInfo summary_info(const ModelInfo& m, const SimOptions& opt) {
   s.success_radius = m.success_radius;
   s.singular_threshold = m.singular_threshold;
   s.target = m.target;
+  s.input_lo = m.input_lo;
+  s.input_hi = m.input_hi;
   s.log_stride = opt.log_stride < 1 ? 1 : opt.log_stride;
   s.state_names = m.state_names;
   s.input_names = m.input_names;
@@ -52,6 +55,12 @@ inline void write_info(JsonWriter& w, const SummaryInfo& s) {
   w.key("success_radius").value(s.success_radius);
   w.key("singular_threshold").value(s.singular_threshold);
   w.key("target").numbers(s.target);
+  if (!s.input_lo.empty()) {  // null: that side of the input is free
+    w.key("input_limits").begin_object();
+    w.key("lo").numbers(s.input_lo);
+    w.key("hi").numbers(s.input_hi);
+    w.end_object();
+  }
   w.key("state_names").strings(s.state_names);
   w.key("input_names").strings(s.input_names);
   w.key("mode_names").strings(s.mode_names);
@@ -84,6 +93,8 @@ inline void write_run(JsonWriter& w, const RunResult& r) {
   w.key("max_abs_input").value(r.max_abs_input);
   w.key("chattering").value(r.chattering);
   w.key("time_near_singular").value(r.time_near_singular);
+  w.key("time_at_limit").value(r.time_at_limit);
+  w.key("time_clipped").value(r.time_clipped);
   w.key("min_singular_margin").value(r.min_singular_margin);  // null when +inf (no singular set)
   w.key("final_mode").value(r.final_mode);
   w.key("events").begin_array();
