@@ -355,18 +355,19 @@ TEST(LsSteering, SteersToTheSpecsTarget) {
   EXPECT_NEAR(r.norm_history[0], std::sqrt(1 + 0.25 + 0.09), 1e-12);  // |x0 - target|
 }
 
-TEST(LsSteering, OtherMethodsRefuseATargetAtItsKey) {
-  // the car has a chained form: with a target its default becomes ls-steering,
-  // and the sigma-process (which steers to the origin only) is refused
+TEST(LsSteering, MethodsForTheOriginOnlyRefuseATargetAtItsKey) {
+  // the car has a chained form: with a target its default stays the
+  // sigma-process (re-centred at the target), and the thesis' Method-2 (which
+  // steers to the origin only) is refused
   System sys = load_system(test::example("four_wheel_car"));
   ASSERT_TRUE(sys.simulation);
   AnalysedSystem a = analyse_system(test::example("four_wheel_car"));
   a.sys.simulation->target = {GiNaC::ex(1), GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};
   a.sys.simulation->target_where = {a.sys.source_file, 7, 3};
-  EXPECT_EQ(synthesize_law(a, "").method, "ls-steering");
+  EXPECT_EQ(synthesize_law(a, "").method, "sigma-process");
   try {
-    synthesize_law(a, "sigma-process");
-    ADD_FAILURE() << "a target was accepted by the sigma-process";
+    synthesize_law(a, "thesis-chain");
+    ADD_FAILURE() << "a target was accepted by the thesis' Method-2";
   } catch (const SpecError& e) {
     EXPECT_EQ(e.key(), "simulation.target");
     EXPECT_EQ(e.where().line, 7);

@@ -199,6 +199,19 @@ TEST(Simulator, LimitedCarRunAgreesWithReference) {
   fs::remove_all(out);
 }
 
+// A chained-form law re-centred at simulation.target: generated = reference,
+// both at the target, every norm measured from it.
+TEST(Simulator, CarTargetRunAgreesWithReference) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_car_target_{}", ::getpid());
+  fs::remove_all(out);
+  expect_run_matches_reference(test::source_path("tests/specs/car_target.yaml"), "", out);
+  nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["method"], "sigma-process");
+  EXPECT_EQ(s["target"], nlohmann::json::parse("[2, 1, 0.4, 0.2]"));
+  for (const auto& run : s["runs"]) EXPECT_LT(run["final_norm"].get<double>(), 1e-2);
+  fs::remove_all(out);
+}
+
 TEST(Simulator, SurfaceVesselRunAgreesWithReference) {
   const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_vessel_{}", ::getpid());
   fs::remove_all(out);

@@ -2,12 +2,18 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
 #include "algebra/expr_printer.h"
 #include "spec/spec_error.h"
 
 using namespace GiNaC;
 
 namespace nhgen {
+
+void recentre_at_target(const System& sys, const ChainedForm& cf, ChainedCoordinates& f);
 
 ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf) {
   NHGEN_ASSERT(cf.verified, "chained_coordinates: the chained form is not verified");
@@ -48,7 +54,44 @@ ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf)
     f.actuated.push_back(c.front());
   }
   NHGEN_ASSERT(f.actuated.size() == sys.m(), "chained_coordinates: one head per input");
+  if (sys.has_target() && cf.order == 1) recentre_at_target(sys, cf, f);  // order p: refused at the target
   return f;
+}
+
+// A target x* of a first-order chained form: the chained form is invariant
+// under the translations of its nilpotent group, so with z* = Phi(x*) and
+// s = z1 - z1*, the coordinates
+//   z~1 = s,   z~_{c_l} = z_{c_l} - sum_{j=0..l} z*_{c_(l-j)} s^j / j!
+// along each chain c = (c_0 head, c_1, ...) satisfy the same chained form
+// (z~_{c_0}' = v_k, z~_{c_l}' = z~_{c_(l-1)} v1: differentiate, the sum loses
+// its j = 0 term and shifts by one) and all vanish exactly at x*. The chained
+// inputs, and so u(x, v), are unchanged: the law steers z~ to 0, x to x*.
+void recentre_at_target(const System& sys, const ChainedForm& cf, ChainedCoordinates& f) {
+  NHGEN_ASSERT(cf.order == 1, "recentre_at_target: first order only");
+  exmap at = sys.parameter_values();
+  for (size_t i = 0; i < sys.n(); ++i) at[sys.state[i]] = sys.simulation->target[i];
+  std::vector<ex> raw, star;
+  for (size_t i = 0; i < cf.coordinates.size(); ++i) {
+    raw.push_back(cf.coordinates[i]);
+    star.push_back(cf.coordinates[i].subs(at));
+  }
+  const ex s = raw[0] - star[0];
+  f.definitions[0].value = s;
+  for (const auto& c : f.chains)
+    for (size_t l = 0; l < c.size(); ++l) {
+      ex shift = 0;
+      for (size_t j = 0; j <= l; ++j) shift += star[c[l - j]] * pow(s, j) / factorial(j);
+      f.definitions[c[l]].value = raw[c[l]] - shift;
+    }
+  double scale = 1;
+  for (const ex& e : sys.simulation->target) scale = std::max(scale, std::fabs(ex_to<numeric>(evalf(e)).to_double()));
+  for (const ex& e : star) {
+    const ex v = evalf(e);
+    if (is_a<numeric>(v)) scale = std::max(scale, std::fabs(ex_to<numeric>(v).to_double()));
+  }
+  f.offset_floor = 4 * DBL_EPSILON * scale;
+  f.origin_note = "re-centred at simulation.target: the chained coordinates are the group translation of Phi(x) "
+                  "that vanishes at the target (z~ = 0 exactly at x*)";
 }
 
 ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf, const ControlLaw& law) {

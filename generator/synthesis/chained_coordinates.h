@@ -26,6 +26,11 @@ struct ChainedCoordinates {
   std::vector<std::vector<int>> chains;  // 0-based coordinate indices, head first
   std::vector<int> actuated;         // 0-based coordinate driven by v_k (index 0: the generator)
   std::string origin_note;           // how the chained origin relates to the state's origin, if it differs
+  // Re-centred at a target: the absolute rounding floor of the coordinates near
+  // it (a few ulps of the largest |x*_i|, |Phi_i(x*)|): z~ = Phi(x) - shift
+  // cancels there, so z~ is known only to this much, not relative to its size as
+  // at the origin (0: not re-centred).
+  double offset_floor = 0;
 
   const GiNaC::symbol& jet(size_t i, int k) const { return z[k * n + i]; }
   // Physical inputs for the given chained inputs (v substituted into u(x, v)).

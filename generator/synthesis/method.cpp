@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "algebra/expr_printer.h"
+
 #include "synthesis/input_limits.h"
 #include "synthesis/ism.h"
 #include "synthesis/ls_steering.h"
@@ -12,16 +16,18 @@
 #include "synthesis/thesis_chain.h"
 #include "synthesis/thesis_extended.h"
 
+using namespace GiNaC;
+
 namespace nhgen {
 
 const std::vector<MethodEntry>& methods() {
   static const std::vector<MethodEntry> all = {
       {"sigma-process", "Astolfi's sigma-process with supervisor (first order, any number of chains)", false,
-       sigma_process_applies, sigma_process, false, LimitDesign::time_scaling},
+       sigma_process_applies, sigma_process, /*targets=*/true, LimitDesign::time_scaling},
       {"sigma-process-p", "order-p sigma-process with Hermite pre-phase (p = 2, 3; n = 3)", false,
        sigma_process_order_p_applies, sigma_process_order_p},
       {"puol", "periodically updated open loop: sinusoidal steering re-planned every period (first order)", false,
-       puol_applies, puol, false, LimitDesign::time_scaling},
+       puol_applies, puol, /*targets=*/true, LimitDesign::time_scaling},
       {"ls-steering",
        "repeated Lafferriere-Sussmann steering along the P. Hall fields (any driftless system with a proved LARC)",
        false, ls_steering_applies, ls_steering, /*targets=*/true, LimitDesign::planner},
@@ -29,7 +35,7 @@ const std::vector<MethodEntry>& methods() {
        "sigma-process stabilizer of the underactuated surface vessel (3.18): chained form with an integrator",
        false, surface_vessel_applies, surface_vessel},
       {"mccloskey-murray", "M'Closkey-Murray homogeneous time-varying feedback (three-state chains)", false,
-       mccloskey_murray_applies, mccloskey_murray, false, LimitDesign::time_scaling},
+       mccloskey_murray_applies, mccloskey_murray, /*targets=*/true, LimitDesign::time_scaling},
       {"thesis-extended", "the thesis' Method-1: AISMC on the Lie-bracket extended system (reproduction)", true,
        thesis_extended_applies, thesis_extended},
       {"thesis-chain", "the thesis' Method-2: AISMC on a chain of integrators (reproduction)", true,
@@ -59,14 +65,10 @@ const MethodEntry* find_method(const std::string& name) {
 // chained form, repeated LS steering needs only the proved LARC; the surface
 // vessel has its own chained structure with an integrator.
 std::string default_method(const SynthesisInput& in) {
-  // only ls-steering steers to a target other than the origin
-  if (in.sys.has_target()) {
-    for (const auto& m : methods())
-      if (m.targets && !m.thesis && m.applies(in).applies) return m.name;
-    return "";
+  for (const char* name : {"sigma-process", "sigma-process-p", "puol", "ls-steering", "surface-vessel"}) {
+    const MethodEntry* m = find_method(name);
+    if ((m->targets || !in.sys.has_target()) && m->applies(in).applies) return name;
   }
-  for (const char* name : {"sigma-process", "sigma-process-p", "puol", "ls-steering", "surface-vessel"})
-    if (find_method(name)->applies(in).applies) return name;
   return "";
 }
 
@@ -79,6 +81,23 @@ SourceLocation where(const SynthesisInput& in) {
   return {in.sys.source_file, 1, 1};
 }
 }  // namespace
+
+// A chained-form law re-centred at the target (synthesis/chained_coordinates.h)
+// needs the chart there: no factor of the singular set may vanish at it.
+void check_target_in_chart(const SynthesisInput& in) {
+  exmap at = in.sys.parameter_values();
+  for (size_t i = 0; i < in.sys.n(); ++i) at[in.sys.state[i]] = in.sys.simulation->target[i];
+  for (const auto& f : in.chained->singular) {
+    const ex v = evalf(f.readable.subs(at));
+    if (is_a<numeric>(v) && std::fabs(ex_to<numeric>(v).to_double()) < 1e-12)
+      throw SpecError(in.sys.simulation->target_where, "simulation.target",
+                      fmt::format("the target lies on the chained form's singular set ({} = 0 there: {}); the "
+                                  "chained coordinates do not exist at it (ls-steering needs no chart)",
+                                  to_spec_string(f.readable),
+                                  f.kind == SingularFactor::Kind::kZero ? "the input map is singular"
+                                                                        : "a pole of the transformation"));
+  }
+}
 
 // The spec's input limits: the method's own design, or a plain statement that
 // the plant will saturate. The ISM term is not combined with either: its
@@ -110,10 +129,13 @@ ControlLaw within_limits(const SynthesisInput& in, const MethodEntry& m, Control
 ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
   std::string name = requested.empty() ? in.controller.method : requested;
   if (name.empty()) name = default_method(in);
-  if (name.empty() && in.sys.has_target())
+  if (name.empty() && in.sys.has_target()) {
+    std::string why;
+    for (const auto& m : methods())
+      if (m.targets) why += fmt::format("; {}: {}", m.name, m.applies(in).reason);
     throw SpecError(in.sys.simulation->target_where, "simulation.target",
-                    "only ls-steering steers to a target, and it does not apply here: " +
-                        find_method("ls-steering")->applies(in).reason);
+                    "no method that steers to a target applies here" + why);
+  }
   if (name.empty()) {
     std::string why, thesis;
     for (const auto& m : methods()) {
@@ -136,12 +158,16 @@ ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
     throw SpecError(where(in), "controller.method",
                     fmt::format("method '{}' does not apply: {}", name, a.reason));
   if (in.sys.has_target() && !m->targets) {
-    const Applicability ls = find_method("ls-steering")->applies(in);
+    std::string can;
+    for (const auto& e : methods())
+      if (e.targets && e.applies(in).applies) can += (can.empty() ? "" : ", ") + e.name;
     throw SpecError(in.sys.simulation->target_where, "simulation.target",
-                    fmt::format("method '{}' steers to the origin only; ls-steering steers to a target{}", name,
-                                ls.applies ? " (name it, or leave controller.method out)"
-                                           : ", but does not apply here: " + ls.reason));
+                    fmt::format("method '{}' steers to the origin only ({}); {}", name,
+                                m->thesis ? "a reproduction of the thesis" : "its design is not re-centred",
+                                can.empty() ? "no method that steers to a target applies here"
+                                            : "these steer to a target: " + can));
   }
+  if (in.sys.has_target() && in.chained && m->name != "ls-steering") check_target_in_chart(in);
   ControlLaw law = m->synthesize(in);
   if (in.sys.has_limits()) return within_limits(in, *m, std::move(law));
   if (in.controller.robust == "ism" && law.steering) {

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "spec/spec_error.h"
 #include "synthesis/certificate.h"
 #include "synthesis/chained_coordinates.h"
@@ -57,8 +60,18 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   const double c_min = g.positive("c_min", 1.0, "smallest |z1| at which the sigma phase may start");
   const double kappa = g.get("kappa", 2.0, "c = max(c_min, kappa * max |z_ji|^(1/i)): homogeneous start rule");
   const double T_ol = g.positive("T_ol", 1.0, "duration of the open-loop pre-phase (s)");
-  const double r_stop =
-      g.get("r_stop", ism ? 5e-3 : 1e-6, "hold latch: nominal input 0 once the homogeneous norm is below this");
+  // At a target the coordinates are known to f.offset_floor only, and the sigma
+  // coordinates divide the i-th follower by z1^i: hold before that noise reaches
+  // 1e-9 in them (the heads' gains and the growth of 1/z1^i amplify it), at
+  // |z1| = (floor * 1e9)^(1/i) for the longest chain.
+  size_t followers = 0;
+  for (const auto& c : f.chains) followers = std::max(followers, c.size() - 1);
+  const double r_floor = f.offset_floor > 0 && followers > 0
+                             ? std::pow(f.offset_floor * 1e9, 1.0 / static_cast<double>(followers)) : 0.0;
+  const double r_stop = g.get("r_stop", std::max(ism ? 5e-3 : 1e-6, r_floor),
+                              r_floor > 0 ? "hold latch: nominal input 0 once the homogeneous norm is below this (at "
+                                            "a target: above the coordinates' rounding floor)"
+                                          : "hold latch: nominal input 0 once the homogeneous norm is below this");
   const double x1_floor = g.get("x1_floor", ism ? 1e-3 : 1e-9, "re-excite (pre-phase) when |z1| falls below this");
   const double kappa_r = g.get("kappa_r", 2.0, "re-excite only while the chain norm exceeds kappa_r * r_stop");
   const bool lqr = g.get("lqr", 0.0, "1: heads' gains by LQR (Newton-Kleinman from the pole-placement gain) instead of "
