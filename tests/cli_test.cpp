@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <unistd.h>
@@ -134,7 +135,12 @@ TEST(Cli, SynthesizeMethodListSaysWhatAppliesAndWhy) {
   for (const auto& m : j["methods"]) {
     applies[m["name"]] = m["applies"];
     EXPECT_FALSE(m["reason"].get<std::string>().empty()) << m["name"];
-    EXPECT_EQ(m["targets"].get<bool>(), m["name"] == "ls-steering") << m["name"];  // only it steers to a target
+    // ls-steering and the first-order chained-form laws (re-centred) steer to a target
+    const std::set<std::string> to_target = {"ls-steering", "sigma-process", "puol", "mccloskey-murray"};
+    EXPECT_EQ(m["targets"].get<bool>(), to_target.count(m["name"]) == 1) << m["name"];
+    EXPECT_FALSE(m["tracking"].get<bool>()) << m["name"];
+    const std::string limits = m["limits"];
+    EXPECT_TRUE(limits == "time-scaled" || limits == "planned" || limits == "saturates only") << limits;
   }
   EXPECT_TRUE(applies["sigma-process-p"]);
   EXPECT_FALSE(applies["sigma-process"]);
