@@ -26,6 +26,7 @@ add_executable(nhgen_tests
   surface_vessel_test.cpp
   input_limits_test.cpp
   chained_target_test.cpp
+  tracking_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)

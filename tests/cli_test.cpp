@@ -138,7 +138,7 @@ TEST(Cli, SynthesizeMethodListSaysWhatAppliesAndWhy) {
     // ls-steering and the first-order chained-form laws (re-centred) steer to a target
     const std::set<std::string> to_target = {"ls-steering", "sigma-process", "puol", "mccloskey-murray"};
     EXPECT_EQ(m["targets"].get<bool>(), to_target.count(m["name"]) == 1) << m["name"];
-    EXPECT_FALSE(m["tracking"].get<bool>()) << m["name"];
+    EXPECT_EQ(m["tracking"].get<bool>(), m["name"] == "chained-tracking") << m["name"];
     const std::string limits = m["limits"];
     EXPECT_TRUE(limits == "time-scaled" || limits == "planned" || limits == "saturates only") << limits;
   }

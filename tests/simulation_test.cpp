@@ -212,6 +212,34 @@ TEST(Simulator, CarTargetRunAgreesWithReference) {
   fs::remove_all(out);
 }
 
+// A tracking law: the generated simulator integrates the same reference state
+// x_d(t) beside the plant (reference.hpp) and reports the same error to it.
+TEST(Simulator, CarTrackingRunAgreesWithReference) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_car_tracking_{}", ::getpid());
+  fs::remove_all(out);
+  const std::string spec = test::source_path("tests/specs/car_tracking.yaml");
+  expect_run_matches_reference(spec, "", out);
+  nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["method"], "chained-tracking");
+  EXPECT_TRUE(fs::exists(out / "code" / "reference.hpp"));
+  AnalysedSystem p = analyse_system(spec);
+  ControlLaw law = synthesize_law(p, "");
+  LawSimOptions o;
+  o.t_final = p.sys.simulation->t_final;
+  for (size_t k = 0; k < s["runs"].size(); ++k) {
+    const auto& tr = s["runs"][k]["tracking"];
+    ASSERT_TRUE(tr.is_object());
+    LawSimResult ref = simulate_law(p.sys, &*p.chained, law, numbers(p.sys.simulation->initial_conditions[k]), o);
+    for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(tr["final_reference"][i].get<double>(), ref.final_reference[i], 1e-9);
+    double sum = 0;
+    for (double e : ref.norm_history) sum += e * e;
+    EXPECT_NEAR(tr["rms"].get<double>(), std::sqrt(sum / ref.norm_history.size()), 1e-6);
+    EXPECT_LE(tr["max_after_transient"].get<double>(), p.sys.simulation->success_radius);
+    EXPECT_EQ(tr["transient_time"], s["runs"][k]["settling_time"]);
+  }
+  fs::remove_all(out);
+}
+
 TEST(Simulator, SurfaceVesselRunAgreesWithReference) {
   const fs::path out = fs::temp_directory_path() / fmt::format("nhgen_sim_test_vessel_{}", ::getpid());
   fs::remove_all(out);

@@ -99,7 +99,7 @@ bool is_leftover(const std::string& name) {
 bool is_code_file(const std::string& name, const std::vector<EmittedFile>& files) {
   static const std::set<std::string> known = {"plant.hpp", "transform.hpp", "controller.hpp", "meta.hpp",
                                               "model.hpp", "main.cpp",      "CMakeLists.txt", "c_api.h",
-                                              "c_api.cpp", "python.cpp"};
+                                              "c_api.cpp", "python.cpp", "reference.hpp"};
   if (known.count(name) || name.rfind("sim-", 0) == 0 || is_leftover(name)) return true;
   for (const auto& f : files)
     if (f.name == name) return true;

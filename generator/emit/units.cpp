@@ -62,7 +62,9 @@ class UnitEmitter {
     out.push_back({"controller.hpp", law_.steering ? render("steering_controller.hpp", steering_controller())
                                                    : render("controller.hpp", controller())});
     data m = base();
+    m.set("tracking", law_.reference.has_value());
     out.push_back({"model.hpp", render("model.hpp", m)});
+    if (law_.reference) out.push_back({"reference.hpp", render("reference.hpp", reference())});
     out.push_back({"main.cpp", render("sim_main.cpp", main_data())});
     data c = c_api();
     out.push_back({"c_api.h", render("c_api.h", c)});
@@ -359,6 +361,27 @@ class UnitEmitter {
       for (size_t j = 0; j < m; ++j) G.push_back({fmt::format("G[{}]", i * m + j), p.fields[j][i]});
     d.set("fields_body", emit_body(bindings({state_, params_}), B, "    "));
     d.set("inputs_body", emit_body(bindings({state_, params_}), G, "    "));
+    return d;
+  }
+
+  // The tracked trajectory: x_d(0), the feed-forward and the nominal plant under it.
+  data reference() {
+    const LawReference& r = *law_.reference;
+    data d = base();
+    d.set("nx", std::to_string(sys_.n()));
+    list init;
+    for (double v : r.initial_state) init.push_back(data("value", literal(v)));
+    d.set("initial", init);
+    std::vector<EmitOutput> uo, xo;
+    for (size_t j = 0; j < r.feedforward.size(); ++j) uo.push_back({fmt::format("u[{}]", j), r.feedforward[j]});
+    for (size_t i = 0; i < sys_.n(); ++i) {
+      GiNaC::ex rate = 0;
+      for (size_t j = 0; j < sys_.m(); ++j) rate += sys_.input_fields[j][i] * r.feedforward[j];
+      xo.push_back({fmt::format("dx[{}]", i), rate});
+    }
+    const std::vector<EmitBinding> in = bindings({state_, params_, time(sys_.time)});
+    d.set("inputs_body", emit_body(in, uo, "    "));
+    d.set("rates_body", emit_body(in, xo, "    "));
     return d;
   }
 

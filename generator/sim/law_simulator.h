@@ -23,13 +23,14 @@ struct LawSimResult {
   bool finite = true;              // no NaN/inf anywhere
   double t_end = 0;                // where it stopped (t_final unless not finite)
   std::vector<double> final_state;
-  double final_norm = 0;             // |x - target| (target: simulation.target, else the origin)
+  double final_norm = 0;             // |x - target| (target: simulation.target, else the origin; tracking: x_d(t_end))
   double max_abs_input = 0;
   double control_effort = 0;       // integral of |u|^2 dt
   double chattering = 0;           // total variation of u, sum of |u_k+1 - u_k|_1
   double time_at_limit = 0;        // dt times the periods with an input at its spec limit (or beyond)
   double time_clipped = 0;         // ... with the law asking beyond a limit (the actuator saturated)
-  std::vector<double> norm_history;  // |x - target| at every step (index k: t = k dt)
+  std::vector<double> norm_history;  // |x - target| (tracking: |x - x_d(t)|) at every step (index k: t = k dt)
+  std::vector<double> final_reference;  // a tracking law's x_d(t_end)
   std::vector<std::string> modes_visited;
   std::vector<double> final_monitors;
   std::vector<std::vector<double>> trajectory;  // sampled states (log_every)

@@ -56,7 +56,7 @@ constexpr size_t kMaxYamlNodes = 100000;
 const std::vector<std::string> kTopKeys = {"name",     "title",       "order",        "states",
                                            "inputs",   "parameters",  "dynamics",     "domain",
                                            "constraints", "chained_form", "perturbations", "controller",
-                                           "simulation", "limits"};
+                                           "simulation", "limits", "reference"};
 
 // [A-Za-z_][A-Za-z0-9_]* (or [a-z][a-z0-9_]* with lower_only), checked by hand:
 // std::regex recurses per character and overflows the stack on long names.
@@ -234,6 +234,7 @@ class Loader {
   void read_controller(const YAML::Node& node);
   void read_simulation(const YAML::Node& node);
   void read_limits(const YAML::Node& node);
+  void read_reference(const YAML::Node& node);
   std::pair<double, double> read_range(const YAML::Node& n, const std::string& key,
                                        ex* lo = nullptr, ex* hi = nullptr) const;
   // An initial condition must lie in the open domain: a run starting outside
@@ -293,6 +294,7 @@ System Loader::load(const YAML::Node& root) {
   if (root["controller"]) read_controller(root["controller"]);
   if (root["simulation"]) read_simulation(root["simulation"]);
   if (root["limits"]) read_limits(root["limits"]);
+  if (root["reference"]) read_reference(root["reference"]);
   return sys_;
 }
 
@@ -493,6 +495,30 @@ void Loader::read_limits(const YAML::Node& node) {
   }
   if (node.size() == 0) fail(node, "limits", "expected a range [lo, hi] for at least one input");
   sys_.limits = limits;
+}
+
+void Loader::read_reference(const YAML::Node& node) {
+  expect_map(node, "reference");
+  check_keys(node, "reference", {"outputs"});
+  ReferenceSpec r;
+  r.block = loc(node);
+  if (!node["outputs"]) fail(node, "reference.outputs", "missing 'outputs' (the flat outputs as expressions in t)");
+  const YAML::Node& out = node["outputs"];
+  expect_map(out, "reference.outputs");
+  if (sys_.simulation && !sys_.simulation->target.empty())
+    fail(node, "reference", "a reference replaces simulation.target: give one or the other");
+  NameTable t = table(false, false, true, true, "a parameter or t");
+  for (const auto& kv : out) {
+    std::string st = key_text(kv.first, "reference.outputs");
+    std::string key = "reference.outputs." + shown_text(st, 60);
+    const int i = sys_.state_index(st);
+    if (i < 0)
+      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+    r.outputs.push_back({i, expression(kv.second, key, t)});
+    r.where[i] = text_loc(kv.second);
+  }
+  if (r.outputs.empty()) fail(out, "reference.outputs", "expected an expression in t for each flat output");
+  sys_.reference = r;
 }
 
 void Loader::read_chained_form(const YAML::Node& node) {

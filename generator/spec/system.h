@@ -83,6 +83,14 @@ struct InputLimit {
   SourceLocation where;
 };
 
+// reference.outputs.<state>: the flat outputs of a chained-form system (its
+// generator and chain-end states) as expressions in t, to be tracked.
+struct ReferenceSpec {
+  std::vector<std::pair<int, GiNaC::ex>> outputs;  // state index, expression in t and parameters
+  std::map<int, SourceLocation> where;              // each output's expression
+  SourceLocation block;                             // the reference key
+};
+
 struct System {
   std::string name, title, source_file;
   int order = 1;
@@ -108,6 +116,7 @@ struct System {
   std::vector<Perturbation> perturbations;
   std::optional<ControllerSpec> controller;
   std::optional<SimulationSpec> simulation;
+  std::optional<ReferenceSpec> reference;        // a trajectory to track instead of a point to reach
   std::vector<std::optional<InputLimit>> limits;  // by input index; empty: no input is bounded
   SourceLocation limits_where;
 

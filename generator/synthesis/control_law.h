@@ -136,6 +136,16 @@ struct SteeringPlanner {
   int tensor_dim = 0;                // sum_{k <= r} m^k
 };
 
+// A trajectory the law tracks: the reference state x_d(t) is the nominal plant
+// driven by the feed-forward, x_d' = G(x_d) u_d(t, x_d) from x_d(0), integrated
+// beside the plant by the simulators; every norm they report is |x - x_d(t)|.
+struct LawReference {
+  std::vector<GiNaC::ex> feedforward;  // u_d(t, x): the physical inputs of the reference's chained inputs
+  std::vector<double> initial_state;   // x_d(0) = Phi^-1(z_d(0)), by Newton
+  std::vector<GiNaC::ex> outputs;      // the flat outputs y_d(t) (for the report)
+  double min_generator_speed = 0;      // min |v1d| over the sampled [0, t_final]
+};
+
 struct ControlLaw {
   std::string method;       // registry name
   std::string title;
@@ -161,6 +171,8 @@ struct ControlLaw {
   // Set for a run-time planner: then `modes` holds one mode without inputs
   // (for the report) and the inputs come from the planner.
   std::optional<SteeringPlanner> steering;
+  // Set for a tracking law: the reference it follows.
+  std::optional<LawReference> reference;
 
   const Mode& mode(const std::string& name) const;
   int mode_index(const std::string& name) const;  // -1 if none

@@ -6,6 +6,7 @@
 
 #include "algebra/expr_printer.h"
 
+#include "synthesis/chained_tracking.h"
 #include "synthesis/input_limits.h"
 #include "synthesis/ism.h"
 #include "synthesis/ls_steering.h"
@@ -36,6 +37,9 @@ const std::vector<MethodEntry>& methods() {
        false, surface_vessel_applies, surface_vessel},
       {"mccloskey-murray", "M'Closkey-Murray homogeneous time-varying feedback (three-state chains)", false,
        mccloskey_murray_applies, mccloskey_murray, /*targets=*/true, LimitDesign::time_scaling},
+      {"chained-tracking",
+       "tracking of the flat outputs (reference.outputs) in chained form: feed-forward and error backstepping",
+       false, chained_tracking_applies, chained_tracking, false, LimitDesign::none, /*tracking=*/true},
       {"thesis-extended", "the thesis' Method-1: AISMC on the Lie-bracket extended system (reproduction)", true,
        thesis_extended_applies, thesis_extended},
       {"thesis-chain", "the thesis' Method-2: AISMC on a chain of integrators (reproduction)", true,
@@ -65,6 +69,7 @@ const MethodEntry* find_method(const std::string& name) {
 // chained form, repeated LS steering needs only the proved LARC; the surface
 // vessel has its own chained structure with an integrator.
 std::string default_method(const SynthesisInput& in) {
+  if (in.sys.reference) return chained_tracking_applies(in).applies ? "chained-tracking" : "";
   for (const char* name : {"sigma-process", "sigma-process-p", "puol", "ls-steering", "surface-vessel"}) {
     const MethodEntry* m = find_method(name);
     if ((m->targets || !in.sys.has_target()) && m->applies(in).applies) return name;
@@ -129,6 +134,10 @@ ControlLaw within_limits(const SynthesisInput& in, const MethodEntry& m, Control
 ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
   std::string name = requested.empty() ? in.controller.method : requested;
   if (name.empty()) name = default_method(in);
+  if (name.empty() && in.sys.reference)
+    throw SpecError(in.sys.reference->block, "reference",
+                    "no method that tracks a reference applies here: chained-tracking: " +
+                        chained_tracking_applies(in).reason);
   if (name.empty() && in.sys.has_target()) {
     std::string why;
     for (const auto& m : methods())
@@ -157,6 +166,9 @@ ControlLaw synthesize(const SynthesisInput& in, const std::string& requested) {
   if (!a.applies)
     throw SpecError(where(in), "controller.method",
                     fmt::format("method '{}' does not apply: {}", name, a.reason));
+  if (in.sys.reference && !m->tracking)
+    throw SpecError(in.sys.reference->block, "reference",
+                    fmt::format("method '{}' does not track a reference (chained-tracking does)", name));
   if (in.sys.has_target() && !m->targets) {
     std::string can;
     for (const auto& e : methods())

@@ -11,6 +11,7 @@
 //   plant       rhs(t, x, u, dx), in_domain(x), singular_margin(x)   (all static)
 //   transform   to_chained(x, z)                                     (static)
 //   controller  reset(t0, x0), step(t, x, u), mode(), monitors()     (an object)
+//   reference   optional: initial, rates(t, x, dx): the tracked x_d(t)  (static)
 // The runtime only ever sees it through this header's aliases, so a model
 // that is missing a piece fails here with a readable message.
 #pragma once
@@ -43,6 +44,13 @@ template <class M, class = void>
 struct has_input_limits : std::false_type {};
 template <class M>
 struct has_input_limits<M, std::void_t<decltype(M::input_lo), decltype(M::input_hi)>> : std::true_type {};
+
+// Model::reference when the law tracks a trajectory (generated tracking laws):
+// initial (x_d(0)), rates(t, x, dx) (the nominal plant under the feed-forward).
+template <class Model, class = void>
+struct has_reference : std::false_type {};
+template <class Model>
+struct has_reference<Model, std::void_t<typename Model::reference>> : std::true_type {};
 
 template <class Model>
 struct model_traits {

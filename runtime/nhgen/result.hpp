@@ -37,6 +37,14 @@ struct Event {
   std::vector<double> state;  // the plant state at t (as it was: may hold NaN)
 };
 
+/// A tracking run's error e(t) = |x(t) - x_d(t)| on the sample grid.
+struct TrackingResult {
+  double rms = 0;                      // sqrt(mean of e_k^2 over every sample)
+  double max_after_transient = 0;      // max e_k from the transient's end on (<= success radius when converged)
+  std::optional<double> transient_time;  // as settling_time, for e: set when the error ends inside the radius
+  std::vector<double> final_reference;   // x_d(t_end)
+};
+
 /// Metrics of one run, on the controller's sample grid t_k = k dt, k = 0..N,
 /// N = round(t_final / dt); u_k is held over [t_k, t_k+1).
 struct RunResult {
@@ -68,6 +76,9 @@ struct RunResult {
   double min_singular_margin = 0;      // min_k singular_margin(x_k) (+inf: no singular set)
   int final_mode = 0;                  // controller mode after the last step
   std::vector<Event> events;           // in time order
+  /// Set for a tracking law (Model::reference): then final_norm, settling_time and
+  /// converged measure |x - x_d(t)|, the error to the reference at the same time.
+  std::optional<TrackingResult> tracking;
 
   /// Why a run is not a success: "" when converged, else the abort kind's name
   /// or "not_settled" (finished, but |x(t_final)| > success_radius).

@@ -72,6 +72,23 @@ inline int saturate(std::array<double, N>& u) noexcept {
   }
 }
 
+/// One RK4 step of a tracked reference x_d' = R::rates(t, x_d) over [t, t + h]
+/// (its feed-forward is continuous in t: evaluated at the stages, not held).
+template <class R, std::size_t N>
+inline void reference_step(double t, double h, std::array<double, N>& x) noexcept {
+  std::array<double, N> k1, k2, k3, k4, xs;
+  const double h2 = 0.5 * h;
+  R::rates(t, x.data(), k1.data());
+  for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k1[i];
+  R::rates(t + h2, xs.data(), k2.data());
+  for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k2[i];
+  R::rates(t + h2, xs.data(), k3.data());
+  for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h * k3[i];
+  R::rates(t + h, xs.data(), k4.data());
+  const double h6 = h / 6.0;
+  for (std::size_t i = 0; i < N; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+}
+
 /// The loop, written once for any integrator with
 /// `bool advance(t, dt, x, u)`, `accepted_steps()`, `rejected_steps()`.
 ///
@@ -113,6 +130,22 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     log->row(t, x.data(), z.data(), u.data(), ctl.monitors(), ctl.mode());
   };
 
+  // a tracking law's reference, integrated beside the plant; every norm is then |x - x_d(t)|
+  constexpr bool tracking = has_reference<Model>::value;
+  typename T::state xd{};
+  if constexpr (tracking) xd = Model::reference::initial;
+  auto dist2 = [&]() {
+    if constexpr (tracking) {
+      double s = 0;
+      for (std::size_t i = 0; i < T::nx; ++i) s += (x[i] - xd[i]) * (x[i] - xd[i]);
+      return s;
+    } else {
+      return distance2<M>(x);
+    }
+  };
+  double sum_e2 = 0, max_since_outside = 0;  // the largest e_k after the last one outside the radius
+  long long samples = 0;
+
   double sum_u2 = 0, max_abs = 0, tv = 0;
   long long near_count = 0;  // samples near the singular set (times dt at the end: no drift)
   long long limit_count = 0, clipped_count = 0;  // periods at an input bound, and beyond it
@@ -138,7 +171,13 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
       event(EventKind::near_singular, t);
       was_near = true;
     }
-    if (distance2<M>(x) > r2) last_outside = k;
+    const double d2 = dist2();
+    if (d2 > r2) last_outside = k;
+    if constexpr (tracking) {
+      sum_e2 += d2;
+      ++samples;
+      max_since_outside = d2 > r2 ? 0.0 : std::max(max_since_outside, std::sqrt(d2));
+    }
     if (k == N) break;
     if (near) ++near_count;
 
@@ -162,6 +201,10 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 
+    if constexpr (tracking) {
+      const int sub = opt.rk4_substeps < 1 ? 1 : opt.rk4_substeps;
+      for (int q = 0; q < sub; ++q) reference_step<typename Model::reference>(t + q * (dt / sub), dt / sub, xd);
+    }
     if (!integ.advance(t, dt, x, u)) {
       ++k;  // x is somewhere inside the period; report it at its end
       t = static_cast<double>(k) * dt;
@@ -176,7 +219,14 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
   res.integrator_steps = integ.accepted_steps();
   res.rejected_steps = integ.rejected_steps();
   res.final_state.assign(x.begin(), x.end());
-  res.final_norm = std::sqrt(distance2<M>(x));
+  res.final_norm = std::sqrt(dist2());
+  if constexpr (tracking) {
+    TrackingResult tr;
+    tr.rms = samples > 0 ? std::sqrt(sum_e2 / static_cast<double>(samples)) : 0.0;
+    tr.max_after_transient = max_since_outside;
+    tr.final_reference.assign(xd.begin(), xd.end());
+    res.tracking = tr;
+  }
   res.control_effort = sum_u2 * dt;  // rectangle rule = exact for the held u
   res.max_abs_input = max_abs;
   res.chattering = tv;
@@ -187,6 +237,7 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
   res.final_mode = ctl.mode();
   res.converged = !res.abort_reason && res.final_norm <= M::success_radius;
   if (res.converged) res.settling_time = static_cast<double>(last_outside + 1) * dt;
+  if (res.tracking) res.tracking->transient_time = res.settling_time;
   return res;
 }
 

@@ -97,6 +97,14 @@ inline void write_run(JsonWriter& w, const RunResult& r) {
   w.key("time_clipped").value(r.time_clipped);
   w.key("min_singular_margin").value(r.min_singular_margin);  // null when +inf (no singular set)
   w.key("final_mode").value(r.final_mode);
+  if (r.tracking) {  // the error |x - x_d(t)| to the tracked reference
+    w.key("tracking").begin_object();
+    w.key("rms").value(r.tracking->rms);
+    w.key("max_after_transient").value(r.tracking->max_after_transient);
+    w.key("transient_time").value(r.tracking->transient_time);
+    w.key("final_reference").numbers(r.tracking->final_reference);
+    w.end_object();
+  }
   w.key("events").begin_array();
   for (const Event& e : r.events) {
     w.begin_object();

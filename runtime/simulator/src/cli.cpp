@@ -187,11 +187,15 @@ bool make_out_dir(const std::string& dir) {
   return true;
 }
 
-// norms are distances to the model's target: said so when it is not the origin
+// norms are distances to the model's target (said so when it is not the
+// origin), or to the tracked reference at the same time
 void print_run_line(std::size_t k, const RunResult& r, bool to_target) {
-  const char* at_end = to_target ? "|x(t_final) - target|" : "|x(t_final)|";
-  const char* last = to_target ? "|x - target|" : "|x|";
-  if (r.converged)
+  const char* at_end = r.tracking ? "|x - x_d| at t_final" : to_target ? "|x(t_final) - target|" : "|x(t_final)|";
+  const char* last = r.tracking ? "|x - x_d|" : to_target ? "|x - target|" : "|x|";
+  if (r.converged && r.tracking)
+    std::printf("run %zu: tracking, transient %.6g s, %s = %.3g, rms error %.3g, effort %.6g, max|u| %.6g\n", k,
+                *r.settling_time, at_end, r.final_norm, r.tracking->rms, r.control_effort, r.max_abs_input);
+  else if (r.converged)
     std::printf("run %zu: converged, settling time %.6g s, %s = %.3g, effort %.6g, max|u| %.6g\n", k,
                 *r.settling_time, at_end, r.final_norm, r.control_effort, r.max_abs_input);
   else

@@ -1,0 +1,285 @@
+#include "synthesis/chained_tracking.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "algebra/expr_printer.h"
+#include "algebra/internal_error.h"
+#include "eval/compiled_expr.h"
+#include "spec/spec_error.h"
+#include "synthesis/certificate.h"
+#include "synthesis/chained_coordinates.h"
+#include "synthesis/gains.h"
+#include "synthesis/linear_design.h"
+
+using namespace GiNaC;
+
+namespace nhgen {
+
+Applicability chained_tracking_applies(const SynthesisInput& in) {
+  if (!in.sys.reference) return {false, "needs reference.outputs (a trajectory to track)"};
+  if (!in.chained) return {false, "needs a chained form (the spec has no chained_form)"};
+  if (in.chained->order != 1 || in.sys.has_drift()) return {false, "first-order driftless chained forms only"};
+  return {true, "first-order chained form; tracks the flat outputs of reference.outputs"};
+}
+
+namespace {
+
+// The state a chained coordinate is, up to a constant (the generator, a chain
+// end), or -1.
+int state_of(const ex& value, const System& sys) {
+  for (size_t i = 0; i < sys.n(); ++i) {
+    const ex d = value - sys.state[i];
+    bool constant = true;
+    for (const auto& x : sys.state) constant = constant && !d.has(x);
+    if (constant) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+double at_time(const CompiledExprs& c, double t, size_t k) {
+  std::vector<double> out(c.outputs());
+  c.eval(&t, out.data());
+  return out[k];
+}
+
+}  // namespace
+
+ControlLaw chained_tracking(const SynthesisInput& in) {
+  const System& sys = in.sys;
+  const ReferenceSpec& ref = *sys.reference;
+  const symbol& t = sys.time;
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
+  GainReader g(in.controller);
+  const numeric k1 = to_rational(g.positive("k1", 1.0, "v1 = v1d - k1 e1: rate of the generator's error"));
+  const numeric pole = to_rational(g.positive("pole", 1.0, "each chain's error in tau: poles at -pole, (s + pole)^L"));
+  g.reject_unknown("chained-tracking");
+
+  // the flat outputs: the generator and the chain ends, each a state
+  const int gen = state_of(f.definitions[0].value, sys);
+  std::vector<int> ends;
+  for (const auto& c : f.chains) ends.push_back(state_of(f.definitions[c.back()].value, sys));
+  std::vector<std::string> expected;
+  for (int i : std::vector<int>{gen}) expected.push_back(i >= 0 ? sys.state_names[i] : "?");
+  for (int i : ends) expected.push_back(i >= 0 ? sys.state_names[i] : "?");
+  std::string expected_text;
+  for (const auto& e : expected) expected_text += (expected_text.empty() ? "" : ", ") + e;
+  if (gen < 0 || std::find(ends.begin(), ends.end(), -1) != ends.end())
+    throw SpecError(ref.block, "reference.outputs",
+                    "the chained form's generator and chain ends are not states, so they cannot be given as flat "
+                    "outputs in t");
+  std::map<int, ex> y;
+  for (const auto& [i, e] : ref.outputs) y[i] = e.subs(sys.parameter_values());
+  std::vector<int> wanted = ends;
+  wanted.push_back(gen);
+  for (const auto& [i, e] : ref.outputs)
+    if (std::find(wanted.begin(), wanted.end(), i) == wanted.end())
+      throw SpecError(ref.where.at(i), "reference.outputs." + sys.state_names[i],
+                      fmt::format("'{}' is not a flat output of this chained form (expected exactly: {})",
+                                  sys.state_names[i], expected_text));
+  for (int i : wanted)
+    if (!y.count(i))
+      throw SpecError(ref.block, "reference.outputs",
+                      fmt::format("missing '{}' (the flat outputs are exactly: {})", sys.state_names[i], expected_text));
+
+  // flatness: the reference chained state and chained inputs
+  const exmap params = sys.parameter_values();
+  const size_t nz = f.z.size();
+  std::vector<ex> zd(nz), vd(sys.m());
+  zd[0] = f.definitions[0].value.subs(params).subs(exmap{{sys.state[gen], y[gen]}});
+  vd[0] = zd[0].diff(t);
+  for (size_t j = 0; j < f.chains.size(); ++j) {
+    const auto& c = f.chains[j];
+    zd[c.back()] = f.definitions[c.back()].value.subs(params).subs(exmap{{sys.state[ends[j]], y[ends[j]]}});
+    for (size_t l = c.size() - 1; l > 0; --l) zd[c[l - 1]] = normal(zd[c[l]].diff(t) / vd[0]);
+    vd[j + 1] = zd[c[0]].diff(t);
+  }
+
+  // admissible: v1d of one sign, away from 0, and everything finite on [0, t_final]
+  const double T = sys.simulation ? sys.simulation->t_final : 20.0;
+  std::vector<ex> sampled(zd);
+  sampled.insert(sampled.end(), vd.begin(), vd.end());
+  CompiledExprs eval(sampled, {t});
+  const SourceLocation gen_where = ref.where.at(gen);
+  const std::string gen_key = "reference.outputs." + sys.state_names[gen];
+  double vmin = std::numeric_limits<double>::infinity(), sign = 0;
+  const int samples = 4000;
+  for (int k = 0; k <= samples; ++k) {
+    const double tk = T * k / samples;
+    std::vector<double> v(sampled.size());
+    eval.eval(&tk, v.data());
+    for (size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]))
+        throw SpecError(ref.block, "reference.outputs",
+                        fmt::format("the reference's {} is not finite at t = {:.6g}: not admissible",
+                                    i < nz ? f.z[i].get_name() + "_d" : "feed-forward v" + std::to_string(i - nz + 1),
+                                    tk));
+    const double v1 = v[nz];
+    if (sign == 0) sign = v1 > 0 ? 1 : -1;
+    if (!(v1 * sign > 1e-6))
+      throw SpecError(gen_where, gen_key,
+                      fmt::format("the generator's velocity d/dt {}(t) = {} {} near t = {:.6g}: the reference is not "
+                                  "admissible for chained-form tracking (it needs one sign, away from zero, on "
+                                  "[0, t_final]; a reference that stops or reverses needs a stabilizer or point-to-point "
+                                  "steering there)",
+                                  sys.state_names[gen], to_spec_string(vd[0]),
+                                  v1 * sign > 0 ? "comes within 1e-6 of zero" : "changes sign", tk));
+    vmin = std::min(vmin, std::fabs(v1));
+  }
+  const numeric sigma(static_cast<int>(sign));
+
+  // x_d(0) = Phi^-1(z_d(0)), Newton from the outputs (the other states at 0)
+  std::vector<ex> phi;
+  for (const auto& d : f.definitions) phi.push_back(d.value.subs(params));
+  std::vector<ex> jac;
+  for (const auto& p : phi)
+    for (const auto& x : sys.state) jac.push_back(p.diff(x));
+  std::vector<symbol> xs(sys.state.begin(), sys.state.end());
+  CompiledExprs phi_eval(phi, xs), jac_eval(jac, xs);
+  std::vector<double> z0(nz), x(sys.n(), 0.0);
+  for (size_t i = 0; i < nz; ++i) z0[i] = at_time(eval, 0.0, i);
+  for (const auto& [i, e] : y) x[i] = ex_to<numeric>(evalf(e.subs(exmap{{t, 0}}))).to_double();
+  const size_t n = sys.n();
+  double residual = std::numeric_limits<double>::infinity();
+  for (int it = 0; it < 100 && residual > 1e-13; ++it) {
+    std::vector<double> F(nz), J(nz * n);
+    phi_eval.eval(x.data(), F.data());
+    jac_eval.eval(x.data(), J.data());
+    Eigen::VectorXd r(nz);
+    Eigen::MatrixXd M(nz, n);
+    for (size_t i = 0; i < nz; ++i) {
+      r(i) = F[i] - z0[i];
+      for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
+    }
+    residual = r.norm();
+    if (residual <= 1e-13 || !std::isfinite(residual)) break;
+    Eigen::VectorXd dx = M.fullPivLu().solve(r);
+    double step = 1;
+    for (int h = 0; h < 30; ++h, step /= 2) {  // damped: the residual must fall
+      std::vector<double> trial(x);
+      for (size_t j = 0; j < n; ++j) trial[j] -= step * dx(j);
+      std::vector<double> Ft(nz);
+      phi_eval.eval(trial.data(), Ft.data());
+      double rt = 0;
+      for (size_t i = 0; i < nz; ++i) rt += (Ft[i] - z0[i]) * (Ft[i] - z0[i]);
+      if (std::isfinite(rt) && std::sqrt(rt) < residual) {
+        x = trial;
+        break;
+      }
+    }
+  }
+  bool inside = std::isfinite(residual) && residual <= 1e-10;
+  for (size_t i = 0; i < n && inside; ++i) {
+    auto d = sys.domain.find(sys.state_names[i]);
+    if (d != sys.domain.end()) inside = x[i] > d->second.lo_value && x[i] < d->second.hi_value;
+  }
+  if (!inside)
+    throw SpecError(ref.block, "reference.outputs",
+                    "no reference state in the domain at t = 0: Phi(x) = z_d(0) has no solution the Newton iteration "
+                    "finds there (the reference leaves the chart)");
+
+  ControlLaw law;
+  law.method = "chained-tracking";
+  law.title = "tracking of the flat outputs in chained form (backstepping in the time tau' = |v1d|)";
+  law.claim = "exponential tracking of the reference chained state while |v1d| >= a_min > 0 (local: a cascade through e1)";
+  law.state = sys.state;
+  law.time = t;
+  law.common = f.definitions;
+  std::vector<symbol> e;
+  for (size_t i = 0; i < nz; ++i) {
+    symbol d(f.z[i].get_name() + "_d"), ei("e" + std::to_string(i + 1));
+    law.common.push_back({d, zd[i], "reference chained coordinate"});
+    law.common.push_back({ei, f.z[i] - d, "tracking error"});
+    e.push_back(ei);
+  }
+  symbol a("a_d");
+  law.common.push_back({a, sigma * vd[0], "|v1d|, the reference's generator speed"});
+
+  // per chain: A, b of the integrator chain in tau, K by Ackermann, the Lyapunov check
+  std::vector<ex> v(sys.m());
+  v[0] = vd[0] - k1 * e[0];
+  ex V = e[0] * e[0] / 2, claimed = -k1 * e[0] * e[0];
+  symbol as("a"), w("w");
+  std::vector<symbol> E;
+  for (size_t i = 0; i < nz; ++i) E.emplace_back("E" + std::to_string(i + 1));
+  std::vector<ex> Edot(nz, 0);  // the error dynamics on e1 = 0, in symbols, with v1d = sigma a
+  std::vector<std::string> checks;
+  bool all_ok = true;
+  for (size_t j = 0; j < f.chains.size(); ++j) {
+    const auto& c = f.chains[j];
+    const size_t L = c.size();
+    matrix A(L, L), b(L, 1);
+    b(0, 0) = 1;
+    for (size_t l = 1; l < L; ++l) A(l, l - 1) = 1;
+    matrix K = ackermann(A, b, std::vector<numeric>(L, -pole));
+    ex feedback = 0, feedback_sym = 0;
+    for (size_t l = 0; l < L; ++l) {
+      feedback += K(0, l) * pow(sigma, l) * e[c[l]];
+      feedback_sym += K(0, l) * pow(sigma, l) * E[c[l]];
+    }
+    v[j + 1] = vd[j + 1] - a * feedback;
+    PolePlacementCheck pc = check_pole_placement(A, b, K, std::vector<numeric>(L, -pole));
+    checks.push_back(fmt::format("chain {}: {} (in tau)", j + 1, pc.summary));
+    Edot[c[0]] = -as * feedback_sym;
+    for (size_t l = 1; l < L; ++l) Edot[c[l]] = E[c[l - 1]] * sigma * as;
+    if (!pc.lyapunov_positive) {
+      all_ok = false;
+      continue;
+    }
+    for (size_t p = 0; p < L; ++p)
+      for (size_t q = 0; q < L; ++q) V += pow(sigma, p + 2) * E[c[p]] * pc.P(p, q) * pow(sigma, q + 2) * E[c[q]];
+    for (size_t p = 0; p < L; ++p) claimed -= as * E[c[p]] * E[c[p]];
+  }
+  Edot[0] = -k1 * E[0];
+  // V and V' in the error symbols (e1 included: its own term, and e1 = 0 in the chains' dynamics)
+  ex V_E = V.subs(exmap{{e[0], E[0]}}), claimed_E = claimed.subs(exmap{{e[0], E[0]}});
+  ex Vdot = 0;
+  for (size_t i = 0; i < nz; ++i) Vdot += V_E.diff(E[i]) * Edot[i];
+  ZeroTest zt = identically_zero(Vdot - claimed_E);
+  Certificate cert;
+  cert.name = "tracking error, chains in tau";
+  cert.V = V_E;
+  cert.V_dot = Vdot;
+  cert.claimed = claimed_E;
+  cert.residual = normal(Vdot - claimed_E);
+  cert.status = zt.zero && all_ok ? "verified" : "residual";
+  cert.exact = zt.exact;
+  cert.dynamics = "the chained error system with v1 = v1d - k1 e1, taking the chains on e1 = 0 (a = |v1d|)";
+  cert.scope = fmt::format(
+      "V' = -k1 e1^2 - a |xi|^2 with a = |v1d| >= {:.4g} on [0, t_final] (sampled): the chains' errors decay "
+      "exponentially in tau = integral of a, hence in t, once e1 = 0; e1 itself decays as e^(-k1 t) and enters the "
+      "chains as -k1 e1 z_(i-1), an exponentially vanishing input (cascade): local exponential tracking, not a global "
+      "claim; the plant follows the chained form while x stays where the transformation is valid",
+      vmin);
+  cert.checks = checks;
+  law.certificates.push_back(cert);
+
+  Mode track = make_mode("track", "follow the reference: feed-forward plus the error feedback");
+  track.chained_inputs = v;
+  track.inputs = f.physical_inputs(v);
+  law.modes = {track};
+  law.initial_mode = "track";
+  ex err2 = 0;
+  for (const auto& ei : e) err2 += ei * ei;
+  law.monitors = {{"chained_error", sqrt(err2)}, {"v1d", vd[0]}};
+  law.gains = g.used();
+  law.notes.push_back(fmt::format("the reference's generator speed |v1d| stays in [{:.4g}, ...) on [0, {:g}] (4001 "
+                                  "samples), sign {}",
+                                  vmin, T, sign > 0 ? "+" : "-"));
+  law.notes.push_back("the reference state x_d(t) is the nominal plant under the feed-forward from x_d(0) = "
+                      "Phi^-1(z_d(0)); the simulators integrate it beside the plant and measure |x - x_d(t)|");
+
+  LawReference r;
+  r.feedforward = f.physical_inputs(vd);
+  r.initial_state = x;
+  for (const auto& [i, e] : ref.outputs) r.outputs.push_back(e);
+  r.min_generator_speed = vmin;
+  law.reference = r;
+  return law;
+}
+
+}  // namespace nhgen
