@@ -1,4 +1,4 @@
-# expect: 8:11: error: controller.method: 'astolfi' is not a method (known: sigma-process, sigma-process-p, puol, ls-steering, surface-vessel, mccloskey-murray, thesis-extended, thesis-chain)
+# expect: 8:11: error: controller.method: 'astolfi' is not a method (known: sigma-process, sigma-process-p, puol, ls-steering, surface-vessel, mccloskey-murray, chained-tracking, thesis-extended, thesis-chain)
 name: unknown_method
 states: [x1, x2, x3, x4]
 inputs: [u1, u2]
