@@ -11,7 +11,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -122,6 +124,58 @@ TEST(Tracking, TheCarFollowsASineFromTwoStarts) {
     EXPECT_NEAR(r.final_reference[1], 0.5 * std::sin(0.5 * T), 1e-8);
     EXPECT_NEAR(r.final_reference[2], th, 1e-8);
     EXPECT_NEAR(r.final_reference[3], std::atan(std::pow(std::cos(th), 3) * yd2), 1e-8);
+  }
+}
+
+// Waypoints (beyond-chained note §3.5, tagged [verified] there): the car (l = 1)
+// through (0, 0), (2, 1), (4, 0), (6, 1), (8, 0) at x' = 1, quintic Hermite
+// pieces with Catmull-Rom slopes. The note's numbers: max|theta_d| = 0.753,
+// max|phi_d| = 0.889 rad (theta_d = atan y', phi_d = atan(cos^3 theta_d y''));
+// from (x, y, theta, phi) = (0, 0.3, 0.2, 0) with k1 = 1, (s + 1)^3:
+// max|e| = 0.43, 0.15, 3.9e-2, 8.8e-3 at 1, 4, 6, 7.9 s, max|u1| = 1.45,
+// max|u2| = 7.5.
+TEST(Tracking, WaypointsReproduceTheNotesCar) {
+  const std::string spec =
+      "name: car_wp\nstates: [x, y, theta, phi]\ninputs: [u1, u2]\nparameters: {l: 1}\n"
+      "dynamics: {x: cos(theta)*u1, y: sin(theta)*u1, theta: tan(phi)/l*u1, phi: u2}\n"
+      "domain: {theta: [-1.5, 1.5], phi: [-1.5, 1.5]}\nchained_form: {generator: x, chains: [y]}\n"
+      "reference:\n  waypoints: {x: [0, 2, 4, 6, 8], y: [0, 1, 0, 1, 0]}\n  speed: 1\n"
+      "simulation: {t_final: 8}\n";
+  AnalysedSystem a = analyse_text(spec);
+  ControlLaw law = synthesize_law(a, "");
+  ASSERT_EQ(law.method, "chained-tracking");
+  GiNaC::ex z2d, z3d;
+  for (const auto& d : law.common) {
+    if (d.symbol.get_name() == "z2_d") z2d = d.value;
+    if (d.symbol.get_name() == "z3_d") z3d = d.value;
+  }
+  double th_max = 0, ph_max = 0;
+  for (int k = 1; k < 8000; ++k) {  // inside (0, 8), off the knots
+    const GiNaC::exmap at{{a.sys.time, GiNaC::numeric(k, 1000)}};
+    const double th = std::atan(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(z3d.subs(at))).to_double());
+    const double ph =
+        std::atan(std::pow(std::cos(th), 3) * GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(z2d.subs(at))).to_double());
+    th_max = std::max(th_max, std::fabs(th));
+    ph_max = std::max(ph_max, std::fabs(ph));
+  }
+  EXPECT_NEAR(th_max, 0.753, 1e-3);
+  EXPECT_NEAR(ph_max, 0.889, 1e-3);
+  const double times[] = {1, 4, 6, 7.9}, note[] = {0.43, 0.15, 3.9e-2, 8.8e-3};
+  for (int i = 0; i < 4; ++i) {
+    LawSimOptions o;
+    o.t_final = times[i];
+    LawSimResult r = simulate_law(a.sys, &*a.chained, law, {0, 0.3, 0.2, 0}, o);
+    double e = 0;
+    for (size_t j = 0; j < 4; ++j) e = std::max(e, std::fabs(r.final_state[j] - r.final_reference[j]));
+    std::printf("t = %g: max|e| = %.3g (note %.2g)\n", times[i], e, note[i]);
+    EXPECT_NEAR(e, note[i], 0.1 * note[i]) << "at " << times[i];
+    if (i == 3) {
+      EXPECT_NEAR(r.max_abs_input, 7.5, 0.05);
+      // x_d is the flat parametrization: theta_d = atan(z3_d), phi_d = atan(cos^3 theta_d z2_d)
+      const GiNaC::exmap at{{a.sys.time, GiNaC::numeric(79, 10)}};
+      const double th = std::atan(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(z3d.subs(at))).to_double());
+      EXPECT_NEAR(r.final_reference[2], th, 1e-8);
+    }
   }
 }
 

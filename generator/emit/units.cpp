@@ -364,24 +364,26 @@ class UnitEmitter {
     return d;
   }
 
-  // The tracked trajectory: x_d(0), the feed-forward and the nominal plant under it.
+  // The tracked trajectory: x_d(0), z_d(t), the law's Phi and its Jacobian, the feed-forward.
   data reference() {
     const LawReference& r = *law_.reference;
     data d = base();
-    d.set("nx", std::to_string(sys_.n()));
+    const size_t n = sys_.n();
+    d.set("nx", std::to_string(n));
     list init;
     for (double v : r.initial_state) init.push_back(data("value", literal(v)));
     d.set("initial", init);
-    std::vector<EmitOutput> uo, xo;
-    for (size_t j = 0; j < r.feedforward.size(); ++j) uo.push_back({fmt::format("u[{}]", j), r.feedforward[j]});
-    for (size_t i = 0; i < sys_.n(); ++i) {
-      GiNaC::ex rate = 0;
-      for (size_t j = 0; j < sys_.m(); ++j) rate += sys_.input_fields[j][i] * r.feedforward[j];
-      xo.push_back({fmt::format("dx[{}]", i), rate});
+    std::vector<EmitOutput> zo, po, jo, uo;
+    for (size_t i = 0; i < r.chained.size(); ++i) zo.push_back({fmt::format("zd[{}]", i), r.chained[i]});
+    for (size_t i = 0; i < r.coordinates.size(); ++i) {
+      po.push_back({fmt::format("z[{}]", i), r.coordinates[i]});
+      for (size_t j = 0; j < n; ++j) jo.push_back({fmt::format("J[{}]", i * n + j), r.coordinates[i].diff(sys_.state[j])});
     }
-    const std::vector<EmitBinding> in = bindings({state_, params_, time(sys_.time)});
-    d.set("inputs_body", emit_body(in, uo, "    "));
-    d.set("rates_body", emit_body(in, xo, "    "));
+    for (size_t j = 0; j < r.feedforward.size(); ++j) uo.push_back({fmt::format("u[{}]", j), r.feedforward[j]});
+    d.set("chained_body", emit_body(bindings({params_, time(sys_.time)}), zo, "    "));
+    d.set("coordinates_body", emit_body(bindings({state_, params_}), po, "    "));
+    d.set("jacobian_body", emit_body(bindings({state_, params_}), jo, "    "));
+    d.set("inputs_body", emit_body(bindings({state_, params_, time(sys_.time)}), uo, "    "));
     return d;
   }
 

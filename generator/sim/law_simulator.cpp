@@ -182,27 +182,41 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
     plant.eval(pin.data(), dx.data());
   };
   // norms are distances to the target, or for a tracking law to the reference
-  // x_d(t), integrated beside the plant (the nominal plant under the feed-forward)
+  // x_d(t) = Phi^-1(z_d(t)), solved by Newton at every sample from the previous one
   std::vector<double> target = sys.target();
-  std::unique_ptr<CompiledExprs> ref_rates;
-  std::vector<symbol> rvars(sys.state.begin(), sys.state.end());
-  rvars.push_back(sys.time);
+  std::unique_ptr<CompiledExprs> ref_z, ref_phi, ref_jac;
   if (law.reference) {
-    std::vector<ex> rates;
-    for (size_t i = 0; i < n; ++i) {
-      ex r = 0;
-      for (size_t j = 0; j < m; ++j) r += sys.input_fields[j][i] * law.reference->feedforward[j];
-      rates.push_back(r.subs(params));
-    }
-    ref_rates = std::make_unique<CompiledExprs>(rates, rvars);
-    target = law.reference->initial_state;  // x_d, advanced every step
+    std::vector<ex> jac;
+    for (const ex& p : law.reference->coordinates)
+      for (const auto& xs : sys.state) jac.push_back(p.diff(xs));
+    std::vector<symbol> xv(sys.state.begin(), sys.state.end());
+    ref_z = std::make_unique<CompiledExprs>(law.reference->chained, std::vector<symbol>{sys.time});
+    ref_phi = std::make_unique<CompiledExprs>(law.reference->coordinates, xv);
+    ref_jac = std::make_unique<CompiledExprs>(jac, xv);
+    target = law.reference->initial_state;
   }
-  std::vector<double> rin(n + 1), rk1(n), rk2(n), rk3(n), rk4(n), rxs(n);
-  auto reference_rates = [&](double t, const std::vector<double>& xs, std::vector<double>& dx) {
-    std::copy(xs.begin(), xs.end(), rin.begin());
-    rin[n] = t;
-    ref_rates->eval(rin.data(), dx.data());
+  auto reference_state = [&](double t) {  // target <- x_d(t), Newton from its value
+    std::vector<double> zd(n), z(n), J(n * n);
+    ref_z->eval(&t, zd.data());
+    for (int it = 0; it < 30; ++it) {
+      ref_phi->eval(target.data(), z.data());
+      ref_jac->eval(target.data(), J.data());
+      Eigen::MatrixXd M(n, n);
+      Eigen::VectorXd r(n);
+      for (size_t i = 0; i < n; ++i) {
+        r(i) = z[i] - zd[i];
+        for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
+      }
+      const Eigen::VectorXd dx = M.partialPivLu().solve(r);
+      double step = 0;
+      for (size_t i = 0; i < n; ++i) {
+        target[i] -= dx(i);
+        step = std::max(step, std::fabs(dx(i)) / (1 + std::fabs(target[i])));
+      }
+      if (!(step > 1e-15)) break;
+    }
   };
+  if (law.reference) reference_state(0.0);
   auto norm = [&target](const std::vector<double>& v) {
     double s = 0;
     for (size_t i = 0; i < v.size(); ++i) s += (v[i] - target[i]) * (v[i] - target[i]);
@@ -283,17 +297,7 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
     for (size_t i = 0; i < n; ++i) xt[i] = x[i] + opt.dt * k3[i];
     f(t + opt.dt, xt, k4);
     for (size_t i = 0; i < n; ++i) x[i] += opt.dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    if (ref_rates) {  // x_d over the same step, its feed-forward continuous in t
-      std::vector<double>& xd = target;
-      reference_rates(t, xd, rk1);
-      for (size_t i = 0; i < n; ++i) rxs[i] = xd[i] + 0.5 * opt.dt * rk1[i];
-      reference_rates(t + 0.5 * opt.dt, rxs, rk2);
-      for (size_t i = 0; i < n; ++i) rxs[i] = xd[i] + 0.5 * opt.dt * rk2[i];
-      reference_rates(t + 0.5 * opt.dt, rxs, rk3);
-      for (size_t i = 0; i < n; ++i) rxs[i] = xd[i] + opt.dt * rk3[i];
-      reference_rates(t + opt.dt, rxs, rk4);
-      for (size_t i = 0; i < n; ++i) xd[i] += opt.dt / 6.0 * (rk1[i] + 2 * rk2[i] + 2 * rk3[i] + rk4[i]);
-    }
+    if (law.reference) reference_state(t + opt.dt);
     res.norm_history.push_back(norm(x));
     if (opt.log_every > 0 && k % opt.log_every == 0) res.trajectory.push_back(x);
     res.t_end = t + opt.dt;

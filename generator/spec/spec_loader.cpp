@@ -499,14 +499,47 @@ void Loader::read_limits(const YAML::Node& node) {
 
 void Loader::read_reference(const YAML::Node& node) {
   expect_map(node, "reference");
-  check_keys(node, "reference", {"outputs"});
+  check_keys(node, "reference", {"outputs", "waypoints", "speed"});
   ReferenceSpec r;
   r.block = loc(node);
-  if (!node["outputs"]) fail(node, "reference.outputs", "missing 'outputs' (the flat outputs as expressions in t)");
-  const YAML::Node& out = node["outputs"];
-  expect_map(out, "reference.outputs");
   if (sys_.simulation && !sys_.simulation->target.empty())
     fail(node, "reference", "a reference replaces simulation.target: give one or the other");
+  if (node["waypoints"]) {
+    if (node["outputs"]) fail(node["outputs"], "reference.outputs", "give either 'outputs' or 'waypoints', not both");
+    const YAML::Node& wp = node["waypoints"];
+    expect_map(wp, "reference.waypoints");
+    size_t count = 0;
+    for (const auto& kv : wp) {
+      std::string st = key_text(kv.first, "reference.waypoints");
+      std::string key = "reference.waypoints." + shown_text(st, 60);
+      const int i = sys_.state_index(st);
+      if (i < 0)
+        fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+      expect_seq(kv.second, key);
+      if (kv.second.size() < 2 || kv.second.size() > 1000)
+        fail(kv.second, key, fmt::format("expected 2 to 1000 values, got {}", kv.second.size()));
+      if (count != 0 && kv.second.size() != count)
+        fail(kv.second, key, fmt::format("expected {} values, as many as the other waypoint lists, got {}", count,
+                                         kv.second.size()));
+      count = kv.second.size();
+      std::vector<double> v;
+      for (size_t j = 0; j < kv.second.size(); ++j) {
+        const std::string k = fmt::format("{}[{}]", key, j);
+        v.push_back(finite_value(constant(kv.second[j], k), kv.second[j], k));
+      }
+      r.waypoints.push_back({i, v});
+      r.where[i] = loc(kv.second);
+    }
+    if (r.waypoints.empty()) fail(wp, "reference.waypoints", "expected a list of values for each flat output");
+    if (node["speed"]) r.speed = positive(node["speed"], "reference.speed");
+    sys_.reference = r;
+    return;
+  }
+  if (node["speed"]) fail(node["speed"], "reference.speed", "speed belongs to waypoints (outputs are functions of t)");
+  if (!node["outputs"])
+    fail(node, "reference.outputs", "missing 'outputs' (the flat outputs as expressions in t) or 'waypoints'");
+  const YAML::Node& out = node["outputs"];
+  expect_map(out, "reference.outputs");
   NameTable t = table(false, false, true, true, "a parameter or t");
   for (const auto& kv : out) {
     std::string st = key_text(kv.first, "reference.outputs");

@@ -85,9 +85,14 @@ struct InputLimit {
 
 // reference.outputs.<state>: the flat outputs of a chained-form system (its
 // generator and chain-end states) as expressions in t, to be tracked.
+// Or reference.waypoints.<state>: values of the flat outputs at the knots (the
+// generator's values strictly monotone), joined by Hermite polynomials in the
+// generator, which moves at reference.speed.
 struct ReferenceSpec {
   std::vector<std::pair<int, GiNaC::ex>> outputs;  // state index, expression in t and parameters
-  std::map<int, SourceLocation> where;              // each output's expression
+  std::vector<std::pair<int, std::vector<double>>> waypoints;  // state index, its values at the knots
+  double speed = 1;                                 // |d/dt| of the generator along waypoints
+  std::map<int, SourceLocation> where;              // each output's expression or list
   SourceLocation block;                             // the reference key
 };
 

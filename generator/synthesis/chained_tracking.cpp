@@ -15,6 +15,7 @@
 #include "synthesis/chained_coordinates.h"
 #include "synthesis/gains.h"
 #include "synthesis/linear_design.h"
+#include "synthesis/waypoint_path.h"
 
 using namespace GiNaC;
 
@@ -72,19 +73,38 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
     throw SpecError(ref.block, "reference.outputs",
                     "the chained form's generator and chain ends are not states, so they cannot be given as flat "
                     "outputs in t");
-  std::map<int, ex> y;
-  for (const auto& [i, e] : ref.outputs) y[i] = e.subs(sys.parameter_values());
   std::vector<int> wanted = ends;
   wanted.push_back(gen);
-  for (const auto& [i, e] : ref.outputs)
+  std::map<int, ex> y;
+  std::vector<int> given;
+  for (const auto& [i, e] : ref.outputs) y[i] = e.subs(sys.parameter_values()), given.push_back(i);
+  for (const auto& [i, v] : ref.waypoints) given.push_back(i);
+  const std::string list_key = ref.waypoints.empty() ? "reference.outputs" : "reference.waypoints";
+  for (int i : given)
     if (std::find(wanted.begin(), wanted.end(), i) == wanted.end())
-      throw SpecError(ref.where.at(i), "reference.outputs." + sys.state_names[i],
+      throw SpecError(ref.where.at(i), list_key + "." + sys.state_names[i],
                       fmt::format("'{}' is not a flat output of this chained form (expected exactly: {})",
                                   sys.state_names[i], expected_text));
   for (int i : wanted)
-    if (!y.count(i))
-      throw SpecError(ref.block, "reference.outputs",
+    if (std::find(given.begin(), given.end(), i) == given.end())
+      throw SpecError(ref.block, list_key,
                       fmt::format("missing '{}' (the flat outputs are exactly: {})", sys.state_names[i], expected_text));
+  if (!ref.waypoints.empty()) {  // a path through them, the generator at constant speed
+    std::map<int, std::vector<double>> w(ref.waypoints.begin(), ref.waypoints.end());
+    const std::vector<double>& knots = w[gen];
+    const double dir = knots.back() > knots.front() ? 1 : -1;
+    for (size_t j = 0; j + 1 < knots.size(); ++j)
+      if (!((knots[j + 1] - knots[j]) * dir > 0))
+        throw SpecError(ref.where.at(gen), "reference.waypoints." + sys.state_names[gen],
+                        fmt::format("expected strictly {} values: the generator moves one way along the path (split "
+                                    "it where it reverses), got {} then {}",
+                                    dir > 0 ? "increasing" : "decreasing", knots[j], knots[j + 1]));
+    const symbol s("s");
+    const ex s_of_t = to_rational(knots.front()) + to_rational(dir * ref.speed) * t;
+    y[gen] = s_of_t;
+    for (size_t j = 0; j < f.chains.size(); ++j)
+      y[ends[j]] = hermite_path(s, knots, w[ends[j]], static_cast<int>(f.chains[j].size()) - 1).subs(exmap{{s, s_of_t}});
+  }
 
   // flatness: the reference chained state and chained inputs
   const exmap params = sys.parameter_values();
@@ -270,10 +290,12 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
   law.notes.push_back(fmt::format("the reference's generator speed |v1d| stays in [{:.4g}, ...) on [0, {:g}] (4001 "
                                   "samples), sign {}",
                                   vmin, T, sign > 0 ? "+" : "-"));
-  law.notes.push_back("the reference state x_d(t) is the nominal plant under the feed-forward from x_d(0) = "
-                      "Phi^-1(z_d(0)); the simulators integrate it beside the plant and measure |x - x_d(t)|");
+  law.notes.push_back("the reference state is x_d(t) = Phi^-1(z_d(t)): the simulators solve Phi(x_d) = z_d(t) by "
+                      "Newton at every sample (from the previous x_d) and measure |x - x_d(t)|");
 
   LawReference r;
+  r.chained = zd;
+  r.coordinates = phi;
   r.feedforward = f.physical_inputs(vd);
   r.initial_state = x;
   for (const auto& [i, e] : ref.outputs) r.outputs.push_back(e);

@@ -136,12 +136,15 @@ struct SteeringPlanner {
   int tensor_dim = 0;                // sum_{k <= r} m^k
 };
 
-// A trajectory the law tracks: the reference state x_d(t) is the nominal plant
-// driven by the feed-forward, x_d' = G(x_d) u_d(t, x_d) from x_d(0), integrated
-// beside the plant by the simulators; every norm they report is |x - x_d(t)|.
+// A trajectory the law tracks. The reference state is x_d(t) = Phi^-1(z_d(t)):
+// the simulators solve Phi(x_d) = z_d(t) by Newton at every sample (from the
+// previous x_d, first from initial_state), and every norm they report is
+// |x - x_d(t)|.
 struct LawReference {
+  std::vector<GiNaC::ex> chained;      // z_d(t), the reference chained state
+  std::vector<GiNaC::ex> coordinates;  // the law's z = Phi(x) (parameters substituted)
   std::vector<GiNaC::ex> feedforward;  // u_d(t, x): the physical inputs of the reference's chained inputs
-  std::vector<double> initial_state;   // x_d(0) = Phi^-1(z_d(0)), by Newton
+  std::vector<double> initial_state;   // x_d(0) = Phi^-1(z_d(0)), by Newton at synthesis
   std::vector<GiNaC::ex> outputs;      // the flat outputs y_d(t) (for the report)
   double min_generator_speed = 0;      // min |v1d| over the sampled [0, t_final]
 };

@@ -11,7 +11,7 @@
 //   plant       rhs(t, x, u, dx), in_domain(x), singular_margin(x)   (all static)
 //   transform   to_chained(x, z)                                     (static)
 //   controller  reset(t0, x0), step(t, x, u), mode(), monitors()     (an object)
-//   reference   optional: initial, rates(t, x, dx): the tracked x_d(t)  (static)
+//   reference   optional: initial, chained, coordinates, jacobian: the tracked x_d(t)  (static)
 // The runtime only ever sees it through this header's aliases, so a model
 // that is missing a piece fails here with a readable message.
 #pragma once
@@ -46,7 +46,8 @@ template <class M>
 struct has_input_limits<M, std::void_t<decltype(M::input_lo), decltype(M::input_hi)>> : std::true_type {};
 
 // Model::reference when the law tracks a trajectory (generated tracking laws):
-// initial (x_d(0)), rates(t, x, dx) (the nominal plant under the feed-forward).
+// initial (x_d(0)), chained(t, zd), coordinates(x, z), jacobian(x, J): x_d(t) solves
+// coordinates(x_d) = z_d(t) (nhgen::reference_state).
 template <class Model, class = void>
 struct has_reference : std::false_type {};
 template <class Model>

@@ -15,6 +15,7 @@
 // nhgen_odeint/adaptive.hpp, included by a generated main.cpp only when it is
 // built with it (without -DNHGEN_NO_ODEINT).
 #include "nhgen/config.hpp"
+#include "nhgen/dense_solve.hpp"
 #include "nhgen/logger.hpp"
 #include "nhgen/model.hpp"
 #include "nhgen/options.hpp"
@@ -72,21 +73,26 @@ inline int saturate(std::array<double, N>& u) noexcept {
   }
 }
 
-/// One RK4 step of a tracked reference x_d' = R::rates(t, x_d) over [t, t + h]
-/// (its feed-forward is continuous in t: evaluated at the stages, not held).
+/// x_d(t) = Phi^-1(z_d(t)) of a tracked reference R (chained, coordinates,
+/// jacobian): Newton from the x_d given (the previous sample's), at most 30
+/// steps, until the step is below 1e-15 (relative). No heap.
 template <class R, std::size_t N>
-inline void reference_step(double t, double h, std::array<double, N>& x) noexcept {
-  std::array<double, N> k1, k2, k3, k4, xs;
-  const double h2 = 0.5 * h;
-  R::rates(t, x.data(), k1.data());
-  for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k1[i];
-  R::rates(t + h2, xs.data(), k2.data());
-  for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k2[i];
-  R::rates(t + h2, xs.data(), k3.data());
-  for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h * k3[i];
-  R::rates(t + h, xs.data(), k4.data());
-  const double h6 = h / 6.0;
-  for (std::size_t i = 0; i < N; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+inline void reference_state(double t, std::array<double, N>& xd) noexcept {
+  std::array<double, N> zd, z, r;
+  std::array<double, N * N> J;
+  R::chained(t, zd.data());
+  for (int it = 0; it < 30; ++it) {
+    R::coordinates(xd.data(), z.data());
+    R::jacobian(xd.data(), J.data());
+    for (std::size_t i = 0; i < N; ++i) r[i] = z[i] - zd[i];
+    solve_dense<static_cast<int>(N)>(J.data(), r.data());
+    double step = 0;
+    for (std::size_t i = 0; i < N; ++i) {
+      xd[i] -= r[i];
+      step = std::max(step, std::abs(r[i]) / (1 + std::abs(xd[i])));
+    }
+    if (!(step > 1e-15)) break;  // converged (or NaN: the state check reports nothing; the norm shows it)
+  }
 }
 
 /// The loop, written once for any integrator with
@@ -130,10 +136,13 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     log->row(t, x.data(), z.data(), u.data(), ctl.monitors(), ctl.mode());
   };
 
-  // a tracking law's reference, integrated beside the plant; every norm is then |x - x_d(t)|
+  // a tracking law's reference x_d(t_k), solved at every sample; every norm is then |x - x_d(t)|
   constexpr bool tracking = has_reference<Model>::value;
   typename T::state xd{};
-  if constexpr (tracking) xd = Model::reference::initial;
+  if constexpr (tracking) {
+    xd = Model::reference::initial;
+    reference_state<typename Model::reference>(0.0, xd);
+  }
   auto dist2 = [&]() {
     if constexpr (tracking) {
       double s = 0;
@@ -201,10 +210,7 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 
-    if constexpr (tracking) {
-      const int sub = opt.rk4_substeps < 1 ? 1 : opt.rk4_substeps;
-      for (int q = 0; q < sub; ++q) reference_step<typename Model::reference>(t + q * (dt / sub), dt / sub, xd);
-    }
+    if constexpr (tracking) reference_state<typename Model::reference>(static_cast<double>(k + 1) * dt, xd);
     if (!integ.advance(t, dt, x, u)) {
       ++k;  // x is somewhere inside the period; report it at its end
       t = static_cast<double>(k) * dt;

@@ -1,4 +1,4 @@
-# expect: 10:12: error: reference.outputs: missing 'outputs' (the flat outputs as expressions in t)
+# expect: 10:12: error: reference.outputs: missing 'outputs' (the flat outputs as expressions in t) or 'waypoints'
 name: unicycle
 order: 1
 states: [x, y, theta]
