@@ -1,4 +1,4 @@
-# expect: 11:3: error: reference.path: unknown key 'path' (expected one of: outputs)
+# expect: 11:3: error: reference.path: unknown key 'path' (expected one of: outputs, waypoints, speed)
 name: unicycle
 order: 1
 states: [x, y, theta]
