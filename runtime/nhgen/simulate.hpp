@@ -32,6 +32,28 @@ long long period_count(const SimOptions& opt = {}) {
   return std::llround(tf / M::dt);
 }
 
+/// x_d(t) = Phi^-1(z_d(t)) of a tracked reference R (chained, coordinates,
+/// jacobian): Newton from the x_d given (the previous sample's), at most 30
+/// steps, until the step is below 1e-15 (relative). No heap.
+template <class R, std::size_t N>
+inline void reference_state(double t, std::array<double, N>& xd) noexcept {
+  std::array<double, N> zd, z, r;
+  std::array<double, N * N> J;
+  R::chained(t, zd.data());
+  for (int it = 0; it < 30; ++it) {
+    R::coordinates(xd.data(), z.data());
+    R::jacobian(xd.data(), J.data());
+    for (std::size_t i = 0; i < N; ++i) r[i] = z[i] - zd[i];
+    solve_dense<static_cast<int>(N)>(J.data(), r.data());
+    double step = 0;
+    for (std::size_t i = 0; i < N; ++i) {
+      xd[i] -= r[i];
+      step = std::max(step, std::abs(r[i]) / (1 + std::abs(xd[i])));
+    }
+    if (!(step > 1e-15)) break;  // converged (or NaN: the state check reports nothing; the norm shows it)
+  }
+}
+
 namespace detail {
 
 template <std::size_t N>
@@ -70,28 +92,6 @@ inline int saturate(std::array<double, N>& u) noexcept {
   } else {
     (void)u;
     return 0;
-  }
-}
-
-/// x_d(t) = Phi^-1(z_d(t)) of a tracked reference R (chained, coordinates,
-/// jacobian): Newton from the x_d given (the previous sample's), at most 30
-/// steps, until the step is below 1e-15 (relative). No heap.
-template <class R, std::size_t N>
-inline void reference_state(double t, std::array<double, N>& xd) noexcept {
-  std::array<double, N> zd, z, r;
-  std::array<double, N * N> J;
-  R::chained(t, zd.data());
-  for (int it = 0; it < 30; ++it) {
-    R::coordinates(xd.data(), z.data());
-    R::jacobian(xd.data(), J.data());
-    for (std::size_t i = 0; i < N; ++i) r[i] = z[i] - zd[i];
-    solve_dense<static_cast<int>(N)>(J.data(), r.data());
-    double step = 0;
-    for (std::size_t i = 0; i < N; ++i) {
-      xd[i] -= r[i];
-      step = std::max(step, std::abs(r[i]) / (1 + std::abs(xd[i])));
-    }
-    if (!(step > 1e-15)) break;  // converged (or NaN: the state check reports nothing; the norm shows it)
   }
 }
 
@@ -141,7 +141,7 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
   typename T::state xd{};
   if constexpr (tracking) {
     xd = Model::reference::initial;
-    reference_state<typename Model::reference>(0.0, xd);
+    nhgen::reference_state<typename Model::reference>(0.0, xd);
   }
   auto dist2 = [&]() {
     if constexpr (tracking) {
@@ -210,7 +210,7 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 
-    if constexpr (tracking) reference_state<typename Model::reference>(static_cast<double>(k + 1) * dt, xd);
+    if constexpr (tracking) nhgen::reference_state<typename Model::reference>(static_cast<double>(k + 1) * dt, xd);
     if (!integ.advance(t, dt, x, u)) {
       ++k;  // x is somewhere inside the period; report it at its end
       t = static_cast<double>(k) * dt;
