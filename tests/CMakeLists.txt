@@ -186,5 +186,5 @@ find_program(NHGEN_TEST_CC NAMES cc gcc clang DOC "a C compiler for the C ABI te
 math(EXPR capi_timeout "300 * ${NHGEN_TEST_TIMEOUT_SCALE}")
 add_test(NAME Package.CApiOfEveryExampleCompiles
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/c_api_every_example.sh ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CXX_COMPILER} ${NHGEN_TEST_CC})
+                 ${CMAKE_CXX_COMPILER} ${NHGEN_TEST_CC} $<TARGET_FILE:nhgen>)
 set_tests_properties(Package.CApiOfEveryExampleCompiles PROPERTIES LABELS integration TIMEOUT ${capi_timeout})

@@ -27,6 +27,14 @@ extern "C" {
 #define NHGEN_OFFAXLE_TRAILER_SUCCESS_RADIUS 0.01
 #define NHGEN_OFFAXLE_TRAILER_CONTROLLER_BYTES 4608
 
+#ifndef NHGEN_C_NOEXCEPT
+#ifdef __cplusplus
+#define NHGEN_C_NOEXCEPT noexcept /* nothing the C interface calls throws */
+#else
+#define NHGEN_C_NOEXCEPT
+#endif
+#endif
+
 #ifndef NHGEN_C_STATUS_DEFINED
 #define NHGEN_C_STATUS_DEFINED
 /* What a call returns: 0 ok; > 0 u was computed but x is where the law makes no promise;
@@ -54,34 +62,42 @@ typedef struct nhgen_offaxle_trailer_controller {
 /* Sets the controller up at time t0 [s] from the measured state x0[NX]: internal states
  * zeroed, latched values taken from x0, the first mode. Call it before the first step and
  * after any negative status; the struct needs no other initialisation. */
-int nhgen_offaxle_trailer_controller_reset(nhgen_offaxle_trailer_controller* c, double t0, const double* x0);
+int nhgen_offaxle_trailer_controller_reset(nhgen_offaxle_trailer_controller* c, double t0, const double* x0) NHGEN_C_NOEXCEPT;
 /* One period: u[NU] from the measured state x[NX] at time t (t advancing by DT). */
-int nhgen_offaxle_trailer_controller_step(nhgen_offaxle_trailer_controller* c, double t, const double* x, double* u);
-/* The current mode (0 .. NMODES-1, named by nhgen_offaxle_trailer_mode_name); -1 for NULL. */
-int nhgen_offaxle_trailer_controller_mode(const nhgen_offaxle_trailer_controller* c);
+int nhgen_offaxle_trailer_controller_step(nhgen_offaxle_trailer_controller* c, double t, const double* x, double* u) NHGEN_C_NOEXCEPT;
+/* The current mode (0 .. NMODES-1, named by nhgen_offaxle_trailer_mode_name); -1 for NULL. Like
+ * every call on a controller, only after a reset. */
+int nhgen_offaxle_trailer_controller_mode(const nhgen_offaxle_trailer_controller* c) NHGEN_C_NOEXCEPT;
 /* The law's monitors after the last step (NMON values, named by nhgen_offaxle_trailer_monitor_name);
  * valid while c is; NULL for NULL or when NMON is 0. */
-const double* nhgen_offaxle_trailer_controller_monitors(const nhgen_offaxle_trailer_controller* c);
+const double* nhgen_offaxle_trailer_controller_monitors(const nhgen_offaxle_trailer_controller* c) NHGEN_C_NOEXCEPT;
 /* sizeof the C++ controller (at most NHGEN_OFFAXLE_TRAILER_CONTROLLER_BYTES). */
-size_t nhgen_offaxle_trailer_controller_size(void);
+size_t nhgen_offaxle_trailer_controller_size(void) NHGEN_C_NOEXCEPT;
 
 /* The plant model of the spec: dx[NX] = f(t, x, u), perturbations included. */
-void nhgen_offaxle_trailer_plant_rhs(double t, const double* x, const double* u, double* dx);
+void nhgen_offaxle_trailer_plant_rhs(double t, const double* x, const double* u, double* dx) NHGEN_C_NOEXCEPT;
 /* 1 when x is inside the spec's open domain box, else 0. */
-int nhgen_offaxle_trailer_plant_in_domain(const double* x);
+int nhgen_offaxle_trailer_plant_in_domain(const double* x) NHGEN_C_NOEXCEPT;
 /* The smallest |factor| of the chained form's singular set at x (infinity when it has none). */
-double nhgen_offaxle_trailer_plant_singular_margin(const double* x);
+double nhgen_offaxle_trailer_plant_singular_margin(const double* x) NHGEN_C_NOEXCEPT;
 
 /* The chained form (no-ops when NZ is 0): z[NZ] = Phi(x), v = v(x, u), u = u(x, v). */
-void nhgen_offaxle_trailer_to_chained(const double* x, double* z);
-void nhgen_offaxle_trailer_chained_inputs(const double* x, const double* u, double* v);
-void nhgen_offaxle_trailer_physical_inputs(const double* x, const double* v, double* u);
+void nhgen_offaxle_trailer_to_chained(const double* x, double* z) NHGEN_C_NOEXCEPT;
+void nhgen_offaxle_trailer_chained_inputs(const double* x, const double* u, double* v) NHGEN_C_NOEXCEPT;
+void nhgen_offaxle_trailer_physical_inputs(const double* x, const double* v, double* u) NHGEN_C_NOEXCEPT;
+
+/* The actuators' ranges (the spec's limits; -HUGE_VAL / HUGE_VAL where an input is free).
+ * step returns what the law asks for; nhgen's simulations clamp it to these ranges, as an
+ * actuator does: saturate does the same to u[NU] in place, and returns 1 if it changed u. */
+int nhgen_offaxle_trailer_saturate(double* u) NHGEN_C_NOEXCEPT;
+double nhgen_offaxle_trailer_input_lo(int i) NHGEN_C_NOEXCEPT;
+double nhgen_offaxle_trailer_input_hi(int i) NHGEN_C_NOEXCEPT;
 
 /* Names from the spec (static strings; NULL out of range). */
-const char* nhgen_offaxle_trailer_state_name(int i);
-const char* nhgen_offaxle_trailer_input_name(int i);
-const char* nhgen_offaxle_trailer_monitor_name(int i);
-const char* nhgen_offaxle_trailer_mode_name(int i);
+const char* nhgen_offaxle_trailer_state_name(int i) NHGEN_C_NOEXCEPT;
+const char* nhgen_offaxle_trailer_input_name(int i) NHGEN_C_NOEXCEPT;
+const char* nhgen_offaxle_trailer_monitor_name(int i) NHGEN_C_NOEXCEPT;
+const char* nhgen_offaxle_trailer_mode_name(int i) NHGEN_C_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -6,12 +6,14 @@
 // allocates nothing; the controller lives in the caller's opaque struct.
 #include "c_api.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <new>
 #include <type_traits>
 
 #include "model.hpp"
+#include "nhgen/model.hpp"
 
 namespace {
 
@@ -63,7 +65,7 @@ const char* name(const std::array<const char*, N>& names, int i) noexcept {
 
 extern "C" {
 
-int nhgen_surface_vessel_controller_reset(Storage* c, double t0, const double* x0) {
+int nhgen_surface_vessel_controller_reset(Storage* c, double t0, const double* x0) noexcept {
   if (!c || !x0) return NHGEN_NULL_ARGUMENT;
   if (!std::isfinite(t0) || !finite(x0, Meta::nx)) return NHGEN_NONFINITE_STATE;
   Controller* k = ::new (static_cast<void*>(c->opaque.bytes)) Controller();
@@ -72,7 +74,7 @@ int nhgen_surface_vessel_controller_reset(Storage* c, double t0, const double* x
   return where(x0);
 }
 
-int nhgen_surface_vessel_controller_step(Storage* c, double t, const double* x, double* u) {
+int nhgen_surface_vessel_controller_step(Storage* c, double t, const double* x, double* u) noexcept {
   if (!c || !x || !u) return NHGEN_NULL_ARGUMENT;
   if (!std::isfinite(t) || !finite(x, Meta::nx)) {
     zero(u, Meta::nu);
@@ -86,31 +88,62 @@ int nhgen_surface_vessel_controller_step(Storage* c, double t, const double* x, 
   return where(x);
 }
 
-int nhgen_surface_vessel_controller_mode(const Storage* c) { return c ? get(c)->mode() : -1; }
+int nhgen_surface_vessel_controller_mode(const Storage* c) noexcept { return c ? get(c)->mode() : -1; }
 
-const double* nhgen_surface_vessel_controller_monitors(const Storage* c) {
+const double* nhgen_surface_vessel_controller_monitors(const Storage* c) noexcept {
   return c && Meta::nmon > 0 ? get(c)->monitors() : nullptr;
 }
 
-size_t nhgen_surface_vessel_controller_size(void) { return sizeof(Controller); }
+size_t nhgen_surface_vessel_controller_size(void) noexcept { return sizeof(Controller); }
 
-void nhgen_surface_vessel_plant_rhs(double t, const double* x, const double* u, double* dx) {
+void nhgen_surface_vessel_plant_rhs(double t, const double* x, const double* u, double* dx) noexcept {
   gen::plant::rhs(t, x, u, dx);
 }
-int nhgen_surface_vessel_plant_in_domain(const double* x) { return gen::plant::in_domain(x) ? 1 : 0; }
-double nhgen_surface_vessel_plant_singular_margin(const double* x) { return gen::plant::singular_margin(x); }
+int nhgen_surface_vessel_plant_in_domain(const double* x) noexcept { return gen::plant::in_domain(x) ? 1 : 0; }
+double nhgen_surface_vessel_plant_singular_margin(const double* x) noexcept { return gen::plant::singular_margin(x); }
 
-void nhgen_surface_vessel_to_chained(const double* x, double* z) { gen::transform::to_chained(x, z); }
-void nhgen_surface_vessel_chained_inputs(const double* x, const double* u, double* v) {
+void nhgen_surface_vessel_to_chained(const double* x, double* z) noexcept { gen::transform::to_chained(x, z); }
+void nhgen_surface_vessel_chained_inputs(const double* x, const double* u, double* v) noexcept {
   gen::transform::chained_inputs(x, u, v);
 }
-void nhgen_surface_vessel_physical_inputs(const double* x, const double* v, double* u) {
+void nhgen_surface_vessel_physical_inputs(const double* x, const double* v, double* u) noexcept {
   gen::transform::physical_inputs(x, v, u);
 }
 
-const char* nhgen_surface_vessel_state_name(int i) { return name(Meta::state_names, i); }
-const char* nhgen_surface_vessel_input_name(int i) { return name(Meta::input_names, i); }
-const char* nhgen_surface_vessel_monitor_name(int i) { return name(Meta::monitor_names, i); }
-const char* nhgen_surface_vessel_mode_name(int i) { return name(Meta::mode_names, i); }
+}  // extern "C"
+
+namespace {
+
+// a template, so that the branch a meta without limits lacks is never instantiated
+template <class M = Meta>
+double input_lo(std::size_t i) noexcept {
+  if constexpr (nhgen::has_input_limits<M>::value) return M::input_lo[i]; else return -HUGE_VAL;
+}
+template <class M = Meta>
+double input_hi(std::size_t i) noexcept {
+  if constexpr (nhgen::has_input_limits<M>::value) return M::input_hi[i]; else return HUGE_VAL;
+}
+
+}  // namespace
+
+extern "C" {
+
+int nhgen_surface_vessel_saturate(double* u) noexcept {
+  if (!u) return 0;
+  int changed = 0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(Meta::nu); ++i) {
+    const double v = std::min(input_hi(i), std::max(input_lo(i), u[i]));
+    changed |= v != u[i];
+    u[i] = v;
+  }
+  return changed;
+}
+double nhgen_surface_vessel_input_lo(int i) noexcept { return i >= 0 && i < Meta::nu ? input_lo(static_cast<std::size_t>(i)) : 0.0; }
+double nhgen_surface_vessel_input_hi(int i) noexcept { return i >= 0 && i < Meta::nu ? input_hi(static_cast<std::size_t>(i)) : 0.0; }
+
+const char* nhgen_surface_vessel_state_name(int i) noexcept { return name(Meta::state_names, i); }
+const char* nhgen_surface_vessel_input_name(int i) noexcept { return name(Meta::input_names, i); }
+const char* nhgen_surface_vessel_monitor_name(int i) noexcept { return name(Meta::monitor_names, i); }
+const char* nhgen_surface_vessel_mode_name(int i) noexcept { return name(Meta::mode_names, i); }
 
 }  // extern "C"

@@ -43,9 +43,12 @@ Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
   fs::path base = fs::weakly_canonical(code_dir);
   o.runtime_dir = c.runtime_dir.empty() ? fs::relative(runtime, base).generic_string() : c.runtime_dir;
   // --runtime-dir names a source tree's runtime/ (its simulator/ inside), as before
-  o.simulator_dir = c.runtime_dir.empty()
-                        ? fs::relative(fs::weakly_canonical(simulator_source_dir()), base).generic_string()
-                        : (fs::path(c.runtime_dir) / "simulator").generic_string();
+  // (an install's <prefix>/include has none: its simulator/ is share/nhgen/simulator, found here)
+  std::error_code ec;
+  const bool beside = !c.runtime_dir.empty() &&
+                      fs::is_regular_file(fs::absolute(base / c.runtime_dir) / "simulator" / "CMakeLists.txt", ec);
+  o.simulator_dir = beside ? (fs::path(c.runtime_dir) / "simulator").generic_string()
+                           : fs::relative(fs::weakly_canonical(simulator_source_dir()), base).generic_string();
   o.python = c.python;
   o.spec_text = read_file(c.spec);
   o.spec_name = fs::path(c.spec).filename().string();

@@ -195,7 +195,7 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
     ref_jac = std::make_unique<CompiledExprs>(jac, xv);
     target = law.reference->initial_state;
   }
-  auto reference_state = [&](double t) {  // target <- x_d(t), Newton from its value
+  auto reference_state = [&](double t) -> bool {  // target <- x_d(t), Newton from its value; false: lost
     std::vector<double> zd(n), z(n), J(n * n);
     ref_z->eval(&t, zd.data());
     for (int it = 0; it < 30; ++it) {
@@ -213,10 +213,15 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
         target[i] -= dx(i);
         step = std::max(step, std::fabs(dx(i)) / (1 + std::fabs(target[i])));
       }
-      if (!(step > 1e-15)) break;
+      if (step <= 1e-15) return true;
+      if (!std::isfinite(step)) return false;
     }
+    ref_phi->eval(target.data(), z.data());
+    double z_err = 0;
+    for (size_t i = 0; i < n; ++i) z_err = std::max(z_err, std::fabs(z[i] - zd[i]) / (1 + std::fabs(zd[i])));
+    return z_err < 1e-9;
   };
-  if (law.reference) reference_state(0.0);
+  bool reference_ok = !law.reference || reference_state(0.0);
   auto norm = [&target](const std::vector<double>& v) {
     double s = 0;
     for (size_t i = 0; i < v.size(); ++i) s += (v[i] - target[i]) * (v[i] - target[i]);
@@ -297,7 +302,12 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
     for (size_t i = 0; i < n; ++i) xt[i] = x[i] + opt.dt * k3[i];
     f(t + opt.dt, xt, k4);
     for (size_t i = 0; i < n; ++i) x[i] += opt.dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    if (law.reference) reference_state(t + opt.dt);
+    if (law.reference && reference_ok) reference_ok = reference_state(t + opt.dt);
+    if (!reference_ok) {  // as the runtime's reference_lost: the run stops
+      res.reference_lost = true;
+      res.t_end = t + opt.dt;
+      break;
+    }
     res.norm_history.push_back(norm(x));
     if (opt.log_every > 0 && k % opt.log_every == 0) res.trajectory.push_back(x);
     res.t_end = t + opt.dt;

@@ -31,6 +31,7 @@ struct LawSimResult {
   double time_clipped = 0;         // ... with the law asking beyond a limit (the actuator saturated)
   std::vector<double> norm_history;  // |x - target| (tracking: |x - x_d(t)|) at every step (index k: t = k dt)
   std::vector<double> final_reference;  // a tracking law's x_d(t_end)
+  bool reference_lost = false;          // Phi(x_d) = z_d(t) had no solution Newton found (the run stopped)
   std::vector<std::string> modes_visited;
   std::vector<double> final_monitors;
   std::vector<std::vector<double>> trajectory;  // sampled states (log_every)

@@ -54,7 +54,8 @@ ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf)
     f.actuated.push_back(c.front());
   }
   NHGEN_ASSERT(f.actuated.size() == sys.m(), "chained_coordinates: one head per input");
-  if (sys.has_target() && cf.order == 1) recentre_at_target(sys, cf, f);  // order p: refused at the target
+  // order p and the power form: refused at the target (synthesis/method.cpp)
+  if (sys.has_target() && cf.order == 1 && cf.method.find("power") == std::string::npos) recentre_at_target(sys, cf, f);
   return f;
 }
 

@@ -25,6 +25,8 @@ Applicability chained_tracking_applies(const SynthesisInput& in) {
   if (!in.sys.reference) return {false, "needs reference.outputs (a trajectory to track)"};
   if (!in.chained) return {false, "needs a chained form (the spec has no chained_form)"};
   if (in.chained->order != 1 || in.sys.has_drift()) return {false, "first-order driftless chained forms only"};
+  if (in.chained->method.find("power") != std::string::npos)
+    return {false, "the chained form, not the power form (chained_form.target: power)"};
   return {true, "first-order chained form; tracks the flat outputs of reference.outputs"};
 }
 
@@ -125,7 +127,7 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
   sampled.insert(sampled.end(), vd.begin(), vd.end());
   CompiledExprs eval(sampled, {t});
   const SourceLocation gen_where = ref.where.at(gen);
-  const std::string gen_key = "reference.outputs." + sys.state_names[gen];
+  const std::string gen_key = list_key + "." + sys.state_names[gen];
   double vmin = std::numeric_limits<double>::infinity(), sign = 0;
   const int samples = 4000;
   for (int k = 0; k <= samples; ++k) {
@@ -134,7 +136,7 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
     eval.eval(&tk, v.data());
     for (size_t i = 0; i < v.size(); ++i)
       if (!std::isfinite(v[i]))
-        throw SpecError(ref.block, "reference.outputs",
+        throw SpecError(ref.block, list_key,
                         fmt::format("the reference's {} is not finite at t = {:.6g}: not admissible",
                                     i < nz ? f.z[i].get_name() + "_d" : "feed-forward v" + std::to_string(i - nz + 1),
                                     tk));
@@ -198,9 +200,47 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
     if (d != sys.domain.end()) inside = x[i] > d->second.lo_value && x[i] < d->second.hi_value;
   }
   if (!inside)
-    throw SpecError(ref.block, "reference.outputs",
+    throw SpecError(ref.block, list_key,
                     "no reference state in the domain at t = 0: Phi(x) = z_d(0) has no solution the Newton iteration "
                     "finds there (the reference leaves the chart)");
+  // and along [0, t_final]: x_d(t_k) by Newton from x_d(t_(k-1)) at every sample, inside the domain
+  {
+    std::vector<double> xd = x, zk(nz), F(nz), J(nz * n);
+    for (int k = 1; k <= samples; ++k) {
+      const double tk = T * k / samples;
+      for (size_t i = 0; i < nz; ++i) zk[i] = at_time(eval, tk, i);
+      double err = 0;
+      for (int it = 0; it < 30; ++it) {
+        phi_eval.eval(xd.data(), F.data());
+        jac_eval.eval(xd.data(), J.data());
+        Eigen::MatrixXd M(nz, n);
+        Eigen::VectorXd r(nz);
+        for (size_t i = 0; i < nz; ++i) {
+          r(i) = F[i] - zk[i];
+          for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
+        }
+        err = r.norm();
+        if (!(err > 1e-12)) break;
+        const Eigen::VectorXd dx = M.fullPivLu().solve(r);
+        for (size_t j = 0; j < n; ++j) xd[j] -= dx(j);
+      }
+      bool ok = std::isfinite(err) && err <= 1e-9;
+      std::string where;
+      for (size_t i = 0; i < n && ok; ++i) {
+        auto d = sys.domain.find(sys.state_names[i]);
+        if (d != sys.domain.end() && !(xd[i] > d->second.lo_value && xd[i] < d->second.hi_value)) {
+          ok = false;
+          where = fmt::format(" ({} = {:.4g} outside ({:g}, {:g}))", sys.state_names[i], xd[i], d->second.lo_value,
+                              d->second.hi_value);
+        }
+      }
+      if (!ok)
+        throw SpecError(ref.block, list_key,
+                        fmt::format("the reference state leaves the domain at t = {:.6g}{}: not admissible (x_d = "
+                                    "Phi^-1(z_d(t)) must stay inside it on [0, t_final])",
+                                    tk, where.empty() ? " (Phi(x) = z_d(t) has no solution nearby)" : where));
+    }
+  }
 
   ControlLaw law;
   law.method = "chained-tracking";

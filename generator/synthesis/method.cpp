@@ -68,11 +68,30 @@ const MethodEntry* find_method(const std::string& name) {
 // order-p sigma-process is the only working method for p >= 2; without a
 // chained form, repeated LS steering needs only the proved LARC; the surface
 // vessel has its own chained structure with an integrator.
+std::string target_off_chart(const SynthesisInput& in);
+
 std::string default_method(const SynthesisInput& in) {
   if (in.sys.reference) return chained_tracking_applies(in).applies ? "chained-tracking" : "";
+  // with a target, a chained-form law only where the target is in its chart
+  const bool chart = !in.sys.has_target() || !in.chained || target_off_chart(in).empty();
   for (const char* name : {"sigma-process", "sigma-process-p", "puol", "ls-steering", "surface-vessel"}) {
     const MethodEntry* m = find_method(name);
-    if ((m->targets || !in.sys.has_target()) && m->applies(in).applies) return name;
+    const bool needs_chart = m->name != "ls-steering";
+    if ((m->targets || !in.sys.has_target()) && (chart || !needs_chart) && m->applies(in).applies) return name;
+  }
+  return "";
+}
+
+// "" when the target is inside the chart of the chained form, else which factor vanishes there.
+std::string target_off_chart(const SynthesisInput& in) {
+  exmap at = in.sys.parameter_values();
+  for (size_t i = 0; i < in.sys.n(); ++i) at[in.sys.state[i]] = in.sys.simulation->target[i];
+  for (const auto& f : in.chained->singular) {
+    const ex v = evalf(f.readable.subs(at));
+    if (is_a<numeric>(v) && std::fabs(ex_to<numeric>(v).to_double()) < 1e-12)
+      return fmt::format("{} = 0 there: {}", to_spec_string(f.readable),
+                         f.kind == SingularFactor::Kind::kZero ? "the input map is singular"
+                                                               : "a pole of the transformation");
   }
   return "";
 }
@@ -90,18 +109,14 @@ SourceLocation where(const SynthesisInput& in) {
 // A chained-form law re-centred at the target (synthesis/chained_coordinates.h)
 // needs the chart there: no factor of the singular set may vanish at it.
 void check_target_in_chart(const SynthesisInput& in) {
-  exmap at = in.sys.parameter_values();
-  for (size_t i = 0; i < in.sys.n(); ++i) at[in.sys.state[i]] = in.sys.simulation->target[i];
-  for (const auto& f : in.chained->singular) {
-    const ex v = evalf(f.readable.subs(at));
-    if (is_a<numeric>(v) && std::fabs(ex_to<numeric>(v).to_double()) < 1e-12)
-      throw SpecError(in.sys.simulation->target_where, "simulation.target",
-                      fmt::format("the target lies on the chained form's singular set ({} = 0 there: {}); the "
-                                  "chained coordinates do not exist at it (ls-steering needs no chart)",
-                                  to_spec_string(f.readable),
-                                  f.kind == SingularFactor::Kind::kZero ? "the input map is singular"
-                                                                        : "a pole of the transformation"));
-  }
+  if (in.chained->method.find("power") != std::string::npos)
+    throw SpecError(in.sys.simulation->target_where, "simulation.target",
+                    "targets re-centre the chained form; the power form (chained_form.target: power) is not re-centred");
+  const std::string why = target_off_chart(in);
+  if (!why.empty())
+    throw SpecError(in.sys.simulation->target_where, "simulation.target",
+                    "the target lies on the chained form's singular set (" + why +
+                        "); the chained coordinates do not exist at it (ls-steering needs no chart)");
 }
 
 // The spec's input limits: the method's own design, or a plain statement that

@@ -16,6 +16,7 @@ enum class EventKind {
   near_singular,       // plant::singular_margin(x) < meta::singular_threshold (first time only)
   nonfinite_input,     // the controller returned a NaN or +-inf input
   integrator_failure,  // the adaptive integrator could not finish a period
+  reference_lost,      // a tracking law's x_d(t) = Phi^-1(z_d(t)) has no solution (Newton failed: off the chart)
 };
 
 inline const char* to_string(EventKind k) noexcept {
@@ -25,6 +26,7 @@ inline const char* to_string(EventKind k) noexcept {
     case EventKind::near_singular: return "near_singular";
     case EventKind::nonfinite_input: return "nonfinite_input";
     case EventKind::integrator_failure: return "integrator_failure";
+    case EventKind::reference_lost: return "reference_lost";
   }
   return "unknown";
 }
@@ -52,7 +54,7 @@ struct RunResult {
   /// No abort and |x(t_N)| <= success_radius; then settling_time is set.
   bool converged = false;
   /// Set when the run stopped early (nonfinite_state, left_domain, nonfinite_input,
-  /// integrator_failure); the matching event is the last one in `events`.
+  /// integrator_failure, reference_lost); the matching event is the last one in `events`.
   std::optional<EventKind> abort_reason;
   double t_end = 0;                    // time of the last sample checked (t_final unless aborted)
   long long steps = 0;                 // controller periods integrated (N unless aborted)

@@ -34,9 +34,10 @@ long long period_count(const SimOptions& opt = {}) {
 
 /// x_d(t) = Phi^-1(z_d(t)) of a tracked reference R (chained, coordinates,
 /// jacobian): Newton from the x_d given (the previous sample's), at most 30
-/// steps, until the step is below 1e-15 (relative). No heap.
+/// steps, until the step is below 1e-15 (relative). False when it did not
+/// converge to a finite x_d (the reference left the chart). No heap.
 template <class R, std::size_t N>
-inline void reference_state(double t, std::array<double, N>& xd) noexcept {
+inline bool reference_state(double t, std::array<double, N>& xd) noexcept {
   std::array<double, N> zd, z, r;
   std::array<double, N * N> J;
   R::chained(t, zd.data());
@@ -50,8 +51,13 @@ inline void reference_state(double t, std::array<double, N>& xd) noexcept {
       xd[i] -= r[i];
       step = std::max(step, std::abs(r[i]) / (1 + std::abs(xd[i])));
     }
-    if (!(step > 1e-15)) break;  // converged (or NaN: the state check reports nothing; the norm shows it)
+    if (step <= 1e-15) return true;
+    if (!(step == step)) return false;  // NaN: a singular Jacobian
   }
+  double z_err = 0;  // 30 steps without the last one below 1e-15: accept a tiny residual only
+  R::coordinates(xd.data(), z.data());
+  for (std::size_t i = 0; i < N; ++i) z_err = std::max(z_err, std::abs(z[i] - zd[i]) / (1 + std::abs(zd[i])));
+  return z_err < 1e-9;
 }
 
 namespace detail {
@@ -138,10 +144,11 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
 
   // a tracking law's reference x_d(t_k), solved at every sample; every norm is then |x - x_d(t)|
   constexpr bool tracking = has_reference<Model>::value;
+  bool reference_ok = true;
   typename T::state xd{};
   if constexpr (tracking) {
     xd = Model::reference::initial;
-    nhgen::reference_state<typename Model::reference>(0.0, xd);
+    reference_ok = nhgen::reference_state<typename Model::reference>(0.0, xd);
   }
   auto dist2 = [&]() {
     if constexpr (tracking) {
@@ -171,6 +178,10 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     }
     if (!P::in_domain(x.data())) {
       event(EventKind::left_domain, t);
+      break;
+    }
+    if (!reference_ok) {
+      event(EventKind::reference_lost, t);
       break;
     }
     const double margin = P::singular_margin(x.data());
@@ -210,7 +221,8 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 
-    if constexpr (tracking) nhgen::reference_state<typename Model::reference>(static_cast<double>(k + 1) * dt, xd);
+    if constexpr (tracking)
+      reference_ok = nhgen::reference_state<typename Model::reference>(static_cast<double>(k + 1) * dt, xd);
     if (!integ.advance(t, dt, x, u)) {
       ++k;  // x is somewhere inside the period; report it at its end
       t = static_cast<double>(k) * dt;

@@ -153,6 +153,7 @@ inline std::string sweep_summary_json(const SummaryInfo& info, const SweepResult
   w.key("left_domain").value(s.outcomes.left_domain);
   w.key("nonfinite_input").value(s.outcomes.nonfinite_input);
   w.key("integrator_failure").value(s.outcomes.integrator_failure);
+  w.key("reference_lost").value(s.outcomes.reference_lost);
   w.end_object();
   detail::write_stat(w, "settling_time", s.settling_time);
   detail::write_stat(w, "control_effort", s.control_effort);

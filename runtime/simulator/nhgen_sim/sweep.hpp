@@ -58,7 +58,7 @@ struct SweepFailure {
 /// How the samples of a sweep ended, by RunResult::failure_reason().
 struct OutcomeCounts {
   long long converged = 0, not_settled = 0, nonfinite_state = 0, left_domain = 0, nonfinite_input = 0,
-            integrator_failure = 0;
+            integrator_failure = 0, reference_lost = 0;
 };
 
 /// A Monte Carlo sweep: counts and statistics, no per-run details. Everything

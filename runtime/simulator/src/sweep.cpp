@@ -133,6 +133,7 @@ SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, con
         case static_cast<int>(EventKind::nonfinite_state): ++res.outcomes.nonfinite_state; break;
         case static_cast<int>(EventKind::left_domain): ++res.outcomes.left_domain; break;
         case static_cast<int>(EventKind::nonfinite_input): ++res.outcomes.nonfinite_input; break;
+        case static_cast<int>(EventKind::reference_lost): ++res.outcomes.reference_lost; break;
         default: ++res.outcomes.integrator_failure; break;
       }
       ++res.failures_total;
