@@ -122,6 +122,9 @@ TEST(ChainedTarget, ATargetOnTheSingularSetIsRefused) {
     EXPECT_EQ(e.key(), "simulation.target");
     EXPECT_NE(e.message().find("singular set (cos(theta) = 0"), std::string::npos) << e.message();
   }
+  // nor is a chained-form law the default there; ls-steering, which needs no
+  // chart, needs a proved LARC, which this domain-less car does not have: refused
+  EXPECT_THROW(synthesize_law(a, ""), SpecError);
 }
 
 }  // namespace

@@ -43,12 +43,17 @@ Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
   fs::path base = fs::weakly_canonical(code_dir);
   o.runtime_dir = c.runtime_dir.empty() ? fs::relative(runtime, base).generic_string() : c.runtime_dir;
   // --runtime-dir names a source tree's runtime/ (its simulator/ inside), as before
-  // (an install's <prefix>/include has none: its simulator/ is share/nhgen/simulator, found here)
+  // (written as given, relative to where the files will be; an absolute install
+  // <prefix>/include has no simulator/: its sources are <prefix>/share/nhgen/simulator)
   std::error_code ec;
-  const bool beside = !c.runtime_dir.empty() &&
-                      fs::is_regular_file(fs::absolute(base / c.runtime_dir) / "simulator" / "CMakeLists.txt", ec);
-  o.simulator_dir = beside ? (fs::path(c.runtime_dir) / "simulator").generic_string()
-                           : fs::relative(fs::weakly_canonical(simulator_source_dir()), base).generic_string();
+  const fs::path given(c.runtime_dir);
+  const fs::path installed = given.parent_path() / "share" / "nhgen" / "simulator";
+  if (c.runtime_dir.empty())
+    o.simulator_dir = fs::relative(fs::weakly_canonical(simulator_source_dir()), base).generic_string();
+  else if (given.is_absolute() && !fs::exists(given / "simulator", ec) && fs::exists(installed / "CMakeLists.txt", ec))
+    o.simulator_dir = installed.generic_string();
+  else
+    o.simulator_dir = (given / "simulator").generic_string();
   o.python = c.python;
   o.spec_text = read_file(c.spec);
   o.spec_name = fs::path(c.spec).filename().string();
