@@ -33,19 +33,10 @@ const char* kCar =
     "simulation: {t_final: 20, target: {x: 2, y: 1, theta: 0.4, phi: 0.2}, "
     "initial_conditions: [[0, 0, 0, 0]]}\n";
 
-AnalysedSystem analyse_text(const std::string& text) {
-  const std::filesystem::path p =
-      std::filesystem::temp_directory_path() / ("nhgen_target_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(p) << text;
-  AnalysedSystem a = analyse_system(p.string());
-  std::filesystem::remove(p);
-  return a;
-}
-
 double value(const ex& e, const exmap& at) { return ex_to<numeric>(evalf(e.subs(at))).to_double(); }
 
 TEST(ChainedTarget, RecentredCoordinatesVanishAtTheTargetAndKeepTheChainedForm) {
-  AnalysedSystem a = analyse_text(kCar);
+  AnalysedSystem a = test::analyse_text(kCar, "car_target.yaml");
   ControlLaw law = synthesize_law(a, "");
   ASSERT_EQ(law.method, "sigma-process");
   std::vector<ex> z;  // z~ in the state
@@ -90,7 +81,7 @@ TEST(ChainedTarget, RecentredCoordinatesVanishAtTheTargetAndKeepTheChainedForm) 
 }
 
 TEST(ChainedTarget, TheSigmaProcessEndsAtTheTarget) {
-  AnalysedSystem a = analyse_text(kCar);
+  AnalysedSystem a = test::analyse_text(kCar, "car_target.yaml");
   ControlLaw law = synthesize_law(a, "");
   LawSimOptions o;
   for (const std::vector<double>& x0 : {std::vector<double>{0, 0, 0, 0}, std::vector<double>{1, -2, 0.5, -0.7}}) {
@@ -114,7 +105,7 @@ TEST(ChainedTarget, ATargetOnTheSingularSetIsRefused) {
   std::string text = kCar;
   text.replace(text.find("domain:"), text.find("chained_form:") - text.find("domain:"), "");
   text.replace(text.find("theta: 0.4"), 10, "theta: 1.5707963267948966");
-  AnalysedSystem a = analyse_text(text);
+  AnalysedSystem a = test::analyse_text(text, "car_target.yaml");
   try {
     synthesize_law(a, "sigma-process");
     ADD_FAILURE() << "a target on the singular set was accepted";

@@ -24,21 +24,11 @@ namespace {
 
 std::vector<double> car_start() { return {1.0, -2.0, M_PI / 6, -M_PI / 4}; }
 
-// A spec written to a temporary file and analysed as nhgen reads it.
-AnalysedSystem analyse_text(const std::string& text, const std::string& name) {
-  const std::filesystem::path p =
-      std::filesystem::temp_directory_path() / ("nhgen_limits_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(p) << text;
-  AnalysedSystem a = analyse_system(p.string());
-  std::filesystem::remove(p);
-  return a;
-}
-
 AnalysedSystem limited_car(const std::string& limits) {
   std::ifstream in(test::example("four_wheel_car"));
   std::stringstream car;
   car << in.rdbuf();
-  return analyse_text(car.str() + "limits: " + limits + "\n", "car_limited.yaml");
+  return test::analyse_text(car.str() + "limits: " + limits + "\n", "car_limited.yaml");
 }
 
 TEST(InputLimits, TimeScaledSigmaProcessStaysInsideAndConverges) {
@@ -139,7 +129,7 @@ TEST(InputLimits, LsSteeringSegmentsRunInsideEveryRange) {
       "dynamics: {x1: u1, x2: u2, x3: x1*u2 - x2*u1}\n"
       "limits: {u1: [-1, 3], u2: [-0.5, 0.5]}\n"
       "simulation: {t_final: 30, initial_conditions: [[0.3, -0.2, 0.4]]}\n";
-  AnalysedSystem a = analyse_text(spec, "brockett_limited.yaml");
+  AnalysedSystem a = test::analyse_text(spec, "brockett_limited.yaml");
   ControlLaw law = synthesize_law(a, "");
   ASSERT_EQ(law.method, "ls-steering");
   ASSERT_TRUE(law.steering);

@@ -23,6 +23,16 @@ namespace nhgen::test {
 std::string source_path(const std::string& relative) { return std::string(NHGEN_SOURCE_DIR) + "/" + relative; }
 std::string example(const std::string& name) { return source_path("examples/" + name + ".yaml"); }
 
+AnalysedSystem analyse_text(const std::string& yaml, const std::string& file_name) {
+  const std::string path = ::testing::TempDir() + "nhgen_" + std::to_string(::getpid()) + "_" + file_name;
+  std::ofstream(path) << yaml;
+  struct Remove {
+    std::string p;
+    ~Remove() { std::remove(p.c_str()); }
+  } remove{path};
+  return analyse_system(path);
+}
+
 void forbid_in_unit_tier(const std::string& what) {
   const char* tier = std::getenv("NHGEN_TEST_TIER");
   if (tier && std::strcmp(tier, "unit") == 0)

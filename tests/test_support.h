@@ -6,11 +6,15 @@
 #include <vector>
 
 #include "spec/system.h"
+#include "synthesis/analysed_system.h"
 
 namespace nhgen::test {
 
 std::string source_path(const std::string& relative);  // under the repository root
 std::string example(const std::string& name);          // examples/<name>.yaml
+// A spec written by a test, analysed as nhgen reads a file (through a temporary
+// file named `file_name`, removed again: errors name it).
+AnalysedSystem analyse_text(const std::string& yaml, const std::string& file_name = "spec.yaml");
 
 // Fails the running test when it is in the unit tier (ctest sets
 // NHGEN_TEST_TIER from the test's label, tests/CMakeLists.txt): a unit test

@@ -26,15 +26,6 @@
 namespace nhgen {
 namespace {
 
-AnalysedSystem analyse_text(const std::string& text) {
-  const std::filesystem::path p =
-      std::filesystem::temp_directory_path() / ("nhgen_tracking_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(p) << text;
-  AnalysedSystem a = analyse_system(p.string());
-  std::filesystem::remove(p);
-  return a;
-}
-
 std::string chain4(const std::string& x1d, const std::string& x4d) {
   return "name: chain4\nstates: [x1, x2, x3, x4]\ninputs: [u1, u2]\n"
          "dynamics: {x1: u1, x2: u2, x3: x2*u1, x4: x3*u1}\n"
@@ -44,7 +35,7 @@ std::string chain4(const std::string& x1d, const std::string& x4d) {
 }
 
 TEST(Tracking, ChainErrorsFollowTheClosedFormInTheReferencesClock) {
-  AnalysedSystem a = analyse_text(chain4("t + 0.3*(1 - cos(t))", "0"));
+  AnalysedSystem a = test::analyse_text(chain4("t + 0.3*(1 - cos(t))", "0"));
   ControlLaw law = synthesize_law(a, "");
   ASSERT_EQ(law.method, "chained-tracking");
   ASSERT_TRUE(law.reference);
@@ -75,7 +66,7 @@ TEST(Tracking, ChainErrorsFollowTheClosedFormInTheReferencesClock) {
 // x1d = sin t: the generator's velocity vanishes at pi/2 (inside t_final = 12),
 // so the reference is not admissible; refused at the generator's output.
 TEST(Tracking, AReferenceWhoseGeneratorStopsIsRefused) {
-  AnalysedSystem a = analyse_text(chain4("sin(t)", "0"));
+  AnalysedSystem a = test::analyse_text(chain4("sin(t)", "0"));
   try {
     synthesize_law(a, "");
     ADD_FAILURE() << "a reference with v1d = 0 was accepted";
@@ -88,7 +79,7 @@ TEST(Tracking, AReferenceWhoseGeneratorStopsIsRefused) {
 }
 
 TEST(Tracking, OnlyTheTrackingLawTakesAReference) {
-  AnalysedSystem a = analyse_text(chain4("t", "0.1*sin(t)"));
+  AnalysedSystem a = test::analyse_text(chain4("t", "0.1*sin(t)"));
   EXPECT_TRUE(find_method("chained-tracking")->tracking);
   EXPECT_FALSE(find_method("sigma-process")->tracking);
   try {
@@ -100,7 +91,7 @@ TEST(Tracking, OnlyTheTrackingLawTakesAReference) {
   // a state that is not a flat output
   std::string bad = chain4("t", "0");
   bad.replace(bad.find("x4: \"0\""), 7, "x3: \"0\"");
-  AnalysedSystem b = analyse_text(bad);
+  AnalysedSystem b = test::analyse_text(bad);
   EXPECT_THROW(synthesize_law(b, ""), SpecError);
 }
 
@@ -141,7 +132,7 @@ TEST(Tracking, WaypointsReproduceTheNotesCar) {
       "domain: {theta: [-1.5, 1.5], phi: [-1.5, 1.5]}\nchained_form: {generator: x, chains: [y]}\n"
       "reference:\n  waypoints: {x: [0, 2, 4, 6, 8], y: [0, 1, 0, 1, 0]}\n  speed: 1\n"
       "simulation: {t_final: 8}\n";
-  AnalysedSystem a = analyse_text(spec);
+  AnalysedSystem a = test::analyse_text(spec);
   ControlLaw law = synthesize_law(a, "");
   ASSERT_EQ(law.method, "chained-tracking");
   GiNaC::ex z2d, z3d;

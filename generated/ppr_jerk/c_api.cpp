@@ -114,15 +114,8 @@ void nhgen_ppr_jerk_physical_inputs(const double* x, const double* v, double* u)
 
 namespace {
 
-// a template, so that the branch a meta without limits lacks is never instantiated
-template <class M = Meta>
-double input_lo(std::size_t i) noexcept {
-  if constexpr (nhgen::has_input_limits<M>::value) return M::input_lo[i]; else return -HUGE_VAL;
-}
-template <class M = Meta>
-double input_hi(std::size_t i) noexcept {
-  if constexpr (nhgen::has_input_limits<M>::value) return M::input_hi[i]; else return HUGE_VAL;
-}
+double input_lo(std::size_t i) noexcept { return nhgen::input_lo_of<Meta>(i); }
+double input_hi(std::size_t i) noexcept { return nhgen::input_hi_of<Meta>(i); }
 
 }  // namespace
 

@@ -195,30 +195,33 @@ LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const C
     ref_jac = std::make_unique<CompiledExprs>(jac, xv);
     target = law.reference->initial_state;
   }
+  // Newton's buffers, allocated once per run
+  std::vector<double> ref_zd(n), ref_zk(n), ref_J(n * n);
+  Eigen::MatrixXd ref_M(n, n);
+  Eigen::VectorXd ref_r(n), ref_dx(n);
+  Eigen::PartialPivLU<Eigen::MatrixXd> ref_lu(static_cast<Eigen::Index>(n));
   auto reference_state = [&](double t) -> bool {  // target <- x_d(t), Newton from its value; false: lost
-    std::vector<double> zd(n), z(n), J(n * n);
-    ref_z->eval(&t, zd.data());
+    ref_z->eval(&t, ref_zd.data());
     for (int it = 0; it < 30; ++it) {
-      ref_phi->eval(target.data(), z.data());
-      ref_jac->eval(target.data(), J.data());
-      Eigen::MatrixXd M(n, n);
-      Eigen::VectorXd r(n);
+      ref_phi->eval(target.data(), ref_zk.data());
+      ref_jac->eval(target.data(), ref_J.data());
       for (size_t i = 0; i < n; ++i) {
-        r(i) = z[i] - zd[i];
-        for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
+        ref_r(i) = ref_zk[i] - ref_zd[i];
+        for (size_t j = 0; j < n; ++j) ref_M(i, j) = ref_J[i * n + j];
       }
-      const Eigen::VectorXd dx = M.partialPivLu().solve(r);
+      ref_lu.compute(ref_M);
+      ref_dx = ref_lu.solve(ref_r);
       double step = 0;
       for (size_t i = 0; i < n; ++i) {
-        target[i] -= dx(i);
-        step = std::max(step, std::fabs(dx(i)) / (1 + std::fabs(target[i])));
+        target[i] -= ref_dx(i);
+        step = std::max(step, std::fabs(ref_dx(i)) / (1 + std::fabs(target[i])));
       }
       if (step <= 1e-15) return true;
       if (!std::isfinite(step)) return false;
     }
-    ref_phi->eval(target.data(), z.data());
+    ref_phi->eval(target.data(), ref_zk.data());
     double z_err = 0;
-    for (size_t i = 0; i < n; ++i) z_err = std::max(z_err, std::fabs(z[i] - zd[i]) / (1 + std::fabs(zd[i])));
+    for (size_t i = 0; i < n; ++i) z_err = std::max(z_err, std::fabs(ref_zk[i] - ref_zd[i]) / (1 + std::fabs(ref_zd[i])));
     return z_err < 1e-9;
   };
   bool reference_ok = !law.reference || reference_state(0.0);

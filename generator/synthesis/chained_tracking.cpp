@@ -44,10 +44,52 @@ int state_of(const ex& value, const System& sys) {
   return -1;
 }
 
-double at_time(const CompiledExprs& c, double t, size_t k) {
-  std::vector<double> out(c.outputs());
-  c.eval(&t, out.data());
-  return out[k];
+// x = Phi^-1(z) by damped Newton (each step halved until the residual falls),
+// from the x given; returns the final residual |Phi(x) - z|.
+struct PhiInverse {
+  const CompiledExprs& phi;
+  const CompiledExprs& jac;  // dPhi/dx, row-major n x n
+  size_t n;
+  double solve(const double* z, std::vector<double>& x, int iterations) const {
+    std::vector<double> F(n), J(n * n), trial(n);
+    auto residual_at = [&](const std::vector<double>& at) {
+      phi.eval(at.data(), F.data());
+      double r = 0;
+      for (size_t i = 0; i < n; ++i) r += (F[i] - z[i]) * (F[i] - z[i]);
+      return std::sqrt(r);
+    };
+    double residual = residual_at(x);
+    for (int it = 0; it < iterations && residual > 1e-13 && std::isfinite(residual); ++it) {
+      jac.eval(x.data(), J.data());
+      Eigen::MatrixXd M(n, n);
+      Eigen::VectorXd r(n);
+      for (size_t i = 0; i < n; ++i) {
+        r(i) = F[i] - z[i];
+        for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
+      }
+      const Eigen::VectorXd dx = M.fullPivLu().solve(r);
+      bool fell = false;
+      for (double step = 1; step > 1e-9 && !fell; step /= 2) {
+        for (size_t j = 0; j < n; ++j) trial[j] = x[j] - step * dx(j);
+        const double rt = residual_at(trial);
+        if (std::isfinite(rt) && rt < residual) x = trial, residual = rt, fell = true;
+      }
+      if (!fell) break;
+      phi.eval(x.data(), F.data());
+    }
+    return residual;
+  }
+};
+
+// "" when x is inside the spec's domain, else which state is outside it.
+std::string outside_domain(const System& sys, const std::vector<double>& x) {
+  for (size_t i = 0; i < sys.n(); ++i) {
+    auto d = sys.domain.find(sys.state_names[i]);
+    if (d != sys.domain.end() && !(x[i] > d->second.lo_value && x[i] < d->second.hi_value))
+      return fmt::format("{} = {:.4g} outside ({:g}, {:g})", sys.state_names[i], x[i], d->second.lo_value,
+                         d->second.hi_value);
+  }
+  return "";
 }
 
 }  // namespace
@@ -66,15 +108,12 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
   const int gen = state_of(f.definitions[0].value, sys);
   std::vector<int> ends;
   for (const auto& c : f.chains) ends.push_back(state_of(f.definitions[c.back()].value, sys));
-  std::vector<std::string> expected;
-  for (int i : std::vector<int>{gen}) expected.push_back(i >= 0 ? sys.state_names[i] : "?");
-  for (int i : ends) expected.push_back(i >= 0 ? sys.state_names[i] : "?");
-  std::string expected_text;
-  for (const auto& e : expected) expected_text += (expected_text.empty() ? "" : ", ") + e;
   if (gen < 0 || std::find(ends.begin(), ends.end(), -1) != ends.end())
     throw SpecError(ref.block, "reference.outputs",
                     "the chained form's generator and chain ends are not states, so they cannot be given as flat "
                     "outputs in t");
+  std::string expected_text = sys.state_names[gen];
+  for (int i : ends) expected_text += ", " + sys.state_names[i];
   std::vector<int> wanted = ends;
   wanted.push_back(gen);
   std::map<int, ex> y;
@@ -162,84 +201,28 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
     for (const auto& x : sys.state) jac.push_back(p.diff(x));
   std::vector<symbol> xs(sys.state.begin(), sys.state.end());
   CompiledExprs phi_eval(phi, xs), jac_eval(jac, xs);
-  std::vector<double> z0(nz), x(sys.n(), 0.0);
-  for (size_t i = 0; i < nz; ++i) z0[i] = at_time(eval, 0.0, i);
-  for (const auto& [i, e] : y) x[i] = ex_to<numeric>(evalf(e.subs(exmap{{t, 0}}))).to_double();
   const size_t n = sys.n();
-  double residual = std::numeric_limits<double>::infinity();
-  for (int it = 0; it < 100 && residual > 1e-13; ++it) {
-    std::vector<double> F(nz), J(nz * n);
-    phi_eval.eval(x.data(), F.data());
-    jac_eval.eval(x.data(), J.data());
-    Eigen::VectorXd r(nz);
-    Eigen::MatrixXd M(nz, n);
-    for (size_t i = 0; i < nz; ++i) {
-      r(i) = F[i] - z0[i];
-      for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
-    }
-    residual = r.norm();
-    if (residual <= 1e-13 || !std::isfinite(residual)) break;
-    Eigen::VectorXd dx = M.fullPivLu().solve(r);
-    double step = 1;
-    for (int h = 0; h < 30; ++h, step /= 2) {  // damped: the residual must fall
-      std::vector<double> trial(x);
-      for (size_t j = 0; j < n; ++j) trial[j] -= step * dx(j);
-      std::vector<double> Ft(nz);
-      phi_eval.eval(trial.data(), Ft.data());
-      double rt = 0;
-      for (size_t i = 0; i < nz; ++i) rt += (Ft[i] - z0[i]) * (Ft[i] - z0[i]);
-      if (std::isfinite(rt) && std::sqrt(rt) < residual) {
-        x = trial;
-        break;
-      }
-    }
-  }
-  bool inside = std::isfinite(residual) && residual <= 1e-10;
-  for (size_t i = 0; i < n && inside; ++i) {
-    auto d = sys.domain.find(sys.state_names[i]);
-    if (d != sys.domain.end()) inside = x[i] > d->second.lo_value && x[i] < d->second.hi_value;
-  }
-  if (!inside)
+  const PhiInverse inverse{phi_eval, jac_eval, n};
+  std::vector<double> values(sampled.size()), x(n, 0.0);
+  for (const auto& [i, e] : y) x[i] = ex_to<numeric>(evalf(e.subs(exmap{{t, 0}}))).to_double();
+  double t0 = 0;
+  eval.eval(&t0, values.data());
+  if (!(inverse.solve(values.data(), x, 100) <= 1e-10) || !outside_domain(sys, x).empty())
     throw SpecError(ref.block, list_key,
                     "no reference state in the domain at t = 0: Phi(x) = z_d(0) has no solution the Newton iteration "
                     "finds there (the reference leaves the chart)");
   // and along [0, t_final]: x_d(t_k) by Newton from x_d(t_(k-1)) at every sample, inside the domain
-  {
-    std::vector<double> xd = x, zk(nz), F(nz), J(nz * n);
-    for (int k = 1; k <= samples; ++k) {
-      const double tk = T * k / samples;
-      for (size_t i = 0; i < nz; ++i) zk[i] = at_time(eval, tk, i);
-      double err = 0;
-      for (int it = 0; it < 30; ++it) {
-        phi_eval.eval(xd.data(), F.data());
-        jac_eval.eval(xd.data(), J.data());
-        Eigen::MatrixXd M(nz, n);
-        Eigen::VectorXd r(nz);
-        for (size_t i = 0; i < nz; ++i) {
-          r(i) = F[i] - zk[i];
-          for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
-        }
-        err = r.norm();
-        if (!(err > 1e-12)) break;
-        const Eigen::VectorXd dx = M.fullPivLu().solve(r);
-        for (size_t j = 0; j < n; ++j) xd[j] -= dx(j);
-      }
-      bool ok = std::isfinite(err) && err <= 1e-9;
-      std::string where;
-      for (size_t i = 0; i < n && ok; ++i) {
-        auto d = sys.domain.find(sys.state_names[i]);
-        if (d != sys.domain.end() && !(xd[i] > d->second.lo_value && xd[i] < d->second.hi_value)) {
-          ok = false;
-          where = fmt::format(" ({} = {:.4g} outside ({:g}, {:g}))", sys.state_names[i], xd[i], d->second.lo_value,
-                              d->second.hi_value);
-        }
-      }
-      if (!ok)
-        throw SpecError(ref.block, list_key,
-                        fmt::format("the reference state leaves the domain at t = {:.6g}{}: not admissible (x_d = "
-                                    "Phi^-1(z_d(t)) must stay inside it on [0, t_final])",
-                                    tk, where.empty() ? " (Phi(x) = z_d(t) has no solution nearby)" : where));
-    }
+  std::vector<double> xd = x;
+  for (int k = 1; k <= samples; ++k) {
+    const double tk = T * k / samples;
+    eval.eval(&tk, values.data());  // z_d first
+    const bool solved = inverse.solve(values.data(), xd, 30) <= 1e-9;
+    const std::string out = solved ? outside_domain(sys, xd) : "";
+    if (!solved || !out.empty())
+      throw SpecError(ref.block, list_key,
+                      fmt::format("the reference state leaves the domain at t = {:.6g} ({}): not admissible (x_d = "
+                                  "Phi^-1(z_d(t)) must stay inside it on [0, t_final])",
+                                  tk, solved ? out : "Phi(x) = z_d(t) has no solution nearby"));
   }
 
   ControlLaw law;
@@ -338,7 +321,6 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
   r.coordinates = phi;
   r.feedforward = f.physical_inputs(vd);
   r.initial_state = x;
-  for (const auto& [i, e] : ref.outputs) r.outputs.push_back(e);
   r.min_generator_speed = vmin;
   law.reference = r;
   return law;

@@ -145,7 +145,6 @@ struct LawReference {
   std::vector<GiNaC::ex> coordinates;  // the law's z = Phi(x) (parameters substituted)
   std::vector<GiNaC::ex> feedforward;  // u_d(t, x): the physical inputs of the reference's chained inputs
   std::vector<double> initial_state;   // x_d(0) = Phi^-1(z_d(0)), by Newton at synthesis
-  std::vector<GiNaC::ex> outputs;      // the flat outputs y_d(t) (for the report)
   double min_generator_speed = 0;      // min |v1d| over the sampled [0, t_final]
 };
 

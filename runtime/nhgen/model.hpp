@@ -17,6 +17,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -44,6 +45,25 @@ template <class M, class = void>
 struct has_input_limits : std::false_type {};
 template <class M>
 struct has_input_limits<M, std::void_t<decltype(M::input_lo), decltype(M::input_hi)>> : std::true_type {};
+// The range of input i (as target_of: -+infinity when the meta has no limits).
+template <class M>
+constexpr double input_lo_of(std::size_t i) noexcept {
+  if constexpr (has_input_limits<M>::value) {
+    return M::input_lo[i];
+  } else {
+    (void)i;
+    return -std::numeric_limits<double>::infinity();
+  }
+}
+template <class M>
+constexpr double input_hi_of(std::size_t i) noexcept {
+  if constexpr (has_input_limits<M>::value) {
+    return M::input_hi[i];
+  } else {
+    (void)i;
+    return std::numeric_limits<double>::infinity();
+  }
+}
 
 // Model::reference when the law tracks a trajectory (generated tracking laws):
 // initial (x_d(0)), chained(t, zd), coordinates(x, z), jacobian(x, J): x_d(t) solves
