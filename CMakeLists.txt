@@ -54,8 +54,34 @@ set_target_properties(nhgen_simulator PROPERTIES
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/nhgen
   COMPILE_OPTIONS "-Wall;-Wextra;-pedantic")
 
+# The report's plotting library: uPlot (MIT, ~50 kB) from npm, pinned with its
+# integrity hash in web/package-lock.json, installed by `npm ci` at build time
+# and copied to build/report/, where nhgen finds it (and, installed, in
+# share/nhgen/report/); report.html inlines it. The same install brings
+# playwright-core for the browser test (tests/report/).
+find_program(NHGEN_NPM npm DOC "npm, to install web/package-lock.json")
+if(NOT NHGEN_NPM)
+  message(FATAL_ERROR "npm not found: the HTML report inlines uPlot from npm (web/package-lock.json); "
+                      "install Node.js and npm (Debian: apt-get install npm)")
+endif()
+set(NHGEN_WEB_DIR ${CMAKE_BINARY_DIR}/web)
+set(NHGEN_REPORT_ASSETS ${CMAKE_BINARY_DIR}/report/uPlot.iife.min.js ${CMAKE_BINARY_DIR}/report/uPlot.min.css
+                        ${CMAKE_BINARY_DIR}/report/LICENSE.uPlot)
+file(MAKE_DIRECTORY ${NHGEN_WEB_DIR} ${CMAKE_BINARY_DIR}/report)
+add_custom_command(OUTPUT ${NHGEN_REPORT_ASSETS} ${NHGEN_WEB_DIR}/node_modules/.package-lock.json
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/web/package.json
+          ${PROJECT_SOURCE_DIR}/web/package-lock.json ${NHGEN_WEB_DIR}
+  COMMAND ${NHGEN_NPM} ci --no-audit --no-fund --loglevel=error
+  COMMAND ${CMAKE_COMMAND} -E copy node_modules/uplot/dist/uPlot.iife.min.js node_modules/uplot/dist/uPlot.min.css
+          ${CMAKE_BINARY_DIR}/report
+  COMMAND ${CMAKE_COMMAND} -E copy node_modules/uplot/LICENSE ${CMAKE_BINARY_DIR}/report/LICENSE.uPlot
+  WORKING_DIRECTORY ${NHGEN_WEB_DIR}
+  DEPENDS ${PROJECT_SOURCE_DIR}/web/package.json ${PROJECT_SOURCE_DIR}/web/package-lock.json
+  COMMENT "Installing the report's npm packages (web/package-lock.json)")
+add_custom_target(nhgen_report_assets ALL DEPENDS ${NHGEN_REPORT_ASSETS})
+
 add_subdirectory(generator)
-add_dependencies(nhgen nhgen_simulator)
+add_dependencies(nhgen nhgen_simulator nhgen_report_assets)
 target_compile_definitions(nhgen_build PRIVATE NHGEN_SIMULATOR_LIBRARY="$<TARGET_FILE:nhgen_simulator>")
 target_include_directories(nhgen_emit SYSTEM PUBLIC ${NHGEN_MUSTACHE_INCLUDE_DIR})
 
@@ -81,6 +107,7 @@ install(TARGETS nhgen_runtime EXPORT nhgenTargets)
 install(DIRECTORY runtime/nhgen runtime/nhgen_odeint DESTINATION include)
 install(DIRECTORY runtime/simulator/ DESTINATION share/nhgen/simulator)
 install(DIRECTORY templates/ DESTINATION share/nhgen/templates)
+install(FILES ${NHGEN_REPORT_ASSETS} DESTINATION share/nhgen/report)
 install(FILES LICENSE DESTINATION share/doc/nhgen RENAME LICENSE)
 install(FILES runtime/LICENSE DESTINATION share/doc/nhgen RENAME LICENSE.runtime-MIT)
 install(EXPORT nhgenTargets NAMESPACE nhgen:: DESTINATION lib/cmake/nhgen)

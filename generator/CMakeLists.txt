@@ -45,7 +45,9 @@ nhgen_stage(emit LINKS synthesis)
 nhgen_stage(build LINKS emit)
 nhgen_stage(report LINKS sim build PACKAGES nlohmann_json::nlohmann_json)
 target_compile_definitions(nhgen_emit PRIVATE NHGEN_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(nhgen_build PRIVATE NHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(nhgen_report PRIVATE NHGEN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(nhgen_build PRIVATE NHGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               NHGEN_REPORT_ASSETS_DIR="${CMAKE_BINARY_DIR}/report")
 
 # Every stage, for the tests: what the command line links, without the command line.
 add_library(nhgen_core INTERFACE)

@@ -60,4 +60,16 @@ fs::path simulator_library() {
   return NHGEN_SIMULATOR_LIBRARY;
 }
 
+fs::path report_assets_dir() {
+  const fs::path exe = exe_dir();
+  std::error_code ec;
+  constexpr const char* kPlotLibrary = "uPlot.iife.min.js";
+  if (!exe.empty())
+    for (const fs::path& p : {exe / "report", exe / ".." / "share" / "nhgen" / "report"})
+      if (fs::is_regular_file(p / kPlotLibrary, ec)) return p.lexically_normal();
+  const fs::path home = fs::path(nhgen_home()) / "report";
+  if (fs::is_regular_file(home / kPlotLibrary, ec)) return home;
+  return NHGEN_REPORT_ASSETS_DIR;
+}
+
 }  // namespace nhgen

@@ -15,6 +15,9 @@
 //     build/lib/nhgen/), else <exe>/../lib/nhgen/ (an install tree); else the
 //     archive this nhgen was built with (the build-tree fallback: a test
 //     binary that links the stages, elsewhere in the build tree).
+//   the report's plotting library (uPlot from npm, web/package-lock.json):
+//     <exe>/report/ (the build tree), else <exe>/../share/nhgen/report/ (an
+//     install), else <home>/report, else the build tree nhgen was built in.
 // <exe> is the folder of the running executable (/proc/self/exe).
 #pragma once
 #include <filesystem>
@@ -27,5 +30,6 @@ std::filesystem::path templates_dir();        // mustache templates of the emitt
 std::filesystem::path runtime_include_dir();  // holds nhgen/*.hpp and nhgen_odeint/ (what emitted code includes)
 std::filesystem::path simulator_source_dir(); // the simulator application's CMakeLists.txt and sources
 std::filesystem::path simulator_library();    // libnhgen_simulator.a, linked with each compiled main.cpp
+std::filesystem::path report_assets_dir();    // uPlot.iife.min.js, uPlot.min.css, LICENSE.uPlot
 
 }  // namespace nhgen

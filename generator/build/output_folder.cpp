@@ -9,9 +9,12 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <system_error>
+
+#include "synthesis/method.h"
 
 namespace fs = std::filesystem;
 
@@ -73,6 +76,16 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!out) throw fs::filesystem_error("cannot write", path, std::make_error_code(std::errc::io_error));
 }
 
+void write_file_atomically(const fs::path& path, const std::string& text) {
+  const fs::path target = fs::absolute(path);
+  if (fs::is_directory(target)) throw fs::filesystem_error("is a folder, not a file", target, std::make_error_code(std::errc::is_a_directory));
+  TemporaryPath tmp(target.parent_path() / fmt::format(".{}.tmp.{}", target.filename().string(), ::getpid()));
+  OutputSection s;
+  write_file(tmp.path(), text);
+  fs::rename(tmp.path(), target);
+  tmp.release();
+}
+
 OutputTarget resolve_output(const std::string& out) {
   if (out.empty()) throw OutputError("the output folder is empty", out);
   fs::path p = fs::weakly_canonical(fs::absolute(out));
@@ -107,7 +120,8 @@ bool is_code_file(const std::string& name, const std::vector<EmittedFile>& files
 }
 
 bool is_run_file(const std::string& name) {
-  static const std::set<std::string> known = {"summary.json", "sweep.json", "law.txt", "law.json"};
+  static const std::set<std::string> known = {"summary.json", "sweep.json", "sweep_samples.csv", "law.txt",
+                                              "law.json",     "report.html"};
   if (known.count(name) || is_leftover(name)) return true;
   auto numbered = [&](const char* ext) {
     const std::string e = ext;
@@ -130,17 +144,24 @@ void check_replaceable(const OutputTarget& t, bool code_only, const std::vector<
                                   t.final.string(), fs::relative(what, t.final).generic_string()),
                       t.final);
   };
-  for (const auto& e : fs::directory_iterator(t.final)) {
-    const std::string n = e.path().filename().string();
-    if (code_only) {
-      if (!is_code_file(n, files) || e.is_directory()) refuse(e.path());
-    } else if (n == "code" && e.is_directory() && !e.is_symlink()) {
-      for (const auto& c : fs::directory_iterator(e.path()))
-        if (!is_code_file(c.path().filename().string(), files) || c.is_directory()) refuse(c.path());
-    } else if (!is_run_file(n) || e.is_directory()) {
-      refuse(e.path());
+  // a run folder: run files, code/ with code files, and (at the top) the
+  // folders of `run --method all`, one per method, each a run folder
+  std::function<void(const fs::path&, bool)> check_run_folder = [&](const fs::path& dir, bool top) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      if (n == "code" && e.is_directory() && !e.is_symlink()) {
+        for (const auto& c : fs::directory_iterator(e.path()))
+          if (!is_code_file(c.path().filename().string(), files) || c.is_directory()) refuse(c.path());
+      } else if (top && e.is_directory() && !e.is_symlink() && find_method(n)) {
+        check_run_folder(e.path(), false);
+      } else if (!is_run_file(n) || e.is_directory()) {
+        refuse(e.path());
+      }
     }
-  }
+  };
+  if (!code_only) return check_run_folder(t.final, true);
+  for (const auto& e : fs::directory_iterator(t.final))
+    if (!is_code_file(e.path().filename().string(), files) || e.is_directory()) refuse(e.path());
 }
 
 StagedOutput::StagedOutput(const OutputTarget& t) : target_(t), temp_(t.sibling(fmt::format("tmp.{}", ::getpid()))) {

@@ -50,6 +50,9 @@ class StagedOutput {
 
 std::string read_file(const std::string& path);
 void write_file(const std::filesystem::path& path, const std::string& text);
+// A single file written whole or not at all: into a temporary sibling, then
+// renamed over `path` (an interrupt leaves neither half a file nor the sibling).
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 void write_all(const std::filesystem::path& dir, const std::vector<EmittedFile>& files);
 // Whether dir holds exactly these files' texts (other files may be there too).
 bool same_code(const std::filesystem::path& dir, const std::vector<EmittedFile>& files);

@@ -110,12 +110,13 @@ std::string simulator_name(const std::vector<std::string>& cxx, const std::vecto
 }
 
 fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const std::vector<EmittedFile>& files,
-                         const fs::path& runtime, const fs::path& library, bool adaptive, bool quiet) {
+                         const fs::path& runtime, const fs::path& library, bool adaptive, bool quiet,
+                         const fs::path& subfolder) {
   const std::vector<std::string> cxx = compiler_command();
   const std::vector<std::string> flags = simulator_flags(adaptive);
   const std::string name = simulator_name(cxx, flags, runtime, library, files);
   const fs::path cache = t.sibling("nhgen-cache");
-  const fs::path cached = cache / name, in_dir = t.final / "code" / name, bin = code_dir / name;
+  const fs::path cached = cache / name, in_dir = t.final / subfolder / "code" / name, bin = code_dir / name;
   CacheLock lock(cache, fmt::format("nhgen: waiting for another nhgen compiling for {}\n", t.final.string()), quiet);
   struct DropEmptyCache {  // on the way out by an exception: no empty cache folder left beside DIR
     CacheLock& lock;

@@ -14,14 +14,17 @@
 #include "synthesis/analysed_system.h"
 #include "cli/sim_commands.h"
 #include "emit/units.h"
+#include "report/html_report.h"
 #include "report/law_report.h"
+#include "build/output_folder.h"
 #include "synthesis/method.h"
 #include "spec/spec_loader.h"
 #include "transform/chained_form.h"
 
 namespace {
 
-int analyze(const std::string& path, bool json, bool find_chained, const nhgen::LarcOptions& opt) {
+int analyze(const std::string& path, bool json, bool find_chained, const nhgen::LarcOptions& opt,
+            const std::string& html) {
   nhgen::System sys = nhgen::load_system(path);
   nhgen::AnalysisReport report;
   if (sys.from_constraints) {
@@ -41,6 +44,13 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
     report.candidates = nhgen::find_chained_forms(sys, opt.seed);
   }
   nhgen::end_symbolic_work();
+  if (!html.empty()) {  // the analysis part of report.html, written whole or not at all
+    nhgen::ReportInput in;
+    in.sys = &sys;
+    in.analysis = &report;
+    in.spec_name = std::filesystem::path(path).filename().string();
+    nhgen::write_file_atomically(html, nhgen::html_report(in));
+  }
   std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));
   return 0;
 }
@@ -131,6 +141,8 @@ int main(int argc, char** argv) {
   an->add_option("--samples", opt.samples, "domain samples for the numerical backing")->check(CLI::Range(0, 10000000));
   an->add_option("--seed", opt.seed, "seed of every random choice (reported)");
   an->add_flag("--find-chained", find_chained, "try every state as generator and chain end of a chained form");
+  std::string html;
+  an->add_option("--html", html, "also write the analysis as a self-contained HTML page (docs/report.md)");
 
   bool chained_json = false;
   CLI::App* ch = app.add_subcommand("chained", "only the chained form: coordinates, input maps, proof, singular set");
@@ -161,7 +173,8 @@ int main(int argc, char** argv) {
                                            "the spec on the real plant; writes DIR/summary.json and one CSV per run");
   ru->add_option("spec", run.spec, "the system's YAML spec")->required();
   ru->add_option("--out", run.out, "output directory")->required();
-  ru->add_option("--method", run.method, "control method");
+  ru->add_option("--method", run.method, "control method, or 'all': every method that applies, one folder each, "
+                                         "compared in report.html");
   ru->add_option("--integrator", run.integrator, "rk4 (fixed step) or adaptive (Boost.Odeint)")
       ->check(CLI::IsMember({"rk4", "adaptive"}));
   ru->add_flag("--quiet", run.quiet, "no compiler chatter");
@@ -172,7 +185,7 @@ int main(int argc, char** argv) {
   sw->add_option("--samples", sweep.samples, "number of samples (default: the spec's)")->check(CLI::Range(1L, 100000000L));
   sw->add_option("--threads", sweep.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   sw->add_option("--seed", sweep.seed, "seed (default: the spec's)")->check(CLI::Range(0LL, 1LL << 62));
-  sw->add_option("--method", sweep.method, "control method");
+  sw->add_option("--method", sweep.method, "control method, or 'all' (one folder each)");
   sw->add_option("--integrator", sweep.integrator, "rk4 or adaptive")->check(CLI::IsMember({"rk4", "adaptive"}));
   sw->add_flag("--quiet", sweep.quiet, "no progress bar or compiler chatter");
 
@@ -186,7 +199,7 @@ int main(int argc, char** argv) {
   }
   nhgen::set_work_limits(limits);
   try {
-    if (*an) return analyze(spec, json, find_chained, opt);
+    if (*an) return analyze(spec, json, find_chained, opt, html);
     if (*ch) return chained(spec, chained_json);
     if (*sy) return synthesize(spec, method, synth_json);
     if (*ge) return nhgen::generate_command(gen);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <thread>
@@ -15,11 +16,13 @@
 #include "build/simulator_build.h"
 #include "emit/units.h"
 #include "report/law_report.h"
+#include "report/html_report.h"
 #include "report/run_plots.h"
 #include "sim/simulation_plan.h"
 #include "spec/spec_error.h"
 #include "spec/spec_loader.h"
 #include "synthesis/analysed_system.h"
+#include "synthesis/method.h"
 
 namespace fs = std::filesystem;
 
@@ -28,15 +31,12 @@ namespace {
 
 struct Emitted {
   std::vector<EmittedFile> files;
-  std::string system;
-  System sys;
+  ControlLaw law;
   std::string law_text, law_json;
 };
 
 // code_dir: where the files will finally be (the runtime path in CMakeLists.txt is relative to it).
-Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
-  AnalysedSystem p = analyse_system(c.spec);
-  ControlLaw law = synthesize_law(p, c.method);
+EmitOptions emit_options(const SimCommand& c, const fs::path& code_dir) {
   EmitOptions o;
   o.templates_dir = templates_dir().string();
   fs::path runtime = fs::weakly_canonical(runtime_include_dir());
@@ -57,8 +57,16 @@ Emitted emit_for(const SimCommand& c, const fs::path& code_dir) {
   o.python = c.python;
   o.spec_text = read_file(c.spec);
   o.spec_name = fs::path(c.spec).filename().string();
-  return {emit_system(p.sys, p.chained ? &*p.chained : nullptr, law, o), p.sys.name, p.sys, law_text(p.sys, law),
-          law_json(p.sys, law).dump(2) + "\n"};
+  return o;
+}
+
+Emitted emit_law(const AnalysedSystem& a, ControlLaw law, const EmitOptions& o) {
+  Emitted e;
+  e.files = emit_system(a.sys, a.chained ? &*a.chained : nullptr, law, o);
+  e.law_text = law_text(a.sys, law);
+  e.law_json = law_json(a.sys, law).dump(2) + "\n";
+  e.law = std::move(law);
+  return e;
 }
 
 void run_simulator(const std::vector<std::string>& argv) {
@@ -66,39 +74,135 @@ void run_simulator(const std::vector<std::string>& argv) {
   if (!st.ok()) throw std::runtime_error(fmt::format("the generated simulator failed ({})", st.describe()));
 }
 
-// Everything up to a compiled simulator in the staged folder's code/.
+// One method's emitted code and where it goes inside DIR ("" or its folder).
+struct MethodJob {
+  std::string folder;
+  Emitted e;
+};
+
+// Everything up to the emitted code of every method the command runs.
 struct Prepared {
   OutputTarget target;
-  Emitted e;
+  AnalysedSystem a;
+  std::vector<MethodJob> jobs;
+  std::vector<std::pair<std::string, std::string>> skipped;  // --method all: a method that applies but refused
   long long log_stride = 1;
 };
+
+// `--method all`: every method that applies (the `--method list` set), in the
+// registry's order; one that applies but refuses this spec (a target, a limit,
+// a reference it cannot meet) is reported, not run.
+std::vector<std::string> all_methods(const AnalysedSystem& a, std::vector<std::pair<std::string, std::string>>& skipped,
+                                     std::vector<ControlLaw>& laws) {
+  std::vector<std::string> names;
+  for (const MethodEntry& m : methods()) {
+    SynthesisInput in{a.sys, a.larc, a.chained ? &*a.chained : nullptr, effective_controller(a, m.name)};
+    if (!m.applies(in).applies) continue;
+    try {
+      laws.push_back(synthesize_law(a, m.name));
+      names.push_back(m.name);
+    } catch (const SpecError& e) {
+      skipped.emplace_back(m.name, e.message());
+    }
+  }
+  return names;
+}
 
 Prepared prepare(const SimCommand& c, bool needs_box) {
   Prepared p;
   p.target = resolve_output(c.out);
   // the size of the run is refused before the (slower) analysis
   p.log_stride = plan_simulation(load_system(c.spec));
-  p.e = emit_for(c, p.target.final / "code");  // a bad spec fails here, before anything is written
-  if (needs_box) check_sweep_box(p.e.sys);
-  check_replaceable(p.target, false, p.e.files);
+  p.a = analyse_system(c.spec);  // a bad spec fails here, before anything is written
+  if (c.method == "all") {
+    std::vector<ControlLaw> laws;
+    const std::vector<std::string> names = all_methods(p.a, p.skipped, laws);
+    if (names.empty()) throw SpecError({c.spec, 1, 1}, "controller.method", "no method applies to this spec (nhgen synthesize --method list)");
+    for (size_t i = 0; i < names.size(); ++i)
+      p.jobs.push_back({names[i], emit_law(p.a, std::move(laws[i]), emit_options(c, p.target.final / names[i] / "code"))});
+  } else {
+    p.jobs.push_back({"", emit_law(p.a, synthesize_law(p.a, c.method), emit_options(c, p.target.final / "code"))});
+  }
+  if (needs_box) check_sweep_box(p.a.sys);
+  std::vector<EmittedFile> all;
+  for (const auto& j : p.jobs) all.insert(all.end(), j.e.files.begin(), j.e.files.end());
+  check_replaceable(p.target, false, all);
   // the symbolic work is done: a long compile or simulation is not cut by its time limit
   set_work_limits(WorkLimits{0, work_limits().max_nodes});
   return p;
 }
 
+// Writes a job's code into the staged folder and compiles it; returns the binary.
+fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, const fs::path& staged) {
+  const fs::path code = staged / j.folder / "code";
+  write_all(code, j.e.files);
+  check_interrupt();
+  if (!c.quiet && !j.folder.empty()) std::cerr << fmt::format("nhgen: method {}\n", j.folder);
+  return build_simulator(p.target, code, j.e.files, runtime_include_dir(), simulator_library(),
+                         c.integrator == "adaptive", c.quiet, j.folder);
+}
+
 // Results of the other command (run <-> sweep) in the old DIR stay when they
 // belong to the same emitted code.
 void carry_over(const Prepared& p, const fs::path& staged, bool run_outputs) {
-  const fs::path old = p.target.final;
-  if (!same_code(old / "code", p.e.files)) return;
-  OutputSection s;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(old, ec)) {
-    const std::string n = e.path().filename().string();
-    const bool run_output = n != "sweep.json" && n != "code" && is_run_file(n) && !is_leftover(n);
-    if (e.is_regular_file() && (run_outputs ? run_output : n == "sweep.json") && !fs::exists(staged / n))
-      link_or_copy(e.path(), staged / n);
+  for (const auto& j : p.jobs) {
+    const fs::path old = p.target.final / j.folder;
+    if (!same_code(old / "code", j.e.files)) continue;
+    OutputSection s;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(old, ec)) {
+      const std::string n = e.path().filename().string();
+      const bool sweep_output = n == "sweep.json" || n == "sweep_samples.csv";
+      const bool run_output = !sweep_output && n != "code" && n != "report.html" && is_run_file(n) && !is_leftover(n);
+      if (e.is_regular_file() && (run_outputs ? run_output : sweep_output) && !fs::exists(staged / j.folder / n))
+        link_or_copy(e.path(), staged / j.folder / n);
+    }
   }
+}
+
+// `run --method all`: DIR/summary.json lists every method's runs, each with its method and folder.
+void write_all_summary(const Prepared& p, const fs::path& staged) {
+  nlohmann::json top = {{"system", p.a.sys.name}, {"method", "all"}};
+  nlohmann::json runs = nlohmann::json::array(), ms = nlohmann::json::array(), skipped = nlohmann::json::array();
+  for (const auto& j : p.jobs) {
+    std::ifstream f(staged / j.folder / "summary.json");
+    if (!f) continue;
+    const nlohmann::json s = nlohmann::json::parse(f);
+    if (!top.contains("state_names"))
+      for (const char* k : {"integrator", "dt", "t_final", "success_radius", "target", "state_names", "input_names"})
+        if (s.contains(k)) top[k] = s[k];
+    ms.push_back(j.folder);
+    const nlohmann::json rs = s.value("runs", nlohmann::json::array());
+    for (size_t k = 0; k < rs.size(); ++k) {
+      nlohmann::json r = rs[k];
+      r["method"] = j.folder;
+      r["folder"] = j.folder;
+      r["initial_condition_index"] = k;
+      runs.push_back(r);
+    }
+  }
+  for (const auto& [m, why] : p.skipped) skipped.push_back({{"method", m}, {"reason", why}});
+  top["methods"] = ms;
+  top["not_run"] = skipped;
+  top["runs"] = runs;
+  write_file(staged / "summary.json", top.dump(2) + "\n");
+}
+
+// report.html from what the staged folder holds (this command's results and
+// those carried over from the other command).
+void write_report(const SimCommand& c, const Prepared& p, const fs::path& staged) {
+  AnalysisReport analysis;
+  analysis.larc = p.a.larc;
+  analysis.chained = p.a.chained;
+  ReportInput in;
+  in.sys = &p.a.sys;
+  in.analysis = &analysis;
+  in.spec_name = fs::path(c.spec).filename().string();
+  for (const auto& j : p.jobs)
+    in.methods.push_back({j.e.law, staged / j.folder, j.folder.empty() ? "" : j.folder + "/"});
+  const std::string html = html_report(in);
+  OutputSection s;
+  write_file(staged / "report.html", html);
 }
 
 void commit(const Prepared& p, StagedOutput& staged, bool quiet) {
@@ -115,8 +219,10 @@ void commit(const Prepared& p, StagedOutput& staged, bool quiet) {
 }  // namespace
 
 int generate_command(const SimCommand& c) {
+  if (c.method == "all") throw SpecError({c.spec, 1, 1}, "--method", "generate writes one law: name a method (all is for run and sweep)");
   const OutputTarget t = resolve_output(c.out);
-  Emitted e = emit_for(c, t.final);
+  const AnalysedSystem a = analyse_system(c.spec);
+  Emitted e = emit_law(a, synthesize_law(a, c.method), emit_options(c, t.final));
   check_replaceable(t, true, e.files);
   StagedOutput staged(t);
   write_all(staged.dir(), e.files);
@@ -126,62 +232,69 @@ int generate_command(const SimCommand& c) {
     staged.commit();
   }
   check_interrupt();
-  std::cout << fmt::format("nhgen: wrote {} files for {} to {}\n", e.files.size(), e.system, c.out);
+  std::cout << fmt::format("nhgen: wrote {} files for {} to {}\n", e.files.size(), a.sys.name, c.out);
   return 0;
 }
 
 int run_command(const SimCommand& c) {
   Prepared p = prepare(c, false);
   StagedOutput staged(p.target);
-  const fs::path code = staged.dir() / "code";
-  write_all(code, p.e.files);
-  check_interrupt();
-  const fs::path bin = build_simulator(p.target, code, p.e.files, runtime_include_dir(), simulator_library(),
-                                       c.integrator == "adaptive", c.quiet);
   if (!c.quiet && p.log_stride > 1)
     std::cerr << fmt::format("nhgen: the CSV keeps one step in {} (at most {} rows per run)\n", p.log_stride,
                              kMaxCsvRows);
-  std::cout << std::flush;
-  run_simulator({bin.string(), "run", "--out", staged.dir().string(), "--integrator", c.integrator, "--log-stride",
-                 std::to_string(p.log_stride)});
-  {  // the equations and plots beside the metrics
-    OutputSection s;
-    write_file(staged.dir() / "law.txt", p.e.law_text);
-    write_file(staged.dir() / "law.json", p.e.law_json);
-    const double radius = p.e.sys.simulation ? p.e.sys.simulation->success_radius : 1e-2;
-    const size_t runs = p.e.sys.simulation ? p.e.sys.simulation->initial_conditions.size() : 0;
+  for (const auto& [m, why] : p.skipped)
+    if (!c.quiet) std::cerr << fmt::format("nhgen: method {} applies but is not run: {}\n", m, why);
+  const double radius = p.a.sys.simulation ? p.a.sys.simulation->success_radius : 1e-2;
+  const size_t runs = p.a.sys.simulation ? p.a.sys.simulation->initial_conditions.size() : 0;
+  for (const auto& j : p.jobs) {
+    const fs::path bin = build_job(c, p, j, staged.dir());
+    const fs::path dir = staged.dir() / j.folder;
+    std::cout << std::flush;
+    run_simulator({bin.string(), "run", "--out", dir.string(), "--integrator", c.integrator, "--log-stride",
+                   std::to_string(p.log_stride)});
+    OutputSection s;  // the equations and plots beside the metrics
+    write_file(dir / "law.txt", j.e.law_text);
+    write_file(dir / "law.json", j.e.law_json);
     for (size_t k = 0; k < runs; ++k) {
-      const fs::path csv = staged.dir() / fmt::format("run_{}.csv", k);
-      if (fs::exists(csv)) write_run_plot(csv.string(), (staged.dir() / fmt::format("run_{}.svg", k)).string(), p.e.sys, radius);
+      const fs::path csv = dir / fmt::format("run_{}.csv", k);
+      if (fs::exists(csv)) write_run_plot(csv.string(), (dir / fmt::format("run_{}.svg", k)).string(), p.a.sys, radius);
     }
   }
   check_interrupt();
+  if (c.method == "all") write_all_summary(p, staged.dir());
   carry_over(p, staged.dir(), false);
+  write_report(c, p, staged.dir());
   check_interrupt();
   commit(p, staged, c.quiet);
   if (!c.quiet)
-    std::cerr << fmt::format("nhgen: {}/summary.json, run_<k>.csv and run_<k>.svg (plots), law.txt (the equations)\n",
-                             c.out);
+    std::cerr << fmt::format("nhgen: {}/report.html (open it in a browser), summary.json, run_<k>.csv, law.txt{}\n", c.out,
+                             c.method == "all" ? "; one folder per method" : "");
   return 0;
 }
 
 int sweep_command(const SimCommand& c) {
   Prepared p = prepare(c, true);
   StagedOutput staged(p.target);
-  const fs::path code = staged.dir() / "code";
-  write_all(code, p.e.files);
-  check_interrupt();
-  const fs::path bin = build_simulator(p.target, code, p.e.files, runtime_include_dir(), simulator_library(),
-                                       c.integrator == "adaptive", c.quiet);
-  std::vector<std::string> args = {bin.string(), "sweep", "--out", staged.dir().string(), "--integrator", c.integrator};
-  if (c.samples > 0) args.insert(args.end(), {"--samples", std::to_string(c.samples)});
-  args.insert(args.end(), {"--threads", std::to_string(c.threads > 0 ? c.threads
-                                                                      : std::max(1u, std::thread::hardware_concurrency()))});
-  if (c.seed >= 0) args.insert(args.end(), {"--seed", std::to_string(c.seed)});
-  if (c.quiet) args.push_back("--no-progress");
-  std::cout << std::flush;
-  run_simulator(args);
+  for (const auto& [m, why] : p.skipped)
+    if (!c.quiet) std::cerr << fmt::format("nhgen: method {} applies but is not run: {}\n", m, why);
+  for (const auto& j : p.jobs) {
+    const fs::path bin = build_job(c, p, j, staged.dir());
+    std::vector<std::string> args = {bin.string(), "sweep", "--out", (staged.dir() / j.folder).string(),
+                                     "--integrator", c.integrator};
+    if (c.samples > 0) args.insert(args.end(), {"--samples", std::to_string(c.samples)});
+    args.insert(args.end(), {"--threads", std::to_string(c.threads > 0 ? c.threads
+                                                                        : std::max(1u, std::thread::hardware_concurrency()))});
+    if (c.seed >= 0) args.insert(args.end(), {"--seed", std::to_string(c.seed)});
+    if (c.quiet) args.push_back("--no-progress");
+    if (!j.folder.empty()) std::cout << j.folder << ": ";
+    std::cout << std::flush;
+    run_simulator(args);
+    OutputSection s;
+    write_file(staged.dir() / j.folder / "law.txt", j.e.law_text);
+    write_file(staged.dir() / j.folder / "law.json", j.e.law_json);
+  }
   carry_over(p, staged.dir(), true);
+  write_report(c, p, staged.dir());
   check_interrupt();
   commit(p, staged, c.quiet);
   return 0;

@@ -56,7 +56,7 @@ constexpr size_t kMaxYamlNodes = 100000;
 const std::vector<std::string> kTopKeys = {"name",     "title",       "order",        "states",
                                            "inputs",   "parameters",  "dynamics",     "domain",
                                            "constraints", "chained_form", "perturbations", "controller",
-                                           "simulation", "limits", "reference"};
+                                           "simulation", "limits", "reference", "report"};
 
 // [A-Za-z_][A-Za-z0-9_]* (or [a-z][a-z0-9_]* with lower_only), checked by hand:
 // std::regex recurses per character and overflows the stack on long names.
@@ -235,6 +235,7 @@ class Loader {
   void read_simulation(const YAML::Node& node);
   void read_limits(const YAML::Node& node);
   void read_reference(const YAML::Node& node);
+  void read_report(const YAML::Node& node);
   std::pair<double, double> read_range(const YAML::Node& n, const std::string& key,
                                        ex* lo = nullptr, ex* hi = nullptr) const;
   // An initial condition must lie in the open domain: a run starting outside
@@ -295,6 +296,7 @@ System Loader::load(const YAML::Node& root) {
   if (root["simulation"]) read_simulation(root["simulation"]);
   if (root["limits"]) read_limits(root["limits"]);
   if (root["reference"]) read_reference(root["reference"]);
+  if (root["report"]) read_report(root["report"]);
   return sys_;
 }
 
@@ -552,6 +554,44 @@ void Loader::read_reference(const YAML::Node& node) {
   }
   if (r.outputs.empty()) fail(out, "reference.outputs", "expected an expression in t for each flat output");
   sys_.reference = r;
+}
+
+void Loader::read_report(const YAML::Node& node) {
+  expect_map(node, "report");
+  check_keys(node, "report", {"plane", "units"});
+  ReportSpec r;
+  if (const YAML::Node& plane = node["plane"]) {
+    expect_seq(plane, "report.plane");
+    if (plane.size() < 2 || plane.size() > 3)
+      fail(plane, "report.plane", fmt::format("expected [x, y] or [x, y, heading] (state names), got {} names", plane.size()));
+    for (size_t j = 0; j < plane.size(); ++j) {
+      const std::string k = fmt::format("report.plane[{}]", j);
+      const std::string st = scalar(plane[j], k, "a state name");
+      const int i = sys_.state_index(st);
+      if (i < 0)
+        fail(plane[j], k, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+      if (std::find(r.plane.begin(), r.plane.end(), i) != r.plane.end())
+        fail(plane[j], k, fmt::format("'{}' is named twice (expected distinct states)", st));
+      r.plane.push_back(i);
+    }
+  }
+  if (const YAML::Node& units = node["units"]) {
+    expect_map(units, "report.units");
+    for (const auto& kv : units) {
+      const std::string name = key_text(kv.first, "report.units");
+      const std::string key = "report.units." + shown_text(name, 60);
+      const bool known = name == "t" || sys_.state_index(name) >= 0 ||
+                         std::find(sys_.input_names.begin(), sys_.input_names.end(), name) != sys_.input_names.end();
+      if (!known)
+        fail(kv.first, key, fmt::format("'{}' is not a state, an input or t (expected one of: {}, {}, t)",
+                                        shown_text(name, 60), join(sys_.state_names), join(sys_.input_names)));
+      const std::string u = scalar(kv.second, key, "a unit (text such as m, rad or m/s)");
+      if (u.empty() || u.size() > 24)
+        fail(kv.second, key, fmt::format("expected a unit of 1 to 24 characters, got {}", u.size()));
+      r.units[name] = u;
+    }
+  }
+  sys_.report = r;
 }
 
 void Loader::read_chained_form(const YAML::Node& node) {

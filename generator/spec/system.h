@@ -96,6 +96,14 @@ struct ReferenceSpec {
   SourceLocation block;                             // the reference key
 };
 
+// report: how the HTML report draws the system: `plane: [x, y]` or `[x, y,
+// heading]` (state names: the path in the plane), `units: {<state, input or
+// t>: "m"}` (axis labels).
+struct ReportSpec {
+  std::vector<int> plane;                    // 2 or 3 state indices; empty: the default rule
+  std::map<std::string, std::string> units;  // by state, input name or "t"
+};
+
 struct System {
   std::string name, title, source_file;
   int order = 1;
@@ -124,6 +132,7 @@ struct System {
   std::optional<ReferenceSpec> reference;        // a trajectory to track instead of a point to reach
   std::vector<std::optional<InputLimit>> limits;  // by input index; empty: no input is bounded
   SourceLocation limits_where;
+  std::optional<ReportSpec> report;
 
   size_t n() const { return state.size(); }
   size_t m() const { return inputs.size(); }

@@ -56,6 +56,21 @@ struct SweepFailure {
 };
 
 /// How the samples of a sweep ended, by RunResult::failure_reason().
+// One sample's outcome, as sweep_samples.csv lists it (its initial condition is
+// sample_box(seed, index)).
+struct SweepSample {
+  double final_norm, settling, effort, max_abs, chattering, near_time, t_end;
+  long long steps;
+  int reason;  // -1 converged, -2 not settled, else an EventKind
+};
+
+/// "converged", "not_settled" or the EventKind that ended the run.
+inline const char* outcome_name(int reason) noexcept {
+  if (reason == -1) return "converged";
+  if (reason == -2) return "not_settled";
+  return to_string(static_cast<EventKind>(reason));
+}
+
 struct OutcomeCounts {
   long long converged = 0, not_settled = 0, nonfinite_state = 0, left_domain = 0, nonfinite_input = 0,
             integrator_failure = 0, reference_lost = 0;
@@ -82,6 +97,7 @@ struct SweepResult {
   Stat time_near_singular;       // over all runs
   long long runs_near_singular = 0;
   long long steps_total = 0;     // controller periods, all runs
+  std::vector<SweepSample> per_sample;  // by sample index (sweep_samples.csv)
   double wall_seconds = 0;       // not deterministic: not written to sweep.json
   int threads = 0;               // likewise
 };

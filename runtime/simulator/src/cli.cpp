@@ -9,7 +9,8 @@
 //       the CSV logs every K-th period (default: 1, or more to stay within max_csv_rows rows, csv.hpp)
 //   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
 //             [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
-//       Monte Carlo over the compiled-in box: DIR/sweep.json, success rate and CI on stdout
+//       Monte Carlo over the compiled-in box: DIR/sweep.json, DIR/sweep_samples.csv (one row per
+//       sample), success rate and CI on stdout
 //   sim bench [--repeat R] [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
 //       the compiled-in initial conditions R times, no logging: controller steps per second
 // Exit status: 0 done (whatever the runs' outcome), 1 an output could not be
@@ -234,6 +235,33 @@ int cmd_run(const Args& a, const CompiledModel& m, const std::vector<std::vector
   return exit_ok;
 }
 
+// One row per sample (index, initial condition, outcome, metrics), so that a
+// report can plot every sample and a user can re-run any of them.
+std::string samples_csv(const ModelInfo& info, const SweepResult& s) {
+  std::string out = "index";
+  for (const auto& n : info.state_names) out += "," + n;
+  out += ",outcome,settling_time,control_effort,max_abs_input,final_norm,t_end\n";
+  std::vector<double> x0(info.nx);
+  char buf[160];
+  for (std::size_t i = 0; i < s.per_sample.size(); ++i) {
+    const SweepSample& o = s.per_sample[i];
+    sample_box(s.seed, static_cast<std::uint64_t>(i), s.box_lo.data(), s.box_hi.data(), x0.data(), info.nx);
+    out += std::to_string(i);
+    for (double v : x0) {
+      std::snprintf(buf, sizeof buf, ",%.10g", v);
+      out += buf;
+    }
+    out += ",";
+    out += outcome_name(o.reason);
+    if (o.settling >= 0) std::snprintf(buf, sizeof buf, ",%.10g", o.settling);
+    else std::snprintf(buf, sizeof buf, ",");
+    out += buf;
+    std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g,%.10g\n", o.effort, o.max_abs, o.final_norm, o.t_end);
+    out += buf;
+  }
+  return out;
+}
+
 int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg) {
   namespace fs = std::filesystem;
   if (cfg.sweep_lo.empty()) {
@@ -252,6 +280,11 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg) {
   const fs::path path = fs::path(a.out) / "sweep.json";
   if (!write_file_atomic(path, sweep_summary_json(summary_info(m.info, a.sim), s))) {
     std::fprintf(stderr, "sim: cannot write '%s'\n", path.string().c_str());
+    return exit_io;
+  }
+  const fs::path samples = fs::path(a.out) / "sweep_samples.csv";
+  if (!write_file_atomic(samples, samples_csv(m.info, s))) {
+    std::fprintf(stderr, "sim: cannot write '%s'\n", samples.string().c_str());
     return exit_io;
   }
   std::printf("success rate %.4f (%lld/%lld), 95%% CI [%.4f, %.4f]; seed %llu, %d threads, %.2f s\n",

@@ -20,13 +20,6 @@ namespace nhgen {
 
 namespace {
 
-// What a worker keeps of one run: enough for the counts and statistics.
-struct SampleOutcome {
-  double final_norm, settling, effort, max_abs, chattering, near_time, t_end;
-  long long steps;
-  int reason;  // -1 converged, -2 not settled, else an EventKind
-};
-
 inline void print_progress(long long done, long long total, double seconds) {
   constexpr int width = 30;
   const double f = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
@@ -52,7 +45,7 @@ SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, con
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = static_cast<int>(std::max(1LL, std::min<long long>(threads < 1 ? 1 : threads, n)));
 
-  std::vector<SampleOutcome> out(static_cast<std::size_t>(n));
+  std::vector<SweepSample> out(static_cast<std::size_t>(n));
   std::atomic<long long> next{0}, done{0};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -70,7 +63,7 @@ SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, con
         for (long long i = begin; i < end; ++i) {
           sample_box(opt.seed, static_cast<std::uint64_t>(i), lo.data(), hi.data(), x0.data(), nx);
           const RunResult r = model.simulate(x0.data(), sim);
-          SampleOutcome& o = out[static_cast<std::size_t>(i)];
+          SweepSample& o = out[static_cast<std::size_t>(i)];
           o.final_norm = r.final_norm;
           o.settling = r.settling_time ? *r.settling_time : -1;
           o.effort = r.control_effort;
@@ -117,7 +110,7 @@ SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, con
   res.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   std::vector<double> settle, effort, max_abs, tv, fnorm, near;
   for (long long i = 0; i < n; ++i) {
-    const SampleOutcome& o = out[static_cast<std::size_t>(i)];
+    const SweepSample& o = out[static_cast<std::size_t>(i)];
     res.steps_total += o.steps;
     near.push_back(o.near_time);
     if (o.near_time > 0) ++res.runs_near_singular;
@@ -144,7 +137,7 @@ SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, con
         sample_box(opt.seed, static_cast<std::uint64_t>(i), lo.data(), hi.data(), f.initial_condition.data(), nx);
         f.final_norm = o.final_norm;
         f.t_end = o.t_end;
-        f.reason = o.reason == -2 ? "not_settled" : to_string(static_cast<EventKind>(o.reason));
+        f.reason = outcome_name(o.reason);
         res.failures.push_back(std::move(f));
       }
     }
@@ -159,6 +152,7 @@ SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, con
   res.chattering = describe(std::move(tv));
   res.final_norm = describe(std::move(fnorm));
   res.time_near_singular = describe(std::move(near));
+  res.per_sample = std::move(out);
   return res;
 }
 

@@ -1,0 +1,651 @@
+#include "report/html_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "algebra/expr_printer.h"
+#include "build/install_layout.h"
+#include "report/mathml.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace nhgen {
+
+namespace {
+
+// Rows shown per plotted run: enough for every feature a plot can show on a
+// screen; the CSVs keep every sample.
+constexpr size_t kPlotRows = 1500;
+// Longer equations are folded (they stay in the page, one click away).
+constexpr size_t kFoldAt = 1200;
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  if (!f) throw std::runtime_error(fmt::format("the report's asset {} is missing (reinstall nhgen)", p.string()));
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string num(double v, int digits = 4) {
+  if (!std::isfinite(v)) return v != v ? "NaN" : (v > 0 ? "∞" : "−∞");
+  return fmt::format("{:.{}g}", v, digits);
+}
+
+// ---- equations ------------------------------------------------------------------
+
+std::string fold(const std::string& math, size_t chars) {
+  if (chars <= kFoldAt) return math;
+  return fmt::format("<details class=\"long\"><summary>a long expression ({} characters of text)</summary>{}</details>",
+                     chars, math);
+}
+
+std::string eq(const std::string& lhs_mathml, const GiNaC::ex& rhs) {
+  const std::string text = to_spec_string(rhs);
+  return fold(math_equation(lhs_mathml, mathml_text(text)), text.size());
+}
+
+std::string eq_name(const std::string& lhs, const GiNaC::ex& rhs) { return eq(mathml_name(lhs), rhs); }
+
+std::string inline_expr(const GiNaC::ex& e) {
+  const std::string text = to_spec_string(e);
+  return fold(math_inline(mathml_text(text)), text.size());
+}
+
+// A vector field as a column: (f_1, ..., f_n)^T.
+std::string column(const std::vector<GiNaC::ex>& v) {
+  std::string rows;
+  size_t chars = 0;
+  for (const auto& e : v) {
+    const std::string t = to_spec_string(e);
+    chars += t.size();
+    rows += "<mtr><mtd>" + mathml_text(t) + "</mtd></mtr>";
+  }
+  return fold("<math display=\"block\"><mtable class=\"vector\">" + rows + "</mtable></math>", chars);
+}
+
+std::string field_column(const VectorField& f) { return column(std::vector<GiNaC::ex>(f.begin(), f.end())); }
+
+std::string table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows,
+                  const std::string& cls = "") {
+  std::string o = "<table" + (cls.empty() ? "" : " class=\"" + cls + "\"") + "><thead><tr>";
+  for (const auto& h : head) o += "<th>" + h + "</th>";
+  o += "</tr></thead><tbody>";
+  for (const auto& r : rows) {
+    o += "<tr>";
+    for (const auto& c : r) o += "<td>" + c + "</td>";
+    o += "</tr>";
+  }
+  return o + "</tbody></table>";
+}
+
+std::string section(const std::string& id, const std::string& title, const std::string& body) {
+  return fmt::format("<section id=\"{}\"><h2>{}</h2>\n{}\n</section>\n", id, esc(title), body);
+}
+
+std::string p(const std::string& s) { return "<p>" + s + "</p>"; }
+
+std::string names(const std::vector<std::string>& v) {
+  std::string o;
+  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + math_inline(mathml_name(v[i]));
+  return o;
+}
+
+// ---- the system -------------------------------------------------------------------
+
+std::string system_section(const System& sys, const AnalysisReport& r) {
+  const LarcReport& L = r.larc;
+  std::string b;
+  b += p(fmt::format("States {} ({}), inputs {} ({}).", names(sys.state_names), sys.n(), names(sys.input_names), sys.m()));
+  if (!sys.parameters.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& par : sys.parameters)
+      rows.push_back({math_inline(mathml_name(par.name)), inline_expr(par.value)});
+    b += "<h3>Parameters</h3>" + table({"parameter", "value"}, rows);
+  }
+  b += "<h3>Dynamics</h3>";
+  std::string rhs;
+  std::string lhs = "<mrow><mover><mi>x</mi><mo>.</mo></mover></mrow>";
+  b += p(fmt::format("{} = {}{}, with x = ({}).", math_inline(lhs), L.with_drift ? "f(x) + " : "",
+                     [&] {
+                       std::string s;
+                       for (size_t i = 0; i < sys.m(); ++i)
+                         s += (i ? " + " : "") + fmt::format("g<sub>{}</sub>(x) {}", i + 1,
+                                                            math_inline(mathml_name(sys.input_names[i])));
+                       return s;
+                     }(),
+                     names(sys.state_names)));
+  std::vector<std::vector<std::string>> fields;
+  for (const auto& g : L.generators) fields.push_back({esc(g.name), field_column(g.readable)});
+  b += table({"field", "components"}, fields, "fields");
+  if (!L.brackets.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& br : L.brackets) rows.push_back({esc(br.name), std::to_string(br.depth), field_column(br.readable)});
+    b += "<h3>Lie brackets (Philip Hall basis)</h3>" + table({"bracket", "depth", "components"}, rows, "fields");
+  }
+  std::vector<std::vector<std::string>> rbd;
+  for (const auto& [d, rk] : L.rank_by_depth) rbd.push_back({std::to_string(d), std::to_string(rk)});
+  b += "<h3>Rank by depth</h3>" + table({"depth", "rank of the fields up to it"}, rbd);
+  std::string basis;
+  for (size_t i = 0; i < L.basis.size(); ++i) basis += (i ? ", " : "") + esc(L.basis[i]);
+  b += p("Basis: " + (basis.empty() ? "none" : basis) + ".");
+  if (L.has_determinant) b += p("Determinant of the basis (factored):") + eq("<mi>det</mi>", L.determinant);
+  if (!L.singular.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& f : L.singular) {
+      const bool zero = f.kind == SingularFactor::Kind::kZero;
+      const std::string in = f.domain_evidence.empty() ? (f.in_domain ? (*f.in_domain ? "yes" : "no") : "undecided")
+                                                       : f.domain_evidence;
+      std::string status;
+      if (!zero) status = "pole: the fields are undefined there";
+      else if (f.in_domain == false) status = "outside the domain";
+      else if (f.resolved) {
+        std::string by;
+        for (size_t i = 0; i < f.restored_by.size(); ++i) by += (i ? ", " : "") + f.restored_by[i];
+        status = fmt::format("resolved at depth {} by {} ({})", f.resolved_depth, esc(by), esc(f.how));
+      } else if (f.invariant) status = "fails: " + esc(f.proof);
+      else status = fmt::format("undecided up to depth {}", f.depth_reached);
+      rows.push_back({inline_expr(f.readable) + " = 0", zero ? "zero" : "pole", esc(in),
+                      status});
+    }
+    b += "<h3>Singular set</h3>" + table({"factor", "kind", "in the domain", "how it is resolved"}, rows);
+  }
+  if (!L.equilibria.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& e : L.equilibria)
+      rows.push_back({esc(e.label), fmt::format("{} of {}", e.rank, e.point.size()), std::to_string(e.depth),
+                      e.exact ? "exact" : "40 digits"});
+    b += "<h3>Rank at named points</h3>" + table({"point", "rank", "depth", "arithmetic"}, rows);
+  }
+  const char* what = L.with_drift ? "accessibility rank condition" : "LARC (controllability)";
+  b += fmt::format("<p class=\"verdict {}\">The {} <b>{}</b>{}</p>", verdict_name(L.verdict), what,
+                   verdict_name(L.verdict), L.reason.empty() ? "." : ": " + esc(L.reason));
+  b += p(fmt::format("Backing: {} domain samples (seed {}), smallest singular value {}, {} rank-deficient; rank exact at {} "
+                     "rational points.",
+                     L.samples.count, L.samples.seed, num(L.samples.min_singular_value), L.samples.rank_deficient,
+                     L.rank_points));
+  for (const auto& n : L.notes) b += p(esc(n));
+  if (r.constraints) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& c : r.constraints->each)
+      rows.push_back({esc(c.text), c.integrable ? "integrable (holonomic)" : "not integrable"});
+    b += "<h3>Constraints</h3>" + table({"constraint", "integrability"}, rows);
+  }
+  return section("system", "System: " + sys.name, b);
+}
+
+std::string chained_section(const System& sys, const ChainedForm& c) {
+  std::string b;
+  b += p(fmt::format("Method: {}, order {}; {}.", esc(c.method), c.order,
+                     c.verified ? "verified by substitution (the transformed dynamics are the chained form)"
+                                : "<b>not verified</b>"));
+  b += "<h3>Coordinates</h3>";
+  for (size_t i = 0; i < c.coordinates.size(); ++i)
+    b += eq_name(i < c.state_names.size() ? c.state_names[i] : fmt::format("z{}", i + 1), c.coordinates[i]);
+  b += "<h3>Input map</h3>";
+  for (size_t i = 0; i < c.inputs.size(); ++i)
+    b += eq_name(i < c.input_names.size() ? c.input_names[i] : fmt::format("v{}", i + 1), c.inputs[i]);
+  if (!c.inverse_inputs.empty()) {
+    b += "<h3>Its inverse</h3>";
+    for (size_t i = 0; i < c.inverse_inputs.size() && i < sys.m(); ++i) b += eq_name(sys.input_names[i], c.inverse_inputs[i]);
+  }
+  if (!c.singular.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& f : c.singular)
+      rows.push_back({inline_expr(f.readable) + " = 0", f.kind == SingularFactor::Kind::kZero ? "zero" : "pole",
+                      f.in_domain ? (*f.in_domain ? "yes" : "no") : "undecided"});
+    b += "<h3>Singular set</h3>" + table({"factor", "kind", "in the domain"}, rows);
+  }
+  b += p(c.valid_in_domain ? "The transformation is valid in the whole domain."
+                           : "The transformation is <b>not</b> valid in the whole domain: runs stop at its singular set.");
+  b += p(esc(c.determinants_sampled ? c.sampling_note : "det B and det dΦ/dx factored exactly."));
+  return section("chained", "Chained form", b);
+}
+
+// ---- the control law ----------------------------------------------------------------
+
+std::string law_body(const System& sys, const ControlLaw& law) {
+  std::string b;
+  b += p(fmt::format("<b>{}</b> ({}). {}", esc(law.title), esc(law.method), esc(law.claim)));
+  if (law.thesis_reproduction)
+    b += "<p class=\"warn\">A faithful reproduction of the reference thesis' design, not a stabilizer of the real plant: "
+         "its V′ &lt; 0 covers the sliding variable and the estimation errors along the thesis' model, not the plant "
+         "state (docs/thesis-errata.md).</p>";
+  if (!law.common.empty()) {
+    b += "<h3>Common definitions</h3>";
+    for (const auto& d : law.common) b += eq_name(d.symbol.get_name(), d.value);
+  }
+  for (const auto& m : law.modes) {
+    b += fmt::format("<h3>Mode {}</h3>", esc(m.name)) + p(esc(m.description));
+    for (const auto& d : m.definitions) b += eq_name(d.symbol.get_name(), d.value);
+    for (size_t i = 0; i < m.inputs.size() && i < sys.m(); ++i) b += eq_name(sys.input_names[i], m.inputs[i]);
+    for (size_t i = 0; i < m.internal_rates.size() && i < law.internal.size(); ++i)
+      b += eq("<mover>" + mathml_name(law.internal[i].symbol.get_name()) + "<mo>.</mo></mover>",
+              m.internal_rates[i]);
+    if (!m.transitions.empty()) {
+      std::vector<std::vector<std::string>> rows;
+      for (const auto& t : m.transitions)
+        rows.push_back({esc(t.target), inline_expr(t.guard) + " ≥ 0", esc(t.why)});
+      b += table({"to mode", "when", "why"}, rows);
+    }
+  }
+  if (law.steering) {
+    std::string hall;
+    for (size_t i = 0; i < law.steering->hall.size(); ++i) hall += (i ? ", " : "") + esc(law.steering->hall[i].name);
+    b += p(fmt::format("A run-time planner: repeated Lafferriere–Sussmann steering with brackets up to length {} ({}), "
+                       "|u| ≤ {} while a segment runs.",
+                       law.steering->step, hall, num(law.steering->max_input)));
+  }
+  if (law.reference) {
+    b += "<h3>Reference</h3>";
+    for (size_t i = 0; i < law.reference->chained.size(); ++i)
+      b += eq(mathml_name(fmt::format("z{}", i + 1)) + "<msub><mi></mi><mi>d</mi></msub>", law.reference->chained[i]);
+  }
+  if (!law.internal.empty() || !law.latched.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& v : law.internal)
+      rows.push_back({math_inline(mathml_name(v.symbol.get_name())), "integrated", inline_expr(v.initial), esc(v.meaning)});
+    for (const auto& v : law.latched)
+      rows.push_back({math_inline(mathml_name(v.symbol.get_name())), "latched", inline_expr(v.initial), esc(v.meaning)});
+    b += "<h3>Controller states</h3>" + table({"state", "kind", "initial value", "meaning"}, rows);
+  }
+  if (!law.gains.empty()) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& g : law.gains)
+      rows.push_back({esc(g.name), num(g.value, 8), g.from_spec ? "the spec" : "<i>default</i>", esc(g.meaning)});
+    b += "<h3>Gains</h3>" + table({"gain", "value", "from", "meaning"}, rows);
+  }
+  if (!law.certificates.empty()) {
+    b += "<h3>Certificates</h3>";
+    for (const auto& c : law.certificates) {
+      b += fmt::format("<div class=\"cert {}\"><p><b>{}</b>: <span class=\"status\">{}</span>{}</p>", esc(c.status),
+                       esc(c.name), esc(c.status), c.exact ? " (exact zero test)" : " (zero test by sampling)");
+      if (c.status != "not-claimed") {
+        b += eq("<mi>V</mi>", c.V);
+        b += eq("<mover><mi>V</mi><mo>.</mo></mover>", c.claimed);
+        if (c.status == "residual") b += p("Residual V̇ − claimed:") + eq("<mi>r</mi>", c.residual);
+      }
+      b += p("Along: " + esc(c.dynamics)) + p("Scope: " + esc(c.scope));
+      for (const auto& ch : c.checks) b += p("Check: " + esc(ch));
+      b += "</div>";
+    }
+  }
+  for (const auto& n : law.notes) b += "<p class=\"note\">" + esc(n) + "</p>";
+  return b;
+}
+
+// ---- runs -----------------------------------------------------------------------------
+
+struct Csv {
+  std::vector<std::string> head;
+  std::vector<std::vector<double>> cols;
+  std::vector<std::vector<std::string>> text;  // columns that are not numbers (sweep outcomes)
+};
+
+Csv read_csv(const fs::path& path, const std::set<std::string>& text_columns = {}) {
+  Csv c;
+  std::ifstream f(path);
+  std::string line;
+  if (!f || !std::getline(f, line)) return c;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) c.head.push_back(h);
+  c.cols.resize(c.head.size());
+  c.text.resize(c.head.size());
+  while (std::getline(f, line)) {
+    std::stringstream ls(line);
+    size_t k = 0;
+    for (std::string v; k < c.head.size(); ++k) {
+      if (!std::getline(ls, v, ',')) v.clear();
+      if (text_columns.count(c.head[k])) c.text[k].push_back(v);
+      else c.cols[k].push_back(v.empty() ? NAN : std::strtod(v.c_str(), nullptr));
+    }
+  }
+  return c;
+}
+
+json rounded(const std::vector<double>& v, const std::vector<size_t>& rows) {
+  json a = json::array();
+  for (size_t r : rows) {
+    const double x = v[r];
+    if (std::isfinite(x)) a.push_back(std::stod(fmt::format("{:.6g}", x)));
+    else a.push_back(nullptr);
+  }
+  return a;
+}
+
+// The rows shown: an even stride, every mode change, and the last row.
+std::vector<size_t> display_rows(const Csv& c, size_t mode_col) {
+  const size_t n = c.cols.empty() ? 0 : c.cols[0].size();
+  std::vector<size_t> rows;
+  const size_t stride = std::max<size_t>(1, (n + kPlotRows - 1) / kPlotRows);
+  for (size_t i = 0; i < n; ++i) {
+    const bool change = mode_col < c.cols.size() && i > 0 && c.cols[mode_col][i] != c.cols[mode_col][i - 1];
+    if (i % stride == 0 || change || i + 1 == n) rows.push_back(i);
+  }
+  return rows;
+}
+
+// The two position states and the heading of a system that moves in a plane:
+// the spec's report.plane, else x and y with theta / theta0 / psi (psi when
+// the states are the Euler angles phi, theta, psi).
+std::vector<int> plane_states(const System& sys) {
+  if (sys.report && !sys.report->plane.empty()) return sys.report->plane;
+  const int x = sys.state_index("x"), y = sys.state_index("y");
+  if (x < 0 || y < 0) return {};
+  std::vector<int> out = {x, y};
+  const bool euler = sys.state_index("phi") >= 0 && sys.state_index("theta") >= 0 && sys.state_index("psi") >= 0;
+  for (const char* h : euler ? std::vector<const char*>{"psi"} : std::vector<const char*>{"theta", "theta0", "psi"})
+    if (sys.state_index(h) >= 0) {
+      out.push_back(sys.state_index(h));
+      break;
+    }
+  return out;
+}
+
+struct RunData {
+  json plot;                // what report.js draws
+  json row;                 // the comparison table's row
+  std::vector<std::string> warnings;
+};
+
+RunData run_data(const System& sys, const ControlLaw& law, const json& summary, const json& run, size_t k,
+                 const fs::path& csv_path, const std::string& id) {
+  RunData d;
+  const size_t nx = sys.n(), nu = sys.m(), nmon = law.monitors.size();
+  Csv c = read_csv(csv_path);
+  const size_t ncol = c.head.size();
+  const size_t nz = ncol >= 2 + nx + nu + nmon ? ncol - 2 - nx - nu - nmon : 0;
+  const size_t mode_col = ncol - 1;
+  const std::vector<size_t> rows = display_rows(c, mode_col);
+  const std::vector<double> target = sys.target();
+  json plot = {{"id", id}, {"method", law.method}, {"ic", k}};
+  if (ncol >= 2 + nx + nu) {
+    plot["t"] = rounded(c.cols[0], rows);
+    auto group = [&](size_t from, size_t count) {
+      json names = json::array(), series = json::array();
+      for (size_t j = from; j < from + count; ++j) {
+        names.push_back(c.head[j]);
+        series.push_back(rounded(c.cols[j], rows));
+      }
+      return json{{"names", names}, {"series", series}};
+    };
+    plot["states"] = group(1, nx);
+    if (nz) plot["chained"] = group(1 + nx, nz);
+    plot["inputs"] = group(1 + nx + nz, nu);
+    if (nmon) plot["monitors"] = group(1 + nx + nz + nu, nmon);
+    if (!law.reference) {  // |x - target|; a tracking law's norm is to x_d(t), in summary.json
+      std::vector<double> norm(c.cols[0].size());
+      for (size_t i = 0; i < norm.size(); ++i) {
+        double s = 0;
+        for (size_t j = 0; j < nx; ++j) s += std::pow(c.cols[1 + j][i] - (j < target.size() ? target[j] : 0), 2);
+        norm[i] = std::sqrt(s);
+      }
+      plot["norm"] = rounded(norm, rows);
+    }
+    json modes = json::array();
+    const json& mode_names = summary.value("mode_names", json::array());
+    for (size_t i = 0; i < c.cols[mode_col].size(); ++i)
+      if (i == 0 || c.cols[mode_col][i] != c.cols[mode_col][i - 1]) {
+        const int m = static_cast<int>(c.cols[mode_col][i]);
+        modes.push_back({{"t", c.cols[0][i]},
+                         {"name", m >= 0 && static_cast<size_t>(m) < mode_names.size() ? mode_names[m] : json(m)}});
+      }
+    plot["modes"] = modes;
+  }
+  plot["radius"] = summary.value("success_radius", 1e-2);
+  plot["plane"] = plane_states(sys);
+  d.plot = plot;
+  const auto val = [&](const char* key) { return run.contains(key) && run[key].is_number() ? run[key] : json(nullptr); };
+  d.row = {{"method", law.method}, {"ic", k}, {"converged", run.value("converged", false)},
+           {"reason", run.contains("reason") && run["reason"].is_string() ? run["reason"] : json("")},
+           {"final_norm", val("final_norm")}, {"settling_time", val("settling_time")},
+           {"control_effort", val("control_effort")}, {"max_abs_input", val("max_abs_input")},
+           {"chattering", val("chattering")}, {"run", id}};
+  const std::string who = fmt::format("{}, initial condition {}", law.method, k);
+  const double near = run.value("time_near_singular", 0.0), at_limit = run.value("time_at_limit", 0.0),
+               clipped = run.value("time_clipped", 0.0), t_end = run.value("t_end", 0.0);
+  if (near > 0) d.warnings.push_back(fmt::format("{}: {} s within the singular threshold of the transformation's singular set", who, num(near)));
+  for (const auto& e : run.value("events", json::array()))
+    d.warnings.push_back(fmt::format("{}: {} at t = {}", who, e.value("kind", std::string("event")), num(e.value("t", 0.0))));
+  if (at_limit > 0 || clipped > 0)
+    d.warnings.push_back(fmt::format("{}: inputs at their limits for {} s, clipped for {} s", who, num(at_limit), num(clipped)));
+  const double tv = run.value("chattering", 0.0), umax = run.value("max_abs_input", 0.0);
+  // an input that swings across its whole range more than 50 times a second on average
+  if (umax > 0 && t_end > 0 && tv / (2 * umax * t_end) > 50)
+    d.warnings.push_back(fmt::format("{}: chattering, total variation {} of the inputs ({} full swings a second)", who,
+                                     num(tv), num(tv / (2 * umax * t_end), 3)));
+  if (!run.value("converged", false))
+    d.warnings.push_back(fmt::format("{}: did not converge ({})", who,
+                                     run.contains("reason") && run["reason"].is_string() ? run["reason"].get<std::string>()
+                                                                                         : "not settled"));
+  return d;
+}
+
+std::string metrics_table(const json& run) {
+  auto v = [&](const char* k) { return run.contains(k) && run[k].is_number() ? num(run[k].get<double>()) : "—"; };
+  return table({"converged", "final |x|", "settling time", "control effort", "max |u|", "chattering", "time near singular"},
+               {{run.value("converged", false) ? "yes" : "<b>no</b>" + (run.contains("reason") && run["reason"].is_string()
+                                                                       ? " (" + esc(run["reason"].get<std::string>()) + ")"
+                                                                       : std::string()),
+                 v("final_norm"), v("settling_time"), v("control_effort"), v("max_abs_input"), v("chattering"),
+                 v("time_near_singular")}},
+               "metrics");
+}
+
+// ---- sweeps ---------------------------------------------------------------------------------
+
+json sweep_data(const System& sys, const fs::path& folder, const std::string& id, const std::string& method) {
+  Csv c = read_csv(folder / "sweep_samples.csv", {"outcome"});
+  json d = {{"id", id}, {"method", method}, {"state_names", sys.state_names}};
+  if (c.head.size() < sys.n() + 2) return d;
+  json cols = json::array();
+  std::vector<size_t> all(c.cols[0].size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  for (size_t j = 1; j <= sys.n(); ++j) cols.push_back(rounded(c.cols[j], all));
+  d["x0"] = cols;
+  const size_t oc = sys.n() + 1;
+  std::vector<std::string> kinds;
+  json outcome = json::array();
+  for (const auto& o : c.text[oc]) {
+    auto it = std::find(kinds.begin(), kinds.end(), o);
+    if (it == kinds.end()) kinds.push_back(o), it = kinds.end() - 1;
+    outcome.push_back(it - kinds.begin());
+  }
+  d["outcomes"] = kinds;
+  d["outcome"] = outcome;
+  for (const char* k : {"settling_time", "control_effort", "final_norm", "t_end"}) {
+    auto it = std::find(c.head.begin(), c.head.end(), k);
+    if (it != c.head.end()) d[k] = rounded(c.cols[static_cast<size_t>(it - c.head.begin())], all);
+  }
+  std::vector<int> axes = plane_states(sys);
+  if (axes.size() < 2) axes = {0, sys.n() > 1 ? 1 : 0};
+  d["axes"] = {axes[0], axes[1]};
+  return d;
+}
+
+std::string sweep_html(const json& s, const std::string& id) {
+  std::string b;
+  const long long n = s.value("samples", 0LL), ok = s.value("successes", 0LL);
+  const json ci = s.value("ci95", json::array());
+  const auto bound = [&](size_t i) { return ci.is_array() && ci.size() == 2 && ci[i].is_number() ? ci[i].get<double>() : NAN; };
+  b += p(fmt::format("<b>{} of {}</b> converged: success rate {}, 95 % Wilson interval [{}, {}]; seed {}.", ok, n,
+                     num(s.value("success_rate", 0.0)), num(bound(0)), num(bound(1)), s.value("seed", 0LL)));
+  std::vector<std::vector<std::string>> rows;
+  const json outcomes = s.value("outcomes", json::object());
+  for (const auto& [k, v] : outcomes.items())
+    if (v.is_number() && v.get<long long>() > 0) rows.push_back({esc(k), std::to_string(v.get<long long>())});
+  b += table({"outcome", "samples"}, rows);
+  std::vector<std::vector<std::string>> stats;
+  for (const char* k : {"settling_time", "control_effort", "max_abs_input", "final_norm"}) {
+    const json st = s.value(k, json::object());
+    if (!st.is_object() || st.empty()) continue;
+    auto g = [&](const char* q) { return st.contains(q) && st[q].is_number() ? num(st[q].get<double>()) : "—"; };
+    stats.push_back({esc(k), g("count"), g("min"), g("median"), g("mean"), g("max")});
+  }
+  if (!stats.empty()) b += table({"statistic", "runs", "min", "median", "mean", "max"}, stats);
+  b += fmt::format("<div class=\"sweep\" data-sweep=\"{}\"><div class=\"axes-choice\"></div>"
+                   "<div class=\"plot scatter\"></div><div class=\"readout\"></div>"
+                   "<div class=\"plot hist\" data-of=\"settling_time\"></div>"
+                   "<div class=\"plot hist\" data-of=\"control_effort\"></div></div>",
+                   id);
+  const json failures = s.value("failures", json::array());
+  if (!failures.empty()) {
+    b += fmt::format("<h3>Failures ({} in all; the first {} listed)</h3>", s.value("failures_total", 0LL), failures.size());
+    for (const auto& f : failures) {
+      std::string x0;
+      for (const auto& v : f.value("initial_condition", json::array())) x0 += (x0.empty() ? "" : ", ") + num(v.get<double>(), 6);
+      b += fmt::format("<details class=\"failure\"><summary>sample {}: ({})</summary><p>{} at t = {}, |x| = {}</p></details>",
+                       f.value("index", 0LL), x0, esc(f.value("reason", std::string())), num(f.value("t_end", 0.0)),
+                       num(f.value("final_norm", 0.0)));
+    }
+  }
+  return b;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) return nullptr;
+  try {
+    return json::parse(f);
+  } catch (const json::exception&) {
+    return nullptr;
+  }
+}
+
+std::string page(const std::string& title, const std::string& nav, const std::string& body, const json& data) {
+  const fs::path assets = report_assets_dir();
+  const fs::path own = templates_dir() / "report";
+  std::string blob = data.dump();
+  // "</" would end the script element early
+  for (size_t i = 0; (i = blob.find("</", i)) != std::string::npos; i += 3) blob.replace(i, 2, "<\\/");
+  std::string o;
+  o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  o += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  o += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline'; "
+       "style-src 'unsafe-inline'; img-src data:\">\n";
+  o += "<title>" + esc(title) + "</title>\n";
+  o += "<style>\n" + slurp(assets / "uPlot.min.css") + "\n" + slurp(own / "report.css") + "</style>\n</head>\n<body>\n";
+  o += "<nav>" + nav + "</nav>\n<main>\n<h1>" + esc(title) + "</h1>\n" + body + "</main>\n";
+  o += "<script type=\"application/json\" id=\"nhgen-data\">" + blob + "</script>\n";
+  o += "<script>\n" + slurp(assets / "uPlot.iife.min.js") + "\n</script>\n";
+  o += "<script>\n" + slurp(own / "report.js") + "</script>\n</body>\n</html>\n";
+  return o;
+}
+
+std::string nav_link(const std::string& id, const std::string& text) {
+  return fmt::format("<a href=\"#{}\">{}</a>", id, esc(text));
+}
+
+std::string slug(const std::string& s) {
+  std::string o;
+  for (char c : s) o += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return o;
+}
+
+}  // namespace
+
+std::string html_report(const ReportInput& in) {
+  const System& sys = *in.sys;
+  std::string body, nav = nav_link("system", "System");
+  body += fmt::format("<p class=\"meta\">Spec {} · nhgen {}{}</p>\n", esc(in.spec_name), NHGEN_VERSION,
+                      sys.title.empty() ? "" : " · " + esc(sys.title));
+  body += system_section(sys, *in.analysis);
+  if (in.analysis->chained) {
+    body += chained_section(sys, *in.analysis->chained);
+    nav += nav_link("chained", "Chained form");
+  }
+  json data = {{"system", sys.name}, {"state_names", sys.state_names}, {"input_names", sys.input_names},
+               {"units", sys.report ? json(sys.report->units) : json::object()}};
+  json runs = json::array(), rows = json::array(), sweeps = json::array();
+  std::vector<std::string> warnings;
+  std::string laws, results, sweep_body;
+  for (const auto& m : in.methods) {
+    const std::string mid = slug(m.law.method);
+    laws += fmt::format("<details class=\"law\"{}><summary>{}</summary>{}</details>\n", in.methods.size() == 1 ? " open" : "",
+                        esc(m.law.method + ": " + m.law.title), law_body(sys, m.law));
+    const json summary = read_json(m.folder / "summary.json");
+    if (summary.is_object()) {
+      const json rs = summary.value("runs", json::array());
+      for (size_t k = 0; k < rs.size(); ++k) {
+        const std::string id = fmt::format("run-{}-{}", mid, k);
+        const fs::path csv = m.folder / fmt::format("run_{}.csv", k);
+        RunData d = run_data(sys, m.law, summary, rs[k], k, csv, id);
+        std::string x0;
+        for (const auto& v : rs[k].value("initial_condition", json::array())) x0 += (x0.empty() ? "" : ", ") + num(v.get<double>(), 6);
+        results += fmt::format("<article class=\"run\" id=\"{}\"><h3>{}, initial condition {}: ({})</h3>{}"
+                               "<p class=\"files\"><a href=\"{}run_{}.csv\">run_{}.csv</a> (every sample)</p>"
+                               "<div class=\"plots\" data-run=\"{}\"></div></article>\n",
+                               id, esc(m.law.method), k, x0, metrics_table(rs[k]), esc(m.link_prefix), k, k, runs.size());
+        runs.push_back(d.plot);
+        rows.push_back(d.row);
+        warnings.insert(warnings.end(), d.warnings.begin(), d.warnings.end());
+      }
+    }
+    const json sw = read_json(m.folder / "sweep.json");
+    if (sw.is_object()) {
+      const std::string id = "sweep-" + mid;
+      sweep_body += fmt::format("<article id=\"{}\"><h3>{}</h3>{}</article>\n", id, esc(m.law.method),
+                                sweep_html(sw, std::to_string(sweeps.size())));
+      sweeps.push_back(sweep_data(sys, m.folder, id, m.law.method));
+      if (sw.value("runs_near_singular", 0LL) > 0)
+        warnings.push_back(fmt::format("sweep of {}: {} runs came within the singular threshold", m.law.method,
+                                       sw.value("runs_near_singular", 0LL)));
+      if (sw.value("failures_total", 0LL) > 0)
+        warnings.push_back(fmt::format("sweep of {}: {} of {} samples failed", m.law.method,
+                                       sw.value("failures_total", 0LL), sw.value("samples", 0LL)));
+    }
+  }
+  if (!laws.empty()) {
+    body += section("law", in.methods.size() == 1 ? "Control law" : "Control laws", laws);
+    nav += nav_link("law", "Control law");
+  }
+  if (!warnings.empty()) {
+    std::string w = "<ul class=\"warnings\">";
+    for (const auto& s : warnings) w += "<li>" + esc(s) + "</li>";
+    body += section("warnings", "Warnings worth reading", w + "</ul>");
+    nav += nav_link("warnings", "Warnings");
+  }
+  if (rows.size() > 1) {
+    body += section("comparison", "Comparison",
+                    "<p>One row per method and initial condition; the best value of each column among the runs that "
+                    "converged is marked; click a column to sort.</p><div id=\"comparison-table\"></div>");
+    nav += nav_link("comparison", "Comparison");
+  }
+  if (!results.empty()) {
+    body += section("runs", "Runs", results);
+    nav += nav_link("runs", "Runs");
+  }
+  if (!sweep_body.empty()) {
+    body += section("sweep", "Sweep", sweep_body);
+    nav += nav_link("sweep", "Sweep");
+  }
+  data["runs"] = runs;
+  data["comparison"] = rows;
+  data["sweeps"] = sweeps;
+  const std::string title = in.methods.empty() ? "nhgen analysis: " + sys.name : "nhgen report: " + sys.name;
+  return page(title, nav, body, data);
+}
+
+}  // namespace nhgen
