@@ -27,6 +27,7 @@ add_executable(nhgen_tests
   input_limits_test.cpp
   chained_target_test.cpp
   tracking_test.cpp
+  report_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
@@ -54,6 +55,7 @@ set(NHGEN_TEST_TIMEOUT_SCALE 1 CACHE STRING "Multiplies every test's TIMEOUT (e.
 
 set(NHGEN_INTEGRATION_TESTS
   Cli.*
+  ReportCli.*
   SpecErrorsCli.*
   Cases/SpecErrors.*
   Cases/SynthesisErrors.*
@@ -188,3 +190,14 @@ add_test(NAME Package.CApiOfEveryExampleCompiles
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/c_api_every_example.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CXX_COMPILER} ${NHGEN_TEST_CC} $<TARGET_FILE:nhgen>)
 set_tests_properties(Package.CApiOfEveryExampleCompiles PROPERTIES LABELS integration TIMEOUT ${capi_timeout})
+
+# The HTML report in a real browser (docs/report.md): headless Chromium
+# (Debian's chromium, installed by .ci/run) driven by playwright-core (from
+# web/package-lock.json, installed by the build). Skipped (77) without Chromium.
+find_program(NODE_EXECUTABLE node DOC "Node.js, for the report's browser test")
+math(EXPR browser_timeout "600 * ${NHGEN_TEST_TIMEOUT_SCALE}")
+add_test(NAME Report.BrowserShowsEveryPlotAndEquation
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:nhgen> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/report ${CMAKE_BINARY_DIR}/web/node_modules/playwright-core)
+set_tests_properties(Report.BrowserShowsEveryPlotAndEquation PROPERTIES LABELS integration TIMEOUT ${browser_timeout}
+                     SKIP_RETURN_CODE 77)

@@ -145,9 +145,13 @@ fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, c
 // Results of the other command (run <-> sweep) in the old DIR stay when they
 // belong to the same emitted code.
 void carry_over(const Prepared& p, const fs::path& staged, bool run_outputs) {
+  bool all_same = true;
   for (const auto& j : p.jobs) {
     const fs::path old = p.target.final / j.folder;
-    if (!same_code(old / "code", j.e.files)) continue;
+    if (!same_code(old / "code", j.e.files)) {
+      all_same = false;
+      continue;
+    }
     OutputSection s;
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(old, ec)) {
@@ -157,6 +161,14 @@ void carry_over(const Prepared& p, const fs::path& staged, bool run_outputs) {
       if (e.is_regular_file() && (run_outputs ? run_output : sweep_output) && !fs::exists(staged / j.folder / n))
         link_or_copy(e.path(), staged / j.folder / n);
     }
+  }
+  // `--method all`: the summary of every method's runs, when every method's code is the same
+  const fs::path top = p.target.final / "summary.json";
+  std::error_code ec;
+  if (run_outputs && all_same && !p.jobs.front().folder.empty() && fs::is_regular_file(top, ec) &&
+      !fs::exists(staged / "summary.json")) {
+    OutputSection s;
+    link_or_copy(top, staged / "summary.json");
   }
 }
 

@@ -269,6 +269,7 @@ std::string render(const Node& n) {
 
 std::string mathml_name(const std::string& name) {
   if (name == "pi") return "<mi>π</mi>";
+  if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos) return "<mn>" + name + "</mn>";
   const size_t u = name.find('_');
   if (u != std::string::npos && u > 0 && u + 1 < name.size()) {
     const std::string b = name.substr(0, u), sub = name.substr(u + 1);

@@ -563,7 +563,8 @@ void Loader::read_report(const YAML::Node& node) {
   if (const YAML::Node& plane = node["plane"]) {
     expect_seq(plane, "report.plane");
     if (plane.size() < 2 || plane.size() > 3)
-      fail(plane, "report.plane", fmt::format("expected [x, y] or [x, y, heading] (state names), got {} names", plane.size()));
+      fail(plane, "report.plane", fmt::format("expected [x, y] or [x, y, heading] (state names), got {} name{}",
+                                              plane.size(), plane.size() == 1 ? "" : "s"));
     for (size_t j = 0; j < plane.size(); ++j) {
       const std::string k = fmt::format("report.plane[{}]", j);
       const std::string st = scalar(plane[j], k, "a state name");

@@ -1,4 +1,4 @@
-# expect: 5:1: error: dynamic: unknown key 'dynamic' (expected one of: name, title, order, states, inputs, parameters, dynamics, domain, constraints, chained_form, perturbations, controller, simulation, limits, reference)
+# expect: 5:1: error: dynamic: unknown key 'dynamic' (expected one of: name, title, order, states, inputs, parameters, dynamics, domain, constraints, chained_form, perturbations, controller, simulation, limits, reference, report)
 name: car
 states: [x, y]
 inputs: [u1, u2]

@@ -1,0 +1,330 @@
+// The HTML report (docs/report.md): MathML typesetting against hand-written
+// markup, the page's data against the CSV it was read from (decimation, mode
+// changes, |x| computed here), the default plane rule, determinism, and the
+// command line (run/sweep --method all, analyze --html). What a browser shows
+// is tested in Chromium (tests/report/browser_test.sh).
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "report/html_report.h"
+#include "report/mathml.h"
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace nhgen {
+namespace {
+
+TEST(MathML, NamesBecomeGreekLettersSubscriptsAndDots) {
+  EXPECT_EQ(mathml_name("theta1"), "<msub><mi>θ</mi><mn>1</mn></msub>");
+  EXPECT_EQ(mathml_name("x"), "<mi>x</mi>");
+  EXPECT_EQ(mathml_name("Omega"), "<mi>Ω</mi>");
+  EXPECT_EQ(mathml_name("x_dot"), "<mover><mi>x</mi><mo>.</mo></mover>");
+  EXPECT_EQ(mathml_name("q_d2"), "<mover><mi>q</mi><mo>..</mo></mover>");
+  EXPECT_EQ(mathml_name("q_d3"), "<msup><mi>q</mi><mrow><mo>(</mo><mn>3</mn><mo>)</mo></mrow></msup>");
+  EXPECT_EQ(mathml_name("xi1_2"),
+            "<msub><mi>ξ</mi><mrow><mn>1</mn><mo separator=\"true\">,</mo><mn>2</mn></mrow></msub>");
+  EXPECT_EQ(mathml_name("u_max"), "<msub><mi>u</mi><mrow><mi>max</mi></mrow></msub>");
+}
+
+TEST(MathML, ProductsQuotientsPowersAndCalls) {
+  EXPECT_EQ(mathml_text("2*x/3"),
+            "<mrow><mfrac><mrow><mn>2</mn><mo>&#x2062;</mo><mi>x</mi></mrow><mrow><mn>3</mn></mrow></mfrac></mrow>");
+  EXPECT_EQ(mathml_text("-sin(theta)^2 + 1"),
+            "<mrow><mrow><mo>−</mo><msup><mrow><mi>sin</mi><mo>&#x2061;</mo><mrow><mo>(</mo><mi>θ</mi><mo>)</mo></mrow>"
+            "</mrow><mrow><mn>2</mn></mrow></msup><mo>+</mo><mn>1</mn></mrow></mrow>");
+  EXPECT_EQ(mathml_text("sqrt(x)"), "<mrow><msqrt><mi>x</mi></msqrt></mrow>");
+  EXPECT_EQ(mathml_text("abs(y)"), "<mrow><mrow><mo>|</mo><mi>y</mi><mo>|</mo></mrow></mrow>");
+  EXPECT_EQ(mathml_text("max2(a, b)"),
+            "<mrow><mrow><mi>max</mi><mo>&#x2061;</mo><mrow><mo>(</mo><mi>a</mi><mo>,</mo><mi>b</mi><mo>)</mo></mrow></mrow></mrow>");
+  // a sum as a factor keeps its parentheses; a word beside a factor gets a visible dot
+  EXPECT_EQ(mathml_text("(x + 1)*y"),
+            "<mrow><mrow><mrow><mo>(</mo><mrow><mi>x</mi><mo>+</mo><mn>1</mn></mrow><mo>)</mo></mrow><mo>&#x2062;</mo>"
+            "<mi>y</mi></mrow></mrow>");
+  EXPECT_EQ(mathml_text("c*dir"), "<mrow><mrow><mi>c</mi><mo>·</mo><mi>dir</mi></mrow></mrow>");
+  EXPECT_EQ(mathml_text("x^-2"), "<mrow><msup><mi>x</mi><mrow><mrow><mo>−</mo><mn>2</mn></mrow></mrow></msup></mrow>");
+}
+
+TEST(MathML, NumbersInScientificNotation) {
+  EXPECT_EQ(mathml_text("1e-06"), "<mrow><mrow><msup><mn>10</mn><mrow><mo>−</mo><mn>6</mn></mrow></msup></mrow></mrow>");
+  EXPECT_EQ(mathml_text("2.5e+03"),
+            "<mrow><mrow><mn>2.5</mn><mo>×</mo><msup><mn>10</mn><mrow><mn>3</mn></mrow></msup></mrow></mrow>");
+}
+
+TEST(MathML, TextItCannotReadIsShownEscaped) {
+  EXPECT_EQ(mathml_text("x $ <y>"), "<ms>x $ &lt;y&gt;</ms>");
+  EXPECT_EQ(mathml_text("sin(x"), "<ms>sin(x</ms>");
+}
+
+TEST(MathML, ExpressionsGoThroughThePrinter) {
+  GiNaC::symbol th("theta"), l("l");
+  // to_spec_string prints sin(theta)^2/l: a fraction with a power in its numerator
+  EXPECT_EQ(mathml_expr(GiNaC::pow(GiNaC::sin(th), 2) / l),
+            "<mrow><mfrac><mrow><msup><mrow><mi>sin</mi><mo>&#x2061;</mo><mrow><mo>(</mo><mi>θ</mi><mo>)</mo></mrow>"
+            "</mrow><mrow><mn>2</mn></mrow></msup></mrow><mrow><mi>l</mi></mrow></mfrac></mrow>");
+}
+
+// The page's data blob.
+json page_data(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"nhgen-data\">";
+  const size_t a = html.find(open);
+  EXPECT_NE(a, std::string::npos);
+  const size_t b = html.find("</script>", a);
+  std::string blob = html.substr(a + open.size(), b - a - open.size());
+  for (size_t i = 0; (i = blob.find("<\\/", i)) != std::string::npos;) blob.replace(i, 3, "</");
+  return json::parse(blob);
+}
+
+AnalysisReport analysis_of(const AnalysedSystem& a) {
+  AnalysisReport r;
+  r.larc = a.larc;
+  r.chained = a.chained;
+  return r;
+}
+
+TEST(Report, AnalysisAloneTypesetsEveryExpressionTheSameWayTwice) {
+  for (const char* name : {"four_wheel_car", "brockett_3", "hopping_robot"}) {
+    const AnalysedSystem a = analyse_system(test::example(name));
+    const AnalysisReport r = analysis_of(a);
+    ReportInput in;
+    in.sys = &a.sys;
+    in.analysis = &r;
+    in.spec_name = std::string(name) + ".yaml";
+    const std::string html = html_report(in);
+    EXPECT_EQ(html, html_report(in)) << name;
+    EXPECT_EQ(html.find("<ms>"), std::string::npos) << name << ": an expression the MathML reader could not read";
+    EXPECT_NE(html.find("<math"), std::string::npos) << name;
+    EXPECT_NE(html.find("LARC (controllability) <b>holds</b>"), std::string::npos) << name;
+    EXPECT_NE(html.find("uPlot"), std::string::npos) << name << ": the plotting library is inlined";
+    // nothing to fetch (uPlot's licence comment names its home page; the browser test watches the requests)
+    for (const char* ref : {"src=\"http", "href=\"http", "url(http", "@import", "<link", "src=\"//"})
+      EXPECT_EQ(html.find(ref), std::string::npos) << name << ": " << ref;
+  }
+}
+
+// A run folder written here by hand: 5001 samples of a made-up trajectory with
+// one mode change, so that every number the page shows can be derived here.
+TEST(Report, RunDataIsTheCsvDecimatedWithEveryModeChangeKept) {
+  const AnalysedSystem a = analyse_system(test::example("four_wheel_car"));
+  ControlLaw law = synthesize_law(a, "sigma-process");
+  ASSERT_EQ(law.monitors.size(), 1u);  // rho
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_test_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const int rows = 5001, change = 2345;
+  std::ofstream csv(dir / "run_0.csv");
+  csv << "t,x,y,theta,phi,z1,z2,z3,z4,u1,u2,rho,mode\n";
+  auto state = [](int i, int j) { return std::cos(0.001 * i * (j + 1)) * std::exp(-0.0005 * i) * (j + 1); };
+  for (int i = 0; i < rows; ++i) {
+    csv << fmt::format("{:.10g}", i * 0.004);
+    for (int j = 0; j < 4; ++j) csv << fmt::format(",{:.10g}", state(i, j));
+    for (int j = 0; j < 4; ++j) csv << ",0";
+    csv << ",1,-1,0.5," << (i < change ? 0 : 1) << "\n";
+  }
+  csv.close();
+  json summary = {{"mode_names", {"open-loop", "sigma", "hold"}},
+                  {"success_radius", 0.01},
+                  {"runs", {{{"initial_condition", {1, 2, 3, 4}}, {"converged", true}, {"reason", nullptr},
+                             {"final_norm", 0.5}, {"settling_time", 3.0}, {"control_effort", 7.0},
+                             {"max_abs_input", 1.0}, {"chattering", 2.0}, {"t_end", 20.0}, {"events", json::array()}}}}};
+  std::ofstream(dir / "summary.json") << summary.dump();
+  const AnalysisReport r = analysis_of(a);
+  ReportInput in;
+  in.sys = &a.sys;
+  in.analysis = &r;
+  in.methods.push_back({law, dir, ""});
+  const json d = page_data(html_report(in));
+  fs::remove_all(dir);
+  ASSERT_EQ(d["runs"].size(), 1u);
+  const json& run = d["runs"][0];
+  const auto& t = run["t"];
+  // stride ceil(5001 / 1500) = 4: rows 0, 4, ..., 5000 (1251), plus the mode change at 2345
+  ASSERT_EQ(t.size(), 1252u);
+  EXPECT_DOUBLE_EQ(t[0].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(t.back().get<double>(), 20.0);
+  EXPECT_EQ(run["modes"], json::parse(R"([{"t": 0, "name": "open-loop"}, {"t": 9.38, "name": "sigma"}])"));
+  EXPECT_EQ(run["states"]["names"], json::parse(R"(["x", "y", "theta", "phi"])"));
+  EXPECT_EQ(run["chained"]["names"], json::parse(R"(["z1", "z2", "z3", "z4"])"));
+  EXPECT_EQ(run["inputs"]["names"], json::parse(R"(["u1", "u2"])"));
+  EXPECT_EQ(run["monitors"]["names"], json::parse(R"(["rho"])"));
+  EXPECT_EQ(run["plane"], json::parse("[0, 1, 2]"));  // x, y and the heading theta
+  // every shown value is the CSV's to 6 digits, and |x| (the target is the origin) is computed here
+  size_t k = 0;
+  for (int i = 0; i < rows; ++i) {
+    if (!(i % 4 == 0 || i == change || i == rows - 1)) continue;
+    double norm = 0;
+    for (int j = 0; j < 4; ++j) {
+      const double v = std::stod(fmt::format("{:.10g}", state(i, j)));
+      EXPECT_NEAR(run["states"]["series"][j][k].get<double>(), v, 1e-5 * std::abs(v) + 1e-300) << i;
+      norm += v * v;
+    }
+    EXPECT_NEAR(run["norm"][k].get<double>(), std::sqrt(norm), 1e-5 * std::sqrt(norm)) << i;
+    ++k;
+  }
+  EXPECT_EQ(k, t.size());
+  ASSERT_EQ(d["comparison"].size(), 1u);
+  EXPECT_EQ(d["comparison"][0]["settling_time"], 3.0);
+  EXPECT_EQ(d["comparison"][0]["method"], "sigma-process");
+}
+
+TEST(Report, DefaultPlaneIsXYWithTheHeadingAndYawForEulerAngles) {
+  auto plane_of = [](const std::string& yaml) {
+    const AnalysedSystem a = test::analyse_text(yaml);
+    ControlLaw law;  // no runs: the plane shows in a run's data only, so fake one run folder
+    const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_plane_{}", ::getpid());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "summary.json") << R"({"runs": [{"converged": true}]})";
+    std::string head = "t";
+    for (const auto& n : a.sys.state_names) head += "," + n;
+    for (const auto& n : a.sys.input_names) head += "," + n;
+    std::ofstream(dir / "run_0.csv") << head << ",mode\n";
+    const AnalysisReport r = analysis_of(a);
+    ReportInput in;
+    in.sys = &a.sys;
+    in.analysis = &r;
+    in.methods.push_back({law, dir, ""});
+    const json d = page_data(html_report(in));
+    fs::remove_all(dir);
+    return d["runs"][0]["plane"];
+  };
+  const std::string euler = R"(name: euler
+states: [x, y, z, phi, theta, psi]
+inputs: [u1, u2, u3, u4]
+dynamics: {x: u1, y: u2, z: u3, phi: u4, theta: 0, psi: 0}
+)";
+  EXPECT_EQ(plane_of(euler), json::parse("[0, 1, 5]"));
+  const std::string trailer = R"(name: trailer
+states: [x, y, theta0, theta1]
+inputs: [v, w]
+dynamics: {x: cos(theta0)*v, y: sin(theta0)*v, theta0: w, theta1: sin(theta0 - theta1)*v}
+)";
+  EXPECT_EQ(plane_of(trailer), json::parse("[0, 1, 2]"));
+  const std::string chained = R"(name: chained3
+states: [x1, x2, x3]
+inputs: [u1, u2]
+dynamics: {x1: u1, x2: u2, x3: x2*u1}
+)";
+  EXPECT_EQ(plane_of(chained), json::array());
+  EXPECT_EQ(plane_of(chained + "report: {plane: [x3, x1]}\n"), json::parse("[2, 0]"));
+}
+
+// ---- the command line ----------------------------------------------------------------
+
+TEST(ReportCli, RunAllWritesOneFolderPerMethodAndComparesThem) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_all_{}", ::getpid());
+  fs::remove_all(dir);
+  const std::string spec = test::source_path("tests/report/unicycle_wheel.yaml");
+  const auto r = test::run_nhgen(fmt::format("run '{}' --method all --out '{}' --quiet", spec, dir.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(dir / "summary.json");
+  const json s = json::parse(f);
+  // the methods that apply (nhgen synthesize --method list): sigma-process, puol, ls-steering,
+  // mccloskey-murray and the two thesis methods for a first-order chained form
+  std::vector<std::string> methods = s["methods"];
+  EXPECT_GE(methods.size(), 4u);
+  EXPECT_NE(std::find(methods.begin(), methods.end(), "sigma-process"), methods.end());
+  EXPECT_NE(std::find(methods.begin(), methods.end(), "ls-steering"), methods.end());
+  ASSERT_EQ(s["runs"].size(), 2 * methods.size());
+  for (const auto& run : s["runs"]) {
+    const std::string m = run["method"];
+    EXPECT_TRUE(fs::exists(dir / m / "summary.json")) << m;
+    EXPECT_TRUE(fs::exists(dir / m / fmt::format("run_{}.csv", run["initial_condition_index"].get<int>()))) << m;
+    EXPECT_TRUE(fs::exists(dir / m / "law.txt")) << m;
+  }
+  std::ifstream h(dir / "report.html");
+  std::stringstream html;
+  html << h.rdbuf();
+  const json d = page_data(html.str());
+  EXPECT_EQ(d["comparison"].size(), s["runs"].size());
+  EXPECT_EQ(d["runs"].size(), s["runs"].size());
+  // the same folder again: replaced as a whole (the method folders are nhgen's)
+  const auto again = test::run_nhgen(fmt::format("run '{}' --method all --out '{}' --quiet", spec, dir.string()));
+  EXPECT_EQ(again.status, 0) << again.err;
+  // a sweep of every method into it keeps the runs and adds sweep_samples.csv
+  const auto sw = test::run_nhgen(fmt::format("sweep '{}' --method all --samples 20 --out '{}' --quiet", spec, dir.string()));
+  ASSERT_EQ(sw.status, 0) << sw.err;
+  for (const auto& m : methods) {
+    EXPECT_TRUE(fs::exists(dir / m / "summary.json")) << m;
+    std::ifstream samples(dir / m / "sweep_samples.csv");
+    std::string line;
+    int lines = 0;
+    while (std::getline(samples, line)) ++lines;
+    EXPECT_EQ(lines, 21) << m;  // header + one row per sample
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ReportCli, SweepSamplesAreTheSweepsOwnNumbers) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_sw_{}", ::getpid());
+  fs::remove_all(dir);
+  const auto r = test::run_nhgen(fmt::format("sweep '{}' --samples 40 --out '{}' --quiet",
+                                             test::source_path("tests/report/unicycle_wheel.yaml"), dir.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(dir / "sweep.json");
+  const json s = json::parse(f);
+  std::ifstream c(dir / "sweep_samples.csv");
+  std::string line;
+  std::getline(c, line);
+  EXPECT_EQ(line, "index,x,y,theta,outcome,settling_time,control_effort,max_abs_input,final_norm,t_end");
+  long long converged = 0, n = 0;
+  const std::vector<double> lo = s["box"]["lo"], hi = s["box"]["hi"];
+  while (std::getline(c, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 5u);
+    EXPECT_EQ(std::stoll(cells[0]), n);
+    for (size_t j = 0; j < 3; ++j) {  // inside the box
+      const double v = std::stod(cells[1 + j]);
+      EXPECT_GE(v, lo[j]);
+      EXPECT_LE(v, hi[j]);
+    }
+    converged += cells[4] == "converged";
+    ++n;
+  }
+  EXPECT_EQ(n, 40);
+  EXPECT_EQ(converged, s["successes"].get<long long>());
+  // and the failures sweep.json lists are the rows that did not converge
+  for (const auto& fl : s["failures"]) EXPECT_LT(fl["index"].get<long long>(), n);
+  fs::remove_all(dir);
+}
+
+TEST(ReportCli, AnalyzeHtmlWritesThePageAndRefusesAFolder) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_an_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string car = test::example("four_wheel_car");
+  const auto r = test::run_nhgen(fmt::format("analyze '{}' --html '{}'", car, (dir / "a.html").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("LARC"), std::string::npos);  // the text report still goes to stdout
+  EXPECT_TRUE(fs::exists(dir / "a.html"));
+  const auto bad = test::run_nhgen(fmt::format("analyze '{}' --html '{}'", car, dir.string()));
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  const auto missing = test::run_nhgen(fmt::format("analyze '{}' --html '{}'", car, (dir / "no" / "a.html").string()));
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u) << "no temporary file left beside the page";
+  fs::remove_all(dir);
+}
+
+TEST(ReportCli, GenerateRefusesMethodAll) {
+  const auto r = test::run_nhgen(fmt::format("generate '{}' --method all --out /tmp/nhgen_never_written",
+                                             test::example("four_wheel_car")));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--method"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("/tmp/nhgen_never_written"));
+}
+
+}  // namespace
+}  // namespace nhgen
