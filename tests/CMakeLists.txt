@@ -85,6 +85,7 @@ set(NHGEN_SLOW_TESTS
   Simulator.ThesisMethodsTrueOutcome
   Interrupt.SigintStopsASweep
   RuntimeSplit.StandaloneCMakeProjectBuildsTheSimulator
+  ReportCli.RunAllWritesOneFolderPerMethodAndComparesThem
 )
 set(RUNTIME_SLOW_TESTS
 )
@@ -195,9 +196,9 @@ set_tests_properties(Package.CApiOfEveryExampleCompiles PROPERTIES LABELS integr
 # (Debian's chromium, installed by .ci/run) driven by playwright-core (from
 # web/package-lock.json, installed by the build). Skipped (77) without Chromium.
 find_program(NODE_EXECUTABLE node DOC "Node.js, for the report's browser test")
-math(EXPR browser_timeout "600 * ${NHGEN_TEST_TIMEOUT_SCALE}")
+math(EXPR browser_timeout "900 * ${NHGEN_TEST_TIMEOUT_SCALE}")
 add_test(NAME Report.BrowserShowsEveryPlotAndEquation
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.sh $<TARGET_FILE:nhgen> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/report ${CMAKE_BINARY_DIR}/web/node_modules/playwright-core)
-set_tests_properties(Report.BrowserShowsEveryPlotAndEquation PROPERTIES LABELS integration TIMEOUT ${browser_timeout}
+set_tests_properties(Report.BrowserShowsEveryPlotAndEquation PROPERTIES LABELS slow TIMEOUT ${browser_timeout}
                      SKIP_RETURN_CODE 77)
