@@ -58,26 +58,44 @@ set_target_properties(nhgen_simulator PROPERTIES
 # integrity hash in web/package-lock.json, installed by `npm ci` at build time
 # and copied to build/report/, where nhgen finds it (and, installed, in
 # share/nhgen/report/); report.html inlines it. The same install brings
-# playwright-core for the browser test (tests/report/).
-find_program(NHGEN_NPM npm DOC "npm, to install web/package-lock.json")
-if(NOT NHGEN_NPM)
-  message(FATAL_ERROR "npm not found: the HTML report inlines uPlot from npm (web/package-lock.json); "
-                      "install Node.js and npm (Debian: apt-get install npm)")
-endif()
+# playwright-core for the browser test (tests/report/). An offline build (a
+# distribution's package) sets NHGEN_UPLOT_DIR to a folder holding uPlot's
+# dist/ files and LICENSE (node_modules/uplot of an earlier install): no npm
+# then, and the browser test is skipped.
+set(NHGEN_UPLOT_DIR "" CACHE PATH "folder with uPlot.iife.min.js, uPlot.min.css and LICENSE (empty: npm ci)")
 set(NHGEN_WEB_DIR ${CMAKE_BINARY_DIR}/web)
 set(NHGEN_REPORT_ASSETS ${CMAKE_BINARY_DIR}/report/uPlot.iife.min.js ${CMAKE_BINARY_DIR}/report/uPlot.min.css
                         ${CMAKE_BINARY_DIR}/report/LICENSE.uPlot)
 file(MAKE_DIRECTORY ${NHGEN_WEB_DIR} ${CMAKE_BINARY_DIR}/report)
-add_custom_command(OUTPUT ${NHGEN_REPORT_ASSETS} ${NHGEN_WEB_DIR}/node_modules/.package-lock.json
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/web/package.json
-          ${PROJECT_SOURCE_DIR}/web/package-lock.json ${NHGEN_WEB_DIR}
-  COMMAND ${NHGEN_NPM} ci --no-audit --no-fund --loglevel=error
-  COMMAND ${CMAKE_COMMAND} -E copy node_modules/uplot/dist/uPlot.iife.min.js node_modules/uplot/dist/uPlot.min.css
-          ${CMAKE_BINARY_DIR}/report
-  COMMAND ${CMAKE_COMMAND} -E copy node_modules/uplot/LICENSE ${CMAKE_BINARY_DIR}/report/LICENSE.uPlot
-  WORKING_DIRECTORY ${NHGEN_WEB_DIR}
-  DEPENDS ${PROJECT_SOURCE_DIR}/web/package.json ${PROJECT_SOURCE_DIR}/web/package-lock.json
-  COMMENT "Installing the report's npm packages (web/package-lock.json)")
+if(NHGEN_UPLOT_DIR)
+  foreach(f uPlot.iife.min.js uPlot.min.css LICENSE)
+    if(NOT EXISTS ${NHGEN_UPLOT_DIR}/${f})
+      message(FATAL_ERROR "NHGEN_UPLOT_DIR=${NHGEN_UPLOT_DIR} has no ${f}")
+    endif()
+  endforeach()
+  add_custom_command(OUTPUT ${NHGEN_REPORT_ASSETS}
+    COMMAND ${CMAKE_COMMAND} -E copy ${NHGEN_UPLOT_DIR}/uPlot.iife.min.js ${NHGEN_UPLOT_DIR}/uPlot.min.css
+            ${CMAKE_BINARY_DIR}/report
+    COMMAND ${CMAKE_COMMAND} -E copy ${NHGEN_UPLOT_DIR}/LICENSE ${CMAKE_BINARY_DIR}/report/LICENSE.uPlot
+    DEPENDS ${NHGEN_UPLOT_DIR}/uPlot.iife.min.js
+    COMMENT "Copying uPlot from ${NHGEN_UPLOT_DIR}")
+else()
+  find_program(NHGEN_NPM npm DOC "npm, to install web/package-lock.json")
+  if(NOT NHGEN_NPM)
+    message(FATAL_ERROR "npm not found: the HTML report inlines uPlot from npm (web/package-lock.json); "
+                        "install Node.js and npm (Debian: apt-get install npm), or set NHGEN_UPLOT_DIR")
+  endif()
+  add_custom_command(OUTPUT ${NHGEN_REPORT_ASSETS} ${NHGEN_WEB_DIR}/node_modules/.package-lock.json
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/web/package.json
+            ${PROJECT_SOURCE_DIR}/web/package-lock.json ${NHGEN_WEB_DIR}
+    COMMAND ${NHGEN_NPM} ci --no-audit --no-fund --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -E copy node_modules/uplot/dist/uPlot.iife.min.js node_modules/uplot/dist/uPlot.min.css
+            ${CMAKE_BINARY_DIR}/report
+    COMMAND ${CMAKE_COMMAND} -E copy node_modules/uplot/LICENSE ${CMAKE_BINARY_DIR}/report/LICENSE.uPlot
+    WORKING_DIRECTORY ${NHGEN_WEB_DIR}
+    DEPENDS ${PROJECT_SOURCE_DIR}/web/package.json ${PROJECT_SOURCE_DIR}/web/package-lock.json
+    COMMENT "Installing the report's npm packages (web/package-lock.json)")
+endif()
 add_custom_target(nhgen_report_assets ALL DEPENDS ${NHGEN_REPORT_ASSETS})
 
 add_subdirectory(generator)

@@ -50,6 +50,10 @@ TEST(MathML, ProductsQuotientsPowersAndCalls) {
             "<mrow><mrow><mrow><mo>(</mo><mrow><mi>x</mi><mo>+</mo><mn>1</mn></mrow><mo>)</mo></mrow><mo>&#x2062;</mo>"
             "<mi>y</mi></mrow></mrow>");
   EXPECT_EQ(mathml_text("c*dir"), "<mrow><mrow><mi>c</mi><mo>·</mo><mi>dir</mi></mrow></mrow>");
+  // the spec syntax's unary plus, and a number after a factor gets a visible dot
+  EXPECT_EQ(mathml_text("+x"), "<mrow><mi>x</mi></mrow>");
+  EXPECT_EQ(mathml_text("a*+b"), "<mrow><mrow><mi>a</mi><mo>&#x2062;</mo><mi>b</mi></mrow></mrow>");
+  EXPECT_EQ(mathml_text("x*2"), "<mrow><mrow><mi>x</mi><mo>·</mo><mn>2</mn></mrow></mrow>");
   EXPECT_EQ(mathml_text("x^-2"), "<mrow><msup><mi>x</mi><mrow><mrow><mo>−</mo><mn>2</mn></mrow></mrow></msup></mrow>");
 }
 
@@ -217,6 +221,74 @@ dynamics: {x1: u1, x2: u2, x3: x2*u1}
   EXPECT_EQ(plane_of(chained + "report: {plane: [x3, x1]}\n"), json::parse("[2, 0]"));
 }
 
+// What the simulator may write and the page must survive: a state named like a
+// column of sweep_samples.csv, NaN written as null in sweep.json, a subnormal
+// value, a non-finite mode, a CSV with too few columns, spec text that would
+// end the page's script element.
+TEST(Report, SurvivesOddNamesNullsSubnormalsAndShortCsvs) {
+  const std::string yaml = R"(name: odd
+title: "</script><script>alert(1)</script> & co"
+states: [outcome, y, theta]
+inputs: [u1, u2]
+dynamics: {outcome: cos(theta)*u1, y: sin(theta)*u1, theta: u2}
+report:
+  units: {outcome: "<!--<script>", t: "s & more"}
+)";
+  const AnalysedSystem a = test::analyse_text(yaml);
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_odd_{}", ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir / "m1");
+  fs::create_directories(dir / "m2");
+  std::ofstream(dir / "m1" / "summary.json")
+      << R"({"mode_names": ["only"], "success_radius": null,
+            "runs": [{"converged": false, "reason": "nonfinite_state", "final_norm": null, "t_end": null,
+                      "initial_condition": [1, null, 0], "events": [{"kind": "nonfinite_state", "t": null}]}]})";
+  std::ofstream(dir / "m1" / "run_0.csv") << "t,outcome,y,theta,u1,u2,mode\n0,1,2,3,4,5,0\n0.1,1e-310,nan,inf,1,1,nan\n";
+  std::ofstream(dir / "m2" / "summary.json") << R"({"runs": [{"converged": true}]})";
+  std::ofstream(dir / "m2" / "run_0.csv") << "t,outcome\n0,1\n";  // too few columns
+  std::ofstream(dir / "m1" / "sweep.json")
+      << R"({"samples": 3, "successes": 1, "success_rate": null, "ci95": [null, 0.9], "outcomes": {"converged": 1},
+            "failures_total": 2, "failures": [{"index": 1, "initial_condition": [0.1, null, 0.3], "final_norm": null,
+                                                "t_end": 0.5, "reason": "nonfinite_state"}]})";
+  std::ofstream(dir / "m1" / "sweep_samples.csv")
+      << "index,outcome,y,theta,outcome,settling_time,control_effort,max_abs_input,final_norm,t_end\n"
+         "0,0.1,0.2,0.3,converged,1.5,2,3,1e-7,10\n1,0.1,0.2,0.3,nonfinite_state,,nan,nan,nan,0.5\n"
+         "2,-0.1,0.2,0.3,left_domain,,1,1,2,0.7\n";
+  const AnalysisReport r = analysis_of(a);
+  ReportInput in;
+  in.sys = &a.sys;
+  in.analysis = &r;
+  ControlLaw law;
+  law.method = "m1";
+  in.methods.push_back({law, dir / "m1", "m1/"});
+  law.method = "m2";
+  in.methods.push_back({law, dir / "m2", "m2/"});
+  std::string html;
+  ASSERT_NO_THROW(html = html_report(in));
+  fs::remove_all(dir);
+  // three script elements: the data, uPlot, report.js; the title escaped, never a live tag
+  size_t scripts = 0;
+  for (size_t i = 0; (i = html.find("<script", i)) != std::string::npos; ++i) ++scripts;
+  EXPECT_EQ(scripts, 3u);
+  EXPECT_NE(html.find("&lt;/script&gt;&lt;script&gt;alert(1)"), std::string::npos);
+  const json d = page_data(html);
+  EXPECT_EQ(d["units"]["outcome"], "<!--<script>");
+  ASSERT_EQ(d["runs"].size(), 2u);
+  EXPECT_EQ(d["runs"][0]["states"]["series"][0][1], 0.0);  // 1e-310 shown as 0
+  EXPECT_TRUE(d["runs"][0]["states"]["series"][1][1].is_null());  // nan
+  EXPECT_EQ(d["runs"][0]["modes"].size(), 1u);  // the NaN mode is no mode change
+  EXPECT_FALSE(d["runs"][1].contains("t"));  // too few columns: no plot data, a warning
+  EXPECT_NE(html.find("run_0.csv is missing or has too few columns"), std::string::npos);
+  // the state called outcome is a state: read by position
+  ASSERT_EQ(d["sweeps"].size(), 1u);
+  const json& sw = d["sweeps"][0];
+  EXPECT_EQ(sw["x0"][0], json::parse("[0.1, 0.1, -0.1]"));
+  EXPECT_EQ(sw["outcomes"], json::parse(R"(["converged", "nonfinite_state", "left_domain"])"));
+  EXPECT_EQ(sw["outcome"], json::parse("[0, 1, 2]"));
+  EXPECT_EQ(sw["settling_time"][0], 1.5);
+  EXPECT_TRUE(sw["settling_time"][1].is_null());
+}
+
 // ---- the command line ----------------------------------------------------------------
 
 TEST(ReportCli, RunAllWritesOneFolderPerMethodAndComparesThem) {
@@ -315,6 +387,39 @@ TEST(ReportCli, AnalyzeHtmlWritesThePageAndRefusesAFolder) {
   size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 1u) << "no temporary file left beside the page";
+  fs::remove_all(dir);
+}
+
+TEST(ReportCli, FoldersAndFilesThatAreNotNhgensAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_refuse_{}", ::getpid());
+  fs::remove_all(dir);
+  const std::string car = test::example("four_wheel_car");
+  // a user's report.html in the output folder
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "report.html") << "<!DOCTYPE html><p>my notes</p>";
+  auto r = test::run_nhgen(fmt::format("run '{}' --out '{}' --quiet", car, (dir / "out").string()));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("report.html"), std::string::npos) << r.err;
+  // a folder named after a method that holds no results of nhgen's
+  fs::remove(dir / "out" / "report.html");
+  fs::create_directories(dir / "out" / "sigma-process");
+  std::ofstream(dir / "out" / "sigma-process" / "law.txt") << "my law";
+  r = test::run_nhgen(fmt::format("run '{}' --out '{}' --quiet", car, (dir / "out").string()));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "sigma-process" / "law.txt"));
+  // analyze --html over a file that is not a page of nhgen's, e.g. the spec itself
+  fs::copy_file(car, dir / "car.yaml");
+  r = test::run_nhgen(fmt::format("analyze '{}' --html '{}'", (dir / "car.yaml").string(), (dir / "car.yaml").string()));
+  EXPECT_EQ(r.status, 2) << r.err;
+  std::ifstream spec(dir / "car.yaml");
+  std::string first;
+  std::getline(spec, first);
+  EXPECT_EQ(first.rfind("#", 0), 0u) << "the spec is untouched";
+  // and over its own page again: replaced
+  r = test::run_nhgen(fmt::format("analyze '{}' --html '{}'", car, (dir / "a.html").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = test::run_nhgen(fmt::format("analyze '{}' --html '{}'", car, (dir / "a.html").string()));
+  EXPECT_EQ(r.status, 0) << r.err;
   fs::remove_all(dir);
 }
 

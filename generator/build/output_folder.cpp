@@ -21,18 +21,6 @@ namespace fs = std::filesystem;
 namespace nhgen {
 namespace {
 
-// An output path nhgen will not use: exit 2 (main() reports filesystem errors
-// as bad input) with this message alone.
-class OutputError : public fs::filesystem_error {
- public:
-  OutputError(const std::string& message, const fs::path& p)
-      : fs::filesystem_error(message, p, std::make_error_code(std::errc::invalid_argument)), message_(message) {}
-  const char* what() const noexcept override { return message_.c_str(); }
-
- private:
-  std::string message_;
-};
-
 bool contains(const fs::path& outer, const fs::path& inner) {
   auto o = outer.begin(), i = inner.begin();
   for (; o != outer.end(); ++o, ++i)
@@ -76,8 +64,16 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!out) throw fs::filesystem_error("cannot write", path, std::make_error_code(std::errc::io_error));
 }
 
+bool is_nhgen_page(const fs::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string head(512, '\0');
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(f.gcount()));
+  return head.rfind("<!DOCTYPE html>", 0) == 0 && head.find("<meta name=\"generator\" content=\"nhgen\">") != std::string::npos;
+}
+
 void write_file_atomically(const fs::path& path, const std::string& text) {
-  const fs::path target = fs::absolute(path);
+  const fs::path target = fs::weakly_canonical(fs::absolute(path));  // through a symbolic link
   if (fs::is_directory(target)) throw fs::filesystem_error("is a folder, not a file", target, std::make_error_code(std::errc::is_a_directory));
   TemporaryPath tmp(target.parent_path() / fmt::format(".{}.tmp.{}", target.filename().string(), ::getpid()));
   OutputSection s;
@@ -153,7 +149,14 @@ void check_replaceable(const OutputTarget& t, bool code_only, const std::vector<
         for (const auto& c : fs::directory_iterator(e.path()))
           if (!is_code_file(c.path().filename().string(), files) || c.is_directory()) refuse(c.path());
       } else if (top && e.is_directory() && !e.is_symlink() && find_method(n)) {
+        // a method's folder of `--method all`: nhgen's when it holds its results or its code
+        std::error_code ec;
+        if (!fs::exists(e.path() / "summary.json", ec) && !fs::exists(e.path() / "sweep.json", ec) &&
+            !fs::is_directory(e.path() / "code", ec))
+          refuse(e.path());
         check_run_folder(e.path(), false);
+      } else if (n == "report.html" && !is_nhgen_page(e.path())) {
+        refuse(e.path());
       } else if (!is_run_file(n) || e.is_directory()) {
         refuse(e.path());
       }

@@ -7,6 +7,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "build/child_process.h"
@@ -50,6 +51,21 @@ class StagedOutput {
 
 std::string read_file(const std::string& path);
 void write_file(const std::filesystem::path& path, const std::string& text);
+// An output path nhgen will not use: exit 2 (main() reports filesystem errors
+// as bad input) with this message alone.
+class OutputError : public std::filesystem::filesystem_error {
+ public:
+  OutputError(const std::string& message, const std::filesystem::path& p)
+      : std::filesystem::filesystem_error(message, p, std::make_error_code(std::errc::invalid_argument)),
+        message_(message) {}
+  const char* what() const noexcept override { return message_.c_str(); }
+
+ private:
+  std::string message_;
+};
+
+// A page nhgen wrote (report.html, analyze --html): its first bytes say so.
+bool is_nhgen_page(const std::filesystem::path& path);
 // A single file written whole or not at all: into a temporary sibling, then
 // renamed over `path` (an interrupt leaves neither half a file nor the sibling).
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);

@@ -25,6 +25,12 @@ namespace {
 
 int analyze(const std::string& path, bool json, bool find_chained, const nhgen::LarcOptions& opt,
             const std::string& html) {
+  // --html replaces only a page of nhgen's, checked before any work
+  std::error_code ec;
+  if (!html.empty() && std::filesystem::exists(html, ec) && !std::filesystem::is_directory(html, ec) &&
+      !nhgen::is_nhgen_page(html))
+    throw nhgen::OutputError(fmt::format("--html {}: exists and is not a page nhgen wrote; choose a new file name", html),
+                             html);
   nhgen::System sys = nhgen::load_system(path);
   nhgen::AnalysisReport report;
   if (sys.from_constraints) {
@@ -44,6 +50,7 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
     report.candidates = nhgen::find_chained_forms(sys, opt.seed);
   }
   nhgen::end_symbolic_work();
+  std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report)) << std::flush;
   if (!html.empty()) {  // the analysis part of report.html, written whole or not at all
     nhgen::ReportInput in;
     in.sys = &sys;
@@ -51,7 +58,6 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
     in.spec_name = std::filesystem::path(path).filename().string();
     nhgen::write_file_atomically(html, nhgen::html_report(in));
   }
-  std::cout << (json ? nhgen::json_report(sys, report) : nhgen::text_report(sys, report));
   return 0;
 }
 

@@ -212,7 +212,16 @@ void write_report(const SimCommand& c, const Prepared& p, const fs::path& staged
   in.spec_name = fs::path(c.spec).filename().string();
   for (const auto& j : p.jobs)
     in.methods.push_back({j.e.law, staged / j.folder, j.folder.empty() ? "" : j.folder + "/"});
-  const std::string html = html_report(in);
+  // a report that cannot be made does not throw away the simulation's results
+  std::string html;
+  try {
+    html = html_report(in);
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("nhgen: warning: report.html not written: {}\n", e.what());
+    return;
+  }
   OutputSection s;
   write_file(staged / "report.html", html);
 }

@@ -28,6 +28,28 @@ namespace {
 constexpr size_t kPlotRows = 1500;
 // Longer equations are folded (they stay in the page, one click away).
 constexpr size_t kFoldAt = 1200;
+// Sweep samples shown in the scatter and histograms (the first ones by index:
+// the same for any thread count); the tables cover every sample.
+constexpr size_t kMaxSweepSamples = 20000;
+
+// Fields of the simulator's JSON that may be missing or null (a NaN is written as null).
+double number_of(const json& j, const char* key, double fallback = NAN) {
+  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
+}
+long long count_of(const json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<long long>() : 0;
+}
+std::string text_of(const json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+}
+std::string num(double v, int digits = 4);
+// "1, -2, 0.5236": a list of numbers (a null as NaN)
+std::string numbers_text(const json& j, const char* key) {
+  std::string o;
+  if (j.is_object() && j.contains(key) && j[key].is_array())
+    for (const auto& v : j[key]) o += (o.empty() ? "" : ", ") + num(v.is_number() ? v.get<double>() : NAN, 6);
+  return o;
+}
 
 std::string esc(const std::string& s) {
   std::string o;
@@ -49,7 +71,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-std::string num(double v, int digits = 4) {
+std::string num(double v, int digits) {
   if (!std::isfinite(v)) return v != v ? "NaN" : (v > 0 ? "∞" : "−∞");
   return fmt::format("{:.{}g}", v, digits);
 }
@@ -304,7 +326,8 @@ struct Csv {
   std::vector<std::vector<std::string>> text;  // columns that are not numbers (sweep outcomes)
 };
 
-Csv read_csv(const fs::path& path, const std::set<std::string>& text_columns = {}) {
+// text_columns by position: a state may be called "outcome".
+Csv read_csv(const fs::path& path, const std::set<size_t>& text_columns = {}) {
   Csv c;
   std::ifstream f(path);
   std::string line;
@@ -318,7 +341,7 @@ Csv read_csv(const fs::path& path, const std::set<std::string>& text_columns = {
     size_t k = 0;
     for (std::string v; k < c.head.size(); ++k) {
       if (!std::getline(ls, v, ',')) v.clear();
-      if (text_columns.count(c.head[k])) c.text[k].push_back(v);
+      if (text_columns.count(k)) c.text[k].push_back(v);
       else c.cols[k].push_back(v.empty() ? NAN : std::strtod(v.c_str(), nullptr));
     }
   }
@@ -329,8 +352,12 @@ json rounded(const std::vector<double>& v, const std::vector<size_t>& rows) {
   json a = json::array();
   for (size_t r : rows) {
     const double x = v[r];
-    if (std::isfinite(x)) a.push_back(std::stod(fmt::format("{:.6g}", x)));
-    else a.push_back(nullptr);
+    if (!std::isfinite(x)) {
+      a.push_back(nullptr);
+      continue;
+    }
+    const double shown = std::strtod(fmt::format("{:.6g}", x).c_str(), nullptr);
+    a.push_back(std::abs(shown) < 1e-300 ? 0.0 : shown);  // subnormals: zero on any plot
   }
   return a;
 }
@@ -376,12 +403,16 @@ RunData run_data(const System& sys, const ControlLaw& law, const json& summary, 
   const size_t nx = sys.n(), nu = sys.m(), nmon = law.monitors.size();
   Csv c = read_csv(csv_path);
   const size_t ncol = c.head.size();
-  const size_t nz = ncol >= 2 + nx + nu + nmon ? ncol - 2 - nx - nu - nmon : 0;
-  const size_t mode_col = ncol - 1;
-  const std::vector<size_t> rows = display_rows(c, mode_col);
+  // t, the states, the chained states, the inputs, the monitors, the mode
+  const bool readable = ncol >= 2 + nx + nu + nmon;
+  const size_t nz = readable ? ncol - 2 - nx - nu - nmon : 0;
+  const size_t mode_col = readable ? ncol - 1 : 0;
+  const std::vector<size_t> rows = readable ? display_rows(c, mode_col) : std::vector<size_t>{};
   const std::vector<double> target = sys.target();
   json plot = {{"id", id}, {"method", law.method}, {"ic", k}};
-  if (ncol >= 2 + nx + nu) {
+  if (!readable) d.warnings.push_back(fmt::format("{}: {} is missing or has too few columns: no plots", law.method,
+                                                  csv_path.filename().string()));
+  if (readable) {
     plot["t"] = rounded(c.cols[0], rows);
     auto group = [&](size_t from, size_t count) {
       json names = json::array(), series = json::array();
@@ -405,50 +436,51 @@ RunData run_data(const System& sys, const ControlLaw& law, const json& summary, 
       plot["norm"] = rounded(norm, rows);
     }
     json modes = json::array();
-    const json& mode_names = summary.value("mode_names", json::array());
+    const json mode_names = summary.contains("mode_names") && summary["mode_names"].is_array() ? summary["mode_names"] : json::array();
     for (size_t i = 0; i < c.cols[mode_col].size(); ++i)
-      if (i == 0 || c.cols[mode_col][i] != c.cols[mode_col][i - 1]) {
+      if (std::isfinite(c.cols[mode_col][i]) && (i == 0 || c.cols[mode_col][i] != c.cols[mode_col][i - 1])) {
         const int m = static_cast<int>(c.cols[mode_col][i]);
         modes.push_back({{"t", c.cols[0][i]},
                          {"name", m >= 0 && static_cast<size_t>(m) < mode_names.size() ? mode_names[m] : json(m)}});
       }
     plot["modes"] = modes;
   }
-  plot["radius"] = summary.value("success_radius", 1e-2);
+  plot["radius"] = number_of(summary, "success_radius", 1e-2);
   plot["plane"] = plane_states(sys);
   d.plot = plot;
   const auto val = [&](const char* key) { return run.contains(key) && run[key].is_number() ? run[key] : json(nullptr); };
-  d.row = {{"method", law.method}, {"ic", k}, {"converged", run.value("converged", false)},
-           {"reason", run.contains("reason") && run["reason"].is_string() ? run["reason"] : json("")},
+  const bool converged = run.contains("converged") && run["converged"].is_boolean() && run["converged"].get<bool>();
+  const std::string reason = text_of(run, "reason");
+  d.row = {{"method", law.method}, {"ic", k}, {"converged", converged}, {"reason", reason},
            {"final_norm", val("final_norm")}, {"settling_time", val("settling_time")},
            {"control_effort", val("control_effort")}, {"max_abs_input", val("max_abs_input")},
            {"chattering", val("chattering")}, {"run", id}};
   const std::string who = fmt::format("{}, initial condition {}", law.method, k);
-  const double near = run.value("time_near_singular", 0.0), at_limit = run.value("time_at_limit", 0.0),
-               clipped = run.value("time_clipped", 0.0), t_end = run.value("t_end", 0.0);
+  const double near = number_of(run, "time_near_singular", 0), at_limit = number_of(run, "time_at_limit", 0),
+               clipped = number_of(run, "time_clipped", 0), t_end = number_of(run, "t_end", 0);
   if (near > 0) d.warnings.push_back(fmt::format("{}: {} s within the singular threshold of the transformation's singular set", who, num(near)));
-  for (const auto& e : run.value("events", json::array()))
-    d.warnings.push_back(fmt::format("{}: {} at t = {}", who, e.value("kind", std::string("event")), num(e.value("t", 0.0))));
+  if (run.contains("events") && run["events"].is_array())
+    for (const auto& e : run["events"]) {
+      const std::string kind = text_of(e, "kind");
+      d.warnings.push_back(fmt::format("{}: {} at t = {}", who, kind.empty() ? "event" : kind, num(number_of(e, "t"))));
+    }
   if (at_limit > 0 || clipped > 0)
     d.warnings.push_back(fmt::format("{}: inputs at their limits for {} s, clipped for {} s", who, num(at_limit), num(clipped)));
-  const double tv = run.value("chattering", 0.0), umax = run.value("max_abs_input", 0.0);
+  const double tv = number_of(run, "chattering", 0), umax = number_of(run, "max_abs_input", 0);
   // an input that swings across its whole range more than 50 times a second on average
   if (umax > 0 && t_end > 0 && tv / (2 * umax * t_end) > 50)
     d.warnings.push_back(fmt::format("{}: chattering, total variation {} of the inputs ({} full swings a second)", who,
                                      num(tv), num(tv / (2 * umax * t_end), 3)));
-  if (!run.value("converged", false))
-    d.warnings.push_back(fmt::format("{}: did not converge ({})", who,
-                                     run.contains("reason") && run["reason"].is_string() ? run["reason"].get<std::string>()
-                                                                                         : "not settled"));
+  if (!converged) d.warnings.push_back(fmt::format("{}: did not converge ({})", who, reason.empty() ? "not settled" : reason));
   return d;
 }
 
 std::string metrics_table(const json& run) {
   auto v = [&](const char* k) { return run.contains(k) && run[k].is_number() ? num(run[k].get<double>()) : "—"; };
+  const bool converged = run.contains("converged") && run["converged"].is_boolean() && run["converged"].get<bool>();
+  const std::string reason = text_of(run, "reason");
   return table({"converged", "final |x|", "settling time", "control effort", "max |u|", "chattering", "time near singular"},
-               {{run.value("converged", false) ? "yes" : "<b>no</b>" + (run.contains("reason") && run["reason"].is_string()
-                                                                       ? " (" + esc(run["reason"].get<std::string>()) + ")"
-                                                                       : std::string()),
+               {{converged ? "yes" : "<b>no</b>" + (reason.empty() ? std::string() : " (" + esc(reason) + ")"),
                  v("final_norm"), v("settling_time"), v("control_effort"), v("max_abs_input"), v("chattering"),
                  v("time_near_singular")}},
                "metrics");
@@ -457,28 +489,30 @@ std::string metrics_table(const json& run) {
 // ---- sweeps ---------------------------------------------------------------------------------
 
 json sweep_data(const System& sys, const fs::path& folder, const std::string& id, const std::string& method) {
-  Csv c = read_csv(folder / "sweep_samples.csv", {"outcome"});
+  // index, the states, outcome, settling_time, control_effort, max_abs_input, final_norm, t_end
+  const size_t n = sys.n(), oc = n + 1;
+  Csv c = read_csv(folder / "sweep_samples.csv", {oc});
   json d = {{"id", id}, {"method", method}, {"state_names", sys.state_names}};
-  if (c.head.size() < sys.n() + 2) return d;
+  if (c.head.size() != n + 7) return d;
   json cols = json::array();
-  std::vector<size_t> all(c.cols[0].size());
+  std::vector<size_t> all(std::min(c.cols[0].size(), kMaxSweepSamples));
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-  for (size_t j = 1; j <= sys.n(); ++j) cols.push_back(rounded(c.cols[j], all));
+  d["total"] = c.cols[0].size();
+  for (size_t j = 1; j <= n; ++j) cols.push_back(rounded(c.cols[j], all));
   d["x0"] = cols;
-  const size_t oc = sys.n() + 1;
   std::vector<std::string> kinds;
   json outcome = json::array();
-  for (const auto& o : c.text[oc]) {
+  for (size_t i : all) {
+    const std::string& o = c.text[oc][i];
     auto it = std::find(kinds.begin(), kinds.end(), o);
     if (it == kinds.end()) kinds.push_back(o), it = kinds.end() - 1;
     outcome.push_back(it - kinds.begin());
   }
   d["outcomes"] = kinds;
   d["outcome"] = outcome;
-  for (const char* k : {"settling_time", "control_effort", "final_norm", "t_end"}) {
-    auto it = std::find(c.head.begin(), c.head.end(), k);
-    if (it != c.head.end()) d[k] = rounded(c.cols[static_cast<size_t>(it - c.head.begin())], all);
-  }
+  const std::pair<const char*, size_t> metrics[] = {
+      {"settling_time", n + 2}, {"control_effort", n + 3}, {"final_norm", n + 5}, {"t_end", n + 6}};
+  for (const auto& [k, col] : metrics) d[k] = rounded(c.cols[col], all);
   std::vector<int> axes = plane_states(sys);
   if (axes.size() < 2) axes = {0, sys.n() > 1 ? 1 : 0};
   d["axes"] = {axes[0], axes[1]};
@@ -487,11 +521,11 @@ json sweep_data(const System& sys, const fs::path& folder, const std::string& id
 
 std::string sweep_html(const json& s, const std::string& id) {
   std::string b;
-  const long long n = s.value("samples", 0LL), ok = s.value("successes", 0LL);
+  const long long n = count_of(s, "samples"), ok = count_of(s, "successes");
   const json ci = s.value("ci95", json::array());
   const auto bound = [&](size_t i) { return ci.is_array() && ci.size() == 2 && ci[i].is_number() ? ci[i].get<double>() : NAN; };
   b += p(fmt::format("<b>{} of {}</b> converged: success rate {}, 95 % Wilson interval [{}, {}]; seed {}.", ok, n,
-                     num(s.value("success_rate", 0.0)), num(bound(0)), num(bound(1)), s.value("seed", 0LL)));
+                     num(number_of(s, "success_rate")), num(bound(0)), num(bound(1)), count_of(s, "seed")));
   std::vector<std::vector<std::string>> rows;
   const json outcomes = s.value("outcomes", json::object());
   for (const auto& [k, v] : outcomes.items())
@@ -510,16 +544,13 @@ std::string sweep_html(const json& s, const std::string& id) {
                    "<div class=\"plot hist\" data-of=\"settling_time\"></div>"
                    "<div class=\"plot hist\" data-of=\"control_effort\"></div></div>",
                    id);
-  const json failures = s.value("failures", json::array());
+  const json failures = s.contains("failures") && s["failures"].is_array() ? s["failures"] : json::array();
   if (!failures.empty()) {
-    b += fmt::format("<h3>Failures ({} in all; the first {} listed)</h3>", s.value("failures_total", 0LL), failures.size());
-    for (const auto& f : failures) {
-      std::string x0;
-      for (const auto& v : f.value("initial_condition", json::array())) x0 += (x0.empty() ? "" : ", ") + num(v.get<double>(), 6);
+    b += fmt::format("<h3>Failures ({} in all; the first {} listed)</h3>", count_of(s, "failures_total"), failures.size());
+    for (const auto& f : failures)
       b += fmt::format("<details class=\"failure\"><summary>sample {}: ({})</summary><p>{} at t = {}, |x| = {}</p></details>",
-                       f.value("index", 0LL), x0, esc(f.value("reason", std::string())), num(f.value("t_end", 0.0)),
-                       num(f.value("final_norm", 0.0)));
-    }
+                       count_of(f, "index"), numbers_text(f, "initial_condition"), esc(text_of(f, "reason")),
+                       num(number_of(f, "t_end")), num(number_of(f, "final_norm")));
   }
   return b;
 }
@@ -537,11 +568,18 @@ json read_json(const fs::path& p) {
 std::string page(const std::string& title, const std::string& nav, const std::string& body, const json& data) {
   const fs::path assets = report_assets_dir();
   const fs::path own = templates_dir() / "report";
-  std::string blob = data.dump();
-  // "</" would end the script element early
-  for (size_t i = 0; (i = blob.find("</", i)) != std::string::npos; i += 3) blob.replace(i, 2, "<\\/");
+  // < > & as \u escapes: no text of the spec can end the script element or
+  // open a comment in it (JSON.parse reads them back)
+  std::string blob;
+  for (char ch : data.dump()) {
+    if (ch == '<') blob += "\\u003c";
+    else if (ch == '>') blob += "\\u003e";
+    else if (ch == '&') blob += "\\u0026";
+    else blob += ch;
+  }
   std::string o;
   o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  o += "<meta name=\"generator\" content=\"nhgen\">\n";
   o += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   o += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline'; "
        "style-src 'unsafe-inline'; img-src data:\">\n";
@@ -587,13 +625,12 @@ std::string html_report(const ReportInput& in) {
                         esc(m.law.method + ": " + m.law.title), law_body(sys, m.law));
     const json summary = read_json(m.folder / "summary.json");
     if (summary.is_object()) {
-      const json rs = summary.value("runs", json::array());
+      const json rs = summary.contains("runs") && summary["runs"].is_array() ? summary["runs"] : json::array();
       for (size_t k = 0; k < rs.size(); ++k) {
         const std::string id = fmt::format("run-{}-{}", mid, k);
         const fs::path csv = m.folder / fmt::format("run_{}.csv", k);
         RunData d = run_data(sys, m.law, summary, rs[k], k, csv, id);
-        std::string x0;
-        for (const auto& v : rs[k].value("initial_condition", json::array())) x0 += (x0.empty() ? "" : ", ") + num(v.get<double>(), 6);
+        const std::string x0 = numbers_text(rs[k], "initial_condition");
         results += fmt::format("<article class=\"run\" id=\"{}\"><h3>{}, initial condition {}: ({})</h3>{}"
                                "<p class=\"files\"><a href=\"{}run_{}.csv\">run_{}.csv</a> (every sample)</p>"
                                "<div class=\"plots\" data-run=\"{}\"></div></article>\n",
@@ -609,12 +646,12 @@ std::string html_report(const ReportInput& in) {
       sweep_body += fmt::format("<article id=\"{}\"><h3>{}</h3>{}</article>\n", id, esc(m.law.method),
                                 sweep_html(sw, std::to_string(sweeps.size())));
       sweeps.push_back(sweep_data(sys, m.folder, id, m.law.method));
-      if (sw.value("runs_near_singular", 0LL) > 0)
+      if (count_of(sw, "runs_near_singular") > 0)
         warnings.push_back(fmt::format("sweep of {}: {} runs came within the singular threshold", m.law.method,
-                                       sw.value("runs_near_singular", 0LL)));
-      if (sw.value("failures_total", 0LL) > 0)
+                                       count_of(sw, "runs_near_singular")));
+      if (count_of(sw, "failures_total") > 0)
         warnings.push_back(fmt::format("sweep of {}: {} of {} samples failed", m.law.method,
-                                       sw.value("failures_total", 0LL), sw.value("samples", 0LL)));
+                                       count_of(sw, "failures_total"), count_of(sw, "samples")));
     }
   }
   if (!laws.empty()) {

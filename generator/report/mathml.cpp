@@ -82,6 +82,7 @@ class Reader {
   NodeP sum() {
     auto n = make(Node::kAdd);
     char op = eat('-') ? '-' : '+';
+    if (op == '+') eat('+');
     for (;;) {
       n->ops.push_back(op);
       n->kids.push_back(product());
@@ -134,6 +135,10 @@ class Reader {
       auto n = make(Node::kNeg);
       n->kids.push_back(power());
       return n;
+    }
+    if (c == '+') {  // the spec syntax allows a unary plus
+      ++i_;
+      return power();
     }
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
       const size_t b = i_;
@@ -212,7 +217,8 @@ std::string product(const std::vector<const Node*>& fs) {
   std::string o;
   for (size_t i = 0; i < fs.size(); ++i) {
     if (i) {
-      const bool numbers = fs[i - 1]->kind == Node::kNum && fs[i]->kind == Node::kNum;
+      // a number after another factor (x*2) needs a visible dot
+      const bool numbers = fs[i]->kind == Node::kNum;
       o += numbers || is_word(*fs[i - 1]) || is_word(*fs[i]) ? "<mo>·</mo>" : "<mo>&#x2062;</mo>";
     }
     o += factor(*fs[i]);

@@ -1,7 +1,7 @@
 // nhgen report.html: draws the plots and the comparison table from the data
 // nhgen wrote into the page (#nhgen-data), with uPlot (inlined before this
 // script). Nothing is fetched. window.nhgenReport lists what was drawn, for
-// the browser test (tests/report/browser_test.mjs) and for curious readers.
+// the browser test (tests/report/browser_check.cjs) and for curious readers.
 (function () {
   'use strict';
   const data = JSON.parse(document.getElementById('nhgen-data').textContent);
@@ -18,6 +18,20 @@
                                             ? v.toExponential(3) : +v.toPrecision(5) + '');
 
   function widthOf(el) { return Math.max(320, Math.min(1100, (el.clientWidth || 800) - 8)); }
+
+  // Plots follow their container's width: a resized window, and printing (a page is narrower than a screen).
+  const sized = [];  // [uPlot, parent element, widest width]
+  function fit(u, parent, widest) { sized.push([u, parent, widest]); return u; }
+  function refit() {
+    for (const [u, parent, widest] of sized) {
+      const w = Math.min(widthOf(parent), widest);
+      if (Math.abs(w - u.width) > 2) u.setSize({ width: w, height: u.height });
+    }
+  }
+  let pending = 0;
+  window.addEventListener('resize', () => { clearTimeout(pending); pending = setTimeout(refit, 150); });
+  window.addEventListener('beforeprint', refit);
+  if (window.matchMedia) window.matchMedia('print').addEventListener('change', refit);
 
   function guarded(what, fn) {
     try { fn(); } catch (e) {
@@ -87,6 +101,7 @@
       cursor: { drag: { x: true, y: false } },
       plugins: [modeMarks(opts.modes)],
     }, [t].concat(series), box);
+    fit(u, parent, 1100);
     report.plots.push({ id: id, kind: 'time', title: title, points: countFinite(series), canvas: u.ctx.canvas });
   }
 
@@ -238,7 +253,8 @@
   function histogram(parent, id, title, values) {
     const v = values.filter((x) => x != null && isFinite(x));
     if (!v.length) return;
-    let lo = Math.min(...v), hi = Math.max(...v);
+    let lo = Infinity, hi = -Infinity;  // a loop: spreading 10^5 values overflows the call stack
+    for (const x of v) { if (x < lo) lo = x; if (x > hi) hi = x; }
     if (!(hi > lo)) { lo -= 0.5; hi += 0.5; }
     const bins = Math.max(5, Math.min(40, Math.ceil(Math.sqrt(v.length))));
     const width = (hi - lo) / bins;
@@ -254,6 +270,7 @@
                  points: { show: false } }],
       axes: [{ label: title }, { label: 'runs', size: 50 }],
     }, [centres, counts], box);
+    fit(u, parent, 540);
     report.plots.push({ id: id, kind: 'histogram', title: title, points: v.length, canvas: u.ctx.canvas });
   }
 
@@ -278,7 +295,8 @@
       if (plot) plot.destroy();
       el.innerHTML = '';
       const xs = sw.x0[axes[0]], ys = sw.x0[axes[1]];
-      const box = panel(el, 'Sampled initial conditions (' + xs.length + ' samples), by outcome');
+      const shown = sw.total > xs.length ? xs.length + ' of ' + sw.total + ' samples: the first by index' : xs.length + ' samples';
+      const box = panel(el, 'Sampled initial conditions (' + shown + '), by outcome');
       const series = [{}];
       const facets = [null];
       sw.outcomes.forEach((o, k) => {

@@ -10,12 +10,16 @@
 #   3. reports are byte-identical when made again from the same spec and seed.
 # Screenshots stay in the build tree (tests/report/*.png) as the test's artifacts.
 # usage: browser_test.sh NHGEN SOURCE_DIR WORK_DIR PLAYWRIGHT_DIR
-# exit 77 (skipped) when Chromium is not installed; .ci/run installs it.
+# exit 77 (skipped) when Chromium, Node.js or playwright-core is missing; .ci/run installs them.
 set -euo pipefail
 nhgen="$1" src="$2" work="$3" playwright="$4"
 chromium="${NHGEN_CHROMIUM:-/usr/bin/chromium}"
 if [ ! -x "$chromium" ]; then
   echo "skipped: no Chromium at $chromium (apt-get install chromium)"
+  exit 77
+fi
+if ! command -v node > /dev/null || [ ! -f "$playwright/package.json" ]; then
+  echo "skipped: no Node.js or no playwright-core at $playwright (a build with NHGEN_UPLOT_DIR installs no npm packages)"
   exit 77
 fi
 export NHGEN_PLAYWRIGHT="$playwright" NHGEN_CHROMIUM="$chromium"
@@ -42,9 +46,12 @@ check "$work/analysis.html" "$work/analysis.png" '{}'
 "$nhgen" run "$src/examples/four_wheel_car.yaml" --out "$work/car" --quiet > /dev/null
 check "$work/car/report.html" "$work/car.png" '{"rows": 0, "plots": 6}'
 
-# 3. deterministic: the same spec and seed give the same bytes
+# 3. deterministic: the same spec and seed give the same bytes (a run, a sweep, and the analysis)
 "$nhgen" run "$spec" --out "$work/again1" --quiet > /dev/null
 "$nhgen" run "$spec" --out "$work/again2" --quiet > /dev/null
+cmp "$work/again1/report.html" "$work/again2/report.html"
+"$nhgen" sweep "$spec" --samples 50 --threads 1 --out "$work/again1" --quiet > /dev/null
+"$nhgen" sweep "$spec" --samples 50 --threads 2 --out "$work/again2" --quiet > /dev/null
 cmp "$work/again1/report.html" "$work/again2/report.html"
 "$nhgen" analyze "$src/examples/four_wheel_car.yaml" --html "$work/analysis2.html" > /dev/null
 cmp "$work/analysis.html" "$work/analysis2.html"

@@ -236,30 +236,26 @@ int cmd_run(const Args& a, const CompiledModel& m, const std::vector<std::vector
 }
 
 // One row per sample (index, initial condition, outcome, metrics), so that a
-// report can plot every sample and a user can re-run any of them.
-std::string samples_csv(const ModelInfo& info, const SweepResult& s) {
-  std::string out = "index";
-  for (const auto& n : info.state_names) out += "," + n;
-  out += ",outcome,settling_time,control_effort,max_abs_input,final_norm,t_end\n";
+// report can plot every sample and a user can re-run any of them; written
+// row by row (a sweep of 10^8 samples is gigabytes of text).
+bool write_samples_csv(const std::filesystem::path& path, const ModelInfo& info, const SweepResult& s) {
+  AtomicFile f(path);
+  if (!f) return false;
+  std::FILE* out = f.get();
+  std::fputs("index", out);
+  for (const auto& n : info.state_names) std::fprintf(out, ",%s", n.c_str());
+  std::fputs(",outcome,settling_time,control_effort,max_abs_input,final_norm,t_end\n", out);
   std::vector<double> x0(info.nx);
-  char buf[160];
   for (std::size_t i = 0; i < s.per_sample.size(); ++i) {
     const SweepSample& o = s.per_sample[i];
     sample_box(s.seed, static_cast<std::uint64_t>(i), s.box_lo.data(), s.box_hi.data(), x0.data(), info.nx);
-    out += std::to_string(i);
-    for (double v : x0) {
-      std::snprintf(buf, sizeof buf, ",%.10g", v);
-      out += buf;
-    }
-    out += ",";
-    out += outcome_name(o.reason);
-    if (o.settling >= 0) std::snprintf(buf, sizeof buf, ",%.10g", o.settling);
-    else std::snprintf(buf, sizeof buf, ",");
-    out += buf;
-    std::snprintf(buf, sizeof buf, ",%.10g,%.10g,%.10g,%.10g\n", o.effort, o.max_abs, o.final_norm, o.t_end);
-    out += buf;
+    std::fprintf(out, "%zu", i);
+    for (double v : x0) std::fprintf(out, ",%.10g", v);
+    std::fprintf(out, ",%s,", outcome_name(o.reason));
+    if (o.settling >= 0) std::fprintf(out, "%.10g", o.settling);
+    std::fprintf(out, ",%.10g,%.10g,%.10g,%.10g\n", o.effort, o.max_abs, o.final_norm, o.t_end);
   }
-  return out;
+  return f.commit();
 }
 
 int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg) {
@@ -283,7 +279,7 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg) {
     return exit_io;
   }
   const fs::path samples = fs::path(a.out) / "sweep_samples.csv";
-  if (!write_file_atomic(samples, samples_csv(m.info, s))) {
+  if (!write_samples_csv(samples, m.info, s)) {
     std::fprintf(stderr, "sim: cannot write '%s'\n", samples.string().c_str());
     return exit_io;
   }
