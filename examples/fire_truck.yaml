@@ -30,17 +30,20 @@ domain:
   x3: [-pi/2, pi/2]
   x4: [-pi/2, pi/2]
 # The thesis uses Method-1 here (name thesis-extended to reproduce it: it does
-# not converge). From this start the default sigma-process leaves the chart
-# (x3 -> pi/2) at t = 0.63 s; ls-steering converges in 8.2 s, so the example
-# names it (docs/synthesis.md, "ls-steering").
-controller:
-  method: ls-steering
+# not converge). The default sigma-process converges from this start in 7.6 s:
+# its pre-phase straightens the chains along x1 (with the heads held, as it
+# once did, it left the chart, x3 -> pi/2, at t = 0.63 s); ls-steering by name
+# converges in 8.2 s at about 30 times the effort (docs/synthesis.md).
+# The sweep box: +-0.5 on the angles, +-1 on the positions x1 and x6.
 simulation:
   t_final: 20
   step: 1e-3
   initial_conditions:
     - [0.9, -0.7, 0.8, -0.6, 0.5, -0.4]
   success_radius: 1e-2
+  sweep:
+    samples: 200
+    box: {x1: [-1, 1], x2: [-0.5, 0.5], x3: [-0.5, 0.5], x4: [-0.5, 0.5], x5: [-0.5, 0.5], x6: [-1, 1]}
 # Chained form (4.24): generator x1, chains ending in x5 (theta1) and x6 (y).
 # The thesis' printed map of 4.3.5.2 indexes the states differently and fails on
 # this model (docs/examples.md); nhgen builds the chains from these ends instead.

@@ -75,7 +75,9 @@ TEST(SigmaProcessReference, ChainedN4) {
 
 TEST(SigmaProcessReference, ChainedN4FromZeroWithPrePhase) {
   // note 7.2: x1(0) = 0, pre-phase 1 s, from (0, .5, .5, .5): 8.0 s, 70, 402, 191
-  Measured m = run(pipeline(data("chained_n4"), {{"kappa", 0}}, {-2, -2.5, -3}), "sigma-process", {0, .5, .5, .5}, 20);
+  // (the note's pre-phase holds the heads: m_pre = 0)
+  Measured m = run(pipeline(data("chained_n4"), {{"kappa", 0}, {"m_pre", 0}}, {-2, -2.5, -3}), "sigma-process",
+                   {0, .5, .5, .5}, 20);
   print("n4 pre-phase", m);
   EXPECT_EQ(m.sim.modes_visited.front(), "open-loop");
   EXPECT_NEAR(m.settle, 8.0, 0.4);
@@ -145,6 +147,73 @@ TEST(SigmaProcessReference, PprJerkInOriginalCoordinates) {
   EXPECT_NEAR(m.sim.max_abs_input, 84, 4.2);
   EXPECT_NEAR(m.sim.control_effort, 693, 35);
   EXPECT_NEAR(m.sim.chattering, 357, 18);
+}
+
+// The pre-phase straightens each chain along z1: with s' = dir*z1 the chained
+// form gives dz_head/ds' = v_head/(dir v1) and dz_(i+1)/ds' = dir*z_i (the
+// chained form's own relations, written here), so the chain is linear in s'
+// under the law's pre-phase input; its characteristic polynomial must be
+// x (x + m_pre/c)^(L-1): the upper part at -m_pre/c, the last follower riding.
+TEST(SigmaProcessPrePhase, ChainPolesAreMinusMOverCAlongTheTravel) {
+  for (const auto& [spec, m_pre] : std::vector<std::pair<std::string, double>>{
+           {test::example("four_wheel_car"), 3.0}, {test::source_path("tests/data/ntrailer_1.yaml"), 5.0}}) {
+    const AnalysedSystem a = pipeline(spec, {{"m_pre", m_pre}});
+    const ControlLaw law = synthesize_law(a, "sigma-process");
+    const Mode& open = law.mode("open-loop");
+    auto named = [&](const std::string& n) -> GiNaC::symbol {
+      for (const auto& d : law.common)
+        if (d.symbol.get_name() == n) return d.symbol;
+      for (const auto& v : law.latched)
+        if (v.symbol.get_name() == n) return v.symbol;
+      ADD_FAILURE() << "no symbol " << n;
+      return GiNaC::symbol(n);
+    };
+    const size_t n = a.sys.n(), L = n - 1;  // one chain z2 -> ... -> zn
+    const GiNaC::symbol c = named("c"), dir = named("dir"), x("x");
+    std::vector<GiNaC::symbol> z;
+    for (size_t i = 2; i <= n; ++i) z.push_back(named(fmt::format("z{}", i)));
+    for (int d : {1, -1}) {
+      const GiNaC::ex v1 = open.chained_inputs[0].subs(dir == d), v2 = open.chained_inputs[1].subs(dir == d);
+      EXPECT_TRUE(GiNaC::normal(v1 - d * c).is_zero()) << spec << ": v1 = dir c / T_ol, T_ol = 1";
+      std::vector<GiNaC::ex> rate(L);  // d/ds' of z2..zn
+      rate[0] = GiNaC::normal(v2 / (d * v1));
+      for (size_t i = 1; i < L; ++i) rate[i] = d * z[i - 1];
+      GiNaC::matrix M(L, L);
+      for (size_t r = 0; r < L; ++r)
+        for (size_t q = 0; q < L; ++q) M(r, q) = rate[r].diff(z[q]);
+      GiNaC::matrix xI(L, L);
+      for (size_t r = 0; r < L; ++r) xI(r, r) = x;
+      const GiNaC::ex charpoly = GiNaC::expand(GiNaC::normal(xI.sub(M).determinant()));
+      const GiNaC::ex expected = GiNaC::expand(x * GiNaC::pow(x + GiNaC::numeric(static_cast<long>(m_pre)) / c, L - 1));
+      EXPECT_TRUE(GiNaC::normal(charpoly - expected).is_zero())
+          << spec << ", dir = " << d << ": det(x I - M) = " << charpoly << ", expected " << expected;
+    }
+  }
+}
+
+// pre_dir: the direction of the pre-phase, latched at every (re)start: sign(z1)
+// by default, or the spec's fixed one.
+TEST(SigmaProcessPrePhase, DirectionIsSignOfZ1OrTheSpecs) {
+  for (const auto& [given, expect_fixed] : std::vector<std::pair<double, int>>{{0, 0}, {1, 1}, {-1, -1}}) {
+    const AnalysedSystem a = pipeline(test::example("four_wheel_car"), {{"pre_dir", given}});
+    const ControlLaw law = synthesize_law(a, "sigma-process");
+    const LawVariable* dir = nullptr;
+    for (const auto& v : law.latched)
+      if (v.symbol.get_name() == "dir") dir = &v;
+    ASSERT_NE(dir, nullptr);
+    if (expect_fixed != 0) {
+      EXPECT_TRUE(dir->initial.is_equal(expect_fixed)) << dir->initial;
+      continue;
+    }
+    // sign(z1) with +1 at z1 = 0: evaluate at x = -2, 0, 3 (z1 = x for the car)
+    const GiNaC::symbol& x = a.sys.state[0];
+    GiNaC::exmap z1;
+    for (const auto& d : law.common)
+      if (d.symbol.get_name() == "z1") z1[d.symbol] = d.value;
+    for (const auto& [xv, sign] : std::vector<std::pair<int, int>>{{-2, -1}, {0, 1}, {3, 1}})
+      EXPECT_TRUE(GiNaC::evalf(dir->initial.subs(z1).subs(x == xv)).is_equal(GiNaC::evalf(GiNaC::ex(sign))))
+          << "x = " << xv << ": " << dir->initial;
+  }
 }
 
 TEST(SigmaProcessLqr, GainSolvesTheRiccatiEquationAndConverges) {

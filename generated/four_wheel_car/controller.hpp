@@ -160,21 +160,31 @@ class controller {
     const double tmp0 = std::cos(s_theta);
     const double tmp1 = g_c*g_dir;
     const double tmp2 = tmp1/tmp0;
-    const double tmp3 = tmp0*tmp0;
-    const double tmp4 = std::sin(s_phi);
-    const double tmp5 = tmp4*tmp4;
-    const double tmp6 = std::sin(s_theta);
-    const double tmp7 = -3.0*tmp1*tmp5*tmp6/(plant::s_l*tmp3);
-    const double tmp8 = std::fabs(g_z3);
-    const double tmp9 = std::sqrt(tmp8);
-    const double tmp10 = std::fabs(g_z4);
-    const double tmp11 = std::pow(tmp10, (1.0/3.0));
-    const double tmp12 = std::fabs(g_z2);
-    const double tmp13 = std::fabs(g_z1);
-    const double tmp14 = tmp9 + tmp11 + tmp12 + tmp13;
+    const double tmp3 = g_dir*g_z2/g_c;
+    const double tmp4 = g_c*g_c;
+    const double tmp5 = g_dir*g_dir;
+    const double tmp6 = g_z3*tmp5/tmp4;
+    const double tmp7 = 2.0*tmp3 + 3.0*tmp6;
+    const double tmp8 = std::cos(s_phi);
+    const double tmp9 = tmp8*tmp8;
+    const double tmp10 = tmp0*tmp0;
+    const double tmp11 = tmp0*tmp10;
+    const double tmp12 = plant::s_l*tmp1*tmp7*tmp9*tmp11;
+    const double tmp13 = std::sin(s_phi);
+    const double tmp14 = tmp13*tmp13;
+    const double tmp15 = std::sin(s_theta);
+    const double tmp16 = tmp1*tmp14*tmp15/(plant::s_l*tmp10);
+    const double tmp17 = -3.0*tmp12 - 3.0*tmp16;
+    const double tmp18 = std::fabs(g_z3);
+    const double tmp19 = std::sqrt(tmp18);
+    const double tmp20 = std::fabs(g_z4);
+    const double tmp21 = std::pow(tmp20, (1.0/3.0));
+    const double tmp22 = std::fabs(g_z2);
+    const double tmp23 = std::fabs(g_z1);
+    const double tmp24 = tmp19 + tmp21 + tmp22 + tmp23;
     u[0] = tmp2;
-    u[1] = tmp7;
-    mon_[0] = tmp14;
+    u[1] = tmp17;
+    mon_[0] = tmp24;
 
   }
   // mode 1: sigma

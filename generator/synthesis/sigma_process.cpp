@@ -60,6 +60,11 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   const double c_min = g.positive("c_min", 1.0, "smallest |z1| at which the sigma phase may start");
   const double kappa = g.get("kappa", 2.0, "c = max(c_min, kappa * max |z_ji|^(1/i)): homogeneous start rule");
   const double T_ol = g.positive("T_ol", 1.0, "duration of the open-loop pre-phase (s)");
+  const double pre_dir = g.get("pre_dir", 0.0, "pre-phase direction: 0 away from z1 = 0 (sign z1), 1 towards +z1 "
+                                               "(a vehicle's forward), -1 towards -z1");
+  if (pre_dir != 0 && pre_dir != 1 && pre_dir != -1) g.reject("pre_dir", "expected 0, 1 or -1");
+  const double m_pre = g.get("m_pre", 3.0, "pre-phase: the chains' upper parts decay with poles -m_pre/c along z1's "
+                                           "travel (0: heads held, v = 0)");
   // At a target the coordinates are known to f.offset_floor only, and the sigma
   // coordinates divide the i-th follower by z1^i: hold before that noise reaches
   // 1e-9 in them (the heads' gains and the growth of 1/z1^i amplify it), at
@@ -100,7 +105,8 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   }
   const ex rho = abs(z1) + rho_chain;
   const ex c_now = max2(c_min, kappa * c_rule);
-  const ex dir_now = sgn(z1) + 1 - pow(sgn(z1), 2);  // sign(z1), +1 at z1 = 0
+  // sign(z1), +1 at z1 = 0; or the spec's fixed direction (a trailer drives forward in its pre-phase)
+  const ex dir_now = pre_dir != 0 ? ex(to_rational(pre_dir)) : ex(sgn(z1) + 1 - pow(sgn(z1), 2));
 
   symbol t0("t0"), c("c"), dir("dir");
   law.latched = {{t0, t, "start of the current pre-phase"},
@@ -179,9 +185,29 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   }
 
   // modes
-  Mode open = make_mode("open-loop", "pre-phase: z1 moves by dir*c in T_ol, chains held (v = 0 on the heads)");
+  // Pre-phase: z1 travels dir*c in T_ol. Along z1 each chain is linear: with
+  // s' = dir*z1 and y_i = dir^i z_ji, dy_0/ds' = dir*w, dy_i/ds' = y_(i-1), where
+  // w = v_(j+1)/v1. With m_pre > 0 the pre-phase straightens the chain's upper
+  // part (the head and the followers but the last: the steering and the angles
+  // of a vehicle) with w = -dir sum_(i < L-1) C(L-1, i+1) lambda^(i+1) y_i,
+  // every pole at -lambda = -m_pre/c, and lets the last follower (a position)
+  // ride; with the heads held (v = 0) the angles grow by z_ji * c over the travel.
+  Mode open = make_mode("open-loop", m_pre > 0 ? "pre-phase: z1 moves by dir*c in T_ol while the chains' upper parts "
+                                                 "straighten along z1 (poles -m_pre/c)"
+                                               : "pre-phase: z1 moves by dir*c in T_ol, chains held (v = 0 on the heads)");
   std::vector<ex> v_open(sys.m(), 0);
   v_open[0] = dir * c / T_ol;
+  if (m_pre > 0) {
+    const ex lambda = to_rational(m_pre) / c;
+    for (size_t j = 0; j < f.chains.size(); ++j) {
+      const auto& chain = f.chains[j];
+      const size_t upper = chain.size() > 1 ? chain.size() - 1 : 1;
+      ex w = 0;
+      for (size_t i = 0; i < upper; ++i)
+        w -= binomial(numeric(upper), numeric(i + 1)) * pow(lambda, i + 1) * pow(dir, i + 1) * f.jet(chain[i], 0);
+      v_open[j + 1] = v_open[0] * w;
+    }
+  }
   open.chained_inputs = v_open;
   open.inputs = f.physical_inputs(v_open);
   open.transitions.push_back({"sigma", abs(z1) - c, "|z1| >= c", {}, {}});

@@ -1,7 +1,8 @@
 """Package.InstallAndConsume, step 4: the generated Python module of the car.
 
 - simulate(x0) gives the trajectory of `nhgen run` (its run_0.csv, same
-  runtime code): states and inputs within 1e-9 at every sample;
+  runtime code): states and inputs within 1e-9 (relative to max(1, |value|),
+  the CSV's 10 digits) at every sample;
 - Plant.rhs and Transform.to_chained equal the car's equations written here by
   hand (x' = u1 cos(theta), y' = u1 sin(theta), theta' = u1 tan(phi) / l,
   phi' = u2; z = (x, tan(phi) / (l cos^3(theta)), tan(theta), y), l = 1);
@@ -42,9 +43,12 @@ x0 = np.array([1.0, -2.0, math.pi / 6, -math.pi / 4])
 r = car.simulate(x0)
 if r["x"].shape != (len(data), 4):
     fail(f"simulate gave {r['x'].shape} samples, nhgen run {len(data)}")
-dt_err = np.max(np.abs(r["t"] - data[:, col["t"]]))
-x_err = max(np.max(np.abs(r["x"][:, i] - data[:, col[n]])) for i, n in enumerate(car.state_names))
-u_err = max(np.max(np.abs(r["u"][:-1, i] - data[:-1, col[n]])) for i, n in enumerate(car.input_names))
+# the CSV keeps 10 significant digits (%.10g): errors relative to max(1, |value|)
+def err(a, b):
+    return np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b)))
+dt_err = err(r["t"], data[:, col["t"]])
+x_err = max(err(r["x"][:, i], data[:, col[n]]) for i, n in enumerate(car.state_names))
+u_err = max(err(r["u"][:-1, i], data[:-1, col[n]]) for i, n in enumerate(car.input_names))
 print(f"simulate vs nhgen run: {len(data)} samples, max |dt| {dt_err:.2e}, |dx| {x_err:.2e}, |du| {u_err:.2e}")
 if max(dt_err, x_err, u_err) > 1e-9:
     fail("simulate differs from nhgen run by more than 1e-9")
