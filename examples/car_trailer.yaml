@@ -7,9 +7,9 @@
 #
 # The sigma-process with its default gains converges from 31 of the box's 200
 # starts (docs/synthesis.md): reversing a trailer with a hitch angle near 1
-# leaves the domain. These gains drive the pre-phase forward (pre_dir: 1), far
-# (c_min: 10, kappa: 0: |z1| reaches 10 before the sigma phase), straightening
-# the chain over the travel (m_pre: 20, poles -2 per unit of x): 198/200.
+# leaves the domain. These gains drive the pre-phase forward (pre_dir: 1: from
+# x(t0) to x = +10), far (c_min: 10, kappa: 0), straightening the chain over the
+# travel (m_pre: 20): 198/200, 1992/2000.
 name: car_trailer
 title: Car-like tractor with one on-axle trailer
 order: 1

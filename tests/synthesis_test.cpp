@@ -191,6 +191,42 @@ TEST(SigmaProcessPrePhase, ChainPolesAreMinusMOverCAlongTheTravel) {
   }
 }
 
+// A fixed direction (pre_dir: 1) travels from z1s to dir*c: poles at
+// -m_pre/(c - dir*z1s), and the sigma phase starts at dir*z1 = c, never near
+// z1 = 0 (from x = -0.95 a travel of c would stop at z1 = 0.05, where the sigma
+// coordinates z/z1^i blow up, and the car left the domain at t = 1).
+TEST(SigmaProcessPrePhase, FixedDirectionTravelsToDirTimesC) {
+  const AnalysedSystem a = pipeline(test::example("four_wheel_car"), {{"pre_dir", 1}, {"kappa", 0}});
+  const ControlLaw law = synthesize_law(a, "sigma-process");
+  const Mode& open = law.mode("open-loop");
+  GiNaC::symbol c, z1s, z2, z3, x("x");
+  for (const auto& v : law.latched) {
+    if (v.symbol.get_name() == "c") c = v.symbol;
+    if (v.symbol.get_name() == "z1s") z1s = v.symbol;
+  }
+  for (const auto& d : law.common) {
+    if (d.symbol.get_name() == "z2") z2 = d.symbol;
+    if (d.symbol.get_name() == "z3") z3 = d.symbol;
+  }
+  ASSERT_EQ(z1s.get_name(), "z1s");
+  const GiNaC::symbol dir = law.latched[2].symbol;
+  const GiNaC::ex v1 = open.chained_inputs[0].subs(dir == 1), v2 = open.chained_inputs[1].subs(dir == 1);
+  EXPECT_TRUE(GiNaC::normal(v1 - (c - z1s)).is_zero()) << v1;
+  GiNaC::matrix M(2, 2);  // d/dz1 of (z2, z3) for the upper part of the car's chain z2 -> z3 -> z4
+  const GiNaC::ex w = GiNaC::normal(v2 / v1);
+  M(0, 0) = w.diff(z2), M(0, 1) = w.diff(z3), M(1, 0) = 1, M(1, 1) = 0;
+  GiNaC::matrix xI(2, 2);
+  xI(0, 0) = x, xI(1, 1) = x;
+  const GiNaC::ex lambda = GiNaC::numeric(3) / (c - z1s);
+  EXPECT_TRUE(GiNaC::normal(xI.sub(M).determinant() - GiNaC::pow(x + lambda, 2)).is_zero());
+  // the run the old travel lost: now the sigma phase starts at z1 = c = 1 and converges
+  LawSimOptions o;
+  o.t_final = 20;
+  const LawSimResult r = simulate_law(a.sys, &*a.chained, law, {-0.95, 0.43, 0, 0}, o);
+  EXPECT_TRUE(r.finite);
+  EXPECT_LT(r.final_norm, 1e-2);
+}
+
 // pre_dir: the direction of the pre-phase, latched at every (re)start: sign(z1)
 // by default, or the spec's fixed one.
 TEST(SigmaProcessPrePhase, DirectionIsSignOfZ1OrTheSpecs) {

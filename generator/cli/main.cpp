@@ -27,8 +27,9 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
             const std::string& html) {
   // --html replaces only a page of nhgen's, checked before any work
   std::error_code ec;
-  if (!html.empty() && std::filesystem::exists(html, ec) && !std::filesystem::is_directory(html, ec) &&
-      !nhgen::is_nhgen_page(html))
+  if (!html.empty() && std::filesystem::is_directory(html, ec))
+    throw nhgen::OutputError(fmt::format("--html {}: is a folder; expected a file name", html), html);
+  if (!html.empty() && std::filesystem::exists(html, ec) && !nhgen::is_nhgen_page(html))
     throw nhgen::OutputError(fmt::format("--html {}: exists and is not a page nhgen wrote; choose a new file name", html),
                              html);
   nhgen::System sys = nhgen::load_system(path);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -37,7 +38,10 @@ double number_of(const json& j, const char* key, double fallback = NAN) {
   return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
 }
 long long count_of(const json& j, const char* key) {
-  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<long long>() : 0;
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return 0;
+  if (j[key].is_number_integer()) return j[key].get<long long>();
+  const double v = j[key].get<double>();  // a count written as a float: in range, or none
+  return std::isfinite(v) && std::abs(v) < 9e18 ? static_cast<long long>(v) : 0;
 }
 std::string text_of(const json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
@@ -321,13 +325,16 @@ std::string law_body(const System& sys, const ControlLaw& law) {
 // ---- runs -----------------------------------------------------------------------------
 
 struct Csv {
+  size_t rows = 0;  // in the file
   std::vector<std::string> head;
   std::vector<std::vector<double>> cols;
   std::vector<std::vector<std::string>> text;  // columns that are not numbers (sweep outcomes)
 };
 
-// text_columns by position: a state may be called "outcome".
-Csv read_csv(const fs::path& path, const std::set<size_t>& text_columns = {}) {
+// text_columns by position: a state may be called "outcome". At most
+// max_rows rows are kept; `rows` counts them all.
+Csv read_csv(const fs::path& path, const std::set<size_t>& text_columns = {},
+             size_t max_rows = std::numeric_limits<size_t>::max()) {
   Csv c;
   std::ifstream f(path);
   std::string line;
@@ -337,6 +344,7 @@ Csv read_csv(const fs::path& path, const std::set<size_t>& text_columns = {}) {
   c.cols.resize(c.head.size());
   c.text.resize(c.head.size());
   while (std::getline(f, line)) {
+    if (c.rows++ >= max_rows) continue;
     std::stringstream ls(line);
     size_t k = 0;
     for (std::string v; k < c.head.size(); ++k) {
@@ -438,7 +446,8 @@ RunData run_data(const System& sys, const ControlLaw& law, const json& summary, 
     json modes = json::array();
     const json mode_names = summary.contains("mode_names") && summary["mode_names"].is_array() ? summary["mode_names"] : json::array();
     for (size_t i = 0; i < c.cols[mode_col].size(); ++i)
-      if (std::isfinite(c.cols[mode_col][i]) && (i == 0 || c.cols[mode_col][i] != c.cols[mode_col][i - 1])) {
+      if (std::isfinite(c.cols[mode_col][i]) && std::abs(c.cols[mode_col][i]) < 1e6 &&
+          (i == 0 || c.cols[mode_col][i] != c.cols[mode_col][i - 1])) {
         const int m = static_cast<int>(c.cols[mode_col][i]);
         modes.push_back({{"t", c.cols[0][i]},
                          {"name", m >= 0 && static_cast<size_t>(m) < mode_names.size() ? mode_names[m] : json(m)}});
@@ -491,13 +500,13 @@ std::string metrics_table(const json& run) {
 json sweep_data(const System& sys, const fs::path& folder, const std::string& id, const std::string& method) {
   // index, the states, outcome, settling_time, control_effort, max_abs_input, final_norm, t_end
   const size_t n = sys.n(), oc = n + 1;
-  Csv c = read_csv(folder / "sweep_samples.csv", {oc});
+  Csv c = read_csv(folder / "sweep_samples.csv", {oc}, kMaxSweepSamples);
   json d = {{"id", id}, {"method", method}, {"state_names", sys.state_names}};
   if (c.head.size() != n + 7) return d;
   json cols = json::array();
   std::vector<size_t> all(std::min(c.cols[0].size(), kMaxSweepSamples));
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-  d["total"] = c.cols[0].size();
+  d["total"] = c.rows;
   for (size_t j = 1; j <= n; ++j) cols.push_back(rounded(c.cols[j], all));
   d["x0"] = cols;
   std::vector<std::string> kinds;
@@ -571,7 +580,8 @@ std::string page(const std::string& title, const std::string& nav, const std::st
   // < > & as \u escapes: no text of the spec can end the script element or
   // open a comment in it (JSON.parse reads them back)
   std::string blob;
-  for (char ch : data.dump()) {
+  // text that is not UTF-8 (a CSV edited by hand) becomes U+FFFD, not an exception
+  for (char ch : data.dump(-1, ' ', false, json::error_handler_t::replace)) {
     if (ch == '<') blob += "\\u003c";
     else if (ch == '>') blob += "\\u003e";
     else if (ch == '&') blob += "\\u0026";

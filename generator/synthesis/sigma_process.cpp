@@ -65,6 +65,7 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   if (pre_dir != 0 && pre_dir != 1 && pre_dir != -1) g.reject("pre_dir", "expected 0, 1 or -1");
   const double m_pre = g.get("m_pre", 3.0, "pre-phase: the chains' upper parts decay with poles -m_pre/c along z1's "
                                            "travel (0: heads held, v = 0)");
+  if (m_pre < 0) g.reject("m_pre", "expected m_pre >= 0 (0: heads held)");
   // At a target the coordinates are known to f.offset_floor only, and the sigma
   // coordinates divide the i-th follower by z1^i: hold before that noise reaches
   // 1e-9 in them (the heads' gains and the growth of 1/z1^i amplify it), at
@@ -108,11 +109,19 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   // sign(z1), +1 at z1 = 0; or the spec's fixed direction (a trailer drives forward in its pre-phase)
   const ex dir_now = pre_dir != 0 ? ex(to_rational(pre_dir)) : ex(sgn(z1) + 1 - pow(sgn(z1), 2));
 
-  symbol t0("t0"), c("c"), dir("dir");
+  symbol t0("t0"), c("c"), dir("dir"), z1s("z1s");
   law.latched = {{t0, t, "start of the current pre-phase"},
                  {c, c_now, "pre-phase travel of z1: the sigma phase starts at |z1| >= c"},
                  {dir, dir_now, "direction of the pre-phase"}};
   std::vector<std::pair<int, ex>> restart = {{0, t}, {1, c_now}, {2, dir_now}};
+  // A fixed direction may point back across z1 = 0: the pre-phase then travels
+  // from z1s to dir*c (c - dir*z1s), so that the sigma phase starts at |z1| = c
+  // and never near z1 = 0, where xi = z / z1^i is unbounded.
+  if (pre_dir != 0) {
+    law.latched.push_back({z1s, z1, "z1 at the start of the pre-phase (it travels to dir*c)"});
+    restart.push_back({3, z1});
+  }
+  const ex travel = pre_dir != 0 ? ex(c - dir * z1s) : ex(c);
 
   // sigma coordinates and the LTI model per chain
   std::vector<Definition> xi_defs;
@@ -185,20 +194,21 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   }
 
   // modes
-  // Pre-phase: z1 travels dir*c in T_ol. Along z1 each chain is linear: with
-  // s' = dir*z1 and y_i = dir^i z_ji, dy_0/ds' = dir*w, dy_i/ds' = y_(i-1), where
-  // w = v_(j+1)/v1. With m_pre > 0 the pre-phase straightens the chain's upper
-  // part (the head and the followers but the last: the steering and the angles
-  // of a vehicle) with w = -dir sum_(i < L-1) C(L-1, i+1) lambda^(i+1) y_i,
-  // every pole at -lambda = -m_pre/c, and lets the last follower (a position)
-  // ride; with the heads held (v = 0) the angles grow by z_ji * c over the travel.
+  // Pre-phase: z1 travels dir*travel in T_ol. Along z1 each chain is linear:
+  // with s' = dir*z1 and y_i = dir^i z_ji, dy_0/ds' = dir*w, dy_i/ds' = y_(i-1),
+  // where w = v_(j+1)/v1. With m_pre > 0 the pre-phase straightens the chain's
+  // upper part (the head and the followers but the last: on a vehicle the
+  // steering and the angles) with w = -dir sum_(i < L-1) C(L-1, i+1)
+  // lambda^(i+1) y_i, every pole at -lambda = -m_pre/travel, and lets the last
+  // follower ride (a chain of one state: the head alone, at -lambda); with the
+  // heads held (v = 0) the followers grow by z_ji * travel over the travel.
   Mode open = make_mode("open-loop", m_pre > 0 ? "pre-phase: z1 moves by dir*c in T_ol while the chains' upper parts "
                                                  "straighten along z1 (poles -m_pre/c)"
                                                : "pre-phase: z1 moves by dir*c in T_ol, chains held (v = 0 on the heads)");
   std::vector<ex> v_open(sys.m(), 0);
-  v_open[0] = dir * c / T_ol;
+  v_open[0] = dir * travel / T_ol;
   if (m_pre > 0) {
-    const ex lambda = to_rational(m_pre) / c;
+    const ex lambda = to_rational(m_pre) / travel;
     for (size_t j = 0; j < f.chains.size(); ++j) {
       const auto& chain = f.chains[j];
       const size_t upper = chain.size() > 1 ? chain.size() - 1 : 1;
@@ -210,7 +220,8 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   }
   open.chained_inputs = v_open;
   open.inputs = f.physical_inputs(v_open);
-  open.transitions.push_back({"sigma", abs(z1) - c, "|z1| >= c", {}, {}});
+  if (pre_dir != 0) open.transitions.push_back({"sigma", dir * z1 - c, "dir z1 >= c", {}, {}});
+  else open.transitions.push_back({"sigma", abs(z1) - c, "|z1| >= c", {}, {}});
   open.transitions.push_back({"sigma", t - t0 - T_ol, "pre-phase over (t - t0 >= T_ol)", {}, {}});
 
   Mode sig = make_mode("sigma", "u1 = -k z1, heads = -K xi (exact LTI in the sigma coordinates)", xi_defs);
