@@ -22,6 +22,11 @@ if ! command -v node > /dev/null || [ ! -f "$playwright/package.json" ]; then
   echo "skipped: no Node.js or no playwright-core at $playwright (a build with NHGEN_UPLOT_DIR installs no npm packages)"
   exit 77
 fi
+# playwright-core 1.66 needs Node.js 20 (Debian 12's own nodejs is 18)
+if [ "$(node -p 'process.versions.node.split(".")[0]')" -lt 20 ]; then
+  echo "skipped: Node.js $(node --version) is older than 20, which playwright-core needs"
+  exit 77
+fi
 export NHGEN_PLAYWRIGHT="$playwright" NHGEN_CHROMIUM="$chromium"
 check() { node "$src/tests/report/browser_check.cjs" "$@"; }
 rm -rf "$work"
