@@ -335,6 +335,30 @@ TEST(ReportCli, RunAllWritesOneFolderPerMethodAndComparesThem) {
   fs::remove_all(dir);
 }
 
+// A spec whose gains belong to its own method: under --method all the methods
+// that do not know them refuse, are listed as not run (summary.json, the page)
+// and the others run.
+TEST(ReportCli, MethodsThatRefuseTheSpecAreListedNotRun) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_notrun_{}", ::getpid());
+  fs::remove_all(dir);
+  const auto r = test::run_nhgen(fmt::format("run '{}' --method all --out '{}' --quiet",
+                                             test::example("car_trailer"), dir.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(dir / "summary.json");
+  const json s = json::parse(f);
+  // the spec's gains (pre_dir, m_pre, c_min, kappa) are the sigma-process's: puol knows none of them
+  EXPECT_EQ(s["methods"][0], "sigma-process");
+  bool puol_refused = false;
+  for (const auto& n : s["not_run"])
+    if (n["method"] == "puol") puol_refused = n["reason"].get<std::string>().find("has no gain") != std::string::npos;
+  EXPECT_TRUE(puol_refused) << s["not_run"].dump();
+  std::ifstream h(dir / "report.html");
+  std::stringstream html;
+  html << h.rdbuf();
+  EXPECT_NE(html.str().find("<li><b>puol</b>: "), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(ReportCli, SweepSamplesAreTheSweepsOwnNumbers) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_sw_{}", ::getpid());
   fs::remove_all(dir);

@@ -212,6 +212,7 @@ void write_report(const SimCommand& c, const Prepared& p, const fs::path& staged
   in.spec_name = fs::path(c.spec).filename().string();
   for (const auto& j : p.jobs)
     in.methods.push_back({j.e.law, staged / j.folder, j.folder.empty() ? "" : j.folder + "/"});
+  in.not_run = p.skipped;
   // a report that cannot be made does not throw away the simulation's results
   std::string html;
   try {

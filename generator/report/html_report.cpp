@@ -664,6 +664,11 @@ std::string html_report(const ReportInput& in) {
                                        count_of(sw, "failures_total"), count_of(sw, "samples")));
     }
   }
+  if (!in.not_run.empty()) {
+    std::string list = "<p>Methods that apply but refused this spec (not run):</p><ul class=\"not-run\">";
+    for (const auto& [m, why] : in.not_run) list += "<li><b>" + esc(m) + "</b>: " + esc(why) + "</li>";
+    laws += list + "</ul>";
+  }
   if (!laws.empty()) {
     body += section("law", in.methods.size() == 1 ? "Control law" : "Control laws", laws);
     nav += nav_link("law", "Control law");

@@ -6,6 +6,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/analysis_report.h"
@@ -26,6 +27,8 @@ struct ReportInput {
   const System* sys = nullptr;
   const AnalysisReport* analysis = nullptr;
   std::vector<MethodResults> methods;  // empty: the analysis alone (nhgen analyze --html)
+  // `--method all`: methods that apply but refused the spec, and why
+  std::vector<std::pair<std::string, std::string>> not_run;
   std::string spec_name;               // the spec's file name, as shown
 };
 
