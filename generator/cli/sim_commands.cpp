@@ -124,6 +124,8 @@ Prepared prepare(const SimCommand& c, bool needs_box) {
     p.jobs.push_back({"", emit_law(p.a, synthesize_law(p.a, c.method), emit_options(c, p.target.final / "code"))});
   }
   if (needs_box) check_sweep_box(p.a.sys);
+  for (const auto& [m, why] : p.skipped)
+    if (!c.quiet) std::cerr << fmt::format("nhgen: method {} applies but is not run: {}\n", m, why);
   std::vector<EmittedFile> all;
   for (const auto& j : p.jobs) all.insert(all.end(), j.e.files.begin(), j.e.files.end());
   check_replaceable(p.target, false, all);
@@ -140,6 +142,13 @@ fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, c
   if (!c.quiet && !j.folder.empty()) std::cerr << fmt::format("nhgen: method {}\n", j.folder);
   return build_simulator(p.target, code, j.e.files, runtime_include_dir(), simulator_library(),
                          c.integrator == "adaptive", c.quiet, j.folder);
+}
+
+// The law's equations beside its results.
+void write_law_files(const fs::path& dir, const MethodJob& j) {
+  OutputSection s;
+  write_file(dir / "law.txt", j.e.law_text);
+  write_file(dir / "law.json", j.e.law_json);
 }
 
 // Results of the other command (run <-> sweep) in the old DIR stay when they
@@ -264,8 +273,6 @@ int run_command(const SimCommand& c) {
   if (!c.quiet && p.log_stride > 1)
     std::cerr << fmt::format("nhgen: the CSV keeps one step in {} (at most {} rows per run)\n", p.log_stride,
                              kMaxCsvRows);
-  for (const auto& [m, why] : p.skipped)
-    if (!c.quiet) std::cerr << fmt::format("nhgen: method {} applies but is not run: {}\n", m, why);
   const double radius = p.a.sys.simulation ? p.a.sys.simulation->success_radius : 1e-2;
   const size_t runs = p.a.sys.simulation ? p.a.sys.simulation->initial_conditions.size() : 0;
   for (const auto& j : p.jobs) {
@@ -274,9 +281,8 @@ int run_command(const SimCommand& c) {
     std::cout << std::flush;
     run_simulator({bin.string(), "run", "--out", dir.string(), "--integrator", c.integrator, "--log-stride",
                    std::to_string(p.log_stride)});
-    OutputSection s;  // the equations and plots beside the metrics
-    write_file(dir / "law.txt", j.e.law_text);
-    write_file(dir / "law.json", j.e.law_json);
+    write_law_files(dir, j);
+    OutputSection s;  // the plots beside the metrics
     for (size_t k = 0; k < runs; ++k) {
       const fs::path csv = dir / fmt::format("run_{}.csv", k);
       if (fs::exists(csv)) write_run_plot(csv.string(), (dir / fmt::format("run_{}.svg", k)).string(), p.a.sys, radius);
@@ -297,8 +303,6 @@ int run_command(const SimCommand& c) {
 int sweep_command(const SimCommand& c) {
   Prepared p = prepare(c, true);
   StagedOutput staged(p.target);
-  for (const auto& [m, why] : p.skipped)
-    if (!c.quiet) std::cerr << fmt::format("nhgen: method {} applies but is not run: {}\n", m, why);
   for (const auto& j : p.jobs) {
     const fs::path bin = build_job(c, p, j, staged.dir());
     std::vector<std::string> args = {bin.string(), "sweep", "--out", (staged.dir() / j.folder).string(),
@@ -311,9 +315,7 @@ int sweep_command(const SimCommand& c) {
     if (!j.folder.empty()) std::cout << j.folder << ": ";
     std::cout << std::flush;
     run_simulator(args);
-    OutputSection s;
-    write_file(staged.dir() / j.folder / "law.txt", j.e.law_text);
-    write_file(staged.dir() / j.folder / "law.json", j.e.law_json);
+    write_law_files(staged.dir() / j.folder, j);
   }
   carry_over(p, staged.dir(), true);
   write_report(c, p, staged.dir());

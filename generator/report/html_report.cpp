@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -15,6 +14,7 @@
 
 #include "algebra/expr_printer.h"
 #include "build/install_layout.h"
+#include "build/output_folder.h"
 #include "report/mathml.h"
 
 namespace fs = std::filesystem;
@@ -55,24 +55,13 @@ std::string numbers_text(const json& j, const char* key) {
   return o;
 }
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return markup_escape(s); }
 
 std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) throw std::runtime_error(fmt::format("the report's asset {} is missing (reinstall nhgen)", p.string()));
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec))
+    throw std::runtime_error(fmt::format("the report's asset {} is missing (reinstall nhgen)", p.string()));
+  return read_file(p.string());
 }
 
 std::string num(double v, int digits) {
@@ -152,7 +141,6 @@ std::string system_section(const System& sys, const AnalysisReport& r) {
     b += "<h3>Parameters</h3>" + table({"parameter", "value"}, rows);
   }
   b += "<h3>Dynamics</h3>";
-  std::string rhs;
   std::string lhs = "<mrow><mover><mi>x</mi><mo>.</mo></mover></mrow>";
   b += p(fmt::format("{} = {}{}, with x = ({}).", math_inline(lhs), L.with_drift ? "f(x) + " : "",
                      [&] {

@@ -10,9 +10,7 @@
 
 namespace nhgen {
 
-namespace {
-
-std::string escape(const std::string& s) {
+std::string markup_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     if (c == '<') o += "&lt;";
@@ -23,6 +21,8 @@ std::string escape(const std::string& s) {
   }
   return o;
 }
+
+namespace {
 
 const std::map<std::string, std::string>& greek() {
   static const std::map<std::string, std::string> g = {
@@ -37,7 +37,7 @@ const std::map<std::string, std::string>& greek() {
 
 std::string base_mi(const std::string& b) {
   auto it = greek().find(b);
-  return "<mi>" + (it != greek().end() ? it->second : escape(b)) + "</mi>";
+  return "<mi>" + (it != greek().end() ? it->second : markup_escape(b)) + "</mi>";
 }
 
 // ---- a small reader of the spec syntax -------------------------------------
@@ -234,7 +234,7 @@ std::string call(const Node& n) {
   std::string name = n.text;
   if (name == "max2") name = "max";
   if (name == "min2") name = "min";
-  return "<mrow><mi>" + escape(name) + "</mi><mo>&#x2061;</mo>" + paren(args) + "</mrow>";
+  return "<mrow><mi>" + markup_escape(name) + "</mi><mo>&#x2061;</mo>" + paren(args) + "</mrow>";
 }
 
 std::string render(const Node& n) {
@@ -304,7 +304,7 @@ std::string mathml_text(const std::string& spec_text) {
     NodeP n = r.read();
     return "<mrow>" + render(*n) + "</mrow>";
   } catch (const std::runtime_error&) {
-    return "<ms>" + escape(spec_text) + "</ms>";
+    return "<ms>" + markup_escape(spec_text) + "</ms>";
   }
 }
 

@@ -10,6 +10,9 @@
 
 namespace nhgen {
 
+// Text for HTML and MathML: < > & " escaped.
+std::string markup_escape(const std::string& text);
+
 // "theta1" -> <msub><mi>θ</mi><mn>1</mn></msub>, "x_dot" -> x with a dot.
 std::string mathml_name(const std::string& name);
 

@@ -111,7 +111,8 @@ ControlLaw sigma_process(const SynthesisInput& in) {
 
   symbol t0("t0"), c("c"), dir("dir"), z1s("z1s");
   law.latched = {{t0, t, "start of the current pre-phase"},
-                 {c, c_now, "pre-phase travel of z1: the sigma phase starts at |z1| >= c"},
+                 {c, c_now, pre_dir != 0 ? "pre-phase goal of z1: the sigma phase starts at dir z1 >= c"
+                                         : "pre-phase travel of z1: the sigma phase starts at |z1| >= c"},
                  {dir, dir_now, "direction of the pre-phase"}};
   std::vector<std::pair<int, ex>> restart = {{0, t}, {1, c_now}, {2, dir_now}};
   // A fixed direction may point back across z1 = 0: the pre-phase then travels
@@ -257,9 +258,11 @@ ControlLaw sigma_process(const SynthesisInput& in) {
       "the domain and the singular set)");
   cert.checks = checks;
   law.certificates.push_back(cert);
-  law.notes.push_back(fmt::format("sigma phase starts when |z1| >= c = max(c_min, kappa * max |z_ji|^(1/i)) = "
-                                  "max({}, {} * ...); pre-phase u1 = +-c/T_ol for T_ol = {} s",
-                                  c_min, kappa, T_ol));
+  law.notes.push_back(fmt::format("sigma phase starts when {} >= c = max(c_min, kappa * max |z_ji|^(1/i)) = "
+                                  "max({}, {} * ...); pre-phase v1 = {}/T_ol for T_ol = {} s{}",
+                                  pre_dir != 0 ? "dir z1" : "|z1|", c_min, kappa,
+                                  pre_dir != 0 ? "dir (c - dir z1s)" : "dir c", T_ol,
+                                  pre_dir != 0 ? " (z1 travels from z1s to dir c)" : ""));
   return law;
 }
 
