@@ -53,6 +53,16 @@ add_subdirectory(runtime/simulator)
 set_target_properties(nhgen_simulator PROPERTIES
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/nhgen
   COMPILE_OPTIONS "-Wall;-Wextra;-pedantic")
+# `nhgen sweep --ranks N` links the same main.cpp against nhgen_simulator_mpi and
+# MPI's libraries instead, and starts it with mpirun (when MPI was found)
+if(NHGEN_SIMULATOR_MPI)
+  set_target_properties(nhgen_simulator_mpi PROPERTIES
+    ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/nhgen
+    COMPILE_OPTIONS "-Wall;-Wextra;-pedantic")
+  message(STATUS "MPI found: nhgen sweep --ranks N (mpirun: ${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "MPI not found: nhgen sweep --ranks is refused (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 
 # The report's plotting library: uPlot (MIT, ~50 kB) from npm, pinned with its
 # integrity hash in web/package-lock.json, installed by `npm ci` at build time
@@ -101,6 +111,13 @@ add_custom_target(nhgen_report_assets ALL DEPENDS ${NHGEN_REPORT_ASSETS})
 add_subdirectory(generator)
 add_dependencies(nhgen nhgen_simulator nhgen_report_assets)
 target_compile_definitions(nhgen_build PRIVATE NHGEN_SIMULATOR_LIBRARY="$<TARGET_FILE:nhgen_simulator>")
+if(NHGEN_SIMULATOR_MPI)
+  add_dependencies(nhgen nhgen_simulator_mpi)
+  list(JOIN NHGEN_MPI_LIBRARIES "|" NHGEN_MPI_LINK)  # ";" would end the definition
+  target_compile_definitions(nhgen_build PRIVATE
+    NHGEN_SIMULATOR_MPI_LIBRARY="$<TARGET_FILE:nhgen_simulator_mpi>"
+    NHGEN_MPI_LINK="${NHGEN_MPI_LINK}" NHGEN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 target_include_directories(nhgen_emit SYSTEM PUBLIC ${NHGEN_MUSTACHE_INCLUDE_DIR})
 
 # The runtime headers generated code includes, as a target (nhgen::runtime in the package).
@@ -121,6 +138,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS nhgen EXPORT nhgenTargets RUNTIME DESTINATION bin)
 install(TARGETS nhgen_simulator EXPORT nhgenTargets ARCHIVE DESTINATION lib/nhgen)
+if(NHGEN_SIMULATOR_MPI)
+  install(TARGETS nhgen_simulator_mpi ARCHIVE DESTINATION lib/nhgen)
+endif()
 install(TARGETS nhgen_runtime EXPORT nhgenTargets)
 install(DIRECTORY runtime/nhgen runtime/nhgen_odeint DESTINATION include)
 install(DIRECTORY runtime/simulator/ DESTINATION share/nhgen/simulator)

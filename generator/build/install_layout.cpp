@@ -51,13 +51,35 @@ fs::path simulator_source_dir() {
   return is_source_tree(home) ? home / "runtime" / "simulator" : home / "simulator";
 }
 
-fs::path simulator_library() {
+namespace {
+// name beside the executable (build/lib/nhgen/) or in <prefix>/lib/nhgen/, else the build's path
+fs::path library_named(const char* name, const char* built) {
   const fs::path exe = exe_dir();
   std::error_code ec;
   if (!exe.empty())
-    for (const fs::path& p : {exe / "lib" / "nhgen" / kSimulatorLibrary, exe / ".." / "lib" / "nhgen" / kSimulatorLibrary})
+    for (const fs::path& p : {exe / "lib" / "nhgen" / name, exe / ".." / "lib" / "nhgen" / name})
       if (fs::is_regular_file(p, ec)) return p.lexically_normal();
-  return NHGEN_SIMULATOR_LIBRARY;
+  return built;
+}
+}  // namespace
+
+fs::path simulator_library() { return library_named(kSimulatorLibrary, NHGEN_SIMULATOR_LIBRARY); }
+
+MpiBuild mpi_build() {
+  MpiBuild m;
+#ifdef NHGEN_SIMULATOR_MPI_LIBRARY
+  m.library = library_named("libnhgen_simulator_mpi.a", NHGEN_SIMULATOR_MPI_LIBRARY);
+  const std::string libs = NHGEN_MPI_LINK;
+  for (size_t start = 0; start < libs.size();) {
+    const size_t semi = libs.find('|', start);  // CMake joined them with |
+    const std::string lib = libs.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
+    if (!lib.empty()) m.link.push_back(lib);
+    if (semi == std::string::npos) break;
+    start = semi + 1;
+  }
+  m.mpiexec = NHGEN_MPIEXEC;
+#endif
+  return m;
 }
 
 fs::path report_assets_dir() {

@@ -22,6 +22,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace nhgen {
 
@@ -30,6 +31,15 @@ std::filesystem::path templates_dir();        // mustache templates of the emitt
 std::filesystem::path runtime_include_dir();  // holds nhgen/*.hpp and nhgen_odeint/ (what emitted code includes)
 std::filesystem::path simulator_source_dir(); // the simulator application's CMakeLists.txt and sources
 std::filesystem::path simulator_library();    // libnhgen_simulator.a, linked with each compiled main.cpp
+
+// The MPI variant of the simulator application (nhgen sweep --ranks): empty
+// library when nhgen was built without MPI.
+struct MpiBuild {
+  std::filesystem::path library;   // libnhgen_simulator_mpi.a
+  std::vector<std::string> link;   // MPI's libraries, linked after it
+  std::string mpiexec;             // the mpiexec/mpirun CMake found (empty: search PATH)
+};
+MpiBuild mpi_build();
 std::filesystem::path report_assets_dir();    // uPlot.iife.min.js, uPlot.min.css, LICENSE.uPlot
 
 }  // namespace nhgen

@@ -111,10 +111,12 @@ std::string simulator_name(const std::vector<std::string>& cxx, const std::vecto
 
 fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const std::vector<EmittedFile>& files,
                          const fs::path& runtime, const fs::path& library, bool adaptive, bool quiet,
-                         const fs::path& subfolder) {
+                         const fs::path& subfolder, const std::vector<std::string>& link_after) {
   const std::vector<std::string> cxx = compiler_command();
   const std::vector<std::string> flags = simulator_flags(adaptive);
-  const std::string name = simulator_name(cxx, flags, runtime, library, files);
+  std::vector<std::string> key_flags = flags;  // MPI's libraries are part of what was built
+  key_flags.insert(key_flags.end(), link_after.begin(), link_after.end());
+  const std::string name = simulator_name(cxx, key_flags, runtime, library, files);
   const fs::path cache = t.sibling("nhgen-cache");
   const fs::path cached = cache / name, in_dir = t.final / subfolder / "code" / name, bin = code_dir / name;
   CacheLock lock(cache, fmt::format("nhgen: waiting for another nhgen compiling for {}\n", t.final.string()), quiet);
@@ -136,9 +138,10 @@ fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const 
     std::vector<std::string> cmd = cxx;
     cmd.insert(cmd.end(), flags.begin(), flags.end());
     for (const std::string& a : {std::string("-I"), code_dir.string(), std::string("-I"), runtime.string(),
-                                 (code_dir / "main.cpp").string(), library.string(), std::string("-o"),
-                                 tmp.path().string()})
+                                 (code_dir / "main.cpp").string(), library.string()})
       cmd.push_back(a);
+    cmd.insert(cmd.end(), link_after.begin(), link_after.end());
+    cmd.insert(cmd.end(), {"-o", tmp.path().string()});
     if (!quiet) std::cerr << "nhgen: compiling the simulator\n";
     const ChildStatus st = run_child(cmd);
     if (!st.ok())

@@ -53,9 +53,11 @@ std::string simulator_name(const std::vector<std::string>& cxx, const std::vecto
 // the binary inside code_dir. `runtime_include`: the folder holding nhgen/*.hpp.
 // `subfolder`: where code_dir's folder is inside DIR (a method's folder of
 // `run --method all`), for the binary a complete DIR already holds.
+// `link_after`: libraries linked after `library` (MPI's, for nhgen_simulator_mpi).
 std::filesystem::path build_simulator(const OutputTarget& t, const std::filesystem::path& code_dir,
                                       const std::vector<EmittedFile>& files, const std::filesystem::path& runtime_include,
                                       const std::filesystem::path& library, bool adaptive, bool quiet,
-                                      const std::filesystem::path& subfolder = {});
+                                      const std::filesystem::path& subfolder = {},
+                                      const std::vector<std::string>& link_after = {});
 
 }  // namespace nhgen

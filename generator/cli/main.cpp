@@ -110,6 +110,8 @@ int report_failure() {
   } catch (const nhgen::SpecError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const nhgen::SimulatorRefused&) {
+    return 2;  // the simulator said why
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "nhgen: " << e.what() << "\n";  // an output path the user gave
     return 2;
@@ -195,6 +197,9 @@ int main(int argc, char** argv) {
   sw->add_option("--method", sweep.method, "control method, or 'all' (one folder each)");
   sw->add_option("--integrator", sweep.integrator, "rk4 or adaptive")->check(CLI::IsMember({"rk4", "adaptive"}));
   sw->add_flag("--quiet", sweep.quiet, "no progress bar or compiler chatter");
+  sw->add_option("--ranks", sweep.ranks, "MPI ranks: runs the simulator with mpirun -n N, the cores shared out "
+                                         "as threads (default: no MPI)")->check(CLI::Range(1, 4096));
+  sw->add_flag("--resume", sweep.resume, "go on from the samples an interrupted sweep into the same DIR finished");
 
   try {
     app.parse(argc, argv);

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <unistd.h>
+
 #include "algebra/work_limits.h"
 #include "build/child_process.h"
 #include "build/install_layout.h"
@@ -71,7 +73,23 @@ Emitted emit_law(const AnalysedSystem& a, ControlLaw law, const EmitOptions& o) 
 
 void run_simulator(const std::vector<std::string>& argv) {
   const ChildStatus st = run_child(argv);
+  if (st.signal == 0 && st.exit_code == 2) throw SimulatorRefused("the generated simulator refused the command");
   if (!st.ok()) throw std::runtime_error(fmt::format("the generated simulator failed ({})", st.describe()));
+}
+
+// mpirun (Open MPI) for `sweep --ranks`: the one CMake found, else the first on PATH.
+std::string find_mpirun(const MpiBuild& mpi) {
+  std::error_code ec;
+  if (!mpi.mpiexec.empty() && fs::is_regular_file(mpi.mpiexec, ec)) return mpi.mpiexec;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  for (size_t start = 0; start <= dirs.size();) {
+    const size_t colon = std::min(dirs.find(':', start), dirs.size());
+    const fs::path cand = fs::path(dirs.substr(start, colon - start)) / "mpirun";
+    if (colon > start && fs::is_regular_file(cand, ec)) return cand.string();
+    start = colon + 1;
+  }
+  return "";
 }
 
 // One method's emitted code and where it goes inside DIR ("" or its folder).
@@ -135,11 +153,17 @@ Prepared prepare(const SimCommand& c, bool needs_box) {
 }
 
 // Writes a job's code into the staged folder and compiles it; returns the binary.
+// With ranks > 0 it links the MPI variant of the simulator application.
 fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, const fs::path& staged) {
   const fs::path code = staged / j.folder / "code";
   write_all(code, j.e.files);
   check_interrupt();
   if (!c.quiet && !j.folder.empty()) std::cerr << fmt::format("nhgen: method {}\n", j.folder);
+  if (c.ranks > 0) {
+    const MpiBuild mpi = mpi_build();
+    return build_simulator(p.target, code, j.e.files, runtime_include_dir(), mpi.library, c.integrator == "adaptive",
+                           c.quiet, j.folder, mpi.link);
+  }
   return build_simulator(p.target, code, j.e.files, runtime_include_dir(), simulator_library(),
                          c.integrator == "adaptive", c.quiet, j.folder);
 }
@@ -300,22 +324,57 @@ int run_command(const SimCommand& c) {
   return 0;
 }
 
+// `sweep --ranks N`: mpirun and nhgen's MPI build, or a refusal at the option.
+std::vector<std::string> mpi_launcher(const SimCommand& c) {
+  if (c.ranks <= 0) return {};
+  const MpiBuild mpi = mpi_build();
+  if (mpi.library.empty())
+    throw SpecError({c.spec, 1, 1}, "--ranks",
+                    "this nhgen was built without MPI (install libopenmpi-dev and openmpi-bin, then rebuild nhgen)");
+  const std::string mpirun = find_mpirun(mpi);
+  if (mpirun.empty()) throw SpecError({c.spec, 1, 1}, "--ranks", "mpirun not found (Debian: apt-get install openmpi-bin)");
+  std::vector<std::string> l = {mpirun, "-n", std::to_string(c.ranks)};
+  // more ranks than cores is allowed (slower, never wrong); Open MPI refuses root without the flag
+  if (static_cast<unsigned>(c.ranks) > std::max(1u, std::thread::hardware_concurrency())) l.push_back("--oversubscribe");
+  if (::geteuid() == 0) l.push_back("--allow-run-as-root");
+  return l;
+}
+
 int sweep_command(const SimCommand& c) {
+  const std::vector<std::string> launcher = mpi_launcher(c);  // refused before any work
   Prepared p = prepare(c, true);
   StagedOutput staged(p.target);
+  // The samples stream to a journal beside DIR, outside the staged folder, so an
+  // interrupted sweep keeps them for --resume; a complete one removes it.
+  const fs::path journals = p.target.sibling("nhgen-sweep");
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int ranks = std::max(1, c.ranks);
+  // threads per rank: the cores shared out (each rank at least one)
+  const int threads = c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, cores / static_cast<unsigned>(ranks)));
   for (const auto& j : p.jobs) {
     const fs::path bin = build_job(c, p, j, staged.dir());
-    std::vector<std::string> args = {bin.string(), "sweep", "--out", (staged.dir() / j.folder).string(),
-                                     "--integrator", c.integrator};
+    const fs::path journal = journals / (j.folder.empty() ? "sweep" : j.folder);
+    std::vector<std::string> args = launcher;
+    args.insert(args.end(), {bin.string(), "sweep", "--out", (staged.dir() / j.folder).string(), "--integrator",
+                             c.integrator, "--journal", journal.string(), "--threads", std::to_string(threads)});
     if (c.samples > 0) args.insert(args.end(), {"--samples", std::to_string(c.samples)});
-    args.insert(args.end(), {"--threads", std::to_string(c.threads > 0 ? c.threads
-                                                                        : std::max(1u, std::thread::hardware_concurrency()))});
     if (c.seed >= 0) args.insert(args.end(), {"--seed", std::to_string(c.seed)});
     if (c.quiet) args.push_back("--no-progress");
+    if (c.resume) args.push_back("--resume");
     if (!j.folder.empty()) std::cout << j.folder << ": ";
     std::cout << std::flush;
-    run_simulator(args);
+    try {
+      run_simulator(args);
+    } catch (const Interrupted&) {
+      std::cerr << fmt::format("nhgen: the finished samples are kept in {}: the same command with --resume goes on\n",
+                               journals.string());
+      throw;
+    }
     write_law_files(staged.dir() / j.folder, j);
+  }
+  {
+    std::error_code ec;
+    fs::remove_all(journals, ec);  // each simulator removed its own; the folder goes too
   }
   carry_over(p, staged.dir(), true);
   write_report(c, p, staged.dir());

@@ -4,6 +4,7 @@
 // Each command's output folder appears complete or not at all (written into a
 // temporary sibling and swapped into place); docs/simulation.md.
 #pragma once
+#include <stdexcept>
 #include <string>
 
 namespace nhgen {
@@ -13,10 +14,18 @@ struct SimCommand {
   long samples = 0;     // sweep: 0 = the spec's
   int threads = 0;      // sweep: 0 = all cores
   long long seed = -1;  // sweep: -1 = the spec's
+  int ranks = 0;        // sweep: > 0 runs the simulator on that many MPI ranks (mpirun -n)
+  bool resume = false;  // sweep: go on from the journal an interrupted sweep left beside DIR
   std::string integrator = "rk4";
   std::string runtime_dir;  // generate: as written into CMakeLists.txt (empty: relative path to runtime/)
   bool quiet = false;   // no compiler/progress chatter on stderr
   bool python = false;  // generate: also the pybind11 module python.cpp
+};
+
+// The generated simulator refused the command (exit status 2) and said why on
+// stderr: nhgen exits 2 too, adding nothing (a resumed sweep that is another sweep's).
+struct SimulatorRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 int generate_command(const SimCommand& c);

@@ -156,16 +156,44 @@ class UnitEmitter {
 
   data plant() {
     data d = base();
-    list ps;
-    for (const auto& p : sys_.parameters) {
+    const std::optional<SweepSpec> sweep = sys_.simulation ? sys_.simulation->sweep : std::nullopt;
+    list ps, drawn;
+    // a drawn parameter's true value is the plant's own, per thread (a sweep's
+    // threads simulate different draws at once); the controller, the transform
+    // and the singular set keep reading the nominal constant
+    std::vector<EmitBinding> plant_params;
+    for (size_t i = 0; i < sys_.parameters.size(); ++i) {
+      const auto& p = sys_.parameters[i];
       data pd;
       pd.set("name", spec_identifier(p.name));
       pd.set("value", literal(p.value));
       ps.push_back(pd);
+      if (sweep && sweep->draws_parameter(p.name)) {
+        const std::string g = generated_identifier("true_" + p.name);
+        plant_params.push_back({p.symbol, "plant::" + g, ""});
+      } else {
+        plant_params.push_back(params_[i]);
+      }
     }
     d.set("parameters", ps);
-    PlantModel pm = plant_model(sys_, cf_);
-    std::vector<EmitBinding> in = bindings({state_, params_, time(sys_.time), inputs()});
+    symbol scale("perturbation_scale");
+    const bool scaled = sweep && sweep->perturbation_scale;
+    if (scaled) plant_params.push_back({scale, "plant::" + generated_identifier("perturbation_scale"), ""});
+    // plant::set_draws takes the draws in SweepSpec::draws() order: the parameters, then the scale
+    auto add_drawn = [&](const std::string& member, const std::string& nominal) {
+      data dd;
+      dd.set("name", member);
+      dd.set("nominal", nominal);
+      dd.set("index", std::to_string(drawn.size()));
+      drawn.push_back(dd);
+    };
+    if (sweep)
+      for (const auto& dr : sweep->parameters) add_drawn(generated_identifier("true_" + dr.name), spec_identifier(dr.name));
+    if (scaled) add_drawn(generated_identifier("perturbation_scale"), "1.0");
+    d.set("drawn", drawn);
+    d.set("has_draws", sweep && !sweep->draws().empty());
+    PlantModel pm = plant_model(sys_, cf_, scaled ? &scale : nullptr);
+    std::vector<EmitBinding> in = bindings({state_, plant_params, time(sys_.time), inputs()});
     std::vector<EmitOutput> outs;
     for (size_t i = 0; i < sys_.n(); ++i) outs.push_back({fmt::format("dx[{}]", i), pm.rhs[i]});
     d.set("rhs_body", emit_body(in, outs, "    "));
@@ -450,8 +478,21 @@ class UnitEmitter {
     d.set("sweep_hi", hi);
     d.set("seed", std::to_string(sim.sweep ? sim.sweep->seed : 1));
     d.set("samples", std::to_string(sim.sweep ? sim.sweep->samples : 1000));
+    list draws;
+    if (sim.sweep)
+      for (const auto& dr : sim.sweep->draws()) {
+        data dd;
+        dd.set("name", dr.name);  // a parameter's name (an identifier) or perturbation_scale
+        dd.set("kind", dr.normal ? "1" : "0");
+        dd.set("a", literal(dr.a));
+        dd.set("b", literal(dr.b));
+        draws.push_back(dd);
+      }
+    d.set("draws", draws);
+    d.set("has_draws", !draws.empty());
     d.set("nhgen_version", std::string(NHGEN_VERSION));
     d.set("spec_hash", content_hash(opt_.spec_text));
+    d.set("method", law_.method);
     return d;
   }
 };

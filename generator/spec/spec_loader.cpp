@@ -233,6 +233,7 @@ class Loader {
   void read_perturbations(const YAML::Node& node);
   void read_controller(const YAML::Node& node);
   void read_simulation(const YAML::Node& node);
+  SweepDrawSpec read_draw(const YAML::Node& n, const std::string& key, const std::string& name) const;
   void read_limits(const YAML::Node& node);
   void read_reference(const YAML::Node& node);
   void read_report(const YAML::Node& node);
@@ -788,7 +789,7 @@ void Loader::read_simulation(const YAML::Node& node) {
   if (node["sweep"]) {
     const YAML::Node& w = node["sweep"];
     expect_map(w, "simulation.sweep");
-    check_keys(w, "simulation.sweep", {"samples", "seed", "box"});
+    check_keys(w, "simulation.sweep", {"samples", "seed", "box", "parameters", "perturbation_scale"});
     SweepSpec sw;
     if (w["samples"]) sw.samples = static_cast<int>(integer(w["samples"], "simulation.sweep.samples", 1, 100000000));
     if (w["seed"]) sw.seed = static_cast<unsigned>(integer(w["seed"], "simulation.sweep.seed", 0, 4294967295L));
@@ -807,9 +808,51 @@ void Loader::read_simulation(const YAML::Node& node) {
              fmt::format("the box [{}, {}] is not inside the domain of {}, the open interval ({}, {})",
                          sw.box[st].first, sw.box[st].second, st, d->second.lo_value, d->second.hi_value));
     }
+    if (w["parameters"]) {
+      const YAML::Node& ps = w["parameters"];
+      expect_map(ps, "simulation.sweep.parameters");
+      if (ps.size() == 0) fail(ps, "simulation.sweep.parameters", "expected at least one parameter to draw");
+      for (const auto& kv : ps) {
+        std::string name = key_text(kv.first, "simulation.sweep.parameters");
+        std::string key = "simulation.sweep.parameters." + shown_text(name, 60);
+        const bool known = std::any_of(sys_.parameters.begin(), sys_.parameters.end(),
+                                       [&](const Parameter& p) { return p.name == name; });
+        std::vector<std::string> names;
+        for (const auto& p : sys_.parameters) names.push_back(p.name);
+        if (!known)
+          fail(kv.first, key, names.empty() ? fmt::format("'{}' is not a parameter (the spec has none)", shown_text(name, 60))
+                                            : fmt::format("'{}' is not a parameter (expected one of: {})", shown_text(name, 60), join(names)));
+        sw.parameters.push_back(read_draw(kv.second, key, name));
+      }
+    }
+    if (w["perturbation_scale"]) {
+      const YAML::Node& ps = w["perturbation_scale"];
+      if (sys_.perturbations.empty())
+        fail(ps, "simulation.sweep.perturbation_scale", "the spec has no perturbations to scale");
+      if (sw.draws_parameter("perturbation_scale"))
+        fail(ps, "simulation.sweep.perturbation_scale", "a drawn parameter is named perturbation_scale too: rename it");
+      sw.perturbation_scale = read_draw(ps, "simulation.sweep.perturbation_scale", "perturbation_scale");
+    }
     s.sweep = sw;
   }
   sys_.simulation = s;
+}
+
+// [lo, hi] (uniform) or {mean: m, sd: s} (normal, s > 0)
+SweepDrawSpec Loader::read_draw(const YAML::Node& n, const std::string& key, const std::string& name) const {
+  SweepDrawSpec d;
+  d.name = name;
+  if (n.IsSequence()) {
+    std::tie(d.a, d.b) = read_range(n, key);
+    return d;
+  }
+  if (!n.IsMap()) fail(n, key, fmt::format("expected [lo, hi] (uniform) or {{mean: m, sd: s}} (normal), got {}", kind(n)));
+  check_keys(n, key, {"mean", "sd"});
+  if (!n["mean"] || !n["sd"]) fail(n, key, "expected both mean and sd (a normal draw)");
+  d.normal = true;
+  d.a = number(n["mean"], key + ".mean");
+  d.b = positive(n["sd"], key + ".sd");
+  return d;
 }
 
 }  // namespace

@@ -61,10 +61,31 @@ struct ControllerSpec {
   std::map<std::string, SourceLocation> gain_where;
 };
 
+// A quantity a sweep draws per sample: a parameter's true value in the plant
+// (the controller keeps the nominal one) or the perturbations' amplitude.
+struct SweepDrawSpec {
+  std::string name;     // a parameter's, or "perturbation_scale"
+  bool normal = false;  // uniform on [a, b), or normal with mean a and standard deviation b
+  double a = 0, b = 0;
+};
+
 struct SweepSpec {
   int samples = 1000;
   unsigned seed = 1;
   std::map<std::string, std::pair<double, double>> box;  // by state name
+  std::vector<SweepDrawSpec> parameters;                  // in the spec's order
+  std::optional<SweepDrawSpec> perturbation_scale;        // scales every perturbation term
+  // every draw, parameters first: the order of sweep_samples.csv's columns and of plant::set_draws
+  std::vector<SweepDrawSpec> draws() const {
+    std::vector<SweepDrawSpec> d = parameters;
+    if (perturbation_scale) d.push_back(*perturbation_scale);
+    return d;
+  }
+  bool draws_parameter(const std::string& name) const {
+    for (const auto& p : parameters)
+      if (p.name == name) return true;
+    return false;
+  }
 };
 
 struct SimulationSpec {

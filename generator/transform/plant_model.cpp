@@ -23,12 +23,13 @@ ex perturbation_value(const System& sys, const ChainedForm* chained, const Pertu
   return d;
 }
 
-PlantModel plant_model(const System& sys, const ChainedForm* chained) {
+PlantModel plant_model(const System& sys, const ChainedForm* chained, const symbol* scale) {
   PlantModel pm;
   const size_t n = sys.n(), m = sys.m();
   std::vector<ex> u_eff(sys.inputs.begin(), sys.inputs.end());
   for (const auto& p : sys.perturbations) {
     ex d = perturbation_value(sys, chained, p);
+    if (scale) d *= *scale;
     const int k = std::stoi(p.input.substr(1)) - 1;
     if (p.input[0] == 'u') {
       u_eff[k] += d;

@@ -18,8 +18,9 @@ struct PlantModel {
   bool perturbed = false;
 };
 
-// `chained` may be null when no perturbation is on a chained input.
-PlantModel plant_model(const System& sys, const ChainedForm* chained);
+// `chained` may be null when no perturbation is on a chained input. `scale`,
+// when given, multiplies every perturbation (a sweep draws its value).
+PlantModel plant_model(const System& sys, const ChainedForm* chained, const GiNaC::symbol* scale = nullptr);
 
 // The perturbation expression with chained coordinates z_i replaced by Phi_i(x)
 // and a regressor multiplied by its true theta.

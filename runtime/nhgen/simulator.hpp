@@ -62,6 +62,18 @@ struct SimConfig {
   std::vector<double> sweep_lo, sweep_hi;               // `sim sweep` box, size nx each (empty: none)
   std::uint64_t seed = 1;                               // default --seed
   long long samples = 1000;                             // default --samples
+  /// What a sweep draws per sample besides the initial condition (simulation.sweep.parameters
+  /// and perturbation_scale): {name, uniform (0) or normal (1), lo or mean, hi or sd}.
+  struct Draw {
+    std::string name;
+    int kind = 0;
+    double a = 0, b = 0;
+  };
+  std::vector<Draw> draws;
+  /// Sets the calling thread's plant to those draws, in order (plant::set_draws); null without draws.
+  void (*set_draws)(const double* values) = nullptr;
+  /// The spec and method the code came from: a resumed sweep must be the same one's.
+  std::string fingerprint;
 };
 
 /// main() of a generated simulator (`sim run | sweep | bench`, runtime/simulator/src/cli.cpp):

@@ -72,6 +72,7 @@ inline void write_stat(JsonWriter& w, const char* key, const Stat& s) {
   w.key("min").value(s.min);
   w.key("median").value(s.median);
   w.key("mean").value(s.mean);
+  w.key("p95").value(s.p95);
   w.key("max").value(s.max);
   w.end_object();
 }
@@ -143,6 +144,16 @@ inline std::string sweep_summary_json(const SummaryInfo& info, const SweepResult
   w.key("lo").numbers(s.box_lo);
   w.key("hi").numbers(s.box_hi);
   w.end_object();
+  w.key("draws").begin_array();
+  for (const SweepDraw& d : s.draws) {
+    w.begin_object();
+    w.key("name").value(d.name);
+    w.key("distribution").value(d.kind == SweepDraw::normal ? "normal" : "uniform");
+    w.key(d.kind == SweepDraw::normal ? "mean" : "lo").value(d.a);
+    w.key(d.kind == SweepDraw::normal ? "sd" : "hi").value(d.b);
+    w.end_object();
+  }
+  w.end_array();
   w.key("successes").value(s.successes);
   w.key("success_rate").value(s.success_rate);
   w.key("ci95").begin_array(true).value(s.ci95.lo).value(s.ci95.hi).end_array();
@@ -169,6 +180,7 @@ inline std::string sweep_summary_json(const SummaryInfo& info, const SweepResult
     w.begin_object();
     w.key("index").value(f.index);
     w.key("initial_condition").numbers(f.initial_condition);
+    if (!f.draws.empty()) w.key("draws").numbers(f.draws);
     w.key("final_norm").value(f.final_norm);
     w.key("t_end").value(f.t_end);
     w.key("reason").value(f.reason);

@@ -1,8 +1,10 @@
-// nhgen simulator: Monte Carlo sweep of initial conditions over a box.
+// nhgen simulator: Monte Carlo sweep over a box of initial conditions and parameter draws.
 // SPDX-License-Identifier: MIT
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -23,7 +25,7 @@ inline constexpr std::uint64_t mix64(std::uint64_t z) noexcept {
 }
 
 /// Sample i's initial condition, a function of (seed, i) alone, so a sweep gives
-/// the same samples in any order and on any number of threads:
+/// the same samples in any order and on any number of threads and ranks:
 ///   s = seed XOR mix64(i);  for j = 0..n-1:  s += 0x9E3779B97F4A7C15,
 ///   r_j = mix64(s) (SplitMix64),  u_j = (r_j >> 11) 2^-53 in [0, 1),
 ///   x_j = lo_j + (hi_j - lo_j) u_j.
@@ -37,6 +39,53 @@ inline void sample_box(std::uint64_t seed, std::uint64_t i, const double* lo, co
   }
 }
 
+/// A quantity a sweep draws per sample besides the initial condition: a plant
+/// parameter's true value (the controller keeps the nominal one) or the
+/// amplitude the spec's perturbations are scaled by.
+struct SweepDraw {
+  enum Kind { uniform, normal };
+  std::string name;
+  Kind kind = uniform;
+  double a = 0, b = 0;  // uniform: [a, b); normal: mean a, standard deviation b
+};
+
+/// What a sweep's samples are drawn from: the box of initial conditions and the draws.
+struct SweepSpace {
+  std::vector<double> lo, hi;
+  std::vector<SweepDraw> draws;
+};
+
+/// Sample i's initial condition (sample_box) and draws, from (seed, i) alone:
+/// the draws continue sample_box's stream after its n values, a uniform taking
+/// one value of it and a normal two (Box-Muller: u1 in (0, 1], u2 in [0, 1),
+/// a + b sqrt(-2 ln u1) cos(2 pi u2)).
+inline void sample_point(std::uint64_t seed, std::uint64_t i, const SweepSpace& sp, double* x, double* draws) noexcept {
+  const std::size_t n = sp.lo.size();
+  sample_box(seed, i, sp.lo.data(), sp.hi.data(), x, n);
+  std::uint64_t s = (seed ^ mix64(i)) + n * 0x9E3779B97F4A7C15ULL;
+  auto next = [&]() {
+    s += 0x9E3779B97F4A7C15ULL;
+    return mix64(s) >> 11;
+  };
+  for (std::size_t k = 0; k < sp.draws.size(); ++k) {
+    const SweepDraw& d = sp.draws[k];
+    if (d.kind == SweepDraw::uniform) {
+      draws[k] = d.a + (d.b - d.a) * (static_cast<double>(next()) * 0x1.0p-53);
+    } else {
+      const double u1 = static_cast<double>(next() + 1) * 0x1.0p-53;
+      const double u2 = static_cast<double>(next()) * 0x1.0p-53;
+      draws[k] = d.a + d.b * std::sqrt(-2 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+    }
+  }
+}
+
+/// Samples per chunk, the unit of work, of streaming and of resuming: a
+/// function of the sample count alone, so a sweep resumed on another layout
+/// finds the same chunks. Chunk k is the indices [k C, min(n, (k + 1) C)).
+inline long long sweep_chunk_size(long long samples) noexcept {
+  return std::max(1LL, std::min(256LL, samples / 4096));
+}
+
 struct SweepOptions {
   long long samples = 1000;
   std::uint64_t seed = 1;
@@ -44,24 +93,26 @@ struct SweepOptions {
   SimOptions sim;               // logging is never used in a sweep
   bool progress = true;         // a bar on stderr, only when stderr is a terminal
   std::size_t max_failures = 100;  // failures listed (the lowest indices); all are counted
+  int rank = 0, ranks = 1;      // this process runs the chunks k with k mod ranks == rank
+  /// Sets this thread's plant to a sample's draws (SimConfig::set_draws); null when there are none.
+  void (*set_draws)(const double* values) = nullptr;
 };
 
-/// One failed sample of a sweep (its initial condition is re-derived from (seed, index)).
+/// One failed sample of a sweep (its initial condition and draws are re-derived from (seed, index)).
 struct SweepFailure {
   long long index = 0;
-  std::vector<double> initial_condition;
+  std::vector<double> initial_condition, draws;
   double final_norm = 0;
   double t_end = 0;
   std::string reason;  // RunResult::failure_reason()
 };
 
-/// How the samples of a sweep ended, by RunResult::failure_reason().
 // One sample's outcome, as sweep_samples.csv lists it (its initial condition is
-// sample_box(seed, index)).
+// sample_point(seed, index)).
 struct SweepSample {
-  double final_norm, settling, effort, max_abs, chattering, near_time, t_end;
-  long long steps;
-  int reason;  // -1 converged, -2 not settled, else an EventKind
+  double final_norm = 0, settling = -1, effort = 0, max_abs = 0, chattering = 0, near_time = 0, t_end = 0;
+  long long steps = 0;
+  int reason = -2;  // -1 converged, -2 not settled, else an EventKind
 };
 
 /// "converged", "not_settled" or the EventKind that ended the run.
@@ -76,13 +127,37 @@ struct OutcomeCounts {
             integrator_failure = 0, reference_lost = 0;
 };
 
+/// Everything sweep.json says, accumulated sample by sample in memory that does
+/// not grow with the sample count, and mergeable: tallies of disjoint sample
+/// sets merged in any grouping equal the tally of their union, to the bit
+/// (integer counts, exact sums, a bucket sketch, the lowest-index failures).
+/// So threads, ranks and a resumed sweep's finished part merge without
+/// gathering samples, and the result does not depend on the layout.
+struct SweepTally {
+  struct Failure {
+    long long index;
+    double final_norm, t_end;
+    int reason;
+  };
+  long long samples = 0;
+  OutcomeCounts outcomes;
+  long long failures_total = 0, runs_near_singular = 0, steps_total = 0;
+  StatAccumulator settling_time, control_effort, max_abs_input, chattering, final_norm, time_near_singular;
+  std::vector<Failure> failures;  // ascending index, at most max_failures
+  std::size_t max_failures = 100;
+
+  void add(long long index, const SweepSample& o);
+  void merge(const SweepTally& o);
+};
+
 /// A Monte Carlo sweep: counts and statistics, no per-run details. Everything
-/// but wall_seconds and threads is a function of (model, options, box, seed,
-/// samples) alone, whatever the thread count.
+/// but wall_seconds, threads and ranks is a function of (model, options, space,
+/// seed, samples) alone, whatever the layout.
 struct SweepResult {
   long long samples = 0;
   std::uint64_t seed = 0;
   std::vector<double> box_lo, box_hi;
+  std::vector<SweepDraw> draws;
   long long successes = 0;       // converged runs
   double success_rate = 0;       // successes / samples
   Interval ci95;                 // Wilson score interval of the success rate
@@ -97,16 +172,33 @@ struct SweepResult {
   Stat time_near_singular;       // over all runs
   long long runs_near_singular = 0;
   long long steps_total = 0;     // controller periods, all runs
-  std::vector<SweepSample> per_sample;  // by sample index (sweep_samples.csv)
-  double wall_seconds = 0;       // not deterministic: not written to sweep.json
-  int threads = 0;               // likewise
+  long long resumed = 0;         // samples a resumed sweep found finished (not deterministic: not in sweep.json)
+  double wall_seconds = 0;       // likewise
+  int threads = 0, ranks = 1;    // likewise
 };
 
-/// Runs `samples` closed loops from initial conditions drawn uniformly from the
-/// box [lo, hi] (sample_box), on `threads` std::threads taking indices from an
-/// atomic counter; each result lands in its index' slot, so the outcome does not
-/// depend on scheduling. Throws std::invalid_argument when the box has the wrong
-/// size (or the integrator asked for is not compiled in). runtime/simulator/src/sweep.cpp.
+/// Receives each finished chunk's samples (a SweepJournal streams them to disk).
+class SweepSink {
+ public:
+  virtual ~SweepSink() = default;
+  /// Whether chunk k was finished by an earlier, interrupted run (it is skipped).
+  virtual bool finished(long long chunk) const = 0;
+  /// Chunk k's samples, indices first_index.. in order; called from any worker thread.
+  virtual void write(long long chunk, long long first_index, const std::vector<SweepSample>& samples) = 0;
+};
+
+/// Runs this rank's chunks (SweepOptions::rank, ranks) that `sink` has not
+/// finished: closed loops from sample_point(seed, i), on `threads` std::threads
+/// taking chunks from an atomic counter; returns their tally. Throws
+/// std::invalid_argument when the box has the wrong size (or the integrator
+/// asked for is not compiled in). runtime/simulator/src/sweep.cpp.
+SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
+                            SweepSink* sink, int* threads_used = nullptr);
+
+/// The result a whole sweep's tally describes.
+SweepResult sweep_result(const SweepTally& t, const SweepSpace& space, const SweepOptions& opt);
+
+/// The whole sweep in this process, nothing streamed: run_sweep_chunks over every chunk, then sweep_result.
 SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, const std::vector<double>& hi,
                   const SweepOptions& opt);
 

@@ -8,9 +8,14 @@
 //       every compiled-in initial condition: DIR/run_<k>.csv (k = 0, 1, ...) and DIR/summary.json;
 //       the CSV logs every K-th period (default: 1, or more to stay within max_csv_rows rows, csv.hpp)
 //   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
-//             [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
-//       Monte Carlo over the compiled-in box: DIR/sweep.json, DIR/sweep_samples.csv (one row per
-//       sample), success rate and CI on stdout
+//             [--resume] [--journal J] [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R]
+//             [--t-final T]
+//       Monte Carlo over the compiled-in box and draws: DIR/sweep.json, DIR/sweep_samples.csv (one
+//       row per sample, streamed to the journal J, default DIR/sweep.journal, as chunks finish),
+//       success rate and CI on stdout. --resume goes on from the journal of an interrupted sweep.
+//       Linked with nhgen_simulator_mpi and started by mpirun or srun, the ranks share the
+//       samples (chunk k on rank k mod ranks), each with T threads; DIR must be on a file
+//       system every rank sees.
 //   sim bench [--repeat R] [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
 //       the compiled-in initial conditions R times, no logging: controller steps per second
 // Exit status: 0 done (whatever the runs' outcome), 1 an output could not be
@@ -26,6 +31,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,8 +40,12 @@
 #include "nhgen/simulator.hpp"
 #include "nhgen_sim/atomic_file.hpp"
 #include "nhgen_sim/csv.hpp"
+#include "nhgen_sim/process_group.hpp"
+#include "nhgen_sim/sample_rows.hpp"
 #include "nhgen_sim/summary.hpp"
 #include "nhgen_sim/sweep.hpp"
+#include "nhgen_sim/sweep_journal.hpp"
+#include "nhgen_sim/tally_wire.hpp"
 
 namespace nhgen {
 
@@ -48,8 +58,8 @@ const char* usage_text() {
   return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]\n"
          "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M]\n"
-         "                 [--no-progress] [--integrator rk4|adaptive] [--substeps S]\n"
-         "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
+         "                 [--no-progress] [--resume] [--journal J] [--integrator rk4|adaptive]\n"
+         "                 [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim bench [--repeat R] [--integrator rk4|adaptive] [--substeps S]\n"
          "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim --help\n";
@@ -95,6 +105,8 @@ struct Args {
   int threads = 0;
   long long max_failures = 100;
   bool progress = true;
+  bool resume = false;
+  std::string journal;
   long long repeat = 10;
 };
 
@@ -112,7 +124,7 @@ Args parse_args(int argc, char** argv) {
     if (a.command == "run") return opt == "--out" || opt == "--log-stride";
     if (a.command == "sweep")
       return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
-             opt == "--max-failures" || opt == "--no-progress";
+             opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal";
     return opt == "--repeat";
   };
   for (int i = 2; i < argc; ++i) {
@@ -128,18 +140,19 @@ Args parse_args(int argc, char** argv) {
       return a;
     }
     if (!allowed(opt)) throw UsageError{"unknown option '" + opt + "' for 'sim " + a.command + "'"};
-    if (opt == "--no-progress") {
-      if (has_val) throw UsageError{"--no-progress takes no value"};
-      a.progress = false;
+    if (opt == "--no-progress" || opt == "--resume") {
+      if (has_val) throw UsageError{opt + " takes no value"};
+      if (opt == "--resume") a.resume = true;
+      else a.progress = false;
       continue;
     }
     if (!has_val) {
       if (i + 1 >= argc) throw UsageError{opt + " needs a value"};
       val = argv[++i];
     }
-    if (opt == "--out") {
-      if (val.empty()) throw UsageError{"--out needs a directory"};
-      a.out = val;
+    if (opt == "--out" || opt == "--journal") {
+      if (val.empty()) throw UsageError{opt + " needs a directory"};
+      (opt == "--out" ? a.out : a.journal) = val;
     } else if (opt == "--integrator") {
       const auto integ = parse_integrator(val);
       if (!integ) throw UsageError{"--integrator expects rk4 or adaptive, got '" + val + "'"};
@@ -235,34 +248,53 @@ int cmd_run(const Args& a, const CompiledModel& m, const std::vector<std::vector
   return exit_ok;
 }
 
-// One row per sample (index, initial condition, outcome, metrics), so that a
-// report can plot every sample and a user can re-run any of them; written
-// row by row (a sweep of 10^8 samples is gigabytes of text).
-bool write_samples_csv(const std::filesystem::path& path, const ModelInfo& info, const SweepResult& s) {
-  AtomicFile f(path);
-  if (!f) return false;
-  std::FILE* out = f.get();
-  std::fputs("index", out);
-  for (const auto& n : info.state_names) std::fprintf(out, ",%s", n.c_str());
-  std::fputs(",outcome,settling_time,control_effort,max_abs_input,final_norm,t_end\n", out);
-  std::vector<double> x0(info.nx);
-  for (std::size_t i = 0; i < s.per_sample.size(); ++i) {
-    const SweepSample& o = s.per_sample[i];
-    sample_box(s.seed, static_cast<std::uint64_t>(i), s.box_lo.data(), s.box_hi.data(), x0.data(), info.nx);
-    std::fprintf(out, "%zu", i);
-    for (double v : x0) std::fprintf(out, ",%.10g", v);
-    std::fprintf(out, ",%s,", outcome_name(o.reason));
-    if (o.settling >= 0) std::fprintf(out, "%.10g", o.settling);
-    std::fprintf(out, ",%.10g,%.10g,%.10g,%.10g\n", o.effort, o.max_abs, o.final_norm, o.t_end);
-  }
-  return f.commit();
+SweepSpace space_of(const SimConfig& cfg) {
+  SweepSpace sp{cfg.sweep_lo, cfg.sweep_hi, {}};
+  for (const auto& d : cfg.draws)
+    sp.draws.push_back({d.name, d.kind == 1 ? SweepDraw::normal : SweepDraw::uniform, d.a, d.b});
+  return sp;
 }
 
-int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg) {
+// What a journal belongs to: a resumed sweep must be this same one (every
+// number exact, so that a changed option is a different identity).
+std::string journal_identity(const ModelInfo& info, const SimConfig& cfg, const SweepOptions& so,
+                             const SweepSpace& sp) {
+  std::string id = "nhgen sweep journal 1\n";
+  auto num = [&](double v) {
+    std::string t;
+    detail::put_double(t, v);
+    return t;
+  };
+  id += "model " + info.system + " " + info.method + " " + cfg.fingerprint + "\n";
+  id += "states " + std::to_string(info.nx) + "\n";
+  id += std::string("integrator ") + to_string(so.sim.integrator) + " substeps " + std::to_string(so.sim.rk4_substeps) +
+        " abs_tol " + num(so.sim.adaptive.abs_tol) + " rel_tol " + num(so.sim.adaptive.rel_tol) + " t_final " +
+        (so.sim.t_final ? num(*so.sim.t_final) : "spec") + "\n";
+  id += "samples " + std::to_string(so.samples) + " seed " + std::to_string(so.seed) + " chunk " +
+        std::to_string(sweep_chunk_size(so.samples)) + "\n";
+  id += "box";
+  for (std::size_t j = 0; j < sp.lo.size(); ++j) id += " [" + num(sp.lo[j]) + ", " + num(sp.hi[j]) + "]";
+  id += "\n";
+  for (const auto& d : sp.draws)
+    id += "draw " + d.name + (d.kind == SweepDraw::normal ? " normal " : " uniform ") + num(d.a) + " " + num(d.b) + "\n";
+  return id;
+}
+
+// Runs this rank's share of the sweep into the journal; on rank 0, merges every
+// rank's tally and writes sweep.json and sweep_samples.csv. Every rank calls
+// the same collectives in the same order, failing or not, so none waits forever.
+int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, ProcessGroup& group) {
   namespace fs = std::filesystem;
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const bool root = group.rank() == 0;
   if (cfg.sweep_lo.empty()) {
-    std::fprintf(stderr, "sim: this simulator was generated without a sweep box\n");
+    if (root) std::fprintf(stderr, "sim: this simulator was generated without a sweep box\n");
     return exit_usage;
+  }
+  if (!cfg.draws.empty() && !cfg.set_draws) {
+    if (root) std::fprintf(stderr, "sim: internal error: the sweep draws values the model cannot take\n");
+    return exit_internal;
   }
   SweepOptions so;
   so.samples = a.samples > 0 ? a.samples : cfg.samples;
@@ -271,21 +303,85 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg) {
   so.sim = a.sim;
   so.progress = a.progress;
   so.max_failures = static_cast<std::size_t>(a.max_failures);
-  if (!make_out_dir(a.out)) return exit_io;
-  const SweepResult s = sweep(m, cfg.sweep_lo, cfg.sweep_hi, so);
+  so.rank = group.rank();
+  so.ranks = group.size();
+  so.set_draws = cfg.set_draws;
+  const SweepSpace space = space_of(cfg);
+  const fs::path journal_dir = a.journal.empty() ? fs::path(a.out) / "sweep.journal" : fs::path(a.journal);
+  SweepJournal journal(journal_dir, journal_identity(m.info, cfg, so, space), m.info, space, so);
+
+  // rank 0 makes the folders and reads what an interrupted run finished
+  int status = exit_ok;
+  std::string message;
+  SweepTally prior;
+  std::vector<char> finished;
+  if (root) {
+    try {
+      if (!make_out_dir(a.out)) throw JournalError("", false);
+      bool discarded = false;
+      prior = journal.prepare(a.resume, &discarded);
+      if (discarded)
+        std::fprintf(stderr, "sim: an unfinished sweep in %s was discarded (--resume goes on with one)\n",
+                     journal_dir.string().c_str());
+      if (a.resume)
+        std::fprintf(stderr, "sim: resuming: %lld of %lld samples were finished\n", journal.finished_samples(),
+                     so.samples);
+      finished = journal.finished_chunks();
+    } catch (const JournalError& e) {
+      status = e.mismatch ? exit_usage : exit_io;
+      message = e.what();
+    }
+  }
+  if (!group.all(status == exit_ok)) {
+    if (root && !message.empty()) std::fprintf(stderr, "sim: %s\n", message.c_str());
+    return status != exit_ok ? status : root ? exit_io : exit_ok;
+  }
+  group.broadcast(finished);
+  journal.set_finished_chunks(std::move(finished));
+
+  SweepTally mine;
+  int threads = 0;
+  try {
+    journal.open_part(group.rank());
+    mine = run_sweep_chunks(m, space, so, &journal, &threads);
+    if (!journal.close_part()) throw JournalError("cannot write the sweep journal in " + journal_dir.string(), false);
+  } catch (const JournalError& e) {
+    status = exit_io;
+    message = e.what();
+  } catch (const std::exception& e) {
+    status = exit_internal;
+    message = std::string("internal error: ") + e.what();
+  }
+  if (!message.empty()) std::fprintf(stderr, "sim: rank %d: %s\n", group.rank(), message.c_str());
+  // a rank that failed says why and exits with its status; rank 0 then fails too
+  if (!group.all(status == exit_ok)) return status != exit_ok ? status : root ? exit_io : exit_ok;
+
+  const std::vector<std::vector<char>> tallies = group.gather(pack_tally(mine));
+  if (!root) return exit_ok;
+  SweepTally all = prior;
+  all.max_failures = so.max_failures;
+  for (const auto& t : tallies) all.merge(unpack_tally(t));
+  const long long resumed = prior.samples;
+  const SweepResult s = sweep_result(all, space, so);
   const fs::path path = fs::path(a.out) / "sweep.json";
+  const fs::path samples = fs::path(a.out) / "sweep_samples.csv";
+  if (all.samples != so.samples || !journal.assemble(samples)) {
+    std::fprintf(stderr, "sim: cannot assemble '%s' from the journal %s (it is kept: --resume)\n",
+                 samples.string().c_str(), journal_dir.string().c_str());
+    return exit_io;
+  }
   if (!write_file_atomic(path, sweep_summary_json(summary_info(m.info, a.sim), s))) {
     std::fprintf(stderr, "sim: cannot write '%s'\n", path.string().c_str());
     return exit_io;
   }
-  const fs::path samples = fs::path(a.out) / "sweep_samples.csv";
-  if (!write_samples_csv(samples, m.info, s)) {
-    std::fprintf(stderr, "sim: cannot write '%s'\n", samples.string().c_str());
-    return exit_io;
-  }
-  std::printf("success rate %.4f (%lld/%lld), 95%% CI [%.4f, %.4f]; seed %llu, %d threads, %.2f s\n",
-              s.success_rate, s.successes, s.samples, s.ci95.lo, s.ci95.hi,
-              static_cast<unsigned long long>(s.seed), s.threads, s.wall_seconds);
+  journal.remove();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("success rate %.4f (%lld/%lld), 95%% CI [%.4f, %.4f]; seed %llu, ", s.success_rate, s.successes,
+              s.samples, s.ci95.lo, s.ci95.hi, static_cast<unsigned long long>(s.seed));
+  if (group.size() > 1) std::printf("%d ranks x ", group.size());
+  std::printf("%d threads, %.2f s", threads, wall);
+  if (resumed > 0) std::printf(" (%lld samples resumed)", resumed);
+  std::printf("\n");
   return exit_ok;
 }
 
@@ -350,7 +446,11 @@ int sim_main(int argc, char** argv, const CompiledModel& m, const SimConfig& cfg
   }
   try {
     if (a.command == "run") return cli::cmd_run(a, m, ics);
-    if (a.command == "sweep") return cli::cmd_sweep(a, m, cfg);
+    if (a.command == "sweep") {
+      // MPI starts here, after the command line is known good (run and bench stay one process)
+      std::unique_ptr<ProcessGroup> group = make_process_group(argc, argv);
+      return cli::cmd_sweep(a, m, cfg, *group);
+    }
     return cli::cmd_bench(a, m, ics);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim: internal error: %s\n", e.what());

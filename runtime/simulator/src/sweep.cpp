@@ -31,129 +31,211 @@ inline void print_progress(long long done, long long total, double seconds) {
   std::fflush(stderr);
 }
 
+SweepSample sample_of(const RunResult& r) {
+  SweepSample o;
+  o.final_norm = r.final_norm;
+  o.settling = r.settling_time ? *r.settling_time : -1;
+  o.effort = r.control_effort;
+  o.max_abs = r.max_abs_input;
+  o.chattering = r.chattering;
+  o.near_time = r.time_near_singular;
+  o.t_end = r.t_end;
+  o.steps = r.steps;
+  o.reason = r.converged ? -1 : (r.abort_reason ? static_cast<int>(*r.abort_reason) : -2);
+  return o;
+}
+
+void add_counts(OutcomeCounts& a, const OutcomeCounts& b) {
+  a.converged += b.converged;
+  a.not_settled += b.not_settled;
+  a.nonfinite_state += b.nonfinite_state;
+  a.left_domain += b.left_domain;
+  a.nonfinite_input += b.nonfinite_input;
+  a.integrator_failure += b.integrator_failure;
+  a.reference_lost += b.reference_lost;
+}
+
 }  // namespace
 
-SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, const std::vector<double>& hi,
-                  const SweepOptions& opt) {
+void SweepTally::add(long long index, const SweepSample& o) {
+  ++samples;
+  steps_total += o.steps;
+  time_near_singular.add(o.near_time);
+  if (o.near_time > 0) ++runs_near_singular;
+  if (o.reason == -1) {
+    ++outcomes.converged;
+    settling_time.add(o.settling);
+    control_effort.add(o.effort);
+    max_abs_input.add(o.max_abs);
+    chattering.add(o.chattering);
+  } else {
+    switch (o.reason) {
+      case -2: ++outcomes.not_settled; break;
+      case static_cast<int>(EventKind::nonfinite_state): ++outcomes.nonfinite_state; break;
+      case static_cast<int>(EventKind::left_domain): ++outcomes.left_domain; break;
+      case static_cast<int>(EventKind::nonfinite_input): ++outcomes.nonfinite_input; break;
+      case static_cast<int>(EventKind::reference_lost): ++outcomes.reference_lost; break;
+      default: ++outcomes.integrator_failure; break;
+    }
+    ++failures_total;
+    // keep the lowest max_failures indices, in order
+    if (failures.size() < max_failures || (!failures.empty() && index < failures.back().index)) {
+      const Failure f{index, o.final_norm, o.t_end, o.reason};
+      failures.insert(std::upper_bound(failures.begin(), failures.end(), f,
+                                       [](const Failure& a, const Failure& b) { return a.index < b.index; }),
+                      f);
+      if (failures.size() > max_failures) failures.pop_back();
+    }
+  }
+  if (o.reason == -1 || o.reason == -2) final_norm.add(o.final_norm);
+}
+
+void SweepTally::merge(const SweepTally& o) {
+  samples += o.samples;
+  add_counts(outcomes, o.outcomes);
+  failures_total += o.failures_total;
+  runs_near_singular += o.runs_near_singular;
+  steps_total += o.steps_total;
+  settling_time.merge(o.settling_time);
+  control_effort.merge(o.control_effort);
+  max_abs_input.merge(o.max_abs_input);
+  chattering.merge(o.chattering);
+  final_norm.merge(o.final_norm);
+  time_near_singular.merge(o.time_near_singular);
+  std::vector<Failure> all;
+  std::merge(failures.begin(), failures.end(), o.failures.begin(), o.failures.end(), std::back_inserter(all),
+             [](const Failure& a, const Failure& b) { return a.index < b.index; });
+  if (all.size() > max_failures) all.resize(max_failures);
+  failures = std::move(all);
+}
+
+SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
+                            SweepSink* sink, int* threads_used) {
   using Clock = std::chrono::steady_clock;
   const std::size_t nx = model.info.nx;
-  if (lo.size() != nx || hi.size() != nx)
-    throw std::invalid_argument("sweep box has " + std::to_string(lo.size()) + "/" +
-                                std::to_string(hi.size()) + " bounds, the model has " +
+  if (space.lo.size() != nx || space.hi.size() != nx)
+    throw std::invalid_argument("sweep box has " + std::to_string(space.lo.size()) + "/" +
+                                std::to_string(space.hi.size()) + " bounds, the model has " +
                                 std::to_string(nx) + " states");
+  if (!space.draws.empty() && !opt.set_draws)
+    throw std::invalid_argument("the sweep draws " + std::to_string(space.draws.size()) +
+                                " values but the model cannot take them");
   const long long n = std::max(0LL, opt.samples);
+  const long long chunk = sweep_chunk_size(n), chunks = (n + chunk - 1) / chunk;
+  const int ranks = std::max(1, opt.ranks), rank = std::clamp(opt.rank, 0, ranks - 1);
+  // this rank's chunks that are still to run
+  std::vector<long long> todo;
+  long long todo_samples = 0;
+  for (long long k = rank; k < chunks; k += ranks)
+    if (!sink || !sink->finished(k)) {
+      todo.push_back(k);
+      todo_samples += std::min(n, (k + 1) * chunk) - k * chunk;
+    }
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = static_cast<int>(std::max(1LL, std::min<long long>(threads < 1 ? 1 : threads, n)));
+  threads = static_cast<int>(std::max<long long>(1, std::min<long long>(std::max(threads, 1), static_cast<long long>(todo.size()))));
+  if (threads_used) *threads_used = threads;
 
-  std::vector<SweepSample> out(static_cast<std::size_t>(n));
-  std::atomic<long long> next{0}, done{0};
+  std::vector<SweepTally> tallies(static_cast<std::size_t>(threads));
+  for (auto& t : tallies) t.max_failures = opt.max_failures;
+  std::atomic<std::size_t> next{0};
+  std::atomic<long long> done{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   std::atomic<bool> failed{false};
-  const long long chunk = std::max(1LL, std::min(64LL, n / (64LL * threads)));
   SimOptions sim = opt.sim;
 
-  auto worker = [&]() {
+  auto worker = [&](SweepTally& tally) {
     try {
-      std::vector<double> x0(nx);
+      std::vector<double> x0(nx), draws(space.draws.size());
+      std::vector<SweepSample> samples;
       for (;;) {
-        const long long begin = next.fetch_add(chunk);
-        if (begin >= n) return;
-        const long long end = std::min(n, begin + chunk);
+        const std::size_t t = next.fetch_add(1);
+        if (t >= todo.size() || failed.load(std::memory_order_relaxed)) return;
+        const long long k = todo[t], begin = k * chunk, end = std::min(n, begin + chunk);
+        samples.clear();
         for (long long i = begin; i < end; ++i) {
-          sample_box(opt.seed, static_cast<std::uint64_t>(i), lo.data(), hi.data(), x0.data(), nx);
-          const RunResult r = model.simulate(x0.data(), sim);
-          SweepSample& o = out[static_cast<std::size_t>(i)];
-          o.final_norm = r.final_norm;
-          o.settling = r.settling_time ? *r.settling_time : -1;
-          o.effort = r.control_effort;
-          o.max_abs = r.max_abs_input;
-          o.chattering = r.chattering;
-          o.near_time = r.time_near_singular;
-          o.t_end = r.t_end;
-          o.steps = r.steps;
-          o.reason = r.converged ? -1 : (r.abort_reason ? static_cast<int>(*r.abort_reason) : -2);
+          sample_point(opt.seed, static_cast<std::uint64_t>(i), space, x0.data(), draws.data());
+          if (opt.set_draws) opt.set_draws(draws.data());  // this thread's plant
+          samples.push_back(sample_of(model.simulate(x0.data(), sim)));
+          tally.add(i, samples.back());
         }
+        if (sink) sink->write(k, begin, samples);
         done.fetch_add(end - begin, std::memory_order_relaxed);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
       if (!error) error = std::current_exception();
       failed.store(true);
-      next.store(n);  // stop the others
     }
   };
 
   const auto t0 = Clock::now();
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads));
-  for (int w = 0; w < threads; ++w) pool.emplace_back(worker);
-  if (opt.progress && stderr_is_terminal()) {
+  for (int w = 0; w < threads; ++w) pool.emplace_back(worker, std::ref(tallies[static_cast<std::size_t>(w)]));
+  if (opt.progress && rank == 0 && stderr_is_terminal()) {
     // at most ~10 updates a second: the bar must not cost the workers anything
-    while (done.load(std::memory_order_relaxed) < n && !failed.load()) {
-      print_progress(done.load(std::memory_order_relaxed), n,
-                             std::chrono::duration<double>(Clock::now() - t0).count());
+    while (done.load(std::memory_order_relaxed) < todo_samples && !failed.load()) {
+      print_progress(done.load(std::memory_order_relaxed), todo_samples,
+                     std::chrono::duration<double>(Clock::now() - t0).count());
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    print_progress(done.load(), n, std::chrono::duration<double>(Clock::now() - t0).count());
+    print_progress(done.load(), todo_samples, std::chrono::duration<double>(Clock::now() - t0).count());
     std::fputc('\n', stderr);
   }
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+  SweepTally all;
+  all.max_failures = opt.max_failures;
+  for (const auto& t : tallies) all.merge(t);
+  return all;
+}
 
+SweepResult sweep_result(const SweepTally& t, const SweepSpace& space, const SweepOptions& opt) {
   SweepResult res;
-  res.samples = n;
+  res.samples = t.samples;
   res.seed = opt.seed;
-  res.box_lo = lo;
-  res.box_hi = hi;
-  res.threads = threads;
-  res.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::vector<double> settle, effort, max_abs, tv, fnorm, near;
-  for (long long i = 0; i < n; ++i) {
-    const SweepSample& o = out[static_cast<std::size_t>(i)];
-    res.steps_total += o.steps;
-    near.push_back(o.near_time);
-    if (o.near_time > 0) ++res.runs_near_singular;
-    if (o.reason == -1) {
-      ++res.outcomes.converged;
-      settle.push_back(o.settling);
-      effort.push_back(o.effort);
-      max_abs.push_back(o.max_abs);
-      tv.push_back(o.chattering);
-    } else {
-      switch (o.reason) {
-        case -2: ++res.outcomes.not_settled; break;
-        case static_cast<int>(EventKind::nonfinite_state): ++res.outcomes.nonfinite_state; break;
-        case static_cast<int>(EventKind::left_domain): ++res.outcomes.left_domain; break;
-        case static_cast<int>(EventKind::nonfinite_input): ++res.outcomes.nonfinite_input; break;
-        case static_cast<int>(EventKind::reference_lost): ++res.outcomes.reference_lost; break;
-        default: ++res.outcomes.integrator_failure; break;
-      }
-      ++res.failures_total;
-      if (res.failures.size() < opt.max_failures) {
-        SweepFailure f;
-        f.index = i;
-        f.initial_condition.resize(nx);
-        sample_box(opt.seed, static_cast<std::uint64_t>(i), lo.data(), hi.data(), f.initial_condition.data(), nx);
-        f.final_norm = o.final_norm;
-        f.t_end = o.t_end;
-        f.reason = outcome_name(o.reason);
-        res.failures.push_back(std::move(f));
-      }
-    }
-    if (o.reason == -1 || o.reason == -2) fnorm.push_back(o.final_norm);
+  res.box_lo = space.lo;
+  res.box_hi = space.hi;
+  res.draws = space.draws;
+  res.outcomes = t.outcomes;
+  res.successes = t.outcomes.converged;
+  res.success_rate = t.samples > 0 ? static_cast<double>(res.successes) / static_cast<double>(t.samples) : 0.0;
+  res.ci95 = wilson_interval(res.successes, t.samples);
+  res.failures_total = t.failures_total;
+  res.runs_near_singular = t.runs_near_singular;
+  res.steps_total = t.steps_total;
+  res.settling_time = t.settling_time.result();
+  res.control_effort = t.control_effort.result();
+  res.max_abs_input = t.max_abs_input.result();
+  res.chattering = t.chattering.result();
+  res.final_norm = t.final_norm.result();
+  res.time_near_singular = t.time_near_singular.result();
+  for (const auto& f : t.failures) {
+    SweepFailure o;
+    o.index = f.index;
+    o.initial_condition.resize(space.lo.size());
+    o.draws.resize(space.draws.size());
+    sample_point(opt.seed, static_cast<std::uint64_t>(f.index), space, o.initial_condition.data(), o.draws.data());
+    o.final_norm = f.final_norm;
+    o.t_end = f.t_end;
+    o.reason = outcome_name(f.reason);
+    res.failures.push_back(std::move(o));
   }
-  res.successes = res.outcomes.converged;
-  res.success_rate = n > 0 ? static_cast<double>(res.successes) / static_cast<double>(n) : 0.0;
-  res.ci95 = wilson_interval(res.successes, n);
-  res.settling_time = describe(std::move(settle));
-  res.control_effort = describe(std::move(effort));
-  res.max_abs_input = describe(std::move(max_abs));
-  res.chattering = describe(std::move(tv));
-  res.final_norm = describe(std::move(fnorm));
-  res.time_near_singular = describe(std::move(near));
-  res.per_sample = std::move(out);
   return res;
+}
+
+SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, const std::vector<double>& hi,
+                  const SweepOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  SweepSpace space{lo, hi, {}};
+  int threads = 0;
+  const SweepTally t = run_sweep_chunks(model, space, opt, nullptr, &threads);
+  SweepResult r = sweep_result(t, space, opt);
+  r.threads = threads;
+  r.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return r;
 }
 
 }  // namespace nhgen
