@@ -28,6 +28,7 @@ add_executable(nhgen_tests
   chained_target_test.cpp
   tracking_test.cpp
   report_test.cpp
+  sweep_cli_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
@@ -56,6 +57,7 @@ set(NHGEN_TEST_TIMEOUT_SCALE 1 CACHE STRING "Multiplies every test's TIMEOUT (e.
 set(NHGEN_INTEGRATION_TESTS
   Cli.*
   ReportCli.*
+  SweepCli.*
   SpecErrorsCli.*
   Cases/SpecErrors.*
   Cases/SynthesisErrors.*
@@ -202,3 +204,10 @@ add_test(NAME Report.BrowserShowsEveryPlotAndEquation
                  ${CMAKE_CURRENT_BINARY_DIR}/report ${CMAKE_BINARY_DIR}/web/node_modules/playwright-core)
 set_tests_properties(Report.BrowserShowsEveryPlotAndEquation PROPERTIES LABELS slow TIMEOUT ${browser_timeout}
                      SKIP_RETURN_CODE 77)
+
+# The sweep's parts in-process (runtime/simulator: exact sums, the quantile
+# sketch, tallies, rows, draws, the journal), against the simulator library.
+add_executable(sweep_tests sweep_test.cpp)
+target_include_directories(sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sweep_tests PRIVATE nhgen_simulator GTest::gtest_main Threads::Threads)
+nhgen_add_tiers(sweep_tests "" "")

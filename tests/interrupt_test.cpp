@@ -369,5 +369,69 @@ TEST(Interrupt, OutputFolderIsReplacedOnlyWhenItIsNhgens) {
   EXPECT_EQ(std::distance(fs::directory_iterator(s.root), fs::directory_iterator()), 1) << "litter beside the folder";
 }
 
+// The journal parts an interrupted sweep into `out` left beside it.
+std::uintmax_t journal_bytes(const fs::path& out) {
+  std::uintmax_t n = 0;
+  std::error_code ec;
+  const fs::path j = out.parent_path() / ("." + out.filename().string() + ".nhgen-sweep");
+  for (auto it = fs::recursive_directory_iterator(j, ec); it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->path().filename().string().rfind("part-", 0) == 0) n += fs::file_size(it->path(), ec);
+  return n;
+}
+
+// SIGINT mid-sweep keeps the finished samples beside DIR; --resume runs only
+// the rest and writes what an uninterrupted sweep writes, byte for byte; a
+// --resume with other options is refused (2) and leaves the journal usable.
+TEST(Interrupt, SweepResumesWhereItStopped) {
+  Scratch s("resume");
+  const std::string spec = test::source_path("tests/report/unicycle_wheel.yaml");
+  const fs::path out = s.root / "out", fresh = s.root / "fresh";
+  const std::vector<std::string> args = {"sweep", spec, "--out", out.string(), "--samples", "3000", "--threads", "2", "--quiet"};
+  {
+    Nhgen n(args, s.root, "cut");
+    const auto end = Clock::now() + std::chrono::seconds(120);
+    while (journal_bytes(out) == 0 && Clock::now() < end && !n.wait(0.05)) {
+    }
+    ASSERT_GT(journal_bytes(out), 0u) << "no sample was journaled: " << n.err();
+    ASSERT_EQ(::kill(n.pid, SIGINT), 0);
+    ASSERT_TRUE(n.wait(60)) << n.err();
+    if (n.status == 0) GTEST_SKIP() << "the sweep finished before the interrupt arrived";
+    EXPECT_EQ(n.status, 130) << n.err();
+    EXPECT_NE(n.err().find("--resume goes on"), std::string::npos) << n.err();
+  }
+  EXPECT_FALSE(fs::exists(out)) << "a partial output folder";
+  {
+    std::vector<std::string> other = args;
+    other.insert(other.end(), {"--resume", "--seed", "99"});
+    Nhgen n(other, s.root, "other");
+    ASSERT_TRUE(n.wait(120)) << n.err();
+    EXPECT_EQ(n.status, 2) << n.err();
+    EXPECT_NE(n.err().find("another sweep's"), std::string::npos) << n.err();
+    EXPECT_EQ(n.err().find("internal error"), std::string::npos) << n.err();
+    EXPECT_FALSE(fs::exists(out));
+  }
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+  Nhgen n(resume, s.root, "resume");
+  ASSERT_TRUE(n.wait(300)) << n.err();
+  ASSERT_EQ(n.status, 0) << n.err();
+  const std::string said = slurp(s.root / "resume.out") + n.err();
+  const size_t at = said.find("resuming: ");
+  ASSERT_NE(at, std::string::npos) << said;
+  const long long finished = std::stoll(said.substr(at + 10));
+  EXPECT_GT(finished, 0) << said;
+  EXPECT_LT(finished, 3000) << said;
+  EXPECT_NE(said.find(fmt::format("({} samples resumed)", finished)), std::string::npos) << said;
+  EXPECT_EQ(journal_bytes(out), 0u) << "the journal stays after a complete sweep";
+  EXPECT_FALSE(fs::exists(s.root / ".out.nhgen-sweep"));
+  std::vector<std::string> again = args;
+  again[3] = fresh.string();
+  Nhgen f(again, s.root, "fresh");
+  ASSERT_TRUE(f.wait(300)) << f.err();
+  ASSERT_EQ(f.status, 0) << f.err();
+  EXPECT_EQ(slurp(out / "sweep.json"), slurp(fresh / "sweep.json"));
+  EXPECT_EQ(slurp(out / "sweep_samples.csv"), slurp(fresh / "sweep_samples.csv"));
+}
+
 }  // namespace
 }  // namespace nhgen

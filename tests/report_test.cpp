@@ -251,9 +251,10 @@ report:
             "failures_total": 2, "failures": [{"index": 1, "initial_condition": [0.1, null, 0.3], "final_norm": null,
                                                 "t_end": 0.5, "reason": "nonfinite_state"}]})";
   std::ofstream(dir / "m1" / "sweep_samples.csv")
-      << "index,outcome,y,theta,outcome,settling_time,control_effort,max_abs_input,final_norm,t_end\n"
-         "0,0.1,0.2,0.3,converged,1.5,2,3,1e-7,10\n1,0.1,0.2,0.3,nonfinite_state,,nan,nan,nan,0.5\n"
-         "2,-0.1,0.2,0.3,left_domain,,1,1,2,0.7\n";
+      << "index,outcome,y,theta,outcome,settling_time,control_effort,max_abs_input,final_norm,t_end,chattering,"
+         "time_near_singular,steps\n"
+         "0,0.1,0.2,0.3,converged,1.5,2,3,1e-7,10,0.5,0,10000\n1,0.1,0.2,0.3,nonfinite_state,,nan,nan,nan,0.5,0,0,500\n"
+         "2,-0.1,0.2,0.3,left_domain,,1,1,2,0.7,1,0,700\n";
   const AnalysisReport r = analysis_of(a);
   ReportInput in;
   in.sys = &a.sys;
@@ -370,7 +371,9 @@ TEST(ReportCli, SweepSamplesAreTheSweepsOwnNumbers) {
   std::ifstream c(dir / "sweep_samples.csv");
   std::string line;
   std::getline(c, line);
-  EXPECT_EQ(line, "index,x,y,theta,outcome,settling_time,control_effort,max_abs_input,final_norm,t_end");
+  EXPECT_EQ(line,
+            "index,x,y,theta,outcome,settling_time,control_effort,max_abs_input,final_norm,t_end,chattering,"
+            "time_near_singular,steps");
   long long converged = 0, n = 0;
   const std::vector<double> lo = s["box"]["lo"], hi = s["box"]["hi"];
   while (std::getline(c, line)) {

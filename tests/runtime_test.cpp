@@ -768,16 +768,7 @@ TEST(RuntimeStats, WilsonInterval) {
   EXPECT_EQ(none.hi, 1.0);
 }
 
-TEST(RuntimeStats, Describe) {
-  auto s = nhgen::describe({3, 1, 2, 10});
-  EXPECT_EQ(s.count, 4);
-  EXPECT_EQ(s.median, 2.5);
-  EXPECT_EQ(s.mean, 4.0);
-  EXPECT_EQ(s.min, 1.0);
-  EXPECT_EQ(s.max, 10.0);
-  EXPECT_EQ(nhgen::describe({5, 1, 3}).median, 3.0);
-  EXPECT_TRUE(std::isnan(nhgen::describe({}).median));
-}
+// describe() and the statistics behind it: tests/sweep_test.cpp
 
 // ---------------------------------------------------------------- sweep
 TEST(RuntimeSweep, SamplesDependOnSeedAndIndexOnly) {
@@ -982,6 +973,7 @@ TEST(RuntimeTemplate, SimMainRendersToTheCheckedInFile) {
   d.set("samples", "500");
   d.set("nhgen_version", "0.1.0");
   d.set("spec_hash", "test");
+  d.set("method", "sigma_process");
   const std::string rendered = render(kSourceDir / "templates" / "sim_main.cpp.mustache", d);
   const fs::path golden = kSourceDir / "tests" / "runtime" / "sim_main_sigma3.cpp";
   if (std::getenv("NHGEN_UPDATE_GOLDEN")) {

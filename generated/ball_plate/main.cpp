@@ -27,6 +27,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 0.5, 0.5, 0.5, 0.5, 0.5, };
   c.seed = 1ULL;
   c.samples = 200;
+  c.fingerprint = "8fd6cd3782c122c2 ls-steering";
   return c;
 }
 

@@ -25,6 +25,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
+  c.fingerprint = "bfe529116144709a chained-tracking";
   return c;
 }
 

@@ -26,6 +26,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
+  c.fingerprint = "490786dde4920aeb sigma-process-p";
   return c;
 }
 

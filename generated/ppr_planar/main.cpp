@@ -26,6 +26,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
+  c.fingerprint = "6be4e9669bffda16 sigma-process-p";
   return c;
 }
 

@@ -27,6 +27,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
+  c.fingerprint = "40ecdb54c55cf6b0 surface-vessel";
   return c;
 }
 

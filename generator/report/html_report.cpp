@@ -1,6 +1,7 @@
 #include "report/html_report.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -486,17 +487,23 @@ std::string metrics_table(const json& run) {
 // ---- sweeps ---------------------------------------------------------------------------------
 
 json sweep_data(const System& sys, const fs::path& folder, const std::string& id, const std::string& method) {
-  // index, the states, outcome, settling_time, control_effort, max_abs_input, final_norm, t_end
-  const size_t n = sys.n(), oc = n + 1;
+  // index, the states, the draws, outcome, settling_time, control_effort, max_abs_input, final_norm,
+  // t_end, chattering, time_near_singular, steps (by position: a state may be called "outcome")
+  const size_t draws = sys.simulation && sys.simulation->sweep ? sys.simulation->sweep->draws().size() : 0;
+  const size_t n = sys.n(), oc = n + draws + 1;
   Csv c = read_csv(folder / "sweep_samples.csv", {oc}, kMaxSweepSamples);
   json d = {{"id", id}, {"method", method}, {"state_names", sys.state_names}};
-  if (c.head.size() != n + 7) return d;
+  if (c.head.size() != oc + 9) return d;
   json cols = json::array();
   std::vector<size_t> all(std::min(c.cols[0].size(), kMaxSweepSamples));
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;
   d["total"] = c.rows;
-  for (size_t j = 1; j <= n; ++j) cols.push_back(rounded(c.cols[j], all));
+  // the draws are axes to plot against too (the outcome over a parameter's range)
+  std::vector<std::string> axis_names = sys.state_names;
+  for (size_t j = 1; j <= n + draws; ++j) cols.push_back(rounded(c.cols[j], all));
+  for (size_t j = n + 1; j <= n + draws; ++j) axis_names.push_back(c.head[j]);
   d["x0"] = cols;
+  d["state_names"] = axis_names;
   std::vector<std::string> kinds;
   json outcome = json::array();
   for (size_t i : all) {
@@ -508,7 +515,7 @@ json sweep_data(const System& sys, const fs::path& folder, const std::string& id
   d["outcomes"] = kinds;
   d["outcome"] = outcome;
   const std::pair<const char*, size_t> metrics[] = {
-      {"settling_time", n + 2}, {"control_effort", n + 3}, {"final_norm", n + 5}, {"t_end", n + 6}};
+      {"settling_time", oc + 1}, {"control_effort", oc + 2}, {"final_norm", oc + 4}, {"t_end", oc + 5}};
   for (const auto& [k, col] : metrics) d[k] = rounded(c.cols[col], all);
   std::vector<int> axes = plane_states(sys);
   if (axes.size() < 2) axes = {0, sys.n() > 1 ? 1 : 0};
@@ -523,6 +530,20 @@ std::string sweep_html(const json& s, const std::string& id) {
   const auto bound = [&](size_t i) { return ci.is_array() && ci.size() == 2 && ci[i].is_number() ? ci[i].get<double>() : NAN; };
   b += p(fmt::format("<b>{} of {}</b> converged: success rate {}, 95 % Wilson interval [{}, {}]; seed {}.", ok, n,
                      num(number_of(s, "success_rate")), num(bound(0)), num(bound(1)), count_of(s, "seed")));
+  // what each sample drew besides its initial condition: the plant's model error
+  const json draws = s.contains("draws") && s["draws"].is_array() ? s["draws"] : json::array();
+  std::vector<std::string> drawn;
+  for (const auto& d : draws) {
+    if (!d.is_object()) continue;
+    const bool normal = text_of(d, "distribution") == "normal";
+    drawn.push_back(normal ? fmt::format("{} normal (mean {}, sd {})", esc(text_of(d, "name")), num(number_of(d, "mean")),
+                                         num(number_of(d, "sd")))
+                           : fmt::format("{} uniform on [{}, {}]", esc(text_of(d, "name")), num(number_of(d, "lo")),
+                                         num(number_of(d, "hi"))));
+  }
+  if (!drawn.empty())
+    b += p(fmt::format("Drawn per sample for the plant (the controller keeps the nominal values): {}.",
+                       fmt::join(drawn, "; ")));
   std::vector<std::vector<std::string>> rows;
   const json outcomes = s.value("outcomes", json::object());
   for (const auto& [k, v] : outcomes.items())
@@ -533,9 +554,9 @@ std::string sweep_html(const json& s, const std::string& id) {
     const json st = s.value(k, json::object());
     if (!st.is_object() || st.empty()) continue;
     auto g = [&](const char* q) { return st.contains(q) && st[q].is_number() ? num(st[q].get<double>()) : "—"; };
-    stats.push_back({esc(k), g("count"), g("min"), g("median"), g("mean"), g("max")});
+    stats.push_back({esc(k), g("count"), g("min"), g("median"), g("mean"), g("p95"), g("max")});
   }
-  if (!stats.empty()) b += table({"statistic", "runs", "min", "median", "mean", "max"}, stats);
+  if (!stats.empty()) b += table({"statistic", "runs", "min", "median", "mean", "95th percentile", "max"}, stats);
   b += fmt::format("<div class=\"sweep\" data-sweep=\"{}\"><div class=\"axes-choice\"></div>"
                    "<div class=\"plot scatter\"></div><div class=\"readout\"></div>"
                    "<div class=\"plot hist\" data-of=\"settling_time\"></div>"

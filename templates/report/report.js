@@ -274,8 +274,8 @@
     report.plots.push({ id: id, kind: 'histogram', title: title, points: v.length, canvas: u.ctx.canvas });
   }
 
-  // Sampled initial conditions over two chosen states, one mark per sample coloured by outcome; a click names the
-  // nearest sample and its outcome.
+  // Samples over two chosen axes (states, or what a sweep draws), one mark per sample coloured by outcome; a click
+  // names the nearest sample and its outcome.
   function scatter(host, sw) {
     const el = host.querySelector('.scatter'), read = host.querySelector('.readout'), choice = host.querySelector('.axes-choice');
     const names = sw.state_names;
@@ -296,7 +296,7 @@
       el.innerHTML = '';
       const xs = sw.x0[axes[0]], ys = sw.x0[axes[1]];
       const shown = sw.total > xs.length ? xs.length + ' of ' + sw.total + ' samples: the first by index' : xs.length + ' samples';
-      const box = panel(el, 'Sampled initial conditions (' + shown + '), by outcome');
+      const box = panel(el, 'Samples (' + shown + '): initial conditions and draws, by outcome');
       const series = [{}];
       const facets = [null];
       sw.outcomes.forEach((o, k) => {

@@ -3,6 +3,7 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -77,6 +78,7 @@ class SweepJournal : public SweepSink {
   std::FILE* part_ = nullptr;
   std::vector<char> buffer_;
   bool write_failed_ = false;
+  std::chrono::steady_clock::time_point last_flush_;
   std::mutex mutex_;
 
   struct Span {

@@ -160,7 +160,8 @@ void SweepJournal::open_part(int rank) {
                              std::to_string(process_id()) + ".csv");
   part_ = std::fopen(p.string().c_str(), "wb");
   if (!part_) throw JournalError("cannot write " + p.string(), false);
-  buffer_.resize(1 << 20);  // a write per megabyte, not per chunk
+  buffer_.resize(1 << 20);  // a write per megabyte (or per second), not per chunk
+  last_flush_ = std::chrono::steady_clock::now();
   std::setvbuf(part_, buffer_.data(), _IOFBF, buffer_.size());
 }
 
@@ -188,6 +189,12 @@ void SweepJournal::write(long long chunk, long long first_index, const std::vect
   text += kMarker + std::to_string(chunk) + " " + std::to_string(samples.size()) + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   if (!part_ || std::fwrite(text.data(), 1, text.size(), part_) != text.size()) write_failed_ = true;
+  // a killed process loses what its buffer holds: at most about a second of work
+  const auto now = std::chrono::steady_clock::now();
+  if (part_ && now - last_flush_ > std::chrono::seconds(1)) {
+    if (std::fflush(part_) != 0) write_failed_ = true;
+    last_flush_ = now;
+  }
 }
 
 bool SweepJournal::assemble(const fs::path& csv) const {

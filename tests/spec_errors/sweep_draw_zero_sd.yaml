@@ -1,0 +1,13 @@
+# expect: 13:38: error: simulation.sweep.parameters.r.sd: expected a positive number, got 0
+name: wheel
+states: [x, y, theta]
+inputs: [v, w]
+parameters: {r: 0.25}
+dynamics:
+  x: r*cos(theta)*v
+  y: r*sin(theta)*v
+  theta: w
+simulation:
+  sweep:
+    box: {x: [-1, 1]}
+    parameters: {r: {mean: 0.25, sd: 0}}

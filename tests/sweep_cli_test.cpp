@@ -1,0 +1,137 @@
+// `nhgen sweep` across layouts and with draws, end to end: the same sweep.json
+// and sweep_samples.csv for 1 rank x 1 thread, 1 x 2 and 2 x 1 (MPI, mpirun
+// started by nhgen), and a sweep over parameter and perturbation draws.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace nhgen {
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+struct Folder {
+  fs::path path;
+  explicit Folder(const std::string& tag)
+      : path(fs::temp_directory_path() / fmt::format("nhgen_sweepcli_{}_{}", tag, ::getpid())) {
+    fs::remove_all(path);
+  }
+  ~Folder() { fs::remove_all(path); }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ls(line);
+  for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+}  // namespace
+
+TEST(SweepCli, SameFilesForOneRankOrTwoAndOneThreadOrTwo) {
+  const std::string spec = test::source_path("tests/report/unicycle_wheel.yaml");
+  Folder a("1x1"), b("1x2"), c("2x1");
+  auto r = test::run_nhgen(fmt::format("sweep '{}' --samples 300 --threads 1 --out '{}' --quiet", spec, a.path.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = test::run_nhgen(fmt::format("sweep '{}' --samples 300 --threads 2 --out '{}' --quiet", spec, b.path.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = test::run_nhgen(fmt::format("sweep '{}' --samples 300 --ranks 2 --threads 1 --out '{}' --quiet", spec, c.path.string()));
+  if (r.status == 2 && r.err.find("without MPI") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 ranks x 1 threads"), std::string::npos) << r.out;
+  const std::string one = slurp(a.path / "sweep.json");
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(one, slurp(b.path / "sweep.json"));
+  EXPECT_EQ(one, slurp(c.path / "sweep.json"));
+  EXPECT_EQ(slurp(a.path / "sweep_samples.csv"), slurp(b.path / "sweep_samples.csv"));
+  EXPECT_EQ(slurp(a.path / "sweep_samples.csv"), slurp(c.path / "sweep_samples.csv"));
+  EXPECT_FALSE(fs::exists(c.path.parent_path() / ("." + c.path.filename().string() + ".nhgen-sweep")));
+}
+
+TEST(SweepCli, RanksAreRefusedWithAReasonWhenTheyCannotRun) {
+  Folder d("ranks0");
+  const auto r = test::run_nhgen(fmt::format("sweep '{}' --ranks 0 --out '{}'",
+                                             test::source_path("tests/report/unicycle_wheel.yaml"), d.path.string()));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--ranks"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d.path));
+}
+
+// The plant's r drawn from [0.2, 0.3] and the gust scaled by a normal draw:
+// each sample's row carries its draws, the controller keeps r = 0.25, and the
+// outcomes differ from a sweep of the nominal plant from the same starts.
+TEST(SweepCli, DrawsReachThePlantAndTheFiles) {
+  const std::string spec = test::source_path("tests/sweep/wheel_model_error.yaml");
+  Folder d("draws"), nominal("nominal");
+  auto r = test::run_nhgen(fmt::format("sweep '{}' --out '{}' --quiet", spec, d.path.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = json::parse(slurp(d.path / "sweep.json"));
+  ASSERT_EQ(s["draws"].size(), 2u);
+  EXPECT_EQ(s["draws"][0]["name"], "r");
+  EXPECT_EQ(s["draws"][0]["distribution"], "uniform");
+  EXPECT_EQ(s["draws"][0]["lo"].get<double>(), 0.2);
+  EXPECT_EQ(s["draws"][1]["name"], "perturbation_scale");
+  EXPECT_EQ(s["draws"][1]["distribution"], "normal");
+  EXPECT_EQ(s["draws"][1]["sd"].get<double>(), 0.3);
+  // the plant reads its own r, the controller the nominal one
+  const std::string plant = slurp(d.path / "code" / "plant.hpp"), controller = slurp(d.path / "code" / "controller.hpp");
+  EXPECT_NE(plant.find("plant::g_true_r*"), std::string::npos);
+  EXPECT_NE(plant.find("plant::g_perturbation_scale*"), std::string::npos);
+  EXPECT_EQ(controller.find("g_true_r"), std::string::npos);
+  // a nominal sweep: the same spec without the draws
+  std::string text = slurp(spec);
+  for (const char* line : {"    parameters: {r: [0.2, 0.3]}\n", "    perturbation_scale: {mean: 1, sd: 0.3}\n"}) {
+    const size_t at = text.find(line);
+    ASSERT_NE(at, std::string::npos) << line;
+    text.erase(at, std::string(line).size());
+  }
+  fs::create_directories(nominal.path);
+  const fs::path plain = nominal.path / "plain.yaml";
+  std::ofstream(plain) << text;
+  r = test::run_nhgen(fmt::format("sweep '{}' --out '{}' --quiet", plain.string(), (nominal.path / "out").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream drawn(d.path / "sweep_samples.csv"), base(nominal.path / "out" / "sweep_samples.csv");
+  std::string dl, bl;
+  std::getline(drawn, dl);
+  std::getline(base, bl);
+  EXPECT_EQ(dl, "index,x,y,theta,r,perturbation_scale,outcome,settling_time,control_effort,max_abs_input,final_norm,"
+                "t_end,chattering,time_near_singular,steps");
+  long long rows = 0, differ = 0;
+  double r_min = 1, r_max = 0;
+  while (std::getline(drawn, dl) && std::getline(base, bl)) {
+    const auto x = split(dl), y = split(bl);
+    ASSERT_EQ(x.size(), 15u) << dl;
+    ASSERT_EQ(y.size(), 13u) << bl;
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(x[j], y[j]) << "the same index and start";
+    const double rv = std::stod(x[4]);
+    r_min = std::min(r_min, rv);
+    r_max = std::max(r_max, rv);
+    differ += x[8] != y[6];  // control effort
+    ++rows;
+  }
+  EXPECT_EQ(rows, 64);
+  EXPECT_GE(r_min, 0.2);
+  EXPECT_LT(r_max, 0.3);
+  EXPECT_GT(r_max - r_min, 0.05) << "64 uniform draws spread over the range";
+  EXPECT_EQ(differ, rows) << "every drawn plant differs from the nominal one";
+}
+
+}  // namespace nhgen
