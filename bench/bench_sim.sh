@@ -11,6 +11,11 @@
 #   b. the car's sweep of 10^4 samples (t_final 20 s, step 1 ms: the spec's), `nhgen sweep`
 #      with 1 and 2 threads (alternating), median of $SWEEP_REPEAT wall times each (simulator
 #      already compiled); goals: < 60 s each, speed-up 1 -> 2 threads >= 1.8x.
+#   d. MPI ranks: the same sweep of the car with `--ranks 1 --threads 1` and `--ranks 2
+#      --threads 1` (nhgen starts mpirun; alternating, median of $SWEEP_REPEAT, the MPI
+#      simulator compiled first), samples/s each, and whether sweep.json and
+#      sweep_samples.csv are byte-identical; goal: 2 ranks >= 1.8x the samples/s of 1.
+#      Skipped (said so) when nhgen was built without MPI.
 #   c. spec -> compiled simulator: `nhgen run SPEC --out FRESH --quiet` for every example
 #      but surface_vessel (no law), median of $RUN_REPEAT; goal < 5 s each. Its parts are
 #      timed apart: `nhgen generate`, the c++ command nhgen runs (flags of
@@ -21,7 +26,7 @@
 #   NHGEN=path/to/nhgen overrides build/nhgen (copied to a temp dir first, so a rebuild
 #   while the bench runs does not change it); REPEAT (default 5), SWEEP_REPEAT (3),
 #   RUN_REPEAT (3); SWEEP_SAMPLES (10000: the goal is judged only at 10000);
-#   SECTIONS (default "a b c"); NHGEN_TIMEOUT=S caps each command (default 300 s; a
+#   SECTIONS (default "a b c d"); NHGEN_TIMEOUT=S caps each command (default 300 s; a
 #   command cut off there is reported as a FAIL, not an error).
 # Exit status: 0 when the run completes (the PASS/FAIL lines are the result),
 # 1 on an error (missing binary or tool, a command that fails, unreadable output).
@@ -33,7 +38,7 @@ repeat="${REPEAT:-5}"
 sweep_repeat="${SWEEP_REPEAT:-3}"
 run_repeat="${RUN_REPEAT:-3}"
 samples="${SWEEP_SAMPLES:-10000}"
-sections="${SECTIONS:-a b c}"
+sections="${SECTIONS:-a b c d}"
 cap="${NHGEN_TIMEOUT:-300}"
 cxx="${CXX:-c++}"
 car="$root/examples/four_wheel_car.yaml"
@@ -71,6 +76,9 @@ simlib_src="$(dirname "$nhgen_src")/lib/nhgen/libnhgen_simulator.a"
 mkdir -p "$tmp/lib/nhgen"
 cp "$simlib_src" "$tmp/lib/nhgen/"
 simlib="$tmp/lib/nhgen/libnhgen_simulator.a"
+# and its MPI variant, when nhgen was built with MPI (section d)
+mpilib_src="$(dirname "$nhgen_src")/lib/nhgen/libnhgen_simulator_mpi.a"
+[[ -f "$mpilib_src" ]] && cp "$mpilib_src" "$tmp/lib/nhgen/"
 
 # --- helpers ---
 now() { date +%s.%N; }
@@ -274,6 +282,57 @@ if t1 is not None and t2 is not None:
 else:
     print("  goal >= 1.8x: FAIL (a sweep was cut off)")
 EOF
+  echo
+fi
+
+# ---------------------------------------------------------------- d. MPI ranks
+if have d; then
+  echo "d. MPI: sweep of $samples samples, four_wheel_car, 1 rank x 1 thread and 2 ranks x 1 thread  (load $(loadavg))"
+  if [[ ! -f "$tmp/lib/nhgen/libnhgen_simulator_mpi.a" ]]; then
+    echo "  skipped: nhgen was built without MPI (apt-get install libopenmpi-dev openmpi-bin, then rebuild)"
+  else
+    mpidir="$tmp/car_mpi"
+    t="$(timed "$tmp/mpi_warm.log" "$nhgen" sweep "$car" --out "$mpidir" --samples 2 --ranks 1 --threads 1 --quiet)"
+    [[ $t != timeout ]] || die "the MPI simulator's first sweep was cut off at $cap s"
+    declare -A mp_times
+    mp_times[1]=""; mp_times[2]=""
+    mcut=0
+    for _ in $(seq "$sweep_repeat"); do
+      for r in 1 2; do
+        t="$(timed "$tmp/mpi_$r.log" "$nhgen" sweep "$car" --out "$mpidir" --samples "$samples" --ranks "$r" --threads 1 --quiet)"
+        [[ $t == timeout ]] && { mcut=1; break 2; }
+        mp_times[$r]+="$t "
+        cp "$mpidir/sweep.json" "$tmp/mpi_$r.json"
+        cp "$mpidir/sweep_samples.csv" "$tmp/mpi_$r.csv"
+        tail -1 "$tmp/mpi_$r.log" >"$tmp/mpi_${r}_line"
+      done
+    done
+    echo "  (load after: $(loadavg))"
+    if [[ $mcut -eq 1 ]]; then
+      echo "  goal >= 1.8x: FAIL (a sweep was cut off at $cap s)"
+    else
+      same_json=no; same_csv=no
+      cmp -s "$tmp/mpi_1.json" "$tmp/mpi_2.json" && same_json=yes
+      cmp -s "$tmp/mpi_1.csv" "$tmp/mpi_2.csv" && same_csv=yes
+      python3 - "$samples" "${mp_times[1]}" "${mp_times[2]}" "$tmp" "$same_json" "$same_csv" <<'EOF'
+import statistics, sys
+samples = int(sys.argv[1])
+times = {1: [float(x) for x in sys.argv[2].split()], 2: [float(x) for x in sys.argv[3].split()]}
+tmp = sys.argv[4]
+med = {r: statistics.median(v) for r, v in times.items()}
+for r in (1, 2):
+    line = open(f"{tmp}/mpi_{r}_line").read().strip()
+    print(f"  {r} rank(s) x 1 thread: {med[r]:7.2f} s, {samples / med[r]:8.1f} samples/s  "
+          f"(median of {', '.join(f'{t:.2f}' for t in times[r])}; nhgen sweep wall time, mpirun included)")
+    print(f"      simulator: {line}")
+sp = med[1] / med[2]
+print(f"  sweep.json identical for 1 and 2 ranks: {sys.argv[5]}; sweep_samples.csv identical: {sys.argv[6]}")
+print(f"  speed-up 1 -> 2 ranks: {sp:.2f}x (samples/s, medians)")
+ok = sp >= 1.8 and sys.argv[5] == "yes" and sys.argv[6] == "yes"
+print(f"  goal >= 1.8x with identical files: {'PASS' if ok else 'FAIL'} ({sp:.2f}x)")
+EOF
+    fi
+  fi
   echo
 fi
 

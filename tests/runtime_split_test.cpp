@@ -5,6 +5,7 @@
 // libnhgen_simulator.a), whose bytes are part of the compile cache key; the
 // emitted CMakeLists.txt still builds a working simulator standalone.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -201,6 +202,22 @@ TEST(RuntimeSplit, StandaloneCMakeProjectBuildsTheSimulator) {
   EXPECT_EQ(slurp(d.path / "cm" / "summary.json"), slurp(run / "summary.json"));
   EXPECT_EQ(slurp(d.path / "cm" / "run_0.csv"), slurp(run / "run_0.csv"));
   EXPECT_NE(slurp(d.path / "cm_adaptive" / "summary.json").find("\"integrator\": \"adaptive\""), std::string::npos);
+  // the cluster recipe (docs/sweeps.md): where MPI is installed the project builds sim_mpi too,
+  // and mpirun on it writes what one process writes
+  if (shell("command -v mpirun > /dev/null 2>&1") != 0) return;
+  const fs::path mpi = build / "sim_mpi";
+  ASSERT_TRUE(fs::exists(mpi)) << "MPI is installed but the standalone project built no sim_mpi";
+  ASSERT_EQ(shell(fmt::format("{} sweep --out {} --samples 40 --threads 2 --no-progress > /dev/null", sim.string(),
+                              (d.path / "one").string())),
+            0);
+  ASSERT_EQ(shell(fmt::format("mpirun --oversubscribe {} -n 2 {} sweep --out {} --samples 40 --threads 1 --no-progress > {} 2>&1",
+                              ::geteuid() == 0 ? "--allow-run-as-root" : "", mpi.string(), (d.path / "two").string(),
+                              (d.path / "mpi.log").string())),
+            0)
+      << slurp(d.path / "mpi.log");
+  EXPECT_NE(slurp(d.path / "mpi.log").find("2 ranks x 1 threads"), std::string::npos) << slurp(d.path / "mpi.log");
+  EXPECT_EQ(slurp(d.path / "one" / "sweep.json"), slurp(d.path / "two" / "sweep.json"));
+  EXPECT_EQ(slurp(d.path / "one" / "sweep_samples.csv"), slurp(d.path / "two" / "sweep_samples.csv"));
 }
 
 }  // namespace nhgen

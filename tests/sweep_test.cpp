@@ -422,3 +422,34 @@ TEST(SweepJournal, AnInterruptedSweepResumesWithoutRerunningFinishedChunks) {
   EXPECT_EQ(resumed.csv, whole.csv);
   EXPECT_EQ(resumed.json, whole.json);
 }
+
+// --journal may name any folder: one that holds anything but a journal is
+// refused (nothing in it removed), and a finished sweep removes only its own files.
+TEST(SweepJournal, AFolderThatIsNotAJournalIsLeftAlone) {
+  TempDir d;
+  const nhgen::CompiledModel m = nhgen::compiled_model<Unicycle>();
+  const nhgen::SweepSpace sp{{-1, -1, -0.5}, {1, 1, 1.5}, {}};
+  const nhgen::SweepOptions o = quiet_options(4, 1);
+  std::ofstream(d.path / "thesis.tex") << "keep me\n";
+  nhgen::SweepJournal j(d.path, "id\n", m.info, sp, o);
+  try {
+    j.prepare(false);
+    ADD_FAILURE() << "a folder with a user's file was taken as a journal";
+  } catch (const nhgen::JournalError& e) {
+    EXPECT_TRUE(e.mismatch);
+    EXPECT_NE(std::string(e.what()).find("thesis.tex"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read(d.path / "thesis.tex"), "keep me\n");
+  // an empty folder of the user's: used, and left (empty) after the sweep
+  const fs::path mine = d.path / "mine";
+  fs::create_directories(mine / "sub");
+  nhgen::SweepJournal k(mine / "sub", "id\n", m.info, sp, o);
+  k.prepare(false);
+  k.open_part(0);
+  nhgen::run_sweep_chunks(m, sp, o, &k, nullptr);
+  ASSERT_TRUE(k.close_part());
+  ASSERT_TRUE(k.assemble(d.path / "s.csv"));
+  k.remove();
+  EXPECT_FALSE(fs::exists(mine / "sub"));
+  EXPECT_TRUE(fs::exists(mine));
+}

@@ -37,6 +37,19 @@ elseif(MSVC)
   target_compile_options(sim PRIVATE /O2)
 endif()
 
+# sim_mpi: the same simulator over the ranks of an MPI job (mpirun, srun; docs/sweeps.md),
+# when the simulator application found MPI (Debian: libopenmpi-dev; -DNHGEN_WITH_MPI=OFF: not built)
+if(TARGET nhgen_simulator_mpi)
+  add_executable(sim_mpi main.cpp)
+  target_include_directories(sim_mpi PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
+  target_link_libraries(sim_mpi PRIVATE nhgen_simulator_mpi Boost::headers)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(sim_mpi PRIVATE -O2)
+  elseif(MSVC)
+    target_compile_options(sim_mpi PRIVATE /O2)
+  endif()
+endif()
+
 # the C ABI (c_api.h): link car_waypoints_c from C, C++ or anything with a C FFI
 add_library(car_waypoints_c STATIC c_api.cpp)
 target_include_directories(car_waypoints_c PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")

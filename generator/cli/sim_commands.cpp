@@ -333,9 +333,10 @@ std::vector<std::string> mpi_launcher(const SimCommand& c) {
                     "this nhgen was built without MPI (install libopenmpi-dev and openmpi-bin, then rebuild nhgen)");
   const std::string mpirun = find_mpirun(mpi);
   if (mpirun.empty()) throw SpecError({c.spec, 1, 1}, "--ranks", "mpirun not found (Debian: apt-get install openmpi-bin)");
-  std::vector<std::string> l = {mpirun, "-n", std::to_string(c.ranks)};
-  // more ranks than cores is allowed (slower, never wrong); Open MPI refuses root without the flag
-  if (static_cast<unsigned>(c.ranks) > std::max(1u, std::thread::hardware_concurrency())) l.push_back("--oversubscribe");
+  // More ranks than Open MPI's slots is allowed (slower, never wrong): its slots are
+  // the cores hwloc sees, which in a VM or container may be fewer than the CPUs.
+  // Open MPI refuses to run as root without the flag.
+  std::vector<std::string> l = {mpirun, "-n", std::to_string(c.ranks), "--oversubscribe"};
   if (::geteuid() == 0) l.push_back("--allow-run-as-root");
   return l;
 }

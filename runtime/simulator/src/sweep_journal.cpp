@@ -138,7 +138,19 @@ SweepTally SweepJournal::prepare(bool resume, bool* discarded) {
     }
     if (discarded) *discarded = !part_files(dir_).empty();
   }
-  fs::remove_all(dir_, ec);
+  // start empty, removing only what a journal holds: --journal may name any folder
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(dir_, ec)) {
+    const std::string n = e.path().filename().string();
+    const bool ours = n == "identity" || n.rfind("identity.tmp.", 0) == 0 ||
+                      (n.rfind("part-", 0) == 0 && e.path().extension() == ".csv");
+    if (!ours)
+      throw JournalError(dir_.string() + " holds " + n + ", which is not part of a sweep journal: name another folder",
+                         true);
+    old.push_back(e.path());
+  }
+  for (const auto& f : old) fs::remove(f, ec);
+  ec.clear();
   fs::create_directories(dir_, ec);
   if (ec || !write_file_atomic(id, identity_))
     throw JournalError("cannot write the sweep journal " + dir_.string() + (ec ? ": " + ec.message() : ""), false);
@@ -225,7 +237,9 @@ bool SweepJournal::assemble(const fs::path& csv) const {
 
 void SweepJournal::remove() const {
   std::error_code ec;
-  fs::remove_all(dir_, ec);
+  for (const auto& f : part_files(dir_)) fs::remove(f, ec);
+  fs::remove(dir_ / "identity", ec);
+  fs::remove(dir_, ec);  // only when empty: --journal may name a folder that holds more
 }
 
 }  // namespace nhgen
