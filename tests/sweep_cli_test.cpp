@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,6 +37,22 @@ struct Folder {
   }
   ~Folder() { fs::remove_all(path); }
 };
+
+// A command line (not nhgen's): its status, stdout and stderr.
+test::CommandResult run_shell(const std::string& cmd) {
+  test::forbid_in_unit_tier("a generated simulator");
+  test::CommandResult r;
+  const fs::path err = fs::temp_directory_path() / fmt::format("nhgen_sweepcli_err_{}", ::getpid());
+  FILE* p = popen((cmd + " 2>'" + err.string() + "'").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  for (size_t k; (k = fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, k);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.err = slurp(err);
+  fs::remove(err);
+  return r;
+}
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
@@ -132,6 +150,40 @@ TEST(SweepCli, DrawsReachThePlantAndTheFiles) {
   EXPECT_LT(r_max, 0.3);
   EXPECT_GT(r_max - r_min, 0.05) << "64 uniform draws spread over the range";
   EXPECT_EQ(differ, rows) << "every drawn plant differs from the nominal one";
+}
+
+}  // namespace nhgen
+
+namespace nhgen {
+
+// The simulator by hand: a journal kept after a finished sweep (what nhgen does
+// until DIR is complete) makes a resume run nothing and write the same files.
+TEST(SweepCli, AKeptJournalResumesWithNothingToRun) {
+  const std::string spec = test::source_path("tests/report/unicycle_wheel.yaml");
+  Folder d("kept");
+  auto r = test::run_nhgen(fmt::format("sweep '{}' --samples 50 --out '{}' --quiet", spec, (d.path / "out").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  fs::path sim;
+  for (const auto& e : fs::directory_iterator(d.path / "out" / "code"))
+    if (e.path().filename().string().rfind("sim-", 0) == 0) sim = e.path();
+  ASSERT_FALSE(sim.empty());
+  const fs::path j = d.path / "journal", a = d.path / "a", b = d.path / "b";
+  const std::string base = fmt::format("'{}' sweep --samples 50 --threads 2 --no-progress --journal '{}' --keep-journal", sim.string(), j.string());
+  r = run_shell(fmt::format("{} --out '{}'", base, a.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(j / "identity")) << "the journal was kept";
+  r = run_shell(fmt::format("{} --out '{}' --resume", base, b.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming: 50 of 50 samples were finished"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("(50 samples resumed)"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(a / "sweep.json"), slurp(b / "sweep.json"));
+  EXPECT_EQ(slurp(a / "sweep_samples.csv"), slurp(b / "sweep_samples.csv"));
+  EXPECT_EQ(slurp(a / "sweep.json"), slurp(d.path / "out" / "sweep.json")) << "nhgen's own sweep wrote the same";
+  // without --keep-journal a finished sweep removes it
+  r = run_shell(fmt::format("'{}' sweep --samples 50 --no-progress --journal '{}' --out '{}'", sim.string(),
+                                    j.string(), (d.path / "c").string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(j));
 }
 
 }  // namespace nhgen

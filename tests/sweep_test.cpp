@@ -316,14 +316,15 @@ TEST(SweepTally, MergesToTheSameBitsInAnyGroupingAndTravelsIntact) {
   EXPECT_EQ(whole.failures_total, failures);
   EXPECT_EQ(whole.outcomes.converged, converged);
   ASSERT_EQ(whole.failures.size(), 9u);
-  long long expect = -1, listed = 0;  // the lowest nine indices that failed
+  size_t listed = 0;  // the lowest nine indices that failed, in order, with their outcome
   for (size_t i = 0; i < all.size() && listed < 9; ++i)
     if (all[i].reason != -1) {
-      EXPECT_EQ(whole.failures[static_cast<size_t>(listed)].index, static_cast<long long>(i));
+      EXPECT_EQ(whole.failures[listed].index, static_cast<long long>(i));
+      EXPECT_EQ(whole.failures[listed].reason, all[i].reason);
+      EXPECT_EQ(whole.failures[listed].final_norm, all[i].final_norm);
       ++listed;
-      expect = static_cast<long long>(i);
     }
-  EXPECT_GE(expect, 8);
+  EXPECT_EQ(listed, 9u);
   EXPECT_THROW(nhgen::unpack_tally(std::vector<char>(10, 0)), std::runtime_error);
 }
 

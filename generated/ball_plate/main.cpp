@@ -27,7 +27,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 0.5, 0.5, 0.5, 0.5, 0.5, };
   c.seed = 1ULL;
   c.samples = 200;
-  c.fingerprint = "8fd6cd3782c122c2 ls-steering";
+  c.fingerprint = "8fd6cd3782c122c2 ls-steering nhgen 0.1.0";
   return c;
 }
 

@@ -27,7 +27,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, };
   c.seed = 1ULL;
   c.samples = 200;
-  c.fingerprint = "e998dca9e1bd4f77 ls-steering";
+  c.fingerprint = "e998dca9e1bd4f77 ls-steering nhgen 0.1.0";
   return c;
 }
 

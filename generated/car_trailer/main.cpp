@@ -26,7 +26,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 1.0, 1.0, 0.5, 0.5, 0.5, };
   c.seed = 1ULL;
   c.samples = 200;
-  c.fingerprint = "81021ecd4e1e096a sigma-process";
+  c.fingerprint = "81021ecd4e1e096a sigma-process nhgen 0.1.0";
   return c;
 }
 

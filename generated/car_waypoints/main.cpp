@@ -25,7 +25,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
-  c.fingerprint = "bfe529116144709a chained-tracking";
+  c.fingerprint = "bfe529116144709a chained-tracking nhgen 0.1.0";
   return c;
 }
 

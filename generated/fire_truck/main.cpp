@@ -25,7 +25,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 1.0, 0.5, 0.5, 0.5, 0.5, 1.0, };
   c.seed = 1ULL;
   c.samples = 200;
-  c.fingerprint = "eebf9b8edc09e01d sigma-process";
+  c.fingerprint = "eebf9b8edc09e01d sigma-process nhgen 0.1.0";
   return c;
 }
 

@@ -25,7 +25,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 2.0, 2.0, 1.0, 1.0, };
   c.seed = 1ULL;
   c.samples = 1000;
-  c.fingerprint = "fee60bd445a08d8f sigma-process";
+  c.fingerprint = "fee60bd445a08d8f sigma-process nhgen 0.1.0";
   return c;
 }
 

@@ -27,7 +27,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 1.0, 1.0, 1.0, };
   c.seed = 1ULL;
   c.samples = 200;
-  c.fingerprint = "883d1cf59e469c82 ls-steering";
+  c.fingerprint = "883d1cf59e469c82 ls-steering nhgen 0.1.0";
   return c;
 }
 

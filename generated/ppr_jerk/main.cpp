@@ -26,7 +26,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
-  c.fingerprint = "4de18cb0336eeb31 sigma-process-p";
+  c.fingerprint = "4de18cb0336eeb31 sigma-process-p nhgen 0.1.0";
   return c;
 }
 

@@ -26,7 +26,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
-  c.fingerprint = "6be4e9669bffda16 sigma-process-p";
+  c.fingerprint = "6be4e9669bffda16 sigma-process-p nhgen 0.1.0";
   return c;
 }
 

@@ -27,7 +27,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
-  c.fingerprint = "40ecdb54c55cf6b0 surface-vessel";
+  c.fingerprint = "40ecdb54c55cf6b0 surface-vessel nhgen 0.1.0";
   return c;
 }
 

@@ -25,7 +25,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
-  c.fingerprint = "46e540fbd001689b sigma-process+ism";
+  c.fingerprint = "46e540fbd001689b sigma-process+ism nhgen 0.1.0";
   return c;
 }
 

@@ -26,7 +26,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { };
   c.seed = 1ULL;
   c.samples = 1000;
-  c.fingerprint = "12d57d78473a04ea sigma-process+ism";
+  c.fingerprint = "12d57d78473a04ea sigma-process+ism nhgen 0.1.0";
   return c;
 }
 

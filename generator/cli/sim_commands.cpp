@@ -352,35 +352,41 @@ int sweep_command(const SimCommand& c) {
   const int ranks = std::max(1, c.ranks);
   // threads per rank: the cores shared out (each rank at least one)
   const int threads = c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, cores / static_cast<unsigned>(ranks)));
-  for (const auto& j : p.jobs) {
-    const fs::path bin = build_job(c, p, j, staged.dir());
-    const fs::path journal = journals / (j.folder.empty() ? "sweep" : j.folder);
-    std::vector<std::string> args = launcher;
-    args.insert(args.end(), {bin.string(), "sweep", "--out", (staged.dir() / j.folder).string(), "--integrator",
-                             c.integrator, "--journal", journal.string(), "--threads", std::to_string(threads)});
-    if (c.samples > 0) args.insert(args.end(), {"--samples", std::to_string(c.samples)});
-    if (c.seed >= 0) args.insert(args.end(), {"--seed", std::to_string(c.seed)});
-    if (c.quiet) args.push_back("--no-progress");
-    if (c.resume) args.push_back("--resume");
-    if (!j.folder.empty()) std::cout << j.folder << ": ";
-    std::cout << std::flush;
-    try {
+  try {
+    for (const auto& j : p.jobs) {
+      const fs::path bin = build_job(c, p, j, staged.dir());
+      const fs::path journal = journals / (j.folder.empty() ? "sweep" : j.folder);
+      std::vector<std::string> args = launcher;
+      // the journal stays until DIR is complete: an interrupt after one method of
+      // --method all finished must not run that method again
+      args.insert(args.end(), {bin.string(), "sweep", "--out", (staged.dir() / j.folder).string(), "--integrator",
+                               c.integrator, "--journal", journal.string(), "--keep-journal", "--threads",
+                               std::to_string(threads)});
+      if (c.samples > 0) args.insert(args.end(), {"--samples", std::to_string(c.samples)});
+      if (c.seed >= 0) args.insert(args.end(), {"--seed", std::to_string(c.seed)});
+      if (c.quiet) args.push_back("--no-progress");
+      if (c.resume) args.push_back("--resume");
+      if (!j.folder.empty()) std::cout << j.folder << ": ";
+      std::cout << std::flush;
       run_simulator(args);
-    } catch (const Interrupted&) {
+      write_law_files(staged.dir() / j.folder, j);
+    }
+    carry_over(p, staged.dir(), true);
+    write_report(c, p, staged.dir());
+    check_interrupt();
+    commit(p, staged, c.quiet);
+  } catch (const Interrupted&) {
+    std::error_code ec;
+    if (fs::exists(journals, ec))
       std::cerr << fmt::format("nhgen: the finished samples are kept in {}: the same command with --resume goes on\n",
                                journals.string());
-      throw;
-    }
-    write_law_files(staged.dir() / j.folder, j);
+    throw;
   }
   {
+    OutputSection s;  // DIR is complete: the samples are in it
     std::error_code ec;
-    fs::remove_all(journals, ec);  // each simulator removed its own; the folder goes too
+    fs::remove_all(journals, ec);
   }
-  carry_over(p, staged.dir(), true);
-  write_report(c, p, staged.dir());
-  check_interrupt();
-  commit(p, staged, c.quiet);
   return 0;
 }
 

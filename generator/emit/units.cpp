@@ -180,23 +180,19 @@ class UnitEmitter {
     const bool scaled = sweep && sweep->perturbation_scale;
     if (scaled) plant_params.push_back({scale, "plant::" + generated_identifier("perturbation_scale"), ""});
     // plant::set_draws takes the draws in SweepSpec::draws() order: the parameters, then the scale
-    std::vector<std::pair<std::string, std::string>> drawn;  // member, nominal value
+    list drawn;
+    auto add_drawn = [&](const std::string& member, const std::string& nominal) {
+      data dd;
+      dd.set("name", member);
+      dd.set("nominal", nominal);
+      dd.set("index", std::to_string(drawn.size()));
+      drawn.push_back(dd);
+    };
     if (sweep)
-      for (const auto& dr : sweep->parameters) drawn.emplace_back(generated_identifier("true_" + dr.name), spec_identifier(dr.name));
-    if (scaled) drawn.emplace_back(generated_identifier("perturbation_scale"), "1.0");
-    std::string block;
-    if (!drawn.empty()) {
-      block =
-          "  // What simulation.sweep draws per sample: the plant's true parameters (the\n"
-          "  // controller keeps the nominal constants above) and the perturbations'\n"
-          "  // amplitude. Per thread, because a sweep's threads simulate different draws.\n";
-      for (const auto& [member, nominal] : drawn) block += fmt::format("  static inline thread_local double {} = {};\n", member, nominal);
-      block += "  // sets this thread's plant to one sample's draws (SimConfig::set_draws)\n"
-               "  static void set_draws(const double* v) {\n";
-      for (size_t k = 0; k < drawn.size(); ++k) block += fmt::format("    {} = v[{}];\n", drawn[k].first, k);
-      block += "  }\n";
-    }
-    d.set("draws_block", block);
+      for (const auto& dr : sweep->parameters) add_drawn(generated_identifier("true_" + dr.name), spec_identifier(dr.name));
+    if (scaled) add_drawn(generated_identifier("perturbation_scale"), "1.0");
+    d.set("has_draws", !drawn.empty());
+    d.set("drawn", drawn);
     PlantModel pm = plant_model(sys_, cf_, scaled ? &scale : nullptr);
     std::vector<EmitBinding> in = bindings({state_, plant_params, time(sys_.time), inputs()});
     std::vector<EmitOutput> outs;
@@ -483,15 +479,18 @@ class UnitEmitter {
     d.set("sweep_hi", hi);
     d.set("seed", std::to_string(sim.sweep ? sim.sweep->seed : 1));
     d.set("samples", std::to_string(sim.sweep ? sim.sweep->samples : 1000));
-    // {name, 0 uniform | 1 normal, lo | mean, hi | sd}; a name is a parameter's (an identifier) or perturbation_scale
-    std::string draws;
-    if (sim.sweep && !sim.sweep->draws().empty()) {
-      draws = "  c.draws = {\n";
-      for (const auto& dr : sim.sweep->draws())
-        draws += fmt::format("      {{\"{}\", {}, {}, {}}},\n", dr.name, dr.normal ? 1 : 0, literal(dr.a), literal(dr.b));
-      draws += "  };\n  c.set_draws = &Model::plant::set_draws;\n";
-    }
-    d.set("draws_init", draws);
+    list draws;
+    if (sim.sweep)
+      for (const auto& dr : sim.sweep->draws()) {
+        data dd;
+        dd.set("name", dr.name);  // a parameter's name (an identifier) or perturbation_scale
+        dd.set("kind", dr.normal ? "1" : "0");
+        dd.set("a", literal(dr.a));
+        dd.set("b", literal(dr.b));
+        draws.push_back(dd);
+      }
+    d.set("has_draws", !draws.empty());
+    d.set("draws", draws);
     d.set("nhgen_version", std::string(NHGEN_VERSION));
     d.set("spec_hash", content_hash(opt_.spec_text));
     d.set("method", law_.method);

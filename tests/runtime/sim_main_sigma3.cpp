@@ -26,7 +26,7 @@ inline nhgen::SimConfig config() {
   c.sweep_hi = { 1.5, 1.0, 1.0, };
   c.seed = 12345ULL;
   c.samples = 500;
-  c.fingerprint = "test sigma_process";
+  c.fingerprint = "test sigma_process nhgen 0.1.0";
   return c;
 }
 

@@ -77,6 +77,7 @@ class ExactSum {
     // the top 64 bits, with every lower bit folded into the last one (sticky):
     // 64 > 53 + 2 bits, enough for a correctly rounded conversion of the whole
     const std::uint64_t a = static_cast<std::uint64_t>(c.limb_[top]);
+    if (a >> limb_bits) return negative ? -HUGE_VAL : HUGE_VAL;  // the top limb's carries: far past DBL_MAX
     const std::uint64_t b = top >= 1 ? static_cast<std::uint64_t>(c.limb_[top - 1]) : 0;
     const std::uint64_t d = top >= 2 ? static_cast<std::uint64_t>(c.limb_[top - 2]) : 0;
     int sh = 0;  // leading zeros of a as a 32-bit digit

@@ -3,7 +3,6 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -28,9 +27,10 @@ struct JournalError : std::runtime_error {
 ///   identity                 what the sweep is (model, options, space), one field a line
 ///   part-<rank>-<tag>.csv    each process appends the chunks it finishes: a chunk's
 ///                            rows (sample_rows.hpp), then the line "#chunk <k> <rows>"
-/// A process killed mid-write leaves at most a torn record at the end of its
-/// own part, which has no closing "#chunk" line and is ignored; a resumed run
-/// writes new parts beside the old ones. sweep_samples.csv is assembled from
+/// Each chunk is flushed as it is written, so a killed process loses only the
+/// chunks its threads were running, and leaves at most a torn record at the end
+/// of its own part, which has no closing "#chunk" line and is ignored; a
+/// resumed run writes new parts beside the old ones. sweep_samples.csv is assembled from
 /// the parts in chunk order at the end, and the folder removed.
 class SweepJournal : public SweepSink {
  public:
@@ -76,9 +76,9 @@ class SweepJournal : public SweepSink {
   long long chunk_ = 1, chunks_ = 0;
   std::vector<char> finished_;
   std::FILE* part_ = nullptr;
-  std::vector<char> buffer_;
+  std::filesystem::path part_path_;
+  bool wrote_ = false;
   bool write_failed_ = false;
-  std::chrono::steady_clock::time_point last_flush_;
   std::mutex mutex_;
 
   struct Span {

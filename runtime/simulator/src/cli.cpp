@@ -8,11 +8,12 @@
 //       every compiled-in initial condition: DIR/run_<k>.csv (k = 0, 1, ...) and DIR/summary.json;
 //       the CSV logs every K-th period (default: 1, or more to stay within max_csv_rows rows, csv.hpp)
 //   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
-//             [--resume] [--journal J] [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R]
-//             [--t-final T]
+//             [--resume] [--journal J] [--keep-journal] [--integrator ...] [--substeps S]
+//             [--abs-tol A] [--rel-tol R] [--t-final T]
 //       Monte Carlo over the compiled-in box and draws: DIR/sweep.json, DIR/sweep_samples.csv (one
 //       row per sample, streamed to the journal J, default DIR/sweep.journal, as chunks finish),
-//       success rate and CI on stdout. --resume goes on from the journal of an interrupted sweep.
+//       success rate and CI on stdout. --resume goes on from the journal of an interrupted sweep;
+//       --keep-journal leaves a finished sweep's journal (a resume then runs nothing again).
 //       Linked with nhgen_simulator_mpi and started by mpirun or srun, the ranks share the
 //       samples (chunk k on rank k mod ranks), each with T threads; DIR must be on a file
 //       system every rank sees.
@@ -58,7 +59,8 @@ const char* usage_text() {
   return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]\n"
          "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M]\n"
-         "                 [--no-progress] [--resume] [--journal J] [--integrator rk4|adaptive]\n"
+         "                 [--no-progress] [--resume] [--journal J] [--keep-journal]\n"
+         "                 [--integrator rk4|adaptive]\n"
          "                 [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim bench [--repeat R] [--integrator rk4|adaptive] [--substeps S]\n"
          "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
@@ -106,6 +108,7 @@ struct Args {
   long long max_failures = 100;
   bool progress = true;
   bool resume = false;
+  bool keep_journal = false;
   std::string journal;
   long long repeat = 10;
 };
@@ -124,7 +127,8 @@ Args parse_args(int argc, char** argv) {
     if (a.command == "run") return opt == "--out" || opt == "--log-stride";
     if (a.command == "sweep")
       return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
-             opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal";
+             opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal" ||
+             opt == "--keep-journal";
     return opt == "--repeat";
   };
   for (int i = 2; i < argc; ++i) {
@@ -140,9 +144,10 @@ Args parse_args(int argc, char** argv) {
       return a;
     }
     if (!allowed(opt)) throw UsageError{"unknown option '" + opt + "' for 'sim " + a.command + "'"};
-    if (opt == "--no-progress" || opt == "--resume") {
+    if (opt == "--no-progress" || opt == "--resume" || opt == "--keep-journal") {
       if (has_val) throw UsageError{opt + " takes no value"};
       if (opt == "--resume") a.resume = true;
+      else if (opt == "--keep-journal") a.keep_journal = true;
       else a.progress = false;
       continue;
     }
@@ -330,6 +335,9 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, Proce
     } catch (const JournalError& e) {
       status = e.mismatch ? exit_usage : exit_io;
       message = e.what();
+    } catch (const std::exception& e) {  // a file system error: every rank must hear of it
+      status = exit_io;
+      message = std::string("the sweep journal ") + journal_dir.string() + ": " + e.what();
     }
   }
   if (!group.all(status == exit_ok)) {
@@ -374,7 +382,7 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, Proce
     std::fprintf(stderr, "sim: cannot write '%s'\n", path.string().c_str());
     return exit_io;
   }
-  journal.remove();
+  if (!a.keep_journal) journal.remove();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   std::printf("success rate %.4f (%lld/%lld), 95%% CI [%.4f, %.4f]; seed %llu, ", s.success_rate, s.successes,
               s.samples, s.ci95.lo, s.ci95.hi, static_cast<unsigned long long>(s.seed));

@@ -6,11 +6,15 @@
 // A sweep communicates little: the finished-chunk map of a resumed sweep
 // (rank 0 to all, a byte per chunk) and each rank's tally at the end (a few
 // kilobytes, to rank 0). Samples never travel: each rank derives its own from
-// (seed, index) and streams them to its own part of the journal.
+// (seed, index) and streams them to its own part of the journal. A rank that
+// cannot go on where the others wait in a collective aborts the job (MPI_Abort)
+// rather than leave them waiting.
 #include <mpi.h>
 
 #include <climits>
-#include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
 
 #include "nhgen_sim/process_group.hpp"
 
@@ -26,7 +30,12 @@ class MpiProcesses : public ProcessGroup {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
   }
-  ~MpiProcesses() override { MPI_Finalize(); }
+  // Leaving by an exception the other ranks do not know of would leave them
+  // waiting in a collective forever: abort the whole job instead.
+  ~MpiProcesses() override {
+    if (std::uncaught_exceptions() > exceptions_) MPI_Abort(MPI_COMM_WORLD, 3);
+    MPI_Finalize();
+  }
   int rank() const override { return rank_; }
   int size() const override { return size_; }
   bool all(bool ok) override {
@@ -37,12 +46,12 @@ class MpiProcesses : public ProcessGroup {
   void broadcast(std::vector<char>& bytes) override {
     long long n = static_cast<long long>(bytes.size());
     MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
-    if (n > INT_MAX) throw std::length_error("broadcast of more than 2^31 bytes");
+    if (n > INT_MAX) fail("a broadcast of more than 2^31 bytes (the finished-chunk map)");
     bytes.resize(static_cast<std::size_t>(n));
     MPI_Bcast(bytes.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
   }
   std::vector<std::vector<char>> gather(const std::vector<char>& bytes) override {
-    if (bytes.size() > INT_MAX) throw std::length_error("a rank's tally exceeds 2^31 bytes");
+    if (bytes.size() > INT_MAX) fail("a rank's tally exceeds 2^31 bytes");
     int n = static_cast<int>(bytes.size());
     std::vector<int> sizes(rank_ == 0 ? static_cast<std::size_t>(size_) : 0), offsets;
     MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -50,7 +59,7 @@ class MpiProcesses : public ProcessGroup {
     if (rank_ == 0) {
       long long total = 0;
       for (int s : sizes) offsets.push_back(static_cast<int>(total)), total += s;
-      if (total > INT_MAX) throw std::length_error("the ranks' tallies exceed 2^31 bytes");
+      if (total > INT_MAX) fail("the ranks' tallies exceed 2^31 bytes (fewer ranks, or a smaller --max-failures)");
       all.resize(static_cast<std::size_t>(total));
     }
     MPI_Gatherv(bytes.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
@@ -63,6 +72,13 @@ class MpiProcesses : public ProcessGroup {
 
  private:
   int rank_ = 0, size_ = 1;
+  int exceptions_ = std::uncaught_exceptions();
+  // a limit one rank hits while the others wait in the collective: end them all
+  [[noreturn]] void fail(const char* why) const {
+    std::fprintf(stderr, "sim: rank %d: %s\n", rank_, why);
+    MPI_Abort(MPI_COMM_WORLD, 3);
+    std::abort();  // MPI_Abort does not return
+  }
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -172,9 +173,7 @@ void SweepJournal::open_part(int rank) {
                              std::to_string(process_id()) + ".csv");
   part_ = std::fopen(p.string().c_str(), "wb");
   if (!part_) throw JournalError("cannot write " + p.string(), false);
-  buffer_.resize(1 << 20);  // a write per megabyte (or per second), not per chunk
-  last_flush_ = std::chrono::steady_clock::now();
-  std::setvbuf(part_, buffer_.data(), _IOFBF, buffer_.size());
+  part_path_ = p;
 }
 
 bool SweepJournal::close_part() {
@@ -182,6 +181,8 @@ bool SweepJournal::close_part() {
   const bool ok = std::fflush(part_) == 0 && std::ferror(part_) == 0;
   const bool closed = std::fclose(part_) == 0;
   part_ = nullptr;
+  std::error_code ec;
+  if (!wrote_) fs::remove(part_path_, ec);  // a rank with nothing to run leaves no part
   return ok && closed && !write_failed_;
 }
 
@@ -200,13 +201,10 @@ void SweepJournal::write(long long chunk, long long first_index, const std::vect
   }
   text += kMarker + std::to_string(chunk) + " " + std::to_string(samples.size()) + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!part_ || std::fwrite(text.data(), 1, text.size(), part_) != text.size()) write_failed_ = true;
-  // a killed process loses what its buffer holds: at most about a second of work
-  const auto now = std::chrono::steady_clock::now();
-  if (part_ && now - last_flush_ > std::chrono::seconds(1)) {
-    if (std::fflush(part_) != 0) write_failed_ = true;
-    last_flush_ = now;
-  }
+  // flushed per chunk: a killed process loses only the chunks its threads were running
+  if (!part_ || std::fwrite(text.data(), 1, text.size(), part_) != text.size() || std::fflush(part_) != 0)
+    write_failed_ = true;
+  wrote_ = true;
 }
 
 bool SweepJournal::assemble(const fs::path& csv) const {
@@ -222,12 +220,25 @@ bool SweepJournal::assemble(const fs::path& csv) const {
   AtomicFile out(csv);
   if (!out) return false;
   std::fputs(header_.c_str(), out.get());
-  std::vector<std::ifstream> in;
-  for (const auto& f : files) in.emplace_back(f, std::ios::binary);
+  // at most kOpen parts open at once: a sweep resumed many times on many ranks has
+  // more parts than a process may open files (chunks alternate between the ranks' parts)
+  constexpr std::size_t kOpen = 64;
+  std::map<std::size_t, std::ifstream> open;
+  std::vector<std::size_t> opened;  // in the order they were opened: the oldest goes first
   std::vector<char> buf;
   for (const Span& s : where) {
-    std::ifstream& f = in[s.file];
+    auto it = open.find(s.file);
+    if (it == open.end()) {
+      if (open.size() >= kOpen) {
+        open.erase(opened.front());
+        opened.erase(opened.begin());
+      }
+      it = open.emplace(s.file, std::ifstream(files[s.file], std::ios::binary)).first;
+      opened.push_back(s.file);
+    }
+    std::ifstream& f = it->second;
     buf.resize(static_cast<std::size_t>(s.length));
+    f.clear();
     f.seekg(static_cast<std::streamoff>(s.offset));
     if (!f.read(buf.data(), static_cast<std::streamsize>(s.length))) return false;
     if (std::fwrite(buf.data(), 1, buf.size(), out.get()) != buf.size()) return false;
