@@ -285,8 +285,78 @@ std::string journal_identity(const ModelInfo& info, const SimConfig& cfg, const 
   return id;
 }
 
-// Runs this rank's share of the sweep into the journal; on rank 0, merges every
-// rank's tally and writes sweep.json and sweep_samples.csv. Every rank calls
+// A phase's outcome on one rank: its exit status and what to say.
+struct Phase {
+  int status = exit_ok;
+  std::string message;
+};
+
+// Every rank agrees whether all passed; a rank that failed exits with its own
+// status, and rank 0 fails too when another rank did.
+bool all_passed(ProcessGroup& group, const Phase& mine, int& exit_status) {
+  if (group.all(mine.status == exit_ok)) return true;
+  exit_status = mine.status != exit_ok ? mine.status : group.rank() == 0 ? exit_io : exit_ok;
+  return false;
+}
+
+// Rank 0: the output folder, and the tally and finished-chunk map of what an
+// interrupted run left (or a fresh journal).
+Phase open_journal(const Args& a, SweepJournal& journal, SweepTally& prior, std::vector<char>& finished,
+                   long long samples) {
+  Phase ph;
+  try {
+    if (!make_out_dir(a.out)) throw JournalError("", false);  // make_out_dir said why
+    bool discarded = false;
+    prior = journal.prepare(a.resume, &discarded);
+    if (discarded)
+      std::fprintf(stderr, "sim: an unfinished sweep in %s was discarded (--resume goes on with one)\n",
+                   journal.dir().string().c_str());
+    if (a.resume)
+      std::fprintf(stderr, "sim: resuming: %lld of %lld samples were finished\n", journal.finished_samples(), samples);
+    finished = journal.finished_chunks();
+  } catch (const JournalError& e) {
+    ph = {e.mismatch ? exit_usage : exit_io, e.what()};
+  } catch (const std::exception& e) {  // a file system error: every rank must hear of it
+    ph = {exit_io, std::string("the sweep journal ") + journal.dir().string() + ": " + e.what()};
+  }
+  return ph;
+}
+
+// This rank's chunks, streamed into its part of the journal.
+Phase run_my_chunks(const CompiledModel& m, const SweepSpace& space, const SweepOptions& so, SweepJournal& journal,
+                    int rank, SweepTally& mine, int& threads) {
+  Phase ph;
+  try {
+    journal.open_part(rank);
+    mine = run_sweep_chunks(m, space, so, &journal, &threads);
+    if (!journal.close_part()) throw JournalError("cannot write the sweep journal in " + journal.dir().string(), false);
+  } catch (const JournalError& e) {
+    ph = {exit_io, e.what()};
+  } catch (const std::exception& e) {
+    ph = {exit_internal, std::string("internal error: ") + e.what()};
+  }
+  return ph;
+}
+
+// Rank 0, every rank's tally in hand: sweep_samples.csv from the journal, then sweep.json.
+int write_sweep_outputs(const Args& a, const CompiledModel& m, const SweepResult& s, const SweepJournal& journal) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::path(a.out) / "sweep.json", samples = fs::path(a.out) / "sweep_samples.csv";
+  if (!journal.assemble(samples)) {
+    std::fprintf(stderr, "sim: cannot assemble '%s' from the journal %s (it is kept: --resume)\n",
+                 samples.string().c_str(), journal.dir().string().c_str());
+    return exit_io;
+  }
+  if (!write_file_atomic(path, sweep_summary_json(summary_info(m.info, a.sim), s))) {
+    std::fprintf(stderr, "sim: cannot write '%s'\n", path.string().c_str());
+    return exit_io;
+  }
+  if (!a.keep_journal) journal.remove();
+  return exit_ok;
+}
+
+// The sweep on every rank: rank 0 opens the journal, every rank runs its
+// chunks, rank 0 merges the tallies and writes the outputs. Every rank calls
 // the same collectives in the same order, failing or not, so none waits forever.
 int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, ProcessGroup& group) {
   namespace fs = std::filesystem;
@@ -314,81 +384,39 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, Proce
   const SweepSpace space = space_of(cfg);
   const fs::path journal_dir = a.journal.empty() ? fs::path(a.out) / "sweep.journal" : fs::path(a.journal);
   SweepJournal journal(journal_dir, journal_identity(m.info, cfg, so, space), m.info, space, so);
-
-  // rank 0 makes the folders and reads what an interrupted run finished
   int status = exit_ok;
-  std::string message;
+
   SweepTally prior;
   std::vector<char> finished;
-  if (root) {
-    try {
-      if (!make_out_dir(a.out)) throw JournalError("", false);
-      bool discarded = false;
-      prior = journal.prepare(a.resume, &discarded);
-      if (discarded)
-        std::fprintf(stderr, "sim: an unfinished sweep in %s was discarded (--resume goes on with one)\n",
-                     journal_dir.string().c_str());
-      if (a.resume)
-        std::fprintf(stderr, "sim: resuming: %lld of %lld samples were finished\n", journal.finished_samples(),
-                     so.samples);
-      finished = journal.finished_chunks();
-    } catch (const JournalError& e) {
-      status = e.mismatch ? exit_usage : exit_io;
-      message = e.what();
-    } catch (const std::exception& e) {  // a file system error: every rank must hear of it
-      status = exit_io;
-      message = std::string("the sweep journal ") + journal_dir.string() + ": " + e.what();
-    }
-  }
-  if (!group.all(status == exit_ok)) {
-    if (root && !message.empty()) std::fprintf(stderr, "sim: %s\n", message.c_str());
-    return status != exit_ok ? status : root ? exit_io : exit_ok;
-  }
+  const Phase opened = root ? open_journal(a, journal, prior, finished, so.samples) : Phase{};
+  if (!opened.message.empty()) std::fprintf(stderr, "sim: %s\n", opened.message.c_str());
+  if (!all_passed(group, opened, status)) return status;
   group.broadcast(finished);
   journal.set_finished_chunks(std::move(finished));
 
   SweepTally mine;
   int threads = 0;
-  try {
-    journal.open_part(group.rank());
-    mine = run_sweep_chunks(m, space, so, &journal, &threads);
-    if (!journal.close_part()) throw JournalError("cannot write the sweep journal in " + journal_dir.string(), false);
-  } catch (const JournalError& e) {
-    status = exit_io;
-    message = e.what();
-  } catch (const std::exception& e) {
-    status = exit_internal;
-    message = std::string("internal error: ") + e.what();
-  }
-  if (!message.empty()) std::fprintf(stderr, "sim: rank %d: %s\n", group.rank(), message.c_str());
-  // a rank that failed says why and exits with its status; rank 0 then fails too
-  if (!group.all(status == exit_ok)) return status != exit_ok ? status : root ? exit_io : exit_ok;
+  const Phase ran = run_my_chunks(m, space, so, journal, group.rank(), mine, threads);
+  if (!ran.message.empty()) std::fprintf(stderr, "sim: rank %d: %s\n", group.rank(), ran.message.c_str());
+  if (!all_passed(group, ran, status)) return status;
 
   const std::vector<std::vector<char>> tallies = group.gather(pack_tally(mine));
   if (!root) return exit_ok;
   SweepTally all = prior;
   all.max_failures = so.max_failures;
   for (const auto& t : tallies) all.merge(unpack_tally(t));
-  const long long resumed = prior.samples;
+  if (all.samples != so.samples) {
+    std::fprintf(stderr, "sim: internal error: the ranks ran %lld of %lld samples\n", all.samples, so.samples);
+    return exit_internal;
+  }
   const SweepResult s = sweep_result(all, space, so);
-  const fs::path path = fs::path(a.out) / "sweep.json";
-  const fs::path samples = fs::path(a.out) / "sweep_samples.csv";
-  if (all.samples != so.samples || !journal.assemble(samples)) {
-    std::fprintf(stderr, "sim: cannot assemble '%s' from the journal %s (it is kept: --resume)\n",
-                 samples.string().c_str(), journal_dir.string().c_str());
-    return exit_io;
-  }
-  if (!write_file_atomic(path, sweep_summary_json(summary_info(m.info, a.sim), s))) {
-    std::fprintf(stderr, "sim: cannot write '%s'\n", path.string().c_str());
-    return exit_io;
-  }
-  if (!a.keep_journal) journal.remove();
+  if (const int written = write_sweep_outputs(a, m, s, journal); written != exit_ok) return written;
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   std::printf("success rate %.4f (%lld/%lld), 95%% CI [%.4f, %.4f]; seed %llu, ", s.success_rate, s.successes,
               s.samples, s.ci95.lo, s.ci95.hi, static_cast<unsigned long long>(s.seed));
   if (group.size() > 1) std::printf("%d ranks x ", group.size());
   std::printf("%d threads, %.2f s", threads, wall);
-  if (resumed > 0) std::printf(" (%lld samples resumed)", resumed);
+  if (prior.samples > 0) std::printf(" (%lld samples resumed)", prior.samples);
   std::printf("\n");
   return exit_ok;
 }
