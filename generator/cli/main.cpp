@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
   sw->add_option("spec", sweep.spec, "the system's YAML spec")->required();
   sw->add_option("--out", sweep.out, "output directory")->required();
   sw->add_option("--samples", sweep.samples, "number of samples (default: the spec's)")->check(CLI::Range(1L, 100000000L));
-  sw->add_option("--threads", sweep.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  sw->add_option("--threads", sweep.threads, "worker threads per process (default: the cores, shared out over the ranks)")->check(CLI::Range(1, 1024));
   sw->add_option("--seed", sweep.seed, "seed (default: the spec's)")->check(CLI::Range(0LL, 1LL << 62));
   sw->add_option("--method", sweep.method, "control method, or 'all' (one folder each)");
   sw->add_option("--integrator", sweep.integrator, "rk4 or adaptive")->check(CLI::IsMember({"rk4", "adaptive"}));
