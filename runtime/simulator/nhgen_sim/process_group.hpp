@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include "nhgen_sim/sweep.hpp"
+
 namespace nhgen {
 
 /// What a sweep needs of its processes, all collective (every rank calls them
@@ -25,6 +27,14 @@ class ProcessGroup {
   virtual std::vector<std::vector<char>> gather(const std::vector<char>& bytes) = 0;
   /// "MPI" or "one process", for messages.
   virtual const char* kind() const = 0;
+  /// A dealer of `total` chunk positions over the ranks, asked `batch` at a time
+  /// (collective: every rank calls it with the same total); null for one process,
+  /// whose threads share an atomic counter instead.
+  virtual std::unique_ptr<ChunkDealer> chunk_dealer(long long total, int batch) {
+    (void)total;
+    (void)batch;
+    return nullptr;
+  }
 };
 
 /// This program's processes: MPI_Init (with threads: MPI_THREAD_FUNNELED, only

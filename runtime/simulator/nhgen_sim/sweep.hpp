@@ -86,6 +86,8 @@ inline long long sweep_chunk_size(long long samples) noexcept {
   return std::max(1LL, std::min(256LL, samples / 4096));
 }
 
+class ChunkDealer;
+
 struct SweepOptions {
   long long samples = 1000;
   std::uint64_t seed = 1;
@@ -93,7 +95,8 @@ struct SweepOptions {
   SimOptions sim;               // logging is never used in a sweep
   bool progress = true;         // a bar on stderr, only when stderr is a terminal
   std::size_t max_failures = 100;  // failures listed (the lowest indices); all are counted
-  int rank = 0, ranks = 1;      // this process runs the chunks k with k mod ranks == rank
+  int rank = 0, ranks = 1;      // without a dealer, this process runs the chunks k with k mod ranks == rank
+  ChunkDealer* dealer = nullptr;  // with one, the ranks take chunks as they go (an MPI job)
   /// Sets this thread's plant to a sample's draws (SimConfig::set_draws); null when there are none.
   void (*set_draws)(const double* values) = nullptr;
 };
@@ -172,9 +175,8 @@ struct SweepResult {
   Stat time_near_singular;       // over all runs
   long long runs_near_singular = 0;
   long long steps_total = 0;     // controller periods, all runs
-  long long resumed = 0;         // samples a resumed sweep found finished (not deterministic: not in sweep.json)
-  double wall_seconds = 0;       // likewise
-  int threads = 0, ranks = 1;    // likewise
+  double wall_seconds = 0;       // not deterministic: not in sweep.json
+  int threads = 0;               // likewise
 };
 
 /// Receives each finished chunk's samples (a SweepJournal streams them to disk).
@@ -187,9 +189,29 @@ class SweepSink {
   virtual void write(long long chunk, long long first_index, const std::vector<SweepSample>& samples) = 0;
 };
 
-/// Runs this rank's chunks (SweepOptions::rank, ranks) that `sink` has not
-/// finished: closed loops from sample_point(seed, i), on `threads` std::threads
-/// taking chunks from an atomic counter; returns their tally. Throws
+/// Hands out the positions 0, 1, ... of the chunks still to run (the same list
+/// on every rank) to the ranks of an MPI job as they ask, so that a rank whose
+/// chunks happen to run long is not the one every other rank waits for.
+/// ProcessGroup::chunk_dealer makes one (src/process_group_mpi.cpp).
+class ChunkDealer {
+ public:
+  virtual ~ChunkDealer() = default;
+  /// The next position for one of this rank's worker threads, or -1 when every
+  /// chunk has been dealt; thread-safe, may wait for pump().
+  virtual long long next() = 0;
+  /// Called by the rank's main thread, again and again, while the workers run
+  /// and after they are done: serves and refills (MPI is called from there only).
+  /// False once this rank has nothing more to do for the others.
+  virtual bool pump() = 0;
+  /// This rank's workers are done (or failed): what they did not take is not needed.
+  virtual void workers_done() = 0;
+};
+
+/// Runs the chunks that `sink` has not finished: closed loops from
+/// sample_point(seed, i), on `threads` std::threads; returns their tally.
+/// Without a dealer, this rank's chunks are k with k mod ranks == rank
+/// (SweepOptions::rank, ranks), its threads taking them from an atomic counter;
+/// with one, every rank's threads take chunks from it. Throws
 /// std::invalid_argument when the box has the wrong size (or the integrator
 /// asked for is not compiled in). runtime/simulator/src/sweep.cpp.
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,

@@ -15,7 +15,7 @@
 //       success rate and CI on stdout. --resume goes on from the journal of an interrupted sweep;
 //       --keep-journal leaves a finished sweep's journal (a resume then runs nothing again).
 //       Linked with nhgen_simulator_mpi and started by mpirun or srun, the ranks share the
-//       samples (chunk k on rank k mod ranks), each with T threads; DIR must be on a file
+//       samples (rank 0 deals the chunks as the ranks ask), each with T threads; DIR must be on a file
 //       system every rank sees.
 //   sim bench [--repeat R] [--integrator ...] [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]
 //       the compiled-in initial conditions R times, no logging: controller steps per second
@@ -35,6 +35,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "nhgen/options.hpp"
@@ -392,6 +393,11 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, Proce
   if (!opened.message.empty()) std::fprintf(stderr, "sim: %s\n", opened.message.c_str());
   if (!all_passed(group, opened, status)) return status;
   group.broadcast(finished);
+  // the ranks take the unfinished chunks as they go (an MPI job; null for one process)
+  const long long unfinished = std::count(finished.begin(), finished.end(), 0);
+  const std::unique_ptr<ChunkDealer> dealer =
+      group.chunk_dealer(unfinished, a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency()));
+  so.dealer = dealer.get();
   journal.set_finished_chunks(std::move(finished));
 
   SweepTally mine;

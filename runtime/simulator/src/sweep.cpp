@@ -123,10 +123,12 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
   const long long n = std::max(0LL, opt.samples);
   const long long chunk = sweep_chunk_size(n), chunks = (n + chunk - 1) / chunk;
   const int ranks = std::max(1, opt.ranks), rank = std::clamp(opt.rank, 0, ranks - 1);
-  // this rank's chunks that are still to run
+  ChunkDealer* const dealer = opt.dealer;
+  // the chunks still to run: with a dealer every rank's list is the same (every
+  // unfinished chunk) and the dealer hands out its positions; without, this rank's
   std::vector<long long> todo;
   long long todo_samples = 0;
-  for (long long k = rank; k < chunks; k += ranks)
+  for (long long k = dealer ? 0 : rank; k < chunks; k += dealer ? 1 : ranks)
     if (!sink || !sink->finished(k)) {
       todo.push_back(k);
       todo_samples += std::min(n, (k + 1) * chunk) - k * chunk;
@@ -139,19 +141,28 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
   for (auto& t : tallies) t.max_failures = opt.max_failures;
   std::atomic<std::size_t> next{0};
   std::atomic<long long> done{0};
+  std::atomic<int> running{threads};
   std::exception_ptr error;
   std::mutex error_mutex;
   std::atomic<bool> failed{false};
   SimOptions sim = opt.sim;
+  // the next chunk for a worker, or -1
+  auto take = [&]() -> long long {
+    if (failed.load(std::memory_order_relaxed)) return -1;
+    if (dealer) {
+      const long long pos = dealer->next();
+      return pos < 0 ? -1 : todo[static_cast<std::size_t>(pos)];
+    }
+    const std::size_t t = next.fetch_add(1);
+    return t < todo.size() ? todo[t] : -1;
+  };
 
   auto worker = [&](SweepTally& tally) {
     try {
       std::vector<double> x0(nx), draws(space.draws.size());
       std::vector<SweepSample> samples;
-      for (;;) {
-        const std::size_t t = next.fetch_add(1);
-        if (t >= todo.size() || failed.load(std::memory_order_relaxed)) return;
-        const long long k = todo[t], begin = k * chunk, end = std::min(n, begin + chunk);
+      for (long long k; (k = take()) >= 0;) {
+        const long long begin = k * chunk, end = std::min(n, begin + chunk);
         samples.clear();
         for (long long i = begin; i < end; ++i) {
           sample_point(opt.seed, static_cast<std::uint64_t>(i), space, x0.data(), draws.data());
@@ -167,23 +178,40 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
       if (!error) error = std::current_exception();
       failed.store(true);
     }
+    running.fetch_sub(1);
   };
 
   const auto t0 = Clock::now();
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads));
   for (int w = 0; w < threads; ++w) pool.emplace_back(worker, std::ref(tallies[static_cast<std::size_t>(w)]));
-  if (opt.progress && rank == 0 && stderr_is_terminal()) {
-    // at most ~10 updates a second: the bar must not cost the workers anything
-    while (done.load(std::memory_order_relaxed) < todo_samples && !failed.load()) {
-      print_progress(done.load(std::memory_order_relaxed), todo_samples,
-                     std::chrono::duration<double>(Clock::now() - t0).count());
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // The main thread serves the dealer (the only thread that talks to the other
+  // ranks) and draws the bar, at most ~10 times a second: it must not cost the
+  // workers anything.
+  // (no bar across ranks: under mpirun no rank's stderr is a terminal)
+  const bool bar = opt.progress && !dealer && stderr_is_terminal();
+  if (dealer || bar) {
+    auto last = Clock::now() - std::chrono::seconds(1);
+    while (running.load() > 0) {
+      if (dealer) dealer->pump();
+      if (bar && Clock::now() - last > std::chrono::milliseconds(100)) {
+        print_progress(done.load(std::memory_order_relaxed), todo_samples,
+                       std::chrono::duration<double>(Clock::now() - t0).count());
+        last = Clock::now();
+      }
+      std::this_thread::sleep_for(dealer ? std::chrono::milliseconds(1) : std::chrono::milliseconds(20));
     }
-    print_progress(done.load(), todo_samples, std::chrono::duration<double>(Clock::now() - t0).count());
-    std::fputc('\n', stderr);
+    if (bar) {
+      print_progress(done.load(), todo_samples,
+                     std::chrono::duration<double>(Clock::now() - t0).count());
+      std::fputc('\n', stderr);
+    }
   }
   for (auto& th : pool) th.join();
+  if (dealer) {  // this rank is done; rank 0 serves the others until they are too
+    dealer->workers_done();
+    while (dealer->pump()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   if (error) std::rethrow_exception(error);
   SweepTally all;
   all.max_failures = opt.max_failures;
