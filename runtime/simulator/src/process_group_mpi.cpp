@@ -31,8 +31,8 @@ namespace {
 // Rank 0 keeps the counter of positions dealt; its own workers take from it
 // directly, and its main thread answers the other ranks' requests (tag kAsk:
 // how many wanted, 0 = no more; reply kDeal: that many positions, or none when
-// all are dealt). The other ranks' main threads keep a small queue filled for
-// their workers. Only main threads call MPI (MPI_THREAD_FUNNELED).
+// all are dealt). The other ranks' main threads keep two chunks per worker
+// queued. Only main threads call MPI (MPI_THREAD_FUNNELED).
 class MpiChunkDealer : public ChunkDealer {
  public:
   MpiChunkDealer(int rank, int size, long long total, int batch)
@@ -113,8 +113,11 @@ class MpiChunkDealer : public ChunkDealer {
       std::lock_guard<std::mutex> lock(mutex_);
       have = queue_.size();
     }
-    // workers done (failed): say so, so that rank 0 stops waiting for this rank
-    const long long want = done_ ? 0 : have < static_cast<std::size_t>(batch_) ? batch_ : -1;
+    // Two chunks per thread queued: the next one is there while a request is on
+    // its way (a round trip is a millisecond or two, a chunk at least a few).
+    // Workers done (failed): say so, so that rank 0 stops waiting for this rank.
+    const std::size_t low = 2 * static_cast<std::size_t>(batch_);
+    const long long want = done_ ? 0 : have < low ? static_cast<long long>(low - have) : -1;
     if (want >= 0) {
       MPI_Send(&want, 1, MPI_LONG_LONG, 0, kAsk, MPI_COMM_WORLD);
       asking_ = true;
