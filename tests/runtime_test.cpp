@@ -993,6 +993,8 @@ TEST(RuntimeTemplate, CMakeListsRenders) {
   EXPECT_EQ(r.find("{{"), std::string::npos);
   EXPECT_NE(r.find("project(sigma3_sim LANGUAGES CXX)"), std::string::npos);
   EXPECT_NE(r.find("\"/opt/nhgen/runtime\""), std::string::npos);
-  EXPECT_NE(r.find("add_executable(sim main.cpp)"), std::string::npos);
+  EXPECT_NE(r.find("add_executable(${name} main.cpp)"), std::string::npos);
+  EXPECT_NE(r.find("nhgen_simulator_executable(sim nhgen_simulator)"), std::string::npos);
+  EXPECT_NE(r.find("nhgen_simulator_executable(sim_mpi nhgen_simulator_mpi)"), std::string::npos);
   EXPECT_EQ(r.find("Eigen"), std::string::npos);  // nothing generated uses it
 }

@@ -25,6 +25,7 @@
 #include "nhgen_sim/sweep.hpp"
 #include "nhgen_sim/sweep_journal.hpp"
 #include "nhgen_sim/tally_wire.hpp"
+#include "runtime/test_models.hpp"
 #include "runtime/unicycle_model.hpp"
 
 namespace fs = std::filesystem;
@@ -32,39 +33,21 @@ using Unicycle = nhgen_gen::unicycle::model;
 
 namespace {
 
-// x' = -p x with p the plant's own per-thread value (what a generated plant
-// does with a drawn parameter); the controller does nothing. So a run from x0
-// ends at |x0| e^(-p T), T = t_final = 1 (RK4 at dt = 1e-3: relative error ~1e-14).
+// test_models.hpp's decay with x' = -p x, p the plant's own per-thread value
+// (what a generated plant does with a drawn parameter). So a run from x0 ends
+// at |x0| e^(-p T), T = t_final = 1 (RK4 at dt = 1e-3: relative error ~1e-14).
 struct drawn_decay {
-  struct meta {
-    static constexpr int nx = 1, nu = 1, nz = 0, nmon = 0, nmodes = 0;
+  struct meta : nhgen_test::decay::meta {
     static constexpr const char* system = "drawn_decay";
-    static constexpr const char* method = "none";
-    static constexpr std::array<const char*, nx> state_names{"x"};
-    static constexpr std::array<const char*, nu> input_names{"u"};
-    static constexpr std::array<const char*, nz> chained_names{};
-    static constexpr std::array<const char*, nmon> monitor_names{};
-    static constexpr std::array<const char*, nmodes> mode_names{};
     static constexpr double dt = 1e-3, t_final = 1.0, success_radius = 1e-9;
-    static constexpr double singular_threshold = 0.0;
   };
-  struct plant {
+  struct plant : nhgen_test::decay::plant {
     static inline thread_local double p = 1.0;
     static void set_draws(const double* v) { p = v[0]; }
     static void rhs(double, const double* x, const double*, double* dx) { dx[0] = -p * x[0]; }
-    static bool in_domain(const double*) { return true; }
-    static double singular_margin(const double*) { return std::numeric_limits<double>::infinity(); }
   };
-  struct transform {
-    static void to_chained(const double*, double*) {}
-  };
-  class controller {
-   public:
-    void reset(double, const double*) {}
-    void step(double, const double*, double* u) { u[0] = 0; }
-    int mode() const { return 0; }
-    const double* monitors() const { return nullptr; }
-  };
+  using transform = nhgen_test::decay::transform;
+  using controller = nhgen_test::decay::controller;
 };
 
 struct TempDir {

@@ -28,26 +28,22 @@ find_package(Boost REQUIRED)        # headers only: Boost.Odeint
 set(NHGEN_SIMULATOR_RUNTIME_DIR "${NHGEN_RUNTIME_DIR_ABS}")
 add_subdirectory("${NHGEN_SIMULATOR_DIR_ABS}" nhgen_simulator)
 
-add_executable(sim main.cpp)
-target_include_directories(sim PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
-target_link_libraries(sim PRIVATE nhgen_simulator Boost::headers)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(sim PRIVATE -O2)   # after the build type's -O3: the last one wins
-elseif(MSVC)
-  target_compile_options(sim PRIVATE /O2)
-endif()
-
+# main.cpp as the executable `name`, linked with the simulator application `library`
+function(nhgen_simulator_executable name library)
+  add_executable(${name} main.cpp)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
+  target_link_libraries(${name} PRIVATE ${library} Boost::headers)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PRIVATE -O2)   # after the build type's -O3: the last one wins
+  elseif(MSVC)
+    target_compile_options(${name} PRIVATE /O2)
+  endif()
+endfunction()
+nhgen_simulator_executable(sim nhgen_simulator)
 # sim_mpi: the same simulator over the ranks of an MPI job (mpirun, srun; docs/sweeps.md),
 # when the simulator application found MPI (Debian: libopenmpi-dev; -DNHGEN_WITH_MPI=OFF: not built)
 if(TARGET nhgen_simulator_mpi)
-  add_executable(sim_mpi main.cpp)
-  target_include_directories(sim_mpi PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${NHGEN_RUNTIME_DIR_ABS}")
-  target_link_libraries(sim_mpi PRIVATE nhgen_simulator_mpi Boost::headers)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(sim_mpi PRIVATE -O2)
-  elseif(MSVC)
-    target_compile_options(sim_mpi PRIVATE /O2)
-  endif()
+  nhgen_simulator_executable(sim_mpi nhgen_simulator_mpi)
 endif()
 
 # the C ABI (c_api.h): link brockett_3_c from C, C++ or anything with a C FFI

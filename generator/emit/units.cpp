@@ -179,18 +179,16 @@ class UnitEmitter {
     symbol scale("perturbation_scale");
     const bool scaled = sweep && sweep->perturbation_scale;
     if (scaled) plant_params.push_back({scale, "plant::" + generated_identifier("perturbation_scale"), ""});
-    // plant::set_draws takes the draws in SweepSpec::draws() order: the parameters, then the scale
+    // plant::set_draws takes the draws in SweepSpec::draws() order, as main.cpp lists them
     list drawn;
-    auto add_drawn = [&](const std::string& member, const std::string& nominal) {
-      data dd;
-      dd.set("name", member);
-      dd.set("nominal", nominal);
-      dd.set("index", std::to_string(drawn.size()));
-      drawn.push_back(dd);
-    };
     if (sweep)
-      for (const auto& dr : sweep->parameters) add_drawn(generated_identifier("true_" + dr.name), spec_identifier(dr.name));
-    if (scaled) add_drawn(generated_identifier("perturbation_scale"), "1.0");
+      for (const auto& dr : sweep->draws()) {
+        data dd;
+        dd.set("name", generated_identifier(dr.scale ? "perturbation_scale" : "true_" + dr.name));
+        dd.set("nominal", dr.scale ? std::string("1.0") : spec_identifier(dr.name));
+        dd.set("index", std::to_string(drawn.size()));
+        drawn.push_back(dd);
+      }
     d.set("has_draws", !drawn.empty());
     d.set("drawn", drawn);
     PlantModel pm = plant_model(sys_, cf_, scaled ? &scale : nullptr);

@@ -832,6 +832,7 @@ void Loader::read_simulation(const YAML::Node& node) {
       if (sw.draws_parameter("perturbation_scale"))
         fail(ps, "simulation.sweep.perturbation_scale", "a drawn parameter is named perturbation_scale too: rename it");
       sw.perturbation_scale = read_draw(ps, "simulation.sweep.perturbation_scale", "perturbation_scale");
+      sw.perturbation_scale->scale = true;
     }
     s.sweep = sw;
   }

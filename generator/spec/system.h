@@ -67,6 +67,7 @@ struct SweepDrawSpec {
   std::string name;     // a parameter's, or "perturbation_scale"
   bool normal = false;  // uniform on [a, b), or normal with mean a and standard deviation b
   double a = 0, b = 0;
+  bool scale = false;   // the perturbations' amplitude, not a parameter
 };
 
 struct SweepSpec {
