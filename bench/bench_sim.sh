@@ -8,6 +8,9 @@
 #      sigma-phase loop, K read from `nhgen synthesize --json`), pinned the same way, from
 #      a start that enters the sigma phase at once; nhgen is timed from that start too
 #      (a spec variant) and the two states after 10 s (10^4 steps) are compared.
+#      Ceiling in the same run: bench/hand_car_loop.cpp, the same loop written by hand in
+#      C++ (compiled -O2 as nhgen run compiles), alternating with nhgen's sigma-start bench;
+#      goal: nhgen within 1.2x of it.
 #   b. the car's sweep of 10^4 samples (t_final 20 s, step 1 ms: the spec's), `nhgen sweep`
 #      with 1 and 2 threads (alternating), median of $SWEEP_REPEAT wall times each (simulator
 #      already compiled); goals: < 60 s each, speed-up 1 -> 2 threads >= 1.8x.
@@ -154,14 +157,6 @@ if have a; then
   [[ $t != timeout ]] || die "nhgen run (sigma-start variant) cut off"
   cssim="$(sim_of "$tmp/cs")"
   "$cssim" run --out "$tmp/cs10" --t-final 10 >/dev/null || die "sim run --t-final 10 failed"
-  srates=()
-  for _ in $(seq "$repeat"); do
-    ${pin[@]+"${pin[@]}"} "$cssim" bench --repeat 100 --t-final 10 >"$tmp/bench.txt" || die "sim bench failed"
-    r="$(bench_rate "$tmp/bench.txt")"; [[ -n $r ]] || die "unreadable sim bench output: $(cat "$tmp/bench.txt")"
-    srates+=("$r")
-  done
-  nh_srate="$(median "${srates[@]}")"
-
   # k and K of the generated law (mode "sigma"), for the peer
   "$nhgen" synthesize "$tmp/car_sigma.yaml" --json >"$tmp/law.json" 2>"$tmp/law.err" ||
     die "nhgen synthesize failed: $(cat "$tmp/law.err")"
@@ -182,12 +177,28 @@ print(k, *K)
 EOF
 )" || die "could not read k, K from nhgen synthesize --json"
   read -r k K1 K2 K3 <<<"$gains"
+
+  # the ceiling: the same sigma-phase loop written by hand in C++ (bench/hand_car_loop.cpp),
+  # compiled as nhgen run compiles, alternating with nhgen's so that both see the same load
+  "$cxx" -std=c++17 -O2 -o "$tmp/hand_car_loop" "$root/bench/hand_car_loop.cpp" || die "could not compile the hand loop"
+  srates=(); hrates=()
+  for _ in $(seq "$repeat"); do
+    ${pin[@]+"${pin[@]}"} "$cssim" bench --repeat 100 --t-final 10 >"$tmp/bench.txt" || die "sim bench failed"
+    r="$(bench_rate "$tmp/bench.txt")"; [[ -n $r ]] || die "unreadable sim bench output: $(cat "$tmp/bench.txt")"
+    srates+=("$r")
+    ${pin[@]+"${pin[@]}"} "$tmp/hand_car_loop" "${x0[@]}" 10000 0.001 "$k" "$K1" "$K2" "$K3" 100 >"$tmp/hand.txt" ||
+      die "the hand loop failed"
+    r="$(sed -n 's/^steps_per_s //p' "$tmp/hand.txt")"; [[ -n $r ]] || die "unreadable hand loop output: $(cat "$tmp/hand.txt")"
+    hrates+=("$r")
+  done
+  nh_srate="$(median "${srates[@]}")"
+  hand_rate="$(median "${hrates[@]}")"
   ${pin[@]+"${pin[@]}"} python3 "$peer" --x0 "${x0[@]}" --steps 20000 --at 10000 --k "$k" --K "$K1" "$K2" "$K3" \
     --repeat "$repeat" --numpy-batch 1000 >"$tmp/peer.json" 2>"$tmp/peer.err" ||
     die "peer failed: $(cat "$tmp/peer.err")"
 
   python3 - "$nh_rate" "$nh_srate" "$tmp/peer.json" "$tmp/cs10/summary.json" "$tmp/cs10/run_0.csv" \
-    "$k" "$K1" "$K2" "$K3" "${rates[*]}" "${srates[*]}" <<'EOF'
+    "$k" "$K1" "$K2" "$K3" "${rates[*]}" "${srates[*]}" "$hand_rate" "${hrates[*]}" "$tmp/hand.txt" <<'EOF'
 import csv, json, math, sys
 nh, nhs = float(sys.argv[1]), float(sys.argv[2])
 peer = json.load(open(sys.argv[3]))
@@ -220,7 +231,14 @@ print(f"  state at t = 10 s: nhgen {['%.10g' % v for v in a]} (modes {sorted(mod
 print(f"                     peer  {['%.10g' % v for v in b]}")
 print(f"  max |difference| {diff:.2g} (largest |component| {scale:.2g}): {'agree' if ok else 'DISAGREE'}"
       f"{'' if modes == {'1'} else '  (nhgen left the sigma phase: not the same loop)'}")
+hand = float(sys.argv[12])
+hand_state = [float(v) for v in open(sys.argv[14]).read().split("final")[1].split()]
+hdiff = max(abs(p - q) for p, q in zip(a, hand_state))
+print(f"  hand-written C++ loop, same start and loop:  {hand:.3g} steps/s  (median of: {fmt(sys.argv[13])}); "
+      f"its state at 10 s differs from nhgen's by {hdiff:.2g}: {'agree' if hdiff <= 1e-9 else 'DISAGREE'}")
 print(f"  goal >= 1e7 steps/s: {'PASS' if nh >= 1e7 else 'FAIL'} ({nh:.3g}, {nh / 1e7:.2f} of the goal)")
+print(f"  goal within 1.2x of the hand loop: {'PASS' if hand <= 1.2 * nhs else 'FAIL'} "
+      f"(hand / nhgen = {hand / nhs:.2f}, same start and loop)")
 EOF
   echo
 fi

@@ -22,6 +22,7 @@
 #include "emit/straightline.h"
 #include "emit/template_renderer.h"
 #include "algebra/nonsmooth.h"
+#include "nhgen/math.hpp"
 #include "test_support.h"
 
 namespace {
@@ -236,6 +237,37 @@ TEST(EmitStraightline, SharesRepeatedSubexpressions) {
   EXPECT_EQ(st.tree_operations, 9u);
 }
 
+// Definitions (a controller's chained coordinates) are lowered in the same pass
+// as the outputs that read them, so their trigonometry is computed once.
+TEST(EmitStraightline, DefinitionsShareWithTheOutputs) {
+  symbol th("theta"), ph("phi"), z2("z2"), z3("z3");
+  const std::vector<NamedValue> defs = {{z2, tan(ph) / pow(cos(th), 3)}, {z3, tan(th) + z2}};
+  // the outputs: the definition itself, a law in the definitions, and one in the states
+  const std::vector<ex> es = {z2, -3 * z2 + z3 / cos(th), sin(ph) / cos(th)};
+  const std::string body = emit_body(bind_inputs({th, ph}), defs, to_outputs(es), "  ");
+  EXPECT_EQ(count(body, "std::cos(theta)"), 1u) << body;
+  EXPECT_EQ(count(body, "std::tan(phi)"), 1u) << body;
+  EXPECT_EQ(body.find("z2"), std::string::npos) << "a definition is not loaded: " << body;
+  // the same values as the outputs with the definitions substituted
+  const ex z2v = defs[0].value, z3v = defs[1].value.subs(z2 == z2v);
+  const std::vector<ex> flat = {z2v, -3 * z2v + z3v / cos(th), sin(ph) / cos(th)};
+  const Straightline with = eliminate_common(es, {th, ph}, defs), without = eliminate_common(flat, {th, ph});
+  auto evaluate = [&](const Straightline& sl) {
+    exmap at = {{th, numeric(3, 10)}, {ph, numeric(-1, 5)}};
+    for (const Assignment& a : sl.temps) at[a.symbol] = evalf(a.value.subs(at));
+    std::vector<double> v;
+    for (const ex& o : sl.outputs) v.push_back(ex_to<numeric>(evalf(o.subs(at))).to_double());
+    return v;
+  };
+  const std::vector<double> a = evaluate(with), b = evaluate(without);
+  ASSERT_EQ(a.size(), 3u);
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-14 * std::fabs(b[i])) << i;
+  EXPECT_LE(straightline_operations(with), straightline_operations(without));
+  // a definition may not rename an input or be given twice
+  EXPECT_THROW(eliminate_common({th}, {th, ph}, {{th, ph}}), std::invalid_argument);
+  EXPECT_THROW(eliminate_common({z2}, {th, ph}, {{z2, th}, {z2, ph}}), std::invalid_argument);
+}
+
 TEST(EmitStraightline, SharesFactorsAndTermsAcrossNodes) {
   symbol a("a"), b("b"), c("c"), d("d"), e("e");
   // a*b*c once: (a*b)*c, then times d and times e
@@ -396,6 +428,35 @@ TEST(EmitPrinter, Rules) {
   EXPECT_EQ(body.find("pow"), std::string::npos) << body;
 }
 
+// x^(j/3) is printed through one cube root of x (runtime/nhgen/math.hpp), whose
+// powers are shared; cube_root keeps std::pow(x, 1/3)'s values off the positive axis.
+TEST(EmitPrinter, CubeRoots) {
+  symbol x("x");
+  const std::vector<ex> es = {pow(x, numeric(1, 3)), pow(x, numeric(2, 3)), pow(x, numeric(-1, 3))};
+  const std::string body = emit_body(bind_inputs({x}), to_outputs(es));
+  EXPECT_EQ(count(body, "nhgen::cube_root(x)"), 1u) << body;
+  EXPECT_EQ(body.find("pow"), std::string::npos) << body;
+  EXPECT_TRUE(std::isnan(nhgen::cube_root(-8.0)));  // as std::pow(-8, 1.0/3)
+  EXPECT_TRUE(std::isnan(std::pow(-8.0, 1.0 / 3)));
+  EXPECT_FALSE(std::signbit(nhgen::cube_root(-0.0)));  // +0, as std::pow(-0, 1.0/3)
+  EXPECT_FALSE(std::signbit(std::pow(-0.0, 1.0 / 3)));
+  EXPECT_TRUE(std::isnan(nhgen::cube_root(NAN)));
+  EXPECT_EQ(nhgen::cube_root(INFINITY), INFINITY);
+  // within 2 ulp of the cube root (GiNaC, 40 digits), at cubes k^3 and across the range,
+  // where pow(x, 1.0/3) is off by up to |ln x| 2^-54 relative (1/3 is not a double)
+  auto ulps_off = [](double got, double x) {
+    Digits = 40;
+    const double exact = ex_to<numeric>(evalf(pow(numeric(x), numeric(1, 3)))).to_double();
+    return std::fabs(got - exact) / std::ldexp(1.0, std::ilogb(exact) - 52);
+  };
+  for (int k = 2; k <= 1000; ++k) {
+    const double c = static_cast<double>(k) * k * k;
+    EXPECT_LE(ulps_off(nhgen::cube_root(c), c), 2.0) << k;
+  }
+  for (double v : {1e-300, 0.3, 2.0, 1e10, 7.5e307}) EXPECT_LE(ulps_off(nhgen::cube_root(v), v), 2.0) << v;
+  EXPECT_GT(ulps_off(std::pow(1e-300, 1.0 / 3), 1e-300), 10.0) << "the premise: pow is worse far from 1";
+}
+
 TEST(EmitPrinter, LoadsOnlyUsedInputsUnderTheirLocals) {
   symbol x("x"), y("y"), in("in"), t0("t0"), kw("int"), st("std"), l("l");
   std::vector<EmitBinding> b = {{x, "in[0]", spec_identifier("x")},  {y, "in[1]", spec_identifier("y")},
@@ -440,6 +501,12 @@ TEST(EmitCompiled, AgreesWithGiNaC) {
                  {{0.5, 3}, {0.1, 2}},
                  {sqrt(x), pow(x, numeric(-1, 2)), pow(x, numeric(3, 2)), pow(x, numeric(-5, 2)) * y,
                   pow(x * x + y * y, numeric(3, 2)), pow(x + y, numeric(1, 3)), pow(x, y), sqrt(numeric(2)) * x}});
+  // cube roots: nhgen::cube_root and its powers (x > 0; 0 and negatives in EmitPrinter.CubeRoots)
+  fns.push_back({"third_powers",
+                 {x, y},
+                 {{0.1, 3}, {-2, 2}},
+                 {pow(x, numeric(1, 3)), pow(x, numeric(2, 3)), pow(x, numeric(-1, 3)), pow(x, numeric(4, 3)) * y,
+                  pow(abs(y), numeric(1, 3)) + pow(abs(y), numeric(5, 3)), pow(x * x + y * y, numeric(-2, 3))}});
   fns.push_back({"nonsmooth",
                  {x, y},
                  {{-2, 2}, {-2, 2}},

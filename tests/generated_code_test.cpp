@@ -96,6 +96,7 @@ ReferenceStep reference_step(const System& sys, const ControlLaw& law, const std
 std::string driver_source(size_t nx, size_t nu, size_t nz) {
   return fmt::format(R"(#include <cstdio>
 #include "model.hpp"
+#include "nhgen/model.hpp"
 using M = nhgen_gen::SYSTEM::model;
 int main() {{
   double x[{0}], u[{1}], v[{1}], t, dx[{0}], z[{2} + 1], vm[{1}], um[{1}], uc[{1}];
@@ -116,6 +117,10 @@ int main() {{
     for (double a : vm) std::printf("%.17g ", a);
     for (double a : um) std::printf("%.17g ", a);
     for (double a : uc) std::printf("%.17g ", a);
+    // the singular margin: the plant's, and the controller's from its step (-1: it has none)
+    double cm = -1;
+    if constexpr (nhgen::has_controller_margin<M::controller>::value) cm = c.singular_margin();
+    std::printf("%.17g %.17g ", M::plant::singular_margin(x), cm);
     std::printf("%d\n", c.mode());
   }}
 }}
@@ -174,6 +179,8 @@ void check_example(const std::string& name, const std::string& method = "", cons
   for (const auto& pt : pts) {
     std::vector<double> got(nx + nz + 3 * nu);
     for (double& g : got) ASSERT_EQ(std::fscanf(out, "%lf", &g), 1);
+    double plant_margin = 0, controller_margin = 0;
+    ASSERT_EQ(std::fscanf(out, "%lf %lf", &plant_margin, &controller_margin), 2);
     int mode = -1;
     ASSERT_EQ(std::fscanf(out, "%d", &mode), 1);
     exmap at = p.sys.parameter_values();
@@ -194,6 +201,15 @@ void check_example(const std::string& name, const std::string& method = "", cons
       if (cf) EXPECT_TRUE(close(got[k], value(cf->inputs[r], at))) << name << " v" << r;
     for (size_t j = 0; j < nu; ++j, ++k)
       if (cf) EXPECT_TRUE(close(got[k], value(cf->inverse_inputs[j], at))) << name << " u(v)" << j;
+    // min |factor| of the singular set, exactly; the controller shares its trigonometry
+    double margin = INFINITY;
+    if (cf)
+      for (const auto& f : cf->singular) margin = std::min(margin, std::fabs(value(f.readable, at)));
+    EXPECT_TRUE(close(plant_margin, margin)) << name << " plant margin " << plant_margin << " vs " << margin;
+    if (cf && !cf->singular.empty())
+      EXPECT_TRUE(close(controller_margin, margin)) << name << " controller margin " << controller_margin << " vs " << margin;
+    else
+      EXPECT_EQ(controller_margin, -1) << name << ": a controller margin without singular factors";
     ReferenceStep ref = reference_step(p.sys, law, xs, t);
     EXPECT_EQ(mode, ref.mode) << name;
     if (mode == ref.mode)

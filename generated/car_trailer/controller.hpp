@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -36,99 +37,156 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+    margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      case 1: outputs_1(t, x, u, r.data()); break;
-      case 2: outputs_2(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
-
+  // plant::singular_margin of the x of the last step (+inf before the first),
+  // computed with the law's own trigonometry
+  double singular_margin() const { return margin_; }
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 5 + 1> defs_{};
   std::array<double, 1 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_x = x[0];
-    const double s_y = x[1];
-    const double s_phi = x[2];
-    const double s_theta0 = x[3];
-    const double s_theta1 = x[4];
-    const double tmp0 = std::cos(s_theta1);
-    const double tmp1 = tmp0*tmp0;
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = tmp0*tmp2;
-    const double tmp4 = s_theta0 - s_theta1;
-    const double tmp5 = std::sin(tmp4);
-    const double tmp6 = std::cos(s_phi);
-    const double tmp7 = plant::s_L*tmp6;
-    const double tmp8 = tmp0*tmp5*tmp7;
-    const double tmp9 = std::cos(tmp4);
-    const double tmp10 = std::sin(s_theta1);
-    const double tmp11 = tmp5*tmp5;
-    const double tmp12 = tmp7*tmp9*tmp10*tmp11;
-    const double tmp13 = std::sin(s_phi);
-    const double tmp14 = plant::s_d1*tmp0*tmp13;
-    const double tmp15 = tmp8 - 3.0*tmp12 - tmp14;
-    const double tmp16 = plant::s_d1*plant::s_d1;
-    const double tmp17 = tmp9*tmp9;
-    const double tmp18 = tmp9*tmp17;
-    const double tmp19 = -tmp15/(tmp3*tmp7*tmp16*tmp18);
-    const double tmp20 = tmp0*tmp1;
-    const double tmp21 = tmp5/(plant::s_d1*tmp9*tmp20);
-    const double tmp22 = tmp10/tmp0;
-    defs_[0] = s_x;
-    defs_[1] = tmp19;
-    defs_[2] = tmp21;
-    defs_[3] = tmp22;
-    defs_[4] = s_y;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  double margin_ = std::numeric_limits<double>::infinity();
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
-      case 1: return transitions_1(t, x);
-      case 2: return transitions_2(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
+      case 1: return mode_1(t, x, u, r, may_switch);
+      case 2: return mode_2(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: open-loop
-  bool transitions_0(double t, const double* x) {
+  // mode 0: open-loop. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 5> f{};
     {
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_phi = x[2];
+      const double s_theta0 = x[3];
+      const double s_theta1 = x[4];
       const double s_t = t;
-      const double g_z1 = defs_[0];
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
       const double g_dir = latched_[2];
-      const double tmp0 = g_dir*g_z1;
-      const double tmp1 = -g_c + tmp0;
-      const double tmp2 = -g_t0 + s_t - 1.0;
-      g[0] = tmp1;
-      g[1] = tmp2;
+      const double g_z1s = latched_[3];
+      const double tmp0 = std::cos(s_theta1);
+      const double tmp1 = tmp0*tmp0;
+      const double tmp2 = tmp1*tmp1;
+      const double tmp3 = tmp0*tmp2;
+      const double tmp4 = std::cos(s_phi);
+      const double tmp5 = plant::s_L*tmp4;
+      const double tmp6 = s_theta0 - s_theta1;
+      const double tmp7 = std::sin(tmp6);
+      const double tmp8 = tmp0*tmp7;
+      const double tmp9 = tmp5*tmp8;
+      const double tmp10 = tmp7*tmp7;
+      const double tmp11 = std::cos(tmp6);
+      const double tmp12 = std::sin(s_theta1);
+      const double tmp13 = tmp11*tmp12;
+      const double tmp14 = tmp5*tmp10*tmp13;
+      const double tmp15 = std::sin(s_phi);
+      const double tmp16 = plant::s_d1*tmp15;
+      const double tmp17 = tmp0*tmp16;
+      const double tmp18 = tmp9 - 3.0*tmp14 - tmp17;
+      const double tmp19 = plant::s_d1*plant::s_d1;
+      const double tmp20 = tmp11*tmp11;
+      const double tmp21 = tmp11*tmp20;
+      const double tmp22 = -tmp18/(tmp3*tmp5*tmp19*tmp21);
+      const double tmp23 = tmp0*tmp1;
+      const double tmp24 = tmp7/(plant::s_d1*tmp11*tmp23);
+      const double tmp25 = tmp12/tmp0;
+      const double tmp26 = g_dir*s_x;
+      const double tmp27 = -g_c + tmp26;
+      const double tmp28 = -g_t0 + s_t - 1.0;
+      const double tmp29 = g_dir*g_z1s;
+      const double tmp30 = g_c - tmp29;
+      const double tmp31 = g_dir*tmp30;
+      const double tmp32 = tmp0*tmp11;
+      const double tmp33 = tmp31/tmp32;
+      const double tmp34 = tmp20*tmp20;
+      const double tmp35 = tmp4*tmp4;
+      const double tmp36 = plant::s_L*plant::s_L;
+      const double tmp37 = tmp35*tmp36;
+      const double tmp38 = tmp7*tmp37;
+      const double tmp39 = tmp34*tmp38;
+      const double tmp40 = tmp5*tmp16;
+      const double tmp41 = tmp8*tmp13*tmp40;
+      const double tmp42 = tmp1*tmp40;
+      const double tmp43 = tmp20*tmp42;
+      const double tmp44 = tmp12*tmp37;
+      const double tmp45 = tmp32*tmp44;
+      const double tmp46 = tmp1*tmp7;
+      const double tmp47 = tmp19*tmp46;
+      const double tmp48 = tmp35*tmp47;
+      const double tmp49 = tmp1*tmp38;
+      const double tmp50 = tmp34*tmp49;
+      const double tmp51 = tmp20*tmp38;
+      const double tmp52 = tmp20*tmp49;
+      const double tmp53 = tmp0*tmp21*tmp44;
+      const double tmp54 = 15.0*tmp39 - 10.0*tmp41 + 6.0*tmp42 - 5.0*tmp43 + 10.0*tmp45 - 3.0*tmp47 + 3.0*tmp48 - 3.0*tmp49 - 12.0*tmp50 - 15.0*tmp51 + 14.0*tmp52 - 10.0*tmp53;
+      const double tmp55 = tmp31*tmp54/(plant::s_L*tmp19*tmp20*tmp23);
+      const double tmp56 = g_dir*g_dir;
+      const double tmp57 = g_dir*tmp56;
+      const double tmp58 = tmp30*tmp30;
+      const double tmp59 = tmp30*tmp58;
+      const double tmp60 = tmp25*tmp57/tmp59;
+      const double tmp61 = g_dir*tmp22/tmp30;
+      const double tmp62 = tmp24*tmp56/tmp58;
+      const double tmp63 = 400.0*tmp60 + 3.0*tmp61 + 60.0*tmp62;
+      const double tmp64 = plant::s_L*plant::s_d1*tmp2*tmp21*tmp31*tmp35*tmp63;
+      const double tmp65 = tmp55 - 20.0*tmp64;
+      const double tmp66 = std::fabs(tmp24);
+      const double tmp67 = std::sqrt(tmp66);
+      const double tmp68 = std::fabs(s_y);
+      const double tmp69 = std::pow(tmp68, 0.25);
+      const double tmp70 = std::fabs(tmp25);
+      const double tmp71 = nhgen::cube_root(tmp70);
+      const double tmp72 = std::fabs(tmp22);
+      const double tmp73 = std::fabs(s_x);
+      const double tmp74 = tmp67 + tmp69 + tmp71 + tmp72 + tmp73;
+      defs_[0] = s_x;
+      defs_[1] = tmp22;
+      defs_[2] = tmp24;
+      defs_[3] = tmp25;
+      defs_[4] = s_y;
+      g[0] = tmp27;
+      g[1] = tmp28;
+      u[0] = tmp33;
+      u[1] = tmp65;
+      mon_[0] = tmp74;
+      f[0] = tmp11;
+      f[1] = tmp0;
+      f[2] = tmp4;
+      f[3] = plant::s_L;
+      f[4] = plant::s_d1;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -141,115 +199,116 @@ class controller {
     }
     return false;
   }
-  void outputs_0(double t, const double* x, double* u, double* r) {
+  // mode 1: sigma. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_1(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_phi = x[2];
-    const double s_theta0 = x[3];
-    const double s_theta1 = x[4];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double g_c = latched_[1];
-    const double g_dir = latched_[2];
-    const double g_z1s = latched_[3];
-    const double tmp0 = g_dir*g_z1s;
-    const double tmp1 = g_c - tmp0;
-    const double tmp2 = g_dir*tmp1;
-    const double tmp3 = s_theta0 - s_theta1;
-    const double tmp4 = std::cos(tmp3);
-    const double tmp5 = std::cos(s_theta1);
-    const double tmp6 = tmp4*tmp5;
-    const double tmp7 = tmp2/tmp6;
-    const double tmp8 = tmp4*tmp4;
-    const double tmp9 = plant::s_d1*plant::s_d1;
-    const double tmp10 = tmp8*tmp8;
-    const double tmp11 = std::sin(tmp3);
-    const double tmp12 = std::cos(s_phi);
-    const double tmp13 = tmp12*tmp12;
-    const double tmp14 = plant::s_L*plant::s_L;
-    const double tmp15 = tmp13*tmp14;
-    const double tmp16 = tmp11*tmp15;
-    const double tmp17 = tmp10*tmp16;
-    const double tmp18 = std::sin(s_theta1);
-    const double tmp19 = plant::s_L*plant::s_d1;
-    const double tmp20 = std::sin(s_phi);
-    const double tmp21 = tmp12*tmp20;
-    const double tmp22 = tmp6*tmp11*tmp18*tmp19*tmp21;
-    const double tmp23 = tmp5*tmp5;
-    const double tmp24 = tmp19*tmp23;
-    const double tmp25 = tmp21*tmp24;
-    const double tmp26 = tmp8*tmp25;
-    const double tmp27 = tmp15*tmp18;
-    const double tmp28 = tmp6*tmp27;
-    const double tmp29 = tmp11*tmp23;
-    const double tmp30 = tmp9*tmp29;
-    const double tmp31 = tmp13*tmp30;
-    const double tmp32 = tmp16*tmp23;
-    const double tmp33 = tmp10*tmp32;
-    const double tmp34 = tmp8*tmp16;
-    const double tmp35 = tmp8*tmp32;
-    const double tmp36 = tmp4*tmp8;
-    const double tmp37 = tmp5*tmp27*tmp36;
-    const double tmp38 = 15.0*tmp17 - 10.0*tmp22 + 6.0*tmp25 - 5.0*tmp26 + 10.0*tmp28 - 3.0*tmp30 + 3.0*tmp31 - 3.0*tmp32 - 12.0*tmp33 - 15.0*tmp34 + 14.0*tmp35 - 10.0*tmp37;
-    const double tmp39 = tmp5*tmp23;
-    const double tmp40 = tmp2*tmp38/(plant::s_L*tmp8*tmp9*tmp39);
-    const double tmp41 = g_dir*g_dir;
-    const double tmp42 = g_dir*tmp41;
-    const double tmp43 = tmp1*tmp1;
-    const double tmp44 = tmp1*tmp43;
-    const double tmp45 = g_z4*tmp42/tmp44;
-    const double tmp46 = g_dir*g_z2/tmp1;
-    const double tmp47 = g_z3*tmp41/tmp43;
-    const double tmp48 = 400.0*tmp45 + 3.0*tmp46 + 60.0*tmp47;
-    const double tmp49 = tmp23*tmp23;
-    const double tmp50 = tmp2*tmp13*tmp19*tmp36*tmp48*tmp49;
-    const double tmp51 = tmp40 - 20.0*tmp50;
-    const double tmp52 = std::fabs(g_z3);
-    const double tmp53 = std::sqrt(tmp52);
-    const double tmp54 = std::fabs(g_z5);
-    const double tmp55 = std::pow(tmp54, 0.25);
-    const double tmp56 = std::fabs(g_z4);
-    const double tmp57 = std::pow(tmp56, (1.0/3.0));
-    const double tmp58 = std::fabs(g_z2);
-    const double tmp59 = std::fabs(g_z1);
-    const double tmp60 = tmp53 + tmp55 + tmp57 + tmp58 + tmp59;
-    u[0] = tmp7;
-    u[1] = tmp51;
-    mon_[0] = tmp60;
-
-  }
-  // mode 1: sigma
-  bool transitions_1(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 5> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z5);
-      const double tmp3 = std::pow(tmp2, 0.25);
-      const double tmp4 = std::fabs(g_z4);
-      const double tmp5 = std::pow(tmp4, (1.0/3.0));
-      const double tmp6 = std::fabs(g_z2);
-      const double tmp7 = std::fabs(g_z1);
-      const double tmp8 = -tmp1 - tmp3 - tmp5 - tmp6 - tmp7 + 1e-06;
-      const double tmp9 = -tmp7 + 1e-09;
-      const double tmp10 = tmp1 + tmp3 + tmp5 + tmp6 - 2e-06;
-      const double tmp11 = nhgen::min2(tmp9, tmp10);
-      g[0] = tmp8;
-      g[1] = tmp11;
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_phi = x[2];
+      const double s_theta0 = x[3];
+      const double s_theta1 = x[4];
+      const double tmp0 = std::cos(s_theta1);
+      const double tmp1 = tmp0*tmp0;
+      const double tmp2 = tmp1*tmp1;
+      const double tmp3 = tmp0*tmp2;
+      const double tmp4 = std::cos(s_phi);
+      const double tmp5 = plant::s_L*tmp4;
+      const double tmp6 = s_theta0 - s_theta1;
+      const double tmp7 = std::sin(tmp6);
+      const double tmp8 = tmp0*tmp7;
+      const double tmp9 = tmp5*tmp8;
+      const double tmp10 = tmp7*tmp7;
+      const double tmp11 = std::cos(tmp6);
+      const double tmp12 = std::sin(s_theta1);
+      const double tmp13 = tmp11*tmp12;
+      const double tmp14 = tmp5*tmp10*tmp13;
+      const double tmp15 = std::sin(s_phi);
+      const double tmp16 = plant::s_d1*tmp15;
+      const double tmp17 = tmp0*tmp16;
+      const double tmp18 = tmp9 - 3.0*tmp14 - tmp17;
+      const double tmp19 = plant::s_d1*plant::s_d1;
+      const double tmp20 = tmp11*tmp11;
+      const double tmp21 = tmp11*tmp20;
+      const double tmp22 = -tmp18/(tmp3*tmp5*tmp19*tmp21);
+      const double tmp23 = tmp0*tmp1;
+      const double tmp24 = tmp7/(plant::s_d1*tmp11*tmp23);
+      const double tmp25 = tmp12/tmp0;
+      const double tmp26 = std::fabs(tmp24);
+      const double tmp27 = std::sqrt(tmp26);
+      const double tmp28 = std::fabs(s_y);
+      const double tmp29 = std::pow(tmp28, 0.25);
+      const double tmp30 = std::fabs(tmp25);
+      const double tmp31 = nhgen::cube_root(tmp30);
+      const double tmp32 = std::fabs(tmp22);
+      const double tmp33 = std::fabs(s_x);
+      const double tmp34 = -tmp27 - tmp29 - tmp31 - tmp32 - tmp33 + 1e-06;
+      const double tmp35 = -tmp33 + 1e-09;
+      const double tmp36 = tmp27 + tmp29;
+      const double tmp37 = tmp31 + tmp32;
+      const double tmp38 = tmp36 + tmp37 - 2e-06;
+      const double tmp39 = nhgen::min2(tmp35, tmp38);
+      const double tmp40 = tmp0*tmp11;
+      const double tmp41 = -s_x/tmp40;
+      const double tmp42 = tmp24/s_x;
+      const double tmp43 = s_x*s_x;
+      const double tmp44 = tmp25/tmp43;
+      const double tmp45 = s_x*tmp43;
+      const double tmp46 = s_y/tmp45;
+      const double tmp47 = -128125.0*tmp22 + 976900.0*tmp42 - 3953484.0*tmp44 + 6978636.0*tmp46;
+      const double tmp48 = tmp4*tmp4;
+      const double tmp49 = plant::s_L*plant::s_d1*tmp2*tmp21*tmp47*tmp48;
+      const double tmp50 = tmp20*tmp20;
+      const double tmp51 = plant::s_L*plant::s_L;
+      const double tmp52 = tmp48*tmp51;
+      const double tmp53 = tmp7*tmp52;
+      const double tmp54 = tmp50*tmp53;
+      const double tmp55 = tmp5*tmp16;
+      const double tmp56 = tmp8*tmp13*tmp55;
+      const double tmp57 = tmp1*tmp55;
+      const double tmp58 = tmp20*tmp57;
+      const double tmp59 = tmp12*tmp52;
+      const double tmp60 = tmp40*tmp59;
+      const double tmp61 = tmp1*tmp7;
+      const double tmp62 = tmp19*tmp61;
+      const double tmp63 = tmp48*tmp62;
+      const double tmp64 = tmp1*tmp53;
+      const double tmp65 = tmp50*tmp64;
+      const double tmp66 = tmp20*tmp53;
+      const double tmp67 = tmp20*tmp64;
+      const double tmp68 = tmp0*tmp21*tmp59;
+      const double tmp69 = 15.0*tmp54 - 10.0*tmp56 + 6.0*tmp57 - 5.0*tmp58 + 10.0*tmp60 - 3.0*tmp62 + 3.0*tmp63 - 3.0*tmp64 - 12.0*tmp65 - 15.0*tmp66 + 14.0*tmp67 - 10.0*tmp68;
+      const double tmp70 = s_x*tmp69/(plant::s_L*tmp19*tmp20*tmp23);
+      const double tmp71 = 2.0*tmp49/15625.0 - tmp70;
+      const double tmp72 = tmp33 + tmp36 + tmp37;
+      defs_[0] = s_x;
+      defs_[1] = tmp22;
+      defs_[2] = tmp24;
+      defs_[3] = tmp25;
+      defs_[4] = s_y;
+      g[0] = tmp34;
+      g[1] = tmp39;
+      u[0] = tmp41;
+      u[1] = tmp71;
+      mon_[0] = tmp72;
+      f[0] = tmp11;
+      f[1] = tmp0;
+      f[2] = tmp4;
+      f[3] = plant::s_L;
+      f[4] = plant::s_d1;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -264,103 +323,78 @@ class controller {
     }
     return false;
   }
-  void outputs_1(double t, const double* x, double* u, double* r) {
+  // mode 2: hold. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_2(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_phi = x[2];
-    const double s_theta0 = x[3];
-    const double s_theta1 = x[4];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double tmp0 = s_theta0 - s_theta1;
-    const double tmp1 = std::cos(tmp0);
-    const double tmp2 = std::cos(s_theta1);
-    const double tmp3 = tmp1*tmp2;
-    const double tmp4 = -g_z1/tmp3;
-    const double tmp5 = g_z1*g_z1;
-    const double tmp6 = g_z4/tmp5;
-    const double tmp7 = g_z1*tmp5;
-    const double tmp8 = g_z5/tmp7;
-    const double tmp9 = g_z3/g_z1;
-    const double tmp10 = 128125.0*g_z2 + 3953484.0*tmp6 - 6978636.0*tmp8 - 976900.0*tmp9;
-    const double tmp11 = tmp2*tmp2;
-    const double tmp12 = tmp11*tmp11;
-    const double tmp13 = tmp1*tmp1;
-    const double tmp14 = tmp1*tmp13;
-    const double tmp15 = std::cos(s_phi);
-    const double tmp16 = tmp15*tmp15;
-    const double tmp17 = plant::s_L*plant::s_d1;
-    const double tmp18 = tmp10*tmp12*tmp14*tmp16*tmp17;
-    const double tmp19 = plant::s_d1*plant::s_d1;
-    const double tmp20 = tmp13*tmp13;
-    const double tmp21 = std::sin(tmp0);
-    const double tmp22 = plant::s_L*plant::s_L;
-    const double tmp23 = tmp16*tmp22;
-    const double tmp24 = tmp21*tmp23;
-    const double tmp25 = tmp20*tmp24;
-    const double tmp26 = std::sin(s_theta1);
-    const double tmp27 = std::sin(s_phi);
-    const double tmp28 = tmp15*tmp27;
-    const double tmp29 = tmp3*tmp17*tmp21*tmp26*tmp28;
-    const double tmp30 = tmp11*tmp17;
-    const double tmp31 = tmp28*tmp30;
-    const double tmp32 = tmp13*tmp31;
-    const double tmp33 = tmp23*tmp26;
-    const double tmp34 = tmp3*tmp33;
-    const double tmp35 = tmp11*tmp21;
-    const double tmp36 = tmp19*tmp35;
-    const double tmp37 = tmp16*tmp36;
-    const double tmp38 = tmp11*tmp24;
-    const double tmp39 = tmp20*tmp38;
-    const double tmp40 = tmp13*tmp24;
-    const double tmp41 = tmp13*tmp38;
-    const double tmp42 = tmp2*tmp14*tmp33;
-    const double tmp43 = 15.0*tmp25 - 10.0*tmp29 + 6.0*tmp31 - 5.0*tmp32 + 10.0*tmp34 - 3.0*tmp36 + 3.0*tmp37 - 3.0*tmp38 - 12.0*tmp39 - 15.0*tmp40 + 14.0*tmp41 - 10.0*tmp42;
-    const double tmp44 = tmp2*tmp11;
-    const double tmp45 = g_z1*tmp43/(plant::s_L*tmp13*tmp19*tmp44);
-    const double tmp46 = -2.0*tmp18/15625.0 - tmp45;
-    const double tmp47 = std::fabs(g_z3);
-    const double tmp48 = std::sqrt(tmp47);
-    const double tmp49 = std::fabs(g_z5);
-    const double tmp50 = std::pow(tmp49, 0.25);
-    const double tmp51 = std::fabs(g_z4);
-    const double tmp52 = std::pow(tmp51, (1.0/3.0));
-    const double tmp53 = std::fabs(g_z2);
-    const double tmp54 = std::fabs(g_z1);
-    const double tmp55 = tmp48 + tmp50 + tmp52 + tmp53 + tmp54;
-    u[0] = tmp4;
-    u[1] = tmp46;
-    mon_[0] = tmp55;
-
-  }
-  // mode 2: hold
-  bool transitions_2(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 5> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z5);
-      const double tmp3 = std::pow(tmp2, 0.25);
-      const double tmp4 = std::fabs(g_z4);
-      const double tmp5 = std::pow(tmp4, (1.0/3.0));
-      const double tmp6 = std::fabs(g_z2);
-      const double tmp7 = std::fabs(g_z1);
-      const double tmp8 = tmp1 + tmp3 + tmp5 + tmp6 + tmp7 - 9.999999999999999e-06;
-      g[0] = tmp8;
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_phi = x[2];
+      const double s_theta0 = x[3];
+      const double s_theta1 = x[4];
+      const double tmp0 = std::cos(s_theta1);
+      const double tmp1 = tmp0*tmp0;
+      const double tmp2 = tmp1*tmp1;
+      const double tmp3 = tmp0*tmp2;
+      const double tmp4 = s_theta0 - s_theta1;
+      const double tmp5 = std::sin(tmp4);
+      const double tmp6 = std::cos(s_phi);
+      const double tmp7 = plant::s_L*tmp6;
+      const double tmp8 = tmp0*tmp5*tmp7;
+      const double tmp9 = std::cos(tmp4);
+      const double tmp10 = std::sin(s_theta1);
+      const double tmp11 = tmp5*tmp5;
+      const double tmp12 = tmp7*tmp9*tmp10*tmp11;
+      const double tmp13 = std::sin(s_phi);
+      const double tmp14 = plant::s_d1*tmp0*tmp13;
+      const double tmp15 = tmp8 - 3.0*tmp12 - tmp14;
+      const double tmp16 = plant::s_d1*plant::s_d1;
+      const double tmp17 = tmp9*tmp9;
+      const double tmp18 = tmp9*tmp17;
+      const double tmp19 = -tmp15/(tmp3*tmp7*tmp16*tmp18);
+      const double tmp20 = tmp0*tmp1;
+      const double tmp21 = tmp5/(plant::s_d1*tmp9*tmp20);
+      const double tmp22 = tmp10/tmp0;
+      const double tmp23 = std::fabs(tmp22);
+      const double tmp24 = nhgen::cube_root(tmp23);
+      const double tmp25 = std::fabs(tmp19);
+      const double tmp26 = tmp24 + tmp25;
+      const double tmp27 = std::fabs(s_x);
+      const double tmp28 = std::fabs(tmp21);
+      const double tmp29 = std::sqrt(tmp28);
+      const double tmp30 = std::fabs(s_y);
+      const double tmp31 = std::pow(tmp30, 0.25);
+      const double tmp32 = tmp29 + tmp31;
+      const double tmp33 = tmp27 + tmp32;
+      const double tmp34 = tmp26 + tmp33 - 9.999999999999999e-06;
+      const double tmp35 = tmp26 + tmp33;
+      defs_[0] = s_x;
+      defs_[1] = tmp19;
+      defs_[2] = tmp21;
+      defs_[3] = tmp22;
+      defs_[4] = s_y;
+      g[0] = tmp34;
+      u[0] = 0.0;
+      u[1] = 0.0;
+      mon_[0] = tmp35;
+      f[0] = tmp9;
+      f[1] = tmp0;
+      f[2] = tmp6;
+      f[3] = plant::s_L;
+      f[4] = plant::s_d1;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
@@ -369,29 +403,6 @@ class controller {
       return true;
     }
     return false;
-  }
-  void outputs_2(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double tmp0 = std::fabs(g_z3);
-    const double tmp1 = std::sqrt(tmp0);
-    const double tmp2 = std::fabs(g_z5);
-    const double tmp3 = std::pow(tmp2, 0.25);
-    const double tmp4 = std::fabs(g_z4);
-    const double tmp5 = std::pow(tmp4, (1.0/3.0));
-    const double tmp6 = std::fabs(g_z2);
-    const double tmp7 = std::fabs(g_z1);
-    const double tmp8 = tmp1 + tmp3 + tmp5 + tmp6 + tmp7;
-    u[0] = 0.0;
-    u[1] = 0.0;
-    mon_[0] = tmp8;
-
   }
   // latch 0: sigma -> open-loop, hold -> open-loop
   void latch_0(double t, const double* x, std::array<double, nl + 1>& nl_) {

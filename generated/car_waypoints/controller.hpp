@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -30,207 +31,172 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+    margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
-
+  // plant::singular_margin of the x of the last step (+inf before the first),
+  // computed with the law's own trigonometry
+  double singular_margin() const { return margin_; }
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 13 + 1> defs_{};
   std::array<double, 2 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_x = x[0];
-    const double s_y = x[1];
-    const double s_theta = x[2];
-    const double s_phi = x[3];
-    const double s_t = t;
-    const double tmp0 = std::cos(s_phi);
-    const double tmp1 = std::cos(s_theta);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = tmp1*tmp2;
-    const double tmp4 = std::sin(s_phi);
-    const double tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
-    const double tmp6 = std::sin(s_theta);
-    const double tmp7 = tmp6/tmp1;
-    const double tmp8 = -s_t + s_x;
-    const double tmp9 = s_t - 2.0;
-    const double tmp10 = nhgen::sgn(tmp9);
-    const double tmp11 = s_t*tmp10;
-    const double tmp12 = s_t - 8.0;
-    const double tmp13 = nhgen::sgn(tmp12);
-    const double tmp14 = s_t - 6.0;
-    const double tmp15 = nhgen::sgn(tmp14);
-    const double tmp16 = s_t*s_t;
-    const double tmp17 = tmp15*tmp16;
-    const double tmp18 = s_t*tmp16;
-    const double tmp19 = tmp13*tmp18;
-    const double tmp20 = s_t - 4.0;
-    const double tmp21 = nhgen::sgn(tmp20);
-    const double tmp22 = nhgen::sgn(s_t);
-    const double tmp23 = s_t*tmp22;
-    const double tmp24 = tmp10*tmp16;
-    const double tmp25 = tmp13*tmp16;
-    const double tmp26 = tmp16*tmp22;
-    const double tmp27 = tmp15*tmp18;
-    const double tmp28 = tmp16*tmp21;
-    const double tmp29 = tmp10*tmp18;
-    const double tmp30 = tmp18*tmp22;
-    const double tmp31 = tmp18*tmp21;
-    const double tmp32 = s_t*tmp13;
-    const double tmp33 = s_t*tmp15;
-    const double tmp34 = s_t*tmp21;
-    const double tmp35 = 45.0*tmp10 - 52.5*tmp11 - 630.0*tmp13 + 855.0*tmp15 + 67.5*tmp17 + 1.875*tmp19 - 270.0*tmp21 + 3.75*tmp23 + 22.5*tmp24 - 39.375*tmp25 - 5.625*tmp26 - 3.75*tmp27 - 45.0*tmp28 - 3.75*tmp29 + 1.875*tmp30 + 3.75*tmp31 + 273.75*tmp32 - 412.5*tmp33 + 187.5*tmp34;
-    const double tmp36 = tmp5 - 45.0*tmp10 + 52.5*tmp11 + 630.0*tmp13 - 855.0*tmp15 - 67.5*tmp17 - 1.875*tmp19 + 270.0*tmp21 - 3.75*tmp23 - 22.5*tmp24 + 39.375*tmp25 + 5.625*tmp26 + 3.75*tmp27 + 45.0*tmp28 + 3.75*tmp29 - 1.875*tmp30 - 3.75*tmp31 - 273.75*tmp32 + 412.5*tmp33 - 187.5*tmp34;
-    const double tmp37 = tmp16*tmp16;
-    const double tmp38 = tmp21*tmp37;
-    const double tmp39 = tmp15*tmp37;
-    const double tmp40 = tmp10*tmp37;
-    const double tmp41 = tmp13*tmp37;
-    const double tmp42 = tmp22*tmp37;
-    const double tmp43 = -30.0*tmp10 + 45.0*tmp11 + 1080.0*tmp13 - 1350.0*tmp15 - 206.25*tmp17 - 13.125*tmp19 + 300.0*tmp21 - 26.25*tmp24 + 136.875*tmp25 + 1.875*tmp26 + 22.5*tmp27 + 93.75*tmp28 + 7.5*tmp29 - 1.875*tmp30 - 15.0*tmp31 - 630.0*tmp32 + 855.0*tmp33 - 270.0*tmp34 + 0.9375*tmp38 - 0.9375*tmp39 - 0.9375*tmp40 + 0.46875*tmp41 + 0.46875*tmp42;
-    const double tmp44 = tmp7 + 30.0*tmp10 - 45.0*tmp11 - 1080.0*tmp13 + 1350.0*tmp15 + 206.25*tmp17 + 13.125*tmp19 - 300.0*tmp21 + 26.25*tmp24 - 136.875*tmp25 - 1.875*tmp26 - 22.5*tmp27 - 93.75*tmp28 - 7.5*tmp29 + 1.875*tmp30 + 15.0*tmp31 + 630.0*tmp32 - 855.0*tmp33 + 270.0*tmp34 - 0.9375*tmp38 + 0.9375*tmp39 + 0.9375*tmp40 - 0.46875*tmp41 - 0.46875*tmp42;
-    const double tmp45 = -tmp13 + tmp15;
-    const double tmp46 = -s_t + 6.0;
-    const double tmp47 = tmp46*tmp46;
-    const double tmp48 = tmp47*tmp47;
-    const double tmp49 = tmp46*tmp47;
-    const double tmp50 = tmp46*tmp48;
-    const double tmp51 = 15.0*tmp48 + 20.0*tmp49 + 3.0*tmp50 + 16.0;
-    const double tmp52 = tmp45*tmp51;
-    const double tmp53 = -s_t + 4.0;
-    const double tmp54 = tmp53*tmp53;
-    const double tmp55 = tmp54*tmp54;
-    const double tmp56 = tmp53*tmp55;
-    const double tmp57 = tmp53*tmp54;
-    const double tmp58 = 15.0*tmp55 + 3.0*tmp56 + 20.0*tmp57;
-    const double tmp59 = -tmp15 + tmp21;
-    const double tmp60 = tmp58*tmp59;
-    const double tmp61 = tmp10 - tmp21;
-    const double tmp62 = -s_t + 2.0;
-    const double tmp63 = tmp62*tmp62;
-    const double tmp64 = tmp63*tmp63;
-    const double tmp65 = tmp62*tmp64;
-    const double tmp66 = tmp62*tmp63;
-    const double tmp67 = 15.0*tmp64 + 3.0*tmp65 + 20.0*tmp66 + 16.0;
-    const double tmp68 = tmp61*tmp67;
-    const double tmp69 = -tmp10 + tmp22;
-    const double tmp70 = s_t*tmp37;
-    const double tmp71 = 20.0*tmp18 - 15.0*tmp37 + 3.0*tmp70;
-    const double tmp72 = tmp69*tmp71;
-    const double tmp73 = 0.03125*tmp52 - 0.03125*tmp60 + 0.03125*tmp68 + 0.03125*tmp72;
-    const double tmp74 = s_y - 0.03125*tmp52 + 0.03125*tmp60 - 0.03125*tmp68 - 0.03125*tmp72;
-    defs_[0] = s_x;
-    defs_[1] = tmp5;
-    defs_[2] = tmp7;
-    defs_[3] = s_y;
-    defs_[4] = s_t;
-    defs_[5] = tmp8;
-    defs_[6] = tmp35;
-    defs_[7] = tmp36;
-    defs_[8] = tmp43;
-    defs_[9] = tmp44;
-    defs_[10] = tmp73;
-    defs_[11] = tmp74;
-    defs_[12] = 1.0;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  double margin_ = std::numeric_limits<double>::infinity();
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: track
-  bool transitions_0(double t, const double* x) {
+  // mode 0: track. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 0 + 1> g{};
     (void)g;
+    std::array<double, 3> f{};
     {
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_theta = x[2];
+      const double s_phi = x[3];
+      const double s_t = t;
+      const double tmp0 = std::cos(s_phi);
+      const double tmp1 = std::sin(s_phi);
+      const double tmp2 = std::cos(s_theta);
+      const double tmp3 = tmp2*tmp2;
+      const double tmp4 = tmp2*tmp3;
+      const double tmp5 = plant::s_l*tmp4;
+      const double tmp6 = tmp1/(tmp0*tmp5);
+      const double tmp7 = std::sin(s_theta);
+      const double tmp8 = tmp7/tmp2;
+      const double tmp9 = -s_t + s_x;
+      const double tmp10 = s_t - 2.0;
+      const double tmp11 = nhgen::sgn(tmp10);
+      const double tmp12 = s_t*tmp11;
+      const double tmp13 = s_t - 8.0;
+      const double tmp14 = nhgen::sgn(tmp13);
+      const double tmp15 = s_t - 6.0;
+      const double tmp16 = nhgen::sgn(tmp15);
+      const double tmp17 = s_t*s_t;
+      const double tmp18 = tmp16*tmp17;
+      const double tmp19 = s_t*tmp17;
+      const double tmp20 = tmp14*tmp19;
+      const double tmp21 = s_t - 4.0;
+      const double tmp22 = nhgen::sgn(tmp21);
+      const double tmp23 = nhgen::sgn(s_t);
+      const double tmp24 = s_t*tmp23;
+      const double tmp25 = tmp11*tmp17;
+      const double tmp26 = tmp14*tmp17;
+      const double tmp27 = tmp17*tmp23;
+      const double tmp28 = tmp16*tmp19;
+      const double tmp29 = tmp17*tmp22;
+      const double tmp30 = tmp11*tmp19;
+      const double tmp31 = tmp19*tmp23;
+      const double tmp32 = tmp19*tmp22;
+      const double tmp33 = s_t*tmp14;
+      const double tmp34 = s_t*tmp16;
+      const double tmp35 = s_t*tmp22;
+      const double tmp36 = 45.0*tmp11 - 52.5*tmp12 - 630.0*tmp14 + 855.0*tmp16 + 67.5*tmp18 + 1.875*tmp20 - 270.0*tmp22 + 3.75*tmp24 + 22.5*tmp25 - 39.375*tmp26 - 5.625*tmp27 - 3.75*tmp28 - 45.0*tmp29 - 3.75*tmp30 + 1.875*tmp31 + 3.75*tmp32 + 273.75*tmp33 - 412.5*tmp34 + 187.5*tmp35;
+      const double tmp37 = tmp6 - tmp36;
+      const double tmp38 = tmp17*tmp17;
+      const double tmp39 = tmp22*tmp38;
+      const double tmp40 = tmp16*tmp38;
+      const double tmp41 = tmp11*tmp38;
+      const double tmp42 = tmp14*tmp38;
+      const double tmp43 = tmp23*tmp38;
+      const double tmp44 = -30.0*tmp11 + 45.0*tmp12 + 1080.0*tmp14 - 1350.0*tmp16 - 206.25*tmp18 - 13.125*tmp20 + 300.0*tmp22 - 26.25*tmp25 + 136.875*tmp26 + 1.875*tmp27 + 22.5*tmp28 + 93.75*tmp29 + 7.5*tmp30 - 1.875*tmp31 - 15.0*tmp32 - 630.0*tmp33 + 855.0*tmp34 - 270.0*tmp35 + 0.9375*tmp39 - 0.9375*tmp40 - 0.9375*tmp41 + 0.46875*tmp42 + 0.46875*tmp43;
+      const double tmp45 = tmp8 - tmp44;
+      const double tmp46 = -tmp14 + tmp16;
+      const double tmp47 = -s_t + 6.0;
+      const double tmp48 = tmp47*tmp47;
+      const double tmp49 = tmp48*tmp48;
+      const double tmp50 = tmp47*tmp48;
+      const double tmp51 = tmp47*tmp49;
+      const double tmp52 = 15.0*tmp49 + 20.0*tmp50 + 3.0*tmp51 + 16.0;
+      const double tmp53 = tmp46*tmp52;
+      const double tmp54 = -s_t + 4.0;
+      const double tmp55 = tmp54*tmp54;
+      const double tmp56 = tmp55*tmp55;
+      const double tmp57 = tmp54*tmp56;
+      const double tmp58 = tmp54*tmp55;
+      const double tmp59 = 15.0*tmp56 + 3.0*tmp57 + 20.0*tmp58;
+      const double tmp60 = -tmp16 + tmp22;
+      const double tmp61 = tmp59*tmp60;
+      const double tmp62 = tmp11 - tmp22;
+      const double tmp63 = -s_t + 2.0;
+      const double tmp64 = tmp63*tmp63;
+      const double tmp65 = tmp64*tmp64;
+      const double tmp66 = tmp63*tmp65;
+      const double tmp67 = tmp63*tmp64;
+      const double tmp68 = 15.0*tmp65 + 3.0*tmp66 + 20.0*tmp67 + 16.0;
+      const double tmp69 = tmp62*tmp68;
+      const double tmp70 = -tmp11 + tmp23;
+      const double tmp71 = s_t*tmp38;
+      const double tmp72 = 20.0*tmp19 - 15.0*tmp38 + 3.0*tmp71;
+      const double tmp73 = tmp70*tmp72;
+      const double tmp74 = 0.03125*tmp53 - 0.03125*tmp61 + 0.03125*tmp69 + 0.03125*tmp73;
+      const double tmp75 = s_y - tmp74;
+      const double tmp76 = -tmp9 + 1.0;
+      const double tmp77 = tmp76/tmp2;
+      const double tmp78 = 3.0*tmp37 + 3.0*tmp45 + tmp75;
+      const double tmp79 = -420.0*tmp11 + 360.0*tmp12 + 2190.0*tmp14 - 3300.0*tmp16 - 90.0*tmp18 + 1500.0*tmp22 + 30.0*tmp23 - 90.0*tmp24 - 90.0*tmp25 + 45.0*tmp26 + 45.0*tmp27 + 90.0*tmp29 - 630.0*tmp33 + 1080.0*tmp34 - 720.0*tmp35 - 8.0*tmp78;
+      const double tmp80 = tmp0*tmp0;
+      const double tmp81 = tmp5*tmp79*tmp80;
+      const double tmp82 = tmp1*tmp1;
+      const double tmp83 = tmp7*tmp76*tmp82/(plant::s_l*tmp3);
+      const double tmp84 = 0.125*tmp81 - 3.0*tmp83;
+      const double tmp85 = tmp37*tmp37;
+      const double tmp86 = tmp45*tmp45;
+      const double tmp87 = tmp9*tmp9;
+      const double tmp88 = tmp75*tmp75;
+      const double tmp89 = tmp85 + tmp86 + tmp87 + tmp88;
+      const double tmp90 = std::sqrt(tmp89);
+      defs_[0] = s_x;
+      defs_[1] = tmp6;
+      defs_[2] = tmp8;
+      defs_[3] = s_y;
+      defs_[4] = s_t;
+      defs_[5] = tmp9;
+      defs_[6] = tmp36;
+      defs_[7] = tmp37;
+      defs_[8] = tmp44;
+      defs_[9] = tmp45;
+      defs_[10] = tmp74;
+      defs_[11] = tmp75;
+      defs_[12] = 1.0;
+      u[0] = tmp77;
+      u[1] = tmp84;
+      mon_[0] = tmp90;
+      mon_[1] = 1.0;
+      f[0] = tmp2;
+      f[1] = tmp0;
+      f[2] = plant::s_l;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
 
     return false;
-  }
-  void outputs_0(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double s_theta = x[2];
-    const double s_phi = x[3];
-    const double s_t = t;
-    const double g_e1 = defs_[5];
-    const double g_e2 = defs_[7];
-    const double g_e3 = defs_[9];
-    const double g_e4 = defs_[11];
-    const double g_a_d = defs_[12];
-    const double tmp0 = -g_e1 + 1.0;
-    const double tmp1 = std::cos(s_theta);
-    const double tmp2 = tmp0/tmp1;
-    const double tmp3 = s_t - 6.0;
-    const double tmp4 = nhgen::sgn(tmp3);
-    const double tmp5 = s_t*tmp4;
-    const double tmp6 = s_t*s_t;
-    const double tmp7 = tmp4*tmp6;
-    const double tmp8 = nhgen::sgn(s_t);
-    const double tmp9 = tmp6*tmp8;
-    const double tmp10 = s_t - 2.0;
-    const double tmp11 = nhgen::sgn(tmp10);
-    const double tmp12 = s_t*tmp11;
-    const double tmp13 = s_t - 8.0;
-    const double tmp14 = nhgen::sgn(tmp13);
-    const double tmp15 = s_t*tmp14;
-    const double tmp16 = s_t*tmp8;
-    const double tmp17 = tmp6*tmp14;
-    const double tmp18 = s_t - 4.0;
-    const double tmp19 = nhgen::sgn(tmp18);
-    const double tmp20 = s_t*tmp19;
-    const double tmp21 = 3.0*g_e2 + 3.0*g_e3 + g_e4;
-    const double tmp22 = g_a_d*tmp21;
-    const double tmp23 = tmp6*tmp11;
-    const double tmp24 = tmp6*tmp19;
-    const double tmp25 = -3300.0*tmp4 + 1080.0*tmp5 - 90.0*tmp7 + 30.0*tmp8 + 45.0*tmp9 - 420.0*tmp11 + 360.0*tmp12 + 2190.0*tmp14 - 630.0*tmp15 - 90.0*tmp16 + 45.0*tmp17 + 1500.0*tmp19 - 720.0*tmp20 - 8.0*tmp22 - 90.0*tmp23 + 90.0*tmp24;
-    const double tmp26 = std::cos(s_phi);
-    const double tmp27 = tmp26*tmp26;
-    const double tmp28 = tmp1*tmp1;
-    const double tmp29 = tmp1*tmp28;
-    const double tmp30 = plant::s_l*tmp25*tmp27*tmp29;
-    const double tmp31 = std::sin(s_phi);
-    const double tmp32 = tmp31*tmp31;
-    const double tmp33 = std::sin(s_theta);
-    const double tmp34 = tmp0*tmp32*tmp33/(plant::s_l*tmp28);
-    const double tmp35 = 0.125*tmp30 - 3.0*tmp34;
-    const double tmp36 = g_e2*g_e2;
-    const double tmp37 = g_e3*g_e3;
-    const double tmp38 = g_e1*g_e1;
-    const double tmp39 = g_e4*g_e4;
-    const double tmp40 = tmp36 + tmp37 + tmp38 + tmp39;
-    const double tmp41 = std::sqrt(tmp40);
-    u[0] = tmp2;
-    u[1] = tmp35;
-    mon_[0] = tmp41;
-    mon_[1] = 1.0;
-
   }
 
 };

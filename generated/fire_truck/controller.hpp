@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -56,7 +57,7 @@ class controller {
     const double tmp19 = std::sqrt(tmp18);
     const double tmp20 = nhgen::max2(tmp15, tmp19);
     const double tmp21 = std::fabs(s_x6);
-    const double tmp22 = std::pow(tmp21, (1.0/3.0));
+    const double tmp22 = nhgen::cube_root(tmp21);
     const double tmp23 = nhgen::max2(tmp20, tmp22);
     const double tmp24 = 2.0*tmp23;
     const double tmp25 = nhgen::max2(1.0, tmp24);
@@ -69,89 +70,129 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+    margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      case 1: outputs_1(t, x, u, r.data()); break;
-      case 2: outputs_2(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
-
+  // plant::singular_margin of the x of the last step (+inf before the first),
+  // computed with the law's own trigonometry
+  double singular_margin() const { return margin_; }
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 6 + 1> defs_{};
   std::array<double, 1 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_x1 = x[0];
-    const double s_x2 = x[1];
-    const double s_x3 = x[2];
-    const double s_x4 = x[3];
-    const double s_x5 = x[4];
-    const double s_x6 = x[5];
-    const double tmp0 = s_x3 - s_x4 + s_x5;
-    const double tmp1 = std::sin(tmp0);
-    const double tmp2 = std::cos(s_x4);
-    const double tmp3 = std::cos(s_x3);
-    const double tmp4 = -tmp1/(tmp2*tmp3);
-    const double tmp5 = std::cos(s_x2);
-    const double tmp6 = std::sin(s_x2);
-    const double tmp7 = tmp2*tmp2;
-    const double tmp8 = tmp2*tmp7;
-    const double tmp9 = tmp6/(tmp5*tmp8);
-    const double tmp10 = std::sin(s_x4);
-    const double tmp11 = tmp10/tmp2;
-    defs_[0] = s_x1;
-    defs_[1] = tmp4;
-    defs_[2] = s_x5;
-    defs_[3] = tmp9;
-    defs_[4] = tmp11;
-    defs_[5] = s_x6;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  double margin_ = std::numeric_limits<double>::infinity();
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
-      case 1: return transitions_1(t, x);
-      case 2: return transitions_2(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
+      case 1: return mode_1(t, x, u, r, may_switch);
+      case 2: return mode_2(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: open-loop
-  bool transitions_0(double t, const double* x) {
+  // mode 0: open-loop. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 4> f{};
     {
+      const double s_x1 = x[0];
+      const double s_x2 = x[1];
+      const double s_x3 = x[2];
+      const double s_x4 = x[3];
+      const double s_x5 = x[4];
+      const double s_x6 = x[5];
       const double s_t = t;
-      const double g_z1 = defs_[0];
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
-      const double tmp0 = std::fabs(g_z1);
-      const double tmp1 = -g_c + tmp0;
-      const double tmp2 = -g_t0 + s_t - 1.0;
-      g[0] = tmp1;
-      g[1] = tmp2;
+      const double g_dir = latched_[2];
+      const double tmp0 = s_x3 - s_x4 + s_x5;
+      const double tmp1 = std::sin(tmp0);
+      const double tmp2 = std::cos(s_x4);
+      const double tmp3 = std::cos(s_x3);
+      const double tmp4 = tmp2*tmp3;
+      const double tmp5 = -tmp1/tmp4;
+      const double tmp6 = std::cos(s_x2);
+      const double tmp7 = std::sin(s_x2);
+      const double tmp8 = tmp2*tmp2;
+      const double tmp9 = tmp2*tmp8;
+      const double tmp10 = tmp7/(tmp6*tmp9);
+      const double tmp11 = std::sin(s_x4);
+      const double tmp12 = tmp11/tmp2;
+      const double tmp13 = std::fabs(s_x1);
+      const double tmp14 = -g_c + tmp13;
+      const double tmp15 = -g_t0 + s_t - 1.0;
+      const double tmp16 = g_c*g_dir;
+      const double tmp17 = g_dir*tmp10/g_c;
+      const double tmp18 = g_c*g_c;
+      const double tmp19 = g_dir*g_dir;
+      const double tmp20 = tmp12*tmp19/tmp18;
+      const double tmp21 = 2.0*tmp17 + 3.0*tmp20;
+      const double tmp22 = tmp6*tmp6;
+      const double tmp23 = tmp9*tmp16*tmp21*tmp22;
+      const double tmp24 = tmp7*tmp7;
+      const double tmp25 = tmp11*tmp16*tmp24/tmp8;
+      const double tmp26 = -3.0*tmp23 - 3.0*tmp25;
+      const double tmp27 = std::cos(tmp0);
+      const double tmp28 = tmp4*tmp7*tmp27;
+      const double tmp29 = tmp1*tmp3*tmp7*tmp11;
+      const double tmp30 = tmp1*tmp2*tmp6*tmp27;
+      const double tmp31 = tmp28 - tmp29 + tmp30;
+      const double tmp32 = s_x4 - s_x5;
+      const double tmp33 = std::cos(tmp32);
+      const double tmp34 = tmp16*tmp31/(tmp6*tmp8*tmp33);
+      const double tmp35 = tmp3*tmp3;
+      const double tmp36 = tmp2*tmp5*tmp19*tmp35/tmp33;
+      const double tmp37 = tmp34 + 3.0*tmp36;
+      const double tmp38 = std::fabs(s_x5);
+      const double tmp39 = std::sqrt(tmp38);
+      const double tmp40 = std::fabs(tmp12);
+      const double tmp41 = std::sqrt(tmp40);
+      const double tmp42 = std::fabs(s_x6);
+      const double tmp43 = nhgen::cube_root(tmp42);
+      const double tmp44 = std::fabs(tmp5);
+      const double tmp45 = std::fabs(tmp10);
+      const double tmp46 = tmp13 + tmp39 + tmp41 + tmp43 + tmp44 + tmp45;
+      defs_[0] = s_x1;
+      defs_[1] = tmp5;
+      defs_[2] = s_x5;
+      defs_[3] = tmp10;
+      defs_[4] = tmp12;
+      defs_[5] = s_x6;
+      g[0] = tmp14;
+      g[1] = tmp15;
+      u[0] = tmp16;
+      u[1] = tmp26;
+      u[2] = tmp37;
+      mon_[0] = tmp46;
+      f[0] = tmp6;
+      f[1] = tmp2;
+      f[2] = tmp33;
+      f[3] = tmp3;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -164,101 +205,98 @@ class controller {
     }
     return false;
   }
-  void outputs_0(double t, const double* x, double* u, double* r) {
+  // mode 1: sigma. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_1(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_x2 = x[1];
-    const double s_x3 = x[2];
-    const double s_x4 = x[3];
-    const double s_x5 = x[4];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double g_z6 = defs_[5];
-    const double g_c = latched_[1];
-    const double g_dir = latched_[2];
-    const double tmp0 = g_c*g_dir;
-    const double tmp1 = g_dir*g_z4/g_c;
-    const double tmp2 = g_c*g_c;
-    const double tmp3 = g_dir*g_dir;
-    const double tmp4 = g_z5*tmp3/tmp2;
-    const double tmp5 = 2.0*tmp1 + 3.0*tmp4;
-    const double tmp6 = std::cos(s_x4);
-    const double tmp7 = tmp6*tmp6;
-    const double tmp8 = tmp6*tmp7;
-    const double tmp9 = std::cos(s_x2);
-    const double tmp10 = tmp9*tmp9;
-    const double tmp11 = tmp0*tmp5*tmp8*tmp10;
-    const double tmp12 = std::sin(s_x2);
-    const double tmp13 = tmp12*tmp12;
-    const double tmp14 = std::sin(s_x4);
-    const double tmp15 = tmp0*tmp13*tmp14/tmp7;
-    const double tmp16 = -3.0*tmp11 - 3.0*tmp15;
-    const double tmp17 = s_x3 - s_x4 + s_x5;
-    const double tmp18 = std::cos(tmp17);
-    const double tmp19 = tmp6*tmp18;
-    const double tmp20 = std::cos(s_x3);
-    const double tmp21 = tmp12*tmp20;
-    const double tmp22 = tmp19*tmp21;
-    const double tmp23 = std::sin(tmp17);
-    const double tmp24 = tmp14*tmp21*tmp23;
-    const double tmp25 = tmp9*tmp19*tmp23;
-    const double tmp26 = tmp22 - tmp24 + tmp25;
-    const double tmp27 = s_x4 - s_x5;
-    const double tmp28 = std::cos(tmp27);
-    const double tmp29 = tmp0*tmp26/(tmp7*tmp9*tmp28);
-    const double tmp30 = tmp20*tmp20;
-    const double tmp31 = g_z2*tmp3*tmp6*tmp30/tmp28;
-    const double tmp32 = tmp29 + 3.0*tmp31;
-    const double tmp33 = std::fabs(g_z3);
-    const double tmp34 = std::sqrt(tmp33);
-    const double tmp35 = std::fabs(g_z5);
-    const double tmp36 = std::sqrt(tmp35);
-    const double tmp37 = std::fabs(g_z6);
-    const double tmp38 = std::pow(tmp37, (1.0/3.0));
-    const double tmp39 = std::fabs(g_z2);
-    const double tmp40 = std::fabs(g_z1);
-    const double tmp41 = std::fabs(g_z4);
-    const double tmp42 = tmp34 + tmp36 + tmp38 + tmp39 + tmp40 + tmp41;
-    u[0] = tmp0;
-    u[1] = tmp16;
-    u[2] = tmp32;
-    mon_[0] = tmp42;
-
-  }
-  // mode 1: sigma
-  bool transitions_1(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 4> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double g_z6 = defs_[5];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z5);
-      const double tmp3 = std::sqrt(tmp2);
-      const double tmp4 = std::fabs(g_z6);
-      const double tmp5 = std::pow(tmp4, (1.0/3.0));
-      const double tmp6 = std::fabs(g_z2);
-      const double tmp7 = std::fabs(g_z1);
-      const double tmp8 = std::fabs(g_z4);
-      const double tmp9 = -tmp1 - tmp3 - tmp5 - tmp6 - tmp7 - tmp8 + 1e-06;
-      const double tmp10 = -tmp7 + 1e-09;
-      const double tmp11 = tmp1 + tmp3 + tmp5 + tmp6 + tmp8 - 2e-06;
-      const double tmp12 = nhgen::min2(tmp10, tmp11);
-      g[0] = tmp9;
-      g[1] = tmp12;
+      const double s_x1 = x[0];
+      const double s_x2 = x[1];
+      const double s_x3 = x[2];
+      const double s_x4 = x[3];
+      const double s_x5 = x[4];
+      const double s_x6 = x[5];
+      const double tmp0 = s_x3 - s_x4 + s_x5;
+      const double tmp1 = std::sin(tmp0);
+      const double tmp2 = std::cos(s_x4);
+      const double tmp3 = std::cos(s_x3);
+      const double tmp4 = tmp2*tmp3;
+      const double tmp5 = -tmp1/tmp4;
+      const double tmp6 = std::cos(s_x2);
+      const double tmp7 = std::sin(s_x2);
+      const double tmp8 = tmp2*tmp2;
+      const double tmp9 = tmp2*tmp8;
+      const double tmp10 = tmp7/(tmp6*tmp9);
+      const double tmp11 = std::sin(s_x4);
+      const double tmp12 = tmp11/tmp2;
+      const double tmp13 = std::fabs(s_x5);
+      const double tmp14 = std::sqrt(tmp13);
+      const double tmp15 = std::fabs(tmp12);
+      const double tmp16 = std::sqrt(tmp15);
+      const double tmp17 = std::fabs(s_x6);
+      const double tmp18 = nhgen::cube_root(tmp17);
+      const double tmp19 = std::fabs(tmp5);
+      const double tmp20 = std::fabs(s_x1);
+      const double tmp21 = std::fabs(tmp10);
+      const double tmp22 = -tmp14 - tmp16 - tmp18 - tmp19 - tmp20 - tmp21 + 1e-06;
+      const double tmp23 = -tmp20 + 1e-09;
+      const double tmp24 = tmp18 + tmp19;
+      const double tmp25 = tmp14 + tmp16;
+      const double tmp26 = tmp21 + tmp25;
+      const double tmp27 = tmp24 + tmp26 - 2e-06;
+      const double tmp28 = nhgen::min2(tmp23, tmp27);
+      const double tmp29 = -s_x1;
+      const double tmp30 = tmp7*tmp7;
+      const double tmp31 = s_x1*tmp11*tmp30/tmp8;
+      const double tmp32 = tmp12/s_x1;
+      const double tmp33 = s_x1*s_x1;
+      const double tmp34 = s_x6/tmp33;
+      const double tmp35 = 5725.0*tmp10 - 23128.0*tmp32 + 38784.0*tmp34;
+      const double tmp36 = tmp6*tmp6;
+      const double tmp37 = tmp9*tmp35*tmp36;
+      const double tmp38 = 3.0*tmp31 - tmp37/625.0;
+      const double tmp39 = std::cos(tmp0);
+      const double tmp40 = tmp4*tmp7*tmp39;
+      const double tmp41 = tmp1*tmp3*tmp7*tmp11;
+      const double tmp42 = tmp1*tmp2*tmp6*tmp39;
+      const double tmp43 = tmp40 - tmp41 + tmp42;
+      const double tmp44 = s_x4 - s_x5;
+      const double tmp45 = std::cos(tmp44);
+      const double tmp46 = s_x1*tmp43/(tmp6*tmp8*tmp45);
+      const double tmp47 = tmp3*tmp3;
+      const double tmp48 = s_x5/s_x1;
+      const double tmp49 = 101.0*tmp5 - 152.0*tmp48;
+      const double tmp50 = tmp2*tmp47*tmp49/tmp45;
+      const double tmp51 = -tmp46 + tmp50/25.0;
+      const double tmp52 = tmp20 + tmp24 + tmp26;
+      defs_[0] = s_x1;
+      defs_[1] = tmp5;
+      defs_[2] = s_x5;
+      defs_[3] = tmp10;
+      defs_[4] = tmp12;
+      defs_[5] = s_x6;
+      g[0] = tmp22;
+      g[1] = tmp28;
+      u[0] = tmp29;
+      u[1] = tmp38;
+      u[2] = tmp51;
+      mon_[0] = tmp52;
+      f[0] = tmp6;
+      f[1] = tmp2;
+      f[2] = tmp45;
+      f[3] = tmp3;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -273,96 +311,73 @@ class controller {
     }
     return false;
   }
-  void outputs_1(double t, const double* x, double* u, double* r) {
+  // mode 2: hold. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_2(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_x2 = x[1];
-    const double s_x3 = x[2];
-    const double s_x4 = x[3];
-    const double s_x5 = x[4];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double g_z6 = defs_[5];
-    const double tmp0 = -g_z1;
-    const double tmp1 = std::cos(s_x4);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = tmp1*tmp2;
-    const double tmp4 = std::cos(s_x2);
-    const double tmp5 = tmp4*tmp4;
-    const double tmp6 = g_z5/g_z1;
-    const double tmp7 = g_z1*g_z1;
-    const double tmp8 = g_z6/tmp7;
-    const double tmp9 = 5725.0*g_z4 - 23128.0*tmp6 + 38784.0*tmp8;
-    const double tmp10 = tmp3*tmp5*tmp9;
-    const double tmp11 = std::sin(s_x2);
-    const double tmp12 = tmp11*tmp11;
-    const double tmp13 = std::sin(s_x4);
-    const double tmp14 = g_z1*tmp12*tmp13/tmp2;
-    const double tmp15 = -tmp10/625.0 + 3.0*tmp14;
-    const double tmp16 = std::cos(s_x3);
-    const double tmp17 = tmp16*tmp16;
-    const double tmp18 = g_z3/g_z1;
-    const double tmp19 = 101.0*g_z2 - 152.0*tmp18;
-    const double tmp20 = s_x4 - s_x5;
-    const double tmp21 = std::cos(tmp20);
-    const double tmp22 = tmp1*tmp17*tmp19/tmp21;
-    const double tmp23 = s_x3 - s_x4 + s_x5;
-    const double tmp24 = std::cos(tmp23);
-    const double tmp25 = tmp1*tmp24;
-    const double tmp26 = tmp11*tmp16;
-    const double tmp27 = tmp25*tmp26;
-    const double tmp28 = std::sin(tmp23);
-    const double tmp29 = tmp13*tmp26*tmp28;
-    const double tmp30 = tmp4*tmp25*tmp28;
-    const double tmp31 = tmp27 - tmp29 + tmp30;
-    const double tmp32 = g_z1*tmp31/(tmp2*tmp4*tmp21);
-    const double tmp33 = tmp22/25.0 - tmp32;
-    const double tmp34 = std::fabs(g_z3);
-    const double tmp35 = std::sqrt(tmp34);
-    const double tmp36 = std::fabs(g_z5);
-    const double tmp37 = std::sqrt(tmp36);
-    const double tmp38 = std::fabs(g_z6);
-    const double tmp39 = std::pow(tmp38, (1.0/3.0));
-    const double tmp40 = std::fabs(g_z2);
-    const double tmp41 = std::fabs(g_z1);
-    const double tmp42 = std::fabs(g_z4);
-    const double tmp43 = tmp35 + tmp37 + tmp39 + tmp40 + tmp41 + tmp42;
-    u[0] = tmp0;
-    u[1] = tmp15;
-    u[2] = tmp33;
-    mon_[0] = tmp43;
-
-  }
-  // mode 2: hold
-  bool transitions_2(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 4> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double g_z6 = defs_[5];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z5);
-      const double tmp3 = std::sqrt(tmp2);
-      const double tmp4 = std::fabs(g_z6);
-      const double tmp5 = std::pow(tmp4, (1.0/3.0));
-      const double tmp6 = std::fabs(g_z2);
-      const double tmp7 = std::fabs(g_z1);
-      const double tmp8 = std::fabs(g_z4);
-      const double tmp9 = tmp1 + tmp3 + tmp5 + tmp6 + tmp7 + tmp8 - 9.999999999999999e-06;
-      g[0] = tmp9;
+      const double s_x1 = x[0];
+      const double s_x2 = x[1];
+      const double s_x3 = x[2];
+      const double s_x4 = x[3];
+      const double s_x5 = x[4];
+      const double s_x6 = x[5];
+      const double tmp0 = s_x3 - s_x4 + s_x5;
+      const double tmp1 = std::sin(tmp0);
+      const double tmp2 = std::cos(s_x4);
+      const double tmp3 = std::cos(s_x3);
+      const double tmp4 = -tmp1/(tmp2*tmp3);
+      const double tmp5 = std::cos(s_x2);
+      const double tmp6 = std::sin(s_x2);
+      const double tmp7 = tmp2*tmp2;
+      const double tmp8 = tmp2*tmp7;
+      const double tmp9 = tmp6/(tmp5*tmp8);
+      const double tmp10 = std::sin(s_x4);
+      const double tmp11 = tmp10/tmp2;
+      const double tmp12 = std::fabs(s_x1);
+      const double tmp13 = std::fabs(tmp9);
+      const double tmp14 = tmp12 + tmp13;
+      const double tmp15 = std::fabs(s_x5);
+      const double tmp16 = std::sqrt(tmp15);
+      const double tmp17 = std::fabs(tmp11);
+      const double tmp18 = std::sqrt(tmp17);
+      const double tmp19 = tmp16 + tmp18;
+      const double tmp20 = std::fabs(s_x6);
+      const double tmp21 = nhgen::cube_root(tmp20);
+      const double tmp22 = std::fabs(tmp4);
+      const double tmp23 = tmp21 + tmp22;
+      const double tmp24 = tmp19 + tmp23;
+      const double tmp25 = tmp14 + tmp24 - 9.999999999999999e-06;
+      const double tmp26 = tmp14 + tmp24;
+      const double tmp27 = s_x4 - s_x5;
+      const double tmp28 = std::cos(tmp27);
+      defs_[0] = s_x1;
+      defs_[1] = tmp4;
+      defs_[2] = s_x5;
+      defs_[3] = tmp9;
+      defs_[4] = tmp11;
+      defs_[5] = s_x6;
+      g[0] = tmp25;
+      u[0] = 0.0;
+      u[1] = 0.0;
+      u[2] = 0.0;
+      mon_[0] = tmp26;
+      f[0] = tmp5;
+      f[1] = tmp2;
+      f[2] = tmp28;
+      f[3] = tmp3;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
@@ -371,32 +386,6 @@ class controller {
       return true;
     }
     return false;
-  }
-  void outputs_2(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double g_z6 = defs_[5];
-    const double tmp0 = std::fabs(g_z3);
-    const double tmp1 = std::sqrt(tmp0);
-    const double tmp2 = std::fabs(g_z5);
-    const double tmp3 = std::sqrt(tmp2);
-    const double tmp4 = std::fabs(g_z6);
-    const double tmp5 = std::pow(tmp4, (1.0/3.0));
-    const double tmp6 = std::fabs(g_z2);
-    const double tmp7 = std::fabs(g_z1);
-    const double tmp8 = std::fabs(g_z4);
-    const double tmp9 = tmp1 + tmp3 + tmp5 + tmp6 + tmp7 + tmp8;
-    u[0] = 0.0;
-    u[1] = 0.0;
-    u[2] = 0.0;
-    mon_[0] = tmp9;
-
   }
   // latch 0: sigma -> open-loop, hold -> open-loop
   void latch_0(double t, const double* x, std::array<double, nl + 1>& nl_) {
@@ -419,7 +408,7 @@ class controller {
     const double tmp7 = std::sqrt(tmp6);
     const double tmp8 = nhgen::max2(tmp5, tmp7);
     const double tmp9 = std::fabs(g_z6);
-    const double tmp10 = std::pow(tmp9, (1.0/3.0));
+    const double tmp10 = nhgen::cube_root(tmp9);
     const double tmp11 = nhgen::max2(tmp8, tmp10);
     const double tmp12 = 2.0*tmp11;
     const double tmp13 = nhgen::max2(1.0, tmp12);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -45,7 +46,7 @@ class controller {
     const double tmp10 = std::sqrt(tmp9);
     const double tmp11 = nhgen::max2(tmp6, tmp10);
     const double tmp12 = std::fabs(s_y);
-    const double tmp13 = std::pow(tmp12, (1.0/3.0));
+    const double tmp13 = nhgen::cube_root(tmp12);
     const double tmp14 = nhgen::max2(tmp11, tmp13);
     const double tmp15 = 2.0*tmp14;
     const double tmp16 = nhgen::max2(1.0, tmp15);
@@ -58,81 +59,106 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+    margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      case 1: outputs_1(t, x, u, r.data()); break;
-      case 2: outputs_2(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
-
+  // plant::singular_margin of the x of the last step (+inf before the first),
+  // computed with the law's own trigonometry
+  double singular_margin() const { return margin_; }
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 4 + 1> defs_{};
   std::array<double, 1 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_x = x[0];
-    const double s_y = x[1];
-    const double s_theta = x[2];
-    const double s_phi = x[3];
-    const double tmp0 = std::cos(s_phi);
-    const double tmp1 = std::cos(s_theta);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = tmp1*tmp2;
-    const double tmp4 = std::sin(s_phi);
-    const double tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
-    const double tmp6 = std::sin(s_theta);
-    const double tmp7 = tmp6/tmp1;
-    defs_[0] = s_x;
-    defs_[1] = tmp5;
-    defs_[2] = tmp7;
-    defs_[3] = s_y;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  double margin_ = std::numeric_limits<double>::infinity();
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
-      case 1: return transitions_1(t, x);
-      case 2: return transitions_2(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
+      case 1: return mode_1(t, x, u, r, may_switch);
+      case 2: return mode_2(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: open-loop
-  bool transitions_0(double t, const double* x) {
+  // mode 0: open-loop. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 3> f{};
     {
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_theta = x[2];
+      const double s_phi = x[3];
       const double s_t = t;
-      const double g_z1 = defs_[0];
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
-      const double tmp0 = std::fabs(g_z1);
-      const double tmp1 = -g_c + tmp0;
-      const double tmp2 = -g_t0 + s_t - 1.0;
-      g[0] = tmp1;
-      g[1] = tmp2;
+      const double g_dir = latched_[2];
+      const double tmp0 = std::cos(s_phi);
+      const double tmp1 = std::sin(s_phi);
+      const double tmp2 = std::cos(s_theta);
+      const double tmp3 = tmp2*tmp2;
+      const double tmp4 = tmp2*tmp3;
+      const double tmp5 = plant::s_l*tmp4;
+      const double tmp6 = tmp1/(tmp0*tmp5);
+      const double tmp7 = std::sin(s_theta);
+      const double tmp8 = tmp7/tmp2;
+      const double tmp9 = std::fabs(s_x);
+      const double tmp10 = -g_c + tmp9;
+      const double tmp11 = -g_t0 + s_t - 1.0;
+      const double tmp12 = g_c*g_dir;
+      const double tmp13 = tmp12/tmp2;
+      const double tmp14 = g_dir*tmp6/g_c;
+      const double tmp15 = g_c*g_c;
+      const double tmp16 = g_dir*g_dir;
+      const double tmp17 = tmp8*tmp16/tmp15;
+      const double tmp18 = 2.0*tmp14 + 3.0*tmp17;
+      const double tmp19 = tmp0*tmp0;
+      const double tmp20 = tmp5*tmp12*tmp18*tmp19;
+      const double tmp21 = tmp1*tmp1;
+      const double tmp22 = tmp7*tmp12*tmp21/(plant::s_l*tmp3);
+      const double tmp23 = -3.0*tmp20 - 3.0*tmp22;
+      const double tmp24 = std::fabs(tmp8);
+      const double tmp25 = std::sqrt(tmp24);
+      const double tmp26 = std::fabs(s_y);
+      const double tmp27 = nhgen::cube_root(tmp26);
+      const double tmp28 = std::fabs(tmp6);
+      const double tmp29 = tmp9 + tmp25 + tmp27 + tmp28;
+      defs_[0] = s_x;
+      defs_[1] = tmp6;
+      defs_[2] = tmp8;
+      defs_[3] = s_y;
+      g[0] = tmp10;
+      g[1] = tmp11;
+      u[0] = tmp13;
+      u[1] = tmp23;
+      mon_[0] = tmp29;
+      f[0] = tmp2;
+      f[1] = tmp0;
+      f[2] = plant::s_l;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -145,73 +171,70 @@ class controller {
     }
     return false;
   }
-  void outputs_0(double t, const double* x, double* u, double* r) {
+  // mode 1: sigma. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_1(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_theta = x[2];
-    const double s_phi = x[3];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_c = latched_[1];
-    const double g_dir = latched_[2];
-    const double tmp0 = std::cos(s_theta);
-    const double tmp1 = g_c*g_dir;
-    const double tmp2 = tmp1/tmp0;
-    const double tmp3 = g_dir*g_z2/g_c;
-    const double tmp4 = g_c*g_c;
-    const double tmp5 = g_dir*g_dir;
-    const double tmp6 = g_z3*tmp5/tmp4;
-    const double tmp7 = 2.0*tmp3 + 3.0*tmp6;
-    const double tmp8 = std::cos(s_phi);
-    const double tmp9 = tmp8*tmp8;
-    const double tmp10 = tmp0*tmp0;
-    const double tmp11 = tmp0*tmp10;
-    const double tmp12 = plant::s_l*tmp1*tmp7*tmp9*tmp11;
-    const double tmp13 = std::sin(s_phi);
-    const double tmp14 = tmp13*tmp13;
-    const double tmp15 = std::sin(s_theta);
-    const double tmp16 = tmp1*tmp14*tmp15/(plant::s_l*tmp10);
-    const double tmp17 = -3.0*tmp12 - 3.0*tmp16;
-    const double tmp18 = std::fabs(g_z3);
-    const double tmp19 = std::sqrt(tmp18);
-    const double tmp20 = std::fabs(g_z4);
-    const double tmp21 = std::pow(tmp20, (1.0/3.0));
-    const double tmp22 = std::fabs(g_z2);
-    const double tmp23 = std::fabs(g_z1);
-    const double tmp24 = tmp19 + tmp21 + tmp22 + tmp23;
-    u[0] = tmp2;
-    u[1] = tmp17;
-    mon_[0] = tmp24;
-
-  }
-  // mode 1: sigma
-  bool transitions_1(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 3> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z4);
-      const double tmp3 = std::pow(tmp2, (1.0/3.0));
-      const double tmp4 = std::fabs(g_z2);
-      const double tmp5 = std::fabs(g_z1);
-      const double tmp6 = -tmp1 - tmp3 - tmp4 - tmp5 + 1e-06;
-      const double tmp7 = -tmp5 + 1e-09;
-      const double tmp8 = tmp1 + tmp3 + tmp4 - 2e-06;
-      const double tmp9 = nhgen::min2(tmp7, tmp8);
-      g[0] = tmp6;
-      g[1] = tmp9;
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_theta = x[2];
+      const double s_phi = x[3];
+      const double tmp0 = std::cos(s_phi);
+      const double tmp1 = std::sin(s_phi);
+      const double tmp2 = std::cos(s_theta);
+      const double tmp3 = tmp2*tmp2;
+      const double tmp4 = tmp2*tmp3;
+      const double tmp5 = plant::s_l*tmp4;
+      const double tmp6 = tmp1/(tmp0*tmp5);
+      const double tmp7 = std::sin(s_theta);
+      const double tmp8 = tmp7/tmp2;
+      const double tmp9 = std::fabs(tmp8);
+      const double tmp10 = std::sqrt(tmp9);
+      const double tmp11 = std::fabs(s_y);
+      const double tmp12 = nhgen::cube_root(tmp11);
+      const double tmp13 = std::fabs(tmp6);
+      const double tmp14 = std::fabs(s_x);
+      const double tmp15 = -tmp10 - tmp12 - tmp13 - tmp14 + 1e-06;
+      const double tmp16 = -tmp14 + 1e-09;
+      const double tmp17 = tmp10 + tmp12;
+      const double tmp18 = tmp13 + tmp17 - 2e-06;
+      const double tmp19 = nhgen::min2(tmp16, tmp18);
+      const double tmp20 = -s_x/tmp2;
+      const double tmp21 = tmp0*tmp0;
+      const double tmp22 = tmp8/s_x;
+      const double tmp23 = s_x*s_x;
+      const double tmp24 = s_y/tmp23;
+      const double tmp25 = 5725.0*tmp6 - 23128.0*tmp22 + 38784.0*tmp24;
+      const double tmp26 = tmp5*tmp21*tmp25;
+      const double tmp27 = tmp1*tmp1;
+      const double tmp28 = s_x*tmp7*tmp27/(plant::s_l*tmp3);
+      const double tmp29 = -tmp26/625.0 + 3.0*tmp28;
+      const double tmp30 = tmp13 + tmp14 + tmp17;
+      defs_[0] = s_x;
+      defs_[1] = tmp6;
+      defs_[2] = tmp8;
+      defs_[3] = s_y;
+      g[0] = tmp15;
+      g[1] = tmp19;
+      u[0] = tmp20;
+      u[1] = tmp29;
+      mon_[0] = tmp30;
+      f[0] = tmp2;
+      f[1] = tmp0;
+      f[2] = plant::s_l;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -226,65 +249,56 @@ class controller {
     }
     return false;
   }
-  void outputs_1(double t, const double* x, double* u, double* r) {
+  // mode 2: hold. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_2(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_theta = x[2];
-    const double s_phi = x[3];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double tmp0 = std::cos(s_theta);
-    const double tmp1 = -g_z1/tmp0;
-    const double tmp2 = g_z1*g_z1;
-    const double tmp3 = g_z4/tmp2;
-    const double tmp4 = g_z3/g_z1;
-    const double tmp5 = 5725.0*g_z2 + 38784.0*tmp3 - 23128.0*tmp4;
-    const double tmp6 = std::cos(s_phi);
-    const double tmp7 = tmp6*tmp6;
-    const double tmp8 = tmp0*tmp0;
-    const double tmp9 = tmp0*tmp8;
-    const double tmp10 = plant::s_l*tmp5*tmp7*tmp9;
-    const double tmp11 = std::sin(s_phi);
-    const double tmp12 = tmp11*tmp11;
-    const double tmp13 = std::sin(s_theta);
-    const double tmp14 = g_z1*tmp12*tmp13/(plant::s_l*tmp8);
-    const double tmp15 = -tmp10/625.0 + 3.0*tmp14;
-    const double tmp16 = std::fabs(g_z3);
-    const double tmp17 = std::sqrt(tmp16);
-    const double tmp18 = std::fabs(g_z4);
-    const double tmp19 = std::pow(tmp18, (1.0/3.0));
-    const double tmp20 = std::fabs(g_z2);
-    const double tmp21 = std::fabs(g_z1);
-    const double tmp22 = tmp17 + tmp19 + tmp20 + tmp21;
-    u[0] = tmp1;
-    u[1] = tmp15;
-    mon_[0] = tmp22;
-
-  }
-  // mode 2: hold
-  bool transitions_2(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 3> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z4);
-      const double tmp3 = std::pow(tmp2, (1.0/3.0));
-      const double tmp4 = std::fabs(g_z2);
-      const double tmp5 = std::fabs(g_z1);
-      const double tmp6 = tmp1 + tmp3 + tmp4 + tmp5 - 9.999999999999999e-06;
-      g[0] = tmp6;
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_theta = x[2];
+      const double s_phi = x[3];
+      const double tmp0 = std::cos(s_phi);
+      const double tmp1 = std::cos(s_theta);
+      const double tmp2 = tmp1*tmp1;
+      const double tmp3 = tmp1*tmp2;
+      const double tmp4 = std::sin(s_phi);
+      const double tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
+      const double tmp6 = std::sin(s_theta);
+      const double tmp7 = tmp6/tmp1;
+      const double tmp8 = std::fabs(tmp7);
+      const double tmp9 = std::sqrt(tmp8);
+      const double tmp10 = std::fabs(s_y);
+      const double tmp11 = nhgen::cube_root(tmp10);
+      const double tmp12 = tmp9 + tmp11;
+      const double tmp13 = std::fabs(tmp5);
+      const double tmp14 = std::fabs(s_x);
+      const double tmp15 = tmp13 + tmp14;
+      const double tmp16 = tmp12 + tmp15 - 9.999999999999999e-06;
+      const double tmp17 = tmp12 + tmp15;
+      defs_[0] = s_x;
+      defs_[1] = tmp5;
+      defs_[2] = tmp7;
+      defs_[3] = s_y;
+      g[0] = tmp16;
+      u[0] = 0.0;
+      u[1] = 0.0;
+      mon_[0] = tmp17;
+      f[0] = tmp1;
+      f[1] = tmp0;
+      f[2] = plant::s_l;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
@@ -293,26 +307,6 @@ class controller {
       return true;
     }
     return false;
-  }
-  void outputs_2(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double tmp0 = std::fabs(g_z3);
-    const double tmp1 = std::sqrt(tmp0);
-    const double tmp2 = std::fabs(g_z4);
-    const double tmp3 = std::pow(tmp2, (1.0/3.0));
-    const double tmp4 = std::fabs(g_z2);
-    const double tmp5 = std::fabs(g_z1);
-    const double tmp6 = tmp1 + tmp3 + tmp4 + tmp5;
-    u[0] = 0.0;
-    u[1] = 0.0;
-    mon_[0] = tmp6;
-
   }
   // latch 0: sigma -> open-loop, hold -> open-loop
   void latch_0(double t, const double* x, std::array<double, nl + 1>& nl_) {
@@ -328,7 +322,7 @@ class controller {
     const double tmp2 = std::sqrt(tmp1);
     const double tmp3 = nhgen::max2(tmp0, tmp2);
     const double tmp4 = std::fabs(g_z4);
-    const double tmp5 = std::pow(tmp4, (1.0/3.0));
+    const double tmp5 = nhgen::cube_root(tmp4);
     const double tmp6 = nhgen::max2(tmp3, tmp5);
     const double tmp7 = 2.0*tmp6;
     const double tmp8 = nhgen::max2(1.0, tmp7);

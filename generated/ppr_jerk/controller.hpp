@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -45,89 +46,125 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+    margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      case 1: outputs_1(t, x, u, r.data()); break;
-      case 2: outputs_2(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
-
+  // plant::singular_margin of the x of the last step (+inf before the first),
+  // computed with the law's own trigonometry
+  double singular_margin() const { return margin_; }
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 9 + 1> defs_{};
   std::array<double, 1 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_x = x[0];
-    const double s_theta = x[1];
-    const double s_y = x[2];
-    const double s_x_dot = x[3];
-    const double s_theta_dot = x[4];
-    const double s_y_dot = x[5];
-    const double s_x_ddot = x[6];
-    const double s_theta_ddot = x[7];
-    const double s_y_ddot = x[8];
-    const double tmp0 = std::cos(s_theta);
-    const double tmp1 = std::sin(s_theta);
-    const double tmp2 = tmp1/tmp0;
-    const double tmp3 = tmp0*tmp0;
-    const double tmp4 = s_theta_dot/tmp3;
-    const double tmp5 = s_theta_dot*s_theta_dot;
-    const double tmp6 = tmp1*tmp5;
-    const double tmp7 = s_theta_ddot*tmp0;
-    const double tmp8 = 2.0*tmp6 + tmp7;
-    const double tmp9 = tmp0*tmp3;
-    const double tmp10 = tmp8/tmp9;
-    defs_[0] = s_x;
-    defs_[1] = tmp2;
-    defs_[2] = s_y;
-    defs_[3] = s_x_dot;
-    defs_[4] = tmp4;
-    defs_[5] = s_y_dot;
-    defs_[6] = s_x_ddot;
-    defs_[7] = tmp10;
-    defs_[8] = s_y_ddot;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  double margin_ = std::numeric_limits<double>::infinity();
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
-      case 1: return transitions_1(t, x);
-      case 2: return transitions_2(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
+      case 1: return mode_1(t, x, u, r, may_switch);
+      case 2: return mode_2(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: pre-phase
-  bool transitions_0(double t, const double* x) {
+  // mode 0: pre-phase. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 1> f{};
     {
+      const double s_x = x[0];
+      const double s_theta = x[1];
+      const double s_y = x[2];
+      const double s_x_dot = x[3];
+      const double s_theta_dot = x[4];
+      const double s_y_dot = x[5];
+      const double s_x_ddot = x[6];
+      const double s_theta_ddot = x[7];
+      const double s_y_ddot = x[8];
       const double s_t = t;
       const double g_t0 = latched_[0];
-      const double tmp0 = -g_t0 + s_t - 3.0;
-      g[0] = tmp0;
+      const double g_y1_start_d0 = latched_[1];
+      const double g_y1_start_d1 = latched_[2];
+      const double g_y1_start_d2 = latched_[3];
+      const double g_c = latched_[4];
+      const double tmp0 = std::cos(s_theta);
+      const double tmp1 = std::sin(s_theta);
+      const double tmp2 = tmp1/tmp0;
+      const double tmp3 = tmp0*tmp0;
+      const double tmp4 = s_theta_dot/tmp3;
+      const double tmp5 = s_theta_dot*s_theta_dot;
+      const double tmp6 = tmp1*tmp5;
+      const double tmp7 = s_theta_ddot*tmp0;
+      const double tmp8 = 2.0*tmp6 + tmp7;
+      const double tmp9 = tmp0*tmp3;
+      const double tmp10 = tmp8/tmp9;
+      const double tmp11 = -g_t0 + s_t - 3.0;
+      const double tmp12 = -13.0*g_c + 4.0*g_y1_start_d0 + 6.0*g_y1_start_d1 + 3.0*g_y1_start_d2;
+      const double tmp13 = -g_t0 + s_t;
+      const double tmp14 = tmp13*tmp13;
+      const double tmp15 = tmp12*tmp14;
+      const double tmp16 = -30.0*g_c + 10.0*g_y1_start_d0 + 16.0*g_y1_start_d1 + 9.0*g_y1_start_d2;
+      const double tmp17 = tmp13*tmp16;
+      const double tmp18 = 53.0*g_c/9.0 - 20.0*g_y1_start_d0/9.0 - 4.0*g_y1_start_d1 - 3.0*g_y1_start_d2 - 10.0*tmp15/27.0 + 4.0*tmp17/9.0;
+      const double tmp19 = s_theta_dot*tmp1*tmp7;
+      const double tmp20 = s_theta_dot*tmp5;
+      const double tmp21 = tmp3*tmp20;
+      const double tmp22 = tmp3*tmp3;
+      const double tmp23 = tmp2 + 3.0*tmp4 + 3.0*tmp10;
+      const double tmp24 = tmp22*tmp23;
+      const double tmp25 = 6.0*tmp19 + 6.0*tmp20 - 4.0*tmp21 + tmp24;
+      const double tmp26 = -tmp25/tmp3;
+      const double tmp27 = std::fabs(s_x_ddot);
+      const double tmp28 = std::fabs(s_x_dot);
+      const double tmp29 = std::fabs(s_y);
+      const double tmp30 = std::sqrt(tmp29);
+      const double tmp31 = std::fabs(tmp10);
+      const double tmp32 = std::fabs(s_y_ddot);
+      const double tmp33 = std::sqrt(tmp32);
+      const double tmp34 = std::fabs(tmp2);
+      const double tmp35 = std::fabs(s_x);
+      const double tmp36 = std::fabs(tmp4);
+      const double tmp37 = std::fabs(s_y_dot);
+      const double tmp38 = std::sqrt(tmp37);
+      const double tmp39 = tmp27 + tmp28 + tmp30 + tmp31 + tmp33 + tmp34 + tmp35 + tmp36 + tmp38;
+      defs_[0] = s_x;
+      defs_[1] = tmp2;
+      defs_[2] = s_y;
+      defs_[3] = s_x_dot;
+      defs_[4] = tmp4;
+      defs_[5] = s_y_dot;
+      defs_[6] = s_x_ddot;
+      defs_[7] = tmp10;
+      defs_[8] = s_y_ddot;
+      g[0] = tmp11;
+      u[0] = tmp18;
+      u[1] = tmp26;
+      mon_[0] = tmp39;
+      f[0] = tmp0;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -135,97 +172,95 @@ class controller {
     }
     return false;
   }
-  void outputs_0(double t, const double* x, double* u, double* r) {
+  // mode 1: sigma. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_1(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_theta = x[1];
-    const double s_theta_dot = x[4];
-    const double s_theta_ddot = x[7];
-    const double s_t = t;
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z1_dot = defs_[3];
-    const double g_z2_dot = defs_[4];
-    const double g_z3_dot = defs_[5];
-    const double g_z1_ddot = defs_[6];
-    const double g_z2_ddot = defs_[7];
-    const double g_z3_ddot = defs_[8];
-    const double g_t0 = latched_[0];
-    const double g_y1_start_d0 = latched_[1];
-    const double g_y1_start_d1 = latched_[2];
-    const double g_y1_start_d2 = latched_[3];
-    const double g_c = latched_[4];
-    const double tmp0 = -13.0*g_c + 4.0*g_y1_start_d0 + 6.0*g_y1_start_d1 + 3.0*g_y1_start_d2;
-    const double tmp1 = -g_t0 + s_t;
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = tmp0*tmp2;
-    const double tmp4 = -30.0*g_c + 10.0*g_y1_start_d0 + 16.0*g_y1_start_d1 + 9.0*g_y1_start_d2;
-    const double tmp5 = tmp1*tmp4;
-    const double tmp6 = 53.0*g_c/9.0 - 20.0*g_y1_start_d0/9.0 - 4.0*g_y1_start_d1 - 3.0*g_y1_start_d2 - 10.0*tmp3/27.0 + 4.0*tmp5/9.0;
-    const double tmp7 = std::cos(s_theta);
-    const double tmp8 = tmp7*tmp7;
-    const double tmp9 = std::sin(s_theta);
-    const double tmp10 = s_theta_ddot*s_theta_dot*tmp7*tmp9;
-    const double tmp11 = s_theta_dot*s_theta_dot;
-    const double tmp12 = s_theta_dot*tmp11;
-    const double tmp13 = tmp8*tmp12;
-    const double tmp14 = tmp8*tmp8;
-    const double tmp15 = g_z2 + 3.0*g_z2_ddot + 3.0*g_z2_dot;
-    const double tmp16 = tmp14*tmp15;
-    const double tmp17 = 6.0*tmp10 + 6.0*tmp12 - 4.0*tmp13 + tmp16;
-    const double tmp18 = -tmp17/tmp8;
-    const double tmp19 = std::fabs(g_z1_ddot);
-    const double tmp20 = std::fabs(g_z1_dot);
-    const double tmp21 = std::fabs(g_z3);
-    const double tmp22 = std::sqrt(tmp21);
-    const double tmp23 = std::fabs(g_z2_ddot);
-    const double tmp24 = std::fabs(g_z3_ddot);
-    const double tmp25 = std::sqrt(tmp24);
-    const double tmp26 = std::fabs(g_z2);
-    const double tmp27 = std::fabs(g_z1);
-    const double tmp28 = std::fabs(g_z2_dot);
-    const double tmp29 = std::fabs(g_z3_dot);
-    const double tmp30 = std::sqrt(tmp29);
-    const double tmp31 = tmp19 + tmp20 + tmp22 + tmp23 + tmp25 + tmp26 + tmp27 + tmp28 + tmp30;
-    u[0] = tmp6;
-    u[1] = tmp18;
-    mon_[0] = tmp31;
-
-  }
-  // mode 1: sigma
-  bool transitions_1(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 1> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z1_dot = defs_[3];
-      const double g_z2_dot = defs_[4];
-      const double g_z3_dot = defs_[5];
-      const double g_z1_ddot = defs_[6];
-      const double g_z2_ddot = defs_[7];
-      const double g_z3_ddot = defs_[8];
-      const double tmp0 = std::fabs(g_z1_ddot);
-      const double tmp1 = std::fabs(g_z1_dot);
-      const double tmp2 = std::fabs(g_z3);
-      const double tmp3 = std::sqrt(tmp2);
-      const double tmp4 = std::fabs(g_z2_ddot);
-      const double tmp5 = std::fabs(g_z3_ddot);
-      const double tmp6 = std::sqrt(tmp5);
-      const double tmp7 = std::fabs(g_z2);
-      const double tmp8 = std::fabs(g_z1);
-      const double tmp9 = std::fabs(g_z2_dot);
-      const double tmp10 = std::fabs(g_z3_dot);
-      const double tmp11 = std::sqrt(tmp10);
-      const double tmp12 = -tmp0 - tmp1 - tmp3 - tmp4 - tmp6 - tmp7 - tmp8 - tmp9 - tmp11 + 1e-09;
-      g[0] = tmp12;
+      const double s_x = x[0];
+      const double s_theta = x[1];
+      const double s_y = x[2];
+      const double s_x_dot = x[3];
+      const double s_theta_dot = x[4];
+      const double s_y_dot = x[5];
+      const double s_x_ddot = x[6];
+      const double s_theta_ddot = x[7];
+      const double s_y_ddot = x[8];
+      const double tmp0 = std::cos(s_theta);
+      const double tmp1 = std::sin(s_theta);
+      const double tmp2 = tmp1/tmp0;
+      const double tmp3 = tmp0*tmp0;
+      const double tmp4 = s_theta_dot/tmp3;
+      const double tmp5 = s_theta_dot*s_theta_dot;
+      const double tmp6 = tmp1*tmp5;
+      const double tmp7 = s_theta_ddot*tmp0;
+      const double tmp8 = 2.0*tmp6 + tmp7;
+      const double tmp9 = tmp0*tmp3;
+      const double tmp10 = tmp8/tmp9;
+      const double tmp11 = std::fabs(s_x_ddot);
+      const double tmp12 = std::fabs(s_x_dot);
+      const double tmp13 = std::fabs(s_y);
+      const double tmp14 = std::sqrt(tmp13);
+      const double tmp15 = std::fabs(tmp10);
+      const double tmp16 = std::fabs(s_y_ddot);
+      const double tmp17 = std::sqrt(tmp16);
+      const double tmp18 = std::fabs(tmp2);
+      const double tmp19 = std::fabs(s_x);
+      const double tmp20 = std::fabs(tmp4);
+      const double tmp21 = std::fabs(s_y_dot);
+      const double tmp22 = std::sqrt(tmp21);
+      const double tmp23 = -tmp11 - tmp12 - tmp14 - tmp15 - tmp17 - tmp18 - tmp19 - tmp20 - tmp22 + 1e-09;
+      const double tmp24 = -9.0*s_x - 7.0*s_x_ddot - 15.0*s_x_dot;
+      const double tmp25 = s_theta_dot*tmp5;
+      const double tmp26 = tmp3*tmp25;
+      const double tmp27 = s_theta_dot*tmp1*tmp7;
+      const double tmp28 = tmp3*tmp3;
+      const double tmp29 = s_y/s_x;
+      const double tmp30 = s_y_dot/s_x;
+      const double tmp31 = s_x*s_x;
+      const double tmp32 = s_x_dot*s_y;
+      const double tmp33 = tmp32/tmp31;
+      const double tmp34 = tmp30 - tmp33;
+      const double tmp35 = s_x_dot*s_y_dot/tmp31;
+      const double tmp36 = s_x*tmp31;
+      const double tmp37 = tmp32/tmp36;
+      const double tmp38 = s_y_dot/tmp31;
+      const double tmp39 = 2.0*tmp37 - tmp38;
+      const double tmp40 = s_x_dot*tmp39;
+      const double tmp41 = s_y_ddot/s_x;
+      const double tmp42 = s_x_ddot*s_y/tmp31;
+      const double tmp43 = -tmp35 + tmp40 + tmp41 - tmp42;
+      const double tmp44 = -2486695.0*tmp2 - 707200.0*tmp4 - 124500.0*tmp10 + 2593417.0*tmp29 - 6294812.0*tmp34 + 6263731.0*tmp43;
+      const double tmp45 = tmp28*tmp44;
+      const double tmp46 = -60000.0*tmp25 + 40000.0*tmp26 - 60000.0*tmp27 + tmp45;
+      const double tmp47 = tmp46/(10000.0*tmp3);
+      const double tmp48 = tmp11 + tmp12 + tmp14 + tmp15 + tmp17 + tmp18 + tmp19 + tmp20 + tmp22;
+      defs_[0] = s_x;
+      defs_[1] = tmp2;
+      defs_[2] = s_y;
+      defs_[3] = s_x_dot;
+      defs_[4] = tmp4;
+      defs_[5] = s_y_dot;
+      defs_[6] = s_x_ddot;
+      defs_[7] = tmp10;
+      defs_[8] = s_y_ddot;
+      g[0] = tmp23;
+      u[0] = tmp24;
+      u[1] = tmp47;
+      mon_[0] = tmp48;
+      f[0] = tmp0;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -233,124 +268,80 @@ class controller {
     }
     return false;
   }
-  void outputs_1(double t, const double* x, double* u, double* r) {
+  // mode 2: hold. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_2(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_theta = x[1];
-    const double s_theta_dot = x[4];
-    const double s_theta_ddot = x[7];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z1_dot = defs_[3];
-    const double g_z2_dot = defs_[4];
-    const double g_z3_dot = defs_[5];
-    const double g_z1_ddot = defs_[6];
-    const double g_z2_ddot = defs_[7];
-    const double g_z3_ddot = defs_[8];
-    const double tmp0 = -9.0*g_z1 - 7.0*g_z1_ddot - 15.0*g_z1_dot;
-    const double tmp1 = std::cos(s_theta);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = s_theta_dot*s_theta_dot;
-    const double tmp4 = s_theta_dot*tmp3;
-    const double tmp5 = tmp2*tmp4;
-    const double tmp6 = std::sin(s_theta);
-    const double tmp7 = s_theta_ddot*s_theta_dot*tmp1*tmp6;
-    const double tmp8 = tmp2*tmp2;
-    const double tmp9 = g_z1*g_z1;
-    const double tmp10 = g_z1*tmp9;
-    const double tmp11 = g_z1_dot*g_z3;
-    const double tmp12 = tmp11/tmp10;
-    const double tmp13 = g_z3_dot/tmp9;
-    const double tmp14 = 2.0*tmp12 - tmp13;
-    const double tmp15 = g_z1_dot*tmp14;
-    const double tmp16 = g_z1_dot*g_z3_dot/tmp9;
-    const double tmp17 = g_z3_ddot/g_z1;
-    const double tmp18 = g_z3_dot/g_z1;
-    const double tmp19 = g_z1_ddot*g_z3/tmp9;
-    const double tmp20 = g_z3/g_z1;
-    const double tmp21 = tmp11/tmp9;
-    const double tmp22 = 2486695.0*g_z2 + 124500.0*g_z2_ddot + 707200.0*g_z2_dot - 6263731.0*tmp15 + 6263731.0*tmp16 - 6263731.0*tmp17 + 6294812.0*tmp18 + 6263731.0*tmp19 - 2593417.0*tmp20 - 6294812.0*tmp21;
-    const double tmp23 = tmp8*tmp22;
-    const double tmp24 = -60000.0*tmp4 + 40000.0*tmp5 - 60000.0*tmp7 - tmp23;
-    const double tmp25 = tmp24/(10000.0*tmp2);
-    const double tmp26 = std::fabs(g_z1_ddot);
-    const double tmp27 = std::fabs(g_z1_dot);
-    const double tmp28 = std::fabs(g_z3);
-    const double tmp29 = std::sqrt(tmp28);
-    const double tmp30 = std::fabs(g_z2_ddot);
-    const double tmp31 = std::fabs(g_z3_ddot);
-    const double tmp32 = std::sqrt(tmp31);
-    const double tmp33 = std::fabs(g_z2);
-    const double tmp34 = std::fabs(g_z1);
-    const double tmp35 = std::fabs(g_z2_dot);
-    const double tmp36 = std::fabs(g_z3_dot);
-    const double tmp37 = std::sqrt(tmp36);
-    const double tmp38 = tmp26 + tmp27 + tmp29 + tmp30 + tmp32 + tmp33 + tmp34 + tmp35 + tmp37;
-    u[0] = tmp0;
-    u[1] = tmp25;
-    mon_[0] = tmp38;
-
-  }
-  // mode 2: hold
-  bool transitions_2(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 0 + 1> g{};
     (void)g;
+    std::array<double, 1> f{};
     {
+      const double s_x = x[0];
+      const double s_theta = x[1];
+      const double s_y = x[2];
+      const double s_x_dot = x[3];
+      const double s_theta_dot = x[4];
+      const double s_y_dot = x[5];
+      const double s_x_ddot = x[6];
+      const double s_theta_ddot = x[7];
+      const double s_y_ddot = x[8];
+      const double tmp0 = std::cos(s_theta);
+      const double tmp1 = std::sin(s_theta);
+      const double tmp2 = tmp1/tmp0;
+      const double tmp3 = tmp0*tmp0;
+      const double tmp4 = s_theta_dot/tmp3;
+      const double tmp5 = s_theta_dot*s_theta_dot;
+      const double tmp6 = tmp1*tmp5;
+      const double tmp7 = s_theta_ddot*tmp0;
+      const double tmp8 = 2.0*tmp6 + tmp7;
+      const double tmp9 = tmp0*tmp3;
+      const double tmp10 = tmp8/tmp9;
+      const double tmp11 = -s_x - 3.0*s_x_ddot - 3.0*s_x_dot;
+      const double tmp12 = s_theta_dot*tmp1*tmp7;
+      const double tmp13 = s_theta_dot*tmp5;
+      const double tmp14 = tmp3*tmp13;
+      const double tmp15 = tmp3*tmp3;
+      const double tmp16 = tmp2 + 3.0*tmp4 + 3.0*tmp10;
+      const double tmp17 = tmp15*tmp16;
+      const double tmp18 = 6.0*tmp12 + 6.0*tmp13 - 4.0*tmp14 + tmp17;
+      const double tmp19 = -tmp18/tmp3;
+      const double tmp20 = std::fabs(s_x_ddot);
+      const double tmp21 = std::fabs(s_x_dot);
+      const double tmp22 = std::fabs(s_y);
+      const double tmp23 = std::sqrt(tmp22);
+      const double tmp24 = std::fabs(tmp10);
+      const double tmp25 = std::fabs(s_y_ddot);
+      const double tmp26 = std::sqrt(tmp25);
+      const double tmp27 = std::fabs(tmp2);
+      const double tmp28 = std::fabs(s_x);
+      const double tmp29 = std::fabs(tmp4);
+      const double tmp30 = std::fabs(s_y_dot);
+      const double tmp31 = std::sqrt(tmp30);
+      const double tmp32 = tmp20 + tmp21 + tmp23 + tmp24 + tmp26 + tmp27 + tmp28 + tmp29 + tmp31;
+      defs_[0] = s_x;
+      defs_[1] = tmp2;
+      defs_[2] = s_y;
+      defs_[3] = s_x_dot;
+      defs_[4] = tmp4;
+      defs_[5] = s_y_dot;
+      defs_[6] = s_x_ddot;
+      defs_[7] = tmp10;
+      defs_[8] = s_y_ddot;
+      u[0] = tmp11;
+      u[1] = tmp19;
+      mon_[0] = tmp32;
+      f[0] = tmp0;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
 
     return false;
-  }
-  void outputs_2(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double s_theta = x[1];
-    const double s_theta_dot = x[4];
-    const double s_theta_ddot = x[7];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z1_dot = defs_[3];
-    const double g_z2_dot = defs_[4];
-    const double g_z3_dot = defs_[5];
-    const double g_z1_ddot = defs_[6];
-    const double g_z2_ddot = defs_[7];
-    const double g_z3_ddot = defs_[8];
-    const double tmp0 = -g_z1 - 3.0*g_z1_ddot - 3.0*g_z1_dot;
-    const double tmp1 = std::cos(s_theta);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = std::sin(s_theta);
-    const double tmp4 = s_theta_ddot*s_theta_dot*tmp1*tmp3;
-    const double tmp5 = s_theta_dot*s_theta_dot;
-    const double tmp6 = s_theta_dot*tmp5;
-    const double tmp7 = tmp2*tmp6;
-    const double tmp8 = tmp2*tmp2;
-    const double tmp9 = g_z2 + 3.0*g_z2_ddot + 3.0*g_z2_dot;
-    const double tmp10 = tmp8*tmp9;
-    const double tmp11 = 6.0*tmp4 + 6.0*tmp6 - 4.0*tmp7 + tmp10;
-    const double tmp12 = -tmp11/tmp2;
-    const double tmp13 = std::fabs(g_z1_ddot);
-    const double tmp14 = std::fabs(g_z1_dot);
-    const double tmp15 = std::fabs(g_z3);
-    const double tmp16 = std::sqrt(tmp15);
-    const double tmp17 = std::fabs(g_z2_ddot);
-    const double tmp18 = std::fabs(g_z3_ddot);
-    const double tmp19 = std::sqrt(tmp18);
-    const double tmp20 = std::fabs(g_z2);
-    const double tmp21 = std::fabs(g_z1);
-    const double tmp22 = std::fabs(g_z2_dot);
-    const double tmp23 = std::fabs(g_z3_dot);
-    const double tmp24 = std::sqrt(tmp23);
-    const double tmp25 = tmp13 + tmp14 + tmp16 + tmp17 + tmp19 + tmp20 + tmp21 + tmp22 + tmp24;
-    u[0] = tmp0;
-    u[1] = tmp12;
-    mon_[0] = tmp25;
-
   }
 
 };

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -55,89 +56,122 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+    margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      case 1: outputs_1(t, x, u, r.data()); break;
-      case 2: outputs_2(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
-
+  // plant::singular_margin of the x of the last step (+inf before the first),
+  // computed with the law's own trigonometry
+  double singular_margin() const { return margin_; }
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 6 + 1> defs_{};
   std::array<double, 1 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_q1 = x[0];
-    const double s_q2 = x[1];
-    const double s_q3 = x[2];
-    const double s_q1_dot = x[3];
-    const double s_q2_dot = x[4];
-    const double s_q3_dot = x[5];
-    const double tmp0 = plant::s_a5*s_q2;
-    const double tmp1 = std::cos(s_q3);
-    const double tmp2 = plant::s_a6*tmp1;
-    const double tmp3 = plant::s_a6 + tmp0 - tmp2;
-    const double tmp4 = tmp3/plant::s_a5;
-    const double tmp5 = std::sin(s_q3);
-    const double tmp6 = plant::s_a5*tmp5/tmp1;
-    const double tmp7 = plant::s_a6*tmp5;
-    const double tmp8 = s_q1 - tmp7;
-    const double tmp9 = s_q3_dot*tmp7;
-    const double tmp10 = plant::s_a5*s_q2_dot;
-    const double tmp11 = tmp9 + tmp10;
-    const double tmp12 = tmp11/plant::s_a5;
-    const double tmp13 = tmp1*tmp1;
-    const double tmp14 = plant::s_a5*s_q3_dot/tmp13;
-    const double tmp15 = s_q3_dot*tmp2;
-    const double tmp16 = s_q1_dot - tmp15;
-    defs_[0] = tmp4;
-    defs_[1] = tmp6;
-    defs_[2] = tmp8;
-    defs_[3] = tmp12;
-    defs_[4] = tmp14;
-    defs_[5] = tmp16;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  double margin_ = std::numeric_limits<double>::infinity();
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
-      case 1: return transitions_1(t, x);
-      case 2: return transitions_2(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
+      case 1: return mode_1(t, x, u, r, may_switch);
+      case 2: return mode_2(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: pre-phase
-  bool transitions_0(double t, const double* x) {
+  // mode 0: pre-phase. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 3> f{};
     {
+      const double s_q1 = x[0];
+      const double s_q2 = x[1];
+      const double s_q3 = x[2];
+      const double s_q1_dot = x[3];
+      const double s_q2_dot = x[4];
+      const double s_q3_dot = x[5];
       const double s_t = t;
       const double g_t0 = latched_[0];
-      const double tmp0 = -g_t0 + s_t - 3.0;
-      g[0] = tmp0;
+      const double g_y1_start_d0 = latched_[1];
+      const double g_y1_start_d1 = latched_[2];
+      const double g_c = latched_[3];
+      const double tmp0 = plant::s_a5*s_q2;
+      const double tmp1 = std::cos(s_q3);
+      const double tmp2 = plant::s_a6*tmp1;
+      const double tmp3 = plant::s_a6 + tmp0 - tmp2;
+      const double tmp4 = tmp3/plant::s_a5;
+      const double tmp5 = std::sin(s_q3);
+      const double tmp6 = plant::s_a5*tmp5/tmp1;
+      const double tmp7 = plant::s_a6*tmp5;
+      const double tmp8 = s_q1 - tmp7;
+      const double tmp9 = s_q3_dot*tmp7;
+      const double tmp10 = plant::s_a5*s_q2_dot;
+      const double tmp11 = tmp9 + tmp10;
+      const double tmp12 = tmp11/plant::s_a5;
+      const double tmp13 = tmp1*tmp1;
+      const double tmp14 = plant::s_a5*s_q3_dot/tmp13;
+      const double tmp15 = s_q3_dot*tmp2;
+      const double tmp16 = s_q1_dot - tmp15;
+      const double tmp17 = -g_t0 + s_t - 3.0;
+      const double tmp18 = s_q3_dot*s_q3_dot;
+      const double tmp19 = tmp5*tmp5;
+      const double tmp20 = -3.0*tmp19 + 1.0;
+      const double tmp21 = plant::s_a6*tmp18*tmp20/(plant::s_a5*tmp1);
+      const double tmp22 = -g_t0 + s_t;
+      const double tmp23 = 5.0*g_c - 2.0*g_y1_start_d0 - 3.0*g_y1_start_d1;
+      const double tmp24 = tmp22*tmp23;
+      const double tmp25 = plant::s_a5*plant::s_a5;
+      const double tmp26 = tmp6 + 2.0*tmp14;
+      const double tmp27 = tmp13*tmp26;
+      const double tmp28 = tmp7*tmp27/tmp25;
+      const double tmp29 = 4.0*g_c/3.0 - 2.0*g_y1_start_d0/3.0 - 4.0*g_y1_start_d1/3.0 - tmp21 - 2.0*tmp24/9.0 + tmp28;
+      const double tmp30 = tmp27/plant::s_a5;
+      const double tmp31 = tmp5*tmp18/tmp1;
+      const double tmp32 = -tmp30 - 2.0*tmp31;
+      const double tmp33 = std::fabs(tmp12);
+      const double tmp34 = std::fabs(tmp8);
+      const double tmp35 = std::sqrt(tmp34);
+      const double tmp36 = std::fabs(tmp6);
+      const double tmp37 = std::fabs(tmp4);
+      const double tmp38 = std::fabs(tmp14);
+      const double tmp39 = std::fabs(tmp16);
+      const double tmp40 = std::sqrt(tmp39);
+      const double tmp41 = tmp33 + tmp35 + tmp36 + tmp37 + tmp38 + tmp40;
+      defs_[0] = tmp4;
+      defs_[1] = tmp6;
+      defs_[2] = tmp8;
+      defs_[3] = tmp12;
+      defs_[4] = tmp14;
+      defs_[5] = tmp16;
+      g[0] = tmp17;
+      u[0] = tmp29;
+      u[1] = tmp32;
+      mon_[0] = tmp41;
+      f[0] = plant::s_a5;
+      f[1] = tmp1;
+      f[2] = plant::s_a5;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -145,80 +179,86 @@ class controller {
     }
     return false;
   }
-  void outputs_0(double t, const double* x, double* u, double* r) {
+  // mode 1: sigma. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_1(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_q3 = x[2];
-    const double s_q3_dot = x[5];
-    const double s_t = t;
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z1_dot = defs_[3];
-    const double g_z2_dot = defs_[4];
-    const double g_z3_dot = defs_[5];
-    const double g_t0 = latched_[0];
-    const double g_y1_start_d0 = latched_[1];
-    const double g_y1_start_d1 = latched_[2];
-    const double g_c = latched_[3];
-    const double tmp0 = s_q3_dot*s_q3_dot;
-    const double tmp1 = std::sin(s_q3);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = -3.0*tmp2 + 1.0;
-    const double tmp4 = std::cos(s_q3);
-    const double tmp5 = plant::s_a6*tmp0*tmp3/(plant::s_a5*tmp4);
-    const double tmp6 = -g_t0 + s_t;
-    const double tmp7 = 5.0*g_c - 2.0*g_y1_start_d0 - 3.0*g_y1_start_d1;
-    const double tmp8 = tmp6*tmp7;
-    const double tmp9 = plant::s_a5*plant::s_a5;
-    const double tmp10 = tmp4*tmp4;
-    const double tmp11 = g_z2 + 2.0*g_z2_dot;
-    const double tmp12 = tmp10*tmp11;
-    const double tmp13 = plant::s_a6*tmp1*tmp12/tmp9;
-    const double tmp14 = 4.0*g_c/3.0 - 2.0*g_y1_start_d0/3.0 - 4.0*g_y1_start_d1/3.0 - tmp5 - 2.0*tmp8/9.0 + tmp13;
-    const double tmp15 = tmp12/plant::s_a5;
-    const double tmp16 = tmp0*tmp1/tmp4;
-    const double tmp17 = -tmp15 - 2.0*tmp16;
-    const double tmp18 = std::fabs(g_z1_dot);
-    const double tmp19 = std::fabs(g_z3);
-    const double tmp20 = std::sqrt(tmp19);
-    const double tmp21 = std::fabs(g_z2);
-    const double tmp22 = std::fabs(g_z1);
-    const double tmp23 = std::fabs(g_z2_dot);
-    const double tmp24 = std::fabs(g_z3_dot);
-    const double tmp25 = std::sqrt(tmp24);
-    const double tmp26 = tmp18 + tmp20 + tmp21 + tmp22 + tmp23 + tmp25;
-    u[0] = tmp14;
-    u[1] = tmp17;
-    mon_[0] = tmp26;
-
-  }
-  // mode 1: sigma
-  bool transitions_1(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 3> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z1_dot = defs_[3];
-      const double g_z2_dot = defs_[4];
-      const double g_z3_dot = defs_[5];
-      const double tmp0 = std::fabs(g_z1_dot);
-      const double tmp1 = std::fabs(g_z3);
-      const double tmp2 = std::sqrt(tmp1);
-      const double tmp3 = std::fabs(g_z2);
-      const double tmp4 = std::fabs(g_z1);
-      const double tmp5 = std::fabs(g_z2_dot);
-      const double tmp6 = std::fabs(g_z3_dot);
-      const double tmp7 = std::sqrt(tmp6);
-      const double tmp8 = -tmp0 - tmp2 - tmp3 - tmp4 - tmp5 - tmp7 + 1e-09;
-      g[0] = tmp8;
+      const double s_q1 = x[0];
+      const double s_q2 = x[1];
+      const double s_q3 = x[2];
+      const double s_q1_dot = x[3];
+      const double s_q2_dot = x[4];
+      const double s_q3_dot = x[5];
+      const double tmp0 = plant::s_a5*s_q2;
+      const double tmp1 = std::cos(s_q3);
+      const double tmp2 = plant::s_a6*tmp1;
+      const double tmp3 = plant::s_a6 + tmp0 - tmp2;
+      const double tmp4 = tmp3/plant::s_a5;
+      const double tmp5 = std::sin(s_q3);
+      const double tmp6 = plant::s_a5*tmp5/tmp1;
+      const double tmp7 = plant::s_a6*tmp5;
+      const double tmp8 = s_q1 - tmp7;
+      const double tmp9 = s_q3_dot*tmp7;
+      const double tmp10 = plant::s_a5*s_q2_dot;
+      const double tmp11 = tmp9 + tmp10;
+      const double tmp12 = tmp11/plant::s_a5;
+      const double tmp13 = tmp1*tmp1;
+      const double tmp14 = plant::s_a5*s_q3_dot/tmp13;
+      const double tmp15 = s_q3_dot*tmp2;
+      const double tmp16 = s_q1_dot - tmp15;
+      const double tmp17 = std::fabs(tmp12);
+      const double tmp18 = std::fabs(tmp8);
+      const double tmp19 = std::sqrt(tmp18);
+      const double tmp20 = std::fabs(tmp6);
+      const double tmp21 = std::fabs(tmp4);
+      const double tmp22 = std::fabs(tmp14);
+      const double tmp23 = std::fabs(tmp16);
+      const double tmp24 = std::sqrt(tmp23);
+      const double tmp25 = -tmp17 - tmp19 - tmp20 - tmp21 - tmp22 - tmp24 + 1e-09;
+      const double tmp26 = plant::s_a5*plant::s_a5;
+      const double tmp27 = tmp8/tmp4;
+      const double tmp28 = tmp16/tmp4;
+      const double tmp29 = tmp4*tmp4;
+      const double tmp30 = tmp8*tmp12/tmp29;
+      const double tmp31 = tmp28 - tmp30;
+      const double tmp32 = 5791.0*tmp6 + 1630.0*tmp14 - 4909.0*tmp27 + 12535.0*tmp31;
+      const double tmp33 = tmp13*tmp32;
+      const double tmp34 = tmp7*tmp33/tmp26;
+      const double tmp35 = s_q3_dot*s_q3_dot;
+      const double tmp36 = tmp5*tmp5;
+      const double tmp37 = -3.0*tmp36 + 1.0;
+      const double tmp38 = plant::s_a6*tmp35*tmp37/(plant::s_a5*tmp1);
+      const double tmp39 = -3.0*tmp4 - 4.0*tmp12 + tmp34/200.0 - tmp38;
+      const double tmp40 = tmp33/plant::s_a5;
+      const double tmp41 = tmp5*tmp35/tmp1;
+      const double tmp42 = -tmp40/200.0 - 2.0*tmp41;
+      const double tmp43 = tmp17 + tmp19 + tmp20 + tmp21 + tmp22 + tmp24;
+      defs_[0] = tmp4;
+      defs_[1] = tmp6;
+      defs_[2] = tmp8;
+      defs_[3] = tmp12;
+      defs_[4] = tmp14;
+      defs_[5] = tmp16;
+      g[0] = tmp25;
+      u[0] = tmp39;
+      u[1] = tmp42;
+      mon_[0] = tmp43;
+      f[0] = plant::s_a5;
+      f[1] = tmp1;
+      f[2] = plant::s_a5;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -226,103 +266,81 @@ class controller {
     }
     return false;
   }
-  void outputs_1(double t, const double* x, double* u, double* r) {
+  // mode 2: hold. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_2(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_q3 = x[2];
-    const double s_q3_dot = x[5];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z1_dot = defs_[3];
-    const double g_z2_dot = defs_[4];
-    const double g_z3_dot = defs_[5];
-    const double tmp0 = s_q3_dot*s_q3_dot;
-    const double tmp1 = std::sin(s_q3);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = -3.0*tmp2 + 1.0;
-    const double tmp4 = std::cos(s_q3);
-    const double tmp5 = plant::s_a6*tmp0*tmp3/(plant::s_a5*tmp4);
-    const double tmp6 = plant::s_a5*plant::s_a5;
-    const double tmp7 = g_z3_dot/g_z1;
-    const double tmp8 = g_z1*g_z1;
-    const double tmp9 = g_z1_dot*g_z3/tmp8;
-    const double tmp10 = g_z3/g_z1;
-    const double tmp11 = 5791.0*g_z2 + 1630.0*g_z2_dot + 12535.0*tmp7 - 12535.0*tmp9 - 4909.0*tmp10;
-    const double tmp12 = tmp4*tmp4;
-    const double tmp13 = tmp11*tmp12;
-    const double tmp14 = plant::s_a6*tmp1*tmp13/tmp6;
-    const double tmp15 = -3.0*g_z1 - 4.0*g_z1_dot - tmp5 + tmp14/200.0;
-    const double tmp16 = tmp13/plant::s_a5;
-    const double tmp17 = tmp0*tmp1/tmp4;
-    const double tmp18 = -tmp16/200.0 - 2.0*tmp17;
-    const double tmp19 = std::fabs(g_z1_dot);
-    const double tmp20 = std::fabs(g_z3);
-    const double tmp21 = std::sqrt(tmp20);
-    const double tmp22 = std::fabs(g_z2);
-    const double tmp23 = std::fabs(g_z1);
-    const double tmp24 = std::fabs(g_z2_dot);
-    const double tmp25 = std::fabs(g_z3_dot);
-    const double tmp26 = std::sqrt(tmp25);
-    const double tmp27 = tmp19 + tmp21 + tmp22 + tmp23 + tmp24 + tmp26;
-    u[0] = tmp15;
-    u[1] = tmp18;
-    mon_[0] = tmp27;
-
-  }
-  // mode 2: hold
-  bool transitions_2(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 0 + 1> g{};
     (void)g;
+    std::array<double, 3> f{};
     {
+      const double s_q1 = x[0];
+      const double s_q2 = x[1];
+      const double s_q3 = x[2];
+      const double s_q1_dot = x[3];
+      const double s_q2_dot = x[4];
+      const double s_q3_dot = x[5];
+      const double tmp0 = plant::s_a5*s_q2;
+      const double tmp1 = std::cos(s_q3);
+      const double tmp2 = plant::s_a6*tmp1;
+      const double tmp3 = plant::s_a6 + tmp0 - tmp2;
+      const double tmp4 = tmp3/plant::s_a5;
+      const double tmp5 = std::sin(s_q3);
+      const double tmp6 = plant::s_a5*tmp5/tmp1;
+      const double tmp7 = plant::s_a6*tmp5;
+      const double tmp8 = s_q1 - tmp7;
+      const double tmp9 = s_q3_dot*tmp7;
+      const double tmp10 = plant::s_a5*s_q2_dot;
+      const double tmp11 = tmp9 + tmp10;
+      const double tmp12 = tmp11/plant::s_a5;
+      const double tmp13 = tmp1*tmp1;
+      const double tmp14 = plant::s_a5*s_q3_dot/tmp13;
+      const double tmp15 = s_q3_dot*tmp2;
+      const double tmp16 = s_q1_dot - tmp15;
+      const double tmp17 = s_q3_dot*s_q3_dot;
+      const double tmp18 = tmp5*tmp5;
+      const double tmp19 = -3.0*tmp18 + 1.0;
+      const double tmp20 = plant::s_a6*tmp17*tmp19/(plant::s_a5*tmp1);
+      const double tmp21 = plant::s_a5*plant::s_a5;
+      const double tmp22 = tmp6 + 2.0*tmp14;
+      const double tmp23 = tmp13*tmp22;
+      const double tmp24 = tmp7*tmp23/tmp21;
+      const double tmp25 = -tmp4 - 2.0*tmp12 - tmp20 + tmp24;
+      const double tmp26 = tmp23/plant::s_a5;
+      const double tmp27 = tmp5*tmp17/tmp1;
+      const double tmp28 = -tmp26 - 2.0*tmp27;
+      const double tmp29 = std::fabs(tmp12);
+      const double tmp30 = std::fabs(tmp8);
+      const double tmp31 = std::sqrt(tmp30);
+      const double tmp32 = std::fabs(tmp6);
+      const double tmp33 = std::fabs(tmp4);
+      const double tmp34 = std::fabs(tmp14);
+      const double tmp35 = std::fabs(tmp16);
+      const double tmp36 = std::sqrt(tmp35);
+      const double tmp37 = tmp29 + tmp31 + tmp32 + tmp33 + tmp34 + tmp36;
+      defs_[0] = tmp4;
+      defs_[1] = tmp6;
+      defs_[2] = tmp8;
+      defs_[3] = tmp12;
+      defs_[4] = tmp14;
+      defs_[5] = tmp16;
+      u[0] = tmp25;
+      u[1] = tmp28;
+      mon_[0] = tmp37;
+      f[0] = plant::s_a5;
+      f[1] = tmp1;
+      f[2] = plant::s_a5;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
 
     return false;
-  }
-  void outputs_2(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double s_q3 = x[2];
-    const double s_q3_dot = x[5];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z1_dot = defs_[3];
-    const double g_z2_dot = defs_[4];
-    const double g_z3_dot = defs_[5];
-    const double tmp0 = s_q3_dot*s_q3_dot;
-    const double tmp1 = std::sin(s_q3);
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = -3.0*tmp2 + 1.0;
-    const double tmp4 = std::cos(s_q3);
-    const double tmp5 = plant::s_a6*tmp0*tmp3/(plant::s_a5*tmp4);
-    const double tmp6 = plant::s_a5*plant::s_a5;
-    const double tmp7 = tmp4*tmp4;
-    const double tmp8 = g_z2 + 2.0*g_z2_dot;
-    const double tmp9 = tmp7*tmp8;
-    const double tmp10 = plant::s_a6*tmp1*tmp9/tmp6;
-    const double tmp11 = -g_z1 - 2.0*g_z1_dot - tmp5 + tmp10;
-    const double tmp12 = tmp9/plant::s_a5;
-    const double tmp13 = tmp0*tmp1/tmp4;
-    const double tmp14 = -tmp12 - 2.0*tmp13;
-    const double tmp15 = std::fabs(g_z1_dot);
-    const double tmp16 = std::fabs(g_z3);
-    const double tmp17 = std::sqrt(tmp16);
-    const double tmp18 = std::fabs(g_z2);
-    const double tmp19 = std::fabs(g_z1);
-    const double tmp20 = std::fabs(g_z2_dot);
-    const double tmp21 = std::fabs(g_z3_dot);
-    const double tmp22 = std::sqrt(tmp21);
-    const double tmp23 = tmp15 + tmp17 + tmp18 + tmp19 + tmp20 + tmp22;
-    u[0] = tmp11;
-    u[1] = tmp14;
-    mon_[0] = tmp23;
-
   }
 
 };

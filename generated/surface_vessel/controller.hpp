@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -45,17 +46,12 @@ class controller {
     mon_.fill(0.0);
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      case 1: outputs_1(t, x, u, r.data()); break;
-      case 2: outputs_2(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
@@ -69,51 +65,75 @@ class controller {
   std::array<double, 4 + 1> defs_{};
   std::array<double, 2 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_xi = x[1];
-    const double s_eta = x[2];
-    const double s_psi_dot = x[3];
-    const double s_xi_dot = x[4];
-    const double s_eta_dot = x[5];
-    const double tmp0 = s_eta*s_psi_dot;
-    const double tmp1 = s_xi_dot - tmp0;
-    const double tmp2 = s_psi_dot*s_xi;
-    const double tmp3 = s_eta_dot + tmp2;
-    const double tmp4 = plant::s_beta*tmp1/plant::s_alpha;
-    const double tmp5 = s_xi + tmp4;
-    const double tmp6 = tmp3/plant::s_alpha;
-    const double tmp7 = s_eta + tmp6;
-    defs_[0] = tmp1;
-    defs_[1] = tmp3;
-    defs_[2] = tmp5;
-    defs_[3] = tmp7;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
-      case 1: return transitions_1(t, x);
-      case 2: return transitions_2(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
+      case 1: return mode_1(t, x, u, r, may_switch);
+      case 2: return mode_2(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: pre-phase
-  bool transitions_0(double t, const double* x) {
+  // mode 0: pre-phase. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 1 + 1> g{};
     (void)g;
     {
+      const double s_psi = x[0];
+      const double s_xi = x[1];
+      const double s_eta = x[2];
+      const double s_psi_dot = x[3];
+      const double s_xi_dot = x[4];
+      const double s_eta_dot = x[5];
       const double s_t = t;
       const double g_t0 = latched_[0];
-      const double tmp0 = -g_t0 + s_t - 10.0;
-      g[0] = tmp0;
+      const double g_psi_start = latched_[1];
+      const double g_psi_dot_start = latched_[2];
+      const double g_c = latched_[3];
+      const double tmp0 = s_eta*s_psi_dot;
+      const double tmp1 = s_xi_dot - tmp0;
+      const double tmp2 = s_psi_dot*s_xi;
+      const double tmp3 = s_eta_dot + tmp2;
+      const double tmp4 = plant::s_beta*tmp1/plant::s_alpha;
+      const double tmp5 = s_xi + tmp4;
+      const double tmp6 = tmp3/plant::s_alpha;
+      const double tmp7 = s_eta + tmp6;
+      const double tmp8 = -g_t0 + s_t - 10.0;
+      const double tmp9 = 2.0*g_c - 5.0*g_psi_dot_start - g_psi_start;
+      const double tmp10 = -g_t0 + s_t;
+      const double tmp11 = tmp10*tmp10;
+      const double tmp12 = tmp10*tmp11;
+      const double tmp13 = tmp9*tmp12;
+      const double tmp14 = g_psi_dot_start*tmp10;
+      const double tmp15 = -5.0*g_c + 20.0*g_psi_dot_start + 3.0*g_psi_start;
+      const double tmp16 = tmp10*tmp15;
+      const double tmp17 = tmp9*tmp10;
+      const double tmp18 = tmp9*tmp11;
+      const double tmp19 = tmp11*tmp15;
+      const double tmp20 = g_c/10.0 + 18.0*g_psi_dot_start/5.0 + 197.0*g_psi_start/50.0 - 4.0*s_psi - 4.0*s_psi_dot - tmp13/125.0 + 4.0*tmp14 - 2.0*tmp16/25.0 - 3.0*tmp17/250.0 - 3.0*tmp18/125.0 - tmp19/25.0;
+      const double tmp21 = s_eta_dot*s_psi_dot;
+      const double tmp22 = s_xi_dot + tmp5;
+      const double tmp23 = plant::s_alpha*tmp22/plant::s_beta;
+      const double tmp24 = -25.0*g_c - 900.0*g_psi_dot_start - 985.0*g_psi_start + 1000.0*s_psi + 1000.0*s_psi_dot + 2.0*tmp13 - 1000.0*tmp14 + 20.0*tmp16 + 3.0*tmp17 + 6.0*tmp18 + 10.0*tmp19;
+      const double tmp25 = s_eta*tmp24;
+      const double tmp26 = tmp21 - tmp23 - tmp25/250.0;
+      defs_[0] = tmp1;
+      defs_[1] = tmp3;
+      defs_[2] = tmp5;
+      defs_[3] = tmp7;
+      g[0] = tmp8;
+      u[0] = tmp20;
+      u[1] = tmp26;
+      mon_[0] = tmp5;
+      mon_[1] = tmp7;
 
     }
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -121,59 +141,53 @@ class controller {
     }
     return false;
   }
-  void outputs_0(double t, const double* x, double* u, double* r) {
+  // mode 1: sigma. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_1(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_psi = x[0];
-    const double s_eta = x[2];
-    const double s_psi_dot = x[3];
-    const double s_xi_dot = x[4];
-    const double s_eta_dot = x[5];
-    const double s_t = t;
-    const double g_p = defs_[2];
-    const double g_q = defs_[3];
-    const double g_t0 = latched_[0];
-    const double g_psi_start = latched_[1];
-    const double g_psi_dot_start = latched_[2];
-    const double g_c = latched_[3];
-    const double tmp0 = 2.0*g_c - 5.0*g_psi_dot_start - g_psi_start;
-    const double tmp1 = -g_t0 + s_t;
-    const double tmp2 = tmp1*tmp1;
-    const double tmp3 = tmp1*tmp2;
-    const double tmp4 = tmp0*tmp3;
-    const double tmp5 = g_psi_dot_start*tmp1;
-    const double tmp6 = -5.0*g_c + 20.0*g_psi_dot_start + 3.0*g_psi_start;
-    const double tmp7 = tmp1*tmp6;
-    const double tmp8 = tmp0*tmp1;
-    const double tmp9 = tmp0*tmp2;
-    const double tmp10 = tmp2*tmp6;
-    const double tmp11 = g_c/10.0 + 18.0*g_psi_dot_start/5.0 + 197.0*g_psi_start/50.0 - 4.0*s_psi - 4.0*s_psi_dot - tmp4/125.0 + 4.0*tmp5 - 2.0*tmp7/25.0 - 3.0*tmp8/250.0 - 3.0*tmp9/125.0 - tmp10/25.0;
-    const double tmp12 = s_eta_dot*s_psi_dot;
-    const double tmp13 = g_p + s_xi_dot;
-    const double tmp14 = plant::s_alpha*tmp13/plant::s_beta;
-    const double tmp15 = -25.0*g_c - 900.0*g_psi_dot_start - 985.0*g_psi_start + 1000.0*s_psi + 1000.0*s_psi_dot + 2.0*tmp4 - 1000.0*tmp5 + 20.0*tmp7 + 3.0*tmp8 + 6.0*tmp9 + 10.0*tmp10;
-    const double tmp16 = s_eta*tmp15;
-    const double tmp17 = tmp12 - tmp14 - tmp16/250.0;
-    u[0] = tmp11;
-    u[1] = tmp17;
-    mon_[0] = g_p;
-    mon_[1] = g_q;
-
-  }
-  // mode 1: sigma
-  bool transitions_1(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
     {
       const double s_psi = x[0];
-      const double tmp0 = std::fabs(s_psi);
-      const double tmp1 = -tmp0 + 1e-06;
-      g[0] = tmp1;
+      const double s_xi = x[1];
+      const double s_eta = x[2];
+      const double s_psi_dot = x[3];
+      const double s_xi_dot = x[4];
+      const double s_eta_dot = x[5];
+      const double tmp0 = s_eta*s_psi_dot;
+      const double tmp1 = s_xi_dot - tmp0;
+      const double tmp2 = s_psi_dot*s_xi;
+      const double tmp3 = s_eta_dot + tmp2;
+      const double tmp4 = plant::s_beta*tmp1/plant::s_alpha;
+      const double tmp5 = s_xi + tmp4;
+      const double tmp6 = tmp3/plant::s_alpha;
+      const double tmp7 = s_eta + tmp6;
+      const double tmp8 = std::fabs(s_psi);
+      const double tmp9 = -tmp8 + 1e-06;
+      const double tmp10 = -s_psi/10.0 - 7.0*s_psi_dot/10.0;
+      const double tmp11 = -tmp7/s_psi;
+      const double tmp12 = 40.0*s_xi_dot + 34.0*tmp5 - 55.0*tmp11;
+      const double tmp13 = plant::s_alpha*tmp12/plant::s_beta;
+      const double tmp14 = s_eta_dot*s_psi_dot;
+      const double tmp15 = s_psi + 7.0*s_psi_dot;
+      const double tmp16 = s_eta*tmp15;
+      const double tmp17 = -tmp13/40.0 + tmp14 - tmp16/10.0;
+      defs_[0] = tmp1;
+      defs_[1] = tmp3;
+      defs_[2] = tmp5;
+      defs_[3] = tmp7;
+      g[0] = tmp9;
+      u[0] = tmp10;
+      u[1] = tmp17;
+      mon_[0] = tmp5;
+      mon_[1] = tmp7;
 
     }
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -181,66 +195,51 @@ class controller {
     }
     return false;
   }
-  void outputs_1(double t, const double* x, double* u, double* r) {
+  // mode 2: hold. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_2(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_psi = x[0];
-    const double s_eta = x[2];
-    const double s_psi_dot = x[3];
-    const double s_xi_dot = x[4];
-    const double s_eta_dot = x[5];
-    const double g_p = defs_[2];
-    const double g_q = defs_[3];
-    const double tmp0 = -s_psi/10.0 - 7.0*s_psi_dot/10.0;
-    const double tmp1 = s_eta_dot*s_psi_dot;
-    const double tmp2 = g_q/s_psi;
-    const double tmp3 = 34.0*g_p + 40.0*s_xi_dot + 55.0*tmp2;
-    const double tmp4 = plant::s_alpha*tmp3/plant::s_beta;
-    const double tmp5 = s_psi + 7.0*s_psi_dot;
-    const double tmp6 = s_eta*tmp5;
-    const double tmp7 = tmp1 - tmp4/40.0 - tmp6/10.0;
-    u[0] = tmp0;
-    u[1] = tmp7;
-    mon_[0] = g_p;
-    mon_[1] = g_q;
-
-  }
-  // mode 2: hold
-  bool transitions_2(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 0 + 1> g{};
     (void)g;
     {
+      const double s_psi = x[0];
+      const double s_xi = x[1];
+      const double s_eta = x[2];
+      const double s_psi_dot = x[3];
+      const double s_xi_dot = x[4];
+      const double s_eta_dot = x[5];
+      const double tmp0 = s_eta*s_psi_dot;
+      const double tmp1 = s_xi_dot - tmp0;
+      const double tmp2 = s_psi_dot*s_xi;
+      const double tmp3 = s_eta_dot + tmp2;
+      const double tmp4 = plant::s_beta*tmp1/plant::s_alpha;
+      const double tmp5 = s_xi + tmp4;
+      const double tmp6 = tmp3/plant::s_alpha;
+      const double tmp7 = s_eta + tmp6;
+      const double tmp8 = -s_psi/10.0 - 7.0*s_psi_dot/10.0;
+      const double tmp9 = s_eta_dot*s_psi_dot;
+      const double tmp10 = 20.0*s_xi_dot + 17.0*tmp5;
+      const double tmp11 = plant::s_alpha*tmp10/plant::s_beta;
+      const double tmp12 = s_psi + 7.0*s_psi_dot;
+      const double tmp13 = s_eta*tmp12;
+      const double tmp14 = tmp9 - tmp11/20.0 - tmp13/10.0;
+      defs_[0] = tmp1;
+      defs_[1] = tmp3;
+      defs_[2] = tmp5;
+      defs_[3] = tmp7;
+      u[0] = tmp8;
+      u[1] = tmp14;
+      mon_[0] = tmp5;
+      mon_[1] = tmp7;
 
     }
+    if (!may_switch) return false;
 
     return false;
-  }
-  void outputs_2(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double s_psi = x[0];
-    const double s_eta = x[2];
-    const double s_psi_dot = x[3];
-    const double s_xi_dot = x[4];
-    const double s_eta_dot = x[5];
-    const double g_p = defs_[2];
-    const double g_q = defs_[3];
-    const double tmp0 = -s_psi/10.0 - 7.0*s_psi_dot/10.0;
-    const double tmp1 = s_eta_dot*s_psi_dot;
-    const double tmp2 = 17.0*g_p + 20.0*s_xi_dot;
-    const double tmp3 = plant::s_alpha*tmp2/plant::s_beta;
-    const double tmp4 = s_psi + 7.0*s_psi_dot;
-    const double tmp5 = s_eta*tmp4;
-    const double tmp6 = tmp1 - tmp3/20.0 - tmp5/10.0;
-    u[0] = tmp0;
-    u[1] = tmp6;
-    mon_[0] = g_p;
-    mon_[1] = g_q;
-
   }
 
 };

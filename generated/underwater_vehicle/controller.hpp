@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
@@ -74,96 +75,179 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+    margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
-    common(t, x);
-    for (int hop = 0; hop < 4; ++hop) {
-      if (!transition(t, x)) break;
-      common(t, x);  // a switch may change latched values the definitions read
-    }
+    // Each pass evaluates the current mode; a guard that fires switches and
+    // the new mode is evaluated again, at most 4 switches a step.
     std::array<double, ni + 1> r{};
-    switch (mode_) {
-      case 0: outputs_0(t, x, u, r.data()); break;
-      case 1: outputs_1(t, x, u, r.data()); break;
-      case 2: outputs_2(t, x, u, r.data()); break;
-      default: break;
+    for (int hop = 0; hop <= 4; ++hop) {
+      r.fill(0.0);
+      if (!evaluate(t, x, u, r.data(), hop < 4)) break;
     }
     for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
   }
   int mode() const { return mode_; }
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
-
+  // plant::singular_margin of the x of the last step (+inf before the first),
+  // computed with the law's own trigonometry
+  double singular_margin() const { return margin_; }
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 10 + 1> defs_{};
   std::array<double, 5 + 1> mon_{};
   int mode_ = 0;
-  // The law's common definitions (chained coordinates, sliding variables), once per step.
-  void common(double t, const double* x) {
-    (void)t;
-    (void)x;
-    const double s_x = x[0];
-    const double s_y = x[1];
-    const double s_z = x[2];
-    const double s_phi = x[3];
-    const double s_theta = x[4];
-    const double s_psi = x[5];
-    const double g_zeta1 = internal_[0];
-    const double g_zeta2 = internal_[1];
-    const double g_zeta3 = internal_[2];
-    const double g_zeta4 = internal_[3];
-    const double tmp0 = std::sin(s_psi);
-    const double tmp1 = std::cos(s_psi);
-    const double tmp2 = tmp0/tmp1;
-    const double tmp3 = std::cos(s_theta);
-    const double tmp4 = std::sin(s_theta);
-    const double tmp5 = tmp4/(tmp1*tmp3);
-    const double tmp6 = -tmp5;
-    const double tmp7 = g_zeta1 + s_x;
-    const double tmp8 = g_zeta2 + tmp2;
-    const double tmp9 = g_zeta3 - tmp5;
-    const double tmp10 = g_zeta4 + s_phi;
-    defs_[0] = s_x;
-    defs_[1] = tmp2;
-    defs_[2] = s_y;
-    defs_[3] = tmp6;
-    defs_[4] = s_z;
-    defs_[5] = s_phi;
-    defs_[6] = tmp7;
-    defs_[7] = tmp8;
-    defs_[8] = tmp9;
-    defs_[9] = tmp10;
-
-  }
-  // One transition of the current mode whose guard is >= 0: latch, switch.
-  bool transition(double t, const double* x) {
+  double margin_ = std::numeric_limits<double>::infinity();
+  bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
     switch (mode_) {
-      case 0: return transitions_0(t, x);
-      case 1: return transitions_1(t, x);
-      case 2: return transitions_2(t, x);
+      case 0: return mode_0(t, x, u, r, may_switch);
+      case 1: return mode_1(t, x, u, r, may_switch);
+      case 2: return mode_2(t, x, u, r, may_switch);
       default: return false;
     }
   }
-  // mode 0: open-loop
-  bool transitions_0(double t, const double* x) {
+  // mode 0: open-loop. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_0(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
+    (void)r;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 2> f{};
     {
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_z = x[2];
+      const double s_phi = x[3];
+      const double s_theta = x[4];
+      const double s_psi = x[5];
       const double s_t = t;
-      const double g_z1 = defs_[0];
+      const double g_zeta1 = internal_[0];
+      const double g_zeta2 = internal_[1];
+      const double g_zeta3 = internal_[2];
+      const double g_zeta4 = internal_[3];
+      const double g_w1 = internal_[4];
+      const double g_w2 = internal_[5];
+      const double g_w3 = internal_[6];
+      const double g_w4 = internal_[7];
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
-      const double tmp0 = std::fabs(g_z1);
-      const double tmp1 = -g_c + tmp0;
-      const double tmp2 = -g_t0 + s_t - 1.0;
-      g[0] = tmp1;
-      g[1] = tmp2;
+      const double g_dir = latched_[2];
+      const double tmp0 = std::sin(s_psi);
+      const double tmp1 = std::cos(s_psi);
+      const double tmp2 = tmp0/tmp1;
+      const double tmp3 = std::sin(s_theta);
+      const double tmp4 = std::cos(s_theta);
+      const double tmp5 = tmp1*tmp4;
+      const double tmp6 = -tmp3/tmp5;
+      const double tmp7 = g_zeta1 + s_x;
+      const double tmp8 = g_zeta2 + tmp2;
+      const double tmp9 = g_zeta3 + tmp6;
+      const double tmp10 = g_zeta4 + s_phi;
+      const double tmp11 = std::fabs(s_x);
+      const double tmp12 = -g_c + tmp11;
+      const double tmp13 = -g_t0 + s_t - 1.0;
+      const double tmp14 = nhgen::sgn(tmp7);
+      const double tmp15 = std::fabs(tmp7);
+      const double tmp16 = std::sqrt(tmp15);
+      const double tmp17 = 2.23606797749979*tmp14*tmp16;
+      const double tmp18 = g_c*g_dir;
+      const double tmp19 = 2.0*g_w1 - 3.0*tmp17 + 2.0*tmp18;
+      const double tmp20 = 0.5*tmp19/tmp5;
+      const double tmp21 = std::fabs(tmp10);
+      const double tmp22 = std::sqrt(tmp21);
+      const double tmp23 = nhgen::sgn(tmp10);
+      const double tmp24 = 2.23606797749979*tmp22*tmp23;
+      const double tmp25 = tmp1*tmp1;
+      const double tmp26 = g_dir*g_dir;
+      const double tmp27 = tmp2*tmp26;
+      const double tmp28 = std::fabs(tmp8);
+      const double tmp29 = std::sqrt(tmp28);
+      const double tmp30 = nhgen::sgn(tmp8);
+      const double tmp31 = 2.23606797749979*tmp29*tmp30;
+      const double tmp32 = -2.0*g_w2 + 6.0*tmp27 + 3.0*tmp31;
+      const double tmp33 = tmp3*tmp32;
+      const double tmp34 = tmp25*tmp33;
+      const double tmp35 = s_phi*tmp26;
+      const double tmp36 = g_w4 - 1.5*tmp24 + 0.5*tmp34 - 3.0*tmp35;
+      const double tmp37 = std::cos(s_phi);
+      const double tmp38 = tmp0*tmp33;
+      const double tmp39 = tmp37*tmp38;
+      const double tmp40 = std::sin(s_phi);
+      const double tmp41 = tmp1*tmp32;
+      const double tmp42 = tmp40*tmp41;
+      const double tmp43 = tmp6*tmp26;
+      const double tmp44 = std::fabs(tmp9);
+      const double tmp45 = std::sqrt(tmp44);
+      const double tmp46 = nhgen::sgn(tmp9);
+      const double tmp47 = 2.23606797749979*tmp45*tmp46;
+      const double tmp48 = -2.0*g_w3 + 6.0*tmp43 + 3.0*tmp47;
+      const double tmp49 = tmp4*tmp48;
+      const double tmp50 = tmp37*tmp49;
+      const double tmp51 = tmp39 - tmp42 + tmp50;
+      const double tmp52 = 0.5*tmp5*tmp51;
+      const double tmp53 = tmp40*tmp49;
+      const double tmp54 = tmp37*tmp41;
+      const double tmp55 = tmp38*tmp40;
+      const double tmp56 = tmp53 + tmp54 + tmp55;
+      const double tmp57 = -0.5*tmp5*tmp56;
+      const double tmp58 = -tmp18;
+      const double tmp59 = 3.0*tmp27;
+      const double tmp60 = 3.0*tmp43;
+      const double tmp61 = 3.0*tmp35;
+      const double tmp62 = -5.5*tmp14;
+      const double tmp63 = -5.5*tmp30;
+      const double tmp64 = -5.5*tmp46;
+      const double tmp65 = -5.5*tmp23;
+      const double tmp66 = std::fabs(s_y);
+      const double tmp67 = std::sqrt(tmp66);
+      const double tmp68 = std::fabs(s_z);
+      const double tmp69 = std::sqrt(tmp68);
+      const double tmp70 = std::fabs(tmp2);
+      const double tmp71 = std::fabs(tmp6);
+      const double tmp72 = std::fabs(s_phi);
+      const double tmp73 = tmp11 + tmp67 + tmp69 + tmp70 + tmp71 + tmp72;
+      defs_[0] = s_x;
+      defs_[1] = tmp2;
+      defs_[2] = s_y;
+      defs_[3] = tmp6;
+      defs_[4] = s_z;
+      defs_[5] = s_phi;
+      defs_[6] = tmp7;
+      defs_[7] = tmp8;
+      defs_[8] = tmp9;
+      defs_[9] = tmp10;
+      g[0] = tmp12;
+      g[1] = tmp13;
+      u[0] = tmp20;
+      u[1] = tmp36;
+      u[2] = tmp52;
+      u[3] = tmp57;
+      r[0] = tmp58;
+      r[1] = tmp59;
+      r[2] = tmp60;
+      r[3] = tmp61;
+      r[4] = tmp62;
+      r[5] = tmp63;
+      r[6] = tmp64;
+      r[7] = tmp65;
+      mon_[0] = tmp73;
+      mon_[1] = tmp7;
+      mon_[2] = tmp8;
+      mon_[3] = tmp9;
+      mon_[4] = tmp10;
+      f[0] = tmp1;
+      f[1] = tmp4;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -176,143 +260,142 @@ class controller {
     }
     return false;
   }
-  void outputs_0(double t, const double* x, double* u, double* r) {
+  // mode 1: sigma. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_1(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_phi = x[3];
-    const double s_theta = x[4];
-    const double s_psi = x[5];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double g_z6 = defs_[5];
-    const double g_s1 = defs_[6];
-    const double g_s2 = defs_[7];
-    const double g_s3 = defs_[8];
-    const double g_s4 = defs_[9];
-    const double g_w1 = internal_[4];
-    const double g_w2 = internal_[5];
-    const double g_w3 = internal_[6];
-    const double g_w4 = internal_[7];
-    const double g_c = latched_[1];
-    const double g_dir = latched_[2];
-    const double tmp0 = nhgen::sgn(g_s1);
-    const double tmp1 = std::fabs(g_s1);
-    const double tmp2 = std::sqrt(tmp1);
-    const double tmp3 = 2.23606797749979*tmp0*tmp2;
-    const double tmp4 = g_c*g_dir;
-    const double tmp5 = 2.0*g_w1 - 3.0*tmp3 + 2.0*tmp4;
-    const double tmp6 = std::cos(s_theta);
-    const double tmp7 = std::cos(s_psi);
-    const double tmp8 = tmp6*tmp7;
-    const double tmp9 = 0.5*tmp5/tmp8;
-    const double tmp10 = std::fabs(g_s4);
-    const double tmp11 = std::sqrt(tmp10);
-    const double tmp12 = nhgen::sgn(g_s4);
-    const double tmp13 = 2.23606797749979*tmp11*tmp12;
-    const double tmp14 = tmp7*tmp7;
-    const double tmp15 = g_dir*g_dir;
-    const double tmp16 = g_z2*tmp15;
-    const double tmp17 = std::fabs(g_s2);
-    const double tmp18 = std::sqrt(tmp17);
-    const double tmp19 = nhgen::sgn(g_s2);
-    const double tmp20 = 2.23606797749979*tmp18*tmp19;
-    const double tmp21 = -2.0*g_w2 + 6.0*tmp16 + 3.0*tmp20;
-    const double tmp22 = std::sin(s_theta);
-    const double tmp23 = tmp21*tmp22;
-    const double tmp24 = tmp14*tmp23;
-    const double tmp25 = g_z6*tmp15;
-    const double tmp26 = g_w4 - 1.5*tmp13 + 0.5*tmp24 - 3.0*tmp25;
-    const double tmp27 = std::cos(s_phi);
-    const double tmp28 = std::sin(s_psi);
-    const double tmp29 = tmp23*tmp28;
-    const double tmp30 = tmp27*tmp29;
-    const double tmp31 = std::sin(s_phi);
-    const double tmp32 = tmp7*tmp21;
-    const double tmp33 = tmp31*tmp32;
-    const double tmp34 = g_z4*tmp15;
-    const double tmp35 = std::fabs(g_s3);
-    const double tmp36 = std::sqrt(tmp35);
-    const double tmp37 = nhgen::sgn(g_s3);
-    const double tmp38 = 2.23606797749979*tmp36*tmp37;
-    const double tmp39 = -2.0*g_w3 + 6.0*tmp34 + 3.0*tmp38;
-    const double tmp40 = tmp6*tmp39;
-    const double tmp41 = tmp27*tmp40;
-    const double tmp42 = tmp30 - tmp33 + tmp41;
-    const double tmp43 = 0.5*tmp8*tmp42;
-    const double tmp44 = tmp31*tmp40;
-    const double tmp45 = tmp27*tmp32;
-    const double tmp46 = tmp29*tmp31;
-    const double tmp47 = tmp44 + tmp45 + tmp46;
-    const double tmp48 = -0.5*tmp8*tmp47;
-    const double tmp49 = -tmp4;
-    const double tmp50 = 3.0*tmp16;
-    const double tmp51 = 3.0*tmp34;
-    const double tmp52 = 3.0*tmp25;
-    const double tmp53 = -5.5*tmp0;
-    const double tmp54 = -5.5*tmp19;
-    const double tmp55 = -5.5*tmp37;
-    const double tmp56 = -5.5*tmp12;
-    const double tmp57 = std::fabs(g_z3);
-    const double tmp58 = std::sqrt(tmp57);
-    const double tmp59 = std::fabs(g_z5);
-    const double tmp60 = std::sqrt(tmp59);
-    const double tmp61 = std::fabs(g_z2);
-    const double tmp62 = std::fabs(g_z1);
-    const double tmp63 = std::fabs(g_z4);
-    const double tmp64 = std::fabs(g_z6);
-    const double tmp65 = tmp58 + tmp60 + tmp61 + tmp62 + tmp63 + tmp64;
-    u[0] = tmp9;
-    u[1] = tmp26;
-    u[2] = tmp43;
-    u[3] = tmp48;
-    r[0] = tmp49;
-    r[1] = tmp50;
-    r[2] = tmp51;
-    r[3] = tmp52;
-    r[4] = tmp53;
-    r[5] = tmp54;
-    r[6] = tmp55;
-    r[7] = tmp56;
-    mon_[0] = tmp65;
-    mon_[1] = g_s1;
-    mon_[2] = g_s2;
-    mon_[3] = g_s3;
-    mon_[4] = g_s4;
-
-  }
-  // mode 1: sigma
-  bool transitions_1(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 2 + 1> g{};
     (void)g;
+    std::array<double, 2> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double g_z6 = defs_[5];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z5);
-      const double tmp3 = std::sqrt(tmp2);
-      const double tmp4 = std::fabs(g_z2);
-      const double tmp5 = std::fabs(g_z1);
-      const double tmp6 = std::fabs(g_z4);
-      const double tmp7 = std::fabs(g_z6);
-      const double tmp8 = -tmp1 - tmp3 - tmp4 - tmp5 - tmp6 - tmp7 + 0.005;
-      const double tmp9 = -tmp5 + 0.001;
-      const double tmp10 = tmp1 + tmp3 + tmp4 + tmp6 + tmp7 - 0.01;
-      const double tmp11 = nhgen::min2(tmp9, tmp10);
-      g[0] = tmp8;
-      g[1] = tmp11;
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_z = x[2];
+      const double s_phi = x[3];
+      const double s_theta = x[4];
+      const double s_psi = x[5];
+      const double g_zeta1 = internal_[0];
+      const double g_zeta2 = internal_[1];
+      const double g_zeta3 = internal_[2];
+      const double g_zeta4 = internal_[3];
+      const double g_w1 = internal_[4];
+      const double g_w2 = internal_[5];
+      const double g_w3 = internal_[6];
+      const double g_w4 = internal_[7];
+      const double tmp0 = std::sin(s_psi);
+      const double tmp1 = std::cos(s_psi);
+      const double tmp2 = tmp0/tmp1;
+      const double tmp3 = std::sin(s_theta);
+      const double tmp4 = std::cos(s_theta);
+      const double tmp5 = tmp1*tmp4;
+      const double tmp6 = -tmp3/tmp5;
+      const double tmp7 = g_zeta1 + s_x;
+      const double tmp8 = g_zeta2 + tmp2;
+      const double tmp9 = g_zeta3 + tmp6;
+      const double tmp10 = g_zeta4 + s_phi;
+      const double tmp11 = std::fabs(s_y);
+      const double tmp12 = std::sqrt(tmp11);
+      const double tmp13 = std::fabs(s_z);
+      const double tmp14 = std::sqrt(tmp13);
+      const double tmp15 = std::fabs(tmp2);
+      const double tmp16 = std::fabs(s_x);
+      const double tmp17 = std::fabs(tmp6);
+      const double tmp18 = std::fabs(s_phi);
+      const double tmp19 = -tmp12 - tmp14 - tmp15 - tmp16 - tmp17 - tmp18 + 0.005;
+      const double tmp20 = -tmp16 + 0.001;
+      const double tmp21 = tmp15 + tmp17;
+      const double tmp22 = tmp12 + tmp14;
+      const double tmp23 = tmp18 + tmp22;
+      const double tmp24 = tmp21 + tmp23 - 0.01;
+      const double tmp25 = nhgen::min2(tmp20, tmp24);
+      const double tmp26 = nhgen::sgn(tmp7);
+      const double tmp27 = std::fabs(tmp7);
+      const double tmp28 = std::sqrt(tmp27);
+      const double tmp29 = 2.23606797749979*tmp26*tmp28;
+      const double tmp30 = -2.0*g_w1 + 2.0*s_x + 3.0*tmp29;
+      const double tmp31 = -0.5*tmp30/tmp5;
+      const double tmp32 = std::fabs(tmp10);
+      const double tmp33 = std::sqrt(tmp32);
+      const double tmp34 = nhgen::sgn(tmp10);
+      const double tmp35 = 2.23606797749979*tmp33*tmp34;
+      const double tmp36 = tmp1*tmp1;
+      const double tmp37 = s_y/s_x;
+      const double tmp38 = std::fabs(tmp8);
+      const double tmp39 = std::sqrt(tmp38);
+      const double tmp40 = nhgen::sgn(tmp8);
+      const double tmp41 = 2.23606797749979*tmp39*tmp40;
+      const double tmp42 = -50.0*g_w2 + 202.0*tmp2 - 304.0*tmp37 + 75.0*tmp41;
+      const double tmp43 = tmp3*tmp42;
+      const double tmp44 = tmp36*tmp43;
+      const double tmp45 = g_w4 - s_phi - 1.5*tmp35 + tmp44/50.0;
+      const double tmp46 = std::cos(s_phi);
+      const double tmp47 = tmp0*tmp43;
+      const double tmp48 = tmp46*tmp47;
+      const double tmp49 = s_z/s_x;
+      const double tmp50 = std::fabs(tmp9);
+      const double tmp51 = std::sqrt(tmp50);
+      const double tmp52 = nhgen::sgn(tmp9);
+      const double tmp53 = 2.23606797749979*tmp51*tmp52;
+      const double tmp54 = -50.0*g_w3 + 202.0*tmp6 - 304.0*tmp49 + 75.0*tmp53;
+      const double tmp55 = tmp4*tmp54;
+      const double tmp56 = tmp46*tmp55;
+      const double tmp57 = std::sin(s_phi);
+      const double tmp58 = tmp1*tmp42;
+      const double tmp59 = tmp57*tmp58;
+      const double tmp60 = tmp48 + tmp56 - tmp59;
+      const double tmp61 = tmp5*tmp60/50.0;
+      const double tmp62 = tmp46*tmp58;
+      const double tmp63 = tmp47*tmp57;
+      const double tmp64 = tmp55*tmp57;
+      const double tmp65 = tmp62 + tmp63 + tmp64;
+      const double tmp66 = -tmp5*tmp65/50.0;
+      const double tmp67 = 101.0*tmp2/25.0 - 152.0*tmp37/25.0;
+      const double tmp68 = 101.0*tmp6/25.0 - 152.0*tmp49/25.0;
+      const double tmp69 = -5.5*tmp26;
+      const double tmp70 = -5.5*tmp40;
+      const double tmp71 = -5.5*tmp52;
+      const double tmp72 = -5.5*tmp34;
+      const double tmp73 = tmp16 + tmp21 + tmp23;
+      defs_[0] = s_x;
+      defs_[1] = tmp2;
+      defs_[2] = s_y;
+      defs_[3] = tmp6;
+      defs_[4] = s_z;
+      defs_[5] = s_phi;
+      defs_[6] = tmp7;
+      defs_[7] = tmp8;
+      defs_[8] = tmp9;
+      defs_[9] = tmp10;
+      g[0] = tmp19;
+      g[1] = tmp25;
+      u[0] = tmp31;
+      u[1] = tmp45;
+      u[2] = tmp61;
+      u[3] = tmp66;
+      r[0] = s_x;
+      r[1] = tmp67;
+      r[2] = tmp68;
+      r[3] = s_phi;
+      r[4] = tmp69;
+      r[5] = tmp70;
+      r[6] = tmp71;
+      r[7] = tmp72;
+      mon_[0] = tmp73;
+      mon_[1] = tmp7;
+      mon_[2] = tmp8;
+      mon_[3] = tmp9;
+      mon_[4] = tmp10;
+      f[0] = tmp1;
+      f[1] = tmp4;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -327,132 +410,135 @@ class controller {
     }
     return false;
   }
-  void outputs_1(double t, const double* x, double* u, double* r) {
+  // mode 2: hold. The common definitions, the guards and the
+  // outputs in one pass, so that what they share is computed once; then, if
+  // may_switch, the first transition whose guard is >= 0: latch, switch.
+  bool mode_2(double t, const double* x, double* u, double* r, bool may_switch) {
     (void)t;
     (void)x;
+    (void)u;
     (void)r;
-    const double s_phi = x[3];
-    const double s_theta = x[4];
-    const double s_psi = x[5];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double g_z6 = defs_[5];
-    const double g_s1 = defs_[6];
-    const double g_s2 = defs_[7];
-    const double g_s3 = defs_[8];
-    const double g_s4 = defs_[9];
-    const double g_w1 = internal_[4];
-    const double g_w2 = internal_[5];
-    const double g_w3 = internal_[6];
-    const double g_w4 = internal_[7];
-    const double tmp0 = nhgen::sgn(g_s1);
-    const double tmp1 = std::fabs(g_s1);
-    const double tmp2 = std::sqrt(tmp1);
-    const double tmp3 = 2.23606797749979*tmp0*tmp2;
-    const double tmp4 = -2.0*g_w1 + 2.0*g_z1 + 3.0*tmp3;
-    const double tmp5 = std::cos(s_theta);
-    const double tmp6 = std::cos(s_psi);
-    const double tmp7 = tmp5*tmp6;
-    const double tmp8 = -0.5*tmp4/tmp7;
-    const double tmp9 = std::fabs(g_s4);
-    const double tmp10 = std::sqrt(tmp9);
-    const double tmp11 = nhgen::sgn(g_s4);
-    const double tmp12 = 2.23606797749979*tmp10*tmp11;
-    const double tmp13 = tmp6*tmp6;
-    const double tmp14 = std::fabs(g_s2);
-    const double tmp15 = std::sqrt(tmp14);
-    const double tmp16 = nhgen::sgn(g_s2);
-    const double tmp17 = 2.23606797749979*tmp15*tmp16;
-    const double tmp18 = g_z3/g_z1;
-    const double tmp19 = -50.0*g_w2 + 202.0*g_z2 + 75.0*tmp17 - 304.0*tmp18;
-    const double tmp20 = std::sin(s_theta);
-    const double tmp21 = tmp19*tmp20;
-    const double tmp22 = tmp13*tmp21;
-    const double tmp23 = g_w4 - g_z6 - 1.5*tmp12 + tmp22/50.0;
-    const double tmp24 = std::cos(s_phi);
-    const double tmp25 = std::sin(s_psi);
-    const double tmp26 = tmp21*tmp25;
-    const double tmp27 = tmp24*tmp26;
-    const double tmp28 = std::fabs(g_s3);
-    const double tmp29 = std::sqrt(tmp28);
-    const double tmp30 = nhgen::sgn(g_s3);
-    const double tmp31 = 2.23606797749979*tmp29*tmp30;
-    const double tmp32 = g_z5/g_z1;
-    const double tmp33 = -50.0*g_w3 + 202.0*g_z4 + 75.0*tmp31 - 304.0*tmp32;
-    const double tmp34 = tmp5*tmp33;
-    const double tmp35 = tmp24*tmp34;
-    const double tmp36 = std::sin(s_phi);
-    const double tmp37 = tmp6*tmp19;
-    const double tmp38 = tmp36*tmp37;
-    const double tmp39 = tmp27 + tmp35 - tmp38;
-    const double tmp40 = tmp7*tmp39/50.0;
-    const double tmp41 = tmp34*tmp36;
-    const double tmp42 = tmp26*tmp36;
-    const double tmp43 = tmp24*tmp37;
-    const double tmp44 = tmp41 + tmp42 + tmp43;
-    const double tmp45 = -tmp7*tmp44/50.0;
-    const double tmp46 = 101.0*g_z2/25.0 - 152.0*tmp18/25.0;
-    const double tmp47 = 101.0*g_z4/25.0 - 152.0*tmp32/25.0;
-    const double tmp48 = -5.5*tmp0;
-    const double tmp49 = -5.5*tmp16;
-    const double tmp50 = -5.5*tmp30;
-    const double tmp51 = -5.5*tmp11;
-    const double tmp52 = std::fabs(g_z3);
-    const double tmp53 = std::sqrt(tmp52);
-    const double tmp54 = std::fabs(g_z5);
-    const double tmp55 = std::sqrt(tmp54);
-    const double tmp56 = std::fabs(g_z2);
-    const double tmp57 = std::fabs(g_z1);
-    const double tmp58 = std::fabs(g_z4);
-    const double tmp59 = std::fabs(g_z6);
-    const double tmp60 = tmp53 + tmp55 + tmp56 + tmp57 + tmp58 + tmp59;
-    u[0] = tmp8;
-    u[1] = tmp23;
-    u[2] = tmp40;
-    u[3] = tmp45;
-    r[0] = g_z1;
-    r[1] = tmp46;
-    r[2] = tmp47;
-    r[3] = g_z6;
-    r[4] = tmp48;
-    r[5] = tmp49;
-    r[6] = tmp50;
-    r[7] = tmp51;
-    mon_[0] = tmp60;
-    mon_[1] = g_s1;
-    mon_[2] = g_s2;
-    mon_[3] = g_s3;
-    mon_[4] = g_s4;
-
-  }
-  // mode 2: hold
-  bool transitions_2(double t, const double* x) {
-    (void)t;
-    (void)x;
     std::array<double, 1 + 1> g{};
     (void)g;
+    std::array<double, 2> f{};
     {
-      const double g_z1 = defs_[0];
-      const double g_z2 = defs_[1];
-      const double g_z3 = defs_[2];
-      const double g_z4 = defs_[3];
-      const double g_z5 = defs_[4];
-      const double g_z6 = defs_[5];
-      const double tmp0 = std::fabs(g_z3);
-      const double tmp1 = std::sqrt(tmp0);
-      const double tmp2 = std::fabs(g_z5);
-      const double tmp3 = std::sqrt(tmp2);
-      const double tmp4 = std::fabs(g_z2);
-      const double tmp5 = std::fabs(g_z1);
-      const double tmp6 = std::fabs(g_z4);
-      const double tmp7 = std::fabs(g_z6);
-      const double tmp8 = tmp1 + tmp3 + tmp4 + tmp5 + tmp6 + tmp7 - 0.05;
-      g[0] = tmp8;
+      const double s_x = x[0];
+      const double s_y = x[1];
+      const double s_z = x[2];
+      const double s_phi = x[3];
+      const double s_theta = x[4];
+      const double s_psi = x[5];
+      const double g_zeta1 = internal_[0];
+      const double g_zeta2 = internal_[1];
+      const double g_zeta3 = internal_[2];
+      const double g_zeta4 = internal_[3];
+      const double g_w1 = internal_[4];
+      const double g_w2 = internal_[5];
+      const double g_w3 = internal_[6];
+      const double g_w4 = internal_[7];
+      const double tmp0 = std::sin(s_psi);
+      const double tmp1 = std::cos(s_psi);
+      const double tmp2 = tmp0/tmp1;
+      const double tmp3 = std::sin(s_theta);
+      const double tmp4 = std::cos(s_theta);
+      const double tmp5 = tmp1*tmp4;
+      const double tmp6 = -tmp3/tmp5;
+      const double tmp7 = g_zeta1 + s_x;
+      const double tmp8 = g_zeta2 + tmp2;
+      const double tmp9 = g_zeta3 + tmp6;
+      const double tmp10 = g_zeta4 + s_phi;
+      const double tmp11 = std::fabs(tmp6);
+      const double tmp12 = std::fabs(s_phi);
+      const double tmp13 = tmp11 + tmp12;
+      const double tmp14 = std::fabs(s_y);
+      const double tmp15 = std::sqrt(tmp14);
+      const double tmp16 = std::fabs(s_z);
+      const double tmp17 = std::sqrt(tmp16);
+      const double tmp18 = tmp15 + tmp17;
+      const double tmp19 = std::fabs(tmp2);
+      const double tmp20 = std::fabs(s_x);
+      const double tmp21 = tmp19 + tmp20;
+      const double tmp22 = tmp18 + tmp21;
+      const double tmp23 = tmp13 + tmp22 - 0.05;
+      const double tmp24 = nhgen::sgn(tmp7);
+      const double tmp25 = std::fabs(tmp7);
+      const double tmp26 = std::sqrt(tmp25);
+      const double tmp27 = 2.23606797749979*tmp24*tmp26;
+      const double tmp28 = 2.0*g_w1 - 3.0*tmp27;
+      const double tmp29 = 0.5*tmp28/tmp5;
+      const double tmp30 = std::fabs(tmp10);
+      const double tmp31 = std::sqrt(tmp30);
+      const double tmp32 = nhgen::sgn(tmp10);
+      const double tmp33 = 2.23606797749979*tmp31*tmp32;
+      const double tmp34 = tmp1*tmp1;
+      const double tmp35 = std::fabs(tmp8);
+      const double tmp36 = std::sqrt(tmp35);
+      const double tmp37 = nhgen::sgn(tmp8);
+      const double tmp38 = 2.23606797749979*tmp36*tmp37;
+      const double tmp39 = -2.0*g_w2 + 3.0*tmp38;
+      const double tmp40 = tmp3*tmp39;
+      const double tmp41 = tmp34*tmp40;
+      const double tmp42 = g_w4 - 1.5*tmp33 + 0.5*tmp41;
+      const double tmp43 = std::cos(s_phi);
+      const double tmp44 = std::fabs(tmp9);
+      const double tmp45 = std::sqrt(tmp44);
+      const double tmp46 = nhgen::sgn(tmp9);
+      const double tmp47 = 2.23606797749979*tmp45*tmp46;
+      const double tmp48 = -2.0*g_w3 + 3.0*tmp47;
+      const double tmp49 = tmp4*tmp48;
+      const double tmp50 = tmp43*tmp49;
+      const double tmp51 = std::sin(s_phi);
+      const double tmp52 = tmp1*tmp39;
+      const double tmp53 = tmp51*tmp52;
+      const double tmp54 = tmp0*tmp40;
+      const double tmp55 = tmp43*tmp54;
+      const double tmp56 = tmp50 - tmp53 + tmp55;
+      const double tmp57 = 0.5*tmp5*tmp56;
+      const double tmp58 = tmp43*tmp52;
+      const double tmp59 = tmp49*tmp51;
+      const double tmp60 = tmp51*tmp54;
+      const double tmp61 = tmp58 + tmp59 + tmp60;
+      const double tmp62 = -0.5*tmp5*tmp61;
+      const double tmp63 = -5.5*tmp24;
+      const double tmp64 = -5.5*tmp37;
+      const double tmp65 = -5.5*tmp46;
+      const double tmp66 = -5.5*tmp32;
+      const double tmp67 = tmp13 + tmp22;
+      defs_[0] = s_x;
+      defs_[1] = tmp2;
+      defs_[2] = s_y;
+      defs_[3] = tmp6;
+      defs_[4] = s_z;
+      defs_[5] = s_phi;
+      defs_[6] = tmp7;
+      defs_[7] = tmp8;
+      defs_[8] = tmp9;
+      defs_[9] = tmp10;
+      g[0] = tmp23;
+      u[0] = tmp29;
+      u[1] = tmp42;
+      u[2] = tmp57;
+      u[3] = tmp62;
+      r[0] = 0.0;
+      r[1] = 0.0;
+      r[2] = 0.0;
+      r[3] = 0.0;
+      r[4] = tmp63;
+      r[5] = tmp64;
+      r[6] = tmp65;
+      r[7] = tmp66;
+      mon_[0] = tmp67;
+      mon_[1] = tmp7;
+      mon_[2] = tmp8;
+      mon_[3] = tmp9;
+      mon_[4] = tmp10;
+      f[0] = tmp1;
+      f[1] = tmp4;
 
     }
+    margin_ = std::numeric_limits<double>::infinity();
+    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    if (!may_switch) return false;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
@@ -461,103 +547,6 @@ class controller {
       return true;
     }
     return false;
-  }
-  void outputs_2(double t, const double* x, double* u, double* r) {
-    (void)t;
-    (void)x;
-    (void)r;
-    const double s_phi = x[3];
-    const double s_theta = x[4];
-    const double s_psi = x[5];
-    const double g_z1 = defs_[0];
-    const double g_z2 = defs_[1];
-    const double g_z3 = defs_[2];
-    const double g_z4 = defs_[3];
-    const double g_z5 = defs_[4];
-    const double g_z6 = defs_[5];
-    const double g_s1 = defs_[6];
-    const double g_s2 = defs_[7];
-    const double g_s3 = defs_[8];
-    const double g_s4 = defs_[9];
-    const double g_w1 = internal_[4];
-    const double g_w2 = internal_[5];
-    const double g_w3 = internal_[6];
-    const double g_w4 = internal_[7];
-    const double tmp0 = nhgen::sgn(g_s1);
-    const double tmp1 = std::fabs(g_s1);
-    const double tmp2 = std::sqrt(tmp1);
-    const double tmp3 = 2.23606797749979*tmp0*tmp2;
-    const double tmp4 = 2.0*g_w1 - 3.0*tmp3;
-    const double tmp5 = std::cos(s_theta);
-    const double tmp6 = std::cos(s_psi);
-    const double tmp7 = tmp5*tmp6;
-    const double tmp8 = 0.5*tmp4/tmp7;
-    const double tmp9 = std::fabs(g_s4);
-    const double tmp10 = std::sqrt(tmp9);
-    const double tmp11 = nhgen::sgn(g_s4);
-    const double tmp12 = 2.23606797749979*tmp10*tmp11;
-    const double tmp13 = tmp6*tmp6;
-    const double tmp14 = std::fabs(g_s2);
-    const double tmp15 = std::sqrt(tmp14);
-    const double tmp16 = nhgen::sgn(g_s2);
-    const double tmp17 = 2.23606797749979*tmp15*tmp16;
-    const double tmp18 = -2.0*g_w2 + 3.0*tmp17;
-    const double tmp19 = std::sin(s_theta);
-    const double tmp20 = tmp18*tmp19;
-    const double tmp21 = tmp13*tmp20;
-    const double tmp22 = g_w4 - 1.5*tmp12 + 0.5*tmp21;
-    const double tmp23 = std::cos(s_phi);
-    const double tmp24 = std::fabs(g_s3);
-    const double tmp25 = std::sqrt(tmp24);
-    const double tmp26 = nhgen::sgn(g_s3);
-    const double tmp27 = 2.23606797749979*tmp25*tmp26;
-    const double tmp28 = -2.0*g_w3 + 3.0*tmp27;
-    const double tmp29 = tmp5*tmp28;
-    const double tmp30 = tmp23*tmp29;
-    const double tmp31 = std::sin(s_phi);
-    const double tmp32 = tmp6*tmp18;
-    const double tmp33 = tmp31*tmp32;
-    const double tmp34 = std::sin(s_psi);
-    const double tmp35 = tmp20*tmp34;
-    const double tmp36 = tmp23*tmp35;
-    const double tmp37 = tmp30 - tmp33 + tmp36;
-    const double tmp38 = 0.5*tmp7*tmp37;
-    const double tmp39 = tmp23*tmp32;
-    const double tmp40 = tmp29*tmp31;
-    const double tmp41 = tmp31*tmp35;
-    const double tmp42 = tmp39 + tmp40 + tmp41;
-    const double tmp43 = -0.5*tmp7*tmp42;
-    const double tmp44 = -5.5*tmp0;
-    const double tmp45 = -5.5*tmp16;
-    const double tmp46 = -5.5*tmp26;
-    const double tmp47 = -5.5*tmp11;
-    const double tmp48 = std::fabs(g_z3);
-    const double tmp49 = std::sqrt(tmp48);
-    const double tmp50 = std::fabs(g_z5);
-    const double tmp51 = std::sqrt(tmp50);
-    const double tmp52 = std::fabs(g_z2);
-    const double tmp53 = std::fabs(g_z1);
-    const double tmp54 = std::fabs(g_z4);
-    const double tmp55 = std::fabs(g_z6);
-    const double tmp56 = tmp49 + tmp51 + tmp52 + tmp53 + tmp54 + tmp55;
-    u[0] = tmp8;
-    u[1] = tmp22;
-    u[2] = tmp38;
-    u[3] = tmp43;
-    r[0] = 0.0;
-    r[1] = 0.0;
-    r[2] = 0.0;
-    r[3] = 0.0;
-    r[4] = tmp44;
-    r[5] = tmp45;
-    r[6] = tmp46;
-    r[7] = tmp47;
-    mon_[0] = tmp56;
-    mon_[1] = g_s1;
-    mon_[2] = g_s2;
-    mon_[3] = g_s3;
-    mon_[4] = g_s4;
-
   }
   // latch 0: sigma -> open-loop, hold -> open-loop
   void latch_0(double t, const double* x, std::array<double, nl + 1>& nl_) {

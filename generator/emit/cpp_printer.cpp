@@ -121,7 +121,7 @@ struct Product {
 };
 
 // coeff * prod atom^k as "c*a*b/(d*e)": integer powers repeated, +-1/2 sqrt,
-// other powers std::pow.
+// 1/3 nhgen::cube_root, other powers std::pow.
 Product print_product(const ex& e, const NameOf& name_of) {
   numeric coeff(1);
   std::vector<std::string> numer, denom;
@@ -142,6 +142,8 @@ Product print_product(const ex& e, const NameOf& name_of) {
       for (long i = 0; i < abs(n).to_long(); ++i) (n.is_positive() ? numer : denom).push_back(b);
     } else if (k.is_equal(numeric(1, 2)) || k.is_equal(numeric(-1, 2))) {
       (k.is_equal(numeric(1, 2)) ? numer : denom).push_back("std::sqrt(" + b + ")");
+    } else if (k.is_equal(numeric(1, 3))) {
+      numer.push_back("nhgen::cube_root(" + b + ")");
     } else {
       std::string x = is_a<numeric>(k) ? literal(ex_to<numeric>(k)) : atom_text(k, name_of);
       numer.push_back("std::pow(" + b + ", " + x + ")");
@@ -296,6 +298,11 @@ std::string cpp_operation(const ex& value, const NameOf& name_of) {
 
 std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<EmitOutput>& outputs,
                       const std::string& indent) {
+  return emit_body(inputs, {}, outputs, indent);
+}
+
+std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<NamedValue>& definitions,
+                      const std::vector<EmitOutput>& outputs, const std::string& indent) {
   std::vector<symbol> symbols;
   std::unordered_set<ex, std::hash<ex>, ex_is_equal> bound;
   for (const EmitBinding& b : inputs) {
@@ -305,7 +312,7 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   }
   std::vector<ex> values;
   for (const EmitOutput& o : outputs) values.push_back(o.value);
-  const Straightline sl = eliminate_common(values, symbols);
+  const Straightline sl = eliminate_common(values, symbols, definitions);
 
   // Identifiers the bindings and the lhs expressions name: a local must not
   // shadow them (a local x would break "x[0]"), and none may be a temp.

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "emit/straightline.h"
+
 namespace nhgen {
 
 // The double nearest to v as a floating literal that reads back exactly:
@@ -76,6 +78,10 @@ struct EmitOutput {
 // cpp or an lhs, and for a binding or lhs whose text names a temp.
 std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<EmitOutput>& outputs,
                       const std::string& indent = "  ");
+// The same, with definitions the outputs read as symbols (emit/straightline.h):
+// they are not loaded; what they share with the outputs is computed once.
+std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<NamedValue>& definitions,
+                      const std::vector<EmitOutput>& outputs, const std::string& indent);
 
 // Sizes of the code emit_body prints for the same arguments (for benches and
 // tests); operations as counted by emit/straightline.h, before (every output a

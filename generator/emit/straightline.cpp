@@ -111,6 +111,8 @@ class Lowering {
       return number_atom(*v);
     }
     if (is_a<symbol>(e)) {
+      auto d = defined_.find(e);
+      if (d != defined_.end()) return d->second;
       auto it = input_index_.find(e);
       if (it == input_index_.end())
         throw std::invalid_argument("eliminate_common: symbol '" + ex_to<symbol>(e).get_name() +
@@ -138,6 +140,15 @@ class Lowering {
     }
     memo_.emplace(e, a);
     return a;
+  }
+
+  // From here on, `s` reads as the atom of `value`.
+  void define(const symbol& s, const ex& value) {
+    if (input_index_.count(s) || defined_.count(s))
+      throw std::invalid_argument("eliminate_common: '" + s.get_name() + "' is " +
+                                  (input_index_.count(s) ? "an input" : "defined twice"));
+    const Atom a = lower(value);
+    defined_.emplace(s, a);
   }
 
   Straightline finish(const std::vector<Atom>& outputs) {
@@ -342,6 +353,11 @@ class Lowering {
       const int sign = k.is_positive() ? 1 : -1;
       if (m == 0) return {root, sign};
       return {product(numeric(1), {{int_power(b, m).first, numeric(1), 1}, {root, numeric(1), 1}}), sign};
+    }
+    if (k.is_rational() && k.denom().is_equal(numeric(3)) && abs(k) <= limit) {
+      // x^(j/3) = cube_root(x)^j: a cube root is cheaper than pow, and its powers are shared
+      Atom root = power_node(b, number_atom(numeric(1, 3)));
+      return int_power(root, k.numer().to_long());
     }
     return {power_node(b, number_atom(k)), 1};
   }
@@ -567,6 +583,7 @@ class Lowering {
   const std::vector<symbol>& inputs_;
   std::unordered_map<ex, std::size_t, std::hash<ex>, ex_is_equal> input_index_;
   std::unordered_map<ex, Atom, std::hash<ex>, ex_is_equal> memo_;
+  std::unordered_map<ex, Atom, std::hash<ex>, ex_is_equal> defined_;
   std::unordered_map<std::string, std::size_t> interned_;
   std::vector<Node> nodes_;
   CanonicalKeys keys_;  // operand order and sum signs, the same in every run
@@ -575,7 +592,13 @@ class Lowering {
 }  // namespace
 
 Straightline eliminate_common(const std::vector<ex>& outputs, const std::vector<symbol>& inputs) {
+  return eliminate_common(outputs, inputs, {});
+}
+
+Straightline eliminate_common(const std::vector<ex>& outputs, const std::vector<symbol>& inputs,
+                              const std::vector<NamedValue>& definitions) {
   Lowering lowering(inputs);
+  for (const NamedValue& d : definitions) lowering.define(d.symbol, d.value);
   std::vector<Atom> atoms;
   // sum factors in one sign, whichever GiNaC's hash order picked upstream
   for (const ex& e : outputs) atoms.push_back(lowering.lower(e));

@@ -13,7 +13,7 @@ namespace nhgen {
 // numeric. `value` is one flat operation on atoms, one of
 //   add    sum of c*a, c/a and a constant (c numeric, a atom)
 //   mul    c * a1^e1 * ... with distinct atoms, e = +-1 (a division for -1)
-//   power  a^2 (printed a*a), a^(1/2) (sqrt), a^e for any other exponent atom e
+//   power  a^2 (printed a*a), a^(1/2) (sqrt), a^(1/3) (nhgen::cube_root), a^e for any other exponent atom e
 //   function of atoms (sin, ..., nhgen::sgn, ...; the printer decides which it knows)
 struct Assignment {
   GiNaC::symbol symbol;
@@ -33,7 +33,8 @@ constexpr long kMaxExpandedPower = 16;
 // equal flat operations) get one temp. Then products that share two factors on
 // the same side of the fraction bar, and sums that share two terms, get the
 // pair as one temp (greedily, most shared first; no division is added).
-// Integer and half-integer powers become products of squares and sqrt;
+// Integer, half-integer and third-integer powers become products of squares,
+// sqrt and cube roots;
 // sub-expressions without symbols fold to one numeric (evaluated with 40
 // digits), constants (Pi, ...) likewise. Deterministic: operands are visited in
 // an order that depends on names and structure only (not on GiNaC's hashes,
@@ -43,5 +44,18 @@ constexpr long kMaxExpandedPower = 16;
 // (also one a symbol-free subexpression evaluates to, e.g. log(-2)) or a node
 // that is not add, mul, power, function, symbol, numeric or constant.
 Straightline eliminate_common(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
+
+// A named value the outputs (and later definitions) read as a symbol: it is
+// lowered in the same pass, so what it shares with them is computed once
+// (e.g. a controller's chained coordinates and the laws that use them).
+struct NamedValue {
+  GiNaC::symbol symbol;
+  GiNaC::ex value;  // over the inputs and earlier definitions
+};
+// The same, with definitions: an output equal to a definition's symbol is
+// that definition's value. Throws std::invalid_argument also for a definition
+// whose symbol is an input or defined twice.
+Straightline eliminate_common(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs,
+                              const std::vector<NamedValue>& definitions);
 
 }  // namespace nhgen

@@ -142,7 +142,7 @@ class UnitEmitter {
     }
     d.set("input_lo", lo);
     d.set("input_hi", hi);
-    d.set("singular_threshold", literal(1e-3));
+    d.set("singular_threshold", literal(sim.singular_threshold));
     d.set("state_names", names(sys_.state_names));
     d.set("input_names", names(sys_.input_names));
     d.set("chained_names", names(cf_ ? cf_->state_names : std::vector<std::string>{}));
@@ -272,9 +272,9 @@ class UnitEmitter {
     // reset reads x0 and t0 through the locals x and t of the template
     d.set("reset_body", init.empty() ? "" : emit_body(controller_inputs(), init, "    "));
     d.set("nd", std::to_string(law_.common.size()));
-    std::vector<EmitOutput> defs;
-    for (size_t i = 0; i < law_.common.size(); ++i) defs.push_back({fmt::format("defs_[{}]", i), common(law_.common[i].symbol)});
-    d.set("common_body", defs.empty() ? "" : emit_body(controller_inputs(), defs, "    "));
+    const size_t nsingular = cf_ ? cf_->singular.size() : 0;
+    d.set("has_margin", nsingular > 0);
+    d.set("nsingular", std::to_string(nsingular));
     list modes;
     // one function per distinct latch body: transitions that latch the same
     // values (often every transition into one mode) call the same function
@@ -296,11 +296,17 @@ class UnitEmitter {
       data m;
       m.set("index", std::to_string(mi));
       m.set("name", md.name);
-      std::vector<EmitOutput> guards;
+      // one pass per mode: the common definitions (stored in defs_ for the latches),
+      // the guards and the outputs, so that what they share is computed once
+      std::vector<NamedValue> named;
+      for (const auto* defs : {&law_.common, &md.definitions})
+        for (const Definition& def : *defs) named.push_back({def.symbol, def.value});
+      std::vector<EmitOutput> outs;
+      for (size_t i = 0; i < law_.common.size(); ++i) outs.push_back({fmt::format("defs_[{}]", i), law_.common[i].symbol});
       list trs;
       for (size_t k = 0; k < md.transitions.size(); ++k) {
         const Transition& tr = md.transitions[k];
-        guards.push_back({fmt::format("g[{}]", k), f(tr.guard)});
+        outs.push_back({fmt::format("g[{}]", k), tr.guard});
         std::vector<EmitOutput> lo;
         std::string pre, post;
         for (const auto& [idx, e] : tr.latches) lo.push_back({fmt::format("nl_[{}]", idx), f(e)});
@@ -322,16 +328,15 @@ class UnitEmitter {
                                      : std::to_string(latch_function(body, fmt::format("{} -> {}", md.name, tr.target))));
         trs.push_back(td);
       }
-      m.set("nguards", std::to_string(guards.size()));
-      // in a block of its own: the latch bodies load the same locals
-      m.set("guards_body", guards.empty() ? "" : emit_body(controller_inputs(true), guards, "      "));
+      m.set("nguards", std::to_string(md.transitions.size()));
       m.set("transitions", trs);
-      std::vector<EmitOutput> outs;
-      for (size_t j = 0; j < md.inputs.size(); ++j) outs.push_back({fmt::format("u[{}]", j), f(md.inputs[j])});
-      for (size_t i = 0; i < md.internal_rates.size(); ++i) outs.push_back({fmt::format("r[{}]", i), f(md.internal_rates[i])});
-      for (size_t k = 0; k < law_.monitors.size(); ++k)
-        outs.push_back({fmt::format("mon_[{}]", k), f(law_.monitors[k].second)});
-      m.set("outputs_body", emit_body(controller_inputs(true), outs, "    "));
+      for (size_t j = 0; j < md.inputs.size(); ++j) outs.push_back({fmt::format("u[{}]", j), md.inputs[j]});
+      for (size_t i = 0; i < md.internal_rates.size(); ++i) outs.push_back({fmt::format("r[{}]", i), md.internal_rates[i]});
+      for (size_t k = 0; k < law_.monitors.size(); ++k) outs.push_back({fmt::format("mon_[{}]", k), law_.monitors[k].second});
+      // the singular factors at x (plant::singular_margin's), sharing the law's trigonometry
+      if (cf_)
+        for (size_t k = 0; k < cf_->singular.size(); ++k) outs.push_back({fmt::format("f[{}]", k), cf_->singular[k].readable});
+      m.set("body", emit_body(controller_inputs(), named, outs, "      "));
       modes.push_back(m);
     }
     d.set("modes", modes);

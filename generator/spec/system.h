@@ -97,6 +97,8 @@ struct SimulationSpec {
   std::vector<GiNaC::ex> target;  // full state the laws steer to; empty: the origin
   std::optional<SweepSpec> sweep;
   SourceLocation where, t_final_where, step_where, target_where;  // the simulation block and its keys
+  // not a key: a state is "near the singular set" when its margin is below this
+  double singular_threshold = 1e-3;
 };
 
 // limits.<input>: [lo, hi], lo < 0 < hi: the actuator's range (a real actuator saturates there).

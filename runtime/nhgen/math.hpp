@@ -3,6 +3,8 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
+#include <cmath>
+#include <limits>
 
 namespace nhgen {
 
@@ -21,6 +23,14 @@ inline constexpr double max2(double a, double b) noexcept {
 }
 inline constexpr double min2(double a, double b) noexcept {
   return (a != a || b != b) ? a + b : (a < b ? a : b);
+}
+
+/// x^(1/3) as std::pow(x, 1.0 / 3) defines it (NaN for x < 0, +0 at -0), by
+/// std::cbrt: faster, and within 2 ulp of the cube root, where pow is off by
+/// up to |ln x| 2^-54 relative because 1/3 is not a double (pow(1e-300, 1.0 / 3)
+/// by about 60 ulp). Emitted for every power whose exponent has denominator 3.
+inline double cube_root(double x) noexcept {
+  return x > 0 ? std::cbrt(x) : (x == 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace nhgen

@@ -10,7 +10,9 @@
 //               input_lo, input_hi (nu values: the actuators' ranges; else unbounded)
 //   plant       rhs(t, x, u, dx), in_domain(x), singular_margin(x)   (all static)
 //   transform   to_chained(x, z)                                     (static)
-//   controller  reset(t0, x0), step(t, x, u), mode(), monitors()     (an object)
+//   controller  reset(t0, x0), step(t, x, u), mode(), monitors()     (an object); optionally
+//               singular_margin(): plant::singular_margin of the x of its last step
+//               (the law shares its trigonometry), which the simulator then uses
 //   reference   optional: initial, chained, coordinates, jacobian: the tracked x_d(t)  (static)
 // The runtime only ever sees it through this header's aliases, so a model
 // that is missing a piece fails here with a readable message.
@@ -22,6 +24,13 @@
 #include <utility>
 
 namespace nhgen {
+
+// controller::singular_margin() when the controller computes it with its step.
+template <class C, class = void>
+struct has_controller_margin : std::false_type {};
+template <class C>
+struct has_controller_margin<C, std::void_t<decltype(std::declval<const C&>().singular_margin())>>
+    : std::true_type {};
 
 // meta::target when the model has one (generated ones do), else the origin.
 template <class M, class = void>

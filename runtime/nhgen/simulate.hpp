@@ -111,6 +111,8 @@ inline int saturate(std::array<double, N>& u) noexcept {
 ///   2. k = N: done. Otherwise u_k = controller.step(t_k, x_k), checked finite,
 ///      then saturated at the model's input limits (the plant gets what the actuator gives);
 ///   3. metrics of u_k, log row, integrate x over [t_k, t_k+1] with u_k held.
+/// A controller with singular_margin() is stepped before 1's margin is read
+/// from it (the same x_k; a step changes only the controller).
 /// No heap, no virtual call (unless a logger is given), no std::function.
 template <class Model, class Integ>
 RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptions& opt, Logger* log,
@@ -184,7 +186,16 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
       event(EventKind::reference_lost, t);
       break;
     }
-    const double margin = P::singular_margin(x.data());
+    // A controller that computes the margin with its step (sharing the law's
+    // trigonometry) steps first; the last sample k = N has no step.
+    constexpr bool shared_margin = has_controller_margin<typename T::controller>::value;
+    const bool step_first = shared_margin && k < N;
+    if (step_first) ctl.step(t, x.data(), u.data());
+    double margin;
+    if constexpr (shared_margin)
+      margin = step_first ? ctl.singular_margin() : P::singular_margin(x.data());
+    else
+      margin = P::singular_margin(x.data());
     min_margin = std::min(min_margin, margin);
     const bool near = margin < thr;
     if (near && !was_near) {
@@ -201,7 +212,7 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     if (k == N) break;
     if (near) ++near_count;
 
-    ctl.step(t, x.data(), u.data());
+    if (!step_first) ctl.step(t, x.data(), u.data());
     if (!all_finite(u)) {
       event(EventKind::nonfinite_input, t);
       break;
