@@ -39,8 +39,10 @@ nhgen_stage(analysis LINKS spec eval PACKAGES Eigen3::Eigen)
 nhgen_stage(transform LINKS analysis)
 nhgen_stage(synthesis LINKS transform)
 nhgen_stage(sim LINKS synthesis)
-# the reference simulator runs the same run-time planners as generated code
+# the reference simulator runs the same run-time planners as generated code, and
+# `run --no-compile` writes its outputs with the simulator application's library
 target_include_directories(nhgen_sim PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(nhgen_sim PUBLIC nhgen_simulator)
 nhgen_stage(emit LINKS synthesis)
 nhgen_stage(build LINKS emit)
 nhgen_stage(report LINKS sim build PACKAGES nlohmann_json::nlohmann_json)

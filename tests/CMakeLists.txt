@@ -29,6 +29,7 @@ add_executable(nhgen_tests
   tracking_test.cpp
   report_test.cpp
   sweep_cli_test.cpp
+  no_compile_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)
@@ -58,6 +59,7 @@ set(NHGEN_INTEGRATION_TESTS
   Cli.*
   ReportCli.*
   SweepCli.*
+  NoCompile.*
   SpecErrorsCli.*
   Cases/SpecErrors.*
   Cases/SynthesisErrors.*
@@ -88,6 +90,7 @@ set(NHGEN_SLOW_TESTS
   Interrupt.SigintStopsASweep
   RuntimeSplit.StandaloneCMakeProjectBuildsTheSimulator
   ReportCli.RunAllWritesOneFolderPerMethodAndComparesThem
+  NoCompile.WritesWhatTheCompiledRunWrites
 )
 set(RUNTIME_SLOW_TESTS
 )

@@ -187,6 +187,8 @@ int main(int argc, char** argv) {
   ru->add_option("--integrator", run.integrator, "rk4 (fixed step) or adaptive (Boost.Odeint)")
       ->check(CLI::IsMember({"rk4", "adaptive"}));
   ru->add_flag("--quiet", run.quiet, "no compiler chatter");
+  ru->add_flag("--no-compile", run.no_compile, "a quick look without a C++ compiler: the law evaluated in this "
+                                               "process (RK4, slower per step), the same files");
   CLI::App* sw = app.add_subcommand("sweep", "Monte Carlo over simulation.sweep.box: success rate with a 95% "
                                              "confidence interval and the failures' initial conditions");
   sw->add_option("spec", sweep.spec, "the system's YAML spec")->required();

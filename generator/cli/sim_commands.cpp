@@ -20,6 +20,7 @@
 #include "report/law_report.h"
 #include "report/html_report.h"
 #include "report/run_plots.h"
+#include "sim/interpreted_run.h"
 #include "sim/simulation_plan.h"
 #include "spec/spec_error.h"
 #include "spec/spec_loader.h"
@@ -154,11 +155,17 @@ Prepared prepare(const SimCommand& c, bool needs_box) {
 
 // Writes a job's code into the staged folder and compiles it; returns the binary.
 // With ranks > 0 it links the MPI variant of the simulator application.
-fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, const fs::path& staged) {
+// A method's emitted code into its folder of the staged output.
+fs::path write_job_code(const SimCommand& c, const MethodJob& j, const fs::path& staged) {
   const fs::path code = staged / j.folder / "code";
   write_all(code, j.e.files);
   check_interrupt();
   if (!c.quiet && !j.folder.empty()) std::cerr << fmt::format("nhgen: method {}\n", j.folder);
+  return code;
+}
+
+fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, const fs::path& staged) {
+  const fs::path code = write_job_code(c, j, staged);
   if (c.ranks > 0) {
     const MpiBuild mpi = mpi_build();
     return build_simulator(p.target, code, j.e.files, runtime_include_dir(), mpi.library, c.integrator == "adaptive",
@@ -292,6 +299,8 @@ int generate_command(const SimCommand& c) {
 }
 
 int run_command(const SimCommand& c) {
+  if (c.no_compile && c.integrator != "rk4")
+    throw SpecError({c.spec, 1, 1}, "--integrator", "--no-compile integrates with rk4 only (the adaptive integrator is compiled code)");
   Prepared p = prepare(c, false);
   StagedOutput staged(p.target);
   if (!c.quiet && p.log_stride > 1)
@@ -300,11 +309,21 @@ int run_command(const SimCommand& c) {
   const double radius = p.a.sys.simulation ? p.a.sys.simulation->success_radius : 1e-2;
   const size_t runs = p.a.sys.simulation ? p.a.sys.simulation->initial_conditions.size() : 0;
   for (const auto& j : p.jobs) {
-    const fs::path bin = build_job(c, p, j, staged.dir());
     const fs::path dir = staged.dir() / j.folder;
-    std::cout << std::flush;
-    run_simulator({bin.string(), "run", "--out", dir.string(), "--integrator", c.integrator, "--log-stride",
-                   std::to_string(p.log_stride)});
+    if (c.no_compile) {
+      write_job_code(c, j, staged.dir());  // as a compiled run has it, not compiled
+      std::cout << std::flush;
+      const ChainedForm* cf = p.a.chained ? &*p.a.chained : nullptr;
+      const int status = run_interpreted(p.a.sys, cf, j.e.law,
+                                         {"--out", dir.string(), "--log-stride", std::to_string(p.log_stride)});
+      std::cout << std::flush;
+      if (status != 0) throw std::runtime_error(fmt::format("the in-process simulator failed (exit status {})", status));
+    } else {
+      const fs::path bin = build_job(c, p, j, staged.dir());
+      std::cout << std::flush;
+      run_simulator({bin.string(), "run", "--out", dir.string(), "--integrator", c.integrator, "--log-stride",
+                     std::to_string(p.log_stride)});
+    }
     write_law_files(dir, j);
     OutputSection s;  // the plots beside the metrics
     for (size_t k = 0; k < runs; ++k) {

@@ -19,6 +19,7 @@ struct SimCommand {
   std::string integrator = "rk4";
   std::string runtime_dir;  // generate: as written into CMakeLists.txt (empty: relative path to runtime/)
   bool quiet = false;   // no compiler/progress chatter on stderr
+  bool no_compile = false;  // run: the in-process simulator (sim/interpreted_run.h), no C++ compiler
   bool python = false;  // generate: also the pybind11 module python.cpp
 };
 

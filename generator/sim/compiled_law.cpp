@@ -1,0 +1,339 @@
+#include "sim/compiled_law.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "algebra/internal_error.h"
+#include "eval/compiled_expr.h"
+#include "nhgen/ls_steering.hpp"
+#include "transform/plant_model.h"
+
+using namespace GiNaC;
+
+namespace nhgen {
+
+namespace {
+
+struct CompiledTransition {
+  int target;
+  std::unique_ptr<CompiledExprs> guard;    // one output
+  std::vector<int> latch_index;
+  std::unique_ptr<CompiledExprs> values;   // latches, then each solve's matrix and rhs
+  std::vector<const LatchSolve*> solves;
+};
+
+struct CompiledMode {
+  std::unique_ptr<CompiledExprs> outputs;  // inputs, internal rates, monitors
+  std::vector<CompiledTransition> transitions;
+};
+
+// The run-time planner of a steering law, its fields evaluated from the
+// expressions (the generated controller evaluates them from emitted code).
+class SteeringController {
+ public:
+  using Planner = LsSteering<16, 4, 64, 1024, 4096>;
+  SteeringController(const System& sys, const SteeringPlanner& p, double dt) : sys_(sys), plan_(p) {
+    const exmap params = sys.parameter_values();
+    const size_t n = sys.n(), s = p.fields.size();
+    std::vector<ex> B, G;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < s; ++j) B.push_back(p.fields[j][i].subs(params));
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < sys.m(); ++j) G.push_back(p.fields[j][i].subs(params));
+    std::vector<symbol> vars(sys.state.begin(), sys.state.end());
+    fields_ = std::make_unique<CompiledExprs>(B, vars);
+    inputs_ = std::make_unique<CompiledExprs>(G, vars);
+    for (const auto& node : p.hall) nodes_.push_back(HallNode{node.left, node.right, node.generator});
+    Planner::Config c;
+    c.n = static_cast<int>(n);
+    c.m = static_cast<int>(sys.m());
+    c.r = p.step;
+    c.s = static_cast<int>(s);
+    c.hall = nodes_.data();
+    c.dt = dt;
+    c.max_input = p.max_input;
+    c.max_amplitude = p.max_amplitude;
+    c.plan_steps = p.plan_steps;
+    c.predict_substeps = p.predict_substeps;
+    c.max_halvings = p.max_halvings;
+    c.corrections = p.corrections;
+    planner_ = std::make_unique<Planner>();
+    NHGEN_ASSERT(planner_->configure(c), "CompiledLaw: the steering plan exceeds the reference planner's capacity");
+    for (const auto& name : sys.state_names) {
+      auto it = sys.domain.find(name);
+      lo_.push_back(it == sys.domain.end() ? -INFINITY : it->second.lo_value);
+      hi_.push_back(it == sys.domain.end() ? INFINITY : it->second.hi_value);
+    }
+  }
+  void reset() { planner_->reset(); }
+  // u (m values) then the monitors lambda, predicted distance, plan status
+  void step(const double* x, double* out) {
+    auto fields = [this](const double* at, double* B) { fields_->eval(at, B); };
+    auto inputs = [this](const double* at, double* G) { inputs_->eval(at, G); };
+    auto in_domain = [this](const double* at) {
+      for (size_t i = 0; i < lo_.size(); ++i)
+        if (!(at[i] > lo_[i] && at[i] < hi_[i])) return false;
+      return true;
+    };
+    planner_->step(x, plan_.goal.data(), out, fields, inputs, in_domain);
+    const size_t m = sys_.m();
+    out[m] = planner_->lambda();
+    out[m + 1] = planner_->predicted_distance();
+    out[m + 2] = planner_->status();
+  }
+
+ private:
+  const System& sys_;
+  const SteeringPlanner& plan_;
+  std::unique_ptr<CompiledExprs> fields_, inputs_;
+  std::vector<HallNode> nodes_;
+  std::unique_ptr<Planner> planner_;
+  std::vector<double> lo_, hi_;
+};
+
+std::vector<symbol> states_of(const System& sys) { return std::vector<symbol>(sys.state.begin(), sys.state.end()); }
+
+}  // namespace
+
+struct CompiledLaw::Impl {
+  const System& sys;
+  const ControlLaw& law;
+  double dt;
+  size_t ni, nl;
+  std::vector<CompiledMode> modes;
+  std::unique_ptr<SteeringController> steer;
+  std::unique_ptr<CompiledExprs> initial;  // internal, then latched values at reset
+  std::unique_ptr<CompiledExprs> plant;    // x, u, t -> x'
+  std::unique_ptr<CompiledExprs> margin;   // x -> the singular factors
+  std::unique_ptr<CompiledExprs> chained;  // x -> z
+  std::unique_ptr<CompiledExprs> ref_z, ref_phi, ref_jac;
+  std::vector<double> lo, hi;              // the open domain box
+  std::vector<double> cv;                  // the controller's variables: x, t, internal, latched
+  std::vector<double> out;                 // inputs, internal rates, monitors
+  mutable std::vector<double> pin, factors;
+
+  Impl(const System& s, const ChainedForm* cf, const ControlLaw& l, double step, bool perturbed)
+      : sys(s), law(l), dt(step), ni(l.internal.size()), nl(l.latched.size()) {
+    const size_t n = sys.n(), m = sys.m();
+    const exmap params = sys.parameter_values();
+    std::vector<symbol> vars = states_of(sys);
+    vars.push_back(law.time);
+    for (const auto& v : law.internal) vars.push_back(v.symbol);
+    for (const auto& v : law.latched) vars.push_back(v.symbol);
+    DefinitionSubstitution common(params);
+    common.define(law.common);
+    if (law.steering) steer = std::make_unique<SteeringController>(sys, *law.steering, dt);
+    modes.resize(law.modes.size());
+    for (size_t mi = 0; mi < law.modes.size() && !steer; ++mi) {
+      const Mode& md = law.modes[mi];
+      DefinitionSubstitution f = common;
+      f.define(md.definitions);
+      std::vector<ex> outs;
+      for (const ex& e : md.inputs) outs.push_back(f(e));
+      for (const ex& e : md.internal_rates) outs.push_back(f(e));
+      for (const auto& [name, e] : law.monitors) outs.push_back(f(e));
+      modes[mi].outputs = std::make_unique<CompiledExprs>(outs, vars);
+      for (const auto& tr : md.transitions) {
+        CompiledTransition ct;
+        ct.target = law.mode_index(tr.target);
+        NHGEN_ASSERT(ct.target >= 0, "CompiledLaw: unknown mode " + tr.target);
+        ct.guard = std::make_unique<CompiledExprs>(std::vector<ex>{f(tr.guard)}, vars);
+        std::vector<ex> vals;
+        for (const auto& [idx, e] : tr.latches) {
+          ct.latch_index.push_back(idx);
+          vals.push_back(f(e));
+        }
+        for (const auto& sv : tr.solves) {
+          for (const ex& e : sv.matrix) vals.push_back(f(e));
+          for (const ex& e : sv.rhs) vals.push_back(f(e));
+          ct.solves.push_back(&sv);
+        }
+        ct.values = std::make_unique<CompiledExprs>(vals, vars);
+        modes[mi].transitions.push_back(std::move(ct));
+      }
+    }
+    std::vector<ex> init;
+    for (const auto& v : law.internal) init.push_back(common(v.initial));
+    for (const auto& v : law.latched) init.push_back(common(v.initial));
+    initial = std::make_unique<CompiledExprs>(init, vars);
+
+    PlantModel pm = plant_model(sys, cf);
+    std::vector<symbol> pvars = states_of(sys);
+    for (const auto& u : sys.inputs) pvars.push_back(u);
+    pvars.push_back(sys.time);
+    std::vector<ex> rhs;
+    for (const ex& e : perturbed ? pm.rhs : pm.nominal_rhs) rhs.push_back(e.subs(params));
+    plant = std::make_unique<CompiledExprs>(rhs, pvars);
+
+    std::vector<ex> fs, zs;
+    if (cf) {
+      for (const auto& f : cf->singular) fs.push_back(f.readable.subs(params));
+      for (const ex& z : cf->coordinates) zs.push_back(z.subs(params));
+    }
+    margin = std::make_unique<CompiledExprs>(fs, states_of(sys));
+    chained = std::make_unique<CompiledExprs>(zs, states_of(sys));
+    for (const auto& name : sys.state_names) {
+      auto it = sys.domain.find(name);
+      lo.push_back(it == sys.domain.end() ? -INFINITY : it->second.lo_value);
+      hi.push_back(it == sys.domain.end() ? INFINITY : it->second.hi_value);
+    }
+    if (law.reference) {
+      std::vector<ex> jac;
+      for (const ex& p : law.reference->coordinates)
+        for (const auto& xs : sys.state) jac.push_back(p.diff(xs));
+      ref_z = std::make_unique<CompiledExprs>(law.reference->chained, std::vector<symbol>{sys.time});
+      ref_phi = std::make_unique<CompiledExprs>(law.reference->coordinates, states_of(sys));
+      ref_jac = std::make_unique<CompiledExprs>(jac, states_of(sys));
+    }
+    cv.assign(vars.size(), 0.0);
+    out.assign(m + ni + law.monitors.size(), 0.0);
+    pin.assign(n + m + 1, 0.0);
+    factors.assign(fs.size(), 0.0);
+  }
+};
+
+CompiledLaw::CompiledLaw(const System& sys, const ChainedForm* chained, const ControlLaw& law, double dt,
+                         bool perturbed)
+    : impl_(std::make_unique<Impl>(sys, chained, law, dt, perturbed)),
+      n_(sys.n()),
+      m_(sys.m()),
+      nz_(chained ? chained->coordinates.size() : 0),
+      nmon_(law.monitors.size()),
+      monitors_(law.monitors.size(), 0.0) {
+  NHGEN_ASSERT(!law.steering || (impl_->ni == 0 && nmon_ == 3),
+               "CompiledLaw: a steering law has no internal states and three monitors");
+}
+
+CompiledLaw::~CompiledLaw() = default;
+
+void CompiledLaw::reset(double t0, const double* x0) {
+  Impl& s = *impl_;
+  std::fill(s.cv.begin(), s.cv.end(), 0.0);
+  std::copy(x0, x0 + n_, s.cv.begin());
+  s.cv[n_] = t0;
+  std::vector<double> iv(s.ni + s.nl);
+  s.initial->eval(s.cv.data(), iv.data());
+  std::copy(iv.begin(), iv.end(), s.cv.begin() + static_cast<long>(n_) + 1);
+  if (s.steer) s.steer->reset();
+  mode_ = s.law.mode_index(s.law.initial_mode);
+  NHGEN_ASSERT(mode_ >= 0, "CompiledLaw: unknown initial mode");
+  visited_.assign(1, mode_);
+  std::fill(monitors_.begin(), monitors_.end(), 0.0);
+}
+
+void CompiledLaw::step(double t, const double* x, double* u) {
+  Impl& s = *impl_;
+  const size_t n = n_, m = m_, latched_at = n + 1 + s.ni;
+  std::copy(x, x + n, s.cv.begin());
+  s.cv[n] = t;
+  for (int hop = 0; hop < s.law.max_transitions_per_step && !s.steer; ++hop) {
+    bool fired = false;
+    for (auto& tr : s.modes[mode_].transitions) {
+      double g;
+      tr.guard->eval(s.cv.data(), &g);
+      if (!(g >= 0)) continue;
+      std::vector<double> vals(tr.values->outputs());
+      tr.values->eval(s.cv.data(), vals.data());
+      for (size_t i = 0; i < tr.latch_index.size(); ++i) s.cv[latched_at + tr.latch_index[i]] = vals[i];
+      size_t at = tr.latch_index.size();
+      for (const LatchSolve* ls : tr.solves) {
+        const int kdim = static_cast<int>(ls->rhs.size());
+        Eigen::MatrixXd M(kdim, kdim);
+        Eigen::VectorXd b(kdim);
+        for (int r = 0; r < kdim; ++r)
+          for (int c = 0; c < kdim; ++c) M(r, c) = vals[at++];
+        for (int r = 0; r < kdim; ++r) b(r) = vals[at++];
+        Eigen::VectorXd sol = M.partialPivLu().solve(b);
+        for (int r = 0; r < kdim; ++r) s.cv[latched_at + ls->targets[r]] = sol(r);
+      }
+      mode_ = tr.target;
+      if (visited_.back() != mode_) visited_.push_back(mode_);
+      fired = true;
+      break;
+    }
+    if (!fired) break;
+  }
+  if (s.steer)
+    s.steer->step(x, s.out.data());
+  else
+    s.modes[mode_].outputs->eval(s.cv.data(), s.out.data());
+  std::copy(s.out.begin(), s.out.begin() + static_cast<long>(m), u);
+  for (size_t i = 0; i < s.ni; ++i) s.cv[n + 1 + i] += s.dt * s.out[m + i];
+  std::copy(s.out.begin() + static_cast<long>(m + s.ni), s.out.end(), monitors_.begin());
+}
+
+int CompiledLaw::saturate(double* u) const {
+  int at = 0;
+  const auto& limits = impl_->sys.limits;
+  for (size_t j = 0; j < limits.size() && j < m_; ++j) {
+    if (!limits[j]) continue;
+    const double lo = limits[j]->lo, hi = limits[j]->hi;
+    const double tol_lo = 1e-9 * std::fabs(lo), tol_hi = 1e-9 * std::fabs(hi);
+    if (u[j] > hi + tol_hi || u[j] < lo - tol_lo) at = 2;
+    else if (at == 0 && (u[j] >= hi - tol_hi || u[j] <= lo + tol_lo)) at = 1;
+    u[j] = std::min(hi, std::max(lo, u[j]));
+  }
+  return at;
+}
+
+void CompiledLaw::rhs(double t, const double* x, const double* u, double* dx) const {
+  Impl& s = *impl_;
+  std::copy(x, x + n_, s.pin.begin());
+  std::copy(u, u + m_, s.pin.begin() + static_cast<long>(n_));
+  s.pin[n_ + m_] = t;
+  s.plant->eval(s.pin.data(), dx);
+}
+
+bool CompiledLaw::in_domain(const double* x) const {
+  for (size_t i = 0; i < n_; ++i)
+    if (!(x[i] > impl_->lo[i] && x[i] < impl_->hi[i])) return false;
+  return true;
+}
+
+double CompiledLaw::singular_margin(const double* x) const {
+  Impl& s = *impl_;
+  s.margin->eval(x, s.factors.data());
+  double m = INFINITY;
+  for (double f : s.factors) m = std::fmin(m, std::fabs(f));
+  return m;
+}
+
+void CompiledLaw::to_chained(const double* x, double* z) const { impl_->chained->eval(x, z); }
+
+bool CompiledLaw::has_reference() const { return impl_->law.reference.has_value(); }
+
+std::vector<double> CompiledLaw::reference_initial() const {
+  return has_reference() ? impl_->law.reference->initial_state : impl_->sys.target();
+}
+
+bool CompiledLaw::reference_state(double t, std::vector<double>& xd) const {
+  const Impl& s = *impl_;
+  const size_t n = n_;
+  std::vector<double> zd(n), zk(n), J(n * n);
+  Eigen::MatrixXd M(n, n);
+  Eigen::VectorXd r(n), dx(n);
+  s.ref_z->eval(&t, zd.data());
+  for (int it = 0; it < 30; ++it) {
+    s.ref_phi->eval(xd.data(), zk.data());
+    s.ref_jac->eval(xd.data(), J.data());
+    for (size_t i = 0; i < n; ++i) {
+      r(i) = zk[i] - zd[i];
+      for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
+    }
+    dx = M.partialPivLu().solve(r);
+    double step = 0;
+    for (size_t i = 0; i < n; ++i) {
+      xd[i] -= dx(i);
+      step = std::max(step, std::fabs(dx(i)) / (1 + std::fabs(xd[i])));
+    }
+    if (step <= 1e-15) return true;
+    if (!std::isfinite(step)) return false;
+  }
+  s.ref_phi->eval(xd.data(), zk.data());
+  double z_err = 0;
+  for (size_t i = 0; i < n; ++i) z_err = std::max(z_err, std::fabs(zk[i] - zd[i]) / (1 + std::fabs(zd[i])));
+  return z_err < 1e-9;
+}
+
+}  // namespace nhgen

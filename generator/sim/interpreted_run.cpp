@@ -1,0 +1,234 @@
+#include "sim/interpreted_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "algebra/internal_error.h"
+#include "nhgen/simulator.hpp"
+#include "sim/compiled_law.h"
+
+namespace nhgen {
+
+namespace {
+
+// What the SimulateFn reads: the application calls a plain function pointer.
+struct Interpreted {
+  CompiledLaw* law = nullptr;
+  const ModelInfo* info = nullptr;
+};
+Interpreted g_model;
+
+// The run loop of runtime/nhgen/simulate.hpp (detail::run_loop), step for step,
+// on run-time sizes: the same order of checks, events, metrics and logging.
+RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log) {
+  if (opt.integrator != Integrator::rk4)
+    throw std::invalid_argument("nhgen run --no-compile integrates with RK4 only");
+  CompiledLaw& cl = *g_model.law;
+  const ModelInfo& info = *g_model.info;
+  const size_t n = cl.n(), m = cl.m();
+  const double dt = info.dt;
+  const long long N = std::llround((opt.t_final ? *opt.t_final : info.t_final) / dt);
+  const double r2 = info.success_radius * info.success_radius;
+  const long long stride = opt.log_stride < 1 ? 1 : opt.log_stride;
+  const int substeps = opt.rk4_substeps < 1 ? 1 : opt.rk4_substeps;
+
+  RunResult res;
+  res.initial_condition.assign(x0, x0 + n);
+  std::vector<double> x(x0, x0 + n), u(m, 0.0), u_prev(m, 0.0), z(cl.nz() + 1, 0.0);
+  std::vector<double> k1(n), k2(n), k3(n), k4(n), xs(n);
+  cl.reset(0.0, x.data());
+
+  auto event = [&](EventKind kind, double t) {
+    res.events.push_back(Event{t, kind, x});
+    if (aborts(kind)) res.abort_reason = kind;
+  };
+  auto log_row = [&](double t) {
+    cl.to_chained(x.data(), z.data());
+    log->row(t, x.data(), z.data(), u.data(), cl.monitors(), cl.mode());
+  };
+  auto all_finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+  };
+  const bool tracking = cl.has_reference();
+  bool reference_ok = true;
+  std::vector<double> xd = cl.reference_initial();  // the target, or x_d(t) of a tracking law
+  if (tracking) reference_ok = cl.reference_state(0.0, xd);
+  auto dist2 = [&]() {
+    double s = 0;
+    for (size_t i = 0; i < n; ++i) s += (x[i] - xd[i]) * (x[i] - xd[i]);
+    return s;
+  };
+  double sum_e2 = 0, max_since_outside = 0;
+  long long samples = 0;
+  double sum_u2 = 0, max_abs = 0, tv = 0;
+  long long near_count = 0, limit_count = 0, clipped_count = 0;
+  double min_margin = std::numeric_limits<double>::infinity();
+  bool was_near = false;
+  long long last_outside = -1;
+  long long k = 0;
+  double t = 0;
+  auto rk4 = [&](double t0, double h) {
+    const double h2 = 0.5 * h;
+    cl.rhs(t0, x.data(), u.data(), k1.data());
+    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k1[i];
+    cl.rhs(t0 + h2, xs.data(), u.data(), k2.data());
+    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k2[i];
+    cl.rhs(t0 + h2, xs.data(), u.data(), k3.data());
+    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
+    cl.rhs(t0 + h, xs.data(), u.data(), k4.data());
+    const double h6 = h / 6.0;
+    for (size_t i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  };
+  for (;; ++k) {
+    t = static_cast<double>(k) * dt;
+    if (!all_finite(x)) {
+      event(EventKind::nonfinite_state, t);
+      break;
+    }
+    if (!cl.in_domain(x.data())) {
+      event(EventKind::left_domain, t);
+      break;
+    }
+    if (!reference_ok) {
+      event(EventKind::reference_lost, t);
+      break;
+    }
+    const double margin = cl.singular_margin(x.data());
+    min_margin = std::min(min_margin, margin);
+    const bool near = margin < info.singular_threshold;
+    if (near && !was_near) {
+      event(EventKind::near_singular, t);
+      was_near = true;
+    }
+    const double d2 = dist2();
+    if (d2 > r2) last_outside = k;
+    if (tracking) {
+      sum_e2 += d2;
+      ++samples;
+      max_since_outside = d2 > r2 ? 0.0 : std::max(max_since_outside, std::sqrt(d2));
+    }
+    if (k == N) break;
+    if (near) ++near_count;
+
+    cl.step(t, x.data(), u.data());
+    if (!all_finite(u)) {
+      event(EventKind::nonfinite_input, t);
+      break;
+    }
+    const int at_limit = cl.saturate(u.data());
+    if (at_limit > 0) ++limit_count;
+    if (at_limit > 1) ++clipped_count;
+    double uu = 0, du = 0, umax = 0;
+    for (size_t i = 0; i < m; ++i) {
+      uu += u[i] * u[i];
+      du += std::abs(u[i] - u_prev[i]);
+      umax = std::max(umax, std::abs(u[i]));
+    }
+    sum_u2 += uu;
+    max_abs = std::max(max_abs, umax);
+    if (k > 0) tv += du;
+    u_prev = u;
+    if (log && k % stride == 0) log_row(t);
+
+    if (tracking) reference_ok = cl.reference_state(static_cast<double>(k + 1) * dt, xd);
+    if (substeps == 1) {
+      rk4(t, dt);
+    } else {
+      const double h = dt / substeps;
+      for (int s = 0; s < substeps; ++s) rk4(t + s * h, h);
+    }
+  }
+  if (log) log_row(t);
+
+  res.t_end = t;
+  res.steps = std::min(k, N);
+  res.integrator_steps = res.steps * substeps;
+  res.rejected_steps = 0;
+  res.final_state = x;
+  res.final_norm = std::sqrt(dist2());
+  if (tracking) {
+    TrackingResult tr;
+    tr.rms = samples > 0 ? std::sqrt(sum_e2 / static_cast<double>(samples)) : 0.0;
+    tr.max_after_transient = max_since_outside;
+    tr.final_reference = xd;
+    res.tracking = tr;
+  }
+  res.control_effort = sum_u2 * dt;
+  res.max_abs_input = max_abs;
+  res.chattering = tv;
+  res.time_near_singular = static_cast<double>(near_count) * dt;
+  res.time_at_limit = static_cast<double>(limit_count) * dt;
+  res.time_clipped = static_cast<double>(clipped_count) * dt;
+  res.min_singular_margin = min_margin;
+  res.final_mode = cl.mode();
+  res.converged = !res.abort_reason && res.final_norm <= info.success_radius;
+  if (res.converged) res.settling_time = static_cast<double>(last_outside + 1) * dt;
+  if (res.tracking) res.tracking->transient_time = res.settling_time;
+  return res;
+}
+
+ModelInfo model_info(const System& sys, const ChainedForm* cf, const ControlLaw& law) {
+  const SimulationSpec sim = sys.simulation ? *sys.simulation : SimulationSpec{};
+  ModelInfo info;
+  info.system = sys.name;
+  info.method = law.method;
+  info.nx = sys.n();
+  info.nu = sys.m();
+  info.nz = cf ? cf->coordinates.size() : 0;
+  info.nmon = law.monitors.size();
+  info.nmodes = law.modes.size();
+  info.dt = sim.step;
+  info.t_final = sim.t_final;
+  info.success_radius = sim.success_radius;
+  info.singular_threshold = sim.singular_threshold;
+  info.target = sys.target();
+  if (sys.has_limits())
+    for (const auto& l : sys.limits) {
+      info.input_lo.push_back(l ? l->lo : -std::numeric_limits<double>::infinity());
+      info.input_hi.push_back(l ? l->hi : std::numeric_limits<double>::infinity());
+    }
+  info.state_names = sys.state_names;
+  info.input_names = sys.input_names;
+  if (cf) info.chained_names = cf->state_names;
+  for (const auto& [name, e] : law.monitors) info.monitor_names.push_back(name);
+  for (const auto& md : law.modes) info.mode_names.push_back(md.name);
+  return info;
+}
+
+}  // namespace
+
+int run_interpreted(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+                    const std::vector<std::string>& sim_run_args) {
+  NHGEN_ASSERT(!g_model.law, "run_interpreted: one interpreted run at a time");
+  const SimulationSpec sim = sys.simulation ? *sys.simulation : SimulationSpec{};
+  CompiledLaw cl(sys, chained, law, sim.step);
+  const ModelInfo info = model_info(sys, chained, law);
+  CompiledModel model;
+  model.info = info;
+  model.rk4 = &interpreted_loop;
+  SimConfig cfg;
+  for (const auto& ic : sim.initial_conditions) {
+    std::vector<double> x0;
+    for (const auto& e : ic) x0.push_back(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double());
+    cfg.initial_conditions.push_back(x0);
+  }
+  std::vector<std::string> words = {"sim", "run"};
+  words.insert(words.end(), sim_run_args.begin(), sim_run_args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  g_model = {&cl, &info};
+  int status = 0;
+  try {
+    status = sim_main(static_cast<int>(words.size()), argv.data(), model, cfg);
+  } catch (...) {
+    g_model = {};
+    throw;
+  }
+  g_model = {};
+  return status;
+}
+
+}  // namespace nhgen
