@@ -239,6 +239,20 @@ TEST(ChainedForm, FindChainedTriesCandidates) {
   EXPECT_TRUE(x_y);
 }
 
+// The search's rank and involutivity tests draw from the reported seed: another
+// seed draws other points and finds the same candidates (the answers are generic).
+TEST(ChainedForm, FindChainedAnswersTheSameForAnotherSeed) {
+  System sys = load_system(test::example("four_wheel_car"));
+  const std::vector<ChainedCandidate> a = find_chained_forms(sys, 1), b = find_chained_forms(sys, 987654321);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].generator, b[i].generator);
+    EXPECT_EQ(a[i].chains, b[i].chains);
+    EXPECT_EQ(a[i].works, b[i].works) << a[i].generator;
+    EXPECT_EQ(a[i].valid_in_domain, b[i].valid_in_domain) << a[i].generator;
+  }
+}
+
 // Beyond n = 6 det B and det dPhi/dx are sampled, not factored: the report says
 // so, and the form is still proved and checked along the dynamics.
 TEST(ChainedForm, ThreeTrailersUseSampledDeterminants) {

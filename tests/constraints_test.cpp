@@ -35,6 +35,10 @@ TEST(Constraints, CarRollingConstraintsAreNonholonomic) {
   }
   EXPECT_FALSE(r.set_integrable);
   EXPECT_EQ(r.distribution_rank, 3u);
+  // the distribution's rank points come from the seed's own stream: another seed, the same rank
+  const ConstraintReport other = check_constraints(sys, 987654321);
+  EXPECT_EQ(other.distribution_rank, 3u);
+  EXPECT_FALSE(other.set_integrable);
 }
 
 TEST(Constraints, IntegrableButNotExact) {

@@ -62,7 +62,7 @@ struct plant {
     f[2] = tmp3;
     f[3] = plant::s_L;
     f[4] = plant::s_d1;
-    for (int k = 0; k < 5; ++k) m = std::fmin(m, std::fabs(f[k]));
+    for (double fk : f) m = std::fmin(m, std::fabs(fk));
     return m;
   }
 };

@@ -63,7 +63,7 @@ struct plant {
     f[1] = tmp1;
     f[2] = tmp3;
     f[3] = tmp4;
-    for (int k = 0; k < 4; ++k) m = std::fmin(m, std::fabs(f[k]));
+    for (double fk : f) m = std::fmin(m, std::fabs(fk));
     return m;
   }
 };

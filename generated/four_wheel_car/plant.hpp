@@ -49,7 +49,7 @@ struct plant {
     f[0] = tmp0;
     f[1] = tmp1;
     f[2] = plant::s_l;
-    for (int k = 0; k < 3; ++k) m = std::fmin(m, std::fabs(f[k]));
+    for (double fk : f) m = std::fmin(m, std::fabs(fk));
     return m;
   }
 };

@@ -51,7 +51,7 @@ struct plant {
     const double s_theta = x[1];
     const double tmp0 = std::cos(s_theta);
     f[0] = tmp0;
-    for (int k = 0; k < 1; ++k) m = std::fmin(m, std::fabs(f[k]));
+    for (double fk : f) m = std::fmin(m, std::fabs(fk));
     return m;
   }
 };

@@ -51,7 +51,7 @@ struct plant {
     f[0] = plant::s_a5;
     f[1] = tmp0;
     f[2] = plant::s_a5;
-    for (int k = 0; k < 3; ++k) m = std::fmin(m, std::fabs(f[k]));
+    for (double fk : f) m = std::fmin(m, std::fabs(fk));
     return m;
   }
 };

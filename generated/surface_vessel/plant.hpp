@@ -50,7 +50,6 @@ struct plant {
   static double singular_margin(const double* x) {
     (void)x;
     double m = std::numeric_limits<double>::infinity();
-
     return m;
   }
 };

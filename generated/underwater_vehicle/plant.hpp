@@ -75,7 +75,7 @@ struct plant {
     const double tmp1 = std::cos(s_theta);
     f[0] = tmp0;
     f[1] = tmp1;
-    for (int k = 0; k < 2; ++k) m = std::fmin(m, std::fabs(f[k]));
+    for (double fk : f) m = std::fmin(m, std::fabs(fk));
     return m;
   }
 };

@@ -5,11 +5,8 @@
 // rank computation) derives from one seed: the one the LARC report states
 // (`rank_seed` in JSON, "seed N" in text), LarcOptions::seed, set by
 // `nhgen analyze --seed` and 1 otherwise (generate, synthesize and run use 1).
-// Each use draws from its own stream, numbered below. Not yet derived (fixed
-// seeds, documented where they are used): the rank tests of the chained-form
-// search (rank_is 11, involutive 13), the constraint check's distribution rank
-// (7), and the loader's admissible fields, which always use the default seed
-// (the loader has no --seed).
+// Each use draws from its own stream, numbered below. The loader's admissible
+// fields always use the default seed (the loader has no --seed).
 //
 //     seed of stream k = k XOR splitmix64(seed - 1)
 //
@@ -26,6 +23,9 @@ enum class SeedStream : std::uint64_t {
   kClassifyZero = 1,         // analysis/singular_set.cpp: does a singular factor vanish in the domain
   // 1..8 also: analysis/singular_set.cpp, the k-th search for a point on a zero set (point_on_zero_set)
   kChainedDeterminant = 5,  // transform/chained_form.cpp: det dPhi/dx sampled over the domain
+  kConstraintRank = 7,       // analysis/constraints.cpp: the rank of the admissible distribution and its brackets
+  kChainedRank = 11,         // transform/chained_form.cpp: rank_is, the rank of a distribution of the search
+  kChainedInvolutive = 13,   // transform/chained_form.cpp: involutive, the brackets against the span
   kTrigFactorConstant = 17,  // algebra/trig_factor.cpp: the exact point giving a factorization's constant
   kTrigFactorAtoms = 23,     // algebra/trig_factor.cpp: points on the zero sets of trigonometric atoms
   kZeroTest = 12345,         // algebra/trig_form.cpp: 40-digit evaluation beyond the exact class

@@ -5,6 +5,7 @@
 #include "algebra/exact_rank.h"
 #include "algebra/expr_printer.h"
 #include "algebra/lie.h"
+#include "algebra/seeds.h"
 #include "algebra/readable.h"
 #include "algebra/trig_factor.h"
 #include "algebra/trig_form.h"
@@ -50,7 +51,7 @@ ConstraintReport check_constraints(const System& sys, std::uint64_t seed) {
     for (size_t j = i + 1; j < fields.size(); ++j) all.push_back(calc.bracket(fields[i], fields[j]));
   std::vector<ex> comps;
   for (const auto& f : all) comps.insert(comps.end(), f.begin(), f.end());
-  PointSampler sampler(trig, sys.state, sys.parameter_values(), 7);
+  PointSampler sampler(trig, sys.state, sys.parameter_values(), derive_seed(seed, SeedStream::kConstraintRank));
   size_t best = 0;
   bool overflowed = false;
   for (int p = 0; p < 3; ++p) {

@@ -208,12 +208,14 @@ class UnitEmitter {
     }
     d.set("domain_checks", checks);
     std::string margin;
-    if (cf_ && !cf_->singular.empty()) {
+    const size_t nsingular = cf_ ? cf_->singular.size() : 0;
+    if (nsingular > 0) {
       std::vector<EmitOutput> fo;
-      for (size_t k = 0; k < cf_->singular.size(); ++k) fo.push_back({fmt::format("f[{}]", k), cf_->singular[k].readable});
-      margin = fmt::format("    double f[{}];\n", cf_->singular.size()) + emit_body(bindings({state_, params_}), fo, "    ") +
-               fmt::format("    for (int k = 0; k < {}; ++k) m = std::fmin(m, std::fabs(f[k]));", cf_->singular.size());
+      for (size_t k = 0; k < nsingular; ++k) fo.push_back({fmt::format("f[{}]", k), cf_->singular[k].readable});
+      margin = emit_body(bindings({state_, params_}), fo, "    ");
     }
+    d.set("has_margin", nsingular > 0);
+    d.set("nsingular", std::to_string(nsingular));
     d.set("margin_body", margin);
     return d;
   }

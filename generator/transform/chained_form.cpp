@@ -17,6 +17,7 @@
 #include "algebra/expr_printer.h"
 #include "algebra/lie.h"
 #include "algebra/readable.h"
+#include "algebra/seeds.h"
 #include "algebra/trig_form.h"
 #include "eval/compiled_expr.h"
 
@@ -50,7 +51,7 @@ struct Context {
 bool rank_is(Context& c, const std::vector<VectorField>& cols, size_t expected, size_t n) {
   std::vector<ex> comps;
   for (const auto& f : cols) comps.insert(comps.end(), f.begin(), f.end());
-  PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(), 11);
+  PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(), derive_seed(c.trig.seed(), SeedStream::kChainedRank));
   size_t best = 0;
   int overflowed = 0;
   for (int p = 0; p < 3; ++p) {
@@ -88,7 +89,8 @@ bool involutive(Context& c, const std::vector<VectorField>& d) {
     for (size_t i = 0; i < n; ++i)
       for (size_t j = 0; j < n; ++j) jac[k][i][j] = d[k][i].is_zero() ? ex(0) : c.trig.diff(d[k][i], c.sys.state[j]);
   }
-  PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(), 13);
+  PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(),
+                       derive_seed(c.trig.seed(), SeedStream::kChainedInvolutive));
   int evaluated = 0, overflowed = 0;
   for (int p = 0; p < 2; ++p) {
     SamplePoint pt = sampler.draw(comps);
