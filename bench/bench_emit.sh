@@ -8,7 +8,7 @@
 #          bench/peer/sympy_peer.py codegen: its own 'seconds' (z = Phi(x) and the full
 #          B(x) = dPhi/dx G, cse, C printing), once, capped at $PEER_TIMEOUT.
 #   ops    operations of nhgen's transform.hpp, to_chained + chained_inputs bodies (z and
-#          v = v(x, u)) against the peer: its own count (sympy count_ops after cse) and the
+#          v = v(x, u)) and to_chained_with_inputs (both in one pass) against the peer: its own count (sympy count_ops after cse) and the
 #          same counter as nhgen's applied to its printed C. The peer computes all n rows
 #          of B while nhgen's chained_inputs computes the m = 2 chained inputs v = B_heads u,
 #          so the peer is also run on exactly nhgen's outputs (z, v1 = row z1 . u,
@@ -350,6 +350,7 @@ EOF
   python3 "$tmp/count_ops.py" "$d/gen/transform.hpp" to_chained chained_inputs --params "$params" >"$d/nh_ops.json"
   python3 "$tmp/count_ops.py" "$d/gen/transform.hpp" to_chained --params "$params" >"$d/nh_z.json"
   python3 "$tmp/count_ops.py" "$d/gen/transform.hpp" chained_inputs --params "$params" >"$d/nh_v.json"
+  python3 "$tmp/count_ops.py" "$d/gen/transform.hpp" to_chained_with_inputs --params "$params" >"$d/nh_zv.json"
   echo '{}' >"$d/peer_ops.json"; echo '{}' >"$d/same_ops.json"
   [[ $pt != timeout ]] && python3 "$tmp/count_ops.py" "$d/peer.c" sympy_peer_eval >"$d/peer_ops.json"
   [[ $st != timeout ]] && python3 "$tmp/count_ops.py" "$d/same.c" sympy_peer_same >"$d/same_ops.json"
@@ -386,7 +387,7 @@ import json, sys
 name, gen, runs, chained_t, pt, st, cap, d, check = sys.argv[1:10]
 gen, cap = float(gen), float(cap)
 load = lambda f: json.load(open(f"{d}/{f}"))
-nh, nz, nv = load("nh_ops.json"), load("nh_z.json"), load("nh_v.json")
+nh, nz, nv, nzv = load("nh_ops.json"), load("nh_z.json"), load("nh_v.json"), load("nh_zv.json")
 print(f"{name}")
 print(f"  nhgen generate          {gen:8.3f} s  (median of {', '.join(f'{float(r):.3f}' for r in runs.split())}); "
       f"nhgen chained {'> %.0f s' % cap if chained_t == 'timeout' else '%.3f s' % float(chained_t)} (info)")
@@ -403,6 +404,8 @@ print(f"  operations (printed / folded / calls):")
 print(f"    nhgen z + v             {nh['operations']:5d} / {nh['folded']:5d} / {nh['calls']:4d}   "
       f"(to_chained {nz['operations']} / {nz['folded']}, chained_inputs {nv['operations']} / {nv['folded']}; "
       f"{nh['statements']} statements)")
+print(f"    nhgen z + v, one pass   {nzv['operations']:5d} / {nzv['folded']:5d} / {nzv['calls']:4d}   "
+      f"(to_chained_with_inputs; {nzv['statements']} statements)")
 if pt != "timeout":
     po = load("peer_ops.json")
     print(f"    peer z + B (all rows)   {po['operations']:5d} / {po['folded']:5d} / {po['calls']:4d}   "
@@ -412,7 +415,12 @@ if st != "timeout":
     print(f"    peer z + v (same outs)  {so['operations']:5d} / {so['folded']:5d} / {so['calls']:4d}   "
           f"(count_ops {s['ops_before_cse']} before cse, {s['ops_after_cse']} after; {s['outputs']} outputs)")
     print(f"    ratio nhgen/peer, same outputs: {nh['operations'] / so['operations']:.2f}x printed, "
-          f"{nh['folded'] / so['folded']:.2f}x folded, {nh['calls'] / max(1, so['calls']):.2f}x calls")
+          f"{nh['folded'] / so['folded']:.2f}x folded, {nh['calls'] / max(1, so['calls']):.2f}x calls; one pass "
+          f"{nzv['operations'] / so['operations']:.2f}x / {nzv['folded'] / so['folded']:.2f}x / "
+          f"{nzv['calls'] / max(1, so['calls']):.2f}x")
+    print(f"    goal (one pass) <= the peer's operations: "
+          f"{'PASS' if nzv['operations'] <= so['operations'] else 'FAIL'} printed, "
+          f"{'PASS' if nzv['folded'] <= so['folded'] else 'FAIL'} folded")
     got = [[float(w) for w in l.split()] for l in open(check)]
     ref = s["values"]
     if len(got) != len(ref) or any(len(a) != len(b) for a, b in zip(got, ref)):

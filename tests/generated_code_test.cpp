@@ -109,6 +109,8 @@ int main() {{
     M::transform::to_chained(x, z);
     M::transform::chained_inputs(x, u, vm);
     M::transform::physical_inputs(x, v, um);
+    double zj[{2} + 1], vj[{1}];  // the one-pass z and v
+    M::transform::to_chained_with_inputs(x, u, zj, vj);
     M::controller c;
     c.reset(t, x);
     c.step(t, x, uc);
@@ -116,6 +118,8 @@ int main() {{
     for (int i = 0; i < {2}; ++i) std::printf("%.17g ", z[i]);
     for (double a : vm) std::printf("%.17g ", a);
     for (double a : um) std::printf("%.17g ", a);
+    for (int i = 0; i < {2}; ++i) std::printf("%.17g ", zj[i]);
+    for (double a : vj) std::printf("%.17g ", a);
     for (double a : uc) std::printf("%.17g ", a);
     // the singular margin: the plant's, and the controller's from its step (-1: it has none)
     double cm = -1;
@@ -177,7 +181,7 @@ void check_example(const std::string& name, const std::string& method = "", cons
   PlantModel pm = plant_model(p.sys, cf);
   int compared = 0;
   for (const auto& pt : pts) {
-    std::vector<double> got(nx + nz + 3 * nu);
+    std::vector<double> got(nx + nz + 3 * nu + nz + nu);
     for (double& g : got) ASSERT_EQ(std::fscanf(out, "%lf", &g), 1);
     double plant_margin = 0, controller_margin = 0;
     ASSERT_EQ(std::fscanf(out, "%lf %lf", &plant_margin, &controller_margin), 2);
@@ -201,6 +205,9 @@ void check_example(const std::string& name, const std::string& method = "", cons
       if (cf) EXPECT_TRUE(close(got[k], value(cf->inputs[r], at))) << name << " v" << r;
     for (size_t j = 0; j < nu; ++j, ++k)
       if (cf) EXPECT_TRUE(close(got[k], value(cf->inverse_inputs[j], at))) << name << " u(v)" << j;
+    for (size_t i = 0; i < nz; ++i, ++k) EXPECT_TRUE(close(got[k], value(cf->coordinates[i], at))) << name << " z" << i << " (one pass)";
+    for (size_t r = 0; r < nu; ++r, ++k)
+      if (cf) EXPECT_TRUE(close(got[k], value(cf->inputs[r], at))) << name << " v" << r << " (one pass)";
     // min |factor| of the singular set, exactly; the controller shares its trigonometry
     double margin = INFINITY;
     if (cf)

@@ -107,6 +107,83 @@ struct transform {
     v[1] = tmp42;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_phi = x[2];
+    const double s_theta0 = x[3];
+    const double s_theta1 = x[4];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::cos(s_theta1);
+    const double tmp1 = tmp0*tmp0;
+    const double tmp2 = tmp1*tmp1;
+    const double tmp3 = tmp0*tmp2;
+    const double tmp4 = std::cos(s_phi);
+    const double tmp5 = plant::s_L*tmp4;
+    const double tmp6 = s_theta0 - s_theta1;
+    const double tmp7 = std::sin(tmp6);
+    const double tmp8 = tmp0*tmp7;
+    const double tmp9 = tmp5*tmp8;
+    const double tmp10 = tmp7*tmp7;
+    const double tmp11 = std::cos(tmp6);
+    const double tmp12 = std::sin(s_theta1);
+    const double tmp13 = tmp11*tmp12;
+    const double tmp14 = tmp5*tmp10*tmp13;
+    const double tmp15 = std::sin(s_phi);
+    const double tmp16 = plant::s_d1*tmp15;
+    const double tmp17 = tmp0*tmp16;
+    const double tmp18 = tmp9 - 3.0*tmp14 - tmp17;
+    const double tmp19 = plant::s_d1*plant::s_d1;
+    const double tmp20 = tmp11*tmp11;
+    const double tmp21 = tmp11*tmp20;
+    const double tmp22 = -tmp18/(tmp3*tmp5*tmp19*tmp21);
+    const double tmp23 = tmp0*tmp1;
+    const double tmp24 = tmp7/(plant::s_d1*tmp11*tmp23);
+    const double tmp25 = tmp12/tmp0;
+    const double tmp26 = tmp0*tmp11;
+    const double tmp27 = s_u1*tmp26;
+    const double tmp28 = tmp20*tmp20;
+    const double tmp29 = plant::s_L*plant::s_L;
+    const double tmp30 = tmp4*tmp4;
+    const double tmp31 = tmp29*tmp30;
+    const double tmp32 = tmp7*tmp31;
+    const double tmp33 = tmp28*tmp32;
+    const double tmp34 = tmp5*tmp16;
+    const double tmp35 = tmp8*tmp13*tmp34;
+    const double tmp36 = tmp1*tmp34;
+    const double tmp37 = tmp20*tmp36;
+    const double tmp38 = tmp12*tmp31;
+    const double tmp39 = tmp26*tmp38;
+    const double tmp40 = tmp1*tmp7;
+    const double tmp41 = tmp19*tmp40;
+    const double tmp42 = tmp30*tmp41;
+    const double tmp43 = tmp1*tmp32;
+    const double tmp44 = tmp28*tmp43;
+    const double tmp45 = tmp20*tmp32;
+    const double tmp46 = tmp20*tmp43;
+    const double tmp47 = tmp0*tmp21*tmp38;
+    const double tmp48 = 15.0*tmp33 - 10.0*tmp35 + 6.0*tmp36 - 5.0*tmp37 + 10.0*tmp39 - 3.0*tmp41 + 3.0*tmp42 - 3.0*tmp43 - 12.0*tmp44 - 15.0*tmp45 + 14.0*tmp46 - 10.0*tmp47;
+    const double tmp49 = tmp23*tmp23;
+    const double tmp50 = plant::s_d1*tmp19;
+    const double tmp51 = s_u1*tmp48/(tmp28*tmp31*tmp49*tmp50);
+    const double tmp52 = s_u2/(plant::s_L*plant::s_d1*tmp2*tmp21*tmp30);
+    const double tmp53 = -tmp51 + tmp52;
+    z[0] = s_x;
+    z[1] = tmp22;
+    z[2] = tmp24;
+    z[3] = tmp25;
+    z[4] = s_y;
+    v[0] = tmp27;
+    v[1] = tmp53;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

@@ -60,6 +60,44 @@ struct transform {
     v[1] = tmp13;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_theta = x[2];
+    const double s_phi = x[3];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::cos(s_phi);
+    const double tmp1 = std::cos(s_theta);
+    const double tmp2 = tmp1*tmp1;
+    const double tmp3 = tmp1*tmp2;
+    const double tmp4 = std::sin(s_phi);
+    const double tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
+    const double tmp6 = std::sin(s_theta);
+    const double tmp7 = tmp6/tmp1;
+    const double tmp8 = s_u1*tmp1;
+    const double tmp9 = tmp2*tmp2;
+    const double tmp10 = tmp0*tmp0;
+    const double tmp11 = plant::s_l*s_u2*tmp1;
+    const double tmp12 = tmp4*tmp4;
+    const double tmp13 = s_u1*tmp6*tmp12;
+    const double tmp14 = tmp11 + 3.0*tmp13;
+    const double tmp15 = plant::s_l*plant::s_l;
+    const double tmp16 = tmp14/(tmp9*tmp10*tmp15);
+    z[0] = s_x;
+    z[1] = tmp5;
+    z[2] = tmp7;
+    z[3] = s_y;
+    v[0] = tmp8;
+    v[1] = tmp16;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

@@ -87,6 +87,65 @@ struct transform {
     v[2] = tmp28;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+    const double s_x1 = x[0];
+    const double s_x2 = x[1];
+    const double s_x3 = x[2];
+    const double s_x4 = x[3];
+    const double s_x5 = x[4];
+    const double s_x6 = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double s_u3 = u[2];
+    const double tmp0 = s_x3 - s_x4 + s_x5;
+    const double tmp1 = std::sin(tmp0);
+    const double tmp2 = std::cos(s_x4);
+    const double tmp3 = std::cos(s_x3);
+    const double tmp4 = tmp2*tmp3;
+    const double tmp5 = -tmp1/tmp4;
+    const double tmp6 = std::sin(s_x2);
+    const double tmp7 = std::cos(s_x2);
+    const double tmp8 = tmp2*tmp2;
+    const double tmp9 = tmp2*tmp8;
+    const double tmp10 = tmp7*tmp9;
+    const double tmp11 = tmp6/tmp10;
+    const double tmp12 = std::sin(s_x4);
+    const double tmp13 = tmp12/tmp2;
+    const double tmp14 = s_x4 - s_x5;
+    const double tmp15 = std::cos(tmp14);
+    const double tmp16 = tmp3*tmp3;
+    const double tmp17 = s_u3*tmp15/(tmp2*tmp16);
+    const double tmp18 = std::cos(tmp0);
+    const double tmp19 = tmp4*tmp6*tmp18;
+    const double tmp20 = tmp1*tmp3*tmp6*tmp12;
+    const double tmp21 = tmp1*tmp2*tmp7*tmp18;
+    const double tmp22 = tmp19 - tmp20 + tmp21;
+    const double tmp23 = s_u1*tmp22/(tmp10*tmp16);
+    const double tmp24 = -tmp17 + tmp23;
+    const double tmp25 = tmp7*tmp7;
+    const double tmp26 = s_u2/(tmp9*tmp25);
+    const double tmp27 = tmp6*tmp6;
+    const double tmp28 = tmp8*tmp8;
+    const double tmp29 = tmp2*tmp28;
+    const double tmp30 = s_u1*tmp12*tmp27/(tmp25*tmp29);
+    const double tmp31 = tmp26 + 3.0*tmp30;
+    z[0] = s_x1;
+    z[1] = tmp5;
+    z[2] = s_x5;
+    z[3] = tmp11;
+    z[4] = tmp13;
+    z[5] = s_x6;
+    v[0] = s_u1;
+    v[1] = tmp24;
+    v[2] = tmp31;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

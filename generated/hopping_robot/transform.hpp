@@ -24,6 +24,15 @@ struct transform {
     (void)v;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

@@ -69,6 +69,55 @@ struct transform {
     v[1] = tmp13;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_theta = x[2];
+    const double s_x_dot = x[3];
+    const double s_y_dot = x[4];
+    const double s_theta_dot = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::cos(s_theta);
+    const double tmp1 = plant::s_lambda*tmp0;
+    const double tmp2 = s_x + tmp1;
+    const double tmp3 = std::sin(s_theta);
+    const double tmp4 = tmp3/tmp0;
+    const double tmp5 = plant::s_lambda*tmp3;
+    const double tmp6 = s_y + tmp5;
+    const double tmp7 = s_theta_dot*tmp5;
+    const double tmp8 = s_x_dot - tmp7;
+    const double tmp9 = tmp0*tmp0;
+    const double tmp10 = s_theta_dot/tmp9;
+    const double tmp11 = s_theta_dot*tmp1;
+    const double tmp12 = s_y_dot + tmp11;
+    const double tmp13 = s_u2*tmp3;
+    const double tmp14 = s_u1*tmp0;
+    const double tmp15 = s_theta_dot*s_theta_dot;
+    const double tmp16 = plant::s_lambda*tmp15;
+    const double tmp17 = tmp13 + tmp14 - tmp16;
+    const double tmp18 = tmp0*tmp17;
+    const double tmp19 = tmp0*tmp9;
+    const double tmp20 = tmp3*tmp15/tmp19;
+    const double tmp21 = s_u1*tmp3/(plant::s_lambda*tmp9);
+    const double tmp22 = s_u2/tmp1;
+    const double tmp23 = 2.0*tmp20 + tmp21 - tmp22;
+    z[0] = tmp2;
+    z[1] = tmp4;
+    z[2] = tmp6;
+    z[3] = tmp8;
+    z[4] = tmp10;
+    z[5] = tmp12;
+    v[0] = tmp18;
+    v[1] = tmp23;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

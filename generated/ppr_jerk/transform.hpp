@@ -72,6 +72,56 @@ struct transform {
     v[1] = tmp11;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+    const double s_x = x[0];
+    const double s_theta = x[1];
+    const double s_y = x[2];
+    const double s_x_dot = x[3];
+    const double s_theta_dot = x[4];
+    const double s_y_dot = x[5];
+    const double s_x_ddot = x[6];
+    const double s_theta_ddot = x[7];
+    const double s_y_ddot = x[8];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::cos(s_theta);
+    const double tmp1 = std::sin(s_theta);
+    const double tmp2 = tmp1/tmp0;
+    const double tmp3 = tmp0*tmp0;
+    const double tmp4 = s_theta_dot/tmp3;
+    const double tmp5 = s_theta_dot*s_theta_dot;
+    const double tmp6 = tmp1*tmp5;
+    const double tmp7 = s_theta_ddot*tmp0;
+    const double tmp8 = 2.0*tmp6 + tmp7;
+    const double tmp9 = tmp0*tmp3;
+    const double tmp10 = tmp8/tmp9;
+    const double tmp11 = s_u2/tmp3;
+    const double tmp12 = tmp3*tmp3;
+    const double tmp13 = tmp1*tmp1;
+    const double tmp14 = tmp5*tmp13;
+    const double tmp15 = tmp1*tmp7;
+    const double tmp16 = tmp5 + 2.0*tmp14 + 3.0*tmp15;
+    const double tmp17 = s_theta_dot*tmp16/tmp12;
+    const double tmp18 = tmp11 + 2.0*tmp17;
+    z[0] = s_x;
+    z[1] = tmp2;
+    z[2] = s_y;
+    z[3] = s_x_dot;
+    z[4] = tmp4;
+    z[5] = s_y_dot;
+    z[6] = s_x_ddot;
+    z[7] = tmp10;
+    z[8] = s_y_ddot;
+    v[0] = s_u1;
+    v[1] = tmp18;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

@@ -71,6 +71,57 @@ struct transform {
     v[1] = tmp11;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+    const double s_q1 = x[0];
+    const double s_q2 = x[1];
+    const double s_q3 = x[2];
+    const double s_q1_dot = x[3];
+    const double s_q2_dot = x[4];
+    const double s_q3_dot = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = plant::s_a5*s_q2;
+    const double tmp1 = std::cos(s_q3);
+    const double tmp2 = plant::s_a6*tmp1;
+    const double tmp3 = plant::s_a6 + tmp0 - tmp2;
+    const double tmp4 = tmp3/plant::s_a5;
+    const double tmp5 = std::sin(s_q3);
+    const double tmp6 = plant::s_a5*tmp5/tmp1;
+    const double tmp7 = plant::s_a6*tmp5;
+    const double tmp8 = s_q1 - tmp7;
+    const double tmp9 = s_q3_dot*tmp7;
+    const double tmp10 = plant::s_a5*s_q2_dot;
+    const double tmp11 = tmp9 + tmp10;
+    const double tmp12 = tmp11/plant::s_a5;
+    const double tmp13 = tmp1*tmp1;
+    const double tmp14 = plant::s_a5*s_q3_dot/tmp13;
+    const double tmp15 = s_q3_dot*tmp2;
+    const double tmp16 = s_q1_dot - tmp15;
+    const double tmp17 = s_u2*tmp7/plant::s_a5;
+    const double tmp18 = s_q3_dot*s_q3_dot;
+    const double tmp19 = tmp2*tmp18/plant::s_a5;
+    const double tmp20 = s_u1 + tmp17 + tmp19;
+    const double tmp21 = tmp1*tmp13;
+    const double tmp22 = s_u2*tmp1;
+    const double tmp23 = tmp5*tmp18;
+    const double tmp24 = tmp22 + 2.0*tmp23;
+    const double tmp25 = plant::s_a5*tmp24/tmp21;
+    z[0] = tmp4;
+    z[1] = tmp6;
+    z[2] = tmp8;
+    z[3] = tmp12;
+    z[4] = tmp14;
+    z[5] = tmp16;
+    v[0] = tmp20;
+    v[1] = tmp25;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

@@ -77,6 +77,61 @@ struct transform {
     v[3] = tmp23;
 
   }
+  // z = Phi(x) and v = v(x, u) in one pass: what they share (the sines and
+  // cosines of x, ...) is computed once
+  static void to_chained_with_inputs(const double* x, const double* u, double* z, double* v) {
+    (void)x;
+    (void)u;
+    (void)z;
+    (void)v;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_z = x[2];
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double s_u3 = u[2];
+    const double s_u4 = u[3];
+    const double tmp0 = std::sin(s_psi);
+    const double tmp1 = std::cos(s_psi);
+    const double tmp2 = tmp0/tmp1;
+    const double tmp3 = std::sin(s_theta);
+    const double tmp4 = std::cos(s_theta);
+    const double tmp5 = tmp1*tmp4;
+    const double tmp6 = -tmp3/tmp5;
+    const double tmp7 = s_u1*tmp5;
+    const double tmp8 = tmp1*tmp1;
+    const double tmp9 = std::sin(s_phi);
+    const double tmp10 = s_u3*tmp9;
+    const double tmp11 = std::cos(s_phi);
+    const double tmp12 = s_u4*tmp11;
+    const double tmp13 = tmp10 + tmp12;
+    const double tmp14 = tmp13/(tmp4*tmp8);
+    const double tmp15 = tmp4*tmp4;
+    const double tmp16 = tmp0*tmp3;
+    const double tmp17 = tmp12*tmp16;
+    const double tmp18 = s_u3*tmp1*tmp11;
+    const double tmp19 = s_u4*tmp1*tmp9;
+    const double tmp20 = tmp10*tmp16;
+    const double tmp21 = tmp17 + tmp18 - tmp19 + tmp20;
+    const double tmp22 = -tmp21/(tmp8*tmp15);
+    const double tmp23 = tmp3*tmp10/tmp4;
+    const double tmp24 = tmp3*tmp12/tmp4;
+    const double tmp25 = s_u2 + tmp23 + tmp24;
+    z[0] = s_x;
+    z[1] = tmp2;
+    z[2] = s_y;
+    z[3] = tmp6;
+    z[4] = s_z;
+    z[5] = s_phi;
+    v[0] = tmp7;
+    v[1] = tmp14;
+    v[2] = tmp22;
+    v[3] = tmp25;
+
+  }
   // u = u(x, v), the inverse map
   static void physical_inputs(const double* x, const double* v, double* u) {
     (void)x;

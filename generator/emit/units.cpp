@@ -222,7 +222,7 @@ class UnitEmitter {
 
   data transform() {
     data d = base();
-    std::string to_z, v_of_u, u_of_v;
+    std::string to_z, v_of_u, u_of_v, z_and_v;
     if (cf_) {
       std::vector<EmitOutput> zo, vo, uo;
       for (size_t i = 0; i < cf_->coordinates.size(); ++i) zo.push_back({fmt::format("z[{}]", i), cf_->coordinates[i]});
@@ -230,6 +230,9 @@ class UnitEmitter {
       std::vector<EmitBinding> uin = bindings({state_, params_, inputs()});
       for (size_t r = 0; r < cf_->inputs.size(); ++r) vo.push_back({fmt::format("v[{}]", r), cf_->inputs[r]});
       v_of_u = emit_body(uin, vo, "    ");
+      std::vector<EmitOutput> both = zo;
+      both.insert(both.end(), vo.begin(), vo.end());
+      z_and_v = emit_body(uin, both, "    ");
       std::vector<EmitBinding> vin = bindings({state_, params_});
       for (size_t r = 0; r < cf_->v.size(); ++r)
         vin.push_back({cf_->v[r], fmt::format("v[{}]", r), generated_identifier(cf_->v[r].get_name())});
@@ -240,6 +243,7 @@ class UnitEmitter {
     d.set("to_chained_body", to_z);
     d.set("chained_inputs_body", v_of_u);
     d.set("physical_inputs_body", u_of_v);
+    d.set("chained_both_body", z_and_v);
     return d;
   }
 
