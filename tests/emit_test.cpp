@@ -21,6 +21,7 @@
 #include "emit/operation_count.h"
 #include "emit/straightline.h"
 #include "emit/template_renderer.h"
+#include "algebra/exact_rank.h"
 #include "algebra/nonsmooth.h"
 #include "nhgen/math.hpp"
 #include "test_support.h"
@@ -442,10 +443,12 @@ TEST(EmitPrinter, CubeRoots) {
   EXPECT_FALSE(std::signbit(std::pow(-0.0, 1.0 / 3)));
   EXPECT_TRUE(std::isnan(nhgen::cube_root(NAN)));
   EXPECT_EQ(nhgen::cube_root(INFINITY), INFINITY);
+  EXPECT_EQ(nhgen::cube_root(-INFINITY), std::pow(-INFINITY, 1.0 / 3));  // +inf, as C's pow says
+  EXPECT_EQ(1.0 / nhgen::cube_root(-INFINITY), std::pow(-INFINITY, -1.0 / 3));  // x^(-1/3): +0
   // within 2 ulp of the cube root (GiNaC, 40 digits), at cubes k^3 and across the range,
   // where pow(x, 1.0/3) is off by up to |ln x| 2^-54 relative (1/3 is not a double)
   auto ulps_off = [](double got, double x) {
-    Digits = 40;
+    DigitsScope digits(40);
     const double exact = ex_to<numeric>(evalf(pow(numeric(x), numeric(1, 3)))).to_double();
     return std::fabs(got - exact) / std::ldexp(1.0, std::ilogb(exact) - 52);
   };

@@ -98,6 +98,13 @@ std::string driver_source(size_t nx, size_t nu, size_t nz) {
 #include "model.hpp"
 #include "nhgen/model.hpp"
 using M = nhgen_gen::SYSTEM::model;
+// the controller's margin from its step, -1 when it has none (a template: the
+// discarded branch is not compiled)
+template <class C>
+double controller_margin(const C& c) {{
+  if constexpr (nhgen::has_controller_margin<C>::value) return c.singular_margin();
+  else return -1;
+}}
 int main() {{
   double x[{0}], u[{1}], v[{1}], t, dx[{0}], z[{2} + 1], vm[{1}], um[{1}], uc[{1}];
   while (true) {{
@@ -122,9 +129,7 @@ int main() {{
     for (double a : vj) std::printf("%.17g ", a);
     for (double a : uc) std::printf("%.17g ", a);
     // the singular margin: the plant's, and the controller's from its step (-1: it has none)
-    double cm = -1;
-    if constexpr (nhgen::has_controller_margin<M::controller>::value) cm = c.singular_margin();
-    std::printf("%.17g %.17g ", M::plant::singular_margin(x), cm);
+    std::printf("%.17g %.17g ", M::plant::singular_margin(x), controller_margin(c));
     std::printf("%d\n", c.mode());
   }}
 }}

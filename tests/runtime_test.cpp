@@ -820,7 +820,7 @@ TEST(RuntimeSweep, IdenticalForAnyThreadCount) {
   EXPECT_LE(first.failures.size(), 5u);
   for (std::size_t i = 1; i < first.failures.size(); ++i)
     EXPECT_LT(first.failures[i - 1].index, first.failures[i].index);
-  const nhgen::Interval ci = nhgen::wilson_interval(first.successes, 64);
+  const nhgen::ProportionInterval ci = nhgen::wilson_interval(first.successes, 64);
   EXPECT_EQ(first.ci95.lo, ci.lo);
   EXPECT_EQ(first.ci95.hi, ci.hi);
   // A failure's initial condition is sample_box(seed, index).

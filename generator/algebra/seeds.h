@@ -5,8 +5,10 @@
 // rank computation) derives from one seed: the one the LARC report states
 // (`rank_seed` in JSON, "seed N" in text), LarcOptions::seed, set by
 // `nhgen analyze --seed` and 1 otherwise (generate, synthesize and run use 1).
-// Each use draws from its own stream, numbered below. The loader's admissible
-// fields always use the default seed (the loader has no --seed).
+// Each use draws from a stream numbered below (the streams 5 and 7 share their
+// numbers with two of the zero-set searches 1..8, which ask other questions of
+// other expressions, so a shared sequence correlates nothing that matters). The
+// loader's admissible fields always use the default seed (the loader has no --seed).
 //
 //     seed of stream k = k XOR splitmix64(seed - 1)
 //

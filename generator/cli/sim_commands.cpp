@@ -317,6 +317,7 @@ int run_command(const SimCommand& c) {
       const int status = run_interpreted(p.a.sys, cf, j.e.law,
                                          {"--out", dir.string(), "--log-stride", std::to_string(p.log_stride)});
       std::cout << std::flush;
+      if (status == 2) throw SimulatorRefused("the in-process simulator refused the command");
       if (status != 0) throw std::runtime_error(fmt::format("the in-process simulator failed (exit status {})", status));
     } else {
       const fs::path bin = build_job(c, p, j, staged.dir());

@@ -247,8 +247,8 @@ class UnitEmitter {
     return d;
   }
 
-  // with_common: the law's common definitions are read from defs_ (computed
-  // once per step by common_(), so each mode function does not recompute them)
+  // with_common: the law's common definitions are read from defs_ (the latches:
+  // each mode's one pass stores them there before a transition can fire)
   std::vector<EmitBinding> controller_inputs(bool with_common = false) {
     std::vector<EmitBinding> b = bindings({state_, params_, time(law_.time)});
     auto add = [&](const symbol& s, const std::string& cpp) { b.push_back({s, cpp, generated_identifier(s.get_name())}); };

@@ -112,6 +112,11 @@ struct CompiledLaw::Impl {
   std::vector<double> cv;                  // the controller's variables: x, t, internal, latched
   std::vector<double> out;                 // inputs, internal rates, monitors
   mutable std::vector<double> pin, factors;
+  // Newton's buffers for the tracked reference, allocated once
+  mutable std::vector<double> ref_zd, ref_zk, ref_J;
+  mutable Eigen::MatrixXd ref_M;
+  mutable Eigen::VectorXd ref_r, ref_dx;
+  mutable Eigen::PartialPivLU<Eigen::MatrixXd> ref_lu;
 
   Impl(const System& s, const ChainedForm* cf, const ControlLaw& l, double step, bool perturbed)
       : sys(s), law(l), dt(step), ni(l.internal.size()), nl(l.latched.size()) {
@@ -190,6 +195,13 @@ struct CompiledLaw::Impl {
     out.assign(m + ni + law.monitors.size(), 0.0);
     pin.assign(n + m + 1, 0.0);
     factors.assign(fs.size(), 0.0);
+    ref_zd.assign(n, 0.0);
+    ref_zk.assign(n, 0.0);
+    ref_J.assign(n * n, 0.0);
+    ref_M.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    ref_r.resize(static_cast<Eigen::Index>(n));
+    ref_dx.resize(static_cast<Eigen::Index>(n));
+    ref_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(static_cast<Eigen::Index>(n));
   }
 };
 
@@ -307,32 +319,35 @@ std::vector<double> CompiledLaw::reference_initial() const {
   return has_reference() ? impl_->law.reference->initial_state : impl_->sys.target();
 }
 
+// As runtime/nhgen/simulate.hpp's reference_state: at most 30 Newton steps, done
+// below 1e-15 (relative), lost on a NaN step, else a tiny residual accepted.
 bool CompiledLaw::reference_state(double t, std::vector<double>& xd) const {
   const Impl& s = *impl_;
   const size_t n = n_;
-  std::vector<double> zd(n), zk(n), J(n * n);
-  Eigen::MatrixXd M(n, n);
-  Eigen::VectorXd r(n), dx(n);
-  s.ref_z->eval(&t, zd.data());
+  s.ref_z->eval(&t, s.ref_zd.data());
   for (int it = 0; it < 30; ++it) {
-    s.ref_phi->eval(xd.data(), zk.data());
-    s.ref_jac->eval(xd.data(), J.data());
+    s.ref_phi->eval(xd.data(), s.ref_zk.data());
+    s.ref_jac->eval(xd.data(), s.ref_J.data());
     for (size_t i = 0; i < n; ++i) {
-      r(i) = zk[i] - zd[i];
-      for (size_t j = 0; j < n; ++j) M(i, j) = J[i * n + j];
+      s.ref_r(static_cast<Eigen::Index>(i)) = s.ref_zk[i] - s.ref_zd[i];
+      for (size_t j = 0; j < n; ++j)
+        s.ref_M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = s.ref_J[i * n + j];
     }
-    dx = M.partialPivLu().solve(r);
+    s.ref_lu.compute(s.ref_M);
+    s.ref_dx = s.ref_lu.solve(s.ref_r);
     double step = 0;
     for (size_t i = 0; i < n; ++i) {
-      xd[i] -= dx(i);
-      step = std::max(step, std::fabs(dx(i)) / (1 + std::fabs(xd[i])));
+      const double d = s.ref_dx(static_cast<Eigen::Index>(i));
+      xd[i] -= d;
+      step = std::max(step, std::fabs(d) / (1 + std::fabs(xd[i])));
     }
     if (step <= 1e-15) return true;
-    if (!std::isfinite(step)) return false;
+    if (!(step == step)) return false;  // NaN: a singular Jacobian
   }
-  s.ref_phi->eval(xd.data(), zk.data());
+  s.ref_phi->eval(xd.data(), s.ref_zk.data());
   double z_err = 0;
-  for (size_t i = 0; i < n; ++i) z_err = std::max(z_err, std::fabs(zk[i] - zd[i]) / (1 + std::fabs(zd[i])));
+  for (size_t i = 0; i < n; ++i)
+    z_err = std::max(z_err, std::fabs(s.ref_zk[i] - s.ref_zd[i]) / (1 + std::fabs(s.ref_zd[i])));
   return z_err < 1e-9;
 }
 

@@ -17,7 +17,8 @@ namespace nhgen {
 
 // Runs `sim run` with the arguments after the command (e.g. {"--out", DIR,
 // "--log-stride", "10"}) on the in-process model; returns its exit status
-// (runtime/simulator: 0 done, 2 bad arguments, 3 internal error, 4 output error).
+// (runtime/simulator: 0 done, 1 an output could not be written, 2 bad arguments,
+// 3 internal error).
 // Not reentrant: one interpreted run at a time in a process.
 int run_interpreted(const System& sys, const ChainedForm* chained, const ControlLaw& law,
                     const std::vector<std::string>& sim_run_args);

@@ -25,12 +25,16 @@ inline constexpr double min2(double a, double b) noexcept {
   return (a != a || b != b) ? a + b : (a < b ? a : b);
 }
 
-/// x^(1/3) as std::pow(x, 1.0 / 3) defines it (NaN for x < 0, +0 at -0), by
+/// x^(1/3) as std::pow(x, 1.0 / 3) defines it (NaN for x < 0, +0 at -0, +inf
+/// at -inf), by
 /// std::cbrt: faster, and within 2 ulp of the cube root, where pow is off by
 /// up to |ln x| 2^-54 relative because 1/3 is not a double (pow(1e-300, 1.0 / 3)
 /// by about 60 ulp). Emitted for every power whose exponent has denominator 3.
 inline double cube_root(double x) noexcept {
-  return x > 0 ? std::cbrt(x) : (x == 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN());
+  if (x > 0) return std::cbrt(x);
+  if (x == 0) return 0.0;
+  return x == -std::numeric_limits<double>::infinity() ? std::numeric_limits<double>::infinity()
+                                                        : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace nhgen

@@ -13,7 +13,7 @@
 
 namespace nhgen {
 
-struct Interval {
+struct ProportionInterval {
   double lo = 0, hi = 1;
 };
 
@@ -26,7 +26,7 @@ inline constexpr double z95 = 1.959963984540054;
 /// Why Wilson and not p +- z sqrt(p(1-p)/n): it stays inside [0, 1] and does not
 /// collapse to a zero-width interval at s = 0 or s = n (the usual case for a good
 /// controller). n = 0 gives [0, 1].
-inline Interval wilson_interval(long long s, long long n, double z = z95) {
+inline ProportionInterval wilson_interval(long long s, long long n, double z = z95) {
   if (n <= 0) return {0.0, 1.0};
   const double nn = static_cast<double>(n), p = static_cast<double>(s) / nn, z2 = z * z;
   const double denom = 1 + z2 / nn;

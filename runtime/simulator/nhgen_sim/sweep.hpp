@@ -163,7 +163,7 @@ struct SweepResult {
   std::vector<SweepDraw> draws;
   long long successes = 0;       // converged runs
   double success_rate = 0;       // successes / samples
-  Interval ci95;                 // Wilson score interval of the success rate
+  ProportionInterval ci95;                 // Wilson score interval of the success rate
   OutcomeCounts outcomes;
   long long failures_total = 0;
   std::vector<SweepFailure> failures;  // the lowest-index failures, at most SweepOptions::max_failures
