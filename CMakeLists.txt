@@ -110,6 +110,29 @@ add_custom_target(nhgen_report_assets ALL DEPENDS ${NHGEN_REPORT_ASSETS})
 
 add_subdirectory(generator)
 add_dependencies(nhgen nhgen_simulator nhgen_report_assets)
+
+# The standard headers of emitted code (runtime/pch/nhgen_std.hpp) precompiled
+# for `nhgen run`'s compiles (GCC only): a spec's compile then parses only the
+# model and runtime/nhgen/. NHGEN_PCH_FLAGS are simulator_flags() of
+# generator/build/simulator_build.cpp without -DNHGEN_NO_ODEINT; compiler.txt
+# records them and the compiler, and nhgen uses the header only when its own
+# compile matches both (generator/build/install_layout.h).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(NHGEN_PCH_DIR ${CMAKE_BINARY_DIR}/lib/nhgen/pch)
+  set(NHGEN_PCH_FLAGS -std=c++17 -O2 -DNDEBUG -pthread)
+  file(REAL_PATH ${CMAKE_CXX_COMPILER} NHGEN_PCH_COMPILER)
+  list(JOIN NHGEN_PCH_FLAGS " " NHGEN_PCH_FLAGS_TEXT)
+  file(WRITE ${NHGEN_PCH_DIR}/compiler.txt "${NHGEN_PCH_COMPILER}\n${NHGEN_PCH_FLAGS_TEXT}\n")
+  add_custom_command(OUTPUT ${NHGEN_PCH_DIR}/nhgen_std.hpp.gch
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/runtime/pch/nhgen_std.hpp ${NHGEN_PCH_DIR}/nhgen_std.hpp
+    COMMAND ${CMAKE_CXX_COMPILER} ${NHGEN_PCH_FLAGS} -x c++-header ${NHGEN_PCH_DIR}/nhgen_std.hpp
+            -o ${NHGEN_PCH_DIR}/nhgen_std.hpp.gch
+    DEPENDS ${PROJECT_SOURCE_DIR}/runtime/pch/nhgen_std.hpp
+    COMMENT "Precompiling the standard headers of emitted code")
+  add_custom_target(nhgen_pch ALL DEPENDS ${NHGEN_PCH_DIR}/nhgen_std.hpp.gch)
+  add_dependencies(nhgen nhgen_pch)
+  install(DIRECTORY ${NHGEN_PCH_DIR}/ DESTINATION lib/nhgen/pch)
+endif()
 target_compile_definitions(nhgen_build PRIVATE NHGEN_SIMULATOR_LIBRARY="$<TARGET_FILE:nhgen_simulator>")
 if(NHGEN_SIMULATOR_MPI)
   add_dependencies(nhgen nhgen_simulator_mpi)

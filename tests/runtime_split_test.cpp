@@ -220,4 +220,52 @@ TEST(RuntimeSplit, StandaloneCMakeProjectBuildsTheSimulator) {
   EXPECT_EQ(slurp(d.path / "one" / "sweep_samples.csv"), slurp(d.path / "two" / "sweep_samples.csv"));
 }
 
+// runtime/pch/nhgen_std.hpp, precompiled by nhgen's build for `nhgen run`'s
+// compiles, holds every standard header emitted code and runtime/nhgen/ include
+// (a header it lacked would still be parsed per spec; one more costs nothing).
+TEST(RuntimeSplit, PrecompiledHeaderHasEveryStandardHeaderOfEmittedCode) {
+  const std::regex include_re("#include <([a-z_]+)>");
+  auto includes = [&](const std::string& text) {
+    std::set<std::string> s;
+    for (std::sregex_iterator it(text.begin(), text.end(), include_re), end; it != end; ++it) s.insert((*it)[1]);
+    return s;
+  };
+  const std::set<std::string> pch = includes(slurp(test::source_path("runtime/pch/nhgen_std.hpp")));
+  std::vector<fs::path> sources;
+  for (const auto& e : fs::directory_iterator(test::source_path("runtime/nhgen"))) sources.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(test::source_path("templates")))
+    if (e.path().extension() == ".mustache" && e.path().filename().string().find("hpp") != std::string::npos)
+      sources.push_back(e.path());
+  sources.push_back(test::source_path("templates/sim_main.cpp.mustache"));
+  for (const fs::path& f : sources)
+    for (const std::string& h : includes(slurp(f)))
+      EXPECT_TRUE(pch.count(h)) << f.filename().string() << " includes <" << h << ">, runtime/pch/nhgen_std.hpp does not";
+}
+
+// The precompiled header is used only by the compile it was made for.
+TEST(RuntimeSplit, PrecompiledHeaderOnlyForItsCompilerAndFlags) {
+  TempDir d;
+  const std::vector<std::string> flags = simulator_flags(false);
+  std::string recorded;
+  for (const std::string& f : flags)
+    if (f != "-DNHGEN_NO_ODEINT") recorded += (recorded.empty() ? "" : " ") + f;
+  // a compiler found on PATH: sh stands in for it (only its real path is compared)
+  const fs::path sh = fs::canonical("/bin/sh");
+  auto record = [&](const std::string& compiler, const std::string& fl) {
+    std::ofstream(d.path / "compiler.txt") << compiler << "\n" << fl << "\n";
+  };
+  record(sh.string(), recorded);
+  const std::vector<std::string> expected = {"-I", d.path.string(), "-include", "nhgen_std.hpp"};
+  EXPECT_EQ(precompiled_std_flags({"sh"}, flags, d.path), expected);
+  EXPECT_EQ(precompiled_std_flags({"/bin/sh"}, flags, d.path), expected);
+  EXPECT_EQ(precompiled_std_flags({"sh"}, simulator_flags(true), d.path), expected);  // NHGEN_NO_ODEINT aside
+  EXPECT_TRUE(precompiled_std_flags({"ccache", "sh"}, flags, d.path).empty());  // a launcher: not known
+  EXPECT_TRUE(precompiled_std_flags({"no-such-compiler-here"}, flags, d.path).empty());
+  EXPECT_TRUE(precompiled_std_flags({"sh"}, flags, fs::path()).empty());  // none was built
+  record(sh.string(), recorded + " -O3");
+  EXPECT_TRUE(precompiled_std_flags({"sh"}, flags, d.path).empty());  // other flags
+  record("/usr/bin/another-compiler", recorded);
+  EXPECT_TRUE(precompiled_std_flags({"sh"}, flags, d.path).empty());  // another compiler
+}
+
 }  // namespace nhgen

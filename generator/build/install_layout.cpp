@@ -65,6 +65,14 @@ fs::path library_named(const char* name, const char* built) {
 
 fs::path simulator_library() { return library_named(kSimulatorLibrary, NHGEN_SIMULATOR_LIBRARY); }
 
+fs::path precompiled_std_dir() {
+  const fs::path dir = simulator_library().parent_path() / "pch";
+  std::error_code ec;
+  for (const char* f : {"nhgen_std.hpp", "nhgen_std.hpp.gch", "compiler.txt"})
+    if (!fs::is_regular_file(dir / f, ec)) return {};
+  return dir;
+}
+
 MpiBuild mpi_build() {
   MpiBuild m;
 #ifdef NHGEN_SIMULATOR_MPI_LIBRARY

@@ -31,6 +31,10 @@ std::filesystem::path templates_dir();        // mustache templates of the emitt
 std::filesystem::path runtime_include_dir();  // holds nhgen/*.hpp and nhgen_odeint/ (what emitted code includes)
 std::filesystem::path simulator_source_dir(); // the simulator application's CMakeLists.txt and sources
 std::filesystem::path simulator_library();    // libnhgen_simulator.a, linked with each compiled main.cpp
+// The standard headers of emitted code, precompiled by nhgen's build (GCC):
+// <the library's folder>/pch with nhgen_std.hpp, nhgen_std.hpp.gch and
+// compiler.txt (the compiler's real path, then the flags); empty when absent.
+std::filesystem::path precompiled_std_dir();
 
 // The MPI variant of the simulator application (nhgen sweep --ranks): empty
 // library when nhgen was built without MPI.

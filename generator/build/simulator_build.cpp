@@ -10,11 +10,13 @@
 #include <cerrno>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "build/child_process.h"
+#include "build/install_layout.h"
 
 namespace fs = std::filesystem;
 
@@ -84,6 +86,34 @@ std::vector<std::string> simulator_flags(bool adaptive) {
   return flags;
 }
 
+std::vector<std::string> precompiled_std_flags(const std::vector<std::string>& cxx,
+                                               const std::vector<std::string>& flags, const fs::path& dir) {
+  if (dir.empty() || cxx.size() != 1) return {};
+  std::ifstream in(dir / "compiler.txt");
+  std::string compiler, recorded;
+  if (!std::getline(in, compiler) || !std::getline(in, recorded)) return {};
+  // the command as the shell would find it
+  fs::path found;
+  std::error_code ec;
+  if (cxx[0].find('/') != std::string::npos) {
+    found = cxx[0];
+  } else {
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "");
+    for (std::string d; std::getline(dirs, d, ':');)
+      if (!d.empty() && fs::is_regular_file(fs::path(d) / cxx[0], ec)) {
+        found = fs::path(d) / cxx[0];
+        break;
+      }
+  }
+  if (found.empty() || fs::canonical(found, ec) != fs::path(compiler) || ec) return {};
+  std::string mine;
+  for (const std::string& f : flags)
+    if (f != "-DNHGEN_NO_ODEINT") mine += (mine.empty() ? "" : " ") + f;
+  if (mine != recorded) return {};
+  return {"-I", dir.string(), "-include", "nhgen_std.hpp"};
+}
+
 std::string simulator_name(const std::vector<std::string>& cxx, const std::vector<std::string>& flags,
                            const fs::path& runtime, const fs::path& library, const std::vector<EmittedFile>& files) {
   std::error_code lib_ec;
@@ -113,7 +143,10 @@ fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const 
                          const fs::path& runtime, const fs::path& library, bool adaptive, bool quiet,
                          const fs::path& subfolder, const std::vector<std::string>& link_after) {
   const std::vector<std::string> cxx = compiler_command();
-  const std::vector<std::string> flags = simulator_flags(adaptive);
+  std::vector<std::string> flags = simulator_flags(adaptive);
+  // the standard headers precompiled by nhgen's build, when this compile can use them
+  const std::vector<std::string> pch = precompiled_std_flags(cxx, flags, precompiled_std_dir());
+  flags.insert(flags.end(), pch.begin(), pch.end());
   std::vector<std::string> key_flags = flags;  // MPI's libraries are part of what was built
   key_flags.insert(key_flags.end(), link_after.begin(), link_after.end());
   const std::string name = simulator_name(cxx, key_flags, runtime, library, files);

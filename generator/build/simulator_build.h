@@ -42,6 +42,14 @@ class CacheLock {
 // The flags of the compile (C++17, -O2; -DNHGEN_NO_ODEINT unless adaptive).
 std::vector<std::string> simulator_flags(bool adaptive);
 
+// {"-I", dir, "-include", "nhgen_std.hpp"} when dir (precompiled_std_dir())
+// holds a precompiled header the compile can use: the command is one word,
+// found on PATH as the compiler compiler.txt names (its real path), and the
+// flags are the ones recorded there (-DNHGEN_NO_ODEINT aside); else empty.
+std::vector<std::string> precompiled_std_flags(const std::vector<std::string>& cxx,
+                                               const std::vector<std::string>& flags,
+                                               const std::filesystem::path& dir);
+
 // sim-<hash>: the cache key of a compile, the content hash of the compiler
 // command, the flags, every header of runtime/nhgen and runtime/nhgen_odeint,
 // the library's bytes and every emitted file. Throws when the library is missing.
