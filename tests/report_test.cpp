@@ -12,7 +12,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
+#include <string_view>
+#include <cstring>
+#include <random>
 
+#include "report/csv_cells.h"
 #include "report/html_report.h"
 #include "report/mathml.h"
 #include "test_support.h"
@@ -456,6 +461,30 @@ TEST(ReportCli, GenerateRefusesMethodAll) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--method"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists("/tmp/nhgen_never_written"));
+}
+
+// The CSV cells are read as strtod reads them (from_chars, strtod where it refuses).
+TEST(ReportCsv, CellsReadAsStrtodReadsThem) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> mant(-1, 1), expo(-320, 308);
+  std::vector<std::string> cells = {"0", "-0", "nan", "-nan", "inf", "-inf", "1e-320", "1.5e308", "2e400",
+                                    "0.1", "  3", "3 ", "abc", "", "1,5", "0x10", "+2", "1e", "."};
+  char buf[64];
+  for (int k = 0; k < 5000; ++k) {
+    const double v = mant(rng) * std::pow(10.0, expo(rng));
+    std::snprintf(buf, sizeof buf, k % 2 ? "%.10g" : "%.17g", v);
+    cells.push_back(buf);
+  }
+  for (const std::string& c : cells) {
+    const double want = std::strtod(c.c_str(), nullptr), got = cell_number(c);
+    if (std::isnan(want)) EXPECT_TRUE(std::isnan(got)) << "'" << c << "'";
+    else EXPECT_EQ(std::memcmp(&want, &got, sizeof want), 0) << "'" << c << "': " << got << " vs " << want;
+  }
+  std::vector<std::string_view> v;
+  split_cells("a,,b,", v);
+  EXPECT_EQ(v, (std::vector<std::string_view>{"a", "", "b", ""}));
+  split_cells("", v);
+  EXPECT_EQ(v, (std::vector<std::string_view>{""}));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // line), and the template.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -656,6 +658,34 @@ TEST(RuntimeCsv, HeaderAndRowCount) {
   EXPECT_EQ(lines[2].substr(0, 5), "0.07,");
   EXPECT_EQ(lines.back().substr(0, 2), "3,");
   EXPECT_TRUE(r.converged);
+}
+
+// The logger formats with std::to_chars(general, 10): the bytes printf's
+// "%.10g" gives, for ordinary, tiny, huge, negative-zero and non-finite values.
+TEST(RuntimeCsv, NumbersAreWhatPrintfWrites) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  nhgen::CsvLogger log(f, {"a", "b", "c"}, {}, {}, {});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mant(-1, 1), expo(-320, 308);
+  std::vector<std::array<double, 4>> rows = {{0.0, -0.0, 1e-310, -1.5e308},
+                                             {NAN, -NAN, INFINITY, -INFINITY},
+                                             {1.0 / 3, 123456789012.0, 0.1, 9.9999999995}};
+  for (int k = 0; k < 3000; ++k)
+    rows.push_back({mant(rng) * std::pow(10.0, expo(rng)), mant(rng), mant(rng) * 1e6, std::ldexp(mant(rng), -1070)});
+  std::string expected = "t,a,b,c,mode\n";
+  char buf[64];
+  for (const auto& r : rows) {
+    log.row(r[0], &r[1], nullptr, nullptr, nullptr, 7);
+    for (size_t i = 0; i < 4; ++i) {
+      std::snprintf(buf, sizeof buf, i ? ",%.10g" : "%.10g", r[i]);
+      expected += buf;
+    }
+    expected += ",7\n";
+  }
+  std::fflush(f);
+  EXPECT_EQ(slurp(f), expected);
+  std::fclose(f);
 }
 
 TEST(RuntimeCsv, ZeroSizeColumnsAndFinalRowOnAbort) {

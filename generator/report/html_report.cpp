@@ -17,6 +17,7 @@
 #include "build/install_layout.h"
 #include "build/output_folder.h"
 #include "report/mathml.h"
+#include "report/csv_cells.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -332,14 +333,14 @@ Csv read_csv(const fs::path& path, const std::set<size_t>& text_columns = {},
   for (std::string h; std::getline(hs, h, ',');) c.head.push_back(h);
   c.cols.resize(c.head.size());
   c.text.resize(c.head.size());
+  std::vector<std::string_view> cells;
   while (std::getline(f, line)) {
     if (c.rows++ >= max_rows) continue;
-    std::stringstream ls(line);
-    size_t k = 0;
-    for (std::string v; k < c.head.size(); ++k) {
-      if (!std::getline(ls, v, ',')) v.clear();
-      if (text_columns.count(k)) c.text[k].push_back(v);
-      else c.cols[k].push_back(v.empty() ? NAN : std::strtod(v.c_str(), nullptr));
+    split_cells(line, cells);
+    for (size_t k = 0; k < c.head.size(); ++k) {
+      const std::string_view v = k < cells.size() ? cells[k] : std::string_view();
+      if (text_columns.count(k)) c.text[k].emplace_back(v);
+      else c.cols[k].push_back(v.empty() ? NAN : cell_number(v));
     }
   }
   return c;

@@ -1,4 +1,5 @@
 #include "report/run_plots.h"
+#include "report/csv_cells.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -76,12 +77,15 @@ bool write_run_plot(const std::string& csv_path, const std::string& svg_path, co
     while (std::getline(ss, cell, ',')) header.push_back(cell);
   }
   std::vector<std::vector<double>> rows;
+  std::vector<std::string_view> cells;
   while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    split_cells(line, cells);
+    if (cells.size() != header.size()) continue;
     std::vector<double> r;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) r.push_back(std::strtod(cell.c_str(), nullptr));
-    if (r.size() == header.size()) rows.push_back(r);
+    r.reserve(cells.size());
+    for (std::string_view cell : cells) r.push_back(cell_number(cell));
+    rows.push_back(std::move(r));
   }
   const size_t n = sys.n(), m = sys.m();
   if (rows.empty() || header.size() < 1 + n) return false;

@@ -3,6 +3,7 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 #pragma once
+#include <charconv>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -49,12 +50,16 @@ class CsvLogger : public Logger {
 
   void row(double t, const double* x, const double* z, const double* u, const double* monitors,
            int mode) override {
-    std::fprintf(out_, "%.10g", t);
+    line_.clear();
+    number(t);
     put(x, nx_);
     put(z, nz_);
     put(u, nu_);
     put(monitors, nmon_);
-    std::fprintf(out_, ",%d\n", mode);
+    line_ += ',';
+    line_ += std::to_string(mode);
+    line_ += '\n';
+    std::fwrite(line_.data(), 1, line_.size(), out_);
     ++rows_;
   }
 
@@ -62,10 +67,21 @@ class CsvLogger : public Logger {
 
  private:
   void put(const double* v, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) std::fprintf(out_, ",%.10g", v[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      line_ += ',';
+      number(v[i]);
+    }
+  }
+  // printf's "%.10g", which std::to_chars with the general format and a
+  // precision reproduces byte for byte, several times faster
+  void number(double v) {
+    char buf[40];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+    line_.append(buf, r.ptr);
   }
 
   std::FILE* out_;
+  std::string line_;
   std::size_t nx_, nz_, nu_, nmon_;
   long long rows_ = 0;
 };
