@@ -7,8 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -258,6 +260,21 @@ ChildStatus run_child(const std::vector<std::string>& argv) {
   // the child's group interrupted directly (kill -INT -- -PGID): an interrupt too
   if (r.signal == SIGINT || r.signal == SIGTERM || r.signal == SIGHUP) throw Interrupted(r.signal);
   return r;
+}
+
+std::filesystem::path find_command(const std::string& name) {
+  namespace fs = std::filesystem;
+  if (name.find('/') != std::string::npos) return name;
+  const char* path = std::getenv("PATH");
+  const std::string dirs = path ? path : "";
+  std::error_code ec;
+  for (size_t start = 0; start <= dirs.size();) {
+    const size_t colon = std::min(dirs.find(':', start), dirs.size());
+    const fs::path cand = fs::path(dirs.substr(start, colon - start)) / name;
+    if (colon > start && fs::is_regular_file(cand, ec)) return cand;
+    start = colon + 1;
+  }
+  return {};
 }
 
 }  // namespace nhgen

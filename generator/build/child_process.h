@@ -93,4 +93,8 @@ ChildStatus run_child(const std::vector<std::string>& argv);
 // The command line as a user would type it (for messages).
 std::string command_line(const std::vector<std::string>& argv);
 
+// The file a command name runs, as a shell finds it: the name itself when it
+// holds a '/', else the first directory of $PATH holding it; empty when none does.
+std::filesystem::path find_command(const std::string& name);
+
 }  // namespace nhgen

@@ -92,20 +92,8 @@ std::vector<std::string> precompiled_std_flags(const std::vector<std::string>& c
   std::ifstream in(dir / "compiler.txt");
   std::string compiler, recorded;
   if (!std::getline(in, compiler) || !std::getline(in, recorded)) return {};
-  // the command as the shell would find it
-  fs::path found;
+  const fs::path found = find_command(cxx[0]);
   std::error_code ec;
-  if (cxx[0].find('/') != std::string::npos) {
-    found = cxx[0];
-  } else {
-    const char* path = std::getenv("PATH");
-    std::istringstream dirs(path ? path : "");
-    for (std::string d; std::getline(dirs, d, ':');)
-      if (!d.empty() && fs::is_regular_file(fs::path(d) / cxx[0], ec)) {
-        found = fs::path(d) / cxx[0];
-        break;
-      }
-  }
   if (found.empty() || fs::canonical(found, ec) != fs::path(compiler) || ec) return {};
   std::string mine;
   for (const std::string& f : flags)

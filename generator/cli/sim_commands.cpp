@@ -82,15 +82,7 @@ void run_simulator(const std::vector<std::string>& argv) {
 std::string find_mpirun(const MpiBuild& mpi) {
   std::error_code ec;
   if (!mpi.mpiexec.empty() && fs::is_regular_file(mpi.mpiexec, ec)) return mpi.mpiexec;
-  const char* path = std::getenv("PATH");
-  std::string dirs = path ? path : "";
-  for (size_t start = 0; start <= dirs.size();) {
-    const size_t colon = std::min(dirs.find(':', start), dirs.size());
-    const fs::path cand = fs::path(dirs.substr(start, colon - start)) / "mpirun";
-    if (colon > start && fs::is_regular_file(cand, ec)) return cand.string();
-    start = colon + 1;
-  }
-  return "";
+  return find_command("mpirun").string();
 }
 
 // One method's emitted code and where it goes inside DIR ("" or its folder).

@@ -33,7 +33,10 @@ struct CompiledMode {
 class SteeringController {
  public:
   using Planner = LsSteering<16, 4, 64, 1024, 4096>;
-  SteeringController(const System& sys, const SteeringPlanner& p, double dt) : sys_(sys), plan_(p) {
+  // lo, hi: the open domain box (the planner keeps its predictions inside)
+  SteeringController(const System& sys, const SteeringPlanner& p, double dt, const std::vector<double>& lo,
+                     const std::vector<double>& hi)
+      : sys_(sys), plan_(p), lo_(lo), hi_(hi) {
     const exmap params = sys.parameter_values();
     const size_t n = sys.n(), s = p.fields.size();
     std::vector<ex> B, G;
@@ -60,11 +63,6 @@ class SteeringController {
     c.corrections = p.corrections;
     planner_ = std::make_unique<Planner>();
     NHGEN_ASSERT(planner_->configure(c), "CompiledLaw: the steering plan exceeds the reference planner's capacity");
-    for (const auto& name : sys.state_names) {
-      auto it = sys.domain.find(name);
-      lo_.push_back(it == sys.domain.end() ? -INFINITY : it->second.lo_value);
-      hi_.push_back(it == sys.domain.end() ? INFINITY : it->second.hi_value);
-    }
   }
   void reset() { planner_->reset(); }
   // u (m values) then the monitors lambda, predicted distance, plan status
@@ -89,7 +87,8 @@ class SteeringController {
   std::unique_ptr<CompiledExprs> fields_, inputs_;
   std::vector<HallNode> nodes_;
   std::unique_ptr<Planner> planner_;
-  std::vector<double> lo_, hi_;
+  const std::vector<double>& lo_;
+  const std::vector<double>& hi_;
 };
 
 std::vector<symbol> states_of(const System& sys) { return std::vector<symbol>(sys.state.begin(), sys.state.end()); }
@@ -102,13 +101,13 @@ struct CompiledLaw::Impl {
   double dt;
   size_t ni, nl;
   std::vector<CompiledMode> modes;
+  std::vector<double> lo, hi;              // the open domain box (before steer, which reads it)
   std::unique_ptr<SteeringController> steer;
   std::unique_ptr<CompiledExprs> initial;  // internal, then latched values at reset
   std::unique_ptr<CompiledExprs> plant;    // x, u, t -> x'
   std::unique_ptr<CompiledExprs> margin;   // x -> the singular factors
   std::unique_ptr<CompiledExprs> chained;  // x -> z
   std::unique_ptr<CompiledExprs> ref_z, ref_phi, ref_jac;
-  std::vector<double> lo, hi;              // the open domain box
   std::vector<double> cv;                  // the controller's variables: x, t, internal, latched
   std::vector<double> out;                 // inputs, internal rates, monitors
   mutable std::vector<double> pin, factors;
@@ -128,7 +127,12 @@ struct CompiledLaw::Impl {
     for (const auto& v : law.latched) vars.push_back(v.symbol);
     DefinitionSubstitution common(params);
     common.define(law.common);
-    if (law.steering) steer = std::make_unique<SteeringController>(sys, *law.steering, dt);
+    for (const auto& name : sys.state_names) {
+      auto it = sys.domain.find(name);
+      lo.push_back(it == sys.domain.end() ? -INFINITY : it->second.lo_value);
+      hi.push_back(it == sys.domain.end() ? INFINITY : it->second.hi_value);
+    }
+    if (law.steering) steer = std::make_unique<SteeringController>(sys, *law.steering, dt, lo, hi);
     modes.resize(law.modes.size());
     for (size_t mi = 0; mi < law.modes.size() && !steer; ++mi) {
       const Mode& md = law.modes[mi];
@@ -178,11 +182,6 @@ struct CompiledLaw::Impl {
     }
     margin = std::make_unique<CompiledExprs>(fs, states_of(sys));
     chained = std::make_unique<CompiledExprs>(zs, states_of(sys));
-    for (const auto& name : sys.state_names) {
-      auto it = sys.domain.find(name);
-      lo.push_back(it == sys.domain.end() ? -INFINITY : it->second.lo_value);
-      hi.push_back(it == sys.domain.end() ? INFINITY : it->second.hi_value);
-    }
     if (law.reference) {
       std::vector<ex> jac;
       for (const ex& p : law.reference->coordinates)
