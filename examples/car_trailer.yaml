@@ -5,11 +5,12 @@
 # cosines of phi, theta1 and theta0 - theta1 do not vanish; the domain keeps
 # |theta0|, |theta1| < 0.7 and |phi| < 1.2.
 #
-# The sigma-process with its default gains converges from 31 of the box's 200
-# starts (docs/synthesis.md): reversing a trailer with a hitch angle near 1
-# leaves the domain. These gains drive the pre-phase forward (pre_dir: 1: from
-# x(t0) to x = +10), far (c_min: 10, kappa: 0), straightening the chain over the
-# travel (m_pre: 20): 198/200, 1992/2000.
+# The sigma-process plans each pre-phase (docs/synthesis.md): it predicts the
+# spec's pre-phase, then forward, backward, and far forward and backward ones
+# on the model and runs the first that stays in the domain. From most starts
+# of the box that is "far forward" (x(t0) to x = +10, straightening the chain
+# with poles -20/travel): reversing a trailer with a hitch angle near 1 leaves
+# the domain. 198 of the box's 200 starts converge, 1992 of 2000.
 name: car_trailer
 title: Car-like tractor with one on-axle trailer
 order: 1
@@ -31,7 +32,6 @@ chained_form:
   chains: [y]
 controller:
   method: sigma-process
-  gains: {pre_dir: 1, m_pre: 20, c_min: 10, kappa: 0}
 simulation:
   t_final: 30
   initial_conditions:

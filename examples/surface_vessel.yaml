@@ -27,3 +27,7 @@ simulation:
     - [0, 0, 1, 0, 0, 0]
     - [-0.3, -1, 0.5, 0.05, 0, 0]
   success_radius: 1e-2
+  sweep:
+    samples: 200
+    seed: 1
+    box: {psi: [-0.5, 0.5], xi: [-1, 1], eta: [-1, 1], psi_dot: [-0.05, 0.05], xi_dot: [-0.05, 0.05], eta_dot: [-0.05, 0.05]}

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -44,7 +45,11 @@ struct ReferenceStep {
   std::vector<double> u;
   int mode = -1;
 };
-ReferenceStep reference_step(const System& sys, const ControlLaw& law, const std::vector<numeric>& x, const numeric& t) {
+// candidate: with a LatchPlan, the candidate the controller reports it chose at
+// reset (its latches replace the initial values; the choice itself is the
+// NoCompile and PrePhasePlan tests' business)
+ReferenceStep reference_step(const System& sys, const ControlLaw& law, const std::vector<numeric>& x, const numeric& t,
+                             int candidate = -1) {
   exmap at = sys.parameter_values();
   for (size_t i = 0; i < sys.n(); ++i) at[sys.state[i]] = x[i];
   at[law.time] = t;
@@ -59,6 +64,12 @@ ReferenceStep reference_step(const System& sys, const ControlLaw& law, const std
   };
   for (const auto& v : law.internal) at[v.symbol] = val(v.initial, common);
   for (const auto& v : law.latched) at[v.symbol] = val(v.initial, common);
+  if (law.plan && candidate >= 0) {
+    std::vector<std::pair<symbol, ex>> chosen;
+    for (const auto& [idx, e] : law.plan->candidates.at(static_cast<size_t>(candidate)).latches)
+      chosen.push_back({law.latched[idx].symbol, val(e, common)});
+    for (const auto& [s, v] : chosen) at[s] = v;
+  }
   int mode = law.mode_index(law.initial_mode);
   for (int hop = 0; hop < law.max_transitions_per_step; ++hop) {
     const Mode& md = law.modes[mode];
@@ -130,6 +141,7 @@ int main() {{
     for (double a : uc) std::printf("%.17g ", a);
     // the singular margin: the plant's, and the controller's from its step (-1: it has none)
     std::printf("%.17g %.17g ", M::plant::singular_margin(x), controller_margin(c));
+    for (int i = 0; i < M::meta::nmon; ++i) std::printf("%.17g ", c.monitors()[i]);
     std::printf("%d\n", c.mode());
   }}
 }}
@@ -185,11 +197,22 @@ void check_example(const std::string& name, const std::string& method = "", cons
   ASSERT_NE(out, nullptr);
   PlantModel pm = plant_model(p.sys, cf);
   int compared = 0;
+  std::map<int, int> chosen;  // how often each candidate was chosen at reset
   for (const auto& pt : pts) {
     std::vector<double> got(nx + nz + 3 * nu + nz + nu);
     for (double& g : got) ASSERT_EQ(std::fscanf(out, "%lf", &g), 1);
     double plant_margin = 0, controller_margin = 0;
     ASSERT_EQ(std::fscanf(out, "%lf %lf", &plant_margin, &controller_margin), 2);
+    std::vector<double> monitors(law.monitors.size());
+    for (double& v : monitors) ASSERT_EQ(std::fscanf(out, "%lf", &v), 1);
+    int candidate = -1;
+    for (size_t i = 0; i < law.monitors.size() && law.plan; ++i)
+      if (law.monitors[i].first == "pre_phase") candidate = static_cast<int>(monitors[i]);
+    if (law.plan) {
+      ASSERT_GE(candidate, 0) << name << ": a planned law reports its choice";
+      ASSERT_LT(candidate, static_cast<int>(law.plan->candidates.size())) << name;
+      ++chosen[candidate];
+    }
     int mode = -1;
     ASSERT_EQ(std::fscanf(out, "%d", &mode), 1);
     exmap at = p.sys.parameter_values();
@@ -222,7 +245,7 @@ void check_example(const std::string& name, const std::string& method = "", cons
       EXPECT_TRUE(close(controller_margin, margin)) << name << " controller margin " << controller_margin << " vs " << margin;
     else
       EXPECT_EQ(controller_margin, -1) << name << ": a controller margin without singular factors";
-    ReferenceStep ref = reference_step(p.sys, law, xs, t);
+    ReferenceStep ref = reference_step(p.sys, law, xs, t, candidate);
     EXPECT_EQ(mode, ref.mode) << name;
     if (mode == ref.mode)
       for (size_t j = 0; j < nu; ++j, ++k) EXPECT_TRUE(close(got[k], ref.u[j], 1e-10)) << name << " u" << j << ": " << got[k] << " vs " << ref.u[j];
@@ -230,6 +253,7 @@ void check_example(const std::string& name, const std::string& method = "", cons
   }
   pclose(out);
   EXPECT_EQ(compared, 100);
+  for (const auto& [q, count] : chosen) std::printf("%s: candidate %d chosen at %d points\n", name.c_str(), q, count);
   fs::remove_all(dir);
 }
 

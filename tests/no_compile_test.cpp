@@ -110,7 +110,8 @@ void expect_same_run(const std::string& spec, const std::string& label, double t
 
 // The sigma-process with its open-loop pre-phase, latches and hold; a second run
 // that leaves a narrowed domain (left_domain at the same sample); the car with
-// input limits; a tracking law; adaptive ISM (internal states); a steering planner.
+// input limits; a tracking law; adaptive ISM (internal states); a pre-phase
+// chosen by prediction; a steering planner.
 TEST(NoCompile, WritesWhatTheCompiledRunWrites) {
   expect_same_run(test::example("four_wheel_car"), "car");
   {
@@ -126,6 +127,8 @@ TEST(NoCompile, WritesWhatTheCompiledRunWrites) {
     replace("  phi: [-pi/2, pi/2]", "  phi: [-0.9, 0.9]");
     replace("    - [1, -2, pi/6, -pi/4]", "    - [1, -2, pi/6, -pi/4]\n    - [0.3, 1.5, 0.2, 0.8]");
     replace("phi: [-1, 1]}", "phi: [-0.5, 0.5]}");
+    // the spec's pre-phase only: a planned one would keep the second run inside
+    replace("simulation:", "controller:\n  gains: {plan: 0}\nsimulation:");
     const fs::path spec = fs::temp_directory_path() / fmt::format("nhgen_nocompile_tight_{}.yaml", ::getpid());
     std::ofstream(spec) << text;
     expect_same_run(spec.string(), "tight");
@@ -141,6 +144,9 @@ TEST(NoCompile, WritesWhatTheCompiledRunWrites) {
   expect_same_run(test::source_path("tests/specs/car_limited.yaml"), "limited");
   expect_same_run(test::example("car_waypoints"), "tracking");
   expect_same_run(test::example("underwater_vehicle_case2"), "adaptive_ism");
+  // the planned pre-phase: both runs predict and choose "far forward" (the
+  // pre_phase column), not the spec's pre-phase
+  expect_same_run(test::example("car_trailer"), "planned");
   // the planner re-plans on thresholds that rounding can move by a step: near
   // the goal its inputs (about 1e-5 there) then differ by about their size
   expect_same_run(test::example("hopping_robot"), "steering", 1e-4);

@@ -122,7 +122,10 @@ TEST(Report, AnalysisAloneTypesetsEveryExpressionTheSameWayTwice) {
 // A run folder written here by hand: 5001 samples of a made-up trajectory with
 // one mode change, so that every number the page shows can be derived here.
 TEST(Report, RunDataIsTheCsvDecimatedWithEveryModeChangeKept) {
-  const AnalysedSystem a = analyse_system(test::example("four_wheel_car"));
+  AnalysedSystem a = analyse_system(test::example("four_wheel_car"));
+  ControllerSpec c = a.sys.controller ? *a.sys.controller : ControllerSpec{};
+  c.gains["plan"] = 0;  // the spec's pre-phase only: one monitor (rho), no pre_phase
+  a.sys.controller = c;
   ControlLaw law = synthesize_law(a, "sigma-process");
   ASSERT_EQ(law.monitors.size(), 1u);  // rho
   const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_test_{}", ::getpid());
@@ -347,10 +350,22 @@ TEST(ReportCli, RunAllWritesOneFolderPerMethodAndComparesThem) {
 TEST(ReportCli, MethodsThatRefuseTheSpecAreListedNotRun) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_report_notrun_{}", ::getpid());
   fs::remove_all(dir);
-  const auto r = test::run_nhgen(fmt::format("run '{}' --method all --out '{}' --quiet",
-                                             test::example("car_trailer"), dir.string()));
+  fs::create_directories(dir);
+  const fs::path spec = dir / "car_trailer_gains.yaml";
+  {
+    std::ifstream in(test::example("car_trailer"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string t = text.str();
+    const std::string method = "  method: sigma-process\n";
+    ASSERT_NE(t.find(method), std::string::npos);
+    t.replace(t.find(method), method.size(), method + "  gains: {pre_dir: 1, m_pre: 20, c_min: 10, kappa: 0}\n");
+    std::ofstream(spec) << t;
+  }
+  const auto r = test::run_nhgen(fmt::format("run '{}' --method all --out '{}' --quiet", spec.string(),
+                                             (dir / "out").string()));
   ASSERT_EQ(r.status, 0) << r.err;
-  std::ifstream f(dir / "summary.json");
+  std::ifstream f(dir / "out" / "summary.json");
   const json s = json::parse(f);
   // the spec's gains (pre_dir, m_pre, c_min, kappa) are the sigma-process's: puol knows none of them
   EXPECT_EQ(s["methods"][0], "sigma-process");
@@ -358,7 +373,7 @@ TEST(ReportCli, MethodsThatRefuseTheSpecAreListedNotRun) {
   for (const auto& n : s["not_run"])
     if (n["method"] == "puol") puol_refused = n["reason"].get<std::string>().find("has no gain") != std::string::npos;
   EXPECT_TRUE(puol_refused) << s["not_run"].dump();
-  std::ifstream h(dir / "report.html");
+  std::ifstream h(dir / "out" / "report.html");
   std::stringstream html;
   html << h.rdbuf();
   EXPECT_NE(html.str().find("<li><b>puol</b>: "), std::string::npos);

@@ -169,11 +169,18 @@ TEST(SigmaProcessPrePhase, ChainPolesAreMinusMOverCAlongTheTravel) {
       return GiNaC::symbol(n);
     };
     const size_t n = a.sys.n(), L = n - 1;  // one chain z2 -> ... -> zn
-    const GiNaC::symbol c = named("c"), dir = named("dir"), x("x");
+    const GiNaC::symbol c = named("c"), dir = named("dir"), travel = named("travel"), mp = named("m_pre"), x("x");
+    // the spec's pre-phase (direction 0) latches travel = c and m_pre
+    const auto& spec_latches = law.plan->candidates.at(0).latches;
+    GiNaC::exmap latched;
+    for (const auto& [idx, e] : spec_latches) latched[law.latched[idx].symbol] = e;
+    EXPECT_TRUE(latched.at(mp).is_equal(GiNaC::numeric(static_cast<long>(m_pre))));
+    EXPECT_TRUE(latched.at(travel).is_equal(latched.at(c)));
     std::vector<GiNaC::symbol> z;
     for (size_t i = 2; i <= n; ++i) z.push_back(named(fmt::format("z{}", i)));
     for (int d : {1, -1}) {
-      const GiNaC::ex v1 = open.chained_inputs[0].subs(dir == d), v2 = open.chained_inputs[1].subs(dir == d);
+      const GiNaC::exmap at{{dir, d}, {travel, c}, {mp, GiNaC::numeric(static_cast<long>(m_pre))}};
+      const GiNaC::ex v1 = open.chained_inputs[0].subs(at), v2 = open.chained_inputs[1].subs(at);
       EXPECT_TRUE(GiNaC::normal(v1 - d * c).is_zero()) << spec << ": v1 = dir c / T_ol, T_ol = 1";
       std::vector<GiNaC::ex> rate(L);  // d/ds' of z2..zn
       rate[0] = GiNaC::normal(v2 / (d * v1));
@@ -196,28 +203,38 @@ TEST(SigmaProcessPrePhase, ChainPolesAreMinusMOverCAlongTheTravel) {
 // z1 = 0 (from x = -0.95 a travel of c would stop at z1 = 0.05, where the sigma
 // coordinates z/z1^i blow up, and the car left the domain at t = 1).
 TEST(SigmaProcessPrePhase, FixedDirectionTravelsToDirTimesC) {
-  const AnalysedSystem a = pipeline(test::example("four_wheel_car"), {{"pre_dir", 1}, {"kappa", 0}});
+  const AnalysedSystem a = pipeline(test::example("four_wheel_car"), {{"pre_dir", 1}, {"kappa", 0}, {"plan", 0}});
   const ControlLaw law = synthesize_law(a, "sigma-process");
+  EXPECT_FALSE(law.plan.has_value()) << "plan: 0";
   const Mode& open = law.mode("open-loop");
-  GiNaC::symbol c, z1s, z2, z3, x("x");
+  GiNaC::symbol c, travel, mp, dir, z1, z2, z3, x("x");
+  GiNaC::ex travel_latched;
   for (const auto& v : law.latched) {
     if (v.symbol.get_name() == "c") c = v.symbol;
-    if (v.symbol.get_name() == "z1s") z1s = v.symbol;
+    if (v.symbol.get_name() == "dir") dir = v.symbol;
+    if (v.symbol.get_name() == "m_pre") mp = v.symbol;
+    if (v.symbol.get_name() == "travel") {
+      travel = v.symbol;
+      travel_latched = v.initial;
+    }
   }
   for (const auto& d : law.common) {
+    if (d.symbol.get_name() == "z1") z1 = d.symbol;
     if (d.symbol.get_name() == "z2") z2 = d.symbol;
     if (d.symbol.get_name() == "z3") z3 = d.symbol;
   }
-  ASSERT_EQ(z1s.get_name(), "z1s");
-  const GiNaC::symbol dir = law.latched[2].symbol;
-  const GiNaC::ex v1 = open.chained_inputs[0].subs(dir == 1), v2 = open.chained_inputs[1].subs(dir == 1);
-  EXPECT_TRUE(GiNaC::normal(v1 - (c - z1s)).is_zero()) << v1;
+  ASSERT_EQ(travel.get_name(), "travel");
+  // the travel from z1(t0) to dir*c = 1: c - z1 (kappa 0: c = c_min = 1)
+  EXPECT_TRUE(GiNaC::normal(travel_latched - (1 - z1)).is_zero()) << travel_latched;
+  const GiNaC::exmap at{{dir, 1}, {mp, 3}};
+  const GiNaC::ex v1 = open.chained_inputs[0].subs(at), v2 = open.chained_inputs[1].subs(at);
+  EXPECT_TRUE(GiNaC::normal(v1 - travel).is_zero()) << v1;
   GiNaC::matrix M(2, 2);  // d/dz1 of (z2, z3) for the upper part of the car's chain z2 -> z3 -> z4
   const GiNaC::ex w = GiNaC::normal(v2 / v1);
   M(0, 0) = w.diff(z2), M(0, 1) = w.diff(z3), M(1, 0) = 1, M(1, 1) = 0;
   GiNaC::matrix xI(2, 2);
   xI(0, 0) = x, xI(1, 1) = x;
-  const GiNaC::ex lambda = GiNaC::numeric(3) / (c - z1s);
+  const GiNaC::ex lambda = GiNaC::numeric(3) / travel;
   EXPECT_TRUE(GiNaC::normal(xI.sub(M).determinant() - GiNaC::pow(x + lambda, 2)).is_zero());
   // the run the old travel lost: now the sigma phase starts at z1 = c = 1 and converges
   LawSimOptions o;

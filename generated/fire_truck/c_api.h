@@ -18,14 +18,14 @@ extern "C" {
 #define NHGEN_FIRE_TRUCK_NX 6
 #define NHGEN_FIRE_TRUCK_NU 3
 #define NHGEN_FIRE_TRUCK_NZ 6
-#define NHGEN_FIRE_TRUCK_NMON 1
+#define NHGEN_FIRE_TRUCK_NMON 2
 #define NHGEN_FIRE_TRUCK_NMODES 3
 /* The sample time [s] the law was designed for: call step once every DT, u is held in between. */
 #define NHGEN_FIRE_TRUCK_DT 0.001
 /* The spec's simulation horizon [s] and success radius (|x - target| at the end). */
 #define NHGEN_FIRE_TRUCK_T_FINAL 20.0
 #define NHGEN_FIRE_TRUCK_SUCCESS_RADIUS 0.01
-#define NHGEN_FIRE_TRUCK_CONTROLLER_BYTES 192
+#define NHGEN_FIRE_TRUCK_CONTROLLER_BYTES 256
 
 #ifndef NHGEN_C_NOEXCEPT
 #ifdef __cplusplus

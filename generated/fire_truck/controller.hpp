@@ -19,7 +19,7 @@ namespace nhgen_gen::fire_truck {
 // step of the rate actually applied. No heap, no virtual calls.
 class controller {
  public:
-  static constexpr int ni = 0, nl = 3;
+  static constexpr int ni = 0, nl = 6;
   void reset(double t0, const double* x0) {
     const double t = t0;
     const double* x = x0;
@@ -67,9 +67,15 @@ class controller {
     latched_[0] = s_t;
     latched_[1] = tmp25;
     latched_[2] = tmp28;
+    latched_[3] = tmp25;
+    latched_[4] = 3.0;
+    latched_[5] = 0.0;
 
     mode_ = 0;
     mon_.fill(0.0);
+    std::array<double, nl + 1> nl_ = latched_;
+    plan(t, x, nl_, mode_);
+    latched_ = nl_;
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -92,7 +98,7 @@ class controller {
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 6 + 1> defs_{};
-  std::array<double, 1 + 1> mon_{};
+  std::array<double, 2 + 1> mon_{};
   int mode_ = 0;
   double margin_ = std::numeric_limits<double>::infinity();
   bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
@@ -125,6 +131,9 @@ class controller {
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
       const double g_dir = latched_[2];
+      const double g_travel = latched_[3];
+      const double g_m_pre = latched_[4];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = s_x3 - s_x4 + s_x5;
       const double tmp1 = std::sin(tmp0);
       const double tmp2 = std::cos(s_x4);
@@ -138,40 +147,42 @@ class controller {
       const double tmp10 = tmp7/(tmp6*tmp9);
       const double tmp11 = std::sin(s_x4);
       const double tmp12 = tmp11/tmp2;
-      const double tmp13 = std::fabs(s_x1);
+      const double tmp13 = g_dir*s_x1;
       const double tmp14 = -g_c + tmp13;
       const double tmp15 = -g_t0 + s_t - 1.0;
-      const double tmp16 = g_c*g_dir;
-      const double tmp17 = g_dir*tmp10/g_c;
-      const double tmp18 = g_c*g_c;
-      const double tmp19 = g_dir*g_dir;
-      const double tmp20 = tmp12*tmp19/tmp18;
-      const double tmp21 = 2.0*tmp17 + 3.0*tmp20;
-      const double tmp22 = tmp6*tmp6;
-      const double tmp23 = tmp9*tmp16*tmp21*tmp22;
-      const double tmp24 = tmp7*tmp7;
-      const double tmp25 = tmp11*tmp16*tmp24/tmp8;
-      const double tmp26 = -3.0*tmp23 - 3.0*tmp25;
-      const double tmp27 = std::cos(tmp0);
-      const double tmp28 = tmp4*tmp7*tmp27;
-      const double tmp29 = tmp1*tmp3*tmp7*tmp11;
-      const double tmp30 = tmp1*tmp2*tmp6*tmp27;
-      const double tmp31 = tmp28 - tmp29 + tmp30;
-      const double tmp32 = s_x4 - s_x5;
-      const double tmp33 = std::cos(tmp32);
-      const double tmp34 = tmp16*tmp31/(tmp6*tmp8*tmp33);
-      const double tmp35 = tmp3*tmp3;
-      const double tmp36 = tmp2*tmp5*tmp19*tmp35/tmp33;
-      const double tmp37 = tmp34 + 3.0*tmp36;
-      const double tmp38 = std::fabs(s_x5);
-      const double tmp39 = std::sqrt(tmp38);
-      const double tmp40 = std::fabs(tmp12);
-      const double tmp41 = std::sqrt(tmp40);
-      const double tmp42 = std::fabs(s_x6);
-      const double tmp43 = nhgen::cube_root(tmp42);
-      const double tmp44 = std::fabs(tmp5);
-      const double tmp45 = std::fabs(tmp10);
-      const double tmp46 = tmp13 + tmp39 + tmp41 + tmp43 + tmp44 + tmp45;
+      const double tmp16 = g_dir*g_travel;
+      const double tmp17 = g_dir*g_m_pre*tmp10/g_travel;
+      const double tmp18 = g_travel*g_travel;
+      const double tmp19 = g_m_pre*g_m_pre;
+      const double tmp20 = g_dir*g_dir;
+      const double tmp21 = tmp12*tmp19*tmp20/tmp18;
+      const double tmp22 = 2.0*tmp17 + tmp21;
+      const double tmp23 = tmp6*tmp6;
+      const double tmp24 = tmp9*tmp16*tmp22*tmp23;
+      const double tmp25 = tmp7*tmp7;
+      const double tmp26 = tmp11*tmp16*tmp25/tmp8;
+      const double tmp27 = -tmp24 - 3.0*tmp26;
+      const double tmp28 = std::cos(tmp0);
+      const double tmp29 = tmp4*tmp7*tmp28;
+      const double tmp30 = tmp1*tmp3*tmp7*tmp11;
+      const double tmp31 = tmp1*tmp2*tmp6*tmp28;
+      const double tmp32 = tmp29 - tmp30 + tmp31;
+      const double tmp33 = s_x4 - s_x5;
+      const double tmp34 = std::cos(tmp33);
+      const double tmp35 = tmp16*tmp32/(tmp6*tmp8*tmp34);
+      const double tmp36 = tmp3*tmp3;
+      const double tmp37 = g_m_pre*tmp2*tmp5*tmp20*tmp36/tmp34;
+      const double tmp38 = tmp35 + tmp37;
+      const double tmp39 = std::fabs(s_x5);
+      const double tmp40 = std::sqrt(tmp39);
+      const double tmp41 = std::fabs(tmp12);
+      const double tmp42 = std::sqrt(tmp41);
+      const double tmp43 = std::fabs(s_x6);
+      const double tmp44 = nhgen::cube_root(tmp43);
+      const double tmp45 = std::fabs(tmp5);
+      const double tmp46 = std::fabs(s_x1);
+      const double tmp47 = std::fabs(tmp10);
+      const double tmp48 = tmp40 + tmp42 + tmp44 + tmp45 + tmp46 + tmp47;
       defs_[0] = s_x1;
       defs_[1] = tmp5;
       defs_[2] = s_x5;
@@ -181,12 +192,13 @@ class controller {
       g[0] = tmp14;
       g[1] = tmp15;
       u[0] = tmp16;
-      u[1] = tmp26;
-      u[2] = tmp37;
-      mon_[0] = tmp46;
+      u[1] = tmp27;
+      u[2] = tmp38;
+      mon_[0] = tmp48;
+      mon_[1] = g_pre_phase;
       f[0] = tmp6;
       f[1] = tmp2;
-      f[2] = tmp33;
+      f[2] = tmp34;
       f[3] = tmp3;
 
     }
@@ -223,6 +235,7 @@ class controller {
       const double s_x4 = x[3];
       const double s_x5 = x[4];
       const double s_x6 = x[5];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = s_x3 - s_x4 + s_x5;
       const double tmp1 = std::sin(tmp0);
       const double tmp2 = std::cos(s_x4);
@@ -288,6 +301,7 @@ class controller {
       u[1] = tmp38;
       u[2] = tmp51;
       mon_[0] = tmp52;
+      mon_[1] = g_pre_phase;
       f[0] = tmp6;
       f[1] = tmp2;
       f[2] = tmp45;
@@ -305,6 +319,7 @@ class controller {
     if (g[1] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -329,6 +344,7 @@ class controller {
       const double s_x4 = x[3];
       const double s_x5 = x[4];
       const double s_x6 = x[5];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = s_x3 - s_x4 + s_x5;
       const double tmp1 = std::sin(tmp0);
       const double tmp2 = std::cos(s_x4);
@@ -369,6 +385,7 @@ class controller {
       u[1] = 0.0;
       u[2] = 0.0;
       mon_[0] = tmp26;
+      mon_[1] = g_pre_phase;
       f[0] = tmp5;
       f[1] = tmp2;
       f[2] = tmp28;
@@ -381,6 +398,7 @@ class controller {
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -418,6 +436,276 @@ class controller {
     nl_[0] = s_t;
     nl_[1] = tmp13;
     nl_[2] = tmp16;
+    nl_[3] = tmp13;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // The supervisor's choice by prediction (generator/synthesis/control_law.h,
+  // LatchPlan): each candidate's latched values, from x in mode `target`,
+  // predicted on the nominal model; the first whose prediction lasts the
+  // horizon is kept, else the one that lasted longest.
+  static constexpr int ncandidates = 5;
+  static constexpr double horizon = 5.0;
+  bool predicting_ = false, replanned_ = false;
+  void plan(double t, const double* x, std::array<double, nl + 1>& nl_, int target) {
+    if (predicting_) {  // a planned switch inside a prediction: the first candidate, and the prediction ends
+      candidate(0, t, x, nl_);
+      replanned_ = true;
+      return;
+    }
+    std::array<double, nl + 1> chosen = nl_;
+    double best = -1.0;
+    for (int q = 0; q < ncandidates; ++q) {
+      std::array<double, nl + 1> tried = nl_;
+      candidate(q, t, x, tried);
+      const double lasted = predict(t, x, tried, target);
+      if (lasted > best) {
+        best = lasted;
+        chosen = tried;
+      }
+      if (lasted >= horizon) break;
+    }
+    nl_ = chosen;
+  }
+  // How long the nominal closed loop from x0 stays finite, in the domain and
+  // at singular margin >= meta::singular_threshold (the horizon: all of it; a
+  // prediction that settles or re-plans has lasted).
+  double predict(double t, const double* x0, const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    std::array<double, meta::nx> xp{}, xs{}, k1{}, k2{}, k3{}, k4{};
+    std::array<double, meta::nu> up{};
+    for (std::size_t i = 0; i < xp.size(); ++i) xp[i] = x0[i];
+    const long long steps = std::llround(horizon / 0.001);
+    for (long long k = 0;; ++k) {
+      bool finite = true;
+      for (double v : xp) finite = finite && std::isfinite(v);
+      if (!finite || !plant::in_domain(xp.data()) || plant::singular_margin(xp.data()) < meta::singular_threshold)
+        return static_cast<double>(k) * 0.001;
+      if (k == steps) return horizon;
+      const double tk = t + static_cast<double>(k) * 0.001;
+      c.step(tk, xp.data(), up.data());
+      if (c.replanned_ || c.mode_ == 2) return horizon;
+      const double h = 0.001, h2 = 0.5 * h;
+      model_rhs(tk, xp.data(), up.data(), k1.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k1[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k2.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k2[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k3.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h * k3[i];
+      model_rhs(tk + h, xs.data(), up.data(), k4.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xp[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+  }
+  void candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    switch (q) {
+      case 0: candidate_0(t, x, nl_); break;
+      case 1: candidate_1(t, x, nl_); break;
+      case 2: candidate_2(t, x, nl_); break;
+      case 3: candidate_3(t, x, nl_); break;
+      case 4: candidate_4(t, x, nl_); break;
+      default: break;
+    }
+  }
+  // candidate 0: the spec's gains
+  void candidate_0(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x1 = x[0];
+    const double s_x2 = x[1];
+    const double s_x3 = x[2];
+    const double s_x4 = x[3];
+    const double s_x5 = x[4];
+    const double s_x6 = x[5];
+    const double s_t = t;
+    const double tmp0 = s_x3 - s_x4 + s_x5;
+    const double tmp1 = std::sin(tmp0);
+    const double tmp2 = std::cos(s_x4);
+    const double tmp3 = std::cos(s_x3);
+    const double tmp4 = -tmp1/(tmp2*tmp3);
+    const double tmp5 = std::fabs(tmp4);
+    const double tmp6 = std::fabs(s_x5);
+    const double tmp7 = std::sqrt(tmp6);
+    const double tmp8 = nhgen::max2(tmp5, tmp7);
+    const double tmp9 = std::cos(s_x2);
+    const double tmp10 = std::sin(s_x2);
+    const double tmp11 = tmp2*tmp2;
+    const double tmp12 = tmp2*tmp11;
+    const double tmp13 = tmp10/(tmp9*tmp12);
+    const double tmp14 = std::fabs(tmp13);
+    const double tmp15 = nhgen::max2(tmp8, tmp14);
+    const double tmp16 = std::sin(s_x4);
+    const double tmp17 = tmp16/tmp2;
+    const double tmp18 = std::fabs(tmp17);
+    const double tmp19 = std::sqrt(tmp18);
+    const double tmp20 = nhgen::max2(tmp15, tmp19);
+    const double tmp21 = std::fabs(s_x6);
+    const double tmp22 = nhgen::cube_root(tmp21);
+    const double tmp23 = nhgen::max2(tmp20, tmp22);
+    const double tmp24 = 2.0*tmp23;
+    const double tmp25 = nhgen::max2(1.0, tmp24);
+    const double tmp26 = nhgen::sgn(s_x1);
+    const double tmp27 = tmp26*tmp26;
+    const double tmp28 = tmp26 - tmp27 + 1.0;
+    nl_[0] = s_t;
+    nl_[1] = tmp25;
+    nl_[2] = tmp28;
+    nl_[3] = tmp25;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // candidate 1: forward
+  void candidate_1(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x1 = x[0];
+    const double s_x2 = x[1];
+    const double s_x3 = x[2];
+    const double s_x4 = x[3];
+    const double s_x5 = x[4];
+    const double s_x6 = x[5];
+    const double s_t = t;
+    const double tmp0 = s_x3 - s_x4 + s_x5;
+    const double tmp1 = std::sin(tmp0);
+    const double tmp2 = std::cos(s_x4);
+    const double tmp3 = std::cos(s_x3);
+    const double tmp4 = -tmp1/(tmp2*tmp3);
+    const double tmp5 = std::fabs(tmp4);
+    const double tmp6 = std::fabs(s_x5);
+    const double tmp7 = std::sqrt(tmp6);
+    const double tmp8 = nhgen::max2(tmp5, tmp7);
+    const double tmp9 = std::cos(s_x2);
+    const double tmp10 = std::sin(s_x2);
+    const double tmp11 = tmp2*tmp2;
+    const double tmp12 = tmp2*tmp11;
+    const double tmp13 = tmp10/(tmp9*tmp12);
+    const double tmp14 = std::fabs(tmp13);
+    const double tmp15 = nhgen::max2(tmp8, tmp14);
+    const double tmp16 = std::sin(s_x4);
+    const double tmp17 = tmp16/tmp2;
+    const double tmp18 = std::fabs(tmp17);
+    const double tmp19 = std::sqrt(tmp18);
+    const double tmp20 = nhgen::max2(tmp15, tmp19);
+    const double tmp21 = std::fabs(s_x6);
+    const double tmp22 = nhgen::cube_root(tmp21);
+    const double tmp23 = nhgen::max2(tmp20, tmp22);
+    const double tmp24 = 2.0*tmp23;
+    const double tmp25 = nhgen::max2(1.0, tmp24);
+    const double tmp26 = -s_x1 + tmp25;
+    nl_[0] = s_t;
+    nl_[1] = tmp25;
+    nl_[2] = 1.0;
+    nl_[3] = tmp26;
+    nl_[4] = 3.0;
+    nl_[5] = 1.0;
+
+  }
+  // candidate 2: backward
+  void candidate_2(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x1 = x[0];
+    const double s_x2 = x[1];
+    const double s_x3 = x[2];
+    const double s_x4 = x[3];
+    const double s_x5 = x[4];
+    const double s_x6 = x[5];
+    const double s_t = t;
+    const double tmp0 = s_x3 - s_x4 + s_x5;
+    const double tmp1 = std::sin(tmp0);
+    const double tmp2 = std::cos(s_x4);
+    const double tmp3 = std::cos(s_x3);
+    const double tmp4 = -tmp1/(tmp2*tmp3);
+    const double tmp5 = std::fabs(tmp4);
+    const double tmp6 = std::fabs(s_x5);
+    const double tmp7 = std::sqrt(tmp6);
+    const double tmp8 = nhgen::max2(tmp5, tmp7);
+    const double tmp9 = std::cos(s_x2);
+    const double tmp10 = std::sin(s_x2);
+    const double tmp11 = tmp2*tmp2;
+    const double tmp12 = tmp2*tmp11;
+    const double tmp13 = tmp10/(tmp9*tmp12);
+    const double tmp14 = std::fabs(tmp13);
+    const double tmp15 = nhgen::max2(tmp8, tmp14);
+    const double tmp16 = std::sin(s_x4);
+    const double tmp17 = tmp16/tmp2;
+    const double tmp18 = std::fabs(tmp17);
+    const double tmp19 = std::sqrt(tmp18);
+    const double tmp20 = nhgen::max2(tmp15, tmp19);
+    const double tmp21 = std::fabs(s_x6);
+    const double tmp22 = nhgen::cube_root(tmp21);
+    const double tmp23 = nhgen::max2(tmp20, tmp22);
+    const double tmp24 = 2.0*tmp23;
+    const double tmp25 = nhgen::max2(1.0, tmp24);
+    const double tmp26 = s_x1 + tmp25;
+    nl_[0] = s_t;
+    nl_[1] = tmp25;
+    nl_[2] = -1.0;
+    nl_[3] = tmp26;
+    nl_[4] = 3.0;
+    nl_[5] = 2.0;
+
+  }
+  // candidate 3: far forward
+  void candidate_3(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x1 = x[0];
+    const double s_t = t;
+    const double tmp0 = -s_x1 + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = 1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 3.0;
+
+  }
+  // candidate 4: far backward
+  void candidate_4(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x1 = x[0];
+    const double s_t = t;
+    const double tmp0 = s_x1 + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = -1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 4.0;
+
+  }
+  // the model the predictions integrate: the spec's dynamics, nominal, without perturbations
+  static void model_rhs(double t, const double* x, const double* u, double* dx) {
+    (void)t;
+    (void)u;
+    const double s_x2 = x[1];
+    const double s_x3 = x[2];
+    const double s_x4 = x[3];
+    const double s_x5 = x[4];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double s_u3 = u[2];
+    const double tmp0 = std::tan(s_x2);
+    const double tmp1 = std::cos(s_x4);
+    const double tmp2 = s_u1*tmp0/tmp1;
+    const double tmp3 = s_x3 - s_x4 + s_x5;
+    const double tmp4 = std::sin(tmp3);
+    const double tmp5 = std::cos(s_x3);
+    const double tmp6 = -s_u1*tmp4/(tmp1*tmp5);
+    const double tmp7 = std::tan(s_x4);
+    const double tmp8 = s_u1*tmp7;
+    dx[0] = s_u1;
+    dx[1] = s_u2;
+    dx[2] = s_u3;
+    dx[3] = tmp2;
+    dx[4] = tmp6;
+    dx[5] = tmp8;
 
   }
 };

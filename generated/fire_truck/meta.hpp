@@ -10,7 +10,7 @@ namespace nhgen_gen::fire_truck {
 struct meta {
   static constexpr const char* system = "fire_truck";
   static constexpr const char* method = "sigma-process";
-  static constexpr int nx = 6, nu = 3, nz = 6, nmon = 1, nmodes = 3;
+  static constexpr int nx = 6, nu = 3, nz = 6, nmon = 2, nmodes = 3;
   static constexpr double dt = 0.001;
   static constexpr double t_final = 20.0;
   static constexpr double success_radius = 0.01;
@@ -21,7 +21,7 @@ struct meta {
   static constexpr std::array<const char*, nx> state_names{ "x1", "x2", "x3", "x4", "x5", "x6", };
   static constexpr std::array<const char*, nu> input_names{ "u1", "u2", "u3", };
   static constexpr std::array<const char*, nz> chained_names{ "z1", "z2", "z3", "z4", "z5", "z6", };
-  static constexpr std::array<const char*, nmon> monitor_names{ "rho", };
+  static constexpr std::array<const char*, nmon> monitor_names{ "rho", "pre_phase", };
   static constexpr std::array<const char*, nmodes> mode_names{ "open-loop", "sigma", "hold", };
 };
 

@@ -18,7 +18,7 @@ extern "C" {
 #define NHGEN_FOUR_WHEEL_CAR_NX 4
 #define NHGEN_FOUR_WHEEL_CAR_NU 2
 #define NHGEN_FOUR_WHEEL_CAR_NZ 4
-#define NHGEN_FOUR_WHEEL_CAR_NMON 1
+#define NHGEN_FOUR_WHEEL_CAR_NMON 2
 #define NHGEN_FOUR_WHEEL_CAR_NMODES 3
 /* The sample time [s] the law was designed for: call step once every DT, u is held in between. */
 #define NHGEN_FOUR_WHEEL_CAR_DT 0.001

@@ -19,7 +19,7 @@ namespace nhgen_gen::four_wheel_car {
 // step of the rate actually applied. No heap, no virtual calls.
 class controller {
  public:
-  static constexpr int ni = 0, nl = 3;
+  static constexpr int ni = 0, nl = 6;
   void reset(double t0, const double* x0) {
     const double t = t0;
     const double* x = x0;
@@ -56,9 +56,15 @@ class controller {
     latched_[0] = s_t;
     latched_[1] = tmp16;
     latched_[2] = tmp19;
+    latched_[3] = tmp16;
+    latched_[4] = 3.0;
+    latched_[5] = 0.0;
 
     mode_ = 0;
     mon_.fill(0.0);
+    std::array<double, nl + 1> nl_ = latched_;
+    plan(t, x, nl_, mode_);
+    latched_ = nl_;
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -81,7 +87,7 @@ class controller {
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 4 + 1> defs_{};
-  std::array<double, 1 + 1> mon_{};
+  std::array<double, 2 + 1> mon_{};
   int mode_ = 0;
   double margin_ = std::numeric_limits<double>::infinity();
   bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
@@ -112,6 +118,9 @@ class controller {
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
       const double g_dir = latched_[2];
+      const double g_travel = latched_[3];
+      const double g_m_pre = latched_[4];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::cos(s_phi);
       const double tmp1 = std::sin(s_phi);
       const double tmp2 = std::cos(s_theta);
@@ -121,27 +130,29 @@ class controller {
       const double tmp6 = tmp1/(tmp0*tmp5);
       const double tmp7 = std::sin(s_theta);
       const double tmp8 = tmp7/tmp2;
-      const double tmp9 = std::fabs(s_x);
+      const double tmp9 = g_dir*s_x;
       const double tmp10 = -g_c + tmp9;
       const double tmp11 = -g_t0 + s_t - 1.0;
-      const double tmp12 = g_c*g_dir;
+      const double tmp12 = g_dir*g_travel;
       const double tmp13 = tmp12/tmp2;
-      const double tmp14 = g_dir*tmp6/g_c;
-      const double tmp15 = g_c*g_c;
-      const double tmp16 = g_dir*g_dir;
-      const double tmp17 = tmp8*tmp16/tmp15;
-      const double tmp18 = 2.0*tmp14 + 3.0*tmp17;
-      const double tmp19 = tmp0*tmp0;
-      const double tmp20 = tmp5*tmp12*tmp18*tmp19;
-      const double tmp21 = tmp1*tmp1;
-      const double tmp22 = tmp7*tmp12*tmp21/(plant::s_l*tmp3);
-      const double tmp23 = -3.0*tmp20 - 3.0*tmp22;
-      const double tmp24 = std::fabs(tmp8);
-      const double tmp25 = std::sqrt(tmp24);
-      const double tmp26 = std::fabs(s_y);
-      const double tmp27 = nhgen::cube_root(tmp26);
-      const double tmp28 = std::fabs(tmp6);
-      const double tmp29 = tmp9 + tmp25 + tmp27 + tmp28;
+      const double tmp14 = tmp0*tmp0;
+      const double tmp15 = g_dir*g_m_pre*tmp6/g_travel;
+      const double tmp16 = g_travel*g_travel;
+      const double tmp17 = g_m_pre*g_m_pre;
+      const double tmp18 = g_dir*g_dir;
+      const double tmp19 = tmp8*tmp17*tmp18/tmp16;
+      const double tmp20 = 2.0*tmp15 + tmp19;
+      const double tmp21 = tmp5*tmp12*tmp14*tmp20;
+      const double tmp22 = tmp1*tmp1;
+      const double tmp23 = tmp7*tmp12*tmp22/(plant::s_l*tmp3);
+      const double tmp24 = -tmp21 - 3.0*tmp23;
+      const double tmp25 = std::fabs(tmp8);
+      const double tmp26 = std::sqrt(tmp25);
+      const double tmp27 = std::fabs(s_y);
+      const double tmp28 = nhgen::cube_root(tmp27);
+      const double tmp29 = std::fabs(tmp6);
+      const double tmp30 = std::fabs(s_x);
+      const double tmp31 = tmp26 + tmp28 + tmp29 + tmp30;
       defs_[0] = s_x;
       defs_[1] = tmp6;
       defs_[2] = tmp8;
@@ -149,8 +160,9 @@ class controller {
       g[0] = tmp10;
       g[1] = tmp11;
       u[0] = tmp13;
-      u[1] = tmp23;
-      mon_[0] = tmp29;
+      u[1] = tmp24;
+      mon_[0] = tmp31;
+      mon_[1] = g_pre_phase;
       f[0] = tmp2;
       f[1] = tmp0;
       f[2] = plant::s_l;
@@ -187,6 +199,7 @@ class controller {
       const double s_y = x[1];
       const double s_theta = x[2];
       const double s_phi = x[3];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::cos(s_phi);
       const double tmp1 = std::sin(s_phi);
       const double tmp2 = std::cos(s_theta);
@@ -227,6 +240,7 @@ class controller {
       u[0] = tmp20;
       u[1] = tmp29;
       mon_[0] = tmp30;
+      mon_[1] = g_pre_phase;
       f[0] = tmp2;
       f[1] = tmp0;
       f[2] = plant::s_l;
@@ -243,6 +257,7 @@ class controller {
     if (g[1] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -265,6 +280,7 @@ class controller {
       const double s_y = x[1];
       const double s_theta = x[2];
       const double s_phi = x[3];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::cos(s_phi);
       const double tmp1 = std::cos(s_theta);
       const double tmp2 = tmp1*tmp1;
@@ -291,6 +307,7 @@ class controller {
       u[0] = 0.0;
       u[1] = 0.0;
       mon_[0] = tmp17;
+      mon_[1] = g_pre_phase;
       f[0] = tmp1;
       f[1] = tmp0;
       f[2] = plant::s_l;
@@ -302,6 +319,7 @@ class controller {
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -332,6 +350,235 @@ class controller {
     nl_[0] = s_t;
     nl_[1] = tmp8;
     nl_[2] = tmp11;
+    nl_[3] = tmp8;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // The supervisor's choice by prediction (generator/synthesis/control_law.h,
+  // LatchPlan): each candidate's latched values, from x in mode `target`,
+  // predicted on the nominal model; the first whose prediction lasts the
+  // horizon is kept, else the one that lasted longest.
+  static constexpr int ncandidates = 5;
+  static constexpr double horizon = 5.0;
+  bool predicting_ = false, replanned_ = false;
+  void plan(double t, const double* x, std::array<double, nl + 1>& nl_, int target) {
+    if (predicting_) {  // a planned switch inside a prediction: the first candidate, and the prediction ends
+      candidate(0, t, x, nl_);
+      replanned_ = true;
+      return;
+    }
+    std::array<double, nl + 1> chosen = nl_;
+    double best = -1.0;
+    for (int q = 0; q < ncandidates; ++q) {
+      std::array<double, nl + 1> tried = nl_;
+      candidate(q, t, x, tried);
+      const double lasted = predict(t, x, tried, target);
+      if (lasted > best) {
+        best = lasted;
+        chosen = tried;
+      }
+      if (lasted >= horizon) break;
+    }
+    nl_ = chosen;
+  }
+  // How long the nominal closed loop from x0 stays finite, in the domain and
+  // at singular margin >= meta::singular_threshold (the horizon: all of it; a
+  // prediction that settles or re-plans has lasted).
+  double predict(double t, const double* x0, const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    std::array<double, meta::nx> xp{}, xs{}, k1{}, k2{}, k3{}, k4{};
+    std::array<double, meta::nu> up{};
+    for (std::size_t i = 0; i < xp.size(); ++i) xp[i] = x0[i];
+    const long long steps = std::llround(horizon / 0.001);
+    for (long long k = 0;; ++k) {
+      bool finite = true;
+      for (double v : xp) finite = finite && std::isfinite(v);
+      if (!finite || !plant::in_domain(xp.data()) || plant::singular_margin(xp.data()) < meta::singular_threshold)
+        return static_cast<double>(k) * 0.001;
+      if (k == steps) return horizon;
+      const double tk = t + static_cast<double>(k) * 0.001;
+      c.step(tk, xp.data(), up.data());
+      if (c.replanned_ || c.mode_ == 2) return horizon;
+      const double h = 0.001, h2 = 0.5 * h;
+      model_rhs(tk, xp.data(), up.data(), k1.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k1[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k2.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k2[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k3.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h * k3[i];
+      model_rhs(tk + h, xs.data(), up.data(), k4.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xp[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+  }
+  void candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    switch (q) {
+      case 0: candidate_0(t, x, nl_); break;
+      case 1: candidate_1(t, x, nl_); break;
+      case 2: candidate_2(t, x, nl_); break;
+      case 3: candidate_3(t, x, nl_); break;
+      case 4: candidate_4(t, x, nl_); break;
+      default: break;
+    }
+  }
+  // candidate 0: the spec's gains
+  void candidate_0(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_theta = x[2];
+    const double s_phi = x[3];
+    const double s_t = t;
+    const double tmp0 = std::cos(s_phi);
+    const double tmp1 = std::cos(s_theta);
+    const double tmp2 = tmp1*tmp1;
+    const double tmp3 = tmp1*tmp2;
+    const double tmp4 = std::sin(s_phi);
+    const double tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
+    const double tmp6 = std::fabs(tmp5);
+    const double tmp7 = std::sin(s_theta);
+    const double tmp8 = tmp7/tmp1;
+    const double tmp9 = std::fabs(tmp8);
+    const double tmp10 = std::sqrt(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_y);
+    const double tmp13 = nhgen::cube_root(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = 2.0*tmp14;
+    const double tmp16 = nhgen::max2(1.0, tmp15);
+    const double tmp17 = nhgen::sgn(s_x);
+    const double tmp18 = tmp17*tmp17;
+    const double tmp19 = tmp17 - tmp18 + 1.0;
+    nl_[0] = s_t;
+    nl_[1] = tmp16;
+    nl_[2] = tmp19;
+    nl_[3] = tmp16;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // candidate 1: forward
+  void candidate_1(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_theta = x[2];
+    const double s_phi = x[3];
+    const double s_t = t;
+    const double tmp0 = std::cos(s_phi);
+    const double tmp1 = std::cos(s_theta);
+    const double tmp2 = tmp1*tmp1;
+    const double tmp3 = tmp1*tmp2;
+    const double tmp4 = std::sin(s_phi);
+    const double tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
+    const double tmp6 = std::fabs(tmp5);
+    const double tmp7 = std::sin(s_theta);
+    const double tmp8 = tmp7/tmp1;
+    const double tmp9 = std::fabs(tmp8);
+    const double tmp10 = std::sqrt(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_y);
+    const double tmp13 = nhgen::cube_root(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = 2.0*tmp14;
+    const double tmp16 = nhgen::max2(1.0, tmp15);
+    const double tmp17 = -s_x + tmp16;
+    nl_[0] = s_t;
+    nl_[1] = tmp16;
+    nl_[2] = 1.0;
+    nl_[3] = tmp17;
+    nl_[4] = 3.0;
+    nl_[5] = 1.0;
+
+  }
+  // candidate 2: backward
+  void candidate_2(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_theta = x[2];
+    const double s_phi = x[3];
+    const double s_t = t;
+    const double tmp0 = std::cos(s_phi);
+    const double tmp1 = std::cos(s_theta);
+    const double tmp2 = tmp1*tmp1;
+    const double tmp3 = tmp1*tmp2;
+    const double tmp4 = std::sin(s_phi);
+    const double tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
+    const double tmp6 = std::fabs(tmp5);
+    const double tmp7 = std::sin(s_theta);
+    const double tmp8 = tmp7/tmp1;
+    const double tmp9 = std::fabs(tmp8);
+    const double tmp10 = std::sqrt(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_y);
+    const double tmp13 = nhgen::cube_root(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = 2.0*tmp14;
+    const double tmp16 = nhgen::max2(1.0, tmp15);
+    const double tmp17 = s_x + tmp16;
+    nl_[0] = s_t;
+    nl_[1] = tmp16;
+    nl_[2] = -1.0;
+    nl_[3] = tmp17;
+    nl_[4] = 3.0;
+    nl_[5] = 2.0;
+
+  }
+  // candidate 3: far forward
+  void candidate_3(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_t = t;
+    const double tmp0 = -s_x + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = 1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 3.0;
+
+  }
+  // candidate 4: far backward
+  void candidate_4(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_t = t;
+    const double tmp0 = s_x + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = -1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 4.0;
+
+  }
+  // the model the predictions integrate: the spec's dynamics, nominal, without perturbations
+  static void model_rhs(double t, const double* x, const double* u, double* dx) {
+    (void)t;
+    (void)u;
+    const double s_theta = x[2];
+    const double s_phi = x[3];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double tmp0 = std::cos(s_theta);
+    const double tmp1 = s_u1*tmp0;
+    const double tmp2 = std::sin(s_theta);
+    const double tmp3 = s_u1*tmp2;
+    const double tmp4 = std::tan(s_phi);
+    const double tmp5 = s_u1*tmp4/plant::s_l;
+    dx[0] = tmp1;
+    dx[1] = tmp3;
+    dx[2] = tmp5;
+    dx[3] = s_u2;
 
   }
 };

@@ -10,7 +10,7 @@ namespace nhgen_gen::four_wheel_car {
 struct meta {
   static constexpr const char* system = "four_wheel_car";
   static constexpr const char* method = "sigma-process";
-  static constexpr int nx = 4, nu = 2, nz = 4, nmon = 1, nmodes = 3;
+  static constexpr int nx = 4, nu = 2, nz = 4, nmon = 2, nmodes = 3;
   static constexpr double dt = 0.001;
   static constexpr double t_final = 20.0;
   static constexpr double success_radius = 0.01;
@@ -21,7 +21,7 @@ struct meta {
   static constexpr std::array<const char*, nx> state_names{ "x", "y", "theta", "phi", };
   static constexpr std::array<const char*, nu> input_names{ "u1", "u2", };
   static constexpr std::array<const char*, nz> chained_names{ "z1", "z2", "z3", "z4", };
-  static constexpr std::array<const char*, nmon> monitor_names{ "rho", };
+  static constexpr std::array<const char*, nmon> monitor_names{ "rho", "pre_phase", };
   static constexpr std::array<const char*, nmodes> mode_names{ "open-loop", "sigma", "hold", };
 };
 

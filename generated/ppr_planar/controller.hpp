@@ -56,6 +56,7 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
+
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {

@@ -18,14 +18,14 @@ extern "C" {
 #define NHGEN_UNDERWATER_VEHICLE_NX 6
 #define NHGEN_UNDERWATER_VEHICLE_NU 4
 #define NHGEN_UNDERWATER_VEHICLE_NZ 6
-#define NHGEN_UNDERWATER_VEHICLE_NMON 5
+#define NHGEN_UNDERWATER_VEHICLE_NMON 6
 #define NHGEN_UNDERWATER_VEHICLE_NMODES 3
 /* The sample time [s] the law was designed for: call step once every DT, u is held in between. */
 #define NHGEN_UNDERWATER_VEHICLE_DT 0.001
 /* The spec's simulation horizon [s] and success radius (|x - target| at the end). */
 #define NHGEN_UNDERWATER_VEHICLE_T_FINAL 20.0
 #define NHGEN_UNDERWATER_VEHICLE_SUCCESS_RADIUS 0.01
-#define NHGEN_UNDERWATER_VEHICLE_CONTROLLER_BYTES 320
+#define NHGEN_UNDERWATER_VEHICLE_CONTROLLER_BYTES 384
 
 #ifndef NHGEN_C_NOEXCEPT
 #ifdef __cplusplus

@@ -19,7 +19,7 @@ namespace nhgen_gen::underwater_vehicle {
 // step of the rate actually applied. No heap, no virtual calls.
 class controller {
  public:
-  static constexpr int ni = 8, nl = 3;
+  static constexpr int ni = 8, nl = 6;
   void reset(double t0, const double* x0) {
     const double t = t0;
     const double* x = x0;
@@ -72,9 +72,15 @@ class controller {
     latched_[0] = s_t;
     latched_[1] = tmp22;
     latched_[2] = tmp25;
+    latched_[3] = tmp22;
+    latched_[4] = 3.0;
+    latched_[5] = 0.0;
 
     mode_ = 0;
     mon_.fill(0.0);
+    std::array<double, nl + 1> nl_ = latched_;
+    plan(t, x, nl_, mode_);
+    latched_ = nl_;
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -97,7 +103,7 @@ class controller {
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 10 + 1> defs_{};
-  std::array<double, 5 + 1> mon_{};
+  std::array<double, 6 + 1> mon_{};
   int mode_ = 0;
   double margin_ = std::numeric_limits<double>::infinity();
   bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
@@ -138,6 +144,9 @@ class controller {
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
       const double g_dir = latched_[2];
+      const double g_travel = latched_[3];
+      const double g_m_pre = latched_[4];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::sin(s_psi);
       const double tmp1 = std::cos(s_psi);
       const double tmp2 = tmp0/tmp1;
@@ -149,69 +158,68 @@ class controller {
       const double tmp8 = g_zeta2 + tmp2;
       const double tmp9 = g_zeta3 + tmp6;
       const double tmp10 = g_zeta4 + s_phi;
-      const double tmp11 = std::fabs(s_x);
+      const double tmp11 = g_dir*s_x;
       const double tmp12 = -g_c + tmp11;
       const double tmp13 = -g_t0 + s_t - 1.0;
-      const double tmp14 = nhgen::sgn(tmp7);
-      const double tmp15 = std::fabs(tmp7);
-      const double tmp16 = std::sqrt(tmp15);
-      const double tmp17 = 2.23606797749979*tmp14*tmp16;
-      const double tmp18 = g_c*g_dir;
-      const double tmp19 = 2.0*g_w1 - 3.0*tmp17 + 2.0*tmp18;
+      const double tmp14 = g_dir*g_travel;
+      const double tmp15 = nhgen::sgn(tmp7);
+      const double tmp16 = std::fabs(tmp7);
+      const double tmp17 = std::sqrt(tmp16);
+      const double tmp18 = 2.23606797749979*tmp15*tmp17;
+      const double tmp19 = 2.0*g_w1 + 2.0*tmp14 - 3.0*tmp18;
       const double tmp20 = 0.5*tmp19/tmp5;
       const double tmp21 = std::fabs(tmp10);
       const double tmp22 = std::sqrt(tmp21);
       const double tmp23 = nhgen::sgn(tmp10);
       const double tmp24 = 2.23606797749979*tmp22*tmp23;
-      const double tmp25 = tmp1*tmp1;
-      const double tmp26 = g_dir*g_dir;
-      const double tmp27 = tmp2*tmp26;
-      const double tmp28 = std::fabs(tmp8);
-      const double tmp29 = std::sqrt(tmp28);
-      const double tmp30 = nhgen::sgn(tmp8);
-      const double tmp31 = 2.23606797749979*tmp29*tmp30;
-      const double tmp32 = -2.0*g_w2 + 6.0*tmp27 + 3.0*tmp31;
-      const double tmp33 = tmp3*tmp32;
-      const double tmp34 = tmp25*tmp33;
-      const double tmp35 = s_phi*tmp26;
-      const double tmp36 = g_w4 - 1.5*tmp24 + 0.5*tmp34 - 3.0*tmp35;
-      const double tmp37 = std::cos(s_phi);
-      const double tmp38 = tmp0*tmp33;
-      const double tmp39 = tmp37*tmp38;
-      const double tmp40 = std::sin(s_phi);
-      const double tmp41 = tmp1*tmp32;
-      const double tmp42 = tmp40*tmp41;
-      const double tmp43 = tmp6*tmp26;
-      const double tmp44 = std::fabs(tmp9);
-      const double tmp45 = std::sqrt(tmp44);
-      const double tmp46 = nhgen::sgn(tmp9);
-      const double tmp47 = 2.23606797749979*tmp45*tmp46;
-      const double tmp48 = -2.0*g_w3 + 6.0*tmp43 + 3.0*tmp47;
-      const double tmp49 = tmp4*tmp48;
-      const double tmp50 = tmp37*tmp49;
-      const double tmp51 = tmp39 - tmp42 + tmp50;
-      const double tmp52 = 0.5*tmp5*tmp51;
-      const double tmp53 = tmp40*tmp49;
-      const double tmp54 = tmp37*tmp41;
-      const double tmp55 = tmp38*tmp40;
-      const double tmp56 = tmp53 + tmp54 + tmp55;
-      const double tmp57 = -0.5*tmp5*tmp56;
-      const double tmp58 = -tmp18;
-      const double tmp59 = 3.0*tmp27;
-      const double tmp60 = 3.0*tmp43;
-      const double tmp61 = 3.0*tmp35;
-      const double tmp62 = -5.5*tmp14;
-      const double tmp63 = -5.5*tmp30;
-      const double tmp64 = -5.5*tmp46;
-      const double tmp65 = -5.5*tmp23;
-      const double tmp66 = std::fabs(s_y);
+      const double tmp25 = g_dir*g_dir;
+      const double tmp26 = g_m_pre*tmp25;
+      const double tmp27 = s_phi*tmp26;
+      const double tmp28 = tmp1*tmp1;
+      const double tmp29 = std::fabs(tmp8);
+      const double tmp30 = std::sqrt(tmp29);
+      const double tmp31 = nhgen::sgn(tmp8);
+      const double tmp32 = 2.23606797749979*tmp30*tmp31;
+      const double tmp33 = tmp2*tmp26;
+      const double tmp34 = -2.0*g_w2 + 3.0*tmp32 + 2.0*tmp33;
+      const double tmp35 = tmp3*tmp34;
+      const double tmp36 = tmp28*tmp35;
+      const double tmp37 = g_w4 - 1.5*tmp24 - tmp27 + 0.5*tmp36;
+      const double tmp38 = std::cos(s_phi);
+      const double tmp39 = tmp6*tmp26;
+      const double tmp40 = std::fabs(tmp9);
+      const double tmp41 = std::sqrt(tmp40);
+      const double tmp42 = nhgen::sgn(tmp9);
+      const double tmp43 = 2.23606797749979*tmp41*tmp42;
+      const double tmp44 = -2.0*g_w3 + 2.0*tmp39 + 3.0*tmp43;
+      const double tmp45 = tmp4*tmp44;
+      const double tmp46 = tmp38*tmp45;
+      const double tmp47 = std::sin(s_phi);
+      const double tmp48 = tmp1*tmp34;
+      const double tmp49 = tmp47*tmp48;
+      const double tmp50 = tmp0*tmp35;
+      const double tmp51 = tmp38*tmp50;
+      const double tmp52 = tmp46 - tmp49 + tmp51;
+      const double tmp53 = 0.5*tmp5*tmp52;
+      const double tmp54 = tmp47*tmp50;
+      const double tmp55 = tmp38*tmp48;
+      const double tmp56 = tmp45*tmp47;
+      const double tmp57 = tmp54 + tmp55 + tmp56;
+      const double tmp58 = -0.5*tmp5*tmp57;
+      const double tmp59 = -tmp14;
+      const double tmp60 = -5.5*tmp15;
+      const double tmp61 = -5.5*tmp31;
+      const double tmp62 = -5.5*tmp42;
+      const double tmp63 = -5.5*tmp23;
+      const double tmp64 = std::fabs(s_y);
+      const double tmp65 = std::sqrt(tmp64);
+      const double tmp66 = std::fabs(s_z);
       const double tmp67 = std::sqrt(tmp66);
-      const double tmp68 = std::fabs(s_z);
-      const double tmp69 = std::sqrt(tmp68);
-      const double tmp70 = std::fabs(tmp2);
-      const double tmp71 = std::fabs(tmp6);
-      const double tmp72 = std::fabs(s_phi);
-      const double tmp73 = tmp11 + tmp67 + tmp69 + tmp70 + tmp71 + tmp72;
+      const double tmp68 = std::fabs(tmp2);
+      const double tmp69 = std::fabs(s_x);
+      const double tmp70 = std::fabs(tmp6);
+      const double tmp71 = std::fabs(s_phi);
+      const double tmp72 = tmp65 + tmp67 + tmp68 + tmp69 + tmp70 + tmp71;
       defs_[0] = s_x;
       defs_[1] = tmp2;
       defs_[2] = s_y;
@@ -225,22 +233,23 @@ class controller {
       g[0] = tmp12;
       g[1] = tmp13;
       u[0] = tmp20;
-      u[1] = tmp36;
-      u[2] = tmp52;
-      u[3] = tmp57;
-      r[0] = tmp58;
-      r[1] = tmp59;
-      r[2] = tmp60;
-      r[3] = tmp61;
-      r[4] = tmp62;
-      r[5] = tmp63;
-      r[6] = tmp64;
-      r[7] = tmp65;
-      mon_[0] = tmp73;
-      mon_[1] = tmp7;
-      mon_[2] = tmp8;
-      mon_[3] = tmp9;
-      mon_[4] = tmp10;
+      u[1] = tmp37;
+      u[2] = tmp53;
+      u[3] = tmp58;
+      r[0] = tmp59;
+      r[1] = tmp33;
+      r[2] = tmp39;
+      r[3] = tmp27;
+      r[4] = tmp60;
+      r[5] = tmp61;
+      r[6] = tmp62;
+      r[7] = tmp63;
+      mon_[0] = tmp72;
+      mon_[1] = g_pre_phase;
+      mon_[2] = tmp7;
+      mon_[3] = tmp8;
+      mon_[4] = tmp9;
+      mon_[5] = tmp10;
       f[0] = tmp1;
       f[1] = tmp4;
 
@@ -286,6 +295,7 @@ class controller {
       const double g_w2 = internal_[5];
       const double g_w3 = internal_[6];
       const double g_w4 = internal_[7];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::sin(s_psi);
       const double tmp1 = std::cos(s_psi);
       const double tmp2 = tmp0/tmp1;
@@ -385,10 +395,11 @@ class controller {
       r[6] = tmp71;
       r[7] = tmp72;
       mon_[0] = tmp73;
-      mon_[1] = tmp7;
-      mon_[2] = tmp8;
-      mon_[3] = tmp9;
-      mon_[4] = tmp10;
+      mon_[1] = g_pre_phase;
+      mon_[2] = tmp7;
+      mon_[3] = tmp8;
+      mon_[4] = tmp9;
+      mon_[5] = tmp10;
       f[0] = tmp1;
       f[1] = tmp4;
 
@@ -404,6 +415,7 @@ class controller {
     if (g[1] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -436,6 +448,7 @@ class controller {
       const double g_w2 = internal_[5];
       const double g_w3 = internal_[6];
       const double g_w4 = internal_[7];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::sin(s_psi);
       const double tmp1 = std::cos(s_psi);
       const double tmp2 = tmp0/tmp1;
@@ -528,10 +541,11 @@ class controller {
       r[6] = tmp65;
       r[7] = tmp66;
       mon_[0] = tmp67;
-      mon_[1] = tmp7;
-      mon_[2] = tmp8;
-      mon_[3] = tmp9;
-      mon_[4] = tmp10;
+      mon_[1] = g_pre_phase;
+      mon_[2] = tmp7;
+      mon_[3] = tmp8;
+      mon_[4] = tmp9;
+      mon_[5] = tmp10;
       f[0] = tmp1;
       f[1] = tmp4;
 
@@ -542,6 +556,7 @@ class controller {
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -578,6 +593,268 @@ class controller {
     nl_[0] = s_t;
     nl_[1] = tmp12;
     nl_[2] = tmp15;
+    nl_[3] = tmp12;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // The supervisor's choice by prediction (generator/synthesis/control_law.h,
+  // LatchPlan): each candidate's latched values, from x in mode `target`,
+  // predicted on the nominal model; the first whose prediction lasts the
+  // horizon is kept, else the one that lasted longest.
+  static constexpr int ncandidates = 5;
+  static constexpr double horizon = 5.0;
+  bool predicting_ = false, replanned_ = false;
+  void plan(double t, const double* x, std::array<double, nl + 1>& nl_, int target) {
+    if (predicting_) {  // a planned switch inside a prediction: the first candidate, and the prediction ends
+      candidate(0, t, x, nl_);
+      replanned_ = true;
+      return;
+    }
+    std::array<double, nl + 1> chosen = nl_;
+    double best = -1.0;
+    for (int q = 0; q < ncandidates; ++q) {
+      std::array<double, nl + 1> tried = nl_;
+      candidate(q, t, x, tried);
+      const double lasted = predict(t, x, tried, target);
+      if (lasted > best) {
+        best = lasted;
+        chosen = tried;
+      }
+      if (lasted >= horizon) break;
+    }
+    nl_ = chosen;
+  }
+  // How long the nominal closed loop from x0 stays finite, in the domain and
+  // at singular margin >= meta::singular_threshold (the horizon: all of it; a
+  // prediction that settles or re-plans has lasted).
+  double predict(double t, const double* x0, const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    std::array<double, meta::nx> xp{}, xs{}, k1{}, k2{}, k3{}, k4{};
+    std::array<double, meta::nu> up{};
+    for (std::size_t i = 0; i < xp.size(); ++i) xp[i] = x0[i];
+    const long long steps = std::llround(horizon / 0.001);
+    for (long long k = 0;; ++k) {
+      bool finite = true;
+      for (double v : xp) finite = finite && std::isfinite(v);
+      if (!finite || !plant::in_domain(xp.data()) || plant::singular_margin(xp.data()) < meta::singular_threshold)
+        return static_cast<double>(k) * 0.001;
+      if (k == steps) return horizon;
+      const double tk = t + static_cast<double>(k) * 0.001;
+      c.step(tk, xp.data(), up.data());
+      if (c.replanned_ || c.mode_ == 2) return horizon;
+      const double h = 0.001, h2 = 0.5 * h;
+      model_rhs(tk, xp.data(), up.data(), k1.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k1[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k2.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k2[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k3.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h * k3[i];
+      model_rhs(tk + h, xs.data(), up.data(), k4.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xp[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+  }
+  void candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    switch (q) {
+      case 0: candidate_0(t, x, nl_); break;
+      case 1: candidate_1(t, x, nl_); break;
+      case 2: candidate_2(t, x, nl_); break;
+      case 3: candidate_3(t, x, nl_); break;
+      case 4: candidate_4(t, x, nl_); break;
+      default: break;
+    }
+  }
+  // candidate 0: the spec's gains
+  void candidate_0(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_z = x[2];
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_t = t;
+    const double tmp0 = std::sin(s_psi);
+    const double tmp1 = std::cos(s_psi);
+    const double tmp2 = tmp0/tmp1;
+    const double tmp3 = std::fabs(tmp2);
+    const double tmp4 = std::fabs(s_y);
+    const double tmp5 = std::sqrt(tmp4);
+    const double tmp6 = nhgen::max2(tmp3, tmp5);
+    const double tmp7 = std::cos(s_theta);
+    const double tmp8 = std::sin(s_theta);
+    const double tmp9 = -tmp8/(tmp1*tmp7);
+    const double tmp10 = std::fabs(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_z);
+    const double tmp13 = std::sqrt(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = std::fabs(s_phi);
+    const double tmp16 = nhgen::max2(tmp14, tmp15);
+    const double tmp17 = 2.0*tmp16;
+    const double tmp18 = nhgen::max2(1.0, tmp17);
+    const double tmp19 = nhgen::sgn(s_x);
+    const double tmp20 = tmp19*tmp19;
+    const double tmp21 = tmp19 - tmp20 + 1.0;
+    nl_[0] = s_t;
+    nl_[1] = tmp18;
+    nl_[2] = tmp21;
+    nl_[3] = tmp18;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // candidate 1: forward
+  void candidate_1(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_z = x[2];
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_t = t;
+    const double tmp0 = std::sin(s_psi);
+    const double tmp1 = std::cos(s_psi);
+    const double tmp2 = tmp0/tmp1;
+    const double tmp3 = std::fabs(tmp2);
+    const double tmp4 = std::fabs(s_y);
+    const double tmp5 = std::sqrt(tmp4);
+    const double tmp6 = nhgen::max2(tmp3, tmp5);
+    const double tmp7 = std::cos(s_theta);
+    const double tmp8 = std::sin(s_theta);
+    const double tmp9 = -tmp8/(tmp1*tmp7);
+    const double tmp10 = std::fabs(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_z);
+    const double tmp13 = std::sqrt(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = std::fabs(s_phi);
+    const double tmp16 = nhgen::max2(tmp14, tmp15);
+    const double tmp17 = 2.0*tmp16;
+    const double tmp18 = nhgen::max2(1.0, tmp17);
+    const double tmp19 = -s_x + tmp18;
+    nl_[0] = s_t;
+    nl_[1] = tmp18;
+    nl_[2] = 1.0;
+    nl_[3] = tmp19;
+    nl_[4] = 3.0;
+    nl_[5] = 1.0;
+
+  }
+  // candidate 2: backward
+  void candidate_2(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_z = x[2];
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_t = t;
+    const double tmp0 = std::sin(s_psi);
+    const double tmp1 = std::cos(s_psi);
+    const double tmp2 = tmp0/tmp1;
+    const double tmp3 = std::fabs(tmp2);
+    const double tmp4 = std::fabs(s_y);
+    const double tmp5 = std::sqrt(tmp4);
+    const double tmp6 = nhgen::max2(tmp3, tmp5);
+    const double tmp7 = std::cos(s_theta);
+    const double tmp8 = std::sin(s_theta);
+    const double tmp9 = -tmp8/(tmp1*tmp7);
+    const double tmp10 = std::fabs(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_z);
+    const double tmp13 = std::sqrt(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = std::fabs(s_phi);
+    const double tmp16 = nhgen::max2(tmp14, tmp15);
+    const double tmp17 = 2.0*tmp16;
+    const double tmp18 = nhgen::max2(1.0, tmp17);
+    const double tmp19 = s_x + tmp18;
+    nl_[0] = s_t;
+    nl_[1] = tmp18;
+    nl_[2] = -1.0;
+    nl_[3] = tmp19;
+    nl_[4] = 3.0;
+    nl_[5] = 2.0;
+
+  }
+  // candidate 3: far forward
+  void candidate_3(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_t = t;
+    const double tmp0 = -s_x + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = 1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 3.0;
+
+  }
+  // candidate 4: far backward
+  void candidate_4(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_t = t;
+    const double tmp0 = s_x + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = -1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 4.0;
+
+  }
+  // the model the predictions integrate: the spec's dynamics, nominal, without perturbations
+  static void model_rhs(double t, const double* x, const double* u, double* dx) {
+    (void)t;
+    (void)u;
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double s_u3 = u[2];
+    const double s_u4 = u[3];
+    const double tmp0 = std::cos(s_psi);
+    const double tmp1 = std::cos(s_theta);
+    const double tmp2 = s_u1*tmp1;
+    const double tmp3 = tmp0*tmp2;
+    const double tmp4 = std::sin(s_psi);
+    const double tmp5 = tmp2*tmp4;
+    const double tmp6 = std::sin(s_theta);
+    const double tmp7 = -s_u1*tmp6;
+    const double tmp8 = std::tan(s_theta);
+    const double tmp9 = std::cos(s_phi);
+    const double tmp10 = s_u4*tmp9;
+    const double tmp11 = tmp8*tmp10;
+    const double tmp12 = std::sin(s_phi);
+    const double tmp13 = s_u3*tmp12;
+    const double tmp14 = tmp8*tmp13;
+    const double tmp15 = s_u2 + tmp11 + tmp14;
+    const double tmp16 = s_u3*tmp9;
+    const double tmp17 = s_u4*tmp12;
+    const double tmp18 = tmp16 - tmp17;
+    const double tmp19 = tmp10/tmp1;
+    const double tmp20 = tmp13/tmp1;
+    const double tmp21 = tmp19 + tmp20;
+    dx[0] = tmp3;
+    dx[1] = tmp5;
+    dx[2] = tmp7;
+    dx[3] = tmp15;
+    dx[4] = tmp18;
+    dx[5] = tmp21;
 
   }
 };

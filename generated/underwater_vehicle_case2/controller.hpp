@@ -19,7 +19,7 @@ namespace nhgen_gen::underwater_vehicle_case2 {
 // step of the rate actually applied. No heap, no virtual calls.
 class controller {
  public:
-  static constexpr int ni = 12, nl = 3;
+  static constexpr int ni = 12, nl = 6;
   void reset(double t0, const double* x0) {
     const double t = t0;
     const double* x = x0;
@@ -76,9 +76,15 @@ class controller {
     latched_[0] = s_t;
     latched_[1] = tmp22;
     latched_[2] = tmp25;
+    latched_[3] = tmp22;
+    latched_[4] = 3.0;
+    latched_[5] = 0.0;
 
     mode_ = 0;
     mon_.fill(0.0);
+    std::array<double, nl + 1> nl_ = latched_;
+    plan(t, x, nl_, mode_);
+    latched_ = nl_;
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -101,7 +107,7 @@ class controller {
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
   std::array<double, 10 + 1> defs_{};
-  std::array<double, 9 + 1> mon_{};
+  std::array<double, 10 + 1> mon_{};
   int mode_ = 0;
   double margin_ = std::numeric_limits<double>::infinity();
   bool evaluate(double t, const double* x, double* u, double* r, bool may_switch) {
@@ -146,6 +152,9 @@ class controller {
       const double g_t0 = latched_[0];
       const double g_c = latched_[1];
       const double g_dir = latched_[2];
+      const double g_travel = latched_[3];
+      const double g_m_pre = latched_[4];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::sin(s_psi);
       const double tmp1 = std::cos(s_psi);
       const double tmp2 = tmp0/tmp1;
@@ -157,143 +166,142 @@ class controller {
       const double tmp8 = g_zeta2 + tmp2;
       const double tmp9 = g_zeta3 + tmp6;
       const double tmp10 = g_zeta4 + s_phi;
-      const double tmp11 = std::fabs(s_x);
+      const double tmp11 = g_dir*s_x;
       const double tmp12 = -g_c + tmp11;
       const double tmp13 = -g_t0 + s_t - 1.0;
-      const double tmp14 = 2.0*tmp2;
-      const double tmp15 = std::sin(tmp14);
-      const double tmp16 = std::sin(s_x);
-      const double tmp17 = 3.0*tmp15 + 5.0*tmp16;
-      const double tmp18 = s_x*tmp17;
-      const double tmp19 = g_theta_hat1*tmp18;
-      const double tmp20 = nhgen::sgn(tmp7);
-      const double tmp21 = std::fabs(tmp7);
-      const double tmp22 = std::sqrt(tmp21);
-      const double tmp23 = 2.23606797749979*tmp20*tmp22;
-      const double tmp24 = g_c*g_dir;
-      const double tmp25 = -2.0*g_w1 + 2.0*tmp7 + 0.2*tmp19 + 3.0*tmp23 - 2.0*tmp24;
-      const double tmp26 = -0.5*tmp25/tmp5;
+      const double tmp14 = g_dir*g_travel;
+      const double tmp15 = 2.0*tmp2;
+      const double tmp16 = std::sin(tmp15);
+      const double tmp17 = std::sin(s_x);
+      const double tmp18 = 3.0*tmp16 + 5.0*tmp17;
+      const double tmp19 = s_x*tmp18;
+      const double tmp20 = g_theta_hat1*tmp19;
+      const double tmp21 = nhgen::sgn(tmp7);
+      const double tmp22 = std::fabs(tmp7);
+      const double tmp23 = std::sqrt(tmp22);
+      const double tmp24 = 2.23606797749979*tmp21*tmp23;
+      const double tmp25 = 2.0*g_w1 - 2.0*tmp7 + 2.0*tmp14 - 0.2*tmp20 - 3.0*tmp24;
+      const double tmp26 = 0.5*tmp25/tmp5;
       const double tmp27 = std::fabs(tmp10);
       const double tmp28 = std::sqrt(tmp27);
       const double tmp29 = nhgen::sgn(tmp10);
       const double tmp30 = 2.23606797749979*tmp28*tmp29;
       const double tmp31 = tmp1*tmp1;
-      const double tmp32 = g_dir*g_dir;
-      const double tmp33 = tmp2*tmp32;
-      const double tmp34 = std::fabs(tmp8);
-      const double tmp35 = std::sqrt(tmp34);
-      const double tmp36 = nhgen::sgn(tmp8);
-      const double tmp37 = 2.23606797749979*tmp35*tmp36;
-      const double tmp38 = s_t*s_y;
-      const double tmp39 = s_x + tmp38;
-      const double tmp40 = tmp0*tmp39;
-      const double tmp41 = g_theta_hat2*tmp40;
-      const double tmp42 = tmp41/tmp1;
-      const double tmp43 = -2.0*g_w2 + 2.0*tmp8 + 6.0*tmp33 + 3.0*tmp37 + 2.0*tmp42;
-      const double tmp44 = tmp3*tmp43;
-      const double tmp45 = tmp31*tmp44;
-      const double tmp46 = s_phi*s_t;
-      const double tmp47 = s_z*tmp3/tmp5;
-      const double tmp48 = s_z + tmp46 - tmp47;
-      const double tmp49 = s_phi*tmp48;
-      const double tmp50 = g_theta_hat4*tmp49;
-      const double tmp51 = s_phi*tmp32;
-      const double tmp52 = g_w4 - tmp10 - 1.5*tmp30 + 0.5*tmp45 - tmp50 - 3.0*tmp51;
-      const double tmp53 = std::cos(s_phi);
-      const double tmp54 = tmp6*tmp32;
-      const double tmp55 = std::sin(tmp6);
-      const double tmp56 = std::cos(s_z);
-      const double tmp57 = 5.0*tmp55 + 2.0*tmp56;
-      const double tmp58 = tmp3*tmp57;
-      const double tmp59 = g_theta_hat3*tmp58;
-      const double tmp60 = tmp59/tmp5;
-      const double tmp61 = std::fabs(tmp9);
-      const double tmp62 = std::sqrt(tmp61);
-      const double tmp63 = nhgen::sgn(tmp9);
-      const double tmp64 = 2.23606797749979*tmp62*tmp63;
-      const double tmp65 = -2.0*g_w3 + 2.0*tmp9 + 6.0*tmp54 - 0.2*tmp60 + 3.0*tmp64;
-      const double tmp66 = tmp4*tmp65;
-      const double tmp67 = tmp53*tmp66;
-      const double tmp68 = tmp0*tmp44;
-      const double tmp69 = tmp53*tmp68;
-      const double tmp70 = std::sin(s_phi);
-      const double tmp71 = tmp1*tmp43;
-      const double tmp72 = tmp70*tmp71;
-      const double tmp73 = tmp67 + tmp69 - tmp72;
-      const double tmp74 = 0.5*tmp5*tmp73;
-      const double tmp75 = tmp53*tmp71;
-      const double tmp76 = tmp68*tmp70;
-      const double tmp77 = tmp66*tmp70;
-      const double tmp78 = tmp75 + tmp76 + tmp77;
-      const double tmp79 = -0.5*tmp5*tmp78;
-      const double tmp80 = -tmp24;
-      const double tmp81 = 3.0*tmp33;
-      const double tmp82 = 3.0*tmp54;
-      const double tmp83 = 3.0*tmp51;
-      const double tmp84 = -5.5*tmp20;
-      const double tmp85 = -5.5*tmp36;
-      const double tmp86 = -5.5*tmp63;
-      const double tmp87 = -5.5*tmp29;
-      const double tmp88 = 20.0*tmp7;
-      const double tmp89 = nhgen::sat(tmp88);
-      const double tmp90 = -20.0*tmp7 + tmp89;
-      const double tmp91 = std::fabs(g_theta_hat1);
-      const double tmp92 = tmp91 - 10.0;
-      const double tmp93 = nhgen::sgn(tmp92);
-      const double tmp94 = tmp93 + 1.0;
-      const double tmp95 = -0.025*tmp19*tmp90;
-      const double tmp96 = nhgen::sgn(tmp95);
-      const double tmp97 = tmp96 + 1.0;
-      const double tmp98 = tmp94*tmp97;
-      const double tmp99 = -tmp98 + 4.0;
-      const double tmp100 = -0.00625*tmp18*tmp90*tmp99;
-      const double tmp101 = 20.0*tmp8;
-      const double tmp102 = nhgen::sat(tmp101);
-      const double tmp103 = -20.0*tmp8 + tmp102;
-      const double tmp104 = std::fabs(g_theta_hat2);
-      const double tmp105 = tmp104 - 10.0;
-      const double tmp106 = nhgen::sgn(tmp105);
-      const double tmp107 = tmp106 + 1.0;
-      const double tmp108 = -0.25*tmp41*tmp103/tmp1;
-      const double tmp109 = nhgen::sgn(tmp108);
-      const double tmp110 = tmp109 + 1.0;
-      const double tmp111 = tmp107*tmp110;
-      const double tmp112 = -tmp111 + 4.0;
-      const double tmp113 = -0.0625*tmp40*tmp103*tmp112/tmp1;
-      const double tmp114 = 20.0*tmp9;
-      const double tmp115 = nhgen::sat(tmp114);
-      const double tmp116 = -20.0*tmp9 + tmp115;
-      const double tmp117 = 0.025*tmp59*tmp116/tmp5;
-      const double tmp118 = nhgen::sgn(tmp117);
-      const double tmp119 = tmp118 + 1.0;
-      const double tmp120 = std::fabs(g_theta_hat3);
-      const double tmp121 = tmp120 - 10.0;
-      const double tmp122 = nhgen::sgn(tmp121);
-      const double tmp123 = tmp122 + 1.0;
-      const double tmp124 = tmp119*tmp123;
-      const double tmp125 = -tmp124 + 4.0;
-      const double tmp126 = 0.00625*tmp58*tmp116*tmp125/tmp5;
-      const double tmp127 = 20.0*tmp10;
-      const double tmp128 = nhgen::sat(tmp127);
-      const double tmp129 = -20.0*tmp10 + tmp128;
-      const double tmp130 = std::fabs(g_theta_hat4);
-      const double tmp131 = tmp130 - 10.0;
-      const double tmp132 = nhgen::sgn(tmp131);
-      const double tmp133 = tmp132 + 1.0;
-      const double tmp134 = -0.25*tmp50*tmp129;
-      const double tmp135 = nhgen::sgn(tmp134);
-      const double tmp136 = tmp135 + 1.0;
-      const double tmp137 = tmp133*tmp136;
-      const double tmp138 = -tmp137 + 4.0;
-      const double tmp139 = -0.0625*tmp49*tmp129*tmp138;
-      const double tmp140 = std::fabs(s_y);
+      const double tmp32 = std::fabs(tmp8);
+      const double tmp33 = std::sqrt(tmp32);
+      const double tmp34 = nhgen::sgn(tmp8);
+      const double tmp35 = 2.23606797749979*tmp33*tmp34;
+      const double tmp36 = s_t*s_y;
+      const double tmp37 = s_x + tmp36;
+      const double tmp38 = tmp0*tmp37;
+      const double tmp39 = g_theta_hat2*tmp38;
+      const double tmp40 = tmp39/tmp1;
+      const double tmp41 = g_dir*g_dir;
+      const double tmp42 = g_m_pre*tmp41;
+      const double tmp43 = tmp2*tmp42;
+      const double tmp44 = -2.0*g_w2 + 2.0*tmp8 + 3.0*tmp35 + 2.0*tmp40 + 2.0*tmp43;
+      const double tmp45 = tmp3*tmp44;
+      const double tmp46 = tmp31*tmp45;
+      const double tmp47 = s_phi*tmp42;
+      const double tmp48 = s_phi*s_t;
+      const double tmp49 = s_z*tmp3/tmp5;
+      const double tmp50 = s_z + tmp48 - tmp49;
+      const double tmp51 = s_phi*tmp50;
+      const double tmp52 = g_theta_hat4*tmp51;
+      const double tmp53 = g_w4 - tmp10 - 1.5*tmp30 + 0.5*tmp46 - tmp47 - tmp52;
+      const double tmp54 = std::cos(s_phi);
+      const double tmp55 = tmp0*tmp45;
+      const double tmp56 = tmp54*tmp55;
+      const double tmp57 = std::sin(tmp6);
+      const double tmp58 = std::cos(s_z);
+      const double tmp59 = 5.0*tmp57 + 2.0*tmp58;
+      const double tmp60 = tmp3*tmp59;
+      const double tmp61 = g_theta_hat3*tmp60;
+      const double tmp62 = tmp61/tmp5;
+      const double tmp63 = tmp6*tmp42;
+      const double tmp64 = std::fabs(tmp9);
+      const double tmp65 = std::sqrt(tmp64);
+      const double tmp66 = nhgen::sgn(tmp9);
+      const double tmp67 = 2.23606797749979*tmp65*tmp66;
+      const double tmp68 = 2.0*g_w3 - 2.0*tmp9 + 0.2*tmp62 - 2.0*tmp63 - 3.0*tmp67;
+      const double tmp69 = tmp4*tmp68;
+      const double tmp70 = tmp54*tmp69;
+      const double tmp71 = std::sin(s_phi);
+      const double tmp72 = tmp1*tmp44;
+      const double tmp73 = tmp71*tmp72;
+      const double tmp74 = tmp56 - tmp70 - tmp73;
+      const double tmp75 = 0.5*tmp5*tmp74;
+      const double tmp76 = tmp55*tmp71;
+      const double tmp77 = tmp54*tmp72;
+      const double tmp78 = tmp69*tmp71;
+      const double tmp79 = tmp76 + tmp77 - tmp78;
+      const double tmp80 = -0.5*tmp5*tmp79;
+      const double tmp81 = -tmp14;
+      const double tmp82 = -5.5*tmp21;
+      const double tmp83 = -5.5*tmp34;
+      const double tmp84 = -5.5*tmp66;
+      const double tmp85 = -5.5*tmp29;
+      const double tmp86 = 20.0*tmp7;
+      const double tmp87 = nhgen::sat(tmp86);
+      const double tmp88 = -20.0*tmp7 + tmp87;
+      const double tmp89 = std::fabs(g_theta_hat1);
+      const double tmp90 = tmp89 - 10.0;
+      const double tmp91 = nhgen::sgn(tmp90);
+      const double tmp92 = tmp91 + 1.0;
+      const double tmp93 = -0.025*tmp20*tmp88;
+      const double tmp94 = nhgen::sgn(tmp93);
+      const double tmp95 = tmp94 + 1.0;
+      const double tmp96 = tmp92*tmp95;
+      const double tmp97 = -tmp96 + 4.0;
+      const double tmp98 = -0.00625*tmp19*tmp88*tmp97;
+      const double tmp99 = 20.0*tmp8;
+      const double tmp100 = nhgen::sat(tmp99);
+      const double tmp101 = -20.0*tmp8 + tmp100;
+      const double tmp102 = std::fabs(g_theta_hat2);
+      const double tmp103 = tmp102 - 10.0;
+      const double tmp104 = nhgen::sgn(tmp103);
+      const double tmp105 = tmp104 + 1.0;
+      const double tmp106 = -0.25*tmp39*tmp101/tmp1;
+      const double tmp107 = nhgen::sgn(tmp106);
+      const double tmp108 = tmp107 + 1.0;
+      const double tmp109 = tmp105*tmp108;
+      const double tmp110 = -tmp109 + 4.0;
+      const double tmp111 = -0.0625*tmp38*tmp101*tmp110/tmp1;
+      const double tmp112 = 20.0*tmp9;
+      const double tmp113 = nhgen::sat(tmp112);
+      const double tmp114 = -20.0*tmp9 + tmp113;
+      const double tmp115 = 0.025*tmp61*tmp114/tmp5;
+      const double tmp116 = nhgen::sgn(tmp115);
+      const double tmp117 = tmp116 + 1.0;
+      const double tmp118 = std::fabs(g_theta_hat3);
+      const double tmp119 = tmp118 - 10.0;
+      const double tmp120 = nhgen::sgn(tmp119);
+      const double tmp121 = tmp120 + 1.0;
+      const double tmp122 = tmp117*tmp121;
+      const double tmp123 = -tmp122 + 4.0;
+      const double tmp124 = 0.00625*tmp60*tmp114*tmp123/tmp5;
+      const double tmp125 = 20.0*tmp10;
+      const double tmp126 = nhgen::sat(tmp125);
+      const double tmp127 = -20.0*tmp10 + tmp126;
+      const double tmp128 = std::fabs(g_theta_hat4);
+      const double tmp129 = tmp128 - 10.0;
+      const double tmp130 = nhgen::sgn(tmp129);
+      const double tmp131 = tmp130 + 1.0;
+      const double tmp132 = -0.25*tmp52*tmp127;
+      const double tmp133 = nhgen::sgn(tmp132);
+      const double tmp134 = tmp133 + 1.0;
+      const double tmp135 = tmp131*tmp134;
+      const double tmp136 = -tmp135 + 4.0;
+      const double tmp137 = -0.0625*tmp51*tmp127*tmp136;
+      const double tmp138 = std::fabs(s_y);
+      const double tmp139 = std::sqrt(tmp138);
+      const double tmp140 = std::fabs(s_z);
       const double tmp141 = std::sqrt(tmp140);
-      const double tmp142 = std::fabs(s_z);
-      const double tmp143 = std::sqrt(tmp142);
-      const double tmp144 = std::fabs(tmp2);
-      const double tmp145 = std::fabs(tmp6);
-      const double tmp146 = std::fabs(s_phi);
-      const double tmp147 = tmp11 + tmp141 + tmp143 + tmp144 + tmp145 + tmp146;
+      const double tmp142 = std::fabs(tmp2);
+      const double tmp143 = std::fabs(s_x);
+      const double tmp144 = std::fabs(tmp6);
+      const double tmp145 = std::fabs(s_phi);
+      const double tmp146 = tmp139 + tmp141 + tmp142 + tmp143 + tmp144 + tmp145;
       defs_[0] = s_x;
       defs_[1] = tmp2;
       defs_[2] = s_y;
@@ -307,30 +315,31 @@ class controller {
       g[0] = tmp12;
       g[1] = tmp13;
       u[0] = tmp26;
-      u[1] = tmp52;
-      u[2] = tmp74;
-      u[3] = tmp79;
-      r[0] = tmp80;
-      r[1] = tmp81;
-      r[2] = tmp82;
-      r[3] = tmp83;
-      r[4] = tmp84;
-      r[5] = tmp85;
-      r[6] = tmp86;
-      r[7] = tmp87;
-      r[8] = tmp100;
-      r[9] = tmp113;
-      r[10] = tmp126;
-      r[11] = tmp139;
-      mon_[0] = tmp147;
-      mon_[1] = tmp7;
-      mon_[2] = tmp8;
-      mon_[3] = tmp9;
-      mon_[4] = tmp10;
-      mon_[5] = g_theta_hat1;
-      mon_[6] = g_theta_hat2;
-      mon_[7] = g_theta_hat3;
-      mon_[8] = g_theta_hat4;
+      u[1] = tmp53;
+      u[2] = tmp75;
+      u[3] = tmp80;
+      r[0] = tmp81;
+      r[1] = tmp43;
+      r[2] = tmp63;
+      r[3] = tmp47;
+      r[4] = tmp82;
+      r[5] = tmp83;
+      r[6] = tmp84;
+      r[7] = tmp85;
+      r[8] = tmp98;
+      r[9] = tmp111;
+      r[10] = tmp124;
+      r[11] = tmp137;
+      mon_[0] = tmp146;
+      mon_[1] = g_pre_phase;
+      mon_[2] = tmp7;
+      mon_[3] = tmp8;
+      mon_[4] = tmp9;
+      mon_[5] = tmp10;
+      mon_[6] = g_theta_hat1;
+      mon_[7] = g_theta_hat2;
+      mon_[8] = g_theta_hat3;
+      mon_[9] = g_theta_hat4;
       f[0] = tmp1;
       f[1] = tmp4;
 
@@ -381,6 +390,7 @@ class controller {
       const double g_theta_hat2 = internal_[9];
       const double g_theta_hat3 = internal_[10];
       const double g_theta_hat4 = internal_[11];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::sin(s_psi);
       const double tmp1 = std::cos(s_psi);
       const double tmp2 = tmp0/tmp1;
@@ -558,14 +568,15 @@ class controller {
       r[10] = tmp133;
       r[11] = tmp146;
       mon_[0] = tmp147;
-      mon_[1] = tmp7;
-      mon_[2] = tmp8;
-      mon_[3] = tmp9;
-      mon_[4] = tmp10;
-      mon_[5] = g_theta_hat1;
-      mon_[6] = g_theta_hat2;
-      mon_[7] = g_theta_hat3;
-      mon_[8] = g_theta_hat4;
+      mon_[1] = g_pre_phase;
+      mon_[2] = tmp7;
+      mon_[3] = tmp8;
+      mon_[4] = tmp9;
+      mon_[5] = tmp10;
+      mon_[6] = g_theta_hat1;
+      mon_[7] = g_theta_hat2;
+      mon_[8] = g_theta_hat3;
+      mon_[9] = g_theta_hat4;
       f[0] = tmp1;
       f[1] = tmp4;
 
@@ -581,6 +592,7 @@ class controller {
     if (g[1] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -618,6 +630,7 @@ class controller {
       const double g_theta_hat2 = internal_[9];
       const double g_theta_hat3 = internal_[10];
       const double g_theta_hat4 = internal_[11];
+      const double g_pre_phase = latched_[5];
       const double tmp0 = std::sin(s_psi);
       const double tmp1 = std::cos(s_psi);
       const double tmp2 = tmp0/tmp1;
@@ -788,14 +801,15 @@ class controller {
       r[10] = tmp127;
       r[11] = tmp140;
       mon_[0] = tmp141;
-      mon_[1] = tmp7;
-      mon_[2] = tmp8;
-      mon_[3] = tmp9;
-      mon_[4] = tmp10;
-      mon_[5] = g_theta_hat1;
-      mon_[6] = g_theta_hat2;
-      mon_[7] = g_theta_hat3;
-      mon_[8] = g_theta_hat4;
+      mon_[1] = g_pre_phase;
+      mon_[2] = tmp7;
+      mon_[3] = tmp8;
+      mon_[4] = tmp9;
+      mon_[5] = tmp10;
+      mon_[6] = g_theta_hat1;
+      mon_[7] = g_theta_hat2;
+      mon_[8] = g_theta_hat3;
+      mon_[9] = g_theta_hat4;
       f[0] = tmp1;
       f[1] = tmp4;
 
@@ -806,6 +820,7 @@ class controller {
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);
+      plan(t, x, nl_, 0);
       latched_ = nl_;
       mode_ = 0;
       return true;
@@ -842,6 +857,268 @@ class controller {
     nl_[0] = s_t;
     nl_[1] = tmp12;
     nl_[2] = tmp15;
+    nl_[3] = tmp12;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // The supervisor's choice by prediction (generator/synthesis/control_law.h,
+  // LatchPlan): each candidate's latched values, from x in mode `target`,
+  // predicted on the nominal model; the first whose prediction lasts the
+  // horizon is kept, else the one that lasted longest.
+  static constexpr int ncandidates = 5;
+  static constexpr double horizon = 5.0;
+  bool predicting_ = false, replanned_ = false;
+  void plan(double t, const double* x, std::array<double, nl + 1>& nl_, int target) {
+    if (predicting_) {  // a planned switch inside a prediction: the first candidate, and the prediction ends
+      candidate(0, t, x, nl_);
+      replanned_ = true;
+      return;
+    }
+    std::array<double, nl + 1> chosen = nl_;
+    double best = -1.0;
+    for (int q = 0; q < ncandidates; ++q) {
+      std::array<double, nl + 1> tried = nl_;
+      candidate(q, t, x, tried);
+      const double lasted = predict(t, x, tried, target);
+      if (lasted > best) {
+        best = lasted;
+        chosen = tried;
+      }
+      if (lasted >= horizon) break;
+    }
+    nl_ = chosen;
+  }
+  // How long the nominal closed loop from x0 stays finite, in the domain and
+  // at singular margin >= meta::singular_threshold (the horizon: all of it; a
+  // prediction that settles or re-plans has lasted).
+  double predict(double t, const double* x0, const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    std::array<double, meta::nx> xp{}, xs{}, k1{}, k2{}, k3{}, k4{};
+    std::array<double, meta::nu> up{};
+    for (std::size_t i = 0; i < xp.size(); ++i) xp[i] = x0[i];
+    const long long steps = std::llround(horizon / 0.001);
+    for (long long k = 0;; ++k) {
+      bool finite = true;
+      for (double v : xp) finite = finite && std::isfinite(v);
+      if (!finite || !plant::in_domain(xp.data()) || plant::singular_margin(xp.data()) < meta::singular_threshold)
+        return static_cast<double>(k) * 0.001;
+      if (k == steps) return horizon;
+      const double tk = t + static_cast<double>(k) * 0.001;
+      c.step(tk, xp.data(), up.data());
+      if (c.replanned_ || c.mode_ == 2) return horizon;
+      const double h = 0.001, h2 = 0.5 * h;
+      model_rhs(tk, xp.data(), up.data(), k1.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k1[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k2.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h2 * k2[i];
+      model_rhs(tk + h2, xs.data(), up.data(), k3.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xs[i] = xp[i] + h * k3[i];
+      model_rhs(tk + h, xs.data(), up.data(), k4.data());
+      for (std::size_t i = 0; i < xp.size(); ++i) xp[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+  }
+  void candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    switch (q) {
+      case 0: candidate_0(t, x, nl_); break;
+      case 1: candidate_1(t, x, nl_); break;
+      case 2: candidate_2(t, x, nl_); break;
+      case 3: candidate_3(t, x, nl_); break;
+      case 4: candidate_4(t, x, nl_); break;
+      default: break;
+    }
+  }
+  // candidate 0: the spec's gains
+  void candidate_0(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_z = x[2];
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_t = t;
+    const double tmp0 = std::sin(s_psi);
+    const double tmp1 = std::cos(s_psi);
+    const double tmp2 = tmp0/tmp1;
+    const double tmp3 = std::fabs(tmp2);
+    const double tmp4 = std::fabs(s_y);
+    const double tmp5 = std::sqrt(tmp4);
+    const double tmp6 = nhgen::max2(tmp3, tmp5);
+    const double tmp7 = std::cos(s_theta);
+    const double tmp8 = std::sin(s_theta);
+    const double tmp9 = -tmp8/(tmp1*tmp7);
+    const double tmp10 = std::fabs(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_z);
+    const double tmp13 = std::sqrt(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = std::fabs(s_phi);
+    const double tmp16 = nhgen::max2(tmp14, tmp15);
+    const double tmp17 = 2.0*tmp16;
+    const double tmp18 = nhgen::max2(1.0, tmp17);
+    const double tmp19 = nhgen::sgn(s_x);
+    const double tmp20 = tmp19*tmp19;
+    const double tmp21 = tmp19 - tmp20 + 1.0;
+    nl_[0] = s_t;
+    nl_[1] = tmp18;
+    nl_[2] = tmp21;
+    nl_[3] = tmp18;
+    nl_[4] = 3.0;
+    nl_[5] = 0.0;
+
+  }
+  // candidate 1: forward
+  void candidate_1(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_z = x[2];
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_t = t;
+    const double tmp0 = std::sin(s_psi);
+    const double tmp1 = std::cos(s_psi);
+    const double tmp2 = tmp0/tmp1;
+    const double tmp3 = std::fabs(tmp2);
+    const double tmp4 = std::fabs(s_y);
+    const double tmp5 = std::sqrt(tmp4);
+    const double tmp6 = nhgen::max2(tmp3, tmp5);
+    const double tmp7 = std::cos(s_theta);
+    const double tmp8 = std::sin(s_theta);
+    const double tmp9 = -tmp8/(tmp1*tmp7);
+    const double tmp10 = std::fabs(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_z);
+    const double tmp13 = std::sqrt(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = std::fabs(s_phi);
+    const double tmp16 = nhgen::max2(tmp14, tmp15);
+    const double tmp17 = 2.0*tmp16;
+    const double tmp18 = nhgen::max2(1.0, tmp17);
+    const double tmp19 = -s_x + tmp18;
+    nl_[0] = s_t;
+    nl_[1] = tmp18;
+    nl_[2] = 1.0;
+    nl_[3] = tmp19;
+    nl_[4] = 3.0;
+    nl_[5] = 1.0;
+
+  }
+  // candidate 2: backward
+  void candidate_2(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_y = x[1];
+    const double s_z = x[2];
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_t = t;
+    const double tmp0 = std::sin(s_psi);
+    const double tmp1 = std::cos(s_psi);
+    const double tmp2 = tmp0/tmp1;
+    const double tmp3 = std::fabs(tmp2);
+    const double tmp4 = std::fabs(s_y);
+    const double tmp5 = std::sqrt(tmp4);
+    const double tmp6 = nhgen::max2(tmp3, tmp5);
+    const double tmp7 = std::cos(s_theta);
+    const double tmp8 = std::sin(s_theta);
+    const double tmp9 = -tmp8/(tmp1*tmp7);
+    const double tmp10 = std::fabs(tmp9);
+    const double tmp11 = nhgen::max2(tmp6, tmp10);
+    const double tmp12 = std::fabs(s_z);
+    const double tmp13 = std::sqrt(tmp12);
+    const double tmp14 = nhgen::max2(tmp11, tmp13);
+    const double tmp15 = std::fabs(s_phi);
+    const double tmp16 = nhgen::max2(tmp14, tmp15);
+    const double tmp17 = 2.0*tmp16;
+    const double tmp18 = nhgen::max2(1.0, tmp17);
+    const double tmp19 = s_x + tmp18;
+    nl_[0] = s_t;
+    nl_[1] = tmp18;
+    nl_[2] = -1.0;
+    nl_[3] = tmp19;
+    nl_[4] = 3.0;
+    nl_[5] = 2.0;
+
+  }
+  // candidate 3: far forward
+  void candidate_3(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_t = t;
+    const double tmp0 = -s_x + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = 1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 3.0;
+
+  }
+  // candidate 4: far backward
+  void candidate_4(double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    (void)t;
+    (void)x;
+    const double s_x = x[0];
+    const double s_t = t;
+    const double tmp0 = s_x + 10.0;
+    nl_[0] = s_t;
+    nl_[1] = 10.0;
+    nl_[2] = -1.0;
+    nl_[3] = tmp0;
+    nl_[4] = 20.0;
+    nl_[5] = 4.0;
+
+  }
+  // the model the predictions integrate: the spec's dynamics, nominal, without perturbations
+  static void model_rhs(double t, const double* x, const double* u, double* dx) {
+    (void)t;
+    (void)u;
+    const double s_phi = x[3];
+    const double s_theta = x[4];
+    const double s_psi = x[5];
+    const double s_u1 = u[0];
+    const double s_u2 = u[1];
+    const double s_u3 = u[2];
+    const double s_u4 = u[3];
+    const double tmp0 = std::cos(s_psi);
+    const double tmp1 = std::cos(s_theta);
+    const double tmp2 = s_u1*tmp1;
+    const double tmp3 = tmp0*tmp2;
+    const double tmp4 = std::sin(s_psi);
+    const double tmp5 = tmp2*tmp4;
+    const double tmp6 = std::sin(s_theta);
+    const double tmp7 = -s_u1*tmp6;
+    const double tmp8 = std::tan(s_theta);
+    const double tmp9 = std::cos(s_phi);
+    const double tmp10 = s_u4*tmp9;
+    const double tmp11 = tmp8*tmp10;
+    const double tmp12 = std::sin(s_phi);
+    const double tmp13 = s_u3*tmp12;
+    const double tmp14 = tmp8*tmp13;
+    const double tmp15 = s_u2 + tmp11 + tmp14;
+    const double tmp16 = s_u3*tmp9;
+    const double tmp17 = s_u4*tmp12;
+    const double tmp18 = tmp16 - tmp17;
+    const double tmp19 = tmp10/tmp1;
+    const double tmp20 = tmp13/tmp1;
+    const double tmp21 = tmp19 + tmp20;
+    dx[0] = tmp3;
+    dx[1] = tmp5;
+    dx[2] = tmp7;
+    dx[3] = tmp15;
+    dx[4] = tmp18;
+    dx[5] = tmp21;
 
   }
 };

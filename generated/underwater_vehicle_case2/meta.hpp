@@ -10,7 +10,7 @@ namespace nhgen_gen::underwater_vehicle_case2 {
 struct meta {
   static constexpr const char* system = "underwater_vehicle_case2";
   static constexpr const char* method = "sigma-process+ism";
-  static constexpr int nx = 6, nu = 4, nz = 6, nmon = 9, nmodes = 3;
+  static constexpr int nx = 6, nu = 4, nz = 6, nmon = 10, nmodes = 3;
   static constexpr double dt = 0.001;
   static constexpr double t_final = 20.0;
   static constexpr double success_radius = 0.01;
@@ -21,7 +21,7 @@ struct meta {
   static constexpr std::array<const char*, nx> state_names{ "x", "y", "z", "phi", "theta", "psi", };
   static constexpr std::array<const char*, nu> input_names{ "u1", "u2", "u3", "u4", };
   static constexpr std::array<const char*, nz> chained_names{ "z1", "z2", "z3", "z4", "z5", "z6", };
-  static constexpr std::array<const char*, nmon> monitor_names{ "rho", "s1", "s2", "s3", "s4", "theta_hat1", "theta_hat2", "theta_hat3", "theta_hat4", };
+  static constexpr std::array<const char*, nmon> monitor_names{ "rho", "pre_phase", "s1", "s2", "s3", "s4", "theta_hat1", "theta_hat2", "theta_hat3", "theta_hat4", };
   static constexpr std::array<const char*, nmodes> mode_names{ "open-loop", "sigma", "hold", };
 };
 

@@ -332,6 +332,9 @@ class UnitEmitter {
         td.set("has_latch", body.empty() ? data::type::bool_false : data::type::bool_true);
         td.set("latch", body.empty() ? std::string()
                                      : std::to_string(latch_function(body, fmt::format("{} -> {}", md.name, tr.target))));
+        const bool planned = tr.planned && law_.plan;
+        NHGEN_ASSERT(!planned || !body.empty(), "emit: a planned transition latches the candidates' indices");
+        td.set("planned", planned ? data::type::bool_true : data::type::bool_false);
         trs.push_back(td);
       }
       m.set("nguards", std::to_string(md.transitions.size()));
@@ -357,7 +360,43 @@ class UnitEmitter {
       latches.push_back(l);
     }
     d.set("latches", latches);
+    plan(d);
     return d;
+  }
+
+  // A LatchPlan: its candidates (from x and t, the common definitions
+  // substituted: they also run at reset) and the nominal model it predicts on.
+  void plan(data& d) {
+    d.set("has_plan", law_.plan.has_value());
+    d.set("has_limits", sys_.has_limits());
+    list cands;
+    std::string model;
+    d.set("ncandidates", "0");
+    d.set("horizon", "0.0");
+    d.set("settled_mode", "0");
+    if (law_.plan) {
+      const LatchPlan& lp = *law_.plan;
+      DefinitionSubstitution common;
+      common.define(law_.common);
+      for (size_t q = 0; q < lp.candidates.size(); ++q) {
+        std::vector<EmitOutput> lo;
+        for (const auto& [idx, e] : lp.candidates[q].latches) lo.push_back({fmt::format("nl_[{}]", idx), common(e)});
+        data c;
+        c.set("index", std::to_string(q));
+        c.set("name", lp.candidates[q].name);
+        c.set("body", emit_body(controller_inputs(), lo, "    "));
+        cands.push_back(c);
+      }
+      PlantModel pm = plant_model(sys_, cf_);
+      std::vector<EmitOutput> outs;
+      for (size_t i = 0; i < sys_.n(); ++i) outs.push_back({fmt::format("dx[{}]", i), pm.nominal_rhs[i]});
+      model = emit_body(bindings({state_, params_, time(sys_.time), inputs()}), outs, "    ");
+      d.set("ncandidates", std::to_string(lp.candidates.size()));
+      d.set("horizon", literal(lp.horizon));
+      d.set("settled_mode", std::to_string(law_.mode_index(lp.settled_mode)));
+    }
+    d.set("candidates", cands);
+    d.set("model_body", model);
   }
 
   // A run-time planner: its fields emitted, the planner from the runtime.

@@ -53,6 +53,18 @@ std::string law_text(const System& sys, const ControlLaw& law) {
     for (const auto& v : law.latched)
       s += fmt::format("  {} := {}   [{}]\n", v.symbol.get_name(), show(v.initial), v.meaning);
   }
+  if (law.plan) {
+    s += fmt::format("planned latches (at reset and at [planned] switches: each candidate predicted {:g} s on the "
+                     "nominal model, the first that stays in the domain and away from the singular set runs):\n",
+                     law.plan->horizon);
+    for (size_t q = 0; q < law.plan->candidates.size(); ++q) {
+      const auto& c = law.plan->candidates[q];
+      std::string values;
+      for (const auto& [idx, e] : c.latches)
+        values += fmt::format("{}{} := {}", values.empty() ? "" : ", ", law.latched[idx].symbol.get_name(), show(e));
+      s += fmt::format("  {}: {}: {}\n", q, c.name, values);
+    }
+  }
   s += fmt::format("modes (initial: {}):\n", law.initial_mode);
   for (const auto& md : law.modes) {
     s += fmt::format("  {}: {}\n", md.name, md.description);
@@ -61,7 +73,8 @@ std::string law_text(const System& sys, const ControlLaw& law) {
     for (size_t i = 0; i < md.internal_rates.size(); ++i)
       s += fmt::format("    {}' = {}\n", law.internal[i].symbol.get_name(), show(md.internal_rates[i]));
     for (const auto& tr : md.transitions)
-      s += fmt::format("    -> {} when {} >= 0   ({})\n", tr.target, show(tr.guard), tr.why);
+      s += fmt::format("    -> {} when {} >= 0   ({}){}\n", tr.target, show(tr.guard), tr.why,
+                       tr.planned && law.plan ? " [planned]" : "");
   }
   s += "certificates:\n";
   for (const auto& c : law.certificates) {
@@ -97,6 +110,15 @@ json law_json(const System& sys, const ControlLaw& law) {
   j["latched"] = json::array();
   for (const auto& v : law.latched)
     j["latched"].push_back({{"name", v.symbol.get_name()}, {"initial", show(v.initial)}, {"meaning", v.meaning}});
+  if (law.plan) {
+    json p{{"horizon", law.plan->horizon}, {"settled_mode", law.plan->settled_mode}, {"candidates", json::array()}};
+    for (const auto& c : law.plan->candidates) {
+      json values = json::object();
+      for (const auto& [idx, e] : c.latches) values[law.latched[idx].symbol.get_name()] = show(e);
+      p["candidates"].push_back({{"name", c.name}, {"latches", values}});
+    }
+    j["plan"] = p;
+  }
   j["initial_mode"] = law.initial_mode;
   j["modes"] = json::array();
   for (const auto& md : law.modes) {
@@ -110,7 +132,8 @@ json law_json(const System& sys, const ControlLaw& law) {
       m["internal_rates"][law.internal[i].symbol.get_name()] = show(md.internal_rates[i]);
     m["transitions"] = json::array();
     for (const auto& tr : md.transitions)
-      m["transitions"].push_back({{"to", tr.target}, {"guard", show(tr.guard)}, {"why", tr.why}});
+      m["transitions"].push_back(
+          {{"to", tr.target}, {"guard", show(tr.guard)}, {"why", tr.why}, {"planned", tr.planned && law.plan}});
     j["modes"].push_back(m);
   }
   j["certificates"] = json::array();

@@ -21,6 +21,13 @@ struct CompiledTransition {
   std::vector<int> latch_index;
   std::unique_ptr<CompiledExprs> values;   // latches, then each solve's matrix and rhs
   std::vector<const LatchSolve*> solves;
+  bool planned = false;                    // then the law's LatchPlan chooses (after the latches)
+};
+
+// One candidate of a LatchPlan: latched[index[i]] = values(i).
+struct CompiledCandidate {
+  std::vector<int> index;
+  std::unique_ptr<CompiledExprs> values;
 };
 
 struct CompiledMode {
@@ -105,6 +112,10 @@ struct CompiledLaw::Impl {
   std::unique_ptr<SteeringController> steer;
   std::unique_ptr<CompiledExprs> initial;  // internal, then latched values at reset
   std::unique_ptr<CompiledExprs> plant;    // x, u, t -> x'
+  std::unique_ptr<CompiledExprs> nominal;  // x, u, t -> x' without perturbations (a LatchPlan's model)
+  std::vector<CompiledCandidate> candidates;
+  double singular_threshold = 0;
+  bool predicting = false, replanned = false;  // inside a LatchPlan's prediction; a planned switch seen there
   std::unique_ptr<CompiledExprs> margin;   // x -> the singular factors
   std::unique_ptr<CompiledExprs> chained;  // x -> z
   std::unique_ptr<CompiledExprs> ref_z, ref_phi, ref_jac;
@@ -159,6 +170,7 @@ struct CompiledLaw::Impl {
           ct.solves.push_back(&sv);
         }
         ct.values = std::make_unique<CompiledExprs>(vals, vars);
+        ct.planned = tr.planned && law.plan.has_value();
         modes[mi].transitions.push_back(std::move(ct));
       }
     }
@@ -174,6 +186,22 @@ struct CompiledLaw::Impl {
     std::vector<ex> rhs;
     for (const ex& e : perturbed ? pm.rhs : pm.nominal_rhs) rhs.push_back(e.subs(params));
     plant = std::make_unique<CompiledExprs>(rhs, pvars);
+    if (law.plan) {
+      std::vector<ex> nrhs;
+      for (const ex& e : pm.nominal_rhs) nrhs.push_back(e.subs(params));
+      nominal = std::make_unique<CompiledExprs>(nrhs, pvars);
+      for (const auto& cand : law.plan->candidates) {
+        CompiledCandidate cc;
+        std::vector<ex> vals;
+        for (const auto& [idx, e] : cand.latches) {
+          cc.index.push_back(idx);
+          vals.push_back(common(e));
+        }
+        cc.values = std::make_unique<CompiledExprs>(vals, vars);
+        candidates.push_back(std::move(cc));
+      }
+      singular_threshold = sys.simulation ? sys.simulation->singular_threshold : SimulationSpec{}.singular_threshold;
+    }
 
     std::vector<ex> fs, zs;
     if (cf) {
@@ -231,6 +259,94 @@ void CompiledLaw::reset(double t0, const double* x0) {
   NHGEN_ASSERT(mode_ >= 0, "CompiledLaw: unknown initial mode");
   visited_.assign(1, mode_);
   std::fill(monitors_.begin(), monitors_.end(), 0.0);
+  if (s.law.plan) plan(t0, x0, s.cv, mode_);
+}
+
+void CompiledLaw::set_candidate(size_t q, const std::vector<double>& before) {
+  Impl& s = *impl_;
+  const CompiledCandidate& cand = s.candidates[q];
+  std::vector<double> vals(cand.index.size());
+  cand.values->eval(before.data(), vals.data());
+  for (size_t i = 0; i < vals.size(); ++i) s.cv[n_ + 1 + s.ni + static_cast<size_t>(cand.index[i])] = vals[i];
+}
+
+// As the generated controller's plan(): each candidate predicted from x in mode
+// `target`, the first that lasts the horizon kept, else the one that lasted longest.
+void CompiledLaw::plan(double t, const double* x, const std::vector<double>& before, int target) {
+  Impl& s = *impl_;
+  if (s.predicting) {  // a planned switch inside a prediction: the spec's pre-phase, and the prediction ends
+    set_candidate(0, before);
+    s.replanned = true;
+    return;
+  }
+  const std::vector<double> cv = s.cv, before_copy = before, monitors = monitors_;
+  const std::vector<int> visited = visited_;
+  size_t best = 0;
+  double best_lasted = -1;
+  std::vector<double> chosen;
+  for (size_t q = 0; q < s.candidates.size(); ++q) {
+    s.cv = cv;
+    set_candidate(q, before_copy);
+    const std::vector<double> start = s.cv;
+    mode_ = target;
+    const double lasted = predict(t, x);
+    if (lasted > best_lasted) {
+      best = q;
+      best_lasted = lasted;
+      chosen = start;
+    }
+    if (lasted >= s.law.plan->horizon) break;
+  }
+  (void)best;
+  s.cv = chosen;
+  mode_ = target;
+  visited_ = visited;
+  monitors_ = monitors;
+}
+
+// How long the nominal closed loop from x stays finite, in the domain and at
+// singular margin >= the threshold (the horizon: all of it; a prediction that
+// settles or re-plans has lasted).
+double CompiledLaw::predict(double t, const double* x0) {
+  Impl& s = *impl_;
+  const double horizon = s.law.plan->horizon;
+  const int settled = s.law.mode_index(s.law.plan->settled_mode);
+  const long long steps = std::llround(horizon / s.dt);
+  const size_t n = n_, m = m_;
+  std::vector<double> x(x0, x0 + n), u(m), k1(n), k2(n), k3(n), k4(n), xs(n), pin(n + m + 1);
+  auto f = [&](double tt, const std::vector<double>& at, std::vector<double>& dx) {
+    std::copy(at.begin(), at.end(), pin.begin());
+    std::copy(u.begin(), u.end(), pin.begin() + static_cast<long>(n));
+    pin[n + m] = tt;
+    s.nominal->eval(pin.data(), dx.data());
+  };
+  s.predicting = true;
+  s.replanned = false;
+  double lasted = horizon;
+  for (long long k = 0;; ++k) {
+    const double tk = t + static_cast<double>(k) * s.dt;
+    const bool finite = std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+    if (!finite || !in_domain(x.data()) || singular_margin(x.data()) < s.singular_threshold) {
+      lasted = static_cast<double>(k) * s.dt;
+      break;
+    }
+    if (k == steps) break;
+    step(tk, x.data(), u.data());
+    if (s.replanned || mode_ == settled) break;
+    saturate(u.data());
+    const double h = s.dt, h2 = 0.5 * h;
+    f(tk, x, k1);
+    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k1[i];
+    f(tk + h2, xs, k2);
+    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k2[i];
+    f(tk + h2, xs, k3);
+    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
+    f(tk + h, xs, k4);
+    for (size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  }
+  s.predicting = false;
+  s.replanned = false;
+  return lasted;
 }
 
 void CompiledLaw::step(double t, const double* x, double* u) {
@@ -246,6 +362,7 @@ void CompiledLaw::step(double t, const double* x, double* u) {
       if (!(g >= 0)) continue;
       std::vector<double> vals(tr.values->outputs());
       tr.values->eval(s.cv.data(), vals.data());
+      const std::vector<double> before = tr.planned ? s.cv : std::vector<double>{};
       for (size_t i = 0; i < tr.latch_index.size(); ++i) s.cv[latched_at + tr.latch_index[i]] = vals[i];
       size_t at = tr.latch_index.size();
       for (const LatchSolve* ls : tr.solves) {
@@ -258,6 +375,7 @@ void CompiledLaw::step(double t, const double* x, double* u) {
         Eigen::VectorXd sol = M.partialPivLu().solve(b);
         for (int r = 0; r < kdim; ++r) s.cv[latched_at + ls->targets[r]] = sol(r);
       }
+      if (tr.planned) plan(t, x, before, tr.target);
       mode_ = tr.target;
       if (visited_.back() != mode_) visited_.push_back(mode_);
       fired = true;

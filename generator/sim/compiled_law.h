@@ -54,6 +54,10 @@ class CompiledLaw {
   bool reference_state(double t, std::vector<double>& xd) const;
 
  private:
+  // A LatchPlan's choice (synthesis/control_law.h) and its predictions.
+  void plan(double t, const double* x, const std::vector<double>& before, int target);
+  double predict(double t, const double* x0);
+  void set_candidate(size_t q, const std::vector<double>& before);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   size_t n_ = 0, m_ = 0, nz_ = 0, nmon_ = 0;

@@ -55,6 +55,7 @@ struct Transition {
   std::string why;      // "|z1| >= c", for the report
   std::vector<std::pair<int, GiNaC::ex>> latches;  // latched[index] = value at the switch
   std::vector<LatchSolve> solves;  // like the latches, from the values before the switch
+  bool planned = false;  // the law's LatchPlan chooses what is latched (after `latches`)
 };
 
 struct Mode {
@@ -136,6 +137,28 @@ struct SteeringPlanner {
   int tensor_dim = 0;                // sum_{k <= r} m^k
 };
 
+// A supervisor that chooses by prediction (the sigma-process' pre-phase). At
+// reset and at every transition marked `planned`, the candidates' latched
+// values are tried in order: from x, with the candidate's values and the
+// transition's target mode, the controller predicts its own closed loop on the
+// nominal model (a copy of itself on the spec's dynamics without perturbations,
+// nominal parameters, inputs clamped to the limits, RK4 at the controller step)
+// for `horizon` seconds, and keeps the first candidate whose prediction stays
+// finite, inside the domain and at singular margin >= the simulation's
+// threshold until it ends: at the horizon, on entering `settled_mode`, or at a
+// planned transition (the next plan's business). When none does, the
+// candidate whose prediction stayed in the chart longest. The generated
+// controller and the reference simulator run the same procedure.
+struct LatchPlan {
+  struct Candidate {
+    std::string name;                                // "spec gains", "forward", ...
+    std::vector<std::pair<int, GiNaC::ex>> latches;  // latched[index] = value, in x, t and the law's variables
+  };
+  std::vector<Candidate> candidates;  // tried in this order; every one sets the same indices
+  double horizon = 0;
+  std::string settled_mode;           // a prediction that enters it has succeeded
+};
+
 // A trajectory the law tracks. The reference state is x_d(t) = Phi^-1(z_d(t)):
 // the simulators solve Phi(x_d) = z_d(t) by Newton at every sample (from the
 // previous x_d, first from initial_state), and every norm they report is
@@ -173,6 +196,8 @@ struct ControlLaw {
   // Set for a run-time planner: then `modes` holds one mode without inputs
   // (for the report) and the inputs come from the planner.
   std::optional<SteeringPlanner> steering;
+  // Set for a supervisor that chooses its latched values by prediction.
+  std::optional<LatchPlan> plan;
   // Set for a tracking law: the reference it follows.
   std::optional<LawReference> reference;
 

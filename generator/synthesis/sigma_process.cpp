@@ -84,6 +84,16 @@ ControlLaw sigma_process(const SynthesisInput& in) {
                                      "pole placement") != 0;
   const double lqr_q = lqr ? g.positive("lqr_q", 1.0, "LQR state weight (q I)") : 0;
   const double lqr_r = lqr ? g.positive("lqr_r", 1.0, "LQR input weight") : 0;
+  const bool plan = g.get("plan", 1.0, "1: the supervisor chooses each pre-phase by predicting it on the model "
+                                       "(the spec's pre-phase first, then forward, backward, and far forward and backward); "
+                                       "0: the spec's pre-phase only") != 0;
+  const double c_far = plan ? g.positive("c_far", 10.0, "planned far pre-phases travel to c_far * c_min (kappa 0)") : 0;
+  const double m_far = plan ? g.get("m_far", 20.0, "planned far pre-phases straighten with poles -m_far/c") : 0;
+  if (m_far < 0) g.reject("m_far", "expected m_far >= 0");
+  const double horizon = plan ? g.positive("plan_horizon", T_ol + 4 / k.to_double(),
+                                           "how far each planned pre-phase is predicted (s): the pre-phase and the "
+                                           "start of the sigma phase")
+                              : 0;
   g.reject_unknown("sigma-process");
 
   ControlLaw law;
@@ -105,24 +115,52 @@ ControlLaw sigma_process(const SynthesisInput& in) {
     c_rule = c_rule.is_zero() ? term : max2(c_rule, term);
   }
   const ex rho = abs(z1) + rho_chain;
-  const ex c_now = max2(c_min, kappa * c_rule);
-  // sign(z1), +1 at z1 = 0; or the spec's fixed direction (a trailer drives forward in its pre-phase)
-  const ex dir_now = pre_dir != 0 ? ex(to_rational(pre_dir)) : ex(sgn(z1) + 1 - pow(sgn(z1), 2));
 
-  symbol t0("t0"), c("c"), dir("dir"), z1s("z1s");
-  law.latched = {{t0, t, "start of the current pre-phase"},
-                 {c, c_now, pre_dir != 0 ? "pre-phase goal of z1: the sigma phase starts at dir z1 >= c"
-                                         : "pre-phase travel of z1: the sigma phase starts at |z1| >= c"},
-                 {dir, dir_now, "direction of the pre-phase"}};
-  std::vector<std::pair<int, ex>> restart = {{0, t}, {1, c_now}, {2, dir_now}};
-  // A fixed direction may point back across z1 = 0: the pre-phase then travels
-  // from z1s to dir*c (c - dir*z1s), so that the sigma phase starts at |z1| = c
-  // and never near z1 = 0, where xi = z / z1^i is unbounded.
-  if (pre_dir != 0) {
-    law.latched.push_back({z1s, z1, "z1 at the start of the pre-phase (it travels to dir*c)"});
-    restart.push_back({3, z1});
+  // A pre-phase is (direction, c_min, kappa, m_pre): it travels z1 towards
+  // dir*c with c = max(c_min, kappa * max |z_ji|^(1/i)). Direction 0 is away
+  // from z1 = 0 (sign z1, +1 at 0), travelling c; a fixed direction may point
+  // back across z1 = 0, and travels from z1 to dir*c (c - dir*z1), so that the
+  // sigma phase starts at |z1| = c, never near z1 = 0, where xi = z / z1^i is
+  // unbounded. Its values are latched: the supervisor may choose among several.
+  struct PrePhase {
+    double dir, c_min, kappa, m;
+    std::string name;
+  };
+  std::vector<PrePhase> pre = {{pre_dir, c_min, kappa, m_pre, "the spec's gains"}};
+  if (plan) {
+    for (const PrePhase& alt : {PrePhase{1, c_min, kappa, m_pre, "forward"}, PrePhase{-1, c_min, kappa, m_pre, "backward"},
+                                PrePhase{1, c_far * c_min, 0, m_far, "far forward"},
+                                PrePhase{-1, c_far * c_min, 0, m_far, "far backward"}}) {
+      auto same = [&](const PrePhase& p) {
+        return p.dir == alt.dir && p.c_min == alt.c_min && p.kappa == alt.kappa && p.m == alt.m;
+      };
+      if (std::none_of(pre.begin(), pre.end(), same)) pre.push_back(alt);
+    }
   }
-  const ex travel = pre_dir != 0 ? ex(c - dir * z1s) : ex(c);
+  symbol t0("t0"), c("c"), dir("dir"), travel("travel"), mp("m_pre"), choice("pre_phase");
+  law.latched = {{t0, t, "start of the current pre-phase"},
+                 {c, 0, "pre-phase goal: the sigma phase starts at dir z1 >= c"},
+                 {dir, 0, "direction of the pre-phase"},
+                 {travel, 0, "distance z1 travels in the pre-phase"},
+                 {mp, 0, "the pre-phase's straightening: poles -m_pre/travel along z1"},
+                 {choice, 0, "which pre-phase runs (0: the spec's gains; with plan, the first predicted to stay in the chart)"}};
+  auto pre_latches = [&](size_t q) {
+    const PrePhase& p = pre[q];
+    const ex c_q = p.kappa != 0 ? max2(to_rational(p.c_min), to_rational(p.kappa) * c_rule) : ex(to_rational(p.c_min));
+    const ex dir_q = p.dir != 0 ? ex(to_rational(p.dir)) : ex(sgn(z1) + 1 - pow(sgn(z1), 2));
+    const ex travel_q = p.dir != 0 ? c_q - dir_q * z1 : c_q;
+    return std::vector<std::pair<int, ex>>{{0, t}, {1, c_q}, {2, dir_q}, {3, travel_q}, {4, to_rational(p.m)},
+                                           {5, numeric(static_cast<long>(q))}};
+  };
+  const std::vector<std::pair<int, ex>> restart = pre_latches(0);
+  for (const auto& [idx, value] : restart) law.latched[idx].initial = value;
+  if (plan) {
+    LatchPlan lp;
+    for (size_t q = 0; q < pre.size(); ++q) lp.candidates.push_back({pre[q].name, pre_latches(q)});
+    lp.horizon = horizon;
+    lp.settled_mode = "hold";
+    law.plan = lp;
+  }
 
   // sigma coordinates and the LTI model per chain
   std::vector<Definition> xi_defs;
@@ -203,26 +241,22 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   // lambda^(i+1) y_i, every pole at -lambda = -m_pre/travel, and lets the last
   // follower ride (a chain of one state: the head alone, at -lambda); with the
   // heads held (v = 0) the followers grow by z_ji * travel over the travel.
-  Mode open = make_mode("open-loop", m_pre > 0 ? "pre-phase: z1 moves by dir*c in T_ol while the chains' upper parts "
-                                                 "straighten along z1 (poles -m_pre/c)"
-                                               : "pre-phase: z1 moves by dir*c in T_ol, chains held (v = 0 on the heads)");
+  Mode open = make_mode("open-loop", "pre-phase: z1 moves by dir*travel in T_ol while the chains' upper parts "
+                                     "straighten along z1 (poles -m_pre/travel; m_pre 0: heads held, v = 0)");
   std::vector<ex> v_open(sys.m(), 0);
   v_open[0] = dir * travel / T_ol;
-  if (m_pre > 0) {
-    const ex lambda = to_rational(m_pre) / travel;
-    for (size_t j = 0; j < f.chains.size(); ++j) {
-      const auto& chain = f.chains[j];
-      const size_t upper = chain.size() > 1 ? chain.size() - 1 : 1;
-      ex w = 0;
-      for (size_t i = 0; i < upper; ++i)
-        w -= binomial(numeric(upper), numeric(i + 1)) * pow(lambda, i + 1) * pow(dir, i + 1) * f.jet(chain[i], 0);
-      v_open[j + 1] = v_open[0] * w;
-    }
+  const ex lambda = mp / travel;
+  for (size_t j = 0; j < f.chains.size(); ++j) {
+    const auto& chain = f.chains[j];
+    const size_t upper = chain.size() > 1 ? chain.size() - 1 : 1;
+    ex w = 0;
+    for (size_t i = 0; i < upper; ++i)
+      w -= binomial(numeric(upper), numeric(i + 1)) * pow(lambda, i + 1) * pow(dir, i + 1) * f.jet(chain[i], 0);
+    v_open[j + 1] = v_open[0] * w;
   }
   open.chained_inputs = v_open;
   open.inputs = f.physical_inputs(v_open);
-  if (pre_dir != 0) open.transitions.push_back({"sigma", dir * z1 - c, "dir z1 >= c", {}, {}});
-  else open.transitions.push_back({"sigma", abs(z1) - c, "|z1| >= c", {}, {}});
+  open.transitions.push_back({"sigma", dir * z1 - c, "dir z1 >= c", {}, {}});
   open.transitions.push_back({"sigma", t - t0 - T_ol, "pre-phase over (t - t0 >= T_ol)", {}, {}});
 
   Mode sig = make_mode("sigma", "u1 = -k z1, heads = -K xi (exact LTI in the sigma coordinates)", xi_defs);
@@ -230,16 +264,17 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   sig.inputs = f.physical_inputs(v_sigma);
   sig.transitions.push_back({"hold", r_stop - rho, "homogeneous norm below r_stop", {}, {}});
   sig.transitions.push_back({"open-loop", min2(x1_floor - abs(z1), rho_chain - kappa_r * r_stop),
-                             "|z1| below the floor while the chains are not settled: re-excite", restart, {}});
+                             "|z1| below the floor while the chains are not settled: re-excite", restart, {}, plan});
 
   Mode hold = make_mode("hold", "terminal hold: nominal input 0");
   std::vector<ex> v_zero(sys.m(), 0);
   hold.chained_inputs = v_zero;
   hold.inputs = f.physical_inputs(v_zero);
-  hold.transitions.push_back({"open-loop", rho - 10 * r_stop, "pushed away from the origin: start again", restart, {}});
+  hold.transitions.push_back({"open-loop", rho - 10 * r_stop, "pushed away from the origin: start again", restart, {}, plan});
   law.modes = {open, sig, hold};
   law.initial_mode = "open-loop";
   law.monitors = {{"rho", rho}};  // z1 is logged with the chained state already
+  if (plan) law.monitors.push_back({"pre_phase", choice});
 
   // certificate: V = z1^2/2 + sum xi^T P xi, V' = -k z1^2 - |xi|^2 in the sigma phase
   std::vector<ex> rates_sigma = f.canonical_rates([&] {
@@ -258,11 +293,18 @@ ControlLaw sigma_process(const SynthesisInput& in) {
       "the domain and the singular set)");
   cert.checks = checks;
   law.certificates.push_back(cert);
-  law.notes.push_back(fmt::format("sigma phase starts when {} >= c = max(c_min, kappa * max |z_ji|^(1/i)) = "
-                                  "max({}, {} * ...); pre-phase v1 = {}/T_ol for T_ol = {} s{}",
-                                  pre_dir != 0 ? "dir z1" : "|z1|", c_min, kappa,
-                                  pre_dir != 0 ? "dir (c - dir z1s)" : "dir c", T_ol,
-                                  pre_dir != 0 ? " (z1 travels from z1s to dir c)" : ""));
+  law.notes.push_back(fmt::format("sigma phase starts when dir z1 >= c = max(c_min, kappa * max |z_ji|^(1/i)) = "
+                                  "max({}, {} * ...); pre-phase v1 = dir travel / T_ol for T_ol = {} s (direction {}: {})",
+                                  c_min, kappa, T_ol, pre_dir,
+                                  pre_dir != 0 ? "z1 travels from z1(t0) to dir c" : "away from z1 = 0, by c"));
+  if (plan) {
+    std::string names;
+    for (const auto& p : pre) names += (names.empty() ? "" : ", ") + p.name;
+    law.notes.push_back(fmt::format(
+        "the supervisor plans every pre-phase: it predicts {} on the nominal model for {:g} s each and runs the first "
+        "that stays in the domain and away from the singular set (or the one that stayed longest); the monitor "
+        "pre_phase says which (plan: 0 turns this off)", names, horizon));
+  }
   return law;
 }
 

@@ -1,4 +1,4 @@
-# expect: 9:23: error: controller.gains.zeta: method 'sigma-process' has no gain 'zeta' (its gains: T_ol, c_min, k, kappa, kappa_r, lqr, m_pre, pre_dir, r_stop, sigma, x1_floor)
+# expect: 9:23: error: controller.gains.zeta: method 'sigma-process' has no gain 'zeta' (its gains: T_ol, c_far, c_min, k, kappa, kappa_r, lqr, m_far, m_pre, plan, plan_horizon, pre_dir, r_stop, sigma, x1_floor)
 name: unknown_gain
 states: [x1, x2, x3, x4]
 inputs: [u1, u2]
