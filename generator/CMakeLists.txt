@@ -34,7 +34,7 @@ endfunction()
 
 nhgen_stage(algebra PACKAGES PkgConfig::GINAC fmt::fmt)
 nhgen_stage(eval LINKS algebra)
-nhgen_stage(spec LINKS algebra PACKAGES yaml-cpp)
+nhgen_stage(spec LINKS algebra eval PACKAGES yaml-cpp)
 nhgen_stage(analysis LINKS spec eval PACKAGES Eigen3::Eigen)
 nhgen_stage(transform LINKS analysis)
 nhgen_stage(synthesis LINKS transform)

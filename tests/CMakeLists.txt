@@ -31,6 +31,7 @@ add_executable(nhgen_tests
   sweep_cli_test.cpp
   no_compile_test.cpp
   pre_phase_plan_test.cpp
+  operations_test.cpp
 )
 target_include_directories(nhgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhgen_tests PRIVATE nhgen_core GTest::gtest_main)

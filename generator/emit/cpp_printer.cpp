@@ -15,6 +15,7 @@
 #include "emit/operation_count.h"
 #include "emit/straightline.h"
 #include "algebra/nonsmooth.h"
+#include "eval/operations.h"
 
 namespace nhgen {
 using namespace GiNaC;
@@ -207,25 +208,13 @@ std::string print_add(const ex& e, const NameOf& name_of) {
   return s;
 }
 
-struct KnownFunction {
-  unsigned serial;
-  const char* cpp;
-};
-
 const char* cpp_function(const function& f) {
-  static const std::vector<KnownFunction> table = {
-      {sin_SERIAL::serial, "std::sin"},     {cos_SERIAL::serial, "std::cos"},     {tan_SERIAL::serial, "std::tan"},
-      {exp_SERIAL::serial, "std::exp"},     {log_SERIAL::serial, "std::log"},     {abs_SERIAL::serial, "std::fabs"},
-      {atan_SERIAL::serial, "std::atan"},   {atan2_SERIAL::serial, "std::atan2"}, {asin_SERIAL::serial, "std::asin"},
-      {acos_SERIAL::serial, "std::acos"},   {sinh_SERIAL::serial, "std::sinh"},   {cosh_SERIAL::serial, "std::cosh"},
-      {tanh_SERIAL::serial, "std::tanh"},   {sgn_SERIAL::serial, "nhgen::sgn"},   {sat_SERIAL::serial, "nhgen::sat"},
-      {max2_SERIAL::serial, "nhgen::max2"}, {min2_SERIAL::serial, "nhgen::min2"},
-  };
-  for (const KnownFunction& k : table)
-    if (k.serial == f.get_serial()) return k.cpp;
-  throw std::invalid_argument(
-      "cpp_operation: no C++ for the function " + f.get_name() +
-      " (known: sin cos tan exp log abs atan atan2 asin acos sinh cosh tanh sgn sat max2 min2)");
+  const Operation* op = function_operation(f);
+  if (op) return op->cpp;
+  std::string known;
+  for (const Operation& o : operations())
+    if (o.is_function) known += (known.empty() ? "" : " ") + std::string(o.name);
+  throw std::invalid_argument("cpp_operation: no C++ for the function " + f.get_name() + " (known: " + known + ")");
 }
 
 const std::set<std::string>& reserved_words() {

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "eval/operations.h"
+
 namespace nhgen {
 using namespace GiNaC;
 
@@ -65,7 +67,12 @@ std::uint64_t operations(const ex& e, ExMap& memo) {
     n = product_operations(e, memo);
   } else {
     for (size_t i = 0; i < e.nops(); ++i) n += operations(e.op(i), memo);
-    n += is_a<add>(e) ? e.nops() - 1 : 1;  // the additions, or the call
+    if (is_a<add>(e)) {
+      n += e.nops() - 1;  // the additions
+    } else {
+      const Operation* op = is_a<function>(e) ? function_operation(ex_to<function>(e)) : nullptr;
+      n += op ? static_cast<std::uint64_t>(op->cost) : 1;  // the call, as the table prices it
+    }
   }
   memo.emplace(e, n);
   return n;

@@ -6,46 +6,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "algebra/nonsmooth.h"
 #include "algebra/structural_order.h"
+#include "eval/operations.h"
 
 namespace nhgen {
 using namespace GiNaC;
 
 namespace {
-double fn_sin(double x) { return std::sin(x); }
-double fn_cos(double x) { return std::cos(x); }
-double fn_tan(double x) { return std::tan(x); }
-double fn_exp(double x) { return std::exp(x); }
-double fn_log(double x) { return std::log(x); }
 double fn_sqrt(double x) { return std::sqrt(x); }
-double fn_abs(double x) { return std::fabs(x); }
-double fn_atan(double x) { return std::atan(x); }
-double fn_asin(double x) { return std::asin(x); }
-double fn_acos(double x) { return std::acos(x); }
-double fn_sinh(double x) { return std::sinh(x); }
-double fn_cosh(double x) { return std::cosh(x); }
-double fn_tanh(double x) { return std::tanh(x); }
-double fn_sgn(double x) { return sgn_value(x); }
-double fn_sat(double x) { return sat_value(x); }
-
-double (*unary_function(const std::string& name))(double) {
-  if (name == "sin") return fn_sin;
-  if (name == "cos") return fn_cos;
-  if (name == "tan") return fn_tan;
-  if (name == "exp") return fn_exp;
-  if (name == "log") return fn_log;
-  if (name == "abs") return fn_abs;
-  if (name == "atan") return fn_atan;
-  if (name == "asin") return fn_asin;
-  if (name == "acos") return fn_acos;
-  if (name == "sinh") return fn_sinh;
-  if (name == "cosh") return fn_cosh;
-  if (name == "tanh") return fn_tanh;
-  if (name == "sgn") return fn_sgn;
-  if (name == "sat") return fn_sat;
-  return nullptr;
-}
 }  // namespace
 
 CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs) {
@@ -102,16 +70,16 @@ int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs, Canonica
       n.b = emit(x, inputs, keys);
     }
   } else if (is_a<function>(e)) {
-    std::string name = ex_to<function>(e).get_name();
-    if (name == "atan2" || name == "max2" || name == "min2") {
-      n.op = name == "atan2" ? Op::Atan2 : (name == "max2" ? Op::Max : Op::Min);
-      n.a = emit(e.op(0), inputs, keys);
+    const Operation* op = function_operation(ex_to<function>(e));
+    if (!op) throw std::invalid_argument("CompiledExprs: unsupported function " + ex_to<function>(e).get_name());
+    n.a = emit(e.op(0), inputs, keys);
+    if (op->arity == 2) {
+      n.op = Op::Fn2;
+      n.fn2 = op->eval2;
       n.b = emit(e.op(1), inputs, keys);
     } else {
-      n.fn = unary_function(name);
-      if (!n.fn) throw std::invalid_argument("CompiledExprs: unsupported function " + name);
       n.op = Op::Fn1;
-      n.a = emit(e.op(0), inputs, keys);
+      n.fn = op->eval1;
     }
   } else {
     throw std::invalid_argument("CompiledExprs: unsupported expression");
@@ -147,10 +115,7 @@ void CompiledExprs::eval(const double* in, double* out) const {
       }
       case Op::Pow: v[i] = std::pow(v[n.a], v[n.b]); break;
       case Op::Fn1: v[i] = n.fn(v[n.a]); break;
-      case Op::Atan2: v[i] = std::atan2(v[n.a], v[n.b]); break;
-      // NaN propagates, as in the runtime's nhgen::max2 / min2
-      case Op::Max: v[i] = std::isnan(v[n.a]) || std::isnan(v[n.b]) ? NAN : std::max(v[n.a], v[n.b]); break;
-      case Op::Min: v[i] = std::isnan(v[n.a]) || std::isnan(v[n.b]) ? NAN : std::min(v[n.a], v[n.b]); break;
+      case Op::Fn2: v[i] = n.fn2(v[n.a], v[n.b]); break;
     }
   }
   for (size_t k = 0; k < outputs_.size(); ++k) {

@@ -24,13 +24,14 @@ class CompiledExprs {
   size_t outputs() const { return outputs_.size(); }
 
  private:
-  enum class Op { Const, Input, Add, Mul, PowInt, Pow, Neg, Inv, Fn1, Atan2, Max, Min };
+  enum class Op { Const, Input, Add, Mul, PowInt, Pow, Neg, Inv, Fn1, Fn2 };
   struct Node {
     Op op;
     int a = -1, b = -1;
     double c = 0;
     long k = 0;
-    double (*fn)(double) = nullptr;
+    double (*fn)(double) = nullptr;          // Fn1: operations.h's double implementation
+    double (*fn2)(double, double) = nullptr; // Fn2
   };
   std::vector<Node> nodes_;
   std::vector<int> outputs_;

@@ -11,6 +11,7 @@
 
 #include "algebra/structural_order.h"
 #include "eval/compiled_expr.h"
+#include "eval/operations.h"
 
 namespace nhgen {
 using namespace GiNaC;
@@ -132,34 +133,36 @@ Interval1 eval(const ex& e, const std::vector<symbol>& vars, const std::vector<I
     throw std::invalid_argument("interval: non-integer power");
   }
   if (is_a<function>(e)) {
-    std::string name = ex_to<function>(e).get_name();
-    Interval1 a = eval(e.op(0), vars, box, cache);
-    if (name == "sin") return isin(a);
-    if (name == "cos") return icos(a);
-    if (name == "tan") {
-      if (!std::isfinite(a.lo) || !std::isfinite(a.hi)) return entire();
-      double k = std::ceil((a.lo - M_PI / 2) / M_PI);
-      if (M_PI / 2 + M_PI * k <= a.hi) return entire();
-      return monotone(a, [](double v) { return std::tan(v); });
-    }
-    if (name == "exp") return monotone(a, [](double v) { return std::exp(v); });
-    if (name == "atan") return monotone(a, [](double v) { return std::atan(v); });
-    if (name == "sinh") return monotone(a, [](double v) { return std::sinh(v); });
-    if (name == "tanh") return monotone(a, [](double v) { return std::tanh(v); });
-    if (name == "abs") {
-      if (a.contains_zero()) return widen(0, std::max(-a.lo, a.hi));
-      return widen(std::min(std::fabs(a.lo), std::fabs(a.hi)), std::max(std::fabs(a.lo), std::fabs(a.hi)));
-    }
-    if (name == "cosh") {
-      double h = std::max(std::cosh(a.lo), std::cosh(a.hi));
-      return widen(a.contains_zero() ? 1 : std::min(std::cosh(a.lo), std::cosh(a.hi)), h);
-    }
-    throw std::invalid_argument("interval: unsupported function " + name);
+    const Operation* op = function_operation(ex_to<function>(e));
+    if (!op || !op->interval || op->arity != 1)
+      throw std::invalid_argument("interval: unsupported function " + ex_to<function>(e).get_name());
+    return op->interval(eval(e.op(0), vars, box, cache));
   }
   throw std::invalid_argument("interval: unsupported expression");
 }
 
 }  // namespace
+
+Interval1 interval_sin(Interval1 a) { return isin(a); }
+Interval1 interval_cos(Interval1 a) { return icos(a); }
+Interval1 interval_tan(Interval1 a) {
+  if (!std::isfinite(a.lo) || !std::isfinite(a.hi)) return entire();
+  double k = std::ceil((a.lo - M_PI / 2) / M_PI);
+  if (M_PI / 2 + M_PI * k <= a.hi) return entire();
+  return monotone(a, [](double v) { return std::tan(v); });
+}
+Interval1 interval_exp(Interval1 a) { return monotone(a, [](double v) { return std::exp(v); }); }
+Interval1 interval_atan(Interval1 a) { return monotone(a, [](double v) { return std::atan(v); }); }
+Interval1 interval_sinh(Interval1 a) { return monotone(a, [](double v) { return std::sinh(v); }); }
+Interval1 interval_tanh(Interval1 a) { return monotone(a, [](double v) { return std::tanh(v); }); }
+Interval1 interval_abs(Interval1 a) {
+  if (a.contains_zero()) return widen(0, std::max(-a.lo, a.hi));
+  return widen(std::min(std::fabs(a.lo), std::fabs(a.hi)), std::max(std::fabs(a.lo), std::fabs(a.hi)));
+}
+Interval1 interval_cosh(Interval1 a) {
+  double h = std::max(std::cosh(a.lo), std::cosh(a.hi));
+  return widen(a.contains_zero() ? 1 : std::min(std::cosh(a.lo), std::cosh(a.hi)), h);
+}
 
 Interval1 eval_interval(const ex& e, const std::vector<symbol>& vars, const std::vector<Interval1>& box) {
   OperandCache cache;

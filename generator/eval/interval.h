@@ -17,6 +17,17 @@ struct Interval1 {
   bool contains_zero() const { return lo <= 0 && hi >= 0; }
 };
 
+// The functions' bounds, rounded outward (operations.h's table names them).
+Interval1 interval_sin(Interval1 a);
+Interval1 interval_cos(Interval1 a);
+Interval1 interval_tan(Interval1 a);
+Interval1 interval_exp(Interval1 a);
+Interval1 interval_atan(Interval1 a);
+Interval1 interval_sinh(Interval1 a);
+Interval1 interval_tanh(Interval1 a);
+Interval1 interval_cosh(Interval1 a);
+Interval1 interval_abs(Interval1 a);
+
 // Throws std::invalid_argument on a construct it cannot bound.
 Interval1 eval_interval(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
                         const std::vector<Interval1>& box);

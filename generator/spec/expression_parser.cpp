@@ -12,14 +12,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eval/operations.h"
+
 namespace nhgen {
 using namespace GiNaC;
 
 const std::vector<std::pair<std::string, int>>& supported_functions() {
-  static const std::vector<std::pair<std::string, int>> table = {
-      {"sin", 1},  {"cos", 1},  {"tan", 1},  {"sec", 1},  {"csc", 1},   {"cot", 1},
-      {"asin", 1}, {"acos", 1}, {"atan", 1}, {"atan2", 2}, {"sinh", 1}, {"cosh", 1},
-      {"tanh", 1}, {"exp", 1},  {"log", 1},  {"sqrt", 1}, {"abs", 1}};
+  static const std::vector<std::pair<std::string, int>> table = [] {
+    std::vector<std::pair<std::string, int>> t;
+    for (const Operation& op : operations())
+      if (op.in_spec) t.push_back({op.name, op.arity});
+    return t;
+  }();
   return table;
 }
 
@@ -71,30 +75,9 @@ std::string function_list() {
   return s;
 }
 
-// sec, csc and cot are not GiNaC functions: they are read as reciprocals, and
-// the printer writes them back where that is shorter.
-ex apply_function(const std::string& name, const exvector& a) {
-  static const std::map<std::string, std::function<ex(const exvector&)>> table = {
-      {"sin", [](const exvector& a) { return sin(a[0]); }},
-      {"cos", [](const exvector& a) { return cos(a[0]); }},
-      {"tan", [](const exvector& a) { return tan(a[0]); }},
-      {"sec", [](const exvector& a) { return 1 / cos(a[0]); }},
-      {"csc", [](const exvector& a) { return 1 / sin(a[0]); }},
-      {"cot", [](const exvector& a) { return cos(a[0]) / sin(a[0]); }},
-      {"asin", [](const exvector& a) { return asin(a[0]); }},
-      {"acos", [](const exvector& a) { return acos(a[0]); }},
-      {"atan", [](const exvector& a) { return atan(a[0]); }},
-      {"atan2", [](const exvector& a) { return atan2(a[0], a[1]); }},
-      {"sinh", [](const exvector& a) { return sinh(a[0]); }},
-      {"cosh", [](const exvector& a) { return cosh(a[0]); }},
-      {"tanh", [](const exvector& a) { return tanh(a[0]); }},
-      {"exp", [](const exvector& a) { return exp(a[0]); }},
-      {"log", [](const exvector& a) { return log(a[0]); }},
-      {"sqrt", [](const exvector& a) { return sqrt(a[0]); }},
-      {"abs", [](const exvector& a) { return abs(a[0]); }},
-  };
-  return table.at(name)(a);
-}
+// sec, csc and cot are not GiNaC functions: they are read as reciprocals
+// (eval/operations.h), and the printer writes them back where that is shorter.
+ex apply_function(const std::string& name, const exvector& a) { return spec_operation(name)->build(a); }
 
 enum class Tok { Number, Name, Call, LParen, RParen, Plus, Minus, Star, Slash, Caret, Comma };
 
@@ -402,10 +385,10 @@ class ExpressionReader {
       if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) continue;
       numeric x = abs(ex_to<numeric>(v));
       const std::string& f = t.text;
-      if ((f == "exp" || f == "sinh" || f == "cosh") && x > 709)
+      const Operation& op = *spec_operation(f);
+      if (op.overflow_past > 0 && x > op.overflow_past)
         fail(t.at, fmt::format("{}() of {} is outside the range of a double in '{}'", f, shown_text(to_text(a), 40), shown()));
-      bool periodic = f == "sin" || f == "cos" || f == "tan" || f == "sec" || f == "csc" || f == "cot";
-      if (periodic && x > numeric(1000000000000000LL))
+      if (op.periodic && x > numeric(1000000000000000LL))
         fail(t.at, fmt::format("the argument {} of {}() is too large for an accurate value in '{}'",
                                shown_text(to_text(a), 40), f, shown()));
     }
@@ -437,13 +420,8 @@ class ExpressionReader {
   // Poles GiNaC would find by throwing from eval(), which leaks the object
   // under construction: refused here first.
   void check_poles(const Token& t, const exvector& a) const {
-    const std::string& f = t.text;
-    bool pole = false;
-    if (f == "tan" || f == "sec") pole = ex(cos(a[0])).is_zero();
-    if (f == "cot" || f == "csc") pole = ex(sin(a[0])).is_zero();
-    if (f == "log") pole = a[0].is_zero();
-    if (f == "atan2") pole = a[0].is_zero() && a[1].is_zero();
-    if (pole) fail(t.at, fmt::format("{}() has a pole at its argument in '{}'", f, shown()));
+    const Operation& op = *spec_operation(t.text);
+    if (op.pole && op.pole(a)) fail(t.at, fmt::format("{}() has a pole at its argument in '{}'", t.text, shown()));
   }
 
   template <class F>
