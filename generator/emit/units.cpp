@@ -284,15 +284,19 @@ class UnitEmitter {
     list modes;
     // one function per distinct latch body: transitions that latch the same
     // values (often every transition into one mode) call the same function
-    std::vector<std::string> latch_bodies;
-    std::vector<std::vector<std::string>> latch_users;
-    auto latch_function = [&](const std::string& body, const std::string& user) {
-      size_t j = std::find(latch_bodies.begin(), latch_bodies.end(), body) - latch_bodies.begin();
-      if (j == latch_bodies.size()) {
-        latch_bodies.push_back(body);
-        latch_users.emplace_back();
-      }
-      latch_users[j].push_back(user);
+    struct Latch {
+      std::string body, key;  // key: the body and its solves' shapes
+      list solves;
+      std::vector<std::string> users;
+    };
+    std::vector<Latch> latch_fns;
+    auto latch_function = [&](const std::string& body, const list& solves, const std::string& solve_key,
+                              const std::string& user) {
+      const std::string key = body + "\n" + solve_key;
+      size_t j = 0;
+      while (j < latch_fns.size() && latch_fns[j].key != key) ++j;
+      if (j == latch_fns.size()) latch_fns.push_back({body, key, solves, {}});
+      latch_fns[j].users.push_back(user);
       return j;
     };
     for (size_t mi = 0; mi < law_.modes.size(); ++mi) {
@@ -314,24 +318,38 @@ class UnitEmitter {
         const Transition& tr = md.transitions[k];
         outs.push_back({fmt::format("g[{}]", k), tr.guard});
         std::vector<EmitOutput> lo;
-        std::string pre, post;
         for (const auto& [idx, e] : tr.latches) lo.push_back({fmt::format("nl_[{}]", idx), f(e)});
+        // each solve: the body fills M<s> (K x K, row-major) and b<s>; the template solves
+        list solves;
+        std::string solve_key;
         for (size_t s = 0; s < tr.solves.size(); ++s) {
           const LatchSolve& ls = tr.solves[s];
           const size_t K = ls.rhs.size();
-          pre += fmt::format("    double M{0}[{1}];\n    double b{0}[{2}];\n", s, K * K, K);
           for (size_t q = 0; q < K * K; ++q) lo.push_back({fmt::format("M{}[{}]", s, q), f(ls.matrix[q])});
           for (size_t q = 0; q < K; ++q) lo.push_back({fmt::format("b{}[{}]", s, q), f(ls.rhs[q])});
-          post += fmt::format("\n    nhgen::solve_dense<{}>(M{}, b{});", K, s, s);
-          for (size_t q = 0; q < K; ++q) post += fmt::format("\n    nl_[{}] = b{}[{}];", ls.targets[q], s, q);
+          data sd;
+          sd.set("s", std::to_string(s));
+          sd.set("k", std::to_string(K));
+          sd.set("kk", std::to_string(K * K));
+          list targets;
+          for (size_t q = 0; q < K; ++q) {
+            data td;
+            td.set("slot", std::to_string(ls.targets[q]));
+            td.set("q", std::to_string(q));
+            targets.push_back(td);
+            solve_key += fmt::format("{}:{}:{}->{};", s, K, q, ls.targets[q]);
+          }
+          sd.set("targets", targets);
+          solves.push_back(sd);
         }
         data td;
         td.set("k", std::to_string(k));
         td.set("target", std::to_string(law_.mode_index(tr.target)));
-        const std::string body = pre + (lo.empty() ? "" : emit_body(controller_inputs(true), lo, "    ")) + post;
+        const std::string body = lo.empty() ? "" : emit_body(controller_inputs(true), lo, "    ");
         td.set("has_latch", body.empty() ? data::type::bool_false : data::type::bool_true);
         td.set("latch", body.empty() ? std::string()
-                                     : std::to_string(latch_function(body, fmt::format("{} -> {}", md.name, tr.target))));
+                                     : std::to_string(latch_function(body, solves, solve_key,
+                                                                     fmt::format("{} -> {}", md.name, tr.target))));
         const bool planned = tr.planned && law_.plan;
         NHGEN_ASSERT(!planned || !body.empty(), "emit: a planned transition latches the candidates' indices");
         td.set("planned", planned ? data::type::bool_true : data::type::bool_false);
@@ -350,13 +368,14 @@ class UnitEmitter {
     }
     d.set("modes", modes);
     list latches;
-    for (size_t j = 0; j < latch_bodies.size(); ++j) {
+    for (size_t j = 0; j < latch_fns.size(); ++j) {
       data l;
       l.set("index", std::to_string(j));
       std::string users;
-      for (const auto& u : latch_users[j]) users += (users.empty() ? "" : ", ") + u;
+      for (const auto& u : latch_fns[j].users) users += (users.empty() ? "" : ", ") + u;
       l.set("users", users);
-      l.set("body", latch_bodies[j]);
+      l.set("body", latch_fns[j].body);
+      l.set("solves", latch_fns[j].solves);
       latches.push_back(l);
     }
     d.set("latches", latches);
