@@ -831,7 +831,6 @@ class controller {
   void latch_0(double t, const double* x, std::array<double, nl + 1>& nl_) {
     (void)t;
     (void)x;
-
     const double s_t = t;
     const double g_z1 = defs_[0];
     const double g_z2 = defs_[1];
@@ -861,7 +860,6 @@ class controller {
     nl_[3] = tmp12;
     nl_[4] = 3.0;
     nl_[5] = 0.0;
-
 
   }
   // The supervisor's choice by prediction (generator/synthesis/control_law.h,
