@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -19,7 +20,8 @@
 
 #include "emit/cpp_printer.h"
 #include "emit/operation_count.h"
-#include "emit/straightline.h"
+#include "eval/compiled_expr.h"
+#include "eval/straightline.h"
 #include "emit/template_renderer.h"
 #include "algebra/exact_rank.h"
 #include "algebra/nonsmooth.h"
@@ -29,6 +31,47 @@
 namespace {
 using namespace GiNaC;
 using namespace nhgen;
+
+// The outputs of a straight line (eval/straightline.h) at exact input values,
+// each instruction read by its documented meaning and computed by GiNaC: an
+// evaluation of the IR independent of the printer and of CompiledExprs.
+std::vector<ex> program_values(const Straightline& sl, const std::vector<ex>& inputs) {
+  std::vector<ex> temps;
+  auto value = [&](const Operand& o) -> ex {
+    switch (o.kind) {
+      case Operand::Kind::Number: return o.number;
+      case Operand::Kind::Input: return inputs.at(o.index);
+      case Operand::Kind::Temp: break;
+    }
+    return temps.at(o.index);
+  };
+  for (const Instruction& in : sl.temps) {
+    ex v;
+    switch (in.kind) {
+      case Instruction::Kind::Add:
+        v = in.constant;
+        for (const Term& t : in.terms) v += t.coeff * pow(value(t.operand), t.exponent);
+        break;
+      case Instruction::Kind::Mul:
+        v = in.constant;
+        for (const Term& t : in.terms) v *= pow(value(t.operand), t.exponent);
+        break;
+      case Instruction::Kind::Power:
+        v = pow(value(in.args[0]), value(in.args[1]));
+        break;
+      case Instruction::Kind::Call: {
+        exvector args;
+        for (const Operand& o : in.args) args.push_back(value(o));
+        v = in.call->build(args);
+        break;
+      }
+    }
+    temps.push_back(v);
+  }
+  std::vector<ex> out;
+  for (const Operand& o : sl.outputs) out.push_back(value(o));
+  return out;
+}
 
 // ---- Compile-and-compare harness: emit, build with the strict flags, run at
 // seeded random points, compare with exact GiNaC. Copy freely.
@@ -163,12 +206,22 @@ void expect_agreement(const std::vector<TestFunction>& fns, int points, unsigned
   const std::string cmd = exe + " <" + dir.path + "/points.txt >" + dir.path + "/values.txt";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::istringstream values(read_file(dir.path + "/values.txt"));
+  // the in-process evaluator of the same outputs computes what the printed code computes, to the bit
+  std::vector<std::unique_ptr<CompiledExprs>> evaluators;
+  for (const TestFunction& f : fns) evaluators.push_back(std::make_unique<CompiledExprs>(f.outputs, f.inputs));
   for (const auto& [k, x] : queries) {
     const TestFunction& f = fns[k];
+    std::vector<double> in_process(f.outputs.size());
+    evaluators[k]->eval(x.data(), in_process.data());
     for (size_t j = 0; j < f.outputs.size(); ++j) {
       std::string token;
       ASSERT_TRUE(values >> token) << "missing output of " << f.name;
       const double got = std::strtod(token.c_str(), nullptr);
+      if (std::isfinite(got))
+        EXPECT_EQ(got, in_process[j]) << f.name << " output " << j << ": compiled " << token << ", in process "
+                                      << in_process[j];
+      else
+        EXPECT_TRUE(std::isnan(in_process[j])) << f.name << " output " << j;
       const double want = exact_value(f.outputs[j], f.inputs, x);
       EXPECT_LE(std::fabs(got - want), tol * std::max(1.0, std::fabs(want)))
           << f.name << " output " << j << " = " << f.outputs[j] << ": got " << token << ", want " << want;
@@ -226,7 +279,7 @@ TEST(EmitStraightline, SharesRepeatedSubexpressions) {
   // sin(x), cos(y), sin(x)*cos(y), sin(x)^2, the sum
   EXPECT_EQ(sl.temps.size(), 5u);
   ASSERT_EQ(sl.outputs.size(), 2u);
-  EXPECT_TRUE(is_a<symbol>(sl.outputs[0]) && is_a<symbol>(sl.outputs[1]));
+  EXPECT_TRUE(sl.outputs[0].kind == Operand::Kind::Temp && sl.outputs[1].kind == Operand::Kind::Temp);
   std::string body = emit_body(bind_inputs({x, y}), to_outputs(es));
   EXPECT_EQ(count(body, "std::sin("), 1u) << body;
   EXPECT_EQ(count(body, "std::cos("), 1u) << body;
@@ -254,10 +307,9 @@ TEST(EmitStraightline, DefinitionsShareWithTheOutputs) {
   const std::vector<ex> flat = {z2v, -3 * z2v + z3v / cos(th), sin(ph) / cos(th)};
   const Straightline with = eliminate_common(es, {th, ph}, defs), without = eliminate_common(flat, {th, ph});
   auto evaluate = [&](const Straightline& sl) {
-    exmap at = {{th, numeric(3, 10)}, {ph, numeric(-1, 5)}};
-    for (const Assignment& a : sl.temps) at[a.symbol] = evalf(a.value.subs(at));
     std::vector<double> v;
-    for (const ex& o : sl.outputs) v.push_back(ex_to<numeric>(evalf(o.subs(at))).to_double());
+    for (const ex& o : program_values(sl, {numeric(3, 10), numeric(-1, 5)}))
+      v.push_back(ex_to<numeric>(evalf(o)).to_double());
     return v;
   };
   const std::vector<double> a = evaluate(with), b = evaluate(without);
@@ -323,10 +375,10 @@ TEST(EmitStraightline, AtomsAndFoldedConstants) {
   Straightline sl = eliminate_common({x, numeric(3), sqrt(numeric(2)) * Pi, sin(numeric(1)) + 1}, {x});
   EXPECT_TRUE(sl.temps.empty());
   ASSERT_EQ(sl.outputs.size(), 4u);
-  EXPECT_TRUE(sl.outputs[0].is_equal(x));
-  EXPECT_TRUE(sl.outputs[1].is_equal(3));
-  EXPECT_DOUBLE_EQ(ex_to<numeric>(sl.outputs[2]).to_double(), std::sqrt(2.0) * M_PI);
-  EXPECT_DOUBLE_EQ(ex_to<numeric>(sl.outputs[3]).to_double(), std::sin(1.0) + 1);
+  EXPECT_TRUE(sl.outputs[0].kind == Operand::Kind::Input && sl.outputs[0].index == 0);
+  EXPECT_TRUE(sl.outputs[1].kind == Operand::Kind::Number && sl.outputs[1].number.is_equal(3));
+  EXPECT_DOUBLE_EQ(sl.outputs[2].number.to_double(), std::sqrt(2.0) * M_PI);
+  EXPECT_DOUBLE_EQ(sl.outputs[3].number.to_double(), std::sin(1.0) + 1);
 }
 
 TEST(EmitStraightline, RejectsWhatItCannotEmit) {
@@ -353,8 +405,6 @@ TEST(EmitStraightline, RejectsWhatItCannotEmit) {
   EXPECT_THROW(emit_body({{x, "in[0]", "out"}}, to_outputs({x})), std::invalid_argument);  // the lhs' array
   EXPECT_THROW(spec_identifier("x y"), std::invalid_argument);
   EXPECT_THROW(generated_identifier(""), std::invalid_argument);
-  // the printer takes one flat operation, never a tree
-  EXPECT_THROW(cpp_operation(sin(x + 1), [](const symbol& s) { return s.get_name(); }), std::invalid_argument);
 }
 
 // Equal expressions built from fresh symbols (other serial numbers, so other
@@ -422,10 +472,11 @@ TEST(EmitPrinter, Rules) {
   EXPECT_GT(temps, 0);
   EXPECT_NE(body.find("std::sqrt(x)"), std::string::npos) << body;
   EXPECT_NE(body.find("std::sqrt(y)"), std::string::npos) << body;
-  // 2x + 3y/2 - xy/3 + 2: terms by name, a dyadic coefficient one literal, the constant last
-  EXPECT_TRUE(std::regex_search(body, std::regex(R"(= -tmp[0-9]+/3\.0 \+ 2\.0\*x \+ 1\.5\*y \+ 2\.0;)"))) << body;
+  // 2x + 3y/2 - xy/3 + 2: the inputs' terms by position, then the temps', a
+  // dyadic coefficient one literal, the constant last
+  EXPECT_TRUE(std::regex_search(body, std::regex(R"(= 2\.0\*x \+ 1\.5\*y - tmp[0-9]+/3\.0 \+ 2\.0;)"))) << body;
   EXPECT_NE(body.find("3.141592653589793*x"), std::string::npos) << body;
-  EXPECT_NE(body.find("= -3.0*theta*x;"), std::string::npos) << body;
+  EXPECT_NE(body.find("= -3.0*x*theta;"), std::string::npos) << body;  // factors by input position
   EXPECT_EQ(body.find("pow"), std::string::npos) << body;
 }
 
@@ -473,7 +524,7 @@ TEST(EmitPrinter, LoadsOnlyUsedInputsUnderTheirLocals) {
     EXPECT_NE(body.find(decl), std::string::npos) << decl << " in\n" << body;
   // a binding without a local is read in place
   EXPECT_EQ(body.find("= plant::s_l;"), std::string::npos) << body;
-  EXPECT_NE(body.find("plant::s_l*s_std"), std::string::npos) << body;
+  EXPECT_NE(body.find("s_std*plant::s_l"), std::string::npos) << body;  // by input position
   // a member or a qualified name is not shadowed by a local of its name
   std::string members = emit_body({{x, "p.x", "x"}, {y, "q->y", "y"}}, {{"out[0]", x * y}});
   EXPECT_NE(members.find("const double x = p.x;"), std::string::npos) << members;

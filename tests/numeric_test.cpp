@@ -111,13 +111,13 @@ TEST(NumericCompiledExprs, AgreesWithGinacEvalfAtRandomPoints) {
 // The tape numbers equal subexpressions once (counted by hand).
 TEST(NumericCompiledExprs, SharesEqualSubexpressions) {
   symbol x("x"), y("y");
-  // x, sin(x): the second output is the first node again
-  EXPECT_EQ(CompiledExprs({sin(x), sin(x)}, {x}).tape_size(), 2u);
-  // x, sin(x), 1, sin(x) + 1
-  EXPECT_EQ(CompiledExprs({sin(x), sin(x) + 1}, {x}).tape_size(), 4u);
-  // x, y, x*y, sin(x*y), x*y + sin(x*y)
+  // the instructions of the IR: sin(x), and the second output is it again
+  EXPECT_EQ(CompiledExprs({sin(x), sin(x)}, {x}).tape_size(), 1u);
+  // sin(x), sin(x) + 1
+  EXPECT_EQ(CompiledExprs({sin(x), sin(x) + 1}, {x}).tape_size(), 2u);
+  // x*y, sin(x*y), x*y + sin(x*y)
   CompiledExprs c({x * y + sin(x * y), x * y}, {x, y});
-  EXPECT_EQ(c.tape_size(), 5u);
+  EXPECT_EQ(c.tape_size(), 3u);
   EXPECT_EQ(c.outputs(), 2u);
   const std::vector<double> v = eval(c, {0.5, 3.0});
   EXPECT_DOUBLE_EQ(v[0], 1.5 + std::sin(1.5));

@@ -105,7 +105,7 @@ TEST(Operations, ThePrinterAndTheEvaluatorReadTheTable) {
     EXPECT_NEAR(out, reference(e.subs(lst{x == numeric(3, 10), y == numeric(-7, 10)})), 1e-15) << op.name;
     spelled.insert(op.cpp);
     // the printer writes the table's spelling
-    const std::string printed = cpp_operation(e, [](const symbol& s) { return s.get_name(); });
+    const std::string printed = emit_body({{x, "x", ""}, {y, "y", ""}}, {{"out", e}});
     EXPECT_NE(printed.find(op.cpp), std::string::npos) << op.name << ": " << printed;
   }
   EXPECT_EQ(spelled.size(), 17u) << "one C++ spelling per function";

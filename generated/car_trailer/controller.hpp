@@ -167,9 +167,9 @@ class controller {
       const double tmp23 = tmp0*tmp1;
       const double tmp24 = tmp7/(plant::s_d1*tmp11*tmp23);
       const double tmp25 = tmp12/tmp0;
-      const double tmp26 = g_dir*s_x;
+      const double tmp26 = s_x*g_dir;
       const double tmp27 = -g_c + tmp26;
-      const double tmp28 = -g_t0 + s_t - 1.0;
+      const double tmp28 = s_t - g_t0 - 1.0;
       const double tmp29 = g_dir*g_travel;
       const double tmp30 = tmp0*tmp11;
       const double tmp31 = tmp29/tmp30;

@@ -89,7 +89,7 @@ class controller {
       const double tmp6 = tmp1/(tmp0*tmp5);
       const double tmp7 = std::sin(s_theta);
       const double tmp8 = tmp7/tmp2;
-      const double tmp9 = -s_t + s_x;
+      const double tmp9 = s_x - s_t;
       const double tmp10 = s_t - 2.0;
       const double tmp11 = nhgen::sgn(tmp10);
       const double tmp12 = s_t*tmp11;

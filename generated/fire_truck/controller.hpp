@@ -147,9 +147,9 @@ class controller {
       const double tmp10 = tmp7/(tmp6*tmp9);
       const double tmp11 = std::sin(s_x4);
       const double tmp12 = tmp11/tmp2;
-      const double tmp13 = g_dir*s_x1;
+      const double tmp13 = s_x1*g_dir;
       const double tmp14 = -g_c + tmp13;
-      const double tmp15 = -g_t0 + s_t - 1.0;
+      const double tmp15 = s_t - g_t0 - 1.0;
       const double tmp16 = g_dir*g_travel;
       const double tmp17 = g_dir*g_m_pre*tmp10/g_travel;
       const double tmp18 = g_travel*g_travel;

@@ -130,9 +130,9 @@ class controller {
       const double tmp6 = tmp1/(tmp0*tmp5);
       const double tmp7 = std::sin(s_theta);
       const double tmp8 = tmp7/tmp2;
-      const double tmp9 = g_dir*s_x;
+      const double tmp9 = s_x*g_dir;
       const double tmp10 = -g_c + tmp9;
-      const double tmp11 = -g_t0 + s_t - 1.0;
+      const double tmp11 = s_t - g_t0 - 1.0;
       const double tmp12 = g_dir*g_travel;
       const double tmp13 = tmp12/tmp2;
       const double tmp14 = tmp0*tmp0;

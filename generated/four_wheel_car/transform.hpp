@@ -113,7 +113,7 @@ struct transform {
     const double tmp3 = tmp2*tmp2;
     const double tmp4 = tmp0*tmp0;
     const double tmp5 = tmp0*tmp4;
-    const double tmp6 = g_v2*plant::s_l*tmp3*tmp5;
+    const double tmp6 = plant::s_l*g_v2*tmp3*tmp5;
     const double tmp7 = std::sin(s_phi);
     const double tmp8 = tmp7*tmp7;
     const double tmp9 = std::sin(s_theta);

@@ -134,7 +134,7 @@ struct transform {
     const double tmp4 = plant::s_lambda*tmp3;
     const double tmp5 = tmp2*tmp4/tmp0;
     const double tmp6 = std::sin(s_theta);
-    const double tmp7 = g_v2*plant::s_lambda;
+    const double tmp7 = plant::s_lambda*g_v2;
     const double tmp8 = tmp1*tmp6*tmp7;
     const double tmp9 = g_v1 + tmp5 + tmp8;
     const double tmp10 = tmp0*tmp1;

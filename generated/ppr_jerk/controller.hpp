@@ -118,14 +118,14 @@ class controller {
       const double tmp8 = 2.0*tmp6 + tmp7;
       const double tmp9 = tmp0*tmp3;
       const double tmp10 = tmp8/tmp9;
-      const double tmp11 = -g_t0 + s_t - 3.0;
-      const double tmp12 = -13.0*g_c + 4.0*g_y1_start_d0 + 6.0*g_y1_start_d1 + 3.0*g_y1_start_d2;
-      const double tmp13 = -g_t0 + s_t;
+      const double tmp11 = s_t - g_t0 - 3.0;
+      const double tmp12 = 4.0*g_y1_start_d0 + 6.0*g_y1_start_d1 + 3.0*g_y1_start_d2 - 13.0*g_c;
+      const double tmp13 = s_t - g_t0;
       const double tmp14 = tmp13*tmp13;
       const double tmp15 = tmp12*tmp14;
-      const double tmp16 = -30.0*g_c + 10.0*g_y1_start_d0 + 16.0*g_y1_start_d1 + 9.0*g_y1_start_d2;
+      const double tmp16 = 10.0*g_y1_start_d0 + 16.0*g_y1_start_d1 + 9.0*g_y1_start_d2 - 30.0*g_c;
       const double tmp17 = tmp13*tmp16;
-      const double tmp18 = 53.0*g_c/9.0 - 20.0*g_y1_start_d0/9.0 - 4.0*g_y1_start_d1 - 3.0*g_y1_start_d2 - 10.0*tmp15/27.0 + 4.0*tmp17/9.0;
+      const double tmp18 = -20.0*g_y1_start_d0/9.0 - 4.0*g_y1_start_d1 - 3.0*g_y1_start_d2 + 53.0*g_c/9.0 - 10.0*tmp15/27.0 + 4.0*tmp17/9.0;
       const double tmp19 = s_theta_dot*tmp1*tmp7;
       const double tmp20 = s_theta_dot*tmp5;
       const double tmp21 = tmp3*tmp20;
@@ -218,7 +218,7 @@ class controller {
       const double tmp21 = std::fabs(s_y_dot);
       const double tmp22 = std::sqrt(tmp21);
       const double tmp23 = -tmp11 - tmp12 - tmp14 - tmp15 - tmp17 - tmp18 - tmp19 - tmp20 - tmp22 + 1e-09;
-      const double tmp24 = -9.0*s_x - 7.0*s_x_ddot - 15.0*s_x_dot;
+      const double tmp24 = -9.0*s_x - 15.0*s_x_dot - 7.0*s_x_ddot;
       const double tmp25 = s_theta_dot*tmp5;
       const double tmp26 = tmp3*tmp25;
       const double tmp27 = s_theta_dot*tmp1*tmp7;
@@ -226,7 +226,7 @@ class controller {
       const double tmp29 = s_y/s_x;
       const double tmp30 = s_y_dot/s_x;
       const double tmp31 = s_x*s_x;
-      const double tmp32 = s_x_dot*s_y;
+      const double tmp32 = s_y*s_x_dot;
       const double tmp33 = tmp32/tmp31;
       const double tmp34 = tmp30 - tmp33;
       const double tmp35 = s_x_dot*s_y_dot/tmp31;
@@ -236,7 +236,7 @@ class controller {
       const double tmp39 = 2.0*tmp37 - tmp38;
       const double tmp40 = s_x_dot*tmp39;
       const double tmp41 = s_y_ddot/s_x;
-      const double tmp42 = s_x_ddot*s_y/tmp31;
+      const double tmp42 = s_y*s_x_ddot/tmp31;
       const double tmp43 = -tmp35 + tmp40 + tmp41 - tmp42;
       const double tmp44 = -2486695.0*tmp2 - 707200.0*tmp4 - 124500.0*tmp10 + 2593417.0*tmp29 - 6294812.0*tmp34 + 6263731.0*tmp43;
       const double tmp45 = tmp28*tmp44;
@@ -301,7 +301,7 @@ class controller {
       const double tmp8 = 2.0*tmp6 + tmp7;
       const double tmp9 = tmp0*tmp3;
       const double tmp10 = tmp8/tmp9;
-      const double tmp11 = -s_x - 3.0*s_x_ddot - 3.0*s_x_dot;
+      const double tmp11 = -s_x - 3.0*s_x_dot - 3.0*s_x_ddot;
       const double tmp12 = s_theta_dot*tmp1*tmp7;
       const double tmp13 = s_theta_dot*tmp5;
       const double tmp14 = tmp3*tmp13;

@@ -135,7 +135,7 @@ struct transform {
     const double tmp0 = std::cos(s_theta);
     const double tmp1 = tmp0*tmp0;
     const double tmp2 = std::sin(s_theta);
-    const double tmp3 = s_theta_ddot*s_theta_dot*tmp0*tmp2;
+    const double tmp3 = s_theta_dot*s_theta_ddot*tmp0*tmp2;
     const double tmp4 = tmp1*tmp1;
     const double tmp5 = g_v2*tmp4;
     const double tmp6 = s_theta_dot*s_theta_dot;

@@ -21,7 +21,7 @@ struct transform {
     const double s_q1_dot = x[3];
     const double s_q2_dot = x[4];
     const double s_q3_dot = x[5];
-    const double tmp0 = plant::s_a5*s_q2;
+    const double tmp0 = s_q2*plant::s_a5;
     const double tmp1 = std::cos(s_q3);
     const double tmp2 = plant::s_a6*tmp1;
     const double tmp3 = plant::s_a6 + tmp0 - tmp2;
@@ -31,11 +31,11 @@ struct transform {
     const double tmp7 = plant::s_a6*tmp5;
     const double tmp8 = s_q1 - tmp7;
     const double tmp9 = s_q3_dot*tmp7;
-    const double tmp10 = plant::s_a5*s_q2_dot;
+    const double tmp10 = s_q2_dot*plant::s_a5;
     const double tmp11 = tmp9 + tmp10;
     const double tmp12 = tmp11/plant::s_a5;
     const double tmp13 = tmp1*tmp1;
-    const double tmp14 = plant::s_a5*s_q3_dot/tmp13;
+    const double tmp14 = s_q3_dot*plant::s_a5/tmp13;
     const double tmp15 = s_q3_dot*tmp2;
     const double tmp16 = s_q1_dot - tmp15;
     z[0] = tmp4;
@@ -86,7 +86,7 @@ struct transform {
     const double s_q3_dot = x[5];
     const double s_u1 = u[0];
     const double s_u2 = u[1];
-    const double tmp0 = plant::s_a5*s_q2;
+    const double tmp0 = s_q2*plant::s_a5;
     const double tmp1 = std::cos(s_q3);
     const double tmp2 = plant::s_a6*tmp1;
     const double tmp3 = plant::s_a6 + tmp0 - tmp2;
@@ -96,11 +96,11 @@ struct transform {
     const double tmp7 = plant::s_a6*tmp5;
     const double tmp8 = s_q1 - tmp7;
     const double tmp9 = s_q3_dot*tmp7;
-    const double tmp10 = plant::s_a5*s_q2_dot;
+    const double tmp10 = s_q2_dot*plant::s_a5;
     const double tmp11 = tmp9 + tmp10;
     const double tmp12 = tmp11/plant::s_a5;
     const double tmp13 = tmp1*tmp1;
-    const double tmp14 = plant::s_a5*s_q3_dot/tmp13;
+    const double tmp14 = s_q3_dot*plant::s_a5/tmp13;
     const double tmp15 = s_q3_dot*tmp2;
     const double tmp16 = s_q1_dot - tmp15;
     const double tmp17 = s_u2*tmp7/plant::s_a5;

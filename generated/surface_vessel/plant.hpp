@@ -24,14 +24,14 @@ struct plant {
     const double s_eta_dot = x[5];
     const double s_u1 = u[0];
     const double s_u2 = u[1];
-    const double tmp0 = s_psi_dot*s_xi;
+    const double tmp0 = s_xi*s_psi_dot;
     const double tmp1 = s_eta_dot + tmp0;
     const double tmp2 = plant::s_alpha*tmp1;
     const double tmp3 = plant::s_beta + 1.0;
     const double tmp4 = s_psi_dot*s_xi_dot*tmp3;
     const double tmp5 = s_psi_dot*s_psi_dot;
-    const double tmp6 = plant::s_beta*s_eta*tmp5;
-    const double tmp7 = s_u1*s_xi;
+    const double tmp6 = s_eta*plant::s_beta*tmp5;
+    const double tmp7 = s_xi*s_u1;
     const double tmp8 = -tmp2 - tmp4 + tmp6 - tmp7;
     dx[0] = s_psi_dot;
     dx[1] = s_xi_dot;

@@ -37,7 +37,7 @@ struct plant {
     const double tmp9 = std::cos(s_phi);
     const double tmp10 = s_u4*tmp9;
     const double tmp11 = tmp8*tmp10;
-    const double tmp12 = s_t*s_y*tmp4/tmp0;
+    const double tmp12 = s_y*s_t*tmp4/tmp0;
     const double tmp13 = std::sin(s_phi);
     const double tmp14 = s_u3*tmp13;
     const double tmp15 = tmp8*tmp14;

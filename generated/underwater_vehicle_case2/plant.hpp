@@ -56,7 +56,7 @@ struct plant {
     const double tmp26 = tmp17*tmp25;
     const double tmp27 = tmp0*tmp16;
     const double tmp28 = tmp26 + tmp27;
-    const double tmp29 = s_t*s_y;
+    const double tmp29 = s_y*s_t;
     const double tmp30 = s_x + tmp29;
     const double tmp31 = tmp11*tmp30;
     const double tmp32 = tmp28*tmp31;

@@ -13,8 +13,10 @@
 #include <unordered_set>
 
 #include "emit/operation_count.h"
-#include "emit/straightline.h"
+#include "eval/straightline.h"
 #include "algebra/nonsmooth.h"
+#include "eval/literal.h"
+#include "eval/product_layout.h"
 #include "eval/operations.h"
 
 namespace nhgen {
@@ -22,7 +24,7 @@ using namespace GiNaC;
 
 namespace {
 
-using NameOf = std::function<std::string(const symbol&)>;
+using OperandName = std::function<std::string(const Operand&)>;
 
 std::string text_of(const ex& e) {
   std::ostringstream os;
@@ -32,12 +34,6 @@ std::string text_of(const ex& e) {
 
 // Integers below 2^53 are exact doubles, so "p.0" and "p.0/q.0" are exact.
 bool exact_in_double(const numeric& n) { return abs(n) < numeric(2).power(53); }
-
-// p/2^k: its double is exact (for small p), so one decimal literal says it.
-bool dyadic(const numeric& v) {
-  const numeric q = v.denom();
-  return numeric(2).power(q.int_length() - 1).is_equal(q);
-}
 
 std::string shortest(double d) {
   if (!std::isfinite(d)) throw std::invalid_argument(fmt::format("cpp_literal: {} is not a finite double", d));
@@ -52,12 +48,9 @@ std::string magnitude(const numeric& v, bool& compound) {
   numeric a = abs(v);
   compound = false;
   if (a.is_integer()) return exact_in_double(a) ? text_of(a) + ".0" : shortest(a.to_double());
-  if (a.is_rational()) {
-    const numeric p = a.numer(), q = a.denom();
-    if (!dyadic(a) && exact_in_double(p) && exact_in_double(q)) {
-      compound = true;
-      return text_of(p) + ".0/" + text_of(q) + ".0";
-    }
+  if (is_small_fraction(a)) {  // eval/literal.h: the evaluator divides the same way
+    compound = true;
+    return text_of(a.numer()) + ".0/" + text_of(a.denom()) + ".0";
   }
   return shortest(a.to_double());
 }
@@ -70,46 +63,12 @@ std::string literal(const numeric& v) {
   return compound ? "(" + m + ")" : m;
 }
 
-numeric constant_value(const ex& c) {
-  const long saved = Digits;
-  Digits = 40;
-  ex v = c.evalf();
-  Digits = saved;
-  if (!is_a<numeric>(v)) throw std::invalid_argument("cpp_operation: constant without a value " + text_of(c));
-  return ex_to<numeric>(v);
+// An operand's text: a number as a literal, an input or a temp by its name.
+std::string operand_text(const Operand& o, const OperandName& name_of) {
+  return o.kind == Operand::Kind::Number ? literal(o.number) : name_of(o);
 }
 
-std::string atom_text(const ex& e, const NameOf& name_of) {
-  if (is_a<symbol>(e)) return name_of(ex_to<symbol>(e));
-  if (is_a<numeric>(e)) return literal(ex_to<numeric>(e));
-  if (is_a<constant>(e)) return literal(constant_value(e));
-  throw std::invalid_argument("cpp_operation: operand " + text_of(e) + " is not an atom (run eliminate_common first)");
-}
-
-// "t2" < "t10": temps read in the order they were computed.
-bool natural_less(const std::string& a, const std::string& b) {
-  size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
-      size_t i2 = i, j2 = j;
-      while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
-      while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
-      std::string x = a.substr(i, i2 - i), y = b.substr(j, j2 - j);
-      if (x.size() != y.size()) return x.size() < y.size();
-      if (x != y) return x < y;
-      i = i2;
-      j = j2;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i;
-      ++j;
-    }
-  }
-  return a.size() - i < b.size() - j;
-}
-
-std::string join(std::vector<std::string> parts, const char* sep) {
-  std::sort(parts.begin(), parts.end(), natural_less);
+std::string join(const std::vector<std::string>& parts, const char* sep) {
   std::string s;
   for (size_t i = 0; i < parts.size(); ++i) s += (i ? sep : "") + parts[i];
   return s;
@@ -118,103 +77,56 @@ std::string join(std::vector<std::string> parts, const char* sep) {
 struct Product {
   bool negative = false;
   std::string text;  // of the magnitude
-  std::string key;   // the factors without the coefficient, numerator first: orders a sum's terms
+  std::size_t operations = 0;  // the operators and calls of the text
 };
 
-// coeff * prod atom^k as "c*a*b/(d*e)": integer powers repeated, +-1/2 sqrt,
-// 1/3 nhgen::cube_root, other powers std::pow.
-Product print_product(const ex& e, const NameOf& name_of) {
-  numeric coeff(1);
-  std::vector<std::string> numer, denom;
-  auto factor = [&](const ex& f) {
-    if (is_a<numeric>(f)) {
-      coeff *= ex_to<numeric>(f);
-      return;
+// A product as eval/product_layout.h lays it out: "c*a*b/(q*d*e)".
+Product print_product(const ProductLayout& layout, const OperandName& name_of) {
+  auto item = [&](const LayoutItem& it) -> std::string {
+    const std::string b = operand_text(it.operand, name_of);
+    switch (it.kind) {
+      case LayoutItem::Kind::Number: {
+        bool compound = false;  // never: a whole number, or no small fraction
+        return magnitude(it.number, compound);
+      }
+      case LayoutItem::Kind::Operand: return b;
+      case LayoutItem::Kind::Sqrt: return "std::sqrt(" + b + ")";
+      case LayoutItem::Kind::CubeRoot: return "nhgen::cube_root(" + b + ")";
+      case LayoutItem::Kind::Pow: break;
     }
-    ex base = f, k = 1;
-    if (is_a<power>(f)) {
-      base = f.op(0);
-      k = f.op(1);
-    }
-    std::string b = atom_text(base, name_of);
-    const numeric limit(kMaxExpandedPower);
-    if (is_a<numeric>(k) && ex_to<numeric>(k).is_integer() && abs(ex_to<numeric>(k)) <= limit) {
-      const numeric& n = ex_to<numeric>(k);
-      for (long i = 0; i < abs(n).to_long(); ++i) (n.is_positive() ? numer : denom).push_back(b);
-    } else if (k.is_equal(numeric(1, 2)) || k.is_equal(numeric(-1, 2))) {
-      (k.is_equal(numeric(1, 2)) ? numer : denom).push_back("std::sqrt(" + b + ")");
-    } else if (k.is_equal(numeric(1, 3))) {
-      numer.push_back("nhgen::cube_root(" + b + ")");
-    } else {
-      std::string x = is_a<numeric>(k) ? literal(ex_to<numeric>(k)) : atom_text(k, name_of);
-      numer.push_back("std::pow(" + b + ", " + x + ")");
-    }
+    return "std::pow(" + b + ", " + (it.exponent ? operand_text(*it.exponent, name_of) : literal(it.number)) + ")";
   };
-  if (is_a<mul>(e))
-    for (size_t i = 0; i < e.nops(); ++i) factor(e.op(i));
-  else
-    factor(e);
-
+  std::vector<std::string> numer, denom;
+  for (const LayoutItem& it : layout.numer) numer.push_back(item(it));
+  for (const LayoutItem& it : layout.denom) denom.push_back(item(it));
   Product p;
-  p.negative = coeff.is_negative();
-  p.key = numer.empty() ? join(denom, "*") : join(numer, "*") + "/" + join(denom, "*");
-  std::string n = join(numer, "*"), d = join(denom, "*");
-  size_t dn = denom.size();
-  const numeric c = abs(coeff);
-  if (c.is_rational() && !dyadic(c) && exact_in_double(c.numer()) && exact_in_double(c.denom())) {
-    bool compound = false;
-    if (!c.numer().is_equal(numeric(1)) || numer.empty()) {
-      std::string m = magnitude(c.numer(), compound);
-      n = n.empty() ? m : m + "*" + n;
-    }
-    if (!c.denom().is_equal(numeric(1))) {
-      d = magnitude(c.denom(), compound) + (d.empty() ? "" : "*" + d);
-      ++dn;
-    }
-  } else if (!c.is_equal(numeric(1)) || numer.empty()) {
-    bool compound = false;  // never: c is not a small non-dyadic rational
-    std::string m = magnitude(c, compound);
-    n = n.empty() ? m : m + "*" + n;
-  }
-  p.text = dn == 0 ? n : n + "/" + (dn == 1 ? d : "(" + d + ")");
+  p.negative = layout.negative;
+  const std::string n = join(numer, "*"), d = join(denom, "*");
+  p.text = denom.empty() ? n : n + "/" + (denom.size() == 1 ? d : "(" + d + ")");
+  p.operations = numer.size() + denom.size() - 1 + layout.calls();
   return p;
 }
 
-std::string print_add(const ex& e, const NameOf& name_of) {
-  numeric constant(0);
-  std::vector<Product> terms;
-  for (size_t i = 0; i < e.nops(); ++i) {
-    if (is_a<numeric>(e.op(i)))
-      constant += ex_to<numeric>(e.op(i));
-    else
-      terms.push_back(print_product(e.op(i), name_of));
-  }
-  std::stable_sort(terms.begin(), terms.end(), [](const Product& a, const Product& b) {
-    if (a.key != b.key) return natural_less(a.key, b.key);
-    return natural_less(a.text, b.text);
-  });
-  std::string s;
+PrintedOperation print_add(const Instruction& in, const OperandName& name_of) {
+  std::vector<Product> terms;  // in the IR's order
+  for (const Term& t : in.terms) terms.push_back(print_product(term_layout(t), name_of));
+  PrintedOperation out;
+  std::string& s = out.text;
   for (size_t i = 0; i < terms.size(); ++i) {
     if (i == 0)
       s = (terms[i].negative ? "-" : "") + terms[i].text;
     else
       s += (terms[i].negative ? " - " : " + ") + terms[i].text;
+    out.operations += terms[i].operations;
   }
+  const numeric& constant = in.constant;
   if (!constant.is_zero()) {
     bool compound = false;
     std::string m = magnitude(constant, compound);  // "/" binds tighter than "+": no parentheses
     s += (constant.is_negative() ? " - " : " + ") + m;
   }
-  return s;
-}
-
-const char* cpp_function(const function& f) {
-  const Operation* op = function_operation(f);
-  if (op) return op->cpp;
-  std::string known;
-  for (const Operation& o : operations())
-    if (o.is_function) known += (known.empty() ? "" : " ") + std::string(o.name);
-  throw std::invalid_argument("cpp_operation: no C++ for the function " + f.get_name() + " (known: " + known + ")");
+  out.operations += terms.size() + (constant.is_zero() ? 0 : 1) - 1;  // the additions
+  return out;
 }
 
 const std::set<std::string>& reserved_words() {
@@ -257,11 +169,6 @@ bool is_temp_name(const std::string& s) {
   return std::all_of(s.begin() + 3, s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
-void collect_symbols(const ex& e, std::unordered_set<ex, std::hash<ex>, ex_is_equal>& out) {
-  if (is_a<symbol>(e)) out.insert(e);
-  for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
-}
-
 }  // namespace
 
 std::string cpp_literal(const numeric& v) { return literal(v); }
@@ -270,19 +177,21 @@ std::string spec_identifier(const std::string& name) { return prefixed("s_", nam
 std::string generated_identifier(const std::string& name) { return prefixed("g_", name); }
 bool is_reserved_identifier(const std::string& name) { return reserved_words().count(name) > 0; }
 
-std::string cpp_operation(const ex& value, const NameOf& name_of) {
-  if (is_a<symbol>(value) || is_a<numeric>(value) || is_a<constant>(value)) return atom_text(value, name_of);
-  if (is_a<add>(value)) return print_add(value, name_of);
-  if (is_a<mul>(value) || is_a<power>(value)) {
-    Product p = print_product(value, name_of);
-    return (p.negative ? "-" : "") + p.text;
+PrintedOperation cpp_instruction(const Instruction& in, const OperandName& name_of) {
+  switch (in.kind) {
+    case Instruction::Kind::Add:
+      return print_add(in, name_of);
+    case Instruction::Kind::Mul:
+    case Instruction::Kind::Power: {
+      Product p = print_product(instruction_layout(in), name_of);
+      return {(p.negative ? "-" : "") + p.text, p.operations};
+    }
+    case Instruction::Kind::Call:
+      break;
   }
-  if (is_a<function>(value)) {
-    std::string s = std::string(cpp_function(ex_to<function>(value))) + "(";
-    for (size_t i = 0; i < value.nops(); ++i) s += (i ? ", " : "") + atom_text(value.op(i), name_of);
-    return s + ")";
-  }
-  throw std::invalid_argument("cpp_operation: cannot print " + text_of(value));
+  std::string s = std::string(in.call->cpp) + "(";
+  for (size_t i = 0; i < in.args.size(); ++i) s += (i ? ", " : "") + operand_text(in.args[i], name_of);
+  return {s + ")", static_cast<std::size_t>(in.call->cost)};
 }
 
 std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<EmitOutput>& outputs,
@@ -325,17 +234,24 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   for (const EmitBinding& b : inputs) reserve(b.cpp);
   for (const EmitOutput& o : outputs) reserve(o.lhs);
 
-  std::unordered_set<ex, std::hash<ex>, ex_is_equal> used;
-  for (const Assignment& a : sl.temps) collect_symbols(a.value, used);
-  for (const ex& o : sl.outputs) collect_symbols(o, used);
+  // the inputs some temp or output reads
+  std::vector<bool> used(inputs.size(), false);
+  auto note = [&](const Operand& o) {
+    if (o.kind == Operand::Kind::Input) used[o.index] = true;
+  };
+  for (const Instruction& in : sl.temps) {
+    for (const Term& t : in.terms) note(t.operand);
+    for (const Operand& o : in.args) note(o);
+  }
+  for (const Operand& o : sl.outputs) note(o);
 
-  std::unordered_map<ex, std::string, std::hash<ex>, ex_is_equal> names;
-  for (size_t i = 0; i < sl.temps.size(); ++i) names.emplace(sl.temps[i].symbol, "tmp" + std::to_string(i));
+  std::vector<std::string> input_names(inputs.size());
   std::set<std::string> locals;
   std::string body;
-  for (const EmitBinding& b : inputs) {
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const EmitBinding& b = inputs[i];
     if (b.local.empty()) {
-      names.emplace(b.symbol, b.cpp);
+      input_names[i] = b.cpp;
       continue;
     }
     const std::string& name = b.local;
@@ -346,21 +262,22 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
                       : taken.count(name)                 ? "is named by a binding or an output"
                                                           : nullptr;
     if (why) throw std::invalid_argument("emit_body: the local '" + name + "' of '" + b.symbol.get_name() + "' " + why);
-    names.emplace(b.symbol, name);
-    if (used.count(b.symbol)) body += indent + "const double " + name + " = " + b.cpp + ";\n";
+    input_names[i] = name;
+    if (used[i]) body += indent + "const double " + name + " = " + b.cpp + ";\n";
   }
-  const NameOf name_of = [&](const symbol& s) { return names.at(s); };
+  const OperandName name_of = [&](const Operand& o) {
+    return o.kind == Operand::Kind::Input ? input_names[o.index] : "tmp" + std::to_string(o.index);
+  };
   for (size_t i = 0; i < sl.temps.size(); ++i)
-    body += indent + "const double " + names.at(sl.temps[i].symbol) + " = " +
-            cpp_operation(sl.temps[i].value, name_of) + ";\n";
+    body += indent + "const double tmp" + std::to_string(i) + " = " + cpp_instruction(sl.temps[i], name_of).text + ";\n";
   for (size_t i = 0; i < outputs.size(); ++i) {
-    const ex& o = sl.outputs[i];
+    const Operand& o = sl.outputs[i];
     std::string rhs;
-    if (is_a<numeric>(o)) {
+    if (o.kind == Operand::Kind::Number) {
       bool compound = false;
-      rhs = (ex_to<numeric>(o).is_negative() ? "-" : "") + magnitude(ex_to<numeric>(o), compound);
+      rhs = (o.number.is_negative() ? "-" : "") + magnitude(o.number, compound);
     } else {
-      rhs = name_of(ex_to<symbol>(o));
+      rhs = name_of(o);
     }
     body += indent + outputs[i].lhs + " = " + rhs + ";\n";
   }
@@ -373,7 +290,7 @@ EmitStats emit_stats(const std::vector<EmitBinding>& inputs, const std::vector<E
   std::vector<ex> values;
   for (const EmitOutput& o : outputs) values.push_back(o.value);
   const Straightline sl = eliminate_common(values, symbols);
-  return {sl.temps.size(), straightline_operations(sl), tree_operations(values)};
+  return {sl.temps.size(), straightline_operations(sl), tree_operations(sl)};
 }
 
 }  // namespace nhgen

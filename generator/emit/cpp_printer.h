@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "emit/straightline.h"
+#include "eval/straightline.h"
 
 namespace nhgen {
 
@@ -27,12 +27,17 @@ namespace nhgen {
 // complex or non-finite value.
 std::string cpp_literal(const GiNaC::numeric& v);
 
-// The right-hand side of one Assignment (see emit/straightline.h), symbols
-// printed through name_of; operands are ordered by their printed names, so
-// the text does not depend on GiNaC's run-dependent operand order. Throws
-// std::invalid_argument for an operand that is not an atom or a function the
-// emitter does not know.
-std::string cpp_operation(const GiNaC::ex& value, const std::function<std::string(const GiNaC::symbol&)>& name_of);
+// The right-hand side of one instruction of the IR (eval/straightline.h), its
+// inputs and temps printed through name_of (numbers as literals), and the
+// operations the text writes: its operators and calls, which is what the
+// operation count counts. A product's factors and a sum's terms come in the
+// IR's order (inputs by position, then temps), which compiled_expr.h computes
+// in the same order: the in-process evaluator rounds as this text does.
+struct PrintedOperation {
+  std::string text;
+  std::size_t operations = 0;
+};
+PrintedOperation cpp_instruction(const Instruction& in, const std::function<std::string(const Operand&)>& name_of);
 
 // Identifiers of emitted code live in namespaces of their own, so that no
 // name a spec accepts can collide with a C++ keyword, a standard or runtime
@@ -78,13 +83,13 @@ struct EmitOutput {
 // cpp or an lhs, and for a binding or lhs whose text names a temp.
 std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<EmitOutput>& outputs,
                       const std::string& indent = "  ");
-// The same, with definitions the outputs read as symbols (emit/straightline.h):
+// The same, with definitions the outputs read as symbols (eval/straightline.h):
 // they are not loaded; what they share with the outputs is computed once.
 std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<NamedValue>& definitions,
                       const std::vector<EmitOutput>& outputs, const std::string& indent);
 
 // Sizes of the code emit_body prints for the same arguments (for benches and
-// tests); operations as counted by emit/straightline.h, before (every output a
+// tests); operations as counted by eval/straightline.h, before (every output a
 // tree) and after elimination.
 struct EmitStats {
   std::size_t temps = 0;

@@ -1,97 +1,57 @@
 #include "emit/operation_count.h"
 
-#include <cstdint>
-#include <unordered_map>
+#include <algorithm>
+#include <string>
 
-#include "eval/operations.h"
+#include "emit/cpp_printer.h"
 
 namespace nhgen {
 using namespace GiNaC;
 
 namespace {
 
-using ExMap = std::unordered_map<ex, std::uint64_t, std::hash<ex>, ex_is_equal>;
-
-// Operations of e as printed without sharing; memo holds totals per subtree so
-// a DAG is walked once.
-std::uint64_t operations(const ex& e, ExMap& memo);
-
-// A product's operands as emit/cpp_printer.h prints them, "c*a*a/(b*std::sqrt(d))":
-// x^k with small integer k is |k| operands, other powers one call; the
-// coefficient p/q is p and q (one literal when 1 or dyadic).
-std::uint64_t product_operations(const ex& e, ExMap& memo) {
-  std::uint64_t numer = 0, denom = 0, inner = 0;
-  const numeric limit(kMaxExpandedPower), two53 = numeric(2).power(53);
-  auto factor = [&](const ex& f) {
-    if (is_a<numeric>(f)) {
-      const numeric c = abs(ex_to<numeric>(f));
-      const numeric q = c.denom();
-      const bool dyadic = numeric(2).power(q.int_length() - 1).is_equal(q);
-      if (c.is_rational() && !dyadic && c.numer() < two53 && q < two53) {
-        numer += c.numer().is_equal(numeric(1)) ? 0 : 1;
-        denom += 1;
-      } else {
-        numer += c.is_equal(numeric(1)) ? 0 : 1;
-      }
-      return;
-    }
-    ex base = f, k = 1;
-    if (is_a<power>(f)) {
-      base = f.op(0);
-      k = f.op(1);
-    }
-    inner += operations(base, memo);
-    if (is_a<numeric>(k) && ex_to<numeric>(k).is_integer() && abs(ex_to<numeric>(k)) <= limit) {
-      std::uint64_t n = static_cast<std::uint64_t>(abs(ex_to<numeric>(k)).to_long());
-      (ex_to<numeric>(k).is_positive() ? numer : denom) += n;
-    } else {
-      (k.is_equal(numeric(-1, 2)) ? denom : numer) += 1;  // 1.0/std::sqrt(x) divides
-      inner += 1 + operations(k, memo);
-    }
-  };
-  if (is_a<mul>(e))
-    for (size_t i = 0; i < e.nops(); ++i) factor(e.op(i));
-  else
-    factor(e);
-  if (numer == 0 && denom > 0) numer = 1;  // 1.0 / d
-  std::uint64_t slots = numer + denom;
-  return inner + (slots > 0 ? slots - 1 : 0);
-}
-
-std::uint64_t operations(const ex& e, ExMap& memo) {
-  if (is_a<numeric>(e) || is_a<symbol>(e) || is_a<constant>(e)) return 0;
-  auto it = memo.find(e);
-  if (it != memo.end()) return it->second;
-  std::uint64_t n = 0;
-  if (is_a<mul>(e) || is_a<power>(e)) {
-    n = product_operations(e, memo);
-  } else {
-    for (size_t i = 0; i < e.nops(); ++i) n += operations(e.op(i), memo);
-    if (is_a<add>(e)) {
-      n += e.nops() - 1;  // the additions
-    } else {
-      const Operation* op = is_a<function>(e) ? function_operation(ex_to<function>(e)) : nullptr;
-      n += op ? static_cast<std::uint64_t>(op->cost) : 1;  // the call, as the table prices it
-    }
-  }
-  memo.emplace(e, n);
-  return n;
+// The operations of each temp as printed (names do not change the count).
+std::vector<std::size_t> printed_operations(const Straightline& sl) {
+  const auto name = [](const Operand& o) { return (o.kind == Operand::Kind::Input ? "i" : "t") + std::to_string(o.index); };
+  std::vector<std::size_t> ops;
+  for (const Instruction& in : sl.temps) ops.push_back(cpp_instruction(in, name).operations);
+  return ops;
 }
 
 }  // namespace
 
-std::size_t tree_operations(const std::vector<ex>& outputs) {
-  ExMap memo;
-  std::uint64_t n = 0;
-  for (const ex& e : outputs) n += operations(e, memo);
-  return static_cast<std::size_t>(n);
+std::size_t straightline_operations(const Straightline& sl) {
+  std::size_t n = 0;
+  for (std::size_t k : printed_operations(sl)) n += k;
+  return n;
 }
 
-std::size_t straightline_operations(const Straightline& sl) {
-  ExMap memo;
-  std::uint64_t n = 0;
-  for (const Assignment& a : sl.temps) n += operations(a.value, memo);
-  return static_cast<std::size_t>(n);
+std::size_t tree_operations(const Straightline& sl) {
+  // uses[i]: how often the outputs reach temp i through every path; a temp's
+  // operands are earlier temps, so one pass from the last temp down suffices
+  std::vector<std::size_t> uses(sl.temps.size(), 0);
+  for (const Operand& o : sl.outputs)
+    if (o.kind == Operand::Kind::Temp) ++uses[o.index];
+  const std::vector<std::size_t> ops = printed_operations(sl);
+  std::size_t n = 0;
+  for (std::size_t i = sl.temps.size(); i-- > 0;) {
+    n += uses[i] * ops[i];
+    auto reach = [&](const Operand& o) {
+      if (o.kind == Operand::Kind::Temp) uses[o.index] += uses[i];
+    };
+    for (const Term& t : sl.temps[i].terms) reach(t.operand);
+    for (const Operand& o : sl.temps[i].args) reach(o);
+  }
+  return n;
+}
+
+std::size_t tree_operations(const std::vector<ex>& outputs) {
+  exset seen;
+  std::vector<symbol> symbols;
+  for (const ex& e : outputs)
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (is_a<symbol>(*it) && seen.insert(*it).second) symbols.push_back(ex_to<symbol>(*it));
+  return tree_operations(eliminate_common(outputs, symbols));
 }
 
 }  // namespace nhgen

@@ -1,125 +1,153 @@
 #include "eval/compiled_expr.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
-#include "algebra/structural_order.h"
-#include "eval/operations.h"
+#include "eval/literal.h"
+#include "eval/product_layout.h"
+#include "eval/straightline.h"
 
 namespace nhgen {
 using namespace GiNaC;
 
 namespace {
-double fn_sqrt(double x) { return std::sqrt(x); }
-}  // namespace
 
-CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs) {
-  CanonicalKeys keys;
-  for (const ex& e : outputs) outputs_.push_back(emit(e, inputs, keys));
+// runtime/nhgen/math.hpp's nhgen::cube_root, which the emitted code calls
+double cube_root(double x) {
+  if (x > 0) return std::cbrt(x);
+  if (x == 0) return 0.0;
+  return x == -std::numeric_limits<double>::infinity() ? std::numeric_limits<double>::infinity()
+                                                        : std::numeric_limits<double>::quiet_NaN();
 }
 
-int CompiledExprs::emit(const ex& e, const std::vector<symbol>& inputs, CanonicalKeys& keys) {
-  auto it = numbering_.find(e);
-  if (it != numbering_.end()) return it->second;
-  Node n;
-  if (is_a<numeric>(e)) {
-    n.op = Op::Const;
-    n.c = ex_to<numeric>(e).to_double();
-  } else if (is_a<constant>(e)) {
-    n.op = Op::Const;
-    n.c = ex_to<numeric>(evalf(e)).to_double();
-  } else if (is_a<symbol>(e)) {
-    n.op = Op::Input;
-    for (size_t i = 0; i < inputs.size(); ++i)
-      if (inputs[i] == e) n.a = static_cast<int>(i);
-    if (n.a < 0) throw std::invalid_argument("CompiledExprs: free symbol " + ex_to<symbol>(e).get_name());
-  } else if (is_a<add>(e) || is_a<mul>(e)) {
-    // operands in the order of their canonical keys: the rounding is the same
-    // in every run (GiNaC's order follows addresses), and for every re-signed
-    // variant of e (the same value to the last bit)
-    const exvector ops = keys.sorted_operands(e);
-    int acc = emit(ops[0], inputs, keys);
-    for (size_t i = 1; i < ops.size(); ++i) {
-      Node step;
-      step.op = is_a<add>(e) ? Op::Add : Op::Mul;
-      step.a = acc;
-      step.b = emit(ops[i], inputs, keys);
-      nodes_.push_back(step);
-      acc = static_cast<int>(nodes_.size()) - 1;
+}  // namespace
+
+CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs)
+    : inputs_(inputs.size()) {
+  const Straightline sl = eliminate_common(outputs, inputs);
+  std::vector<double> numbers;
+  const int first_number = static_cast<int>(inputs.size() + sl.temps.size());
+  auto number_slot = [&](const numeric& v) {
+    numbers.push_back(literal_double(v));  // what the printed literal denotes
+    return first_number + static_cast<int>(numbers.size()) - 1;
+  };
+  auto slot = [&](const Operand& o) {
+    switch (o.kind) {
+      case Operand::Kind::Input:
+        return static_cast<int>(o.index);
+      case Operand::Kind::Temp:
+        return static_cast<int>(inputs.size() + o.index);
+      case Operand::Kind::Number:
+        break;
     }
-    numbering_[e] = acc;
-    return acc;
-  } else if (is_a<power>(e)) {
-    const ex& x = e.op(1);
-    int base = emit(e.op(0), inputs, keys);
-    if (is_a<numeric>(x) && ex_to<numeric>(x).is_integer()) {
-      long k = ex_to<numeric>(x).to_long();
-      n.op = Op::PowInt;
-      n.a = base;
-      n.k = k;
-    } else if (x.is_equal(numeric(1, 2))) {
-      n.op = Op::Fn1;
-      n.a = base;
-      n.fn = fn_sqrt;
-    } else {
-      n.op = Op::Pow;
-      n.a = base;
-      n.b = emit(x, inputs, keys);
+    return number_slot(o.number);
+  };
+  auto product_of = [&](const ProductLayout& l) {
+    Product p;
+    p.negative = l.negative;
+    auto item = [&](const LayoutItem& it) {
+      Item r;
+      switch (it.kind) {
+        case LayoutItem::Kind::Number:
+          r.a = number_slot(it.number);
+          return r;
+        case LayoutItem::Kind::Operand:
+          r.a = slot(it.operand);
+          return r;
+        case LayoutItem::Kind::Sqrt:
+          r.kind = Item::Kind::Sqrt;
+          break;
+        case LayoutItem::Kind::CubeRoot:
+          r.kind = Item::Kind::CubeRoot;
+          break;
+        case LayoutItem::Kind::Pow:
+          r.kind = Item::Kind::Pow;
+          r.b = it.exponent ? slot(*it.exponent) : number_slot(it.number);
+          break;
+      }
+      r.a = slot(it.operand);
+      return r;
+    };
+    for (const LayoutItem& it : l.numer) p.numer.push_back(item(it));
+    for (const LayoutItem& it : l.denom) p.denom.push_back(item(it));
+    return p;
+  };
+  for (const Instruction& in : sl.temps) {
+    Step s;
+    switch (in.kind) {
+      case Instruction::Kind::Add:
+        s.kind = Step::Kind::Sum;
+        for (const Term& t : in.terms) s.terms.push_back(product_of(term_layout(t)));
+        s.constant_negative = in.constant.is_negative();
+        s.constant = literal_double(abs(in.constant));
+        break;
+      case Instruction::Kind::Mul:
+      case Instruction::Kind::Power:
+        s.kind = Step::Kind::Product;
+        s.terms.push_back(product_of(instruction_layout(in)));
+        break;
+      case Instruction::Kind::Call:
+        s.a = slot(in.args[0]);
+        if (in.call->arity == 2) {
+          s.kind = Step::Kind::Call2;
+          s.b = slot(in.args[1]);
+          s.fn2 = in.call->eval2;
+        } else {
+          s.kind = Step::Kind::Call1;
+          s.fn1 = in.call->eval1;
+        }
+        break;
     }
-  } else if (is_a<function>(e)) {
-    const Operation* op = function_operation(ex_to<function>(e));
-    if (!op) throw std::invalid_argument("CompiledExprs: unsupported function " + ex_to<function>(e).get_name());
-    n.a = emit(e.op(0), inputs, keys);
-    if (op->arity == 2) {
-      n.op = Op::Fn2;
-      n.fn2 = op->eval2;
-      n.b = emit(e.op(1), inputs, keys);
-    } else {
-      n.op = Op::Fn1;
-      n.fn = op->eval1;
-    }
-  } else {
-    throw std::invalid_argument("CompiledExprs: unsupported expression");
+    steps_.push_back(std::move(s));
   }
-  nodes_.push_back(n);
-  int id = static_cast<int>(nodes_.size()) - 1;
-  numbering_[e] = id;
-  return id;
+  for (const Operand& o : sl.outputs) outputs_.push_back(slot(o));
+  values_.assign(static_cast<size_t>(first_number) + numbers.size(), 0.0);
+  for (size_t i = 0; i < numbers.size(); ++i) values_[static_cast<size_t>(first_number) + i] = numbers[i];
+}
+
+// left to right, as the printed "a*b*c/(d*e)" is computed
+double CompiledExprs::product(const Product& p) const {
+  const std::vector<double>& v = values_;
+  auto item = [&](const Item& it) {
+    switch (it.kind) {
+      case Item::Kind::Value: return v[static_cast<size_t>(it.a)];
+      case Item::Kind::Sqrt: return std::sqrt(v[static_cast<size_t>(it.a)]);
+      case Item::Kind::CubeRoot: return cube_root(v[static_cast<size_t>(it.a)]);
+      case Item::Kind::Pow: break;
+    }
+    return std::pow(v[static_cast<size_t>(it.a)], v[static_cast<size_t>(it.b)]);
+  };
+  double n = item(p.numer[0]);
+  for (size_t i = 1; i < p.numer.size(); ++i) n *= item(p.numer[i]);
+  if (!p.denom.empty()) {
+    double d = item(p.denom[0]);
+    for (size_t i = 1; i < p.denom.size(); ++i) d *= item(p.denom[i]);
+    n /= d;
+  }
+  return p.negative ? -n : n;
 }
 
 void CompiledExprs::eval(const double* in, double* out) const {
-  std::vector<double>& v = values_;  // reused: no allocation per evaluation
-  v.resize(nodes_.size());
-  for (size_t i = 0; i < nodes_.size(); ++i) {
-    const Node& n = nodes_[i];
-    switch (n.op) {
-      case Op::Const: v[i] = n.c; break;
-      case Op::Input: v[i] = in[n.a]; break;
-      case Op::Add: v[i] = v[n.a] + v[n.b]; break;
-      case Op::Mul: v[i] = v[n.a] * v[n.b]; break;
-      case Op::Neg: v[i] = -v[n.a]; break;
-      case Op::Inv: v[i] = 1.0 / v[n.a]; break;
-      case Op::PowInt: {
-        long k = n.k < 0 ? -n.k : n.k;
-        double base = v[n.a], r = 1.0;
-        while (k) {
-          if (k & 1) r *= base;
-          base *= base;
-          k >>= 1;
-        }
-        v[i] = n.k < 0 ? 1.0 / r : r;
+  std::vector<double>& v = values_;
+  for (size_t i = 0; i < inputs_; ++i) v[i] = in[i];
+  for (size_t i = 0; i < steps_.size(); ++i) {
+    const Step& s = steps_[i];
+    double r = 0;
+    switch (s.kind) {
+      case Step::Kind::Sum:
+        // "t0 + t1 - t2 + c": a term's sign is the operator before its magnitude
+        r = product(s.terms[0]);
+        for (size_t k = 1; k < s.terms.size(); ++k) r += product(s.terms[k]);
+        if (s.constant != 0) r = s.constant_negative ? r - s.constant : r + s.constant;
         break;
-      }
-      case Op::Pow: v[i] = std::pow(v[n.a], v[n.b]); break;
-      case Op::Fn1: v[i] = n.fn(v[n.a]); break;
-      case Op::Fn2: v[i] = n.fn2(v[n.a], v[n.b]); break;
+      case Step::Kind::Product: r = product(s.terms[0]); break;
+      case Step::Kind::Call1: r = s.fn1(v[static_cast<size_t>(s.a)]); break;
+      case Step::Kind::Call2: r = s.fn2(v[static_cast<size_t>(s.a)], v[static_cast<size_t>(s.b)]); break;
     }
+    v[inputs_ + i] = r;
   }
   for (size_t k = 0; k < outputs_.size(); ++k) {
-    double x = v[outputs_[k]];
+    const double x = v[static_cast<size_t>(outputs_[k])];
     out[k] = std::isfinite(x) ? x : std::numeric_limits<double>::quiet_NaN();
   }
 }

@@ -1,43 +1,56 @@
 // Fast double evaluation of many expressions at many points.
 //
-// The expressions are flattened once into a tape of single assignments with
-// shared subexpressions (value numbering over GiNaC's hash and structural
-// equality); evaluation then runs the tape. Used to sample a domain (thousands
-// of points) where GiNaC's evalf would be far too slow.
+// The expressions are lowered once into the flat IR the emitter prints
+// (eval/straightline.h: shared subexpressions, powers as products and roots,
+// constants folded at 40 digits), and evaluation computes what the printed
+// C++ computes, operation for operation in the same order
+// (eval/product_layout.h, eval/literal.h), so the reference simulator and
+// `run --no-compile` round as the generated code does. Also used to sample a
+// domain (thousands of points), where GiNaC's evalf would be far too slow.
 #pragma once
 #include <ginac/ginac.h>
 
-#include <unordered_map>
 #include <vector>
 
 namespace nhgen {
 
-class CanonicalKeys;
-
 class CompiledExprs {
  public:
+  // Throws std::invalid_argument for a free symbol, a function the operation
+  // table lacks, or a constant that is not real (eliminate_common's errors).
   CompiledExprs(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
   // out[i] = outputs[i](in); NaN where an expression is undefined. Not
   // thread-safe on one object (it reuses a scratch buffer).
   void eval(const double* in, double* out) const;
-  size_t tape_size() const { return nodes_.size(); }
+  size_t tape_size() const { return steps_.size(); }
   size_t outputs() const { return outputs_.size(); }
 
  private:
-  enum class Op { Const, Input, Add, Mul, PowInt, Pow, Neg, Inv, Fn1, Fn2 };
-  struct Node {
-    Op op;
+  // one item of a product: a value, or a call on values (slots)
+  struct Item {
+    enum class Kind { Value, Sqrt, CubeRoot, Pow } kind = Kind::Value;
     int a = -1, b = -1;
-    double c = 0;
-    long k = 0;
-    double (*fn)(double) = nullptr;          // Fn1: operations.h's double implementation
-    double (*fn2)(double, double) = nullptr; // Fn2
   };
-  std::vector<Node> nodes_;
+  // -(numer[0] * numer[1] * ... / (denom[0] * ...)) when negative
+  struct Product {
+    bool negative = false;
+    std::vector<Item> numer, denom;
+  };
+  struct Step {
+    enum class Kind { Sum, Product, Call1, Call2 } kind = Kind::Sum;
+    std::vector<Product> terms;  // Sum: the terms; Product: one
+    bool constant_negative = false;
+    double constant = 0;         // Sum: the constant's magnitude (0: none)
+    int a = -1, b = -1;          // Call: the arguments' slots
+    double (*fn1)(double) = nullptr;
+    double (*fn2)(double, double) = nullptr;
+  };
+  double product(const Product& p) const;
+  // slots: the inputs, then one per temp, then the numbers the program reads
+  std::vector<Step> steps_;
   std::vector<int> outputs_;
-  mutable std::vector<double> values_;  // scratch of eval (an object is not shared between threads)
-  int emit(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& inputs, CanonicalKeys& keys);
-  std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> numbering_;
+  size_t inputs_ = 0;
+  mutable std::vector<double> values_;  // scratch of eval, the numbers preset (an object is not shared between threads)
 };
 
 }  // namespace nhgen

@@ -1,6 +1,7 @@
-#include "emit/straightline.h"
+#include "eval/straightline.h"
 
 #include "algebra/structural_order.h"
+#include "eval/operations.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -75,8 +76,9 @@ Atom number_atom(const numeric& v) {
   return a;
 }
 
-// coeff * atom^exponent with exponent +-1: a term of a sum or a factor of a product.
-struct Term {
+// coeff * atom^exponent with exponent +-1: a term of a sum or a factor of a product
+// (the IR's Term, on the lowering's atoms).
+struct Part {
   Atom atom;
   numeric coeff;
   int exponent = 1;
@@ -85,9 +87,10 @@ struct Term {
 struct Node {
   enum class Kind { Add, Mul, Power, Function } kind = Kind::Add;
   numeric constant;         // Add: the constant term; Mul: the coefficient
-  std::vector<Term> terms;  // Add, Mul (Mul uses exponent only)
+  std::vector<Part> terms;  // Add, Mul (Mul uses exponent only)
   std::vector<Atom> args;   // Power: base, exponent; Function: arguments
   unsigned serial = 0;      // Function
+  const Operation* call = nullptr;  // Function: its entry of the table
 };
 
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
@@ -174,17 +177,24 @@ class Lowering {
       }
 
     Straightline sl;
-    std::vector<ex> temp(nodes_.size());
-    auto value_of = [&](const Atom& a) -> ex {
+    std::vector<std::size_t> temp(nodes_.size(), kNone);  // node -> its temp
+    auto operand_of = [&](const Atom& a) {
+      Operand o;
       switch (a.kind) {
         case Atom::Kind::Number:
-          return a.number;
+          o.kind = Operand::Kind::Number;
+          o.number = a.number;
+          break;
         case Atom::Kind::Input:
-          return inputs_[a.index];
+          o.kind = Operand::Kind::Input;
+          o.index = a.index;
+          break;
         case Atom::Kind::Temp:
+          o.kind = Operand::Kind::Temp;
+          o.index = temp[a.index];
           break;
       }
-      return temp[a.index];
+      return o;
     };
     // Post-order from the outputs, operands oldest first: every temp is
     // defined just before its first use (pair nodes are younger than their users).
@@ -210,14 +220,13 @@ class Lowering {
         }
         if (!done[i]) {
           done[i] = true;
-          symbol s("t" + std::to_string(sl.temps.size()));
-          sl.temps.push_back({s, build(nodes_[i], value_of)});
-          temp[i] = s;
+          sl.temps.push_back(instruction(nodes_[i], operand_of));
+          temp[i] = sl.temps.size() - 1;
         }
         path.pop_back();
       }
     }
-    for (const Atom& a : outputs) sl.outputs.push_back(value_of(a));
+    for (const Atom& a : outputs) sl.outputs.push_back(operand_of(a));
     return sl;
   }
 
@@ -230,7 +239,7 @@ class Lowering {
   // to the coefficient): GiNaC's own order and signs follow addresses.
   Atom lower_add(const ex& e) {
     numeric constant(0);
-    std::map<std::string, Term> terms;
+    std::map<std::string, Part> terms;
     for (const ex& t : keys_.sorted_operands(e)) {
       if (is_a<numeric>(t)) {
         constant += number_atom(ex_to<numeric>(t)).number;
@@ -252,7 +261,7 @@ class Lowering {
       std::string key = p.key() + (sign > 0 ? "*" : "/");
       auto it = terms.find(key);
       if (it == terms.end())
-        terms.emplace(key, Term{p, c, sign});
+        terms.emplace(key, Part{p, c, sign});
       else
         it->second.coeff += c;
     }
@@ -263,7 +272,7 @@ class Lowering {
       if (!t.coeff.is_zero()) n.terms.push_back(t);
     if (n.terms.empty()) return number_atom(constant);
     if (n.terms.size() == 1 && constant.is_zero()) {
-      const Term& t = n.terms[0];
+      const Part& t = n.terms[0];
       if (t.exponent > 0 && t.coeff.is_equal(numeric(1))) return t.atom;
       return product(t.coeff, {{t.atom, numeric(1), t.exponent}});
     }
@@ -272,9 +281,9 @@ class Lowering {
 
   // e (a product, or one factor) as coefficient * factors, sum factors with an
   // integer exponent in canonical sign.
-  std::pair<numeric, std::vector<Term>> split_product(const ex& e) {
+  std::pair<numeric, std::vector<Part>> split_product(const ex& e) {
     numeric coeff(1);
-    std::vector<Term> factors;
+    std::vector<Part> factors;
     const exvector ops = is_a<mul>(e) ? keys_.sorted_operands(e) : exvector{e};
     for (ex f : ops) {
       if (is_a<numeric>(f)) {
@@ -302,11 +311,11 @@ class Lowering {
 
   // coeff * prod atom^exponent, numbers folded into coeff and repeated atoms
   // merged (their powers expanded again), interned as one Mul node.
-  Atom product(numeric coeff, const std::vector<Term>& factors) {
-    std::map<std::string, Term> merged;
-    std::vector<Term> pending = factors;
+  Atom product(numeric coeff, const std::vector<Part>& factors) {
+    std::map<std::string, Part> merged;
+    std::vector<Part> pending = factors;
     while (!pending.empty()) {
-      Term f = pending.back();
+      Part f = pending.back();
       pending.pop_back();
       if (f.atom.is_number()) {
         coeff *= f.exponent > 0 ? f.atom.number : f.atom.number.inverse();
@@ -386,6 +395,10 @@ class Lowering {
     Node n;
     n.kind = Node::Kind::Function;
     n.serial = ex_to<function>(e).get_serial();
+    n.call = function_operation(ex_to<function>(e));
+    if (!n.call)
+      throw std::invalid_argument("eliminate_common: no operation for the function " + ex_to<function>(e).get_name() +
+                                  " (eval/operations.h)");
     bool all_numbers = true;
     for (size_t i = 0; i < e.nops(); ++i) {
       n.args.push_back(lower(e.op(i)));
@@ -398,7 +411,7 @@ class Lowering {
 
   static std::vector<Atom> operands(const Node& n) {
     std::vector<Atom> ops = n.args;
-    for (const Term& t : n.terms) ops.push_back(t.atom);
+    for (const Part& t : n.terms) ops.push_back(t.atom);
     return ops;
   }
 
@@ -411,7 +424,7 @@ class Lowering {
       if (!live[i] || n.kind != Node::Kind::Mul) continue;
       if (n.terms.size() == 1 && n.terms[0].exponent > 0) continue;  // c*a: nothing to share
       std::string key;
-      for (const Term& t : n.terms) key += " " + t.atom.key() + (t.exponent > 0 ? "*" : "/");
+      for (const Part& t : n.terms) key += " " + t.atom.key() + (t.exponent > 0 ? "*" : "/");
       by_factors[key].push_back(i);
     }
     for (auto& [key, members] : by_factors) {
@@ -444,7 +457,7 @@ class Lowering {
     struct Pair {
       std::size_t exact = kNone;              // a live node that is the pair itself
       std::vector<std::size_t> users;         // nodes of three or more terms holding it
-      std::vector<std::pair<Term, Term>> at;  // the pair as it occurs in each user (lo, hi)
+      std::vector<std::pair<Part, Part>> at;  // the pair as it occurs in each user (lo, hi)
     };
     std::map<std::tuple<std::uint64_t, std::uint64_t, std::string>, Pair> pairs;
     const std::size_t count = nodes_.size();
@@ -452,12 +465,12 @@ class Lowering {
       const Node& n = nodes_[i];
       if (!live[i] || n.kind != kind || n.terms.size() < 2 || n.terms.size() > kMaxPairTerms) continue;
       std::vector<std::string> coeffs;  // a sum's pairs match with their coefficients
-      for (const Term& t : n.terms) coeffs.push_back(kind == Node::Kind::Add ? text_of(t.coeff) : "");
+      for (const Part& t : n.terms) coeffs.push_back(kind == Node::Kind::Add ? text_of(t.coeff) : "");
       for (std::size_t p = 0; p < n.terms.size(); ++p)
         for (std::size_t q = p + 1; q < n.terms.size(); ++q) {
           std::size_t l = p, h = q;
           if (code(n.terms[h]) < code(n.terms[l])) std::swap(l, h);
-          const Term &lo = n.terms[l], &hi = n.terms[h];
+          const Part &lo = n.terms[l], &hi = n.terms[h];
           if (kind == Node::Kind::Mul && lo.exponent != hi.exponent) continue;
           auto key = kind == Node::Kind::Mul ? std::make_tuple(atom_code(lo.atom), atom_code(hi.atom), std::string())
                                              : std::make_tuple(code(lo), code(hi), coeffs[l] + "," + coeffs[h]);
@@ -505,13 +518,13 @@ class Lowering {
         const std::size_t u = pair->users[k];
         if (touched[u]) continue;
         const auto& [ulo, uhi] = pair->at[k];
-        std::vector<Term>& terms = nodes_[u].terms;
+        std::vector<Part>& terms = nodes_[u].terms;
         // keeps the operands distinct: GiNaC would fold N * N into N^2
         if (std::any_of(terms.begin(), terms.end(),
-                        [&](const Term& t) { return atom_code(t.atom) == atom_code(shared); }))
+                        [&](const Part& t) { return atom_code(t.atom) == atom_code(shared); }))
           continue;
-        std::vector<Term> kept;
-        for (const Term& t : terms)
+        std::vector<Part> kept;
+        for (const Part& t : terms)
           if (code(t) != code(ulo) && code(t) != code(uhi)) kept.push_back(t);
         kept.push_back({shared, numeric(1), kind == Node::Kind::Mul ? ulo.exponent : 1});
         terms = std::move(kept);
@@ -525,7 +538,7 @@ class Lowering {
   static std::uint64_t atom_code(const Atom& a) {
     return 2 * static_cast<std::uint64_t>(a.index) + (a.kind == Atom::Kind::Temp ? 1 : 0);
   }
-  static std::uint64_t code(const Term& t) { return 2 * atom_code(t.atom) + (t.exponent < 0 ? 1 : 0); }
+  static std::uint64_t code(const Part& t) { return 2 * atom_code(t.atom) + (t.exponent < 0 ? 1 : 0); }
 
   Atom intern(Node n) {
     std::string key;
@@ -543,7 +556,7 @@ class Lowering {
         key = "f" + std::to_string(n.serial);
         break;
     }
-    for (const Term& t : n.terms) key += " " + t.atom.key() + (t.exponent > 0 ? "*" : "/") + text_of(t.coeff);
+    for (const Part& t : n.terms) key += " " + t.atom.key() + (t.exponent > 0 ? "*" : "/") + text_of(t.coeff);
     for (const Atom& a : n.args) key += " " + a.key();
     Atom a;
     a.kind = Atom::Kind::Temp;
@@ -558,26 +571,38 @@ class Lowering {
     return a;
   }
 
-  template <class ValueOf>
-  static ex build(const Node& n, const ValueOf& value_of) {
-    exvector ops;
+  // The terms in the order the printer writes and the evaluator computes them:
+  // inputs by position, then temps in evaluation order (a term and its
+  // reciprocal: the product first). Names play no part, so the in-process
+  // evaluator rounds as the printed code does.
+  template <class OperandOf>
+  static Instruction instruction(const Node& n, const OperandOf& operand_of) {
+    Instruction in;
+    in.constant = n.constant;
+    for (const Part& t : n.terms) in.terms.push_back(Term{operand_of(t.atom), t.coeff, t.exponent});
+    std::stable_sort(in.terms.begin(), in.terms.end(), [](const Term& a, const Term& b) {
+      auto rank = [](const Term& t) {
+        return std::make_tuple(t.operand.kind == Operand::Kind::Temp ? 1 : 0, t.operand.index, t.exponent < 0 ? 1 : 0);
+      };
+      return rank(a) < rank(b);
+    });
+    for (const Atom& a : n.args) in.args.push_back(operand_of(a));
     switch (n.kind) {
       case Node::Kind::Add:
-        for (const Term& t : n.terms) ops.push_back(t.coeff * pow(value_of(t.atom), t.exponent));
-        ops.push_back(n.constant);
-        return dynallocate<add>(ops);
+        in.kind = Instruction::Kind::Add;
+        break;
       case Node::Kind::Mul:
-        for (const Term& t : n.terms) ops.push_back(pow(value_of(t.atom), t.exponent));
-        ops.push_back(n.constant);
-        return dynallocate<mul>(ops);
+        in.kind = Instruction::Kind::Mul;
+        break;
       case Node::Kind::Power:
-        return pow(value_of(n.args[0]), value_of(n.args[1]));
+        in.kind = Instruction::Kind::Power;
+        break;
       case Node::Kind::Function:
+        in.kind = Instruction::Kind::Call;
+        in.call = n.call;
         break;
     }
-    for (const Atom& a : n.args) ops.push_back(value_of(a));
-    // held: evaluation could rewrite f(atoms), e.g. atan2(y, 2) -> atan(y/2)
-    return function(n.serial, ops).hold();
+    return in;
   }
 
   const std::vector<symbol>& inputs_;

@@ -7,22 +7,43 @@
 #include <cstddef>
 #include <vector>
 
+#include "eval/operations.h"
+
 namespace nhgen {
 
-// An atom is an input symbol, a temp symbol of the same Straightline or a real
-// numeric. `value` is one flat operation on atoms, one of
-//   add    sum of c*a, c/a and a constant (c numeric, a atom)
-//   mul    c * a1^e1 * ... with distinct atoms, e = +-1 (a division for -1)
-//   power  a^2 (printed a*a), a^(1/2) (sqrt), a^(1/3) (nhgen::cube_root), a^e for any other exponent atom e
-//   function of atoms (sin, ..., nhgen::sgn, ...; the printer decides which it knows)
-struct Assignment {
-  GiNaC::symbol symbol;
-  GiNaC::ex value;
+// The flat IR: single assignments, each one flat operation on operands. The
+// C++ printer (emit/cpp_printer.h) writes it, the in-process evaluator
+// (compiled_expr.h) runs it and the operation count counts what the printer
+// writes, so all three read one program.
+struct Operand {
+  enum class Kind { Number, Input, Temp } kind = Kind::Number;
+  std::size_t index = 0;   // Input: position in the inputs; Temp: position in Straightline::temps
+  GiNaC::numeric number;   // Number: a real number
+};
+
+// coeff * operand^exponent, exponent +-1 (-1: a division).
+struct Term {
+  Operand operand;
+  GiNaC::numeric coeff;  // a sum's coefficient; 1 in a product
+  int exponent = 1;
+};
+
+// One of
+//   Add    constant + sum of coeff*a and coeff/a (two terms at least, or one and a constant)
+//   Mul    constant * a1^e1 * ... with distinct operands, e = +-1
+//   Power  a^2, a^(1/2), a^(1/3), a^k for another number k, or a^b for an operand b
+//   Call   a function of the table (eval/operations.h) on operands
+struct Instruction {
+  enum class Kind { Add, Mul, Power, Call } kind = Kind::Add;
+  GiNaC::numeric constant;            // Add: the constant term; Mul: the coefficient
+  std::vector<Term> terms;            // Add, Mul
+  std::vector<Operand> args;          // Power: base, exponent; Call: the arguments
+  const Operation* call = nullptr;    // Call
 };
 
 struct Straightline {
-  std::vector<Assignment> temps;   // in evaluation order; temps[i].symbol is named "t<i>"
-  std::vector<GiNaC::ex> outputs;  // one atom per output, in the order given
+  std::vector<Instruction> temps;  // in evaluation order; every operand is an input, a number or an earlier temp
+  std::vector<Operand> outputs;    // one per output, in the order given
 };
 
 // Integer powers up to this magnitude become products by repeated squaring
@@ -41,8 +62,9 @@ constexpr long kMaxExpandedPower = 16;
 // which change between runs), and temps are numbered in evaluation order, each
 // just before its first use, outputs in order.
 // Throws std::invalid_argument for a symbol not in `inputs`, a complex number
-// (also one a symbol-free subexpression evaluates to, e.g. log(-2)) or a node
-// that is not add, mul, power, function, symbol, numeric or constant.
+// (also one a symbol-free subexpression evaluates to, e.g. log(-2)), a
+// function the table does not have, or a node that is not add, mul, power,
+// function, symbol, numeric or constant.
 Straightline eliminate_common(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
 
 // A named value the outputs (and later definitions) read as a symbol: it is
