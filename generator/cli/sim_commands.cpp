@@ -17,6 +17,7 @@
 #include "build/output_folder.h"
 #include "build/simulator_build.h"
 #include "emit/units.h"
+#include "report/combined_summary.h"
 #include "report/law_report.h"
 #include "report/html_report.h"
 #include "report/run_plots.h"
@@ -100,25 +101,6 @@ struct Prepared {
   long long log_stride = 1;
 };
 
-// `--method all`: every method that applies (the `--method list` set), in the
-// registry's order; one that applies but refuses this spec (a target, a limit,
-// a reference it cannot meet) is reported, not run.
-std::vector<std::string> all_methods(const AnalysedSystem& a, std::vector<std::pair<std::string, std::string>>& skipped,
-                                     std::vector<ControlLaw>& laws) {
-  std::vector<std::string> names;
-  for (const MethodEntry& m : methods()) {
-    SynthesisInput in{a.sys, a.larc, a.chained ? &*a.chained : nullptr, effective_controller(a, m.name)};
-    if (!m.applies(in).applies) continue;
-    try {
-      laws.push_back(synthesize_law(a, m.name));
-      names.push_back(m.name);
-    } catch (const SpecError& e) {
-      skipped.emplace_back(m.name, e.message());
-    }
-  }
-  return names;
-}
-
 Prepared prepare(const SimCommand& c, bool needs_box) {
   Prepared p;
   p.target = resolve_output(c.out);
@@ -126,11 +108,11 @@ Prepared prepare(const SimCommand& c, bool needs_box) {
   p.log_stride = plan_simulation(load_system(c.spec));
   p.a = analyse_system(c.spec);  // a bad spec fails here, before anything is written
   if (c.method == "all") {
-    std::vector<ControlLaw> laws;
-    const std::vector<std::string> names = all_methods(p.a, p.skipped, laws);
-    if (names.empty()) throw SpecError({c.spec, 1, 1}, "controller.method", "no method applies to this spec (nhgen synthesize --method list)");
-    for (size_t i = 0; i < names.size(); ++i)
-      p.jobs.push_back({names[i], emit_law(p.a, std::move(laws[i]), emit_options(c, p.target.final / names[i] / "code"))});
+    AllLaws all = synthesize_all(p.a);
+    p.skipped = all.refused;
+    if (all.laws.empty()) throw SpecError({c.spec, 1, 1}, "controller.method", "no method applies to this spec (nhgen synthesize --method list)");
+    for (auto& [name, law] : all.laws)
+      p.jobs.push_back({name, emit_law(p.a, std::move(law), emit_options(c, p.target.final / name / "code"))});
   } else {
     p.jobs.push_back({"", emit_law(p.a, synthesize_law(p.a, c.method), emit_options(c, p.target.final / "code"))});
   }
@@ -204,32 +186,14 @@ void carry_over(const Prepared& p, const fs::path& staged, bool run_outputs) {
   }
 }
 
-// `run --method all`: DIR/summary.json lists every method's runs, each with its method and folder.
+// `run --method all`: DIR/summary.json over the methods' own (report/combined_summary.h).
 void write_all_summary(const Prepared& p, const fs::path& staged) {
-  nlohmann::json top = {{"system", p.a.sys.name}, {"method", "all"}};
-  nlohmann::json runs = nlohmann::json::array(), ms = nlohmann::json::array(), skipped = nlohmann::json::array();
+  std::vector<std::pair<std::string, nlohmann::json>> per_method;
   for (const auto& j : p.jobs) {
     std::ifstream f(staged / j.folder / "summary.json");
-    if (!f) continue;
-    const nlohmann::json s = nlohmann::json::parse(f);
-    if (!top.contains("state_names"))
-      for (const char* k : {"integrator", "dt", "t_final", "success_radius", "target", "state_names", "input_names"})
-        if (s.contains(k)) top[k] = s[k];
-    ms.push_back(j.folder);
-    const nlohmann::json rs = s.value("runs", nlohmann::json::array());
-    for (size_t k = 0; k < rs.size(); ++k) {
-      nlohmann::json r = rs[k];
-      r["method"] = j.folder;
-      r["folder"] = j.folder;
-      r["initial_condition_index"] = k;
-      runs.push_back(r);
-    }
+    if (f) per_method.emplace_back(j.folder, nlohmann::json::parse(f));
   }
-  for (const auto& [m, why] : p.skipped) skipped.push_back({{"method", m}, {"reason", why}});
-  top["methods"] = ms;
-  top["not_run"] = skipped;
-  top["runs"] = runs;
-  write_file(staged / "summary.json", top.dump(2) + "\n");
+  write_file(staged / "summary.json", combined_summary(p.a.sys.name, per_method, p.skipped).dump(2) + "\n");
 }
 
 // report.html from what the staged folder holds (this command's results and

@@ -1,6 +1,7 @@
 #include "synthesis/analysed_system.h"
 
 #include "algebra/work_limits.h"
+#include "spec/spec_error.h"
 #include "spec/spec_loader.h"
 #include "synthesis/method.h"
 
@@ -40,6 +41,20 @@ ControlLaw synthesize_law(const AnalysedSystem& a, const std::string& method) {
   SynthesisInput in{a.sys, a.larc, a.chained ? &*a.chained : nullptr, effective_controller(a, method)};
   WorkStep step("the synthesis of the control law");
   return synthesize(in, method);
+}
+
+AllLaws synthesize_all(const AnalysedSystem& a) {
+  AllLaws all;
+  for (const MethodEntry& m : methods()) {
+    SynthesisInput in{a.sys, a.larc, a.chained ? &*a.chained : nullptr, effective_controller(a, m.name)};
+    if (!m.applies(in).applies) continue;
+    try {
+      all.laws.emplace_back(m.name, synthesize_law(a, m.name));
+    } catch (const SpecError& e) {
+      all.refused.emplace_back(m.name, e.message());
+    }
+  }
+  return all;
 }
 
 }  // namespace nhgen

@@ -4,6 +4,8 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "analysis/larc.h"
 #include "spec/system.h"
@@ -29,5 +31,15 @@ ControllerSpec effective_controller(const AnalysedSystem& a, const std::string& 
 
 // `method` empty: the spec's, else the default.
 ControlLaw synthesize_law(const AnalysedSystem& a, const std::string& method);
+
+// `--method all`: a law from every method that applies (the `--method list`
+// set), in the registry's order. One that applies but refuses this spec (a
+// target, a limit, a reference it cannot meet) is listed in `refused` with its
+// reason, not synthesized.
+struct AllLaws {
+  std::vector<std::pair<std::string, ControlLaw>> laws;       // method, law
+  std::vector<std::pair<std::string, std::string>> refused;  // method, reason
+};
+AllLaws synthesize_all(const AnalysedSystem& a);
 
 }  // namespace nhgen
