@@ -22,9 +22,9 @@ using namespace GiNaC;
 
 namespace {
 
-ChainedForm chained(const System& sys) { return build_chained_form(sys, *sys.chained_form); }
+ChainedForm chained(const Spec& sys) { return build_chained_form(sys, *sys.chained_form); }
 
-std::vector<double> eval(const std::vector<ex>& e, const std::vector<symbol>& vars, const System& sys,
+std::vector<double> eval(const std::vector<ex>& e, const std::vector<symbol>& vars, const Spec& sys,
                          const std::vector<double>& x) {
   std::vector<ex> s;
   for (const ex& c : e) s.push_back(c.subs(sys.parameter_values()));
@@ -37,7 +37,7 @@ std::vector<double> eval(const std::vector<ex>& e, const std::vector<symbol>& va
 // dZ/dt by central differences along x' = f(x) + g(x) u, against the canonical
 // right-hand side built from v(x, u): level k < p-1 jets feed level k+1; at the
 // top level z1 -> v1, each chain head -> its own v, a follower -> previous * v1.
-void expect_canonical_numerically(const System& sys, const ChainedForm& cf, bool power = false) {
+void expect_canonical_numerically(const Spec& sys, const ChainedForm& cf, bool power = false) {
   const size_t n = sys.n(), m = sys.m(), nq = n / sys.order;
   std::vector<symbol> xu = sys.state;
   xu.insert(xu.end(), sys.inputs.begin(), sys.inputs.end());
@@ -96,7 +96,7 @@ bool has_factor(const ChainedForm& cf, const std::string& printed, bool in_domai
   return false;
 }
 
-ex parse_in(const System& sys, const std::string& s) {
+ex parse_in(const Spec& sys, const std::string& s) {
   NameTable t;
   t.description = "spec names";
   for (size_t i = 0; i < sys.n(); ++i) t.names[sys.state_names[i]] = sys.state[i];
@@ -105,7 +105,7 @@ ex parse_in(const System& sys, const std::string& s) {
   return parse_expression(s, t, {"test", 0, 0}, "expected");
 }
 
-void expect_equal(const System& sys, const ex& got, const std::string& want) {
+void expect_equal(const Spec& sys, const ex& got, const std::string& want) {
   TrigForm trig;
   EXPECT_TRUE(trig.is_zero(trig.to_sc(got - parse_in(sys, want))).zero) << to_spec_string(got) << " vs " << want;
 }
@@ -117,7 +117,7 @@ void expect_equal(const System& sys, const ex& got, const std::string& want) {
 // z2' = sec^2(phi) u2/(l cos^3 theta) + 3 tan(phi) sin(theta) theta'/(l cos^4 theta), theta' = tan(phi) u1/l:
 // v2 = u2/(l cos^3(theta) cos^2(phi)) + 3 sin(theta) tan^2(phi) u1/(l^2 cos^4(theta)).
 TEST(ChainedForm, FourWheelCarFromGeneratorAndChain) {
-  System sys = load_system(test::example("four_wheel_car"));
+  Spec sys = load_system(test::example("four_wheel_car"));
   ChainedForm cf = chained(sys);
   EXPECT_TRUE(cf.verified);
   ASSERT_EQ(cf.coordinates.size(), 4u);
@@ -139,7 +139,7 @@ TEST(ChainedForm, FourWheelCarFromGeneratorAndChain) {
 
 TEST(ChainedForm, ExplicitCoordinatesOfEveryExample) {
   for (const char* name : {"underwater_vehicle", "manipulator_3dof", "ppr_planar", "ppr_jerk"}) {
-    System sys = load_system(test::example(name));
+    Spec sys = load_system(test::example(name));
     ChainedForm cf = chained(sys);
     EXPECT_TRUE(cf.verified) << name;
     EXPECT_EQ(cf.order, sys.order) << name;
@@ -148,7 +148,7 @@ TEST(ChainedForm, ExplicitCoordinatesOfEveryExample) {
 }
 
 TEST(ChainedForm, UnderwaterVehicleBothWaysAgree) {
-  System sys = load_system(test::example("underwater_vehicle"));
+  Spec sys = load_system(test::example("underwater_vehicle"));
   ChainedForm printed = chained(sys);
   EXPECT_EQ(printed.chains, (std::vector<std::vector<int>>{{2, 3}, {4, 5}, {6}}));
   ChainedFormSpec spec;
@@ -169,7 +169,7 @@ TEST(ChainedForm, UnderwaterVehicleBothWaysAgree) {
 }
 
 TEST(ChainedForm, FireTruckTwoChainsSingularInTheThesisDomain) {
-  System sys = load_system(test::example("fire_truck"));
+  Spec sys = load_system(test::example("fire_truck"));
   ChainedFormSpec spec;
   spec.generator = sys.state[0];
   spec.chains = {sys.state[4], sys.state[5]};  // x5 (theta1), x6 (y)
@@ -183,7 +183,7 @@ TEST(ChainedForm, FireTruckTwoChainsSingularInTheThesisDomain) {
 }
 
 TEST(ChainedForm, OneTrailerAgreesWithTheSympyPeer) {
-  System sys = load_system(test::source_path("tests/data/ntrailer_1.yaml"));
+  Spec sys = load_system(test::source_path("tests/data/ntrailer_1.yaml"));
   ChainedForm cf = chained(sys);
   EXPECT_TRUE(cf.verified);
   std::ifstream in(test::source_path("tests/data/ntrailer_1_sympy_chained.json"));
@@ -194,7 +194,7 @@ TEST(ChainedForm, OneTrailerAgreesWithTheSympyPeer) {
 }
 
 TEST(ChainedForm, PowerFormOfTheCar) {
-  System sys = load_system(test::example("four_wheel_car"));
+  Spec sys = load_system(test::example("four_wheel_car"));
   ChainedFormSpec spec = *sys.chained_form;
   spec.target = "power";
   ChainedForm cf = build_chained_form(sys, spec);
@@ -206,7 +206,7 @@ TEST(ChainedForm, PowerFormOfTheCar) {
 }
 
 TEST(ChainedForm, WrongProposalIsRefusedWithItsResidual) {
-  System sys = load_system(test::example("four_wheel_car"));
+  Spec sys = load_system(test::example("four_wheel_car"));
   ChainedFormSpec spec;
   spec.coordinates = {sys.state[0], tan(sys.state[3]) / sys.parameters[0].symbol, tan(sys.state[2]), sys.state[1]};
   try {
@@ -230,7 +230,7 @@ TEST(ChainedForm, WrongProposalIsRefusedWithItsResidual) {
 }
 
 TEST(ChainedForm, FindChainedTriesCandidates) {
-  System sys = load_system(test::example("four_wheel_car"));
+  Spec sys = load_system(test::example("four_wheel_car"));
   std::vector<ChainedCandidate> c = find_chained_forms(sys);
   EXPECT_EQ(c.size(), 12u);  // 4 generators x 3 chain ends
   bool x_y = false;
@@ -242,7 +242,7 @@ TEST(ChainedForm, FindChainedTriesCandidates) {
 // The search's rank and involutivity tests draw from the reported seed: another
 // seed draws other points and finds the same candidates (the answers are generic).
 TEST(ChainedForm, FindChainedAnswersTheSameForAnotherSeed) {
-  System sys = load_system(test::example("four_wheel_car"));
+  Spec sys = load_system(test::example("four_wheel_car"));
   const std::vector<ChainedCandidate> a = find_chained_forms(sys, 1), b = find_chained_forms(sys, 987654321);
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
@@ -256,7 +256,7 @@ TEST(ChainedForm, FindChainedAnswersTheSameForAnotherSeed) {
 // Beyond n = 6 det B and det dPhi/dx are sampled, not factored: the report says
 // so, and the form is still proved and checked along the dynamics.
 TEST(ChainedForm, ThreeTrailersUseSampledDeterminants) {
-  System sys = load_system(test::source_path("tests/data/ntrailer_3.yaml"));
+  Spec sys = load_system(test::source_path("tests/data/ntrailer_3.yaml"));
   ChainedForm cf = chained(sys);
   EXPECT_TRUE(cf.verified);
   EXPECT_TRUE(cf.determinants_sampled);
@@ -273,7 +273,7 @@ TEST(ChainedForm, ThreeTrailersUseSampledDeterminants) {
 // s = v1/cos(theta), w = (v2 - 3 sin(theta) tan^2(phi) s/(l^2 cos^4 theta)) l cos^3(theta) cos^2(phi),
 // u1 = s - w, u2 = w -- evaluated here in doubles, independently of nhgen.
 TEST(ChainedForm, RecombinedInputsOfTheCarGetTheInputTransformation) {
-  System sys = load_system(test::source_path("tests/specs/four_wheel_car_recombined.yaml"));
+  Spec sys = load_system(test::source_path("tests/specs/four_wheel_car_recombined.yaml"));
   ChainedForm cf = chained(sys);
   EXPECT_TRUE(cf.verified);
   ASSERT_EQ(cf.coordinates.size(), 4u);

@@ -39,7 +39,7 @@ TEST(Cli, AnalyzeJsonHasTheContractKeysAndReadableExpressions) {
   EXPECT_EQ(L["samples"]["count"], 100);
   EXPECT_TRUE(j["constraints"].is_array());
   // every expression parses back with the spec's own names
-  System sys = load_system(spec);
+  Spec sys = load_system(spec);
   NameTable t;
   t.description = "spec names";
   for (size_t i = 0; i < sys.n(); ++i) t.names[sys.state_names[i]] = sys.state[i];

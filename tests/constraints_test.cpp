@@ -11,7 +11,7 @@ using namespace nhgen;
 using namespace GiNaC;
 
 namespace {
-void expect_admissible(const System& sys) {
+void expect_admissible(const Spec& sys) {
   TrigForm trig;
   for (const auto& c : sys.constraints)
     for (const auto& g : sys.input_fields) {
@@ -23,7 +23,7 @@ void expect_admissible(const System& sys) {
 }  // namespace
 
 TEST(Constraints, CarRollingConstraintsAreNonholonomic) {
-  System sys = load_system(test::source_path("tests/data/car_constraints.yaml"));
+  Spec sys = load_system(test::source_path("tests/data/car_constraints.yaml"));
   EXPECT_EQ(sys.input_fields.size(), 2u);
   expect_admissible(sys);
   ConstraintReport r = check_constraints(sys);
@@ -42,7 +42,7 @@ TEST(Constraints, CarRollingConstraintsAreNonholonomic) {
 }
 
 TEST(Constraints, IntegrableButNotExact) {
-  System sys = load_system(test::source_path("tests/data/integrable_constraint.yaml"));
+  Spec sys = load_system(test::source_path("tests/data/integrable_constraint.yaml"));
   expect_admissible(sys);
   ConstraintReport r = check_constraints(sys);
   ASSERT_EQ(r.each.size(), 1u);
@@ -53,7 +53,7 @@ TEST(Constraints, IntegrableButNotExact) {
 
 TEST(Constraints, ExactConstraintIsIntegrable) {
   // y dx + x dy = d(x y): exact, hence integrable
-  System sys = parse_system("name: exact\nstates: [x, y, z]\nconstraints:\n  - y*x_dot + x*y_dot\n", "exact.yaml");
+  Spec sys = parse_system("name: exact\nstates: [x, y, z]\nconstraints:\n  - y*x_dot + x*y_dot\n", "exact.yaml");
   ConstraintReport r = check_constraints(sys);
   EXPECT_TRUE(r.each[0].exact);
   EXPECT_TRUE(r.each[0].integrable);
@@ -62,7 +62,7 @@ TEST(Constraints, ExactConstraintIsIntegrable) {
 }
 
 TEST(Constraints, UnicycleFieldsAreCleared) {
-  System sys = load_system(test::source_path("tests/data/unicycle_constraints.yaml"));
+  Spec sys = load_system(test::source_path("tests/data/unicycle_constraints.yaml"));
   expect_admissible(sys);
   ASSERT_EQ(sys.input_fields.size(), 2u);
   // no denominators left in the admissible fields

@@ -48,7 +48,7 @@ struct ReferenceStep {
 // candidate: with a LatchPlan, the candidate the controller reports it chose at
 // reset (its latches replace the initial values; the choice itself is the
 // NoCompile and PrePhasePlan tests' business)
-ReferenceStep reference_step(const System& sys, const ControlLaw& law, const std::vector<numeric>& x, const numeric& t,
+ReferenceStep reference_step(const Spec& sys, const ControlLaw& law, const std::vector<numeric>& x, const numeric& t,
                              int candidate = -1) {
   exmap at = sys.parameter_values();
   for (size_t i = 0; i < sys.n(); ++i) at[sys.state[i]] = x[i];

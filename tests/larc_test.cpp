@@ -19,8 +19,8 @@ using namespace GiNaC;
 
 namespace {
 
-LarcReport analyze(const std::string& path, System* out = nullptr) {
-  System s = load_system(path);
+LarcReport analyze(const std::string& path, Spec* out = nullptr) {
+  Spec s = load_system(path);
   LarcOptions opt;
   opt.samples = 200;
   LarcReport r = check_larc(s, opt);
@@ -42,7 +42,7 @@ std::string factor_list(const LarcReport& r) {
 
 // The symbolic determinant agrees with the determinant of the numerically
 // evaluated basis matrix at random points.
-void expect_determinant_consistent(const System& sys, const LarcReport& r) {
+void expect_determinant_consistent(const Spec& sys, const LarcReport& r) {
   ASSERT_TRUE(r.has_determinant);
   std::vector<VectorField> basis;
   for (const auto& name : r.basis) {
@@ -67,7 +67,7 @@ void expect_determinant_consistent(const System& sys, const LarcReport& r) {
 }  // namespace
 
 TEST(Larc, FourWheelCar) {
-  System sys;
+  Spec sys;
   LarcReport r = analyze(test::example("four_wheel_car"), &sys);
   EXPECT_TRUE(r.holds);
   EXPECT_EQ(r.generic_rank, 4u);
@@ -85,7 +85,7 @@ TEST(Larc, FourWheelCar) {
 }
 
 TEST(Larc, HoppingRobotSingularFactorRestoredByDepthThreeBracket) {
-  System sys;
+  Spec sys;
   LarcReport r = analyze(test::example("hopping_robot"), &sys);
   EXPECT_TRUE(r.holds);
   EXPECT_EQ(r.depth, 2);
@@ -108,7 +108,7 @@ TEST(Larc, HoppingRobotSingularFactorRestoredByDepthThreeBracket) {
 // The thesis' extended matrix G = [Y1, Y2, [Y2,[Y1,Y2]]]: its determinant is
 // (2 - 6 x2^2)/(1 + x2^2)^3, zero at x2 = +-1/sqrt(3) (errata).
 TEST(Larc, HoppingRobotThesisExtendedMatrixIsSingularAtOneOverSqrt3) {
-  System sys = load_system(test::example("hopping_robot"));
+  Spec sys = load_system(test::example("hopping_robot"));
   TrigForm trig;
   FieldCalculus calc(trig, sys.state);
   VectorField y1 = calc.to_sc(sys.input_fields[0]), y2 = calc.to_sc(sys.input_fields[1]);
@@ -126,7 +126,7 @@ TEST(Larc, HoppingRobotThesisExtendedMatrixIsSingularAtOneOverSqrt3) {
 }
 
 TEST(Larc, FireTruckFactorCosX4MinusX5MeetsTheDomainAndIsResolved) {
-  System sys;
+  Spec sys;
   LarcReport r = analyze(test::example("fire_truck"), &sys);
   EXPECT_EQ(r.generic_rank, 6u);
   EXPECT_EQ(r.depth, 3);
@@ -141,7 +141,7 @@ TEST(Larc, FireTruckFactorCosX4MinusX5MeetsTheDomainAndIsResolved) {
 }
 
 TEST(Larc, UnderwaterVehicleDepthTwo) {
-  System sys;
+  Spec sys;
   LarcReport r = analyze(test::example("underwater_vehicle"), &sys);
   EXPECT_TRUE(r.holds);
   EXPECT_EQ(r.depth, 2);
@@ -152,7 +152,7 @@ TEST(Larc, UnderwaterVehicleDepthTwo) {
 
 TEST(Larc, SecondOrderSystemsAreAccessible) {
   for (const char* name : {"manipulator_3dof", "ppr_planar", "surface_vessel"}) {
-    System sys;
+    Spec sys;
     LarcReport r = analyze(test::example(name), &sys);
     EXPECT_TRUE(r.with_drift) << name;
     EXPECT_EQ(r.generic_rank, 6u) << name;
@@ -162,7 +162,7 @@ TEST(Larc, SecondOrderSystemsAreAccessible) {
 }
 
 TEST(Larc, ThirdOrderPprSpansNineDimensions) {
-  System sys;
+  Spec sys;
   LarcReport r = analyze(test::example("ppr_jerk"), &sys);
   EXPECT_EQ(sys.n(), 9u);
   EXPECT_EQ(r.generic_rank, 9u);
@@ -191,7 +191,7 @@ TEST(Larc, UnicycleFromConstraintsHolds) {
 }
 
 TEST(Larc, TwoTrailerDeterminantIsAProductOfCosines) {
-  System sys = parse_system(R"(name: ntrailer_2
+  Spec sys = parse_system(R"(name: ntrailer_2
 states: [x, y, phi, theta0, theta1, theta2]
 inputs: [u1, u2]
 parameters: {L: 1.0, d1: 1.0, d2: 1.0}
@@ -223,7 +223,7 @@ domain:
 // A field undefined at one sample point (a pole hit by chance) must not shrink
 // the basis: every seed gives the same verdict and basis size.
 TEST(Larc, VerdictDoesNotDependOnTheSeed) {
-  System sys = load_system(test::example("four_wheel_car"));
+  Spec sys = load_system(test::example("four_wheel_car"));
   for (uint64_t seed = 1; seed <= 60; ++seed) {
     LarcOptions opt;
     opt.samples = 5;
@@ -237,7 +237,7 @@ TEST(Larc, VerdictDoesNotDependOnTheSeed) {
 // The car's rolling constraints: the admissible fields are cleared of common
 // factors that only sin^2 + cos^2 = 1 reveals, so no spurious singular set.
 TEST(Larc, CarFromRollingConstraintsHasDeterminantLSquared) {
-  System sys;
+  Spec sys;
   LarcReport r = analyze(test::source_path("tests/data/car_constraints.yaml"), &sys);
   EXPECT_TRUE(r.holds) << factor_list(r);
   ASSERT_TRUE(r.has_determinant);

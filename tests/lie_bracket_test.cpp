@@ -18,15 +18,15 @@ using namespace GiNaC;
 
 namespace {
 
-System load(const std::string& path) {
-  System s = load_system(path);
+Spec load(const std::string& path) {
+  Spec s = load_system(path);
   return s;
 }
 
 VectorField original(const NamedField& f, const LarcReport&) { return f.readable; }
 
 void check_brackets_numerically(const std::string& path) {
-  System sys = load(path);
+  Spec sys = load(path);
   LarcOptions opt;
   opt.samples = 10;
   LarcReport rep = check_larc(sys, opt);
@@ -52,7 +52,7 @@ void check_brackets_numerically(const std::string& path) {
 
 // the components of a named bracket minus the expected closed form vanish
 void expect_bracket(const LarcReport& rep, const std::string& name, const std::vector<std::string>& expected,
-                    const System& sys) {
+                    const Spec& sys) {
   NameTable t;
   t.description = "test";
   for (size_t i = 0; i < sys.n(); ++i) t.names[sys.state_names[i]] = sys.state[i];
@@ -90,7 +90,7 @@ TEST(Brackets, NegativeAndConstraintSystemsAgreeWithFiniteDifferences) {
 // [Y1,Y2] = -dY1/dx2 = (0, 0, 2 x2/(1+x2^2)^2),
 // [Y2,[Y1,Y2]] = d/dx2 of that = (0, 0, (2 - 6 x2^2)/(1+x2^2)^3).
 TEST(Brackets, HoppingRobotClosedForms) {
-  System sys = load(test::example("hopping_robot"));
+  Spec sys = load(test::example("hopping_robot"));
   LarcOptions opt;
   opt.samples = 10;
   LarcReport rep = check_larc(sys, opt);
@@ -101,7 +101,7 @@ TEST(Brackets, HoppingRobotClosedForms) {
 // Car: [g1,g2] = -dg1/dphi = (0, 0, -sec^2(phi)/l, 0);
 // [g1,[g1,g2]] = -Dg1 [g1,g2] = (-sin(theta) sec^2(phi)/l, cos(theta) sec^2(phi)/l, 0, 0).
 TEST(Brackets, FourWheelCarClosedForms) {
-  System sys = load(test::example("four_wheel_car"));
+  Spec sys = load(test::example("four_wheel_car"));
   LarcOptions opt;
   opt.samples = 10;
   LarcReport rep = check_larc(sys, opt);
@@ -112,7 +112,7 @@ TEST(Brackets, FourWheelCarClosedForms) {
 // Fire truck, fifth entry of [Y1,Y3] = -dY1_5/dx3 with Y1_5 = -sin(x3-x4+x5) sec x3 sec x4:
 // sec x3 sec x4 (cos(x3-x4+x5) + sin(x3-x4+x5) tan x3) = sec^2 x3 sec x4 cos(x4 - x5).
 TEST(Brackets, FireTruckY1Y3) {
-  System sys = load(test::example("fire_truck"));
+  Spec sys = load(test::example("fire_truck"));
   LarcOptions opt;
   opt.samples = 10;
   LarcReport rep = check_larc(sys, opt);
@@ -122,7 +122,7 @@ TEST(Brackets, FireTruckY1Y3) {
 // Underwater vehicle (4.28): [g1,g3] = -Dg1 g3 with g1 = (cos psi cos th, sin psi cos th, -sin th, 0, 0, 0):
 // derived by hand from g3 = (0,0,0, sin phi tan th, cos phi, sin phi sec th).
 TEST(Brackets, UnderwaterVehicleG1G3) {
-  System sys = load(test::example("underwater_vehicle"));
+  Spec sys = load(test::example("underwater_vehicle"));
   LarcOptions opt;
   opt.samples = 10;
   LarcReport rep = check_larc(sys, opt);
@@ -134,7 +134,7 @@ TEST(Brackets, UnderwaterVehicleG1G3) {
 }
 
 TEST(Brackets, AdjointIteratesAndAntisymmetry) {
-  System sys = load(test::example("four_wheel_car"));
+  Spec sys = load(test::example("four_wheel_car"));
   TrigForm trig;
   FieldCalculus calc(trig, sys.state);
   VectorField g1 = calc.to_sc(sys.input_fields[0]), g2 = calc.to_sc(sys.input_fields[1]);

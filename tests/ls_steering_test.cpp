@@ -359,7 +359,7 @@ TEST(LsSteering, MethodsForTheOriginOnlyRefuseATargetAtItsKey) {
   // the car has a chained form: with a target its default stays the
   // sigma-process (re-centred at the target), and the thesis' Method-2 (which
   // steers to the origin only) is refused
-  System sys = load_system(test::example("four_wheel_car"));
+  Spec sys = load_system(test::example("four_wheel_car"));
   ASSERT_TRUE(sys.simulation);
   AnalysedSystem a = analyse_system(test::example("four_wheel_car"));
   a.sys.simulation->target = {GiNaC::ex(1), GiNaC::ex(0), GiNaC::ex(0), GiNaC::ex(0)};

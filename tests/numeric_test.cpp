@@ -340,9 +340,9 @@ TEST(NumericInterval, FindZeroVerdicts) {
 
 // ================================================================ the reference law simulator
 
-System parse(const std::string& yaml) { return parse_system(yaml, "numeric_test.yaml"); }
+Spec parse(const std::string& yaml) { return parse_system(yaml, "numeric_test.yaml"); }
 
-ControlLaw one_mode_law(const System& sys, std::vector<ex> inputs) {
+ControlLaw one_mode_law(const Spec& sys, std::vector<ex> inputs) {
   ControlLaw law;
   law.method = "test";
   law.state = sys.state;
@@ -357,7 +357,7 @@ ControlLaw one_mode_law(const System& sys, std::vector<ex> inputs) {
 // x' = u, u = -k x held over each step: RK4 is exact for a constant right-hand
 // side, so x_j = x0 r^j with r = 1 - k dt, and every metric has a closed form.
 TEST(NumericLawSimulator, ProportionalLawOnAnIntegratorHasClosedForms) {
-  System sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
+  Spec sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
   const double k = 2, x0 = 0.8, dt = 1e-3, T = 3;
   const symbol& x = sys.state[0];
   ControlLaw law = one_mode_law(sys, {-k * x, 0});
@@ -390,7 +390,7 @@ TEST(NumericLawSimulator, ProportionalLawOnAnIntegratorHasClosedForms) {
 // The plant's own dynamics by RK4: x'' = -x (u = 0) from (1, 0) is (cos t, -sin t),
 // and one RK4 step multiplies by the degree-4 Taylor polynomial of the rotation.
 TEST(NumericLawSimulator, Rk4OnTheHarmonicOscillator) {
-  System sys = parse("name: oscillator\nstates: [x, y]\ninputs: [u, v]\ndynamics: {x: y + v, y: -x + u}\n");
+  Spec sys = parse("name: oscillator\nstates: [x, y]\ninputs: [u, v]\ndynamics: {x: y + v, y: -x + u}\n");
   ControlLaw law = one_mode_law(sys, {0, 0});
   LawSimOptions o;
   o.dt = 1e-2;
@@ -416,7 +416,7 @@ TEST(NumericLawSimulator, Rk4OnTheHarmonicOscillator) {
 // the input of the same step: c' = 1, u = c, so u_j = j dt and x_N = dt^2 N (N - 1) / 2;
 // the monitor shows c at the last step's evaluation, (N - 1) dt.
 TEST(NumericLawSimulator, InternalStatesAndMonitors) {
-  System sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
+  Spec sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
   ControlLaw law = one_mode_law(sys, {0, 0});
   symbol c("c");
   law.internal.push_back({c, 0, "a clock"});
@@ -442,7 +442,7 @@ TEST(NumericLawSimulator, InternalStatesAndMonitors) {
 // latching L = 2 x = 1; then "track" (u = L - x), so x_j = 1 - 0.5 (1 - dt)^(j - 500).
 // The common definition d = 2 x is used by the latch.
 TEST(NumericLawSimulator, TransitionsLatchValuesBeforeTheSwitch) {
-  System sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
+  Spec sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
   const symbol& x = sys.state[0];
   symbol L("L"), d("d");
   ControlLaw law;
@@ -478,7 +478,7 @@ TEST(NumericLawSimulator, TransitionsLatchValuesBeforeTheSwitch) {
 // A law undefined from some time on stops the run, flagged, at that step:
 // u = sqrt(0.2505 - t) is real up to step 250 (t = 0.25) and NaN from step 251.
 TEST(NumericLawSimulator, UndefinedInputEndsTheRun) {
-  System sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
+  Spec sys = parse("name: integrator\nstates: [x, w]\ninputs: [u, v]\ndynamics: {x: u, w: v}\n");
   ControlLaw law = one_mode_law(sys, {sqrt(numeric(2505, 10000) - sys.time), 0});
   LawSimOptions o;
   o.t_final = 1;

@@ -40,7 +40,7 @@ TEST_P(SpecErrors, ExactMessageAndStatusTwo) {
   // chained-form proposal that fails its proof) from building the chained form
   EXPECT_THROW(
       {
-        System sys = load_system(path);
+        Spec sys = load_system(path);
         if (sys.chained_form) build_chained_form(sys, *sys.chained_form);
       },
       SpecError);

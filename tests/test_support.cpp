@@ -111,14 +111,14 @@ CommandResult run_nhgen_in_layout(int layout, const std::string& args) {
   return run_command(prefix, args);
 }
 
-std::vector<VectorField> generator_fields(const System& sys) {
+std::vector<VectorField> generator_fields(const Spec& sys) {
   std::vector<VectorField> v;
   if (sys.has_drift()) v.push_back(sys.drift);
   for (const auto& g : sys.input_fields) v.push_back(g);
   return v;
 }
 
-std::vector<double> evaluate(const VectorField& f, const System& sys, const std::vector<double>& x) {
+std::vector<double> evaluate(const VectorField& f, const Spec& sys, const std::vector<double>& x) {
   std::vector<GiNaC::ex> e;
   for (const auto& c : f) e.push_back(c.subs(sys.parameter_values()));
   CompiledExprs c(e, sys.state);
@@ -127,7 +127,7 @@ std::vector<double> evaluate(const VectorField& f, const System& sys, const std:
   return out;
 }
 
-std::vector<double> bracket_by_differences(const VectorField& f, const VectorField& g, const System& sys,
+std::vector<double> bracket_by_differences(const VectorField& f, const VectorField& g, const Spec& sys,
                                            const std::vector<double>& x) {
   const size_t n = sys.n();
   const double h = 1e-5;
@@ -144,7 +144,7 @@ std::vector<double> bracket_by_differences(const VectorField& f, const VectorFie
   return out;
 }
 
-std::vector<double> random_point_in_domain(const System& sys, unsigned seed) {
+std::vector<double> random_point_in_domain(const Spec& sys, unsigned seed) {
   std::mt19937 rng(seed);
   auto box = domain_box(sys);
   std::vector<double> x(sys.n());

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/analysed_system.h"
 
 namespace nhgen::test {
@@ -37,12 +37,12 @@ CommandResult run_nhgen_in_layout(int layout, const std::string& args);
 constexpr int kLayouts = 4;
 
 // Every field of the system (drift first when present), as compiled doubles.
-std::vector<VectorField> generator_fields(const System& sys);
-std::vector<double> evaluate(const VectorField& f, const System& sys, const std::vector<double>& x);
+std::vector<VectorField> generator_fields(const Spec& sys);
+std::vector<double> evaluate(const VectorField& f, const Spec& sys, const std::vector<double>& x);
 // [f, g] at x by central differences of the original fields: an independent
 // check of the symbolic brackets.
-std::vector<double> bracket_by_differences(const VectorField& f, const VectorField& g, const System& sys,
+std::vector<double> bracket_by_differences(const VectorField& f, const VectorField& g, const Spec& sys,
                                            const std::vector<double>& x);
-std::vector<double> random_point_in_domain(const System& sys, unsigned seed);
+std::vector<double> random_point_in_domain(const Spec& sys, unsigned seed);
 
 }  // namespace nhgen::test

@@ -25,7 +25,7 @@ namespace nhgen {
 namespace {
 
 struct Loaded {
-  System sys;
+  Spec sys;
   LarcReport larc;
   std::optional<ChainedForm> chained;
   SynthesisInput input() const {
@@ -33,7 +33,7 @@ struct Loaded {
   }
 };
 
-Loaded analyse(System sys) {
+Loaded analyse(Spec sys) {
   Loaded l{std::move(sys), {}, {}};
   l.larc = check_larc(l.sys, LarcOptions{});
   if (l.sys.chained_form) l.chained = build_chained_form(l.sys, *l.sys.chained_form);

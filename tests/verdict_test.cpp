@@ -18,8 +18,8 @@ using nlohmann::json;
 
 namespace {
 
-LarcReport analyze(const std::string& spec, int max_depth = 0, System* out = nullptr) {
-  System s = load_system(test::source_path("tests/specs/" + spec + ".yaml"));
+LarcReport analyze(const std::string& spec, int max_depth = 0, Spec* out = nullptr) {
+  Spec s = load_system(test::source_path("tests/specs/" + spec + ".yaml"));
   LarcOptions opt;
   opt.samples = 50;
   opt.max_depth = max_depth;
@@ -90,7 +90,7 @@ TEST(Verdict, UnresolvedAtTheBoundIsUndecidedNotFails) {
 
 // The deepening's soft budget ends it with "undecided" and says which budget.
 TEST(Verdict, DeepeningBudgetEndsWithUndecided) {
-  System s = load_system(test::source_path("tests/specs/deep_factor_x7.yaml"));
+  Spec s = load_system(test::source_path("tests/specs/deep_factor_x7.yaml"));
   LarcOptions opt;
   opt.samples = 10;
   opt.max_depth = 8;  // the bound alone would resolve it (above)
@@ -163,7 +163,7 @@ TEST(Verdict, FieldsThatOverflowAtEverySampleAreNoEvidence) {
 // rank is d + 1 at depth d and 5 at depth 4. With --depth 3 the rank is 4 and
 // [g1, ad_g1^2 g2] = +-e5 leaves the span: not closed, hence undecided.
 TEST(Verdict, GenericRankShortWithinAnExplicitDepthIsUndecided) {
-  System s = parse_system(R"(name: chain5
+  Spec s = parse_system(R"(name: chain5
 order: 1
 states: [z1, z2, z3, z4, z5]
 inputs: [u1, u2]
@@ -190,7 +190,7 @@ dynamics:
 
 // [g1, g2] = 0 for g1 = (1, 0, x2), g2 = (0, 1, x1): a closed distribution of rank 2.
 TEST(Verdict, CommutingPairFailsWithTheClosureProof) {
-  System s = load_system(test::source_path("tests/data/integrable_pair.yaml"));
+  Spec s = load_system(test::source_path("tests/data/integrable_pair.yaml"));
   LarcOptions opt;
   opt.samples = 10;
   LarcReport r = check_larc(s, opt);

@@ -13,7 +13,7 @@
 namespace nhgen {
 using namespace GiNaC;
 
-ConstraintReport check_constraints(const System& sys, std::uint64_t seed) {
+ConstraintReport check_constraints(const Spec& sys, std::uint64_t seed) {
   ConstraintReport rep;
   const size_t n = sys.n();
   TrigForm trig(seed);

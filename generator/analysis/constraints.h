@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "algebra/seeds.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 
 namespace nhgen {
 
@@ -24,6 +24,6 @@ struct ConstraintReport {
   size_t admissible_dimension = 0;  // n - (number of independent constraints)
 };
 
-ConstraintReport check_constraints(const System& sys_with_fields, std::uint64_t seed = kDefaultSeed);
+ConstraintReport check_constraints(const Spec& sys_with_fields, std::uint64_t seed = kDefaultSeed);
 
 }  // namespace nhgen

@@ -26,7 +26,7 @@
 namespace nhgen {
 using namespace GiNaC;
 
-std::vector<std::string> generator_names(const System& sys) {
+std::vector<std::string> generator_names(const Spec& sys) {
   std::vector<std::string> names;
   if (sys.has_drift()) names.push_back("f");
   for (size_t i = 0; i < sys.m(); ++i) names.push_back(fmt::format("g{}", i + 1));
@@ -98,7 +98,7 @@ class BracketTable {
   }
 };
 
-void numeric_backing(const System& sys, const TrigForm& trig, const std::vector<VectorField>& basis,
+void numeric_backing(const Spec& sys, const TrigForm& trig, const std::vector<VectorField>& basis,
                      const LarcOptions& opt, NumericBacking& out) {
   const size_t n = sys.n();
   std::vector<ex> entries;
@@ -179,7 +179,7 @@ struct RankProbe {
 // linked to it through shared states is an independent linear form in the
 // states (then the angles are coordinates) and none of those states occurs
 // outside trigonometric functions (it would be pinned to a random value).
-bool fixing_angle_is_consistent(int ai, const TrigForm& trig, const System& sys, const std::vector<ex>& comps) {
+bool fixing_angle_is_consistent(int ai, const TrigForm& trig, const Spec& sys, const std::vector<ex>& comps) {
   const auto& angles = trig.angles();
   auto states_of = [&](const ex& arg) {
     StructuralSet v;
@@ -231,14 +231,14 @@ bool vanishes_on_branch(const ex& e, const exmap& branch, const TrigForm& trig) 
 // verdict. The members are what the phases share.
 class LarcCheck {
  public:
-  LarcCheck(const System& sys, const LarcOptions& opt);
+  LarcCheck(const Spec& sys, const LarcOptions& opt);
   LarcCheck(const LarcCheck&) = delete;  // calc, table and sampler refer to members
   LarcCheck& operator=(const LarcCheck&) = delete;
   LarcReport run();
 
  private:
   using Clock = std::chrono::steady_clock;
-  static std::vector<VectorField> generators(const System& sys, TrigForm& trig, FieldCalculus& calc);
+  static std::vector<VectorField> generators(const Spec& sys, TrigForm& trig, FieldCalculus& calc);
 
   // the phases, in order
   void find_generic_rank();
@@ -259,7 +259,7 @@ class LarcCheck {
   bool raise_rank(std::vector<RankProbe>& probes, const std::string& where, bool hall_order = false);
   int chosen_depth(const std::vector<RankProbe>& probes) const;
 
-  const System& sys;
+  const Spec& sys;
   const LarcOptions& opt;
   LarcReport rep;
   const size_t n;
@@ -285,7 +285,7 @@ class LarcCheck {
   std::string last_stop;      // the budget that stopped the last raise_rank, if one did
 };
 
-std::vector<VectorField> LarcCheck::generators(const System& sys, TrigForm& trig, FieldCalculus& calc) {
+std::vector<VectorField> LarcCheck::generators(const Spec& sys, TrigForm& trig, FieldCalculus& calc) {
   {
     std::vector<ex> all(sys.drift.begin(), sys.drift.end());
     for (const auto& g : sys.input_fields) all.insert(all.end(), g.begin(), g.end());
@@ -297,7 +297,7 @@ std::vector<VectorField> LarcCheck::generators(const System& sys, TrigForm& trig
   return gens;
 }
 
-LarcCheck::LarcCheck(const System& sys_, const LarcOptions& opt_)
+LarcCheck::LarcCheck(const Spec& sys_, const LarcOptions& opt_)
     : sys(sys_),
       opt(opt_),
       n(sys_.n()),
@@ -938,6 +938,6 @@ const char* verdict_name(Verdict v) {
   return "undecided";
 }
 
-LarcReport check_larc(const System& sys, const LarcOptions& opt) { return LarcCheck(sys, opt).run(); }
+LarcReport check_larc(const Spec& sys, const LarcOptions& opt) { return LarcCheck(sys, opt).run(); }
 
 }  // namespace nhgen

@@ -10,7 +10,7 @@
 #include "algebra/lie.h"
 #include "algebra/trig_form.h"
 #include "analysis/singular_set.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 
 namespace nhgen {
 
@@ -98,9 +98,9 @@ struct LarcReport {
   std::vector<std::string> notes;
 };
 
-LarcReport check_larc(const System& sys, const LarcOptions& options);
+LarcReport check_larc(const Spec& sys, const LarcOptions& options);
 
 // Input-field names as reported: "f" for the drift, then g1..gm.
-std::vector<std::string> generator_names(const System& sys);
+std::vector<std::string> generator_names(const Spec& sys);
 
 }  // namespace nhgen

@@ -58,7 +58,7 @@ void add_poles(const ex& sc_rational, const TrigForm& trig, std::vector<Singular
   collect_factors(nd.op(1), SingularFactor::Kind::kPole, trig, into);
 }
 
-std::vector<std::pair<double, double>> domain_box(const System& sys) {
+std::vector<std::pair<double, double>> domain_box(const Spec& sys) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<std::pair<double, double>> box(sys.n(), {-inf, inf});
   for (size_t i = 0; i < sys.n(); ++i) {
@@ -69,7 +69,7 @@ std::vector<std::pair<double, double>> domain_box(const System& sys) {
 }
 
 // The factor over the domain box: only the states it depends on, with bounds.
-static ZeroSearch search_zero(const SingularFactor& f, const System& sys, unsigned seed, int budget,
+static ZeroSearch search_zero(const SingularFactor& f, const Spec& sys, unsigned seed, int budget,
                        std::vector<size_t>* used) {
   // the readable form (cos(a - b) rather than its expansion) gives tight intervals
   ex g = f.readable.subs(sys.parameter_values());
@@ -85,7 +85,7 @@ static ZeroSearch search_zero(const SingularFactor& f, const System& sys, unsign
   return find_zero(g, vars, box, budget, seed);
 }
 
-void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig) {
+void classify_in_domain(SingularFactor& f, const Spec& sys, const TrigForm& trig) {
   std::vector<size_t> used;
   ZeroSearch z = search_zero(f, sys, static_cast<unsigned>(derive_seed(trig.seed(), SeedStream::kClassifyZero)), 20000, &used);
   f.domain_evidence = z.evidence;
@@ -96,7 +96,7 @@ void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& tr
   }
 }
 
-std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, const System& sys, unsigned seed,
+std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, const Spec& sys, unsigned seed,
                                                      uint64_t fill_seed) {
   std::vector<size_t> used;
   // search k of the LARC seed (algebra/seeds.h); fill_seed 0 (no seed given): k itself
@@ -115,7 +115,7 @@ std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, co
   return x;
 }
 
-std::vector<exmap> solve_factor(const ex& sc_factor, const System& sys, const TrigForm& trig) {
+std::vector<exmap> solve_factor(const ex& sc_factor, const Spec& sys, const TrigForm& trig) {
   ex F = expand(sc_factor);
   // a state entering polynomially with degree one: x = -B/A
   for (const symbol& x : sys.state) {

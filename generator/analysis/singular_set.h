@@ -10,7 +10,7 @@
 
 #include "algebra/determinant.h"
 #include "algebra/trig_form.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 
 namespace nhgen {
 
@@ -44,20 +44,20 @@ void add_poles(const GiNaC::ex& sc_rational, const TrigForm& trig, std::vector<S
 
 // Decides whether the factor vanishes in the declared domain (open box; states
 // without bounds are unbounded; parameters take their values).
-void classify_in_domain(SingularFactor& f, const System& sys, const TrigForm& trig);
+void classify_in_domain(SingularFactor& f, const Spec& sys, const TrigForm& trig);
 
 // A point of the domain on the factor's zero set (a sign-change witness for the
 // states it depends on; the others random from `fill_seed`, or the box centre
 // when fill_seed is 0), or nothing when none is found.
-std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, const System& sys, unsigned seed,
+std::optional<std::vector<double>> point_on_zero_set(const SingularFactor& f, const Spec& sys, unsigned seed,
                                                      uint64_t fill_seed);
 
 // Exact solutions of factor = 0 for one variable: each branch maps a state or an
 // angle symbol to its value (possibly in terms of other states). Empty when the
 // factor cannot be solved that way.
-std::vector<GiNaC::exmap> solve_factor(const GiNaC::ex& sc_factor, const System& sys, const TrigForm& trig);
+std::vector<GiNaC::exmap> solve_factor(const GiNaC::ex& sc_factor, const Spec& sys, const TrigForm& trig);
 
 // The domain box as intervals over the full state (infinite where unbounded).
-std::vector<std::pair<double, double>> domain_box(const System& sys);
+std::vector<std::pair<double, double>> domain_box(const Spec& sys);
 
 }  // namespace nhgen

@@ -32,7 +32,7 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
   if (!html.empty() && std::filesystem::exists(html, ec) && !nhgen::is_nhgen_page(html))
     throw nhgen::OutputError(fmt::format("--html {}: exists and is not a page nhgen wrote; choose a new file name", html),
                              html);
-  nhgen::System sys = nhgen::load_system(path);
+  nhgen::Spec sys = nhgen::load_system(path);
   nhgen::AnalysisReport report;
   if (sys.from_constraints) {
     report.constraints = nhgen::check_constraints(sys, opt.seed);
@@ -63,7 +63,7 @@ int analyze(const std::string& path, bool json, bool find_chained, const nhgen::
 }
 
 int chained(const std::string& path, bool json) {
-  nhgen::System sys = nhgen::load_system(path);
+  nhgen::Spec sys = nhgen::load_system(path);
   if (!sys.chained_form)
     throw nhgen::SpecError({path, 1, 1}, "chained_form",
                            "the spec has no chained_form (use 'nhgen analyze --find-chained' to search for one)");

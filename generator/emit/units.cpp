@@ -39,7 +39,7 @@ std::string literal(double v) { return cpp_literal(numeric(v)); }
 
 class UnitEmitter {
  public:
-  UnitEmitter(const System& sys, const ChainedForm* cf, const ControlLaw& law, const EmitOptions& opt)
+  UnitEmitter(const Spec& sys, const ChainedForm* cf, const ControlLaw& law, const EmitOptions& opt)
       : sys_(sys), cf_(cf), law_(law), opt_(opt) {
     // spec names are s_<name>, names nhgen made g_<name> (emit/cpp_printer.h);
     // parameters are constants, read in place
@@ -79,7 +79,7 @@ class UnitEmitter {
   }
 
  private:
-  const System& sys_;
+  const Spec& sys_;
   const ChainedForm* cf_;
   const ControlLaw& law_;
   const EmitOptions& opt_;
@@ -571,7 +571,7 @@ std::string system_namespace(const std::string& system_name) {
   return is_reserved_identifier(system_name) ? spec_identifier(system_name) : system_name;
 }
 
-std::vector<EmittedFile> emit_system(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+std::vector<EmittedFile> emit_system(const Spec& sys, const ChainedForm* chained, const ControlLaw& law,
                                      const EmitOptions& options) {
   return UnitEmitter(sys, chained, law, options).files();
 }

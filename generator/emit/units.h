@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "transform/chained_form.h"
 
@@ -28,7 +28,7 @@ struct EmitOptions {
   std::string spec_name;      // file name shown in the headers
 };
 
-std::vector<EmittedFile> emit_system(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+std::vector<EmittedFile> emit_system(const Spec& sys, const ChainedForm* chained, const ControlLaw& law,
                                      const EmitOptions& options);
 
 // The namespace of the emitted code is nhgen_gen::<system_namespace(name)>:

@@ -6,7 +6,7 @@
 
 #include "analysis/constraints.h"
 #include "analysis/larc.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "transform/chained_form.h"
 
 namespace nhgen {
@@ -18,9 +18,9 @@ struct AnalysisReport {
   std::optional<std::vector<ChainedCandidate>> candidates;  // --find-chained
 };
 
-std::string text_report(const System& sys, const AnalysisReport& r);
-std::string json_report(const System& sys, const AnalysisReport& r);
-std::string text_chained(const System& sys, const ChainedForm& c);
-std::string json_chained(const System& sys, const ChainedForm& c);
+std::string text_report(const Spec& sys, const AnalysisReport& r);
+std::string json_report(const Spec& sys, const AnalysisReport& r);
+std::string text_chained(const Spec& sys, const ChainedForm& c);
+std::string json_chained(const Spec& sys, const ChainedForm& c);
 
 }  // namespace nhgen

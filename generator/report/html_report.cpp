@@ -132,7 +132,7 @@ std::string names(const std::vector<std::string>& v) {
 
 // ---- the system -------------------------------------------------------------------
 
-std::string system_section(const System& sys, const AnalysisReport& r) {
+std::string system_section(const Spec& sys, const AnalysisReport& r) {
   const LarcReport& L = r.larc;
   std::string b;
   b += p(fmt::format("States {} ({}), inputs {} ({}).", names(sys.state_names), sys.n(), names(sys.input_names), sys.m()));
@@ -212,7 +212,7 @@ std::string system_section(const System& sys, const AnalysisReport& r) {
   return section("system", "System: " + sys.name, b);
 }
 
-std::string chained_section(const System& sys, const ChainedForm& c) {
+std::string chained_section(const Spec& sys, const ChainedForm& c) {
   std::string b;
   b += p(fmt::format("Method: {}, order {}; {}.", esc(c.method), c.order,
                      c.verified ? "verified by substitution (the transformed dynamics are the chained form)"
@@ -242,7 +242,7 @@ std::string chained_section(const System& sys, const ChainedForm& c) {
 
 // ---- the control law ----------------------------------------------------------------
 
-std::string law_body(const System& sys, const ControlLaw& law) {
+std::string law_body(const Spec& sys, const ControlLaw& law) {
   std::string b;
   b += p(fmt::format("<b>{}</b> ({}). {}", esc(law.title), esc(law.method), esc(law.claim)));
   if (law.thesis_reproduction)
@@ -375,7 +375,7 @@ std::vector<size_t> display_rows(const Csv& c, size_t mode_col) {
 // The two position states and the heading of a system that moves in a plane:
 // the spec's report.plane, else x and y with theta / theta0 / psi (psi when
 // the states are the Euler angles phi, theta, psi).
-std::vector<int> plane_states(const System& sys) {
+std::vector<int> plane_states(const Spec& sys) {
   if (sys.report && !sys.report->plane.empty()) return sys.report->plane;
   const int x = sys.state_index("x"), y = sys.state_index("y");
   if (x < 0 || y < 0) return {};
@@ -395,7 +395,7 @@ struct RunData {
   std::vector<std::string> warnings;
 };
 
-RunData run_data(const System& sys, const ControlLaw& law, const json& summary, const json& run, size_t k,
+RunData run_data(const Spec& sys, const ControlLaw& law, const json& summary, const json& run, size_t k,
                  const fs::path& csv_path, const std::string& id) {
   RunData d;
   const size_t nx = sys.n(), nu = sys.m(), nmon = law.monitors.size();
@@ -487,7 +487,7 @@ std::string metrics_table(const json& run) {
 
 // ---- sweeps ---------------------------------------------------------------------------------
 
-json sweep_data(const System& sys, const fs::path& folder, const std::string& id, const std::string& method) {
+json sweep_data(const Spec& sys, const fs::path& folder, const std::string& id, const std::string& method) {
   // index, the states, the draws, outcome, settling_time, control_effort, max_abs_input, final_norm,
   // t_end, chattering, time_near_singular, steps (by position: a state may be called "outcome")
   const size_t draws = sys.simulation && sys.simulation->sweep ? sys.simulation->sweep->draws().size() : 0;
@@ -625,7 +625,7 @@ std::string slug(const std::string& s) {
 }  // namespace
 
 std::string html_report(const ReportInput& in) {
-  const System& sys = *in.sys;
+  const Spec& sys = *in.sys;
   std::string body, nav = nav_link("system", "System");
   body += fmt::format("<p class=\"meta\">Spec {} · nhgen {}{}</p>\n", esc(in.spec_name), NHGEN_VERSION,
                       sys.title.empty() ? "" : " · " + esc(sys.title));

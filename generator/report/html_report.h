@@ -24,7 +24,7 @@ struct MethodResults {
 };
 
 struct ReportInput {
-  const System* sys = nullptr;
+  const Spec* sys = nullptr;
   const AnalysisReport* analysis = nullptr;
   std::vector<MethodResults> methods;  // empty: the analysis alone (nhgen analyze --html)
   // `--method all`: methods that apply but refused the spec, and why

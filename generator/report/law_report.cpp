@@ -15,7 +15,7 @@ std::string show(const ex& e) { return to_spec_string(e); }
 
 // What a mode applies: the chained inputs when the law has them (the physical
 // inputs then follow from the chained form's input map), else u.
-std::vector<std::pair<std::string, ex>> mode_inputs(const System& sys, const Mode& md) {
+std::vector<std::pair<std::string, ex>> mode_inputs(const Spec& sys, const Mode& md) {
   std::vector<std::pair<std::string, ex>> out;
   if (!md.chained_inputs.empty()) {
     for (size_t r = 0; r < md.nominal_chained_inputs.size(); ++r)
@@ -29,7 +29,7 @@ std::vector<std::pair<std::string, ex>> mode_inputs(const System& sys, const Mod
 
 }  // namespace
 
-std::string law_text(const System& sys, const ControlLaw& law) {
+std::string law_text(const Spec& sys, const ControlLaw& law) {
   std::string s;
   s += fmt::format("control law for {}: {}\n", sys.name, law.method);
   s += fmt::format("  {}\n", law.title);
@@ -92,7 +92,7 @@ std::string law_text(const System& sys, const ControlLaw& law) {
   return s;
 }
 
-json law_json(const System& sys, const ControlLaw& law) {
+json law_json(const Spec& sys, const ControlLaw& law) {
   json j;
   j["system"] = sys.name;
   j["method"] = law.method;

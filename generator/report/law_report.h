@@ -3,14 +3,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "synthesis/method.h"
 
 namespace nhgen {
 
-std::string law_text(const System& sys, const ControlLaw& law);
-nlohmann::json law_json(const System& sys, const ControlLaw& law);
+std::string law_text(const Spec& sys, const ControlLaw& law);
+nlohmann::json law_json(const Spec& sys, const ControlLaw& law);
 
 // `--method list`: every method, whether it applies to this spec and why.
 std::string methods_text(const SynthesisInput& in);

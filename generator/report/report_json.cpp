@@ -54,12 +54,12 @@ json chained_json_object(const ChainedForm& c) {
   }
 }  // namespace
 
-std::string json_chained(const System& sys, const ChainedForm& c) {
+std::string json_chained(const Spec& sys, const ChainedForm& c) {
   json j = {{"system", sys.name}, {"chained_form", chained_json_object(c)}};
   return j.dump(2) + "\n";
 }
 
-std::string json_report(const System& sys, const AnalysisReport& r) {
+std::string json_report(const Spec& sys, const AnalysisReport& r) {
   const LarcReport& L = r.larc;
   json j;
   j["system"] = sys.name;

@@ -39,7 +39,7 @@ std::string factor_line(const SingularFactor& f) {
 
 }  // namespace
 
-std::string text_chained(const System& sys, const ChainedForm& c) {
+std::string text_chained(const Spec& sys, const ChainedForm& c) {
   bool power = c.method.find("+power") != std::string::npos;
   std::string out = fmt::format("\nchained form ({}, order {}, from {}{})\n", c.verified ? "verified" : "NOT verified",
                                 c.order, c.method.rfind("generator", 0) == 0 ? "generator and chain ends" : "explicit coordinates",
@@ -82,7 +82,7 @@ std::string text_chained(const System& sys, const ChainedForm& c) {
   return out;
 }
 
-std::string text_report(const System& sys, const AnalysisReport& r) {
+std::string text_report(const Spec& sys, const AnalysisReport& r) {
   const LarcReport& L = r.larc;
   std::string out;
   out += fmt::format("system {}{}\n", sys.name, sys.title.empty() ? "" : " -- " + sys.title);

@@ -66,7 +66,7 @@ std::string panel(const std::string& title, const std::vector<double>& t, const 
 
 }  // namespace
 
-bool write_run_plot(const std::string& csv_path, const std::string& svg_path, const System& sys, double radius) {
+bool write_run_plot(const std::string& csv_path, const std::string& svg_path, const Spec& sys, double radius) {
   std::ifstream in(csv_path);
   std::string line;
   if (!std::getline(in, line)) return false;

@@ -4,12 +4,12 @@
 #pragma once
 #include <string>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 
 namespace nhgen {
 
 // Reads csv_path (header t, states, ..., inputs, ...) and writes svg_path;
 // returns false (writing nothing) when the CSV cannot be read.
-bool write_run_plot(const std::string& csv_path, const std::string& svg_path, const System& sys, double radius);
+bool write_run_plot(const std::string& csv_path, const std::string& svg_path, const Spec& sys, double radius);
 
 }  // namespace nhgen

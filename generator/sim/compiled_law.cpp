@@ -41,7 +41,7 @@ class SteeringController {
  public:
   using Planner = LsSteering<16, 4, 64, 1024, 4096>;
   // lo, hi: the open domain box (the planner keeps its predictions inside)
-  SteeringController(const System& sys, const SteeringPlanner& p, double dt, const std::vector<double>& lo,
+  SteeringController(const Spec& sys, const SteeringPlanner& p, double dt, const std::vector<double>& lo,
                      const std::vector<double>& hi)
       : sys_(sys), plan_(p), lo_(lo), hi_(hi) {
     const exmap params = sys.parameter_values();
@@ -89,7 +89,7 @@ class SteeringController {
   }
 
  private:
-  const System& sys_;
+  const Spec& sys_;
   const SteeringPlanner& plan_;
   std::unique_ptr<CompiledExprs> fields_, inputs_;
   std::vector<HallNode> nodes_;
@@ -98,12 +98,12 @@ class SteeringController {
   const std::vector<double>& hi_;
 };
 
-std::vector<symbol> states_of(const System& sys) { return std::vector<symbol>(sys.state.begin(), sys.state.end()); }
+std::vector<symbol> states_of(const Spec& sys) { return std::vector<symbol>(sys.state.begin(), sys.state.end()); }
 
 }  // namespace
 
 struct CompiledLaw::Impl {
-  const System& sys;
+  const Spec& sys;
   const ControlLaw& law;
   double dt;
   size_t ni, nl;
@@ -128,7 +128,7 @@ struct CompiledLaw::Impl {
   mutable Eigen::VectorXd ref_r, ref_dx;
   mutable Eigen::PartialPivLU<Eigen::MatrixXd> ref_lu;
 
-  Impl(const System& s, const ChainedForm* cf, const ControlLaw& l, double step, bool perturbed)
+  Impl(const Spec& s, const ChainedForm* cf, const ControlLaw& l, double step, bool perturbed)
       : sys(s), law(l), dt(step), ni(l.internal.size()), nl(l.latched.size()) {
     const size_t n = sys.n(), m = sys.m();
     const exmap params = sys.parameter_values();
@@ -232,7 +232,7 @@ struct CompiledLaw::Impl {
   }
 };
 
-CompiledLaw::CompiledLaw(const System& sys, const ChainedForm* chained, const ControlLaw& law, double dt,
+CompiledLaw::CompiledLaw(const Spec& sys, const ChainedForm* chained, const ControlLaw& law, double dt,
                          bool perturbed)
     : impl_(std::make_unique<Impl>(sys, chained, law, dt, perturbed)),
       n_(sys.n()),

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "transform/chained_form.h"
 
@@ -19,7 +19,7 @@ class CompiledLaw {
  public:
   // perturbed: the plant with the spec's perturbations (else the nominal model).
   // The law, system and chained form must outlive this object.
-  CompiledLaw(const System& sys, const ChainedForm* chained, const ControlLaw& law, double dt, bool perturbed = true);
+  CompiledLaw(const Spec& sys, const ChainedForm* chained, const ControlLaw& law, double dt, bool perturbed = true);
   ~CompiledLaw();
   CompiledLaw(const CompiledLaw&) = delete;
   CompiledLaw& operator=(const CompiledLaw&) = delete;

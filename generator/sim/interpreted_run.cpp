@@ -169,7 +169,7 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
   return res;
 }
 
-ModelInfo model_info(const System& sys, const ChainedForm* cf, const ControlLaw& law) {
+ModelInfo model_info(const Spec& sys, const ChainedForm* cf, const ControlLaw& law) {
   const SimulationSpec sim = sys.simulation ? *sys.simulation : SimulationSpec{};
   ModelInfo info;
   info.system = sys.name;
@@ -199,7 +199,7 @@ ModelInfo model_info(const System& sys, const ChainedForm* cf, const ControlLaw&
 
 }  // namespace
 
-int run_interpreted(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+int run_interpreted(const Spec& sys, const ChainedForm* chained, const ControlLaw& law,
                     const std::vector<std::string>& sim_run_args) {
   NHGEN_ASSERT(!g_model.law, "run_interpreted: one interpreted run at a time");
   const SimulationSpec sim = sys.simulation ? *sys.simulation : SimulationSpec{};

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "transform/chained_form.h"
 
@@ -20,7 +20,7 @@ namespace nhgen {
 // (runtime/simulator: 0 done, 1 an output could not be written, 2 bad arguments,
 // 3 internal error).
 // Not reentrant: one interpreted run at a time in a process.
-int run_interpreted(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+int run_interpreted(const Spec& sys, const ChainedForm* chained, const ControlLaw& law,
                     const std::vector<std::string>& sim_run_args);
 
 }  // namespace nhgen

@@ -16,7 +16,7 @@ double LawSimResult::settling_time(double r, double dt) const {
   return 0;
 }
 
-LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+LawSimResult simulate_law(const Spec& sys, const ChainedForm* chained, const ControlLaw& law,
                           const std::vector<double>& x0, const LawSimOptions& opt) {
   CompiledLaw cl(sys, chained, law, opt.dt, opt.perturbed);
   const size_t n = cl.n(), m = cl.m();

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "transform/chained_form.h"
 
@@ -39,7 +39,7 @@ struct LawSimResult {
   double settling_time(double r, double dt) const;
 };
 
-LawSimResult simulate_law(const System& sys, const ChainedForm* chained, const ControlLaw& law,
+LawSimResult simulate_law(const Spec& sys, const ChainedForm* chained, const ControlLaw& law,
                           const std::vector<double>& x0, const LawSimOptions& options);
 
 }  // namespace nhgen

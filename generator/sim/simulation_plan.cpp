@@ -15,7 +15,7 @@ SourceLocation t_final_location(const SimulationSpec& sim, const std::string& fi
 
 }  // namespace
 
-long long plan_simulation(const System& sys) {
+long long plan_simulation(const Spec& sys) {
   const SimulationSpec sim = sys.simulation ? *sys.simulation : SimulationSpec{};
   const double periods = sim.t_final / sim.step;
   if (!(periods <= kMaxStepsPerRun))
@@ -28,7 +28,7 @@ long long plan_simulation(const System& sys) {
   return std::max(1LL, (n + kMaxCsvRows - 2) / (kMaxCsvRows - 1));
 }
 
-void check_sweep_box(const System& sys) {
+void check_sweep_box(const Spec& sys) {
   const auto& sim = sys.simulation;
   if (!sim || !sim->sweep || sim->sweep->box.empty())
     throw SpecError(sim ? sim->where : SourceLocation{sys.source_file, 1, 1}, "simulation.sweep.box",

@@ -9,8 +9,8 @@
 namespace nhgen {
 using namespace GiNaC;
 
-System with_admissible_fields(const System& in, std::uint64_t seed) {
-  System sys = in;
+Spec with_admissible_fields(const Spec& in, std::uint64_t seed) {
+  Spec sys = in;
   const size_t n = sys.n(), k = sys.constraints.size();
   TrigForm trig(seed);
   std::vector<std::vector<ex>> R(k, std::vector<ex>(n));

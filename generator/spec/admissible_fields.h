@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "algebra/seeds.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 
 namespace nhgen {
 
@@ -15,6 +15,6 @@ namespace nhgen {
 // `dynamics`.
 // The loader uses the default seed (the zero tests of the elimination draw
 // their points from it, algebra/seeds.h).
-System with_admissible_fields(const System& sys, std::uint64_t seed = kDefaultSeed);
+Spec with_admissible_fields(const Spec& sys, std::uint64_t seed = kDefaultSeed);
 
 }  // namespace nhgen

@@ -24,26 +24,26 @@ std::string derivative_name(const std::string& q, int k) {
   return fmt::format("{}_d{}", q, k);
 }
 
-bool System::has_drift() const {
+bool Spec::has_drift() const {
   for (const ex& e : drift)
     if (!e.is_zero()) return true;
   return false;
 }
 
-int System::state_index(const std::string& name) const {
+int Spec::state_index(const std::string& name) const {
   for (size_t i = 0; i < state_names.size(); ++i)
     if (state_names[i] == name) return static_cast<int>(i);
   return -1;
 }
 
-std::vector<double> System::target() const {
+std::vector<double> Spec::target() const {
   std::vector<double> t(state.size(), 0.0);
   if (has_target())
     for (size_t i = 0; i < t.size(); ++i) t[i] = ex_to<numeric>(evalf(simulation->target[i])).to_double();
   return t;
 }
 
-exmap System::parameter_values() const {
+exmap Spec::parameter_values() const {
   exmap m;
   for (const auto& p : parameters) m[p.symbol] = p.value;
   return m;
@@ -90,11 +90,11 @@ class Loader {
  public:
   explicit Loader(std::string file) : file_(std::move(file)) {}
 
-  System load(const YAML::Node& root);
+  Spec load(const YAML::Node& root);
 
  private:
   std::string file_;
-  System sys_;
+  Spec sys_;
   std::map<std::string, ex> all_names_;  // every declared name -> symbol
 
   SourceLocation loc(const YAML::Node& n) const {
@@ -250,7 +250,7 @@ class Loader {
   }
 };
 
-System Loader::load(const YAML::Node& root) {
+Spec Loader::load(const YAML::Node& root) {
   if (!root.IsMap()) throw SpecError({file_, 1, 1}, "", fmt::format("expected a mapping of spec keys, got {}", kind(root)));
   check_keys(root, "", kTopKeys);
   sys_.source_file = file_;
@@ -929,7 +929,7 @@ void check_yaml_tree(const YAML::Node& root, const std::string& file) {
 
 }  // namespace
 
-System parse_system(const std::string& yaml_text, const std::string& file_label) {
+Spec parse_system(const std::string& yaml_text, const std::string& file_label) {
   if (yaml_text.size() > kMaxSpecBytes)
     throw SpecError({file_label, 1, 1}, "",
                     fmt::format("the spec has {} bytes; the limit is {}", yaml_text.size(), kMaxSpecBytes));
@@ -952,7 +952,7 @@ System parse_system(const std::string& yaml_text, const std::string& file_label)
   }
 }
 
-System load_system(const std::string& path) {
+Spec load_system(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw SpecError({path, 0, 0}, "", "cannot read the spec file (a directory)");
   std::ifstream in(path, std::ios::binary);

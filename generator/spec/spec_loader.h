@@ -1,9 +1,9 @@
-// Reads a spec file (docs/spec-format.md) into a System, validating every key.
+// Reads a spec file (docs/spec-format.md) into a Spec, validating every key.
 #pragma once
 #include <cstddef>
 #include <string>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 
 namespace nhgen {
 
@@ -11,8 +11,8 @@ namespace nhgen {
 constexpr size_t kMaxSpecBytes = 1 << 20;
 
 // Throws SpecError (file:line:col, key, what was expected) on any bad input.
-System load_system(const std::string& path);
-System parse_system(const std::string& yaml_text, const std::string& file_label);
+Spec load_system(const std::string& path);
+Spec parse_system(const std::string& yaml_text, const std::string& file_label);
 
 // Name of the k-th time derivative of configuration variable q (k >= 1).
 std::string derivative_name(const std::string& q, int k);

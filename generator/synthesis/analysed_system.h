@@ -1,5 +1,5 @@
 // A system with what synthesis needs from the stages below it: the spec's
-// System, its LARC report and its chained form (when the spec gives one).
+// Spec, its LARC report and its chained form (when the spec gives one).
 // Commands differ only in what they print or emit from these values.
 #pragma once
 #include <optional>
@@ -8,19 +8,19 @@
 #include <vector>
 
 #include "analysis/larc.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "transform/chained_form.h"
 
 namespace nhgen {
 
 struct AnalysedSystem {
-  System sys;
+  Spec sys;
   LarcReport larc;
   std::optional<ChainedForm> chained;
 };
 
-// spec file -> System (constraints normalised by the loader) -> chained form
+// spec file -> Spec (constraints normalised by the loader) -> chained form
 // -> LARC with the basis the laws need (200 domain samples of backing; the
 // full backing is `nhgen analyze`'s job).
 AnalysedSystem analyse_system(const std::string& spec_path);

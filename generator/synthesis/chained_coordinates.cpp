@@ -13,9 +13,9 @@ using namespace GiNaC;
 
 namespace nhgen {
 
-void recentre_at_target(const System& sys, const ChainedForm& cf, ChainedCoordinates& f);
+void recentre_at_target(const Spec& sys, const ChainedForm& cf, ChainedCoordinates& f);
 
-ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf) {
+ChainedCoordinates chained_coordinates(const Spec& sys, const ChainedForm& cf) {
   NHGEN_ASSERT(cf.verified, "chained_coordinates: the chained form is not verified");
   ChainedCoordinates f;
   f.order = cf.order;
@@ -67,7 +67,7 @@ ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf)
 // (z~_{c_0}' = v_k, z~_{c_l}' = z~_{c_(l-1)} v1: differentiate, the sum loses
 // its j = 0 term and shifts by one) and all vanish exactly at x*. The chained
 // inputs, and so u(x, v), are unchanged: the law steers z~ to 0, x to x*.
-void recentre_at_target(const System& sys, const ChainedForm& cf, ChainedCoordinates& f) {
+void recentre_at_target(const Spec& sys, const ChainedForm& cf, ChainedCoordinates& f) {
   NHGEN_ASSERT(cf.order == 1, "recentre_at_target: first order only");
   exmap at = sys.parameter_values();
   for (size_t i = 0; i < sys.n(); ++i) at[sys.state[i]] = sys.simulation->target[i];
@@ -95,7 +95,7 @@ void recentre_at_target(const System& sys, const ChainedForm& cf, ChainedCoordin
                   "that vanishes at the target (z~ = 0 exactly at x*)";
 }
 
-ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf, const ControlLaw& law) {
+ChainedCoordinates chained_coordinates(const Spec& sys, const ChainedForm& cf, const ControlLaw& law) {
   ChainedCoordinates f = chained_coordinates(sys, cf);
   for (size_t i = 0; i < f.z.size(); ++i) {
     bool found = false;

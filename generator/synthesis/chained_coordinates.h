@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "transform/chained_form.h"
 
@@ -44,9 +44,9 @@ struct ChainedCoordinates {
   GiNaC::ex in_state(const GiNaC::ex& e) const;
 };
 
-ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf);
+ChainedCoordinates chained_coordinates(const Spec& sys, const ChainedForm& cf);
 // The frame of an existing law: the same z symbols as the law's definitions
 // (so that wrappers such as ISM can add expressions in them).
-ChainedCoordinates chained_coordinates(const System& sys, const ChainedForm& cf, const ControlLaw& law);
+ChainedCoordinates chained_coordinates(const Spec& sys, const ChainedForm& cf, const ControlLaw& law);
 
 }  // namespace nhgen

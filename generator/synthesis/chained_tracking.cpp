@@ -34,7 +34,7 @@ namespace {
 
 // The state a chained coordinate is, up to a constant (the generator, a chain
 // end), or -1.
-int state_of(const ex& value, const System& sys) {
+int state_of(const ex& value, const Spec& sys) {
   for (size_t i = 0; i < sys.n(); ++i) {
     const ex d = value - sys.state[i];
     bool constant = true;
@@ -82,7 +82,7 @@ struct PhiInverse {
 };
 
 // "" when x is inside the spec's domain, else which state is outside it.
-std::string outside_domain(const System& sys, const std::vector<double>& x) {
+std::string outside_domain(const Spec& sys, const std::vector<double>& x) {
   for (size_t i = 0; i < sys.n(); ++i) {
     auto d = sys.domain.find(sys.state_names[i]);
     if (d != sys.domain.end() && !(x[i] > d->second.lo_value && x[i] < d->second.hi_value))
@@ -95,7 +95,7 @@ std::string outside_domain(const System& sys, const std::vector<double>& x) {
 }  // namespace
 
 ControlLaw chained_tracking(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   const ReferenceSpec& ref = *sys.reference;
   const symbol& t = sys.time;
   ChainedCoordinates f = chained_coordinates(sys, *in.chained);

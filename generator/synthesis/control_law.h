@@ -178,7 +178,7 @@ struct ControlLaw {
   std::string claim;        // what the method claims for the real plant, in one line
   int order = 1;
 
-  std::vector<GiNaC::symbol> state;   // the plant's state symbols (System::state)
+  std::vector<GiNaC::symbol> state;   // the plant's state symbols (Spec::state)
   GiNaC::symbol time;
   std::vector<Definition> common;     // evaluated first in every mode (z = Phi(x), ...)
   std::vector<LawVariable> internal;  // integrated controller states

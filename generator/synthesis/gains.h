@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 
 namespace nhgen {

@@ -22,14 +22,14 @@ ex max_of(const std::vector<ex>& v) {
 
 }  // namespace
 
-double symmetric_input_bound(const System& sys) {
+double symmetric_input_bound(const Spec& sys) {
   double b = std::numeric_limits<double>::infinity();
   for (const auto& l : sys.limits)
     if (l) b = std::min(b, std::min(-l->lo, l->hi));
   return b;
 }
 
-ControlLaw time_scaled(const System& sys, ControlLaw law) {
+ControlLaw time_scaled(const Spec& sys, ControlLaw law) {
   const symbol tau("tau"), lambda("lambda_u");
   const exmap clock{{law.time, tau}};
   auto on_clock = [&clock](ex& e) { e = e.subs(clock); };

@@ -10,15 +10,15 @@
 // internal rate is multiplied by lambda, so in tau the controller is the
 // unscaled one. Every V' of a certificate is multiplied by lambda > 0.
 #pragma once
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 
 namespace nhgen {
 
-ControlLaw time_scaled(const System& sys, ControlLaw law);
+ControlLaw time_scaled(const Spec& sys, ControlLaw law);
 
 // The largest |u| every bounded input allows in both directions:
 // min_i min(-lo_i, hi_i) (+infinity without limits).
-double symmetric_input_bound(const System& sys);
+double symmetric_input_bound(const Spec& sys);
 
 }  // namespace nhgen

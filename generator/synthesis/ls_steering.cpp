@@ -78,7 +78,7 @@ bool hall_fields(const SynthesisInput& in, int r, HallFields& out) {
 }
 
 // Numerical rank of the fields at a point (SVD, relative threshold).
-size_t rank_at(const System& sys, const std::vector<VectorField>& fields, const std::vector<double>& at) {
+size_t rank_at(const Spec& sys, const std::vector<VectorField>& fields, const std::vector<double>& at) {
   exmap point = sys.parameter_values();
   for (size_t i = 0; i < sys.n(); ++i) point[sys.state[i]] = at[i];
   Eigen::MatrixXd B(sys.n(), fields.size());
@@ -96,7 +96,7 @@ size_t rank_at(const System& sys, const std::vector<VectorField>& fields, const 
   return rank;
 }
 
-bool goal_in_domain(const System& sys, const std::vector<double>& goal) {
+bool goal_in_domain(const Spec& sys, const std::vector<double>& goal) {
   for (size_t i = 0; i < sys.n(); ++i) {
     auto it = sys.domain.find(sys.state_names[i]);
     if (it != sys.domain.end() && !(goal[i] > it->second.lo_value && goal[i] < it->second.hi_value)) return false;
@@ -146,7 +146,7 @@ HallFields steering_fields(const SynthesisInput& in, const std::vector<double>& 
 }  // namespace
 
 Applicability ls_steering_applies(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   if (sys.order != 1) return {false, "first-order systems only (the plan moves along the input fields)"};
   if (sys.has_drift()) return {false, "driftless systems only (the plan composes flows of the input fields)"};
   if (in.larc.verdict != Verdict::kHolds)
@@ -168,7 +168,7 @@ Applicability ls_steering_applies(const SynthesisInput& in) {
 }
 
 ControlLaw ls_steering(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   GainReader g(in.controller);
   // under limits a segment's |u_i| fits every input's range in both directions
   const double bound = symmetric_input_bound(sys);

@@ -21,7 +21,7 @@ Applicability mccloskey_murray_applies(const SynthesisInput& in) {
 }
 
 ControlLaw mccloskey_murray(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   GainReader g(in.controller);
   const double k = g.positive("k", 1.0, "linear part -k x1, -k x2");

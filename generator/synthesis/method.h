@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "analysis/larc.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "synthesis/control_law.h"
 #include "transform/chained_form.h"
 
 namespace nhgen {
 
 struct SynthesisInput {
-  const System& sys;
+  const Spec& sys;
   const LarcReport& larc;
   const ChainedForm* chained = nullptr;  // null when the spec has no chained_form
   ControllerSpec controller;             // the spec's, or defaults

@@ -84,7 +84,7 @@ std::vector<std::vector<std::vector<double>>> zoh_plan_coefficients(size_t L, do
 }  // namespace
 
 ControlLaw puol(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   GainReader g(in.controller);
   const double T = g.positive("T", 2.0, "re-planning period (s)");

@@ -248,7 +248,7 @@ Mode open_loop_mode(const ChainedCoordinates& f, size_t m, double T_ol, const ex
 }  // namespace
 
 ControlLaw sigma_process(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   GainReader reader(in.controller);
   const SigmaGains g = read_gains(reader, f, in.controller.robust == "ism");

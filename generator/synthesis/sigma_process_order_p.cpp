@@ -38,7 +38,7 @@ numeric binomial_coefficient(int p, int k) { return binomial(numeric(p), numeric
 }  // namespace
 
 ControlLaw sigma_process_order_p(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   ChainedCoordinates f = chained_coordinates(sys, *in.chained);
   const int p = f.order;
   const size_t n = f.n;

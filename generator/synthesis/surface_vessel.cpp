@@ -27,7 +27,7 @@ struct VesselForm {
 };
 
 // The acceleration of configuration i: drift + sum_j g_j u_j (rows of q_dot).
-ex acceleration(const System& sys, size_t i) {
+ex acceleration(const Spec& sys, size_t i) {
   const size_t nc = sys.config_names.size();
   ex a = sys.drift.empty() ? ex(0) : sys.drift[nc + i];
   for (size_t j = 0; j < sys.m(); ++j) a += sys.input_fields[j][nc + i] * sys.inputs[j];
@@ -36,7 +36,7 @@ ex acceleration(const System& sys, size_t i) {
 
 bool vanishes(const ex& e) { return identically_zero(e).zero; }
 
-bool depends_on_state(const System& sys, const ex& e) {
+bool depends_on_state(const Spec& sys, const ex& e) {
   for (const auto& s : sys.state)
     if (e.has(s)) return true;
   for (const auto& u : sys.inputs)
@@ -45,7 +45,7 @@ bool depends_on_state(const System& sys, const ex& e) {
 }
 
 // psi'' = u_a, xi'' = u_b and eta'' of the form (3.18) for constants alpha, beta != 0.
-std::optional<VesselForm> vessel_form(const System& sys, std::string& why) {
+std::optional<VesselForm> vessel_form(const Spec& sys, std::string& why) {
   why = "the vessel model in the thesis' form (3.18): order 2, three configurations, two inputs";
   if (sys.order != 2 || sys.config_names.size() != 3 || sys.m() != 2) return std::nullopt;
   std::array<size_t, 3> perm = {0, 1, 2};
@@ -86,7 +86,7 @@ Applicability surface_vessel_applies(const SynthesisInput& in) {
 }
 
 ControlLaw surface_vessel(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   std::string why;
   const VesselForm f = *vessel_form(sys, why);
   GainReader g(in.controller);

@@ -59,7 +59,7 @@ ex flatten(const ex& e, const std::vector<Definition>& defs) {
   return e.subs(m);
 }
 
-exmap reset_values(const System& sys, const std::vector<Definition>& common, const std::vector<LawVariable>& internal) {
+exmap reset_values(const Spec& sys, const std::vector<Definition>& common, const std::vector<LawVariable>& internal) {
   if (!sys.simulation || sys.simulation->initial_conditions.empty()) return {};
   const auto& ic = sys.simulation->initial_conditions.front();
   exmap v = sys.parameter_values();
@@ -70,7 +70,7 @@ exmap reset_values(const System& sys, const std::vector<Definition>& common, con
   return v;
 }
 
-std::string true_loop_residual(const System& sys, const ex& residual, const exmap& values, const std::string& why) {
+std::string true_loop_residual(const Spec& sys, const ex& residual, const exmap& values, const std::string& why) {
   const std::string what = "along the true closed loop (" + why + ")";
   if (values.empty()) return what + ": V' - claimed is not identically zero; no initial condition to evaluate it at";
   ex r = residual.subs(values).subs(sys.parameter_values()).evalf();
@@ -160,7 +160,7 @@ struct ChainPerturbation {
   ex delta_expr;  // the simulated value (for the true-loop evaluation)
 };
 
-std::vector<ChainPerturbation> chain_perturbations(const System& sys, const ChainedCoordinates& f) {
+std::vector<ChainPerturbation> chain_perturbations(const Spec& sys, const ChainedCoordinates& f) {
   std::vector<ChainPerturbation> out;
   for (const auto& p : sys.perturbations) {
     if (p.input[0] != 'v') continue;
@@ -199,7 +199,7 @@ struct ChainDesign {
         spec(in.controller) {}
   ChainDesign(const ChainDesign&) = delete;  // est points into pert
   ChainDesign& operator=(const ChainDesign&) = delete;
-  const System* sys;
+  const Spec* sys;
   ChainedCoordinates f;
   int p;
   IntegratorChain ch;
@@ -235,7 +235,7 @@ struct ChainDesign {
 // nominal input v0 and the design input v = v0 + v_s, and the adaptive
 // theta^ of regressor perturbations (thesis sections 4.3.4 to 6.2.2.1).
 void design_chain(ChainDesign& d, const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   const ChainedCoordinates& f = d.f;
   const int p = d.p;
   const IntegratorChain& ch = d.ch;
@@ -314,7 +314,7 @@ void design_chain(ChainDesign& d, const SynthesisInput& in) {
 // The law: its internal states, the one mode with its inputs and rates, the
 // monitors.
 ControlLaw chain_law(const ChainDesign& d) {
-  const System& sys = *d.sys;
+  const Spec& sys = *d.sys;
   const ChainedCoordinates& f = d.f;
   const std::vector<size_t>& Fpos = d.Fpos;
   const std::vector<symbol> &F = d.F, &Fhat = d.Fhat, &theta_hat = d.theta_hat;
@@ -361,7 +361,7 @@ ControlLaw chain_law(const ChainDesign& d) {
 // unknown constants, Delta exogenous), derived from the law, with the checks
 // of what holds along the real plant.
 Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
-  const System& sys = *d.sys;
+  const Spec& sys = *d.sys;
   const ChainedCoordinates& f = d.f;
   const IntegratorChain& ch = d.ch;
   const size_t N = d.N, m = d.m;
@@ -484,7 +484,7 @@ Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
 // What the law's reader needs beside the equations: the chain, the known
 // remainder terms, what the thesis leaves open, why the plant does not converge.
 void add_chain_notes(const ChainDesign& d, ControlLaw& law) {
-  const System& sys = *d.sys;
+  const Spec& sys = *d.sys;
   const ChainedCoordinates& f = d.f;
   const IntegratorChain& ch = d.ch;
   const size_t N = d.N, m = d.m;

@@ -35,12 +35,12 @@ GiNaC::ex flatten(const GiNaC::ex& e, const std::vector<Definition>& defs);
 // law's reset from the spec's first initial condition (`values`; empty: no
 // initial condition). `why` says what differs from the assumed model. Text for
 // Certificate::checks.
-std::string true_loop_residual(const System& sys, const GiNaC::ex& residual, const GiNaC::exmap& values,
+std::string true_loop_residual(const Spec& sys, const GiNaC::ex& residual, const GiNaC::exmap& values,
                                const std::string& why);
 // Values at reset: the state from the first initial condition, t = 0, the
 // common definitions and the internal states' initial values. Empty when the
 // spec has no initial condition.
-GiNaC::exmap reset_values(const System& sys, const std::vector<Definition>& common,
+GiNaC::exmap reset_values(const Spec& sys, const std::vector<Definition>& common,
                           const std::vector<LawVariable>& internal);
 
 }  // namespace thesis

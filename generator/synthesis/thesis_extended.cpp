@@ -25,7 +25,7 @@ namespace {
 // The analysis' fields by name, recomputed exactly in sc form.
 class FieldsByName {
  public:
-  FieldsByName(const System& sys, const LarcReport& larc, TrigForm& trig) : larc_(larc), calc_(trig, sys.state) {
+  FieldsByName(const Spec& sys, const LarcReport& larc, TrigForm& trig) : larc_(larc), calc_(trig, sys.state) {
     std::vector<ex> all;
     for (const auto& g : sys.input_fields) all.insert(all.end(), g.begin(), g.end());
     trig.declare_angles(all);
@@ -83,7 +83,7 @@ void chained_columns(const ChainedCoordinates& f, TrigForm& trig, std::vector<st
 }
 
 ExtendedMatrix describe(const std::vector<std::string>& names, const std::vector<VectorField>& cols, TrigForm& trig,
-                        const System& sys, bool in_state) {
+                        const Spec& sys, bool in_state) {
   ExtendedMatrix e;
   e.names = names;
   for (const auto& c : cols) {
@@ -124,7 +124,7 @@ struct DropDerivatives : public map_function {
 }  // namespace
 
 std::vector<ExtendedMatrix> extended_matrices(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   TrigForm trig;
   std::vector<ExtendedMatrix> out;
   if (sys.order > 1) {
@@ -156,7 +156,7 @@ std::vector<ExtendedMatrix> extended_matrices(const SynthesisInput& in) {
 }
 
 Applicability thesis_extended_applies(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   const int p = sys.order;
   std::string why = thesis::switching_problem(in.controller);
   if (!why.empty()) return {false, why};
@@ -180,7 +180,7 @@ Applicability thesis_extended_applies(const SynthesisInput& in) {
 }
 
 ControlLaw thesis_extended(const SynthesisInput& in) {
-  const System& sys = in.sys;
+  const Spec& sys = in.sys;
   const int p = sys.order;
   const ControllerSpec& spec = in.controller;
   GainReader g(spec);

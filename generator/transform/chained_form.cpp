@@ -28,14 +28,14 @@ namespace {
 
 // Everything the construction shares: the sc algebra of one system.
 struct Context {
-  const System& sys;
+  const Spec& sys;
   TrigForm trig;
   FieldCalculus calc;
   VectorField drift;
   std::vector<VectorField> g;
   SourceLocation where;
 
-  Context(const System& s, const SourceLocation& w, std::uint64_t seed)
+  Context(const Spec& s, const SourceLocation& w, std::uint64_t seed)
       : sys(s), trig(seed), calc(trig, s.state), where(w) {
     std::vector<ex> all(s.drift.begin(), s.drift.end());
     for (const auto& f : s.input_fields) all.insert(all.end(), f.begin(), f.end());
@@ -173,7 +173,7 @@ MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorF
 // a sign change proves a fold of the coordinates inside the domain.
 // Returns whether the determinant changes sign (then it vanishes inside the domain).
 bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const std::string& what, std::string& note) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   const size_t n = jac.size();
   std::vector<ex> entries;
   for (const auto& col : jac)
@@ -215,7 +215,7 @@ struct CoordinateJets {
 };
 
 CoordinateJets coordinate_jets(Context& c, const std::vector<ex>& phi) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   const int p = sys.order;
   const size_t nq = phi.size(), m = sys.m();
   CoordinateJets J;
@@ -253,7 +253,7 @@ CoordinateJets coordinate_jets(Context& c, const std::vector<ex>& phi) {
 // head); sets cf.chains and returns the heads (the generator first). Refuses
 // coordinates that give another number of chains than the inputs need.
 std::vector<size_t> chain_heads(Context& c, const std::vector<ex>& phi, const CoordinateJets& J, ChainedForm& cf) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   const int p = sys.order;
   const size_t nq = phi.size(), m = sys.m();
   const std::vector<ex>& a = J.a;
@@ -303,7 +303,7 @@ std::vector<size_t> chain_heads(Context& c, const std::vector<ex>& phi, const Co
 // det B factored (n <= 6) or sampled for sign changes.
 std::optional<FactoredDeterminant> input_maps(Context& c, const CoordinateJets& J, const std::vector<size_t>& heads,
                                               ChainedForm& cf, std::string& detB_note) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   const size_t n = sys.n(), m = sys.m();
   const std::vector<ex>& a = J.a;
   const std::vector<std::vector<ex>>& b = J.b;
@@ -350,7 +350,7 @@ std::optional<FactoredDeterminant> input_maps(Context& c, const CoordinateJets& 
 std::optional<FactoredDeterminant> coordinates_and_jacobian(Context& c, const std::vector<ex>& phi,
                                                             const CoordinateJets& J, ChainedForm& cf,
                                                             std::string& detJ_note) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   const int p = sys.order;
   const size_t nq = phi.size(), n = sys.n();
   const std::vector<std::vector<ex>>& jet = J.jet;
@@ -384,7 +384,7 @@ std::optional<FactoredDeterminant> coordinates_and_jacobian(Context& c, const st
 void chained_singular_set(Context& c, const std::vector<ex>& phi, const std::vector<ex>& extra_pole_sources,
                           const std::optional<FactoredDeterminant>& detB, const std::optional<FactoredDeterminant>& detJ,
                           ChainedForm& cf) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   auto merge = [&](std::vector<SingularFactor> fs) {
     for (auto& f : fs) {
       bool dup = false;
@@ -447,7 +447,7 @@ ChainedForm verify_coordinates(Context& c, const std::vector<ex>& phi, const std
 }
 
 ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<ex>* coordinates) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   if (sys.has_drift()) c.fail("generator/chains construct first-order driftless chained forms; give 'coordinates'");
   ex h1 = c.trig.canonical(c.trig.to_sc(*spec.generator));
   // The driving field: an input field along which h1 changes. Any input basis
@@ -529,7 +529,7 @@ ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<
 // telescope and only (-1)^k (-1)^k z1^(k-2)/(k-2)! v2 is left. The relations are
 // then proved again by substitution in the original coordinates.
 void to_power_form(Context& c, ChainedForm& cf, const std::vector<ex>& z_sc) {
-  const System& sys = c.sys;
+  const Spec& sys = c.sys;
   if (cf.order != 1 || cf.chains.size() != 1 || sys.m() != 2)
     c.fail("the power form target needs a first-order system with one chain (two inputs)");
   const size_t n = z_sc.size();
@@ -564,7 +564,7 @@ void to_power_form(Context& c, ChainedForm& cf, const std::vector<ex>& z_sc) {
 
 }  // namespace
 
-ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec, std::uint64_t seed) {
+ChainedForm build_chained_form(const Spec& sys, const ChainedFormSpec& spec, std::uint64_t seed) {
   Context c(sys, spec.where, seed);
   std::vector<ex> phi;
   ChainedForm cf;
@@ -578,7 +578,7 @@ ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec, s
   return cf;
 }
 
-std::vector<ChainedCandidate> find_chained_forms(const System& sys, std::uint64_t seed) {
+std::vector<ChainedCandidate> find_chained_forms(const Spec& sys, std::uint64_t seed) {
   std::vector<ChainedCandidate> out;
   if (sys.order != 1 || sys.has_drift() || sys.m() < 2) return out;
   const size_t n = sys.n(), k = sys.m() - 1;

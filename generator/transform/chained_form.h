@@ -10,7 +10,7 @@
 
 #include "algebra/seeds.h"
 #include "analysis/singular_set.h"
-#include "spec/system.h"
+#include "spec/spec.h"
 
 namespace nhgen {
 
@@ -57,7 +57,7 @@ struct ChainedForm {
 // Throws SpecError (at the chained_form key) when the spec's proposal fails,
 // with the first nonzero residual.
 // seed: of the sampled determinant and the zero tests (algebra/seeds.h).
-ChainedForm build_chained_form(const System& sys, const ChainedFormSpec& spec, std::uint64_t seed = kDefaultSeed);
+ChainedForm build_chained_form(const Spec& sys, const ChainedFormSpec& spec, std::uint64_t seed = kDefaultSeed);
 
 struct ChainedCandidate {
   std::string generator;
@@ -68,6 +68,6 @@ struct ChainedCandidate {
   std::string reason;      // why not, or the singular set in brief
 };
 // Tries every state as generator and every choice of chain ends among the others.
-std::vector<ChainedCandidate> find_chained_forms(const System& sys, std::uint64_t seed = kDefaultSeed);
+std::vector<ChainedCandidate> find_chained_forms(const Spec& sys, std::uint64_t seed = kDefaultSeed);
 
 }  // namespace nhgen

@@ -6,7 +6,7 @@ using namespace GiNaC;
 
 namespace nhgen {
 
-ex perturbation_value(const System& sys, const ChainedForm* chained, const Perturbation& p) {
+ex perturbation_value(const Spec& sys, const ChainedForm* chained, const Perturbation& p) {
   ex d = p.expr ? *p.expr : ex(0);
   if (p.regressor) d += *p.regressor * (p.theta ? *p.theta : 0.0);
   if (chained) {
@@ -23,7 +23,7 @@ ex perturbation_value(const System& sys, const ChainedForm* chained, const Pertu
   return d;
 }
 
-PlantModel plant_model(const System& sys, const ChainedForm* chained, const symbol* scale) {
+PlantModel plant_model(const Spec& sys, const ChainedForm* chained, const symbol* scale) {
   PlantModel pm;
   const size_t n = sys.n(), m = sys.m();
   std::vector<ex> u_eff(sys.inputs.begin(), sys.inputs.end());

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "spec/system.h"
+#include "spec/spec.h"
 #include "transform/chained_form.h"
 
 namespace nhgen {
@@ -20,10 +20,10 @@ struct PlantModel {
 
 // `chained` may be null when no perturbation is on a chained input. `scale`,
 // when given, multiplies every perturbation (a sweep draws its value).
-PlantModel plant_model(const System& sys, const ChainedForm* chained, const GiNaC::symbol* scale = nullptr);
+PlantModel plant_model(const Spec& sys, const ChainedForm* chained, const GiNaC::symbol* scale = nullptr);
 
 // The perturbation expression with chained coordinates z_i replaced by Phi_i(x)
 // and a regressor multiplied by its true theta.
-GiNaC::ex perturbation_value(const System& sys, const ChainedForm* chained, const Perturbation& p);
+GiNaC::ex perturbation_value(const Spec& sys, const ChainedForm* chained, const Perturbation& p);
 
 }  // namespace nhgen

@@ -1,4 +1,4 @@
-// The System: what a spec says, as GiNaC symbols and expressions.
+// The Spec: what a spec says, as GiNaC symbols and expressions.
 // Every later stage reads this value and nothing of the YAML.
 #pragma once
 #include <ginac/ginac.h>
@@ -128,7 +128,7 @@ struct ReportSpec {
   std::map<std::string, std::string> units;  // by state, input name or "t"
 };
 
-struct System {
+struct Spec {
   std::string name, title, source_file;
   int order = 1;
   std::vector<std::string> config_names;  // q (order p) or the state (order 1)
