@@ -259,6 +259,42 @@ class UnitEmitter {
     return b;
   }
 
+  // One function per distinct latch body: transitions that latch the same
+  // values (often every transition into one mode) call the same function.
+  class LatchTable {
+   public:
+    size_t add(const std::string& body, const list& solves, const std::string& solve_key, const std::string& user) {
+      const std::string key = body + "\n" + solve_key;
+      size_t j = 0;
+      while (j < fns_.size() && fns_[j].key != key) ++j;
+      if (j == fns_.size()) fns_.push_back({body, key, solves, {}});
+      fns_[j].users.push_back(user);
+      return j;
+    }
+    list data_list() const {
+      list latches;
+      for (size_t j = 0; j < fns_.size(); ++j) {
+        data l;
+        l.set("index", std::to_string(j));
+        std::string users;
+        for (const auto& u : fns_[j].users) users += (users.empty() ? "" : ", ") + u;
+        l.set("users", users);
+        l.set("body", fns_[j].body);
+        l.set("solves", fns_[j].solves);
+        latches.push_back(l);
+      }
+      return latches;
+    }
+
+   private:
+    struct Latch {
+      std::string body, key;  // key: the body and its solves' shapes
+      list solves;
+      std::vector<std::string> users;
+    };
+    std::vector<Latch> fns_;
+  };
+
   data controller() {
     data d = base();
     DefinitionSubstitution common;
@@ -281,106 +317,86 @@ class UnitEmitter {
     const size_t nsingular = cf_ ? cf_->singular.size() : 0;
     d.set("has_margin", nsingular > 0);
     d.set("nsingular", std::to_string(nsingular));
+    LatchTable latches;
     list modes;
-    // one function per distinct latch body: transitions that latch the same
-    // values (often every transition into one mode) call the same function
-    struct Latch {
-      std::string body, key;  // key: the body and its solves' shapes
-      list solves;
-      std::vector<std::string> users;
-    };
-    std::vector<Latch> latch_fns;
-    auto latch_function = [&](const std::string& body, const list& solves, const std::string& solve_key,
-                              const std::string& user) {
-      const std::string key = body + "\n" + solve_key;
-      size_t j = 0;
-      while (j < latch_fns.size() && latch_fns[j].key != key) ++j;
-      if (j == latch_fns.size()) latch_fns.push_back({body, key, solves, {}});
-      latch_fns[j].users.push_back(user);
-      return j;
-    };
-    for (size_t mi = 0; mi < law_.modes.size(); ++mi) {
-      const Mode& md = law_.modes[mi];
-      DefinitionSubstitution f;  // common definitions stay symbols, bound to defs_
-      f.define(md.definitions);
-      data m;
-      m.set("index", std::to_string(mi));
-      m.set("name", md.name);
-      // one pass per mode: the common definitions (stored in defs_ for the latches),
-      // the guards and the outputs, so that what they share is computed once
-      std::vector<NamedValue> named;
-      for (const auto* defs : {&law_.common, &md.definitions})
-        for (const Definition& def : *defs) named.push_back({def.symbol, def.value});
-      std::vector<EmitOutput> outs;
-      for (size_t i = 0; i < law_.common.size(); ++i) outs.push_back({fmt::format("defs_[{}]", i), law_.common[i].symbol});
-      list trs;
-      for (size_t k = 0; k < md.transitions.size(); ++k) {
-        const Transition& tr = md.transitions[k];
-        outs.push_back({fmt::format("g[{}]", k), tr.guard});
-        std::vector<EmitOutput> lo;
-        for (const auto& [idx, e] : tr.latches) lo.push_back({fmt::format("nl_[{}]", idx), f(e)});
-        // each solve: the body fills M<s> (K x K, row-major) and b<s>; the template solves
-        list solves;
-        std::string solve_key;
-        for (size_t s = 0; s < tr.solves.size(); ++s) {
-          const LatchSolve& ls = tr.solves[s];
-          const size_t K = ls.rhs.size();
-          for (size_t q = 0; q < K * K; ++q) lo.push_back({fmt::format("M{}[{}]", s, q), f(ls.matrix[q])});
-          for (size_t q = 0; q < K; ++q) lo.push_back({fmt::format("b{}[{}]", s, q), f(ls.rhs[q])});
-          data sd;
-          sd.set("s", std::to_string(s));
-          sd.set("k", std::to_string(K));
-          sd.set("kk", std::to_string(K * K));
-          list targets;
-          for (size_t q = 0; q < K; ++q) {
-            data td;
-            td.set("slot", std::to_string(ls.targets[q]));
-            td.set("q", std::to_string(q));
-            targets.push_back(td);
-            solve_key += fmt::format("{}:{}:{}->{};", s, K, q, ls.targets[q]);
-          }
-          sd.set("targets", targets);
-          solves.push_back(sd);
-        }
-        data td;
-        td.set("k", std::to_string(k));
-        td.set("target", std::to_string(law_.mode_index(tr.target)));
-        const std::string body = lo.empty() ? "" : emit_body(controller_inputs(true), lo, "    ");
-        td.set("has_latch", body.empty() ? data::type::bool_false : data::type::bool_true);
-        td.set("latch", body.empty() ? std::string()
-                                     : std::to_string(latch_function(body, solves, solve_key,
-                                                                     fmt::format("{} -> {}", md.name, tr.target))));
-        const bool planned = tr.planned && law_.plan;
-        NHGEN_ASSERT(!planned || !body.empty(), "emit: a planned transition latches the candidates' indices");
-        td.set("planned", planned ? data::type::bool_true : data::type::bool_false);
-        trs.push_back(td);
-      }
-      m.set("nguards", std::to_string(md.transitions.size()));
-      m.set("transitions", trs);
-      for (size_t j = 0; j < md.inputs.size(); ++j) outs.push_back({fmt::format("u[{}]", j), md.inputs[j]});
-      for (size_t i = 0; i < md.internal_rates.size(); ++i) outs.push_back({fmt::format("r[{}]", i), md.internal_rates[i]});
-      for (size_t k = 0; k < law_.monitors.size(); ++k) outs.push_back({fmt::format("mon_[{}]", k), law_.monitors[k].second});
-      // the singular factors at x (plant::singular_margin's), sharing the law's trigonometry
-      if (cf_)
-        for (size_t k = 0; k < cf_->singular.size(); ++k) outs.push_back({fmt::format("f[{}]", k), cf_->singular[k].readable});
-      m.set("body", emit_body(controller_inputs(), named, outs, "      "));
-      modes.push_back(m);
-    }
+    for (size_t mi = 0; mi < law_.modes.size(); ++mi) modes.push_back(mode_data(mi, latches));
     d.set("modes", modes);
-    list latches;
-    for (size_t j = 0; j < latch_fns.size(); ++j) {
-      data l;
-      l.set("index", std::to_string(j));
-      std::string users;
-      for (const auto& u : latch_fns[j].users) users += (users.empty() ? "" : ", ") + u;
-      l.set("users", users);
-      l.set("body", latch_fns[j].body);
-      l.set("solves", latch_fns[j].solves);
-      latches.push_back(l);
-    }
-    d.set("latches", latches);
+    d.set("latches", latches.data_list());
     plan(d);
     return d;
+  }
+
+  // Mode mi's one pass: the common definitions (stored in defs_ for the
+  // latches), the guards and the outputs, so that what they share is computed once.
+  data mode_data(size_t mi, LatchTable& latches) {
+    const Mode& md = law_.modes[mi];
+    DefinitionSubstitution f;  // common definitions stay symbols, bound to defs_
+    f.define(md.definitions);
+    data m;
+    m.set("index", std::to_string(mi));
+    m.set("name", md.name);
+    std::vector<NamedValue> named;
+    for (const auto* defs : {&law_.common, &md.definitions})
+      for (const Definition& def : *defs) named.push_back({def.symbol, def.value});
+    std::vector<EmitOutput> outs;
+    for (size_t i = 0; i < law_.common.size(); ++i) outs.push_back({fmt::format("defs_[{}]", i), law_.common[i].symbol});
+    list trs;
+    for (size_t k = 0; k < md.transitions.size(); ++k) {
+      outs.push_back({fmt::format("g[{}]", k), md.transitions[k].guard});
+      trs.push_back(transition_data(md, k, f, latches));
+    }
+    m.set("nguards", std::to_string(md.transitions.size()));
+    m.set("transitions", trs);
+    for (size_t j = 0; j < md.inputs.size(); ++j) outs.push_back({fmt::format("u[{}]", j), md.inputs[j]});
+    for (size_t i = 0; i < md.internal_rates.size(); ++i) outs.push_back({fmt::format("r[{}]", i), md.internal_rates[i]});
+    for (size_t k = 0; k < law_.monitors.size(); ++k) outs.push_back({fmt::format("mon_[{}]", k), law_.monitors[k].second});
+    // the singular factors at x (plant::singular_margin's), sharing the law's trigonometry
+    if (cf_)
+      for (size_t k = 0; k < cf_->singular.size(); ++k) outs.push_back({fmt::format("f[{}]", k), cf_->singular[k].readable});
+    m.set("body", emit_body(controller_inputs(), named, outs, "      "));
+    return m;
+  }
+
+  // Transition k of a mode: its target, and its latch function (the latched
+  // values and each solve's M<s>, b<s>; the template solves).
+  data transition_data(const Mode& md, size_t k, const DefinitionSubstitution& f, LatchTable& latches) {
+    const Transition& tr = md.transitions[k];
+    std::vector<EmitOutput> lo;
+    for (const auto& [idx, e] : tr.latches) lo.push_back({fmt::format("nl_[{}]", idx), f(e)});
+    list solves;
+    std::string solve_key;
+    for (size_t s = 0; s < tr.solves.size(); ++s) {
+      const LatchSolve& ls = tr.solves[s];
+      const size_t K = ls.rhs.size();
+      for (size_t q = 0; q < K * K; ++q) lo.push_back({fmt::format("M{}[{}]", s, q), f(ls.matrix[q])});
+      for (size_t q = 0; q < K; ++q) lo.push_back({fmt::format("b{}[{}]", s, q), f(ls.rhs[q])});
+      data sd;
+      sd.set("s", std::to_string(s));
+      sd.set("k", std::to_string(K));
+      sd.set("kk", std::to_string(K * K));
+      list targets;
+      for (size_t q = 0; q < K; ++q) {
+        data td;
+        td.set("slot", std::to_string(ls.targets[q]));
+        td.set("q", std::to_string(q));
+        targets.push_back(td);
+        solve_key += fmt::format("{}:{}:{}->{};", s, K, q, ls.targets[q]);
+      }
+      sd.set("targets", targets);
+      solves.push_back(sd);
+    }
+    data td;
+    td.set("k", std::to_string(k));
+    td.set("target", std::to_string(law_.mode_index(tr.target)));
+    const std::string body = lo.empty() ? "" : emit_body(controller_inputs(true), lo, "    ");
+    td.set("has_latch", body.empty() ? data::type::bool_false : data::type::bool_true);
+    td.set("latch", body.empty() ? std::string()
+                                 : std::to_string(latches.add(body, solves, solve_key,
+                                                              fmt::format("{} -> {}", md.name, tr.target))));
+    const bool planned = tr.planned && law_.plan;
+    NHGEN_ASSERT(!planned || !body.empty(), "emit: a planned transition latches the candidates' indices");
+    td.set("planned", planned ? data::type::bool_true : data::type::bool_false);
+    return td;
   }
 
   // A LatchPlan: its candidates (from x and t, the common definitions
