@@ -94,20 +94,26 @@ std::string outside_domain(const Spec& sys, const std::vector<double>& x) {
 
 }  // namespace
 
-ControlLaw chained_tracking(const SynthesisInput& in) {
-  const Spec& sys = in.sys;
+namespace {
+
+// The flat outputs the spec gives: the generator and the chain ends, each a
+// state, as functions of t (from reference.outputs, or a path through
+// reference.waypoints with the generator at constant speed).
+struct FlatOutputs {
+  int gen = -1;
+  std::vector<int> ends;
+  std::string list_key;  // reference.outputs or reference.waypoints
+  std::map<int, ex> y;   // state index -> its reference in t
+};
+
+FlatOutputs flat_outputs(const Spec& sys, const ChainedCoordinates& f) {
   const ReferenceSpec& ref = *sys.reference;
   const symbol& t = sys.time;
-  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
-  GainReader g(in.controller);
-  const numeric k1 = to_rational(g.positive("k1", 1.0, "v1 = v1d - k1 e1: rate of the generator's error"));
-  const numeric pole = to_rational(g.positive("pole", 1.0, "each chain's error in tau: poles at -pole, (s + pole)^L"));
-  g.reject_unknown("chained-tracking");
-
-  // the flat outputs: the generator and the chain ends, each a state
-  const int gen = state_of(f.definitions[0].value, sys);
-  std::vector<int> ends;
-  for (const auto& c : f.chains) ends.push_back(state_of(f.definitions[c.back()].value, sys));
+  FlatOutputs o;
+  o.gen = state_of(f.definitions[0].value, sys);
+  for (const auto& c : f.chains) o.ends.push_back(state_of(f.definitions[c.back()].value, sys));
+  const int gen = o.gen;
+  const std::vector<int>& ends = o.ends;
   if (gen < 0 || std::find(ends.begin(), ends.end(), -1) != ends.end())
     throw SpecError(ref.block, "reference.outputs",
                     "the chained form's generator and chain ends are not states, so they cannot be given as flat "
@@ -116,19 +122,18 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
   for (int i : ends) expected_text += ", " + sys.state_names[i];
   std::vector<int> wanted = ends;
   wanted.push_back(gen);
-  std::map<int, ex> y;
   std::vector<int> given;
-  for (const auto& [i, e] : ref.outputs) y[i] = e.subs(sys.parameter_values()), given.push_back(i);
+  for (const auto& [i, e] : ref.outputs) o.y[i] = e.subs(sys.parameter_values()), given.push_back(i);
   for (const auto& [i, v] : ref.waypoints) given.push_back(i);
-  const std::string list_key = ref.waypoints.empty() ? "reference.outputs" : "reference.waypoints";
+  o.list_key = ref.waypoints.empty() ? "reference.outputs" : "reference.waypoints";
   for (int i : given)
     if (std::find(wanted.begin(), wanted.end(), i) == wanted.end())
-      throw SpecError(ref.where.at(i), list_key + "." + sys.state_names[i],
+      throw SpecError(ref.where.at(i), o.list_key + "." + sys.state_names[i],
                       fmt::format("'{}' is not a flat output of this chained form (expected exactly: {})",
                                   sys.state_names[i], expected_text));
   for (int i : wanted)
     if (std::find(given.begin(), given.end(), i) == given.end())
-      throw SpecError(ref.block, list_key,
+      throw SpecError(ref.block, o.list_key,
                       fmt::format("missing '{}' (the flat outputs are exactly: {})", sys.state_names[i], expected_text));
   if (!ref.waypoints.empty()) {  // a path through them, the generator at constant speed
     std::map<int, std::vector<double>> w(ref.waypoints.begin(), ref.waypoints.end());
@@ -142,25 +147,49 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
                                     dir > 0 ? "increasing" : "decreasing", knots[j], knots[j + 1]));
     const symbol s("s");
     const ex s_of_t = to_rational(knots.front()) + to_rational(dir * ref.speed) * t;
-    y[gen] = s_of_t;
+    o.y[gen] = s_of_t;
     for (size_t j = 0; j < f.chains.size(); ++j)
-      y[ends[j]] = hermite_path(s, knots, w[ends[j]], static_cast<int>(f.chains[j].size()) - 1).subs(exmap{{s, s_of_t}});
+      o.y[ends[j]] = hermite_path(s, knots, w[ends[j]], static_cast<int>(f.chains[j].size()) - 1).subs(exmap{{s, s_of_t}});
   }
+  return o;
+}
 
-  // flatness: the reference chained state and chained inputs
+// Flatness: the reference chained state z_d(t) and chained inputs v_d(t).
+void flat_reference(const Spec& sys, const ChainedCoordinates& f, const FlatOutputs& o, std::vector<ex>& zd,
+                    std::vector<ex>& vd) {
+  const symbol& t = sys.time;
   const exmap params = sys.parameter_values();
-  const size_t nz = f.z.size();
-  std::vector<ex> zd(nz), vd(sys.m());
-  zd[0] = f.definitions[0].value.subs(params).subs(exmap{{sys.state[gen], y[gen]}});
+  zd.assign(f.z.size(), 0);
+  vd.assign(sys.m(), 0);
+  zd[0] = f.definitions[0].value.subs(params).subs(exmap{{sys.state[o.gen], o.y.at(o.gen)}});
   vd[0] = zd[0].diff(t);
   for (size_t j = 0; j < f.chains.size(); ++j) {
     const auto& c = f.chains[j];
-    zd[c.back()] = f.definitions[c.back()].value.subs(params).subs(exmap{{sys.state[ends[j]], y[ends[j]]}});
+    zd[c.back()] = f.definitions[c.back()].value.subs(params).subs(exmap{{sys.state[o.ends[j]], o.y.at(o.ends[j])}});
     for (size_t l = c.size() - 1; l > 0; --l) zd[c[l - 1]] = normal(zd[c[l]].diff(t) / vd[0]);
     vd[j + 1] = zd[c[0]].diff(t);
   }
+}
 
-  // admissible: v1d of one sign, away from 0, and everything finite on [0, t_final]
+// What the admissibility checks found: the generator speed's sign and least
+// |v1d| on [0, t_final], x_d(0) = Phi^-1(z_d(0)) and Phi (parameters substituted).
+struct Admissible {
+  double sign = 0, vmin = 0;
+  std::vector<double> x0;
+  std::vector<ex> phi;
+};
+
+// v1d of one sign, away from 0, everything finite on [0, t_final] (4001
+// samples), and x_d(t) = Phi^-1(z_d(t)) inside the domain all along.
+Admissible check_admissible(const Spec& sys, const ChainedCoordinates& f, const FlatOutputs& o,
+                            const std::vector<ex>& zd, const std::vector<ex>& vd) {
+  const ReferenceSpec& ref = *sys.reference;
+  const symbol& t = sys.time;
+  const exmap params = sys.parameter_values();
+  const size_t nz = f.z.size();
+  const std::string& list_key = o.list_key;
+  const int gen = o.gen;
+  Admissible adm;
   const double T = sys.simulation ? sys.simulation->t_final : 20.0;
   std::vector<ex> sampled(zd);
   sampled.insert(sampled.end(), vd.begin(), vd.end());
@@ -191,7 +220,6 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
                                   v1 * sign > 0 ? "comes within 1e-6 of zero" : "changes sign", tk));
     vmin = std::min(vmin, std::fabs(v1));
   }
-  const numeric sigma(static_cast<int>(sign));
 
   // x_d(0) = Phi^-1(z_d(0)), Newton from the outputs (the other states at 0)
   std::vector<ex> phi;
@@ -204,7 +232,7 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
   const size_t n = sys.n();
   const PhiInverse inverse{phi_eval, jac_eval, n};
   std::vector<double> values(sampled.size()), x(n, 0.0);
-  for (const auto& [i, e] : y) x[i] = ex_to<numeric>(evalf(e.subs(exmap{{t, 0}}))).to_double();
+  for (const auto& [i, e] : o.y) x[i] = ex_to<numeric>(evalf(e.subs(exmap{{t, 0}}))).to_double();
   double t0 = 0;
   eval.eval(&t0, values.data());
   if (!(inverse.solve(values.data(), x, 100) <= 1e-10) || !outside_domain(sys, x).empty())
@@ -224,6 +252,33 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
                                   "Phi^-1(z_d(t)) must stay inside it on [0, t_final])",
                                   tk, solved ? out : "Phi(x) = z_d(t) has no solution nearby"));
   }
+
+  adm.sign = sign;
+  adm.vmin = vmin;
+  adm.x0 = x;
+  adm.phi = phi;
+  return adm;
+}
+
+}  // namespace
+
+ControlLaw chained_tracking(const SynthesisInput& in) {
+  const Spec& sys = in.sys;
+  const symbol& t = sys.time;
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
+  GainReader g(in.controller);
+  const numeric k1 = to_rational(g.positive("k1", 1.0, "v1 = v1d - k1 e1: rate of the generator's error"));
+  const numeric pole = to_rational(g.positive("pole", 1.0, "each chain's error in tau: poles at -pole, (s + pole)^L"));
+  g.reject_unknown("chained-tracking");
+
+  const FlatOutputs outputs = flat_outputs(sys, f);
+  std::vector<ex> zd, vd;
+  flat_reference(sys, f, outputs, zd, vd);
+  const Admissible adm = check_admissible(sys, f, outputs, zd, vd);
+  const double vmin = adm.vmin, sign = adm.sign;
+  const double T = sys.simulation ? sys.simulation->t_final : 20.0;
+  const numeric sigma(static_cast<int>(sign));
+  const size_t nz = f.z.size();
 
   ControlLaw law;
   law.method = "chained-tracking";
@@ -318,9 +373,9 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
 
   LawReference r;
   r.chained = zd;
-  r.coordinates = phi;
+  r.coordinates = adm.phi;
   r.feedforward = f.physical_inputs(vd);
-  r.initial_state = x;
+  r.initial_state = adm.x0;
   r.min_generator_speed = vmin;
   law.reference = r;
   return law;
