@@ -85,21 +85,48 @@ Applicability surface_vessel_applies(const SynthesisInput& in) {
   return {true, "the underactuated surface vessel (3.18): (psi, p, -q) is a chained form with an integrator"};
 }
 
+namespace {
+
+struct VesselGains {
+  numeric k, mu, l1, l2;
+  double c_min, T0, psi_stop;
+};
+
+VesselGains read_gains(GainReader& g) {
+  VesselGains s;
+  s.k = to_rational(g.positive("k", 0.2, "rate of the heading mode psi' = -k psi"));
+  s.mu = to_rational(g.positive("mu", 0.5, "u1 = -(k + mu) psi' - k mu psi: attraction to the mode (mu > k)"));
+  s.l1 = to_rational(g.positive("lambda1", 0.3, "first pole -lambda1 of (p, xis)"));
+  s.l2 = to_rational(g.positive("lambda2", 0.35, "second pole -lambda2 of (p, xis)"));
+  s.c_min = g.positive("c_min", 0.5, "smallest |psi| at the end of the pre-phase");
+  s.T0 = g.positive("T0", 10, "duration of the Hermite pre-phase (s)");
+  s.psi_stop = g.positive("psi_stop", 1e-6, "hold latch: below this |psi|, damp p alone");
+  g.reject_unknown("surface-vessel");
+  if (!(s.mu > s.k)) g.reject("mu", "must be > k (the heading reaches its mode faster than the mode decays)");
+  return s;
+}
+
+// The cubic Hermite heading psi_d(t) from (psi0, r0) at t0 to (c, -k c) at t0 + T0.
+ex hermite_heading(const numeric& k, double T0, const symbol& psi0, const symbol& r0, const symbol& c,
+                   const symbol& t0, const ex& t) {
+  symbol tau("tau"), h0("h0"), h1("h1"), h2("h2"), h3("h3");
+  const numeric T0r = to_rational(T0);
+  const ex P = h0 + h1 * tau + h2 * pow(tau, 2) + h3 * pow(tau, 3);
+  lst eqs = {P.subs(tau == 0) == psi0, P.diff(tau).subs(tau == 0) == r0, P.subs(tau == T0r) == c,
+             P.diff(tau).subs(tau == T0r) == -k * c};
+  const ex hs = lsolve(eqs, lst{h0, h1, h2, h3});
+  return P.subs(ex_to<lst>(hs)).subs(tau == t - t0);
+}
+
+}  // namespace
+
 ControlLaw surface_vessel(const SynthesisInput& in) {
   const Spec& sys = in.sys;
   std::string why;
   const VesselForm f = *vessel_form(sys, why);
-  GainReader g(in.controller);
-  const numeric k = to_rational(g.positive("k", 0.2, "rate of the heading mode psi' = -k psi"));
-  const numeric mu = to_rational(g.positive("mu", 0.5, "u1 = -(k + mu) psi' - k mu psi: attraction to the mode (mu > k)"));
-  const numeric l1 = to_rational(g.positive("lambda1", 0.3, "first pole -lambda1 of (p, xis)"));
-  const numeric l2 = to_rational(g.positive("lambda2", 0.35, "second pole -lambda2 of (p, xis)"));
-  const double c_min = g.positive("c_min", 0.5, "smallest |psi| at the end of the pre-phase");
-  const double T0 = g.positive("T0", 10, "duration of the Hermite pre-phase (s)");
-  const double psi_stop = g.positive("psi_stop", 1e-6, "hold latch: below this |psi|, damp p alone");
-  g.reject_unknown("surface-vessel");
-  if (!(mu > k)) g.reject("mu", "must be > k (the heading reaches its mode faster than the mode decays)");
-
+  GainReader reader(in.controller);
+  const VesselGains gains = read_gains(reader);
+  const numeric &k = gains.k, &mu = gains.mu;
   const size_t nc = 3;
   const symbol &psi = sys.state[f.psi], &xi = sys.state[f.xi], &eta = sys.state[f.eta];
   const symbol &r = sys.state[nc + f.psi], &xid = sys.state[nc + f.xi], &etad = sys.state[nc + f.eta];
@@ -128,7 +155,7 @@ ControlLaw surface_vessel(const SynthesisInput& in) {
 
   // the (p, xis) model on the line psi' = -k psi: p' = nu, xis' = -k p + k xis
   matrix A = {{0, 0}, {-k, k}}, B = {{1}, {0}};
-  const std::vector<numeric> poles = {-l1, -l2};
+  const std::vector<numeric> poles = {-gains.l1, -gains.l2};
   matrix K = ackermann(A, B, poles);
   PolePlacementCheck pc = check_pole_placement(A, B, K, poles);
   const ex xis_x = -q_x / psi;
@@ -142,7 +169,7 @@ ControlLaw surface_vessel(const SynthesisInput& in) {
   law.order = 2;
   law.state = sys.state;
   law.time = t;
-  law.gains = g.used();
+  law.gains = reader.used();
   law.common = {{us, us_x, "surge velocity u = xi' - psi' eta"},
                 {vs, vs_x, "sway velocity v = eta' + psi' xi"},
                 {p, xi + ratio * us, "p = xi + (beta/alpha) u (chained coordinate)"},
@@ -151,19 +178,14 @@ ControlLaw surface_vessel(const SynthesisInput& in) {
   const ex nu_sig = -K(0, 0) * p - K(0, 1) * xis;
 
   // pre-phase: track the cubic Hermite psi_d from (psi0, r0) to (c, -k c) over T0
-  symbol t0("t0"), psi0("psi_start"), r0("psi_dot_start"), c("c"), tau("tau");
-  const numeric T0r = to_rational(T0);
-  symbol h0("h0"), h1("h1"), h2("h2"), h3("h3");
-  const ex P = h0 + h1 * tau + h2 * pow(tau, 2) + h3 * pow(tau, 3);
-  lst eqs = {P.subs(tau == 0) == psi0, P.diff(tau).subs(tau == 0) == r0, P.subs(tau == T0r) == c,
-             P.diff(tau).subs(tau == T0r) == -k * c};
-  const ex hs = lsolve(eqs, lst{h0, h1, h2, h3});
-  const ex psi_d = P.subs(ex_to<lst>(hs)).subs(tau == t - t0);
+  symbol t0("t0"), psi0("psi_start"), r0("psi_dot_start"), c("c");
+  const numeric T0r = to_rational(gains.T0);
+  const ex psi_d = hermite_heading(k, gains.T0, psi0, r0, c, t0, t);
   const ex u1_pre = psi_d.diff(t, 2) - 4 * (r - psi_d.diff(t)) - 4 * (psi - psi_d);
   law.latched = {{t0, t, "start of the pre-phase"},
                  {psi0, psi, "heading at the start"},
                  {r0, r, "yaw rate at the start"},
-                 {c, (sgn(psi) + 1 - pow(sgn(psi), 2)) * max2(abs(psi), c_min), "heading at the end of the pre-phase"}};
+                 {c, (sgn(psi) + 1 - pow(sgn(psi), 2)) * max2(abs(psi), gains.c_min), "heading at the end of the pre-phase"}};
 
   Mode pre = make_mode("pre-phase", "u1 tracks the Hermite path onto (c, -k c); nu = -p");
   pre.inputs = {u1_pre, surge_input(u1_pre, -p)};
@@ -171,7 +193,7 @@ ControlLaw surface_vessel(const SynthesisInput& in) {
   Mode sig = make_mode("sigma", "u1 keeps psi on psi' = -k psi; nu = -K (p, xis), xis = -q/psi",
                        {{xis, -q / psi, "sigma coordinate xis = -q/psi"}});
   sig.inputs = {u1_sigma, surge_input(u1_sigma, nu_sig)};
-  sig.transitions.push_back({"hold", psi_stop - abs(psi), "|psi| below psi_stop", {}, {}});
+  sig.transitions.push_back({"hold", gains.psi_stop - abs(psi), "|psi| below psi_stop", {}, {}});
   Mode hold = make_mode("hold", "terminal hold: the heading as in sigma, nu = -g1 p");
   hold.inputs = {u1_sigma, surge_input(u1_sigma, -K(0, 0) * p)};
   // inputs in the spec's order
@@ -215,7 +237,7 @@ ControlLaw surface_vessel(const SynthesisInput& in) {
   law.certificates.push_back(cert);
   law.notes.push_back(fmt::format("alpha = {}, beta = {} read from the spec's eta equation; pre-phase of T0 = {} s "
                                   "onto psi = c e^(-k t), |c| = max(|psi(0)|, {})",
-                                  to_spec_string(f.alpha), to_spec_string(f.beta), T0, c_min));
+                                  to_spec_string(f.alpha), to_spec_string(f.beta), gains.T0, gains.c_min));
   return law;
 }
 
