@@ -179,6 +179,103 @@ Applicability thesis_extended_applies(const SynthesisInput& in) {
   return {true, fmt::format("chained form of order {}: G from the chained fields and their brackets", p)};
 }
 
+namespace {
+
+// G: the input fields and the brackets completing them (order 1: the LARC
+// basis; order p: the chained fields), its exact inverse (sc form, checked
+// G G^-1 = I), both in the law's variables.
+struct ExtendedDesign {
+  TrigForm trig;
+  std::vector<std::string> names;
+  std::vector<VectorField> cols;
+  std::optional<ChainedCoordinates> frame;  // order p only
+  std::vector<std::vector<ex>> G, Gi;
+};
+
+ExtendedDesign extended_design(const SynthesisInput& in) {
+  const Spec& sys = in.sys;
+  const int p = sys.order;
+  ExtendedDesign d;
+  TrigForm& trig = d.trig;
+  std::vector<std::string>& names = d.names;
+  std::vector<VectorField>& cols = d.cols;
+  std::optional<ChainedCoordinates>& frame = d.frame;
+  if (p == 1) {
+    FieldsByName fields(sys, in.larc, trig);
+    names = in.larc.basis;
+    for (const auto& nm : names) cols.push_back(fields.get(nm));
+  } else {
+    frame = chained_coordinates(sys, *in.chained);
+    chained_columns(*frame, trig, names, cols);
+  }
+  const size_t n = cols.size();
+  matrix Gs(n, n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) Gs(i, j) = cols[j][i];
+  const matrix Gis = Gs.inverse();
+  const matrix I = Gs.mul(Gis);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      NHGEN_ASSERT(normal(I(i, j) - (i == j ? 1 : 0)).is_zero(), "thesis-extended: G G^-1 != I");
+  d.G.assign(n, std::vector<ex>(n));
+  d.Gi.assign(n, std::vector<ex>(n));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      d.G[i][j] = readable(Gs(i, j), trig);
+      d.Gi[i][j] = readable(trig.canonical(Gis(i, j)), trig);
+    }
+
+  return d;
+}
+
+// Which G, where it is singular, what the plant receives, the thesis' errata.
+void add_extended_notes(ControlLaw& law, const SynthesisInput& in, const std::vector<VectorField>& cols) {
+  const Spec& sys = in.sys;
+  const int p = sys.order;
+  const size_t n = cols.size(), m = sys.m();
+  const std::vector<ExtendedMatrix> Gs_all = extended_matrices(in);
+  const ExtendedMatrix& used = Gs_all.front();
+  law.notes.push_back(fmt::format("G = {}, det G = {}{}", name_list(used.names), to_spec_string(used.det),
+                                  used.zeros.empty() ? ": no zero in the domain"
+                                                     : "; w = G^-1(...) is undefined where " + zero_list(used) +
+                                                           " (meets the domain)"));
+  bool all_singular = !used.zeros.empty();
+  for (size_t a = 1; a < Gs_all.size(); ++a) {
+    const ExtendedMatrix& e = Gs_all[a];
+    all_singular = all_singular && !e.zeros.empty();
+    law.notes.push_back(fmt::format("the other choice G = {} has det G = {}{}", name_list(e.names),
+                                    to_spec_string(e.det),
+                                    e.zeros.empty() ? ": no zero in the domain"
+                                                    : ", zero where " + zero_list(e) + " (meets the domain)"));
+  }
+  if (all_singular && Gs_all.size() > 1)
+    law.notes.push_back("no choice of G among these is invertible on the whole domain, although the rank condition "
+                        "holds everywhere");
+  law.notes.push_back(fmt::format("the plant receives u = w1..w{} only{}; {} that no input produces: the thesis' "
+                                  "'unknown' v (vb) is computed from them, and v^' = (v - v^) - S/gamma is a filter of "
+                                  "that known signal",
+                                  m, p == 1 ? "" : " (as chained inputs v1..vm)",
+                                  n == m + 1 ? fmt::format("w{} multiplies a bracket direction", n)
+                                             : fmt::format("w{}..w{} multiply bracket directions", m + 1, n)));
+  if (p == 2)
+    law.notes.push_back("5.3.3.1 prints S0 = 2Y' + Y'' but uses S0 = 2Y + Y' (errata): S0 = c0 Y + Y'");
+  if (p > 1)
+    law.notes.push_back(fmt::format("in chained coordinates the bracket columns are constant (the tool's sign: "
+                                    "[g1,g2] = {}){}; the thesis prints V' = -k S^T S, the law gives -eta S^T sgn(S)",
+                                    [&] {
+                                      std::string t;
+                                      for (const ex& x : cols[m]) t += (t.empty() ? "(" : ", ") + to_spec_string(x);
+                                      return t + ")";
+                                    }(),
+                                    p == 3 ? "; 6.1.4's replacement of sec^2(x2) e3 by e3 is not needed here" : ""));
+  for (const auto& q : sys.perturbations)
+    law.notes.push_back(fmt::format("the perturbation on {} is not in the thesis' Method-1 (it gives no perturbed "
+                                    "Method-1): not compensated, not in the certificate",
+                                    q.input));
+}
+
+}  // namespace
+
 ControlLaw thesis_extended(const SynthesisInput& in) {
   const Spec& sys = in.sys;
   const int p = sys.order;
@@ -190,33 +287,12 @@ ControlLaw thesis_extended(const SynthesisInput& in) {
   g.reject_unknown("thesis-extended");
 
   // G and its exact inverse (sc form), then in the law's variables
-  TrigForm trig;
-  std::vector<std::string> names;
-  std::vector<VectorField> cols;
-  std::optional<ChainedCoordinates> frame;  // order p only
-  if (p == 1) {
-    FieldsByName fields(sys, in.larc, trig);
-    names = in.larc.basis;
-    for (const auto& nm : names) cols.push_back(fields.get(nm));
-  } else {
-    frame = chained_coordinates(sys, *in.chained);
-    chained_columns(*frame, trig, names, cols);
-  }
+  ExtendedDesign design = extended_design(in);
+  std::optional<ChainedCoordinates>& frame = design.frame;
+  const std::vector<VectorField>& cols = design.cols;
+  const std::vector<std::string>& names = design.names;
+  const std::vector<std::vector<ex>>&G = design.G, &Gi = design.Gi;
   const size_t n = cols.size(), m = sys.m();
-  matrix Gs(n, n);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) Gs(i, j) = cols[j][i];
-  const matrix Gis = Gs.inverse();
-  const matrix I = Gs.mul(Gis);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j)
-      NHGEN_ASSERT(normal(I(i, j) - (i == j ? 1 : 0)).is_zero(), "thesis-extended: G G^-1 != I");
-  std::vector<std::vector<ex>> G(n, std::vector<ex>(n)), Gi(n, std::vector<ex>(n));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) {
-      G[i][j] = readable(Gs(i, j), trig);
-      Gi[i][j] = readable(trig.canonical(Gis(i, j)), trig);
-    }
 
   // jets of the design coordinates: Y^(j) for coordinate i
   auto jet = [&](size_t i, int j) -> ex { return p == 1 ? ex(sys.state[i]) : ex(frame->jet(i, j)); };
@@ -366,46 +442,7 @@ ControlLaw thesis_extended(const SynthesisInput& in) {
   }
   law.certificates.push_back(cert);
 
-  // notes: which G, where it is singular, what the plant receives
-  const std::vector<ExtendedMatrix> Gs_all = extended_matrices(in);
-  const ExtendedMatrix& used = Gs_all.front();
-  law.notes.push_back(fmt::format("G = {}, det G = {}{}", name_list(used.names), to_spec_string(used.det),
-                                  used.zeros.empty() ? ": no zero in the domain"
-                                                     : "; w = G^-1(...) is undefined where " + zero_list(used) +
-                                                           " (meets the domain)"));
-  bool all_singular = !used.zeros.empty();
-  for (size_t a = 1; a < Gs_all.size(); ++a) {
-    const ExtendedMatrix& e = Gs_all[a];
-    all_singular = all_singular && !e.zeros.empty();
-    law.notes.push_back(fmt::format("the other choice G = {} has det G = {}{}", name_list(e.names),
-                                    to_spec_string(e.det),
-                                    e.zeros.empty() ? ": no zero in the domain"
-                                                    : ", zero where " + zero_list(e) + " (meets the domain)"));
-  }
-  if (all_singular && Gs_all.size() > 1)
-    law.notes.push_back("no choice of G among these is invertible on the whole domain, although the rank condition "
-                        "holds everywhere");
-  law.notes.push_back(fmt::format("the plant receives u = w1..w{} only{}; {} that no input produces: the thesis' "
-                                  "'unknown' v (vb) is computed from them, and v^' = (v - v^) - S/gamma is a filter of "
-                                  "that known signal",
-                                  m, p == 1 ? "" : " (as chained inputs v1..vm)",
-                                  n == m + 1 ? fmt::format("w{} multiplies a bracket direction", n)
-                                             : fmt::format("w{}..w{} multiply bracket directions", m + 1, n)));
-  if (p == 2)
-    law.notes.push_back("5.3.3.1 prints S0 = 2Y' + Y'' but uses S0 = 2Y + Y' (errata): S0 = c0 Y + Y'");
-  if (p > 1)
-    law.notes.push_back(fmt::format("in chained coordinates the bracket columns are constant (the tool's sign: "
-                                    "[g1,g2] = {}){}; the thesis prints V' = -k S^T S, the law gives -eta S^T sgn(S)",
-                                    [&] {
-                                      std::string t;
-                                      for (const ex& x : cols[m]) t += (t.empty() ? "(" : ", ") + to_spec_string(x);
-                                      return t + ")";
-                                    }(),
-                                    p == 3 ? "; 6.1.4's replacement of sec^2(x2) e3 by e3 is not needed here" : ""));
-  for (const auto& q : sys.perturbations)
-    law.notes.push_back(fmt::format("the perturbation on {} is not in the thesis' Method-1 (it gives no perturbed "
-                                    "Method-1): not compensated, not in the certificate",
-                                    q.input));
+  add_extended_notes(law, in, cols);
   return law;
 }
 
