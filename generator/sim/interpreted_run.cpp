@@ -20,6 +20,70 @@ struct Interpreted {
 };
 Interpreted g_model;
 
+// What the run loop measures along the way, and the RunResult it makes of it
+// (runtime/nhgen/simulate.hpp's detail::run_loop keeps the same).
+struct RunMetrics {
+  double sum_e2 = 0, max_since_outside = 0;  // tracking: squared errors, the largest since last outside
+  long long samples = 0;
+  double sum_u2 = 0, max_abs = 0, tv = 0;
+  long long near_count = 0, limit_count = 0, clipped_count = 0;
+  double min_margin = std::numeric_limits<double>::infinity();
+  bool was_near = false;
+  long long last_outside = -1;
+
+  // after the actuator: effort, peak, total variation and time at a limit
+  void input(const std::vector<double>& u, const std::vector<double>& u_prev, int at_limit, long long k) {
+    if (at_limit > 0) ++limit_count;
+    if (at_limit > 1) ++clipped_count;
+    double uu = 0, du = 0, umax = 0;
+    for (size_t i = 0; i < u.size(); ++i) {
+      uu += u[i] * u[i];
+      du += std::abs(u[i] - u_prev[i]);
+      umax = std::max(umax, std::abs(u[i]));
+    }
+    sum_u2 += uu;
+    max_abs = std::max(max_abs, umax);
+    if (k > 0) tv += du;
+  }
+
+  void finish(RunResult& res, double dt, double success_radius, bool tracking, const std::vector<double>& xd) const {
+    if (tracking) {
+      TrackingResult tr;
+      tr.rms = samples > 0 ? std::sqrt(sum_e2 / static_cast<double>(samples)) : 0.0;
+      tr.max_after_transient = max_since_outside;
+      tr.final_reference = xd;
+      res.tracking = tr;
+    }
+    res.control_effort = sum_u2 * dt;
+    res.max_abs_input = max_abs;
+    res.chattering = tv;
+    res.time_near_singular = static_cast<double>(near_count) * dt;
+    res.time_at_limit = static_cast<double>(limit_count) * dt;
+    res.time_clipped = static_cast<double>(clipped_count) * dt;
+    res.min_singular_margin = min_margin;
+    res.converged = !res.abort_reason && res.final_norm <= success_radius;
+    if (res.converged) res.settling_time = static_cast<double>(last_outside + 1) * dt;
+    if (res.tracking) res.tracking->transient_time = res.settling_time;
+  }
+};
+
+// One RK4 step of the plant, the input held.
+void rk4_step(const CompiledLaw& cl, double t0, double h, const std::vector<double>& u, std::vector<double>& x,
+              std::vector<double>& k1, std::vector<double>& k2, std::vector<double>& k3, std::vector<double>& k4,
+              std::vector<double>& xs) {
+  const size_t n = x.size();
+  const double h2 = 0.5 * h;
+  cl.rhs(t0, x.data(), u.data(), k1.data());
+  for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k1[i];
+  cl.rhs(t0 + h2, xs.data(), u.data(), k2.data());
+  for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k2[i];
+  cl.rhs(t0 + h2, xs.data(), u.data(), k3.data());
+  for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
+  cl.rhs(t0 + h, xs.data(), u.data(), k4.data());
+  const double h6 = h / 6.0;
+  for (size_t i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+}
+
 // The run loop of runtime/nhgen/simulate.hpp (detail::run_loop), step for step,
 // on run-time sizes: the same order of checks, events, metrics and logging.
 RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log) {
@@ -60,27 +124,9 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
     for (size_t i = 0; i < n; ++i) s += (x[i] - xd[i]) * (x[i] - xd[i]);
     return s;
   };
-  double sum_e2 = 0, max_since_outside = 0;
-  long long samples = 0;
-  double sum_u2 = 0, max_abs = 0, tv = 0;
-  long long near_count = 0, limit_count = 0, clipped_count = 0;
-  double min_margin = std::numeric_limits<double>::infinity();
-  bool was_near = false;
-  long long last_outside = -1;
+  RunMetrics mt;
   long long k = 0;
   double t = 0;
-  auto rk4 = [&](double t0, double h) {
-    const double h2 = 0.5 * h;
-    cl.rhs(t0, x.data(), u.data(), k1.data());
-    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k1[i];
-    cl.rhs(t0 + h2, xs.data(), u.data(), k2.data());
-    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k2[i];
-    cl.rhs(t0 + h2, xs.data(), u.data(), k3.data());
-    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
-    cl.rhs(t0 + h, xs.data(), u.data(), k4.data());
-    const double h6 = h / 6.0;
-    for (size_t i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-  };
   for (;; ++k) {
     t = static_cast<double>(k) * dt;
     if (!all_finite(x)) {
@@ -96,49 +142,34 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
       break;
     }
     const double margin = cl.singular_margin(x.data());
-    min_margin = std::min(min_margin, margin);
+    mt.min_margin = std::min(mt.min_margin, margin);
     const bool near = margin < info.singular_threshold;
-    if (near && !was_near) {
+    if (near && !mt.was_near) {
       event(EventKind::near_singular, t);
-      was_near = true;
+      mt.was_near = true;
     }
     const double d2 = dist2();
-    if (d2 > r2) last_outside = k;
+    if (d2 > r2) mt.last_outside = k;
     if (tracking) {
-      sum_e2 += d2;
-      ++samples;
-      max_since_outside = d2 > r2 ? 0.0 : std::max(max_since_outside, std::sqrt(d2));
+      mt.sum_e2 += d2;
+      ++mt.samples;
+      mt.max_since_outside = d2 > r2 ? 0.0 : std::max(mt.max_since_outside, std::sqrt(d2));
     }
     if (k == N) break;
-    if (near) ++near_count;
+    if (near) ++mt.near_count;
 
     cl.step(t, x.data(), u.data());
     if (!all_finite(u)) {
       event(EventKind::nonfinite_input, t);
       break;
     }
-    const int at_limit = cl.saturate(u.data());
-    if (at_limit > 0) ++limit_count;
-    if (at_limit > 1) ++clipped_count;
-    double uu = 0, du = 0, umax = 0;
-    for (size_t i = 0; i < m; ++i) {
-      uu += u[i] * u[i];
-      du += std::abs(u[i] - u_prev[i]);
-      umax = std::max(umax, std::abs(u[i]));
-    }
-    sum_u2 += uu;
-    max_abs = std::max(max_abs, umax);
-    if (k > 0) tv += du;
+    mt.input(u, u_prev, cl.saturate(u.data()), k);
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 
     if (tracking) reference_ok = cl.reference_state(static_cast<double>(k + 1) * dt, xd);
-    if (substeps == 1) {
-      rk4(t, dt);
-    } else {
-      const double h = dt / substeps;
-      for (int s = 0; s < substeps; ++s) rk4(t + s * h, h);
-    }
+    const double h = dt / substeps;
+    for (int s = 0; s < substeps; ++s) rk4_step(cl, substeps == 1 ? t : t + s * h, substeps == 1 ? dt : h, u, x, k1, k2, k3, k4, xs);
   }
   if (log) log_row(t);
 
@@ -148,24 +179,8 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
   res.rejected_steps = 0;
   res.final_state = x;
   res.final_norm = std::sqrt(dist2());
-  if (tracking) {
-    TrackingResult tr;
-    tr.rms = samples > 0 ? std::sqrt(sum_e2 / static_cast<double>(samples)) : 0.0;
-    tr.max_after_transient = max_since_outside;
-    tr.final_reference = xd;
-    res.tracking = tr;
-  }
-  res.control_effort = sum_u2 * dt;
-  res.max_abs_input = max_abs;
-  res.chattering = tv;
-  res.time_near_singular = static_cast<double>(near_count) * dt;
-  res.time_at_limit = static_cast<double>(limit_count) * dt;
-  res.time_clipped = static_cast<double>(clipped_count) * dt;
-  res.min_singular_margin = min_margin;
   res.final_mode = cl.mode();
-  res.converged = !res.abort_reason && res.final_norm <= info.success_radius;
-  if (res.converged) res.settling_time = static_cast<double>(last_outside + 1) * dt;
-  if (res.tracking) res.tracking->transient_time = res.settling_time;
+  mt.finish(res, dt, info.success_radius, tracking, xd);
   return res;
 }
 
