@@ -115,187 +115,216 @@ std::optional<ex> divide_sc(const ex& p, const ex& d, const TrigForm& trig) {
   return back;
 }
 
-TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
-  TrigFactorization out;
-  ex P = expand(polynomial);
-  if (is_a<numeric>(P)) {
-    out.constant = P;
-    out.verified = true;
-    return out;
-  }
+namespace {
+
+// One factorization in progress: P in sc form, N its half-angle numerator
+// (what is left to factor) and the half-angle weights not yet accounted for.
+struct Factoring {
+  const TrigForm& trig;
+  ex P, N;
   HalfAngle h;
-  for (size_t i = 0; i < trig.angles().size(); ++i) {
-    const auto& a = trig.angles()[i];
-    if (a.linear_base && (P.has(a.S) || P.has(a.C))) {
-      h.angle.push_back(i);
-      h.t.push_back(symbol("t_" + std::to_string(i)));
-    }
-  }
-  auto fallback = [&]() {
+  std::vector<int> weight;
+  TrigFactorization out;
+
+  TrigFactorization fallback() const {
     TrigFactorization f;
     f.factors.push_back({P, 1});
     return f;
-  };
-  for (size_t i = 0; i < trig.angles().size(); ++i)
-    if (!trig.angles()[i].linear_base && (P.has(trig.angles()[i].S) || P.has(trig.angles()[i].C))) return fallback();
+  }
 
-  std::vector<int> wP;
-  ex N = to_half_angle(P, trig, h, wP);
-  std::vector<int> weight = wP;
-  // trigonometric atoms first, each with points on its zero set: an atom whose
-  // zero set P does not vanish on cannot divide P, which one exact evaluation
-  // shows far faster than a polynomial division
+  // Trigonometric atoms (cos a, sin a, cos(a -+ b), sin(a -+ b)), each with
+  // points on its zero set: an atom whose zero set P does not vanish on cannot
+  // divide P, which one exact evaluation shows far faster than a division.
   struct Atom {
     ex sc;
     std::vector<exmap> zeros;
   };
-  std::mt19937 prng(static_cast<std::uint32_t>(derive_seed(trig.seed(), SeedStream::kTrigFactorAtoms)));
-  auto rnd = [&]() {
-    for (;;) {
-      int a = static_cast<int>(prng() % 181) - 90, b = 29 + static_cast<int>(prng() % 60);
-      if (a != 0 && a != b && a != -b) return numeric(a, b);
-    }
-  };
-  exmap base;  // a random point for every other symbol and angle (symbols in the structural order)
-  for (const symbol& x : structural_symbols(P))
-    if (trig.angle_of_symbol(x) < 0) base[x] = rnd();
-  for (size_t k = 0; k < h.angle.size(); ++k) {
-    const auto& a = trig.angles()[h.angle[k]];
-    numeric t = rnd();
-    base[a.S] = 2 * t / (1 + t * t);
-    base[a.C] = (1 - t * t) / (1 + t * t);
-  }
-  auto with = [&](std::initializer_list<std::pair<ex, ex>> kv) {
-    exmap m = base;
-    for (const auto& [k, v] : kv) m[k] = v;
-    return m;
-  };
-  std::vector<Atom> atoms;
-  for (size_t k = 0; k < h.angle.size(); ++k) {
-    const auto& a = trig.angles()[h.angle[k]];
-    atoms.push_back({a.C, {with({{a.C, 0}, {a.S, 1}}), with({{a.C, 0}, {a.S, -1}})}});
-    atoms.push_back({a.S, {with({{a.S, 0}, {a.C, 1}}), with({{a.S, 0}, {a.C, -1}})}});
-  }
-  for (size_t k = 0; k < h.angle.size(); ++k)
-    for (size_t l = k + 1; l < h.angle.size(); ++l) {
+  std::vector<Atom> candidate_atoms() const {
+    std::mt19937 prng(static_cast<std::uint32_t>(derive_seed(trig.seed(), SeedStream::kTrigFactorAtoms)));
+    auto rnd = [&]() {
+      for (;;) {
+        int a = static_cast<int>(prng() % 181) - 90, b = 29 + static_cast<int>(prng() % 60);
+        if (a != 0 && a != b && a != -b) return numeric(a, b);
+      }
+    };
+    exmap base;  // a random point for every other symbol and angle (symbols in the structural order)
+    for (const symbol& x : structural_symbols(P))
+      if (trig.angle_of_symbol(x) < 0) base[x] = rnd();
+    for (size_t k = 0; k < h.angle.size(); ++k) {
       const auto& a = trig.angles()[h.angle[k]];
-      const auto& b = trig.angles()[h.angle[l]];
-      ex Sa = base[a.S], Ca = base[a.C];
-      // b on each component of the atom's zero set, given a
-      atoms.push_back({a.C * b.C + a.S * b.S, {with({{b.S, Ca}, {b.C, -Sa}}), with({{b.S, -Ca}, {b.C, Sa}})}});
-      atoms.push_back({a.C * b.C - a.S * b.S, {with({{b.S, Ca}, {b.C, Sa}}), with({{b.S, -Ca}, {b.C, -Sa}})}});
-      atoms.push_back({a.S * b.C - a.C * b.S, {with({{b.S, Sa}, {b.C, Ca}}), with({{b.S, -Sa}, {b.C, -Ca}})}});
-      atoms.push_back({a.S * b.C + a.C * b.S, {with({{b.S, -Sa}, {b.C, Ca}}), with({{b.S, Sa}, {b.C, -Ca}})}});
+      numeric t = rnd();
+      base[a.S] = 2 * t / (1 + t * t);
+      base[a.C] = (1 - t * t) / (1 + t * t);
     }
-  for (const Atom& atom : atoms) {
-    bool vanishes = true;
-    for (const exmap& z : atom.zeros) {
-      ex v = N.is_zero() ? ex(0) : P.subs(z);
-      vanishes = vanishes && v.is_zero();
+    auto with = [&](std::initializer_list<std::pair<ex, ex>> kv) {
+      exmap m = base;
+      for (const auto& [k, v] : kv) m[k] = v;
+      return m;
+    };
+    std::vector<Atom> atoms;
+    for (size_t k = 0; k < h.angle.size(); ++k) {
+      const auto& a = trig.angles()[h.angle[k]];
+      atoms.push_back({a.C, {with({{a.C, 0}, {a.S, 1}}), with({{a.C, 0}, {a.S, -1}})}});
+      atoms.push_back({a.S, {with({{a.S, 0}, {a.C, 1}}), with({{a.S, 0}, {a.C, -1}})}});
     }
-    if (!vanishes) continue;
-    std::vector<int> wc;
-    ex Nc = to_half_angle(atom.sc, trig, h, wc);
-    int k = 0;
-    ex q;
-    while (!is_a<numeric>(N) && divide(N, Nc, q)) {
-      N = q;
-      ++k;
-      for (size_t j = 0; j < weight.size(); ++j) weight[j] -= wc[j];
-    }
-    if (k) out.factors.push_back({atom.sc, k});
+    for (size_t k = 0; k < h.angle.size(); ++k)
+      for (size_t l = k + 1; l < h.angle.size(); ++l) {
+        const auto& a = trig.angles()[h.angle[k]];
+        const auto& b = trig.angles()[h.angle[l]];
+        ex Sa = base.at(a.S), Ca = base.at(a.C);
+        // b on each component of the atom's zero set, given a
+        atoms.push_back({a.C * b.C + a.S * b.S, {with({{b.S, Ca}, {b.C, -Sa}}), with({{b.S, -Ca}, {b.C, Sa}})}});
+        atoms.push_back({a.C * b.C - a.S * b.S, {with({{b.S, Ca}, {b.C, Sa}}), with({{b.S, -Ca}, {b.C, -Sa}})}});
+        atoms.push_back({a.S * b.C - a.C * b.S, {with({{b.S, Sa}, {b.C, Ca}}), with({{b.S, -Sa}, {b.C, -Ca}})}});
+        atoms.push_back({a.S * b.C + a.C * b.S, {with({{b.S, -Sa}, {b.C, Ca}}), with({{b.S, Sa}, {b.C, -Ca}})}});
+      }
+    return atoms;
   }
-  // what is left: factored over Z when small, each piece mapped back
-  std::vector<std::pair<ex, int>> rest;
-  size_t terms = is_a<add>(N) ? N.nops() : 1;
-  ex F = terms <= kMaxTermsToFactor ? factor(N) : N;
-  auto take = [&](const ex& g) {
-    if (is_a<numeric>(g)) return;
-    if (is_a<power>(g) && is_a<numeric>(g.op(1))) rest.push_back({g.op(0), static_cast<int>(ex_to<numeric>(g.op(1)).to_long())});
-    else rest.push_back({g, 1});
-  };
-  if (is_a<mul>(F))
-    for (size_t i = 0; i < F.nops(); ++i) take(F.op(i));
-  else
-    take(F);
-  // map each remaining irreducible piece back with its own weight; when the
-  // pieces of one trigonometric factor need more weight than is left (cos(a - 2b)
-  // splits into two half-angle factors), map the whole remainder at once
-  std::vector<int> left = weight;
-  std::vector<std::pair<ex, int>> mapped;
-  bool ok = true;
-  for (const auto& [g, k] : rest) {
-    std::vector<int> e(h.t.size(), 0);
-    for (size_t j = 0; j < h.t.size(); ++j) {
-      e[j] = (g.degree(h.t[j]) + 1) / 2;
-      left[j] -= k * e[j];
-      ok = ok && left[j] >= 0;
+
+  // Divides every atom that vanishes where P does out of N, as often as it goes.
+  void divide_atoms() {
+    for (const Atom& atom : candidate_atoms()) {
+      bool vanishes = true;
+      for (const exmap& z : atom.zeros) {
+        ex v = N.is_zero() ? ex(0) : P.subs(z);
+        vanishes = vanishes && v.is_zero();
+      }
+      if (!vanishes) continue;
+      std::vector<int> wc;
+      ex Nc = to_half_angle(atom.sc, trig, h, wc);
+      int k = 0;
+      ex q;
+      while (!is_a<numeric>(N) && divide(N, Nc, q)) {
+        N = q;
+        ++k;
+        for (size_t j = 0; j < weight.size(); ++j) weight[j] -= wc[j];
+      }
+      if (k) out.factors.push_back({atom.sc, k});
     }
-    ex back = ok ? from_half_angle(g, trig, h, e) : ex();
-    ok = ok && !(back.is_zero() && !g.is_zero());
-    mapped.push_back({back, k});
   }
-  if (!ok) {
-    ex whole = 1;
-    mapped.clear();
+
+  // What is left, factored over Z when small, each piece mapped back with its
+  // own weight; when the pieces of one trigonometric factor need more weight
+  // than is left (cos(a - 2b) splits into two half-angle factors), the whole
+  // remainder at once. False: no mapping back (the caller falls back).
+  bool factor_rest() {
+    std::vector<std::pair<ex, int>> rest;
+    size_t terms = is_a<add>(N) ? N.nops() : 1;
+    ex F = terms <= kMaxTermsToFactor ? factor(N) : N;
+    auto take = [&](const ex& g) {
+      if (is_a<numeric>(g)) return;
+      if (is_a<power>(g) && is_a<numeric>(g.op(1))) rest.push_back({g.op(0), static_cast<int>(ex_to<numeric>(g.op(1)).to_long())});
+      else rest.push_back({g, 1});
+    };
+    if (is_a<mul>(F))
+      for (size_t i = 0; i < F.nops(); ++i) take(F.op(i));
+    else
+      take(F);
+    std::vector<int> left = weight;
+    std::vector<std::pair<ex, int>> mapped;
+    bool ok = true;
     for (const auto& [g, k] : rest) {
-      bool has_t = false;
-      for (const symbol& t : h.t) has_t = has_t || g.has(t);
-      if (has_t) whole *= pow(g, k);
-      else mapped.push_back({g, k});  // free of angles: keeps its own place
+      std::vector<int> e(h.t.size(), 0);
+      for (size_t j = 0; j < h.t.size(); ++j) {
+        e[j] = (g.degree(h.t[j]) + 1) / 2;
+        left[j] -= k * e[j];
+        ok = ok && left[j] >= 0;
+      }
+      ex back = ok ? from_half_angle(g, trig, h, e) : ex();
+      ok = ok && !(back.is_zero() && !g.is_zero());
+      mapped.push_back({back, k});
     }
-    left = weight;
-    std::vector<int> e(h.t.size(), 0);
-    whole = expand(whole);
-    for (size_t j = 0; j < h.t.size(); ++j) {
-      e[j] = (whole.degree(h.t[j]) + 1) / 2;
-      left[j] -= e[j];
-      if (left[j] < 0) return fallback();
+    if (!ok) {
+      ex whole = 1;
+      mapped.clear();
+      for (const auto& [g, k] : rest) {
+        bool has_t = false;
+        for (const symbol& t : h.t) has_t = has_t || g.has(t);
+        if (has_t) whole *= pow(g, k);
+        else mapped.push_back({g, k});  // free of angles: keeps its own place
+      }
+      left = weight;
+      std::vector<int> e(h.t.size(), 0);
+      whole = expand(whole);
+      for (size_t j = 0; j < h.t.size(); ++j) {
+        e[j] = (whole.degree(h.t[j]) + 1) / 2;
+        left[j] -= e[j];
+        if (left[j] < 0) return false;
+      }
+      ex back = from_half_angle(whole, trig, h, e);
+      if (back.is_zero()) return false;
+      mapped.push_back({back, 1});
     }
-    ex back = from_half_angle(whole, trig, h, e);
-    if (back.is_zero()) return fallback();
-    mapped.push_back({back, 1});
+    for (const auto& f : mapped) out.factors.push_back(f);
+    // leftover weight: factors 1 + cos a (zero at a = pi)
+    for (size_t j = 0; j < h.t.size(); ++j)
+      if (left[j] > 0) out.factors.push_back({1 + trig.angles()[h.angle[j]].C, left[j]});
+    return true;
   }
-  for (const auto& f : mapped) out.factors.push_back(f);
-  // leftover weight: factors 1 + cos a (zero at a = pi)
-  for (size_t j = 0; j < h.t.size(); ++j)
-    if (left[j] > 0) out.factors.push_back({1 + trig.angles()[h.angle[j]].C, left[j]});
-  // integer content of each factor goes into the constant
-  for (auto& [g, k] : out.factors) {
-    ex gg = expand(g);
-    numeric c = gg.integer_content();
-    if (!c.is_zero() && !c.is_equal(1)) g = expand(gg / c);
-    // the sign factor() gave follows its hash order: canonical instead (the
-    // constant below takes the sign)
-    if (!sum_sign_is_canonical(g)) g = expand(-g);
-  }
-  // in the structural order, not in the order of factor()'s product
-  std::stable_sort(out.factors.begin(), out.factors.end(), [](const auto& a, const auto& b) {
-    if (int c = structural_compare(a.first, b.first)) return c < 0;
-    return a.second < b.second;
-  });
-  // the constant, from one exact point, then an exact check of the identity
-  ex prod = 1;
-  for (const auto& [f, k] : out.factors) prod *= pow(f, k);
-  exmap pt;
-  std::mt19937 rng(static_cast<std::uint32_t>(derive_seed(trig.seed(), SeedStream::kTrigFactorConstant)));
-  const std::vector<symbol> syms = structural_symbols(P);
-  for (int attempt = 0; attempt < 5; ++attempt) {
-    for (const symbol& s : syms) pt[s] = numeric(static_cast<int>(rng() % 181) - 90, 37 + static_cast<int>(rng() % 50));
-    for (size_t j = 0; j < h.t.size(); ++j) {
-      const auto& a = trig.angles()[h.angle[j]];
-      numeric t(static_cast<int>(rng() % 181) - 90, 41 + static_cast<int>(rng() % 50));
-      pt[a.S] = 2 * t / (1 + t * t);
-      pt[a.C] = (1 - t * t) / (1 + t * t);
+
+  // Each factor without its integer content and in its canonical sign, the
+  // factors in the structural order; the constant from one exact point, then
+  // an exact check of the identity. False: the check failed.
+  bool normalise_and_check() {
+    for (auto& [g, k] : out.factors) {
+      ex gg = expand(g);
+      numeric c = gg.integer_content();
+      if (!c.is_zero() && !c.is_equal(1)) g = expand(gg / c);
+      // the sign factor() gave follows its hash order: canonical instead (the
+      // constant below takes the sign)
+      if (!sum_sign_is_canonical(g)) g = expand(-g);
     }
-    ex den = prod.subs(pt);
-    if (den.is_zero()) continue;
-    out.constant = P.subs(pt) / den;
-    break;
+    std::stable_sort(out.factors.begin(), out.factors.end(), [](const auto& a, const auto& b) {
+      if (int c = structural_compare(a.first, b.first)) return c < 0;
+      return a.second < b.second;
+    });
+    ex prod = 1;
+    for (const auto& [f, k] : out.factors) prod *= pow(f, k);
+    exmap pt;
+    std::mt19937 rng(static_cast<std::uint32_t>(derive_seed(trig.seed(), SeedStream::kTrigFactorConstant)));
+    const std::vector<symbol> syms = structural_symbols(P);
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      for (const symbol& s : syms) pt[s] = numeric(static_cast<int>(rng() % 181) - 90, 37 + static_cast<int>(rng() % 50));
+      for (size_t j = 0; j < h.t.size(); ++j) {
+        const auto& a = trig.angles()[h.angle[j]];
+        numeric t(static_cast<int>(rng() % 181) - 90, 41 + static_cast<int>(rng() % 50));
+        pt[a.S] = 2 * t / (1 + t * t);
+        pt[a.C] = (1 - t * t) / (1 + t * t);
+      }
+      ex den = prod.subs(pt);
+      if (den.is_zero()) continue;
+      out.constant = P.subs(pt) / den;
+      break;
+    }
+    if (!is_a<numeric>(out.constant) || !trig.is_zero(P - out.constant * prod).zero) return false;
+    out.verified = true;
+    return true;
   }
-  if (!is_a<numeric>(out.constant) || !trig.is_zero(P - out.constant * prod).zero) return fallback();
-  out.verified = true;
-  return out;
+};
+
+}  // namespace
+
+TrigFactorization factor_sc(const ex& polynomial, const TrigForm& trig) {
+  Factoring f{trig, expand(polynomial), 0, {}, {}, {}};
+  if (is_a<numeric>(f.P)) {
+    f.out.constant = f.P;
+    f.out.verified = true;
+    return f.out;
+  }
+  for (size_t i = 0; i < trig.angles().size(); ++i) {
+    const auto& a = trig.angles()[i];
+    if (a.linear_base && (f.P.has(a.S) || f.P.has(a.C))) {
+      f.h.angle.push_back(i);
+      f.h.t.push_back(symbol("t_" + std::to_string(i)));
+    }
+  }
+  for (size_t i = 0; i < trig.angles().size(); ++i)
+    if (!trig.angles()[i].linear_base && (f.P.has(trig.angles()[i].S) || f.P.has(trig.angles()[i].C)))
+      return f.fallback();
+  f.N = to_half_angle(f.P, trig, f.h, f.weight);
+  f.divide_atoms();
+  if (!f.factor_rest() || !f.normalise_and_check()) return f.fallback();
+  return f.out;
 }
 
 }  // namespace nhgen
