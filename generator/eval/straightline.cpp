@@ -447,19 +447,18 @@ class Lowering {
     }
   }
 
-  // Products that hold the same two factors (sums the same two terms) share
-  // them as one new node, most shared pairs first. One round replaces each
-  // node's pair at most once, counts being stale after that; the caller repeats
-  // rounds until nothing is gained. Returns whether anything changed.
-  bool share_pairs(Node::Kind kind, std::vector<bool>& live) {
-    // A product pair is two factors of one side, numerator or denominator: the
-    // node a*b is used as a*b or 1/(a*b), so sharing adds no division.
-    struct Pair {
-      std::size_t exact = kNone;              // a live node that is the pair itself
-      std::vector<std::size_t> users;         // nodes of three or more terms holding it
-      std::vector<std::pair<Part, Part>> at;  // the pair as it occurs in each user (lo, hi)
-    };
-    std::map<std::tuple<std::uint64_t, std::uint64_t, std::string>, Pair> pairs;
+  // A product pair is two factors of one side, numerator or denominator: the
+  // node a*b is used as a*b or 1/(a*b), so sharing adds no division.
+  struct Pair {
+    std::size_t exact = kNone;              // a live node that is the pair itself
+    std::vector<std::size_t> users;         // nodes of three or more terms holding it
+    std::vector<std::pair<Part, Part>> at;  // the pair as it occurs in each user (lo, hi)
+  };
+  using PairKey = std::tuple<std::uint64_t, std::uint64_t, std::string>;
+
+  // Every pair of terms of the live nodes of this kind (up to kMaxPairTerms terms), with where it occurs.
+  std::map<PairKey, Pair> collect_pairs(Node::Kind kind, const std::vector<bool>& live) const {
+    std::map<PairKey, Pair> pairs;
     const std::size_t count = nodes_.size();
     for (std::size_t i = 0; i < count; ++i) {
       const Node& n = nodes_[i];
@@ -484,6 +483,16 @@ class Lowering {
           }
         }
     }
+    return pairs;
+  }
+
+  // Products that hold the same two factors (sums the same two terms) share
+  // them as one new node, most shared pairs first. One round replaces each
+  // node's pair at most once, counts being stale after that; the caller repeats
+  // rounds until nothing is gained. Returns whether anything changed.
+  bool share_pairs(Node::Kind kind, std::vector<bool>& live) {
+    const std::map<PairKey, Pair> pairs = collect_pairs(kind, live);
+    const std::size_t count = nodes_.size();
     // gain: the multiplications (additions) saved, less one for a new node
     std::vector<std::pair<long, const Pair*>> ranked;
     for (const auto& [key, pair] : pairs) {
