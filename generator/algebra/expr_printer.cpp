@@ -54,6 +54,41 @@ Printed print_numeric(const numeric& n) {
   return {numeric_text(n), kMul};
 }
 
+// sin(a)^p / cos(a)^q (q > 0) as tan(a)^min(p, q) sec(a)^(q - min): the
+// factors' exponents are lowered accordingly; returns the printed tan and sec factors.
+std::vector<std::string> tan_and_sec(std::vector<std::pair<ex, ex>>& factors) {
+  StructuralMap<std::pair<int, int>> trig;  // arg -> (index of sin, index of cos)
+  for (size_t i = 0; i < factors.size(); ++i) {
+    const ex& b = factors[i].first;
+    if (!is_a<numeric>(factors[i].second) || !ex_to<numeric>(factors[i].second).is_integer()) continue;
+    if (is_ex_the_function(b, sin)) trig[b.op(0)].first = static_cast<int>(i) + 1;
+    if (is_ex_the_function(b, cos)) trig[b.op(0)].second = static_cast<int>(i) + 1;
+  }
+  std::vector<std::string> extra;
+  auto power_text = [](const std::string& f, long k) { return k == 1 ? f : f + "^" + std::to_string(k); };
+  for (auto& [arg, idx] : trig) {
+    if (!idx.second) continue;
+    auto& cf = factors[idx.second - 1];
+    long q = ex_to<numeric>(cf.second).to_long();
+    if (q >= 0) continue;
+    long tan_power = 0;
+    if (idx.first) {
+      auto& sf = factors[idx.first - 1];
+      long p = ex_to<numeric>(sf.second).to_long();
+      if (p > 0) {
+        tan_power = std::min(p, -q);
+        sf.second = p - tan_power;
+      }
+    }
+    long sec_power = -q - tan_power;
+    cf.second = 0;
+    std::string a = print(arg).text;
+    if (tan_power) extra.push_back(power_text("tan(" + a + ")", tan_power));
+    if (sec_power) extra.push_back(power_text("sec(" + a + ")", sec_power));
+  }
+  return extra;
+}
+
 // A product split into coefficient, numerator and denominator factors, with
 // sin^p / cos^q pairs turned into tan and sec.
 Printed print_mul(const ex& e) {
@@ -76,36 +111,7 @@ Printed print_mul(const ex& e) {
       b = -b;
       if (ex_to<numeric>(x).is_odd()) coeff = -coeff;
     }
-  // tan and sec: match sin(a)^p with cos(a)^q, q < 0
-  StructuralMap<std::pair<int, int>> trig;  // arg -> (index of sin, index of cos)
-  for (size_t i = 0; i < factors.size(); ++i) {
-    const ex& b = factors[i].first;
-    if (!is_a<numeric>(factors[i].second) || !ex_to<numeric>(factors[i].second).is_integer()) continue;
-    if (is_ex_the_function(b, sin)) trig[b.op(0)].first = static_cast<int>(i) + 1;
-    if (is_ex_the_function(b, cos)) trig[b.op(0)].second = static_cast<int>(i) + 1;
-  }
-  std::vector<std::string> extra;  // tan and sec factors, already printed
-  auto power_text = [](const std::string& f, long k) { return k == 1 ? f : f + "^" + std::to_string(k); };
-  for (auto& [arg, idx] : trig) {
-    if (!idx.second) continue;
-    auto& cf = factors[idx.second - 1];
-    long q = ex_to<numeric>(cf.second).to_long();
-    if (q >= 0) continue;
-    long tan_power = 0;
-    if (idx.first) {
-      auto& sf = factors[idx.first - 1];
-      long p = ex_to<numeric>(sf.second).to_long();
-      if (p > 0) {
-        tan_power = std::min(p, -q);
-        sf.second = p - tan_power;
-      }
-    }
-    long sec_power = -q - tan_power;
-    cf.second = 0;
-    std::string a = print(arg).text;
-    if (tan_power) extra.push_back(power_text("tan(" + a + ")", tan_power));
-    if (sec_power) extra.push_back(power_text("sec(" + a + ")", sec_power));
-  }
+  std::vector<std::string> extra = tan_and_sec(factors);  // already printed
   std::vector<std::string> num = extra, den;
   for (const auto& [b, x] : factors) {
     if (x.is_zero()) continue;
