@@ -9,6 +9,46 @@
 namespace nhgen {
 using namespace GiNaC;
 
+namespace {
+
+// v scaled to polynomial components without common factors: denominators
+// cleared, the gcd divided out, then the factors only the circle relation
+// reveals (sin(theta) times every component), found by factoring one component
+// and divided out exactly.
+void simplest_multiple(std::vector<ex>& v, const TrigForm& trig) {
+  const size_t n = v.size();
+  ex l = 1;
+  for (const ex& c : v) l = lcm(l, c.denom());
+  ex g = 0;
+  for (ex& c : v) {
+    c = normal(c * l);
+    g = g.is_zero() ? c : gcd(g, c);
+  }
+  for (ex& c : v) c = expand(normal(c / g));
+  // common factors that only the circle relation reveals (sin(theta) times
+  // every component): found by factoring one component, divided out exactly
+  size_t first = 0;
+  while (first < n && v[first].is_zero()) ++first;
+  if (first < n) {
+    TrigFactorization fz = factor_sc(v[first], trig);
+    for (const auto& [fac, mult] : fz.factors)
+      for (int r = 0; r < mult; ++r) {
+        std::vector<ex> q(n);
+        bool all = !is_a<numeric>(fac);
+        for (size_t i = 0; i < n && all; ++i) {
+          if (v[i].is_zero()) continue;
+          std::optional<ex> d = divide_sc(v[i], fac, trig);
+          all = d.has_value();
+          if (all) q[i] = *d;
+        }
+        if (!all) break;
+        for (size_t i = 0; i < n; ++i) v[i] = v[i].is_zero() ? ex(0) : q[i];
+      }
+  }
+}
+
+}  // namespace
+
 Spec with_admissible_fields(const Spec& in, std::uint64_t seed) {
   Spec sys = in;
   const size_t n = sys.n(), k = sys.constraints.size();
@@ -51,35 +91,7 @@ Spec with_admissible_fields(const Spec& in, std::uint64_t seed) {
     std::vector<ex> v(n, 0);
     v[f] = 1;
     for (size_t i = 0; i < rows.size(); ++i) v[pivot_of_row[i]] = trig.canonical(-R[rows[i]][f]);
-    // clear denominators and common factors: polynomial fields
-    ex l = 1;
-    for (const ex& c : v) l = lcm(l, c.denom());
-    ex g = 0;
-    for (ex& c : v) {
-      c = normal(c * l);
-      g = g.is_zero() ? c : gcd(g, c);
-    }
-    for (ex& c : v) c = expand(normal(c / g));
-    // common factors that only the circle relation reveals (sin(theta) times
-    // every component): found by factoring one component, divided out exactly
-    size_t first = 0;
-    while (first < n && v[first].is_zero()) ++first;
-    if (first < n) {
-      TrigFactorization fz = factor_sc(v[first], trig);
-      for (const auto& [fac, mult] : fz.factors)
-        for (int r = 0; r < mult; ++r) {
-          std::vector<ex> q(n);
-          bool all = !is_a<numeric>(fac);
-          for (size_t i = 0; i < n && all; ++i) {
-            if (v[i].is_zero()) continue;
-            std::optional<ex> d = divide_sc(v[i], fac, trig);
-            all = d.has_value();
-            if (all) q[i] = *d;
-          }
-          if (!all) break;
-          for (size_t i = 0; i < n; ++i) v[i] = v[i].is_zero() ? ex(0) : q[i];
-        }
-    }
+    simplest_multiple(v, trig);
     VectorField field;
     for (const ex& c : v) field.push_back(trig.from_sc(trig.canonical(c)));
     // sign: the first nonzero component reads without a leading minus
