@@ -29,7 +29,8 @@ std::string read(const fs::path& p) {
 }
 
 // Every byte one layout's process writes: the files of `generate`, and
-// stdout/stderr of analyze (text and JSON) and synthesize.
+// stdout/stderr of analyze (text and JSON) and synthesize (the default law and
+// the thesis' two, whose certificates evaluate residuals at the reset).
 std::map<std::string, std::string> outputs(const std::string& spec, int layout) {
   std::map<std::string, std::string> out;
   const fs::path dir =
@@ -41,7 +42,8 @@ std::map<std::string, std::string> outputs(const std::string& spec, int layout) 
   if (fs::exists(dir))
     for (const auto& f : fs::directory_iterator(dir)) out["generate/" + f.path().filename().string()] = read(f.path());
   fs::remove_all(dir);
-  for (const std::string& cmd : {"analyze --json", "analyze", "synthesize"}) {
+  for (const std::string& cmd : {"analyze --json", "analyze", "synthesize", "synthesize --method thesis-chain",
+                                 "synthesize --method thesis-extended"}) {
     auto r = test::run_nhgen_in_layout(layout, cmd.substr(0, cmd.find(' ')) + " " + test::example(spec) +
                                                    (cmd.find(' ') == std::string::npos ? "" : cmd.substr(cmd.find(' '))));
     out[cmd + " (stdout)"] = r.out;
@@ -72,7 +74,7 @@ TEST_P(Determinism, SameBytesInEveryAddressLayout) {
 // latches; angle sums, poles, solved singular factors).
 INSTANTIATE_TEST_SUITE_P(Examples, Determinism,
                          ::testing::Values("ppr_planar", "ppr_jerk", "fire_truck", "underwater_vehicle_case2",
-                                           "manipulator_3dof"));
+                                           "manipulator_3dof", "four_wheel_car"));
 
 }  // namespace
 }  // namespace nhgen

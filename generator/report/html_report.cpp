@@ -624,6 +624,57 @@ std::string slug(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+// What the page collects from the methods' folders: their laws, runs,
+// sweeps, the plots' data and the warnings worth reading.
+struct MethodParts {
+  json runs = json::array(), rows = json::array(), sweeps = json::array();
+  std::vector<std::string> warnings;
+  std::string laws, results, sweep_body;
+};
+
+void add_method(const Spec& sys, const MethodResults& m, bool only, MethodParts& parts) {
+  json &runs = parts.runs, &rows = parts.rows, &sweeps = parts.sweeps;
+  std::vector<std::string>& warnings = parts.warnings;
+  std::string &laws = parts.laws, &results = parts.results, &sweep_body = parts.sweep_body;
+  const std::string mid = slug(m.law.method);
+  laws += fmt::format("<details class=\"law\"{}><summary>{}</summary>{}</details>\n", only ? " open" : "",
+                      esc(m.law.method + ": " + m.law.title), law_body(sys, m.law));
+  const json summary = read_json(m.folder / "summary.json");
+  if (summary.is_object()) {
+    const json rs = summary.contains("runs") && summary["runs"].is_array() ? summary["runs"] : json::array();
+    for (size_t k = 0; k < rs.size(); ++k) {
+      const std::string id = fmt::format("run-{}-{}", mid, k);
+      const fs::path csv = m.folder / fmt::format("run_{}.csv", k);
+      RunData d = run_data(sys, m.law, summary, rs[k], k, csv, id);
+      const std::string x0 = numbers_text(rs[k], "initial_condition");
+      results += fmt::format("<article class=\"run\" id=\"{}\"><h3>{}, initial condition {}: ({})</h3>{}"
+                             "<p class=\"files\"><a href=\"{}run_{}.csv\">run_{}.csv</a> (every sample)</p>"
+                             "<div class=\"plots\" data-run=\"{}\"></div></article>\n",
+                             id, esc(m.law.method), k, x0, metrics_table(rs[k]), esc(m.link_prefix), k, k, runs.size());
+      runs.push_back(d.plot);
+      rows.push_back(d.row);
+      warnings.insert(warnings.end(), d.warnings.begin(), d.warnings.end());
+    }
+  }
+  const json sw = read_json(m.folder / "sweep.json");
+  if (sw.is_object()) {
+    const std::string id = "sweep-" + mid;
+    sweep_body += fmt::format("<article id=\"{}\"><h3>{}</h3>{}</article>\n", id, esc(m.law.method),
+                              sweep_html(sw, std::to_string(sweeps.size())));
+    sweeps.push_back(sweep_data(sys, m.folder, id, m.law.method));
+    if (count_of(sw, "runs_near_singular") > 0)
+      warnings.push_back(fmt::format("sweep of {}: {} runs came within the singular threshold", m.law.method,
+                                     count_of(sw, "runs_near_singular")));
+    if (count_of(sw, "failures_total") > 0)
+      warnings.push_back(fmt::format("sweep of {}: {} of {} samples failed", m.law.method,
+                                     count_of(sw, "failures_total"), count_of(sw, "samples")));
+  }
+}
+
+}  // namespace
+
 std::string html_report(const ReportInput& in) {
   const Spec& sys = *in.sys;
   std::string body, nav = nav_link("system", "System");
@@ -636,44 +687,11 @@ std::string html_report(const ReportInput& in) {
   }
   json data = {{"system", sys.name}, {"state_names", sys.state_names}, {"input_names", sys.input_names},
                {"units", sys.report ? json(sys.report->units) : json::object()}};
-  json runs = json::array(), rows = json::array(), sweeps = json::array();
-  std::vector<std::string> warnings;
-  std::string laws, results, sweep_body;
-  for (const auto& m : in.methods) {
-    const std::string mid = slug(m.law.method);
-    laws += fmt::format("<details class=\"law\"{}><summary>{}</summary>{}</details>\n", in.methods.size() == 1 ? " open" : "",
-                        esc(m.law.method + ": " + m.law.title), law_body(sys, m.law));
-    const json summary = read_json(m.folder / "summary.json");
-    if (summary.is_object()) {
-      const json rs = summary.contains("runs") && summary["runs"].is_array() ? summary["runs"] : json::array();
-      for (size_t k = 0; k < rs.size(); ++k) {
-        const std::string id = fmt::format("run-{}-{}", mid, k);
-        const fs::path csv = m.folder / fmt::format("run_{}.csv", k);
-        RunData d = run_data(sys, m.law, summary, rs[k], k, csv, id);
-        const std::string x0 = numbers_text(rs[k], "initial_condition");
-        results += fmt::format("<article class=\"run\" id=\"{}\"><h3>{}, initial condition {}: ({})</h3>{}"
-                               "<p class=\"files\"><a href=\"{}run_{}.csv\">run_{}.csv</a> (every sample)</p>"
-                               "<div class=\"plots\" data-run=\"{}\"></div></article>\n",
-                               id, esc(m.law.method), k, x0, metrics_table(rs[k]), esc(m.link_prefix), k, k, runs.size());
-        runs.push_back(d.plot);
-        rows.push_back(d.row);
-        warnings.insert(warnings.end(), d.warnings.begin(), d.warnings.end());
-      }
-    }
-    const json sw = read_json(m.folder / "sweep.json");
-    if (sw.is_object()) {
-      const std::string id = "sweep-" + mid;
-      sweep_body += fmt::format("<article id=\"{}\"><h3>{}</h3>{}</article>\n", id, esc(m.law.method),
-                                sweep_html(sw, std::to_string(sweeps.size())));
-      sweeps.push_back(sweep_data(sys, m.folder, id, m.law.method));
-      if (count_of(sw, "runs_near_singular") > 0)
-        warnings.push_back(fmt::format("sweep of {}: {} runs came within the singular threshold", m.law.method,
-                                       count_of(sw, "runs_near_singular")));
-      if (count_of(sw, "failures_total") > 0)
-        warnings.push_back(fmt::format("sweep of {}: {} of {} samples failed", m.law.method,
-                                       count_of(sw, "failures_total"), count_of(sw, "samples")));
-    }
-  }
+  MethodParts parts;
+  for (const auto& m : in.methods) add_method(sys, m, in.methods.size() == 1, parts);
+  json &runs = parts.runs, &rows = parts.rows, &sweeps = parts.sweeps;
+  std::vector<std::string>& warnings = parts.warnings;
+  std::string &laws = parts.laws, &results = parts.results, &sweep_body = parts.sweep_body;
   if (!in.not_run.empty()) {
     std::string list = "<p>Methods that apply but refused this spec (not run):</p><ul class=\"not-run\">";
     for (const auto& [m, why] : in.not_run) list += "<li><b>" + esc(m) + "</b>: " + esc(why) + "</li>";

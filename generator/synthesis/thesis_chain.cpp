@@ -62,11 +62,14 @@ ex flatten(const ex& e, const std::vector<Definition>& defs) {
 exmap reset_values(const Spec& sys, const std::vector<Definition>& common, const std::vector<LawVariable>& internal) {
   if (!sys.simulation || sys.simulation->initial_conditions.empty()) return {};
   const auto& ic = sys.simulation->initial_conditions.front();
+  // exact values (pi/6, not 0.5236): S = S0 + R with R(0) = -S0 must cancel to
+  // an exact 0, not to a rounding residue whose sign (and so sgn(S)) would
+  // follow GiNaC's address-dependent term order
   exmap v = sys.parameter_values();
-  for (size_t i = 0; i < sys.n(); ++i) v[sys.state[i]] = ic[i].subs(v).evalf();
+  for (size_t i = 0; i < sys.n(); ++i) v[sys.state[i]] = ic[i].subs(v);
   v[sys.time] = 0;
-  for (const auto& d : common) v[d.symbol] = d.value.subs(v).evalf();
-  for (const auto& w : internal) v[w.symbol] = flatten(w.initial, common).subs(v).evalf();
+  for (const auto& d : common) v[d.symbol] = d.value.subs(v);
+  for (const auto& w : internal) v[w.symbol] = flatten(w.initial, common).subs(v);
   return v;
 }
 
@@ -474,7 +477,7 @@ Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
     for (size_t i = 0; i < vars.size(); ++i) residual += Vt.diff(vars[i]) * rates_t[i];
     exmap at = thesis::reset_values(sys, law.common, law.internal);
     for (const auto& c_p : pert)
-      if (c_p.has_delta && !at.empty()) at[c_p.delta] = c_p.delta_expr.subs(at).evalf();
+      if (c_p.has_delta && !at.empty()) at[c_p.delta] = c_p.delta_expr.subs(at);
     cert.checks.push_back(thesis::true_loop_residual(sys, residual, at, "the F_a are functions of the state") +
                           "; the difference is sum F~_a F_a'");
   }
