@@ -127,6 +127,83 @@ int report_failure() {
   }
 }
 
+namespace {
+
+// What the command line sets: every subcommand's options, and which one ran.
+struct CommandLine {
+  std::string spec, method, html;
+  bool json = false, find_chained = false, chained_json = false, synth_json = false;
+  nhgen::LarcOptions opt;
+  nhgen::SimCommand gen, run, sweep;
+  CLI::App *an = nullptr, *ch = nullptr, *sy = nullptr, *ge = nullptr, *na = nullptr, *ru = nullptr, *sw = nullptr;
+};
+
+// analyze, chained and synthesize
+void add_analysis_commands(CLI::App& app, CommandLine& o) {
+  o.an = app.add_subcommand("analyze", "Lie brackets, LARC / accessibility rank, singular set");
+  o.an->add_option("spec", o.spec, "the system's YAML spec")->required();
+  o.an->add_flag("--json", o.json, "one JSON object on stdout");
+  o.an->add_option("--depth", o.opt.max_depth, "maximum bracket depth, and the bound of the deeper search on singular factors and rest points "
+                                      "(default: n for the generic rank, deepening up to min(n + 4, 12))")->check(CLI::Range(1, 20));
+  o.an->add_option("--samples", o.opt.samples, "domain samples for the numerical backing")->check(CLI::Range(0, 10000000));
+  o.an->add_option("--seed", o.opt.seed, "seed of every random choice (reported)");
+  o.an->add_flag("--find-chained", o.find_chained, "try every state as generator and chain end of a chained form");
+  o.an->add_option("--html", o.html, "also write the analysis as a self-contained HTML page (docs/report.md)");
+
+  o.ch = app.add_subcommand("chained", "only the chained form: coordinates, input maps, proof, singular set");
+  o.ch->add_option("spec", o.spec, "the system's YAML spec")->required();
+  o.ch->add_flag("--json", o.chained_json, "one JSON object on stdout");
+
+  o.sy = app.add_subcommand("synthesize", "the control law: inputs, internal states, modes, gains, certificates");
+  o.sy->add_option("spec", o.spec, "the system's YAML spec")->required();
+  o.sy->add_option("--method", o.method, "a method name, or 'list' for the methods that apply (default: the spec's, "
+                                     "else the documented default)");
+  o.sy->add_flag("--json", o.synth_json, "one JSON object on stdout");
+
+}
+
+// generate, name, run and sweep
+void add_simulation_commands(CLI::App& app, CommandLine& o) {
+  o.ge = app.add_subcommand("generate", "emit the C++ of a system: plant, transform, controller, meta, "
+                                                "and a standalone simulator (main.cpp, CMakeLists.txt)");
+  o.ge->add_option("spec", o.gen.spec, "the system's YAML spec")->required();
+  o.ge->add_option("-o,--out", o.gen.out, "output directory")->required();
+  o.ge->add_option("--method", o.gen.method, "control method (default: the spec's, else the documented default)");
+  o.ge->add_option("--runtime-dir", o.gen.runtime_dir, "path of the runtime written into CMakeLists.txt (default: "
+                                                   "relative path from the output directory to nhgen's runtime/)");
+  o.ge->add_flag("--python", o.gen.python, "also python.cpp, a pybind11 module (Controller, Plant, Transform, simulate)");
+  o.na = app.add_subcommand("name", "print the system's name as generated code uses it: the namespace "
+                                            "nhgen_gen::<name> and the include folder <name>/ (checks the spec)");
+  o.na->add_option("spec", o.spec, "the system's YAML spec")->required();
+  o.ru = app.add_subcommand("run", "generate, compile (cached) and simulate every initial condition of "
+                                           "the spec on the real plant; writes DIR/summary.json and one CSV per run");
+  o.ru->add_option("spec", o.run.spec, "the system's YAML spec")->required();
+  o.ru->add_option("--out", o.run.out, "output directory")->required();
+  o.ru->add_option("--method", o.run.method, "control method, or 'all': every method that applies, one folder each, "
+                                         "compared in report.html");
+  o.ru->add_option("--integrator", o.run.integrator, "rk4 (fixed step) or adaptive (Boost.Odeint)")
+      ->check(CLI::IsMember({"rk4", "adaptive"}));
+  o.ru->add_flag("--quiet", o.run.quiet, "no compiler chatter");
+  o.ru->add_flag("--no-compile", o.run.no_compile, "a quick look without a C++ compiler: the law evaluated in this "
+                                               "process (RK4, slower per step), the same files");
+  o.sw = app.add_subcommand("sweep", "Monte Carlo over simulation.sweep.box: success rate with a 95% "
+                                             "confidence interval and the failures' initial conditions");
+  o.sw->add_option("spec", o.sweep.spec, "the system's YAML spec")->required();
+  o.sw->add_option("--out", o.sweep.out, "output directory")->required();
+  o.sw->add_option("--samples", o.sweep.samples, "number of samples (default: the spec's)")->check(CLI::Range(1L, 100000000L));
+  o.sw->add_option("--threads", o.sweep.threads, "worker threads per process (default: the cores, shared out over the ranks)")->check(CLI::Range(1, 1024));
+  o.sw->add_option("--seed", o.sweep.seed, "seed (default: the spec's)")->check(CLI::Range(0LL, 1LL << 62));
+  o.sw->add_option("--method", o.sweep.method, "control method, or 'all' (one folder each)");
+  o.sw->add_option("--integrator", o.sweep.integrator, "rk4 or adaptive")->check(CLI::IsMember({"rk4", "adaptive"}));
+  o.sw->add_flag("--quiet", o.sweep.quiet, "no progress bar or compiler chatter");
+  o.sw->add_option("--ranks", o.sweep.ranks, "MPI ranks: runs the simulator with mpirun -n N, the cores shared out "
+                                         "as threads (default: no MPI)")->check(CLI::Range(1, 4096));
+  o.sw->add_flag("--resume", o.sweep.resume, "go on from the samples an interrupted sweep into the same DIR finished");
+
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   nhgen::install_interrupt_handling();  // before any thread: SIGINT/SIGTERM reach children, exit 130/143
   CLI::App app{"nhgen: exact analysis, chained forms and controllers for nonholonomic systems"};
@@ -139,69 +216,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-nodes", limits.max_nodes, "largest expression (tree nodes) a symbolic step may build")
       ->check(CLI::Range(size_t{1000}, size_t{1} << 40));
 
-  std::string spec;
-  bool json = false, find_chained = false;
-  nhgen::LarcOptions opt;
-  CLI::App* an = app.add_subcommand("analyze", "Lie brackets, LARC / accessibility rank, singular set");
-  an->add_option("spec", spec, "the system's YAML spec")->required();
-  an->add_flag("--json", json, "one JSON object on stdout");
-  an->add_option("--depth", opt.max_depth, "maximum bracket depth, and the bound of the deeper search on singular factors and rest points "
-                                      "(default: n for the generic rank, deepening up to min(n + 4, 12))")->check(CLI::Range(1, 20));
-  an->add_option("--samples", opt.samples, "domain samples for the numerical backing")->check(CLI::Range(0, 10000000));
-  an->add_option("--seed", opt.seed, "seed of every random choice (reported)");
-  an->add_flag("--find-chained", find_chained, "try every state as generator and chain end of a chained form");
-  std::string html;
-  an->add_option("--html", html, "also write the analysis as a self-contained HTML page (docs/report.md)");
-
-  bool chained_json = false;
-  CLI::App* ch = app.add_subcommand("chained", "only the chained form: coordinates, input maps, proof, singular set");
-  ch->add_option("spec", spec, "the system's YAML spec")->required();
-  ch->add_flag("--json", chained_json, "one JSON object on stdout");
-
-  std::string method;
-  bool synth_json = false;
-  CLI::App* sy = app.add_subcommand("synthesize", "the control law: inputs, internal states, modes, gains, certificates");
-  sy->add_option("spec", spec, "the system's YAML spec")->required();
-  sy->add_option("--method", method, "a method name, or 'list' for the methods that apply (default: the spec's, "
-                                     "else the documented default)");
-  sy->add_flag("--json", synth_json, "one JSON object on stdout");
-
-  nhgen::SimCommand gen, run, sweep;
-  CLI::App* ge = app.add_subcommand("generate", "emit the C++ of a system: plant, transform, controller, meta, "
-                                                "and a standalone simulator (main.cpp, CMakeLists.txt)");
-  ge->add_option("spec", gen.spec, "the system's YAML spec")->required();
-  ge->add_option("-o,--out", gen.out, "output directory")->required();
-  ge->add_option("--method", gen.method, "control method (default: the spec's, else the documented default)");
-  ge->add_option("--runtime-dir", gen.runtime_dir, "path of the runtime written into CMakeLists.txt (default: "
-                                                   "relative path from the output directory to nhgen's runtime/)");
-  ge->add_flag("--python", gen.python, "also python.cpp, a pybind11 module (Controller, Plant, Transform, simulate)");
-  CLI::App* na = app.add_subcommand("name", "print the system's name as generated code uses it: the namespace "
-                                            "nhgen_gen::<name> and the include folder <name>/ (checks the spec)");
-  na->add_option("spec", spec, "the system's YAML spec")->required();
-  CLI::App* ru = app.add_subcommand("run", "generate, compile (cached) and simulate every initial condition of "
-                                           "the spec on the real plant; writes DIR/summary.json and one CSV per run");
-  ru->add_option("spec", run.spec, "the system's YAML spec")->required();
-  ru->add_option("--out", run.out, "output directory")->required();
-  ru->add_option("--method", run.method, "control method, or 'all': every method that applies, one folder each, "
-                                         "compared in report.html");
-  ru->add_option("--integrator", run.integrator, "rk4 (fixed step) or adaptive (Boost.Odeint)")
-      ->check(CLI::IsMember({"rk4", "adaptive"}));
-  ru->add_flag("--quiet", run.quiet, "no compiler chatter");
-  ru->add_flag("--no-compile", run.no_compile, "a quick look without a C++ compiler: the law evaluated in this "
-                                               "process (RK4, slower per step), the same files");
-  CLI::App* sw = app.add_subcommand("sweep", "Monte Carlo over simulation.sweep.box: success rate with a 95% "
-                                             "confidence interval and the failures' initial conditions");
-  sw->add_option("spec", sweep.spec, "the system's YAML spec")->required();
-  sw->add_option("--out", sweep.out, "output directory")->required();
-  sw->add_option("--samples", sweep.samples, "number of samples (default: the spec's)")->check(CLI::Range(1L, 100000000L));
-  sw->add_option("--threads", sweep.threads, "worker threads per process (default: the cores, shared out over the ranks)")->check(CLI::Range(1, 1024));
-  sw->add_option("--seed", sweep.seed, "seed (default: the spec's)")->check(CLI::Range(0LL, 1LL << 62));
-  sw->add_option("--method", sweep.method, "control method, or 'all' (one folder each)");
-  sw->add_option("--integrator", sweep.integrator, "rk4 or adaptive")->check(CLI::IsMember({"rk4", "adaptive"}));
-  sw->add_flag("--quiet", sweep.quiet, "no progress bar or compiler chatter");
-  sw->add_option("--ranks", sweep.ranks, "MPI ranks: runs the simulator with mpirun -n N, the cores shared out "
-                                         "as threads (default: no MPI)")->check(CLI::Range(1, 4096));
-  sw->add_flag("--resume", sweep.resume, "go on from the samples an interrupted sweep into the same DIR finished");
+  CommandLine o;
+  add_analysis_commands(app, o);
+  add_simulation_commands(app, o);
 
   try {
     app.parse(argc, argv);
@@ -213,13 +230,13 @@ int main(int argc, char** argv) {
   }
   nhgen::set_work_limits(limits);
   try {
-    if (*an) return analyze(spec, json, find_chained, opt, html);
-    if (*ch) return chained(spec, chained_json);
-    if (*sy) return synthesize(spec, method, synth_json);
-    if (*ge) return nhgen::generate_command(gen);
-    if (*na) return print_name(spec);
-    if (*ru) return nhgen::run_command(run);
-    if (*sw) return nhgen::sweep_command(sweep);
+    if (*o.an) return analyze(o.spec, o.json, o.find_chained, o.opt, o.html);
+    if (*o.ch) return chained(o.spec, o.chained_json);
+    if (*o.sy) return synthesize(o.spec, o.method, o.synth_json);
+    if (*o.ge) return nhgen::generate_command(o.gen);
+    if (*o.na) return print_name(o.spec);
+    if (*o.ru) return nhgen::run_command(o.run);
+    if (*o.sw) return nhgen::sweep_command(o.sweep);
   } catch (...) {
     return report_failure();
   }
