@@ -82,6 +82,67 @@ std::string text_chained(const Spec& sys, const ChainedForm& c) {
   return out;
 }
 
+namespace {
+
+std::string constraints_text(const ConstraintReport& constraints) {
+  std::string out;
+  out += "\nconstraints\n";
+  for (const auto& c : constraints.each) {
+    out += fmt::format("  {} = 0: {}integrable (Frobenius w ^ dw {}), {}exact (test 3.9)\n", c.text,
+                       c.integrable ? "" : "not ", c.integrable ? "= 0" : "!= 0", c.exact ? "" : "not ");
+    if (!c.witness.empty()) out += fmt::format("      {}\n", c.witness);
+  }
+  out += fmt::format("  the set: admissible distribution of dimension {}, {} (rank with first brackets {})\n",
+                     constraints.admissible_dimension,
+                     constraints.set_integrable ? "involutive: the constraints are holonomic" : "not involutive: nonholonomic",
+                     constraints.distribution_rank);
+  out += "  admissible fields (A(q) g = 0), used as the input fields below\n";
+  return out;
+}
+
+std::string equilibria_text(const Spec& sys, const LarcReport& L) {
+  std::string out;
+  if (L.equilibria.empty()) return out;
+  out += "\nequilibria (rest points named by the spec; every bracket evaluated there)\n";
+  for (const auto& e : L.equilibria) {
+    std::string pt;
+    for (size_t i = 0; i < e.point.size(); ++i) pt += (i ? ", " : "") + sys.state_names[i] + " = " + to_spec_string(e.point[i]);
+    std::string basis, by_depth;
+    for (const auto& b : e.basis) basis += (basis.empty() ? "" : ", ") + b;
+    for (const auto& [d, rk] : e.rank_by_depth) by_depth += fmt::format("{}{}", by_depth.empty() ? "" : ", ", rk);
+    if (e.full())
+      out += fmt::format("  at {} ({}): rank {} at depth {} ({})\n      rank by depth {}; by {}\n", e.label, pt, e.rank,
+                         e.depth, e.exact ? "exact over Q" : "40-digit floats", by_depth, basis);
+    else
+      out += fmt::format("  at {} ({}): UNDECIDED: rank {} < {} up to depth {}{}\n      rank by depth {}; by {}\n", e.label,
+                         pt, e.rank, e.point.size(), e.depth_reached, e.stopped.empty() ? "" : " (" + e.stopped + ")",
+                         by_depth, basis);
+  }
+  return out;
+}
+
+std::string candidates_text(const std::vector<ChainedCandidate>& candidates) {
+  std::string out;
+  out += "\nchained-form candidates (generator, chain ends)\n";
+  if (candidates.empty()) out += "  none tried: --find-chained needs a first-order driftless system with m >= 2\n";
+  bool any = false;
+  int undecided = 0;
+  for (const auto& c : candidates) {
+    std::string ch;
+    for (const auto& s : c.chains) ch += (ch.empty() ? "" : ", ") + s;
+    const char* mark = c.works ? (c.valid_in_domain ? "OK  " : "ok* ") : c.undecided ? "??  " : "no  ";
+    out += fmt::format("  {} generator {}, chains [{}]: {}\n", mark, c.generator, ch, c.reason);
+    any = any || c.works;
+    undecided += c.undecided;
+  }
+  if (!candidates.empty() && !any)
+    out += undecided ? fmt::format("  no candidate proved; {} undecided (marked ?? above)\n", undecided)
+                     : "  no candidate among the states works\n";
+  return out;
+}
+
+}  // namespace
+
 std::string text_report(const Spec& sys, const AnalysisReport& r) {
   const LarcReport& L = r.larc;
   std::string out;
@@ -94,19 +155,7 @@ std::string text_report(const Spec& sys, const AnalysisReport& r) {
     for (const auto& p : sys.parameters) ps += (ps.empty() ? "" : ", ") + p.name + " = " + to_spec_string(p.value);
     out += fmt::format("  parameters (symbolic in the analysis): {}\n", ps);
   }
-  if (r.constraints) {
-    out += "\nconstraints\n";
-    for (const auto& c : r.constraints->each) {
-      out += fmt::format("  {} = 0: {}integrable (Frobenius w ^ dw {}), {}exact (test 3.9)\n", c.text,
-                         c.integrable ? "" : "not ", c.integrable ? "= 0" : "!= 0", c.exact ? "" : "not ");
-      if (!c.witness.empty()) out += fmt::format("      {}\n", c.witness);
-    }
-    out += fmt::format("  the set: admissible distribution of dimension {}, {} (rank with first brackets {})\n",
-                       r.constraints->admissible_dimension,
-                       r.constraints->set_integrable ? "involutive: the constraints are holonomic" : "not involutive: nonholonomic",
-                       r.constraints->distribution_rank);
-    out += "  admissible fields (A(q) g = 0), used as the input fields below\n";
-  }
+  if (r.constraints) out += constraints_text(*r.constraints);
   out += "\nfields\n";
   for (const auto& g : L.generators) out += fmt::format("  {} = {}\n", g.name, field_text(g.readable));
   out += "\nbrackets (Philip Hall basis)\n";
@@ -135,42 +184,10 @@ std::string text_report(const Spec& sys, const AnalysisReport& r) {
                        S.count, S.seed, S.min_singular_value, S.rank_deficient, S.undefined);
   else
     out += "\nnumerical backing: none (--samples 0)\n";
-  if (!L.equilibria.empty()) {
-    out += "\nequilibria (rest points named by the spec; every bracket evaluated there)\n";
-    for (const auto& e : L.equilibria) {
-      std::string pt;
-      for (size_t i = 0; i < e.point.size(); ++i) pt += (i ? ", " : "") + sys.state_names[i] + " = " + to_spec_string(e.point[i]);
-      std::string basis, by_depth;
-      for (const auto& b : e.basis) basis += (basis.empty() ? "" : ", ") + b;
-      for (const auto& [d, rk] : e.rank_by_depth) by_depth += fmt::format("{}{}", by_depth.empty() ? "" : ", ", rk);
-      if (e.full())
-        out += fmt::format("  at {} ({}): rank {} at depth {} ({})\n      rank by depth {}; by {}\n", e.label, pt, e.rank,
-                           e.depth, e.exact ? "exact over Q" : "40-digit floats", by_depth, basis);
-      else
-        out += fmt::format("  at {} ({}): UNDECIDED: rank {} < {} up to depth {}{}\n      rank by depth {}; by {}\n", e.label,
-                           pt, e.rank, e.point.size(), e.depth_reached, e.stopped.empty() ? "" : " (" + e.stopped + ")",
-                           by_depth, basis);
-    }
-  }
+  out += equilibria_text(sys, L);
   for (const auto& note : L.notes) out += fmt::format("note: {}\n", note);
   if (r.chained) out += text_chained(sys, *r.chained);
-  if (r.candidates) {
-    out += "\nchained-form candidates (generator, chain ends)\n";
-    if (r.candidates->empty()) out += "  none tried: --find-chained needs a first-order driftless system with m >= 2\n";
-    bool any = false;
-    int undecided = 0;
-    for (const auto& c : *r.candidates) {
-      std::string ch;
-      for (const auto& s : c.chains) ch += (ch.empty() ? "" : ", ") + s;
-      const char* mark = c.works ? (c.valid_in_domain ? "OK  " : "ok* ") : c.undecided ? "??  " : "no  ";
-      out += fmt::format("  {} generator {}, chains [{}]: {}\n", mark, c.generator, ch, c.reason);
-      any = any || c.works;
-      undecided += c.undecided;
-    }
-    if (!r.candidates->empty() && !any)
-      out += undecided ? fmt::format("  no candidate proved; {} undecided (marked ?? above)\n", undecided)
-                       : "  no candidate among the states works\n";
-  }
+  if (r.candidates) out += candidates_text(*r.candidates);
   if (L.verdict == Verdict::kHolds)
     out += fmt::format("\nverdict: LARC holds (the system is {} on the domain)\n", L.with_drift ? "accessible" : "controllable");
   else if (L.verdict == Verdict::kFails)
