@@ -1,10 +1,11 @@
 # libFuzzer target over the spec front end (configured by -DNHGEN_FUZZ=ON, clang only).
-# Builds only what parse_system needs: the algebra and spec stages.
+# Builds only what parse_system needs: the algebra, eval (the operation table
+# the expression parser reads) and spec stages.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "NHGEN_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++-14)")
 endif()
 file(GLOB NHGEN_FUZZ_SPEC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generator/algebra/*.cpp
-     ${PROJECT_SOURCE_DIR}/generator/spec/*.cpp)
+     ${PROJECT_SOURCE_DIR}/generator/eval/*.cpp ${PROJECT_SOURCE_DIR}/generator/spec/*.cpp)
 set(NHGEN_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g)
 set(NHGEN_FUZZ_OBJ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
