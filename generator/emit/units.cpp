@@ -309,8 +309,12 @@ class UnitEmitter {
     std::vector<EmitOutput> init;
     for (size_t i = 0; i < law_.internal.size(); ++i)
       init.push_back({fmt::format("internal_[{}]", i), common(law_.internal[i].initial)});
+    // with a LatchPlan the reset's plan() sets the candidates' values: not computed twice
+    std::vector<bool> planned(law_.latched.size(), false);
+    if (law_.plan)
+      for (const auto& [idx, e] : law_.plan->candidates.front().latches) planned[static_cast<size_t>(idx)] = true;
     for (size_t i = 0; i < law_.latched.size(); ++i)
-      init.push_back({fmt::format("latched_[{}]", i), common(law_.latched[i].initial)});
+      if (!planned[i]) init.push_back({fmt::format("latched_[{}]", i), common(law_.latched[i].initial)});
     // reset reads x0 and t0 through the locals x and t of the template
     d.set("reset_body", init.empty() ? "" : emit_body(controller_inputs(), init, "    "));
     d.set("nd", std::to_string(law_.common.size()));

@@ -7,6 +7,7 @@
 #include "algebra/internal_error.h"
 #include "eval/compiled_expr.h"
 #include "nhgen/ls_steering.hpp"
+#include "sim/rk4_step.h"
 #include "transform/plant_model.h"
 
 using namespace GiNaC;
@@ -281,7 +282,6 @@ void CompiledLaw::plan(double t, const double* x, const std::vector<double>& bef
   }
   const std::vector<double> cv = s.cv, before_copy = before, monitors = monitors_;
   const std::vector<int> visited = visited_;
-  size_t best = 0;
   double best_lasted = -1;
   std::vector<double> chosen;
   for (size_t q = 0; q < s.candidates.size(); ++q) {
@@ -291,13 +291,11 @@ void CompiledLaw::plan(double t, const double* x, const std::vector<double>& bef
     mode_ = target;
     const double lasted = predict(t, x);
     if (lasted > best_lasted) {
-      best = q;
       best_lasted = lasted;
       chosen = start;
     }
     if (lasted >= s.law.plan->horizon) break;
   }
-  (void)best;
   s.cv = chosen;
   mode_ = target;
   visited_ = visited;
@@ -313,12 +311,13 @@ double CompiledLaw::predict(double t, const double* x0) {
   const int settled = s.law.mode_index(s.law.plan->settled_mode);
   const long long steps = std::llround(horizon / s.dt);
   const size_t n = n_, m = m_;
-  std::vector<double> x(x0, x0 + n), u(m), k1(n), k2(n), k3(n), k4(n), xs(n), pin(n + m + 1);
-  auto f = [&](double tt, const std::vector<double>& at, std::vector<double>& dx) {
-    std::copy(at.begin(), at.end(), pin.begin());
+  std::vector<double> x(x0, x0 + n), u(m), pin(n + m + 1);
+  Rk4Scratch scratch(n);
+  auto f = [&](double tt, const double* at, double* dx) {
+    std::copy(at, at + n, pin.begin());
     std::copy(u.begin(), u.end(), pin.begin() + static_cast<long>(n));
     pin[n + m] = tt;
-    s.nominal->eval(pin.data(), dx.data());
+    s.nominal->eval(pin.data(), dx);
   };
   s.predicting = true;
   s.replanned = false;
@@ -334,15 +333,7 @@ double CompiledLaw::predict(double t, const double* x0) {
     step(tk, x.data(), u.data());
     if (s.replanned || mode_ == settled) break;
     saturate(u.data());
-    const double h = s.dt, h2 = 0.5 * h;
-    f(tk, x, k1);
-    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k1[i];
-    f(tk + h2, xs, k2);
-    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k2[i];
-    f(tk + h2, xs, k3);
-    for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
-    f(tk + h, xs, k4);
-    for (size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    rk4_step(f, tk, s.dt, x, scratch);
   }
   s.predicting = false;
   s.replanned = false;

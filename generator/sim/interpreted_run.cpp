@@ -8,6 +8,7 @@
 #include "algebra/internal_error.h"
 #include "nhgen/simulator.hpp"
 #include "sim/compiled_law.h"
+#include "sim/rk4_step.h"
 
 namespace nhgen {
 
@@ -67,23 +68,6 @@ struct RunMetrics {
   }
 };
 
-// One RK4 step of the plant, the input held.
-void rk4_step(const CompiledLaw& cl, double t0, double h, const std::vector<double>& u, std::vector<double>& x,
-              std::vector<double>& k1, std::vector<double>& k2, std::vector<double>& k3, std::vector<double>& k4,
-              std::vector<double>& xs) {
-  const size_t n = x.size();
-  const double h2 = 0.5 * h;
-  cl.rhs(t0, x.data(), u.data(), k1.data());
-  for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k1[i];
-  cl.rhs(t0 + h2, xs.data(), u.data(), k2.data());
-  for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h2 * k2[i];
-  cl.rhs(t0 + h2, xs.data(), u.data(), k3.data());
-  for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
-  cl.rhs(t0 + h, xs.data(), u.data(), k4.data());
-  const double h6 = h / 6.0;
-  for (size_t i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-}
-
 // The run loop of runtime/nhgen/simulate.hpp (detail::run_loop), step for step,
 // on run-time sizes: the same order of checks, events, metrics and logging.
 RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log) {
@@ -101,7 +85,8 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
   RunResult res;
   res.initial_condition.assign(x0, x0 + n);
   std::vector<double> x(x0, x0 + n), u(m, 0.0), u_prev(m, 0.0), z(cl.nz() + 1, 0.0);
-  std::vector<double> k1(n), k2(n), k3(n), k4(n), xs(n);
+  Rk4Scratch scratch(n);
+  const auto plant = [&](double tt, const double* at, double* dx) { cl.rhs(tt, at, u.data(), dx); };
   cl.reset(0.0, x.data());
 
   auto event = [&](EventKind kind, double t) {
@@ -169,7 +154,7 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
 
     if (tracking) reference_ok = cl.reference_state(static_cast<double>(k + 1) * dt, xd);
     const double h = dt / substeps;
-    for (int s = 0; s < substeps; ++s) rk4_step(cl, substeps == 1 ? t : t + s * h, substeps == 1 ? dt : h, u, x, k1, k2, k3, k4, xs);
+    for (int s = 0; s < substeps; ++s) rk4_step(plant, substeps == 1 ? t : t + s * h, substeps == 1 ? dt : h, x, scratch);
   }
   if (log) log_row(t);
 
