@@ -118,6 +118,69 @@ ex hermite_heading(const numeric& k, double T0, const symbol& psi0, const symbol
   return P.subs(ex_to<lst>(hs)).subs(tau == t - t0);
 }
 
+// d/dt of e(x) along the spec's dynamics under the inputs u (spec order).
+ex rate_along(const Spec& sys, const ex& e, const std::vector<ex>& u) {
+  const size_t nc = 3;
+  exmap in_u = {{sys.inputs[0], u[0]}, {sys.inputs[1], u[1]}};
+  ex d = 0;
+  for (size_t i = 0; i < nc; ++i) {
+    d += e.diff(sys.state[i]) * sys.state[nc + i];
+    d += e.diff(sys.state[nc + i]) * acceleration(sys, i).subs(in_u);
+  }
+  return d;
+}
+
+// The surge input that gives p' = nu: p' = xi' + (beta/alpha)(u2 - u1 eta - psi' eta').
+ex surge_input(const Spec& sys, const VesselForm& f, const ex& u1, const ex& nu) {
+  const size_t nc = 3;
+  const symbol &eta = sys.state[f.eta], &r = sys.state[nc + f.psi], &xid = sys.state[nc + f.xi],
+           &etad = sys.state[nc + f.eta];
+  return (nu - xid) / (f.beta / f.alpha) + u1 * eta + r * etad;
+}
+
+// The inputs (u_yaw, u_surge) in the spec's order.
+std::vector<ex> in_spec_order(const VesselForm& f, const ex& u_yaw, const ex& u_surge) {
+  return f.u_yaw == 0 ? std::vector<ex>{u_yaw, u_surge} : std::vector<ex>{u_surge, u_yaw};
+}
+
+// V = X^T P X on the line psi' = -k psi, X = (p, xis), along the plant under
+// the sigma mode's inputs.
+Certificate vessel_certificate(const Spec& sys, const VesselForm& f, const numeric& k, const matrix& K,
+                               const PolePlacementCheck& pc, const ex& p_x, const ex& xis_x, const ex& u1_sigma,
+                               const ZeroTest& structure) {
+  const symbol &psi = sys.state[f.psi], &r = sys.state[3 + f.psi];
+  const exmap line = {{r, -k * psi}};
+  const std::vector<ex> X = {p_x, xis_x};
+  const ex nu_x = -K(0, 0) * p_x - K(0, 1) * xis_x;
+  const std::vector<ex> u_cl = in_spec_order(f, u1_sigma, surge_input(sys, f, u1_sigma, nu_x));
+  ex V = 0, claimed = 0;
+  for (size_t a = 0; a < 2; ++a) {
+    for (size_t b = 0; b < 2; ++b) V += X[a] * pc.P(a, b) * X[b];
+    claimed -= X[a] * X[a];
+  }
+  const ex Vdot = rate_along(sys, V, u_cl);
+  const ZeroTest zt = identically_zero((Vdot - claimed).subs(line));
+  const ZeroTest invariant = identically_zero(rate_along(sys, r + k * psi, u_cl).subs(line));
+  Certificate cert;
+  cert.name = "sigma phase: (p, xis) on the heading mode psi' = -k psi";
+  cert.V = V.subs(line);
+  cert.V_dot = Vdot.subs(line);
+  cert.claimed = claimed.subs(line);
+  cert.status = zt.zero && pc.lyapunov_positive ? "verified" : "residual";
+  cert.exact = zt.exact;
+  cert.residual = zt.zero ? ex(0) : (Vdot - claimed).subs(line);
+  cert.dynamics = "the spec's vessel dynamics with u1 = -(k + mu) psi' - k mu psi and nu = -K (p, xis), on the "
+                  "invariant line psi' = -k psi (psi != 0)";
+  cert.scope = "covers the sigma phase on the heading mode: p, xis -> 0, so q = -psi xis -> 0 and psi -> 0; the "
+               "surge and sway then decay by the vessel's own damping (not certified here), and the Hermite "
+               "pre-phase and the hold mode are not covered";
+  cert.checks = {pc.summary,
+                 fmt::format("q' = -psi' p for every input (the chained structure): {}",
+                             structure.exact ? "exact (symbolic)" : "by sampling"),
+                 fmt::format("line psi' = -k psi invariant under u1: {}", invariant.zero ? "yes" : "NO")};
+  return cert;
+}
+
 }  // namespace
 
 ControlLaw surface_vessel(const SynthesisInput& in) {
@@ -137,21 +200,9 @@ ControlLaw surface_vessel(const SynthesisInput& in) {
   symbol us("surge_velocity"), vs("sway_velocity"), p("p"), q("q");
   const ex us_x = xid - r * eta, vs_x = etad + r * xi;
   const ex p_x = xi + ratio * us_x, q_x = eta + vs_x / f.alpha;
-  auto rate = [&](const ex& e, const std::vector<ex>& u) {
-    exmap in_u = {{sys.inputs[0], u[0]}, {sys.inputs[1], u[1]}};
-    ex d = 0;
-    for (size_t i = 0; i < nc; ++i) {
-      d += e.diff(sys.state[i]) * sys.state[nc + i];
-      d += e.diff(sys.state[nc + i]) * acceleration(sys, i).subs(in_u);
-    }
-    return d;
-  };
   symbol a1("a1"), a2("a2");  // any inputs
-  const ZeroTest structure = identically_zero(rate(q_x, {a1, a2}) + r * p_x);
+  const ZeroTest structure = identically_zero(rate_along(sys, q_x, {a1, a2}) + r * p_x);
   NHGEN_ASSERT(structure.zero, "surface-vessel: q' = -psi' p fails on a system vessel_form accepted");
-
-  // nu = p' sets the surge input: p' = xi' + (beta/alpha)(u2 - u1 eta - psi' eta')
-  auto surge_input = [&](const ex& u1, const ex& nu) { return (nu - xid) / ratio + u1 * eta + r * etad; };
 
   // the (p, xis) model on the line psi' = -k psi: p' = nu, xis' = -k p + k xis
   matrix A = {{0, 0}, {-k, k}}, B = {{1}, {0}};
@@ -188,53 +239,19 @@ ControlLaw surface_vessel(const SynthesisInput& in) {
                  {c, (sgn(psi) + 1 - pow(sgn(psi), 2)) * max2(abs(psi), gains.c_min), "heading at the end of the pre-phase"}};
 
   Mode pre = make_mode("pre-phase", "u1 tracks the Hermite path onto (c, -k c); nu = -p");
-  pre.inputs = {u1_pre, surge_input(u1_pre, -p)};
+  pre.inputs = in_spec_order(f, u1_pre, surge_input(sys, f, u1_pre, -p));
   pre.transitions.push_back({"sigma", t - t0 - T0r, "pre-phase over (t - t0 >= T0)", {}, {}});
   Mode sig = make_mode("sigma", "u1 keeps psi on psi' = -k psi; nu = -K (p, xis), xis = -q/psi",
                        {{xis, -q / psi, "sigma coordinate xis = -q/psi"}});
-  sig.inputs = {u1_sigma, surge_input(u1_sigma, nu_sig)};
+  sig.inputs = in_spec_order(f, u1_sigma, surge_input(sys, f, u1_sigma, nu_sig));
   sig.transitions.push_back({"hold", gains.psi_stop - abs(psi), "|psi| below psi_stop", {}, {}});
   Mode hold = make_mode("hold", "terminal hold: the heading as in sigma, nu = -g1 p");
-  hold.inputs = {u1_sigma, surge_input(u1_sigma, -K(0, 0) * p)};
-  // inputs in the spec's order
-  for (Mode* md : {&pre, &sig, &hold})
-    if (f.u_yaw == 1) std::swap(md->inputs[0], md->inputs[1]);
+  hold.inputs = in_spec_order(f, u1_sigma, surge_input(sys, f, u1_sigma, -K(0, 0) * p));
   law.modes = {pre, sig, hold};
   law.initial_mode = "pre-phase";
   law.monitors = {{"p", p}, {"q", q}};
 
-  // certificate: V = X^T P X on the line psi' = -k psi, X = (p, xis), along the plant
-  const exmap line = {{r, -k * psi}};
-  const std::vector<ex> X = {p_x, xis_x};
-  const ex nu_x = -K(0, 0) * p_x - K(0, 1) * xis_x;
-  const std::vector<ex> u_cl = f.u_yaw == 0 ? std::vector<ex>{u1_sigma, surge_input(u1_sigma, nu_x)}
-                                            : std::vector<ex>{surge_input(u1_sigma, nu_x), u1_sigma};
-  ex V = 0, claimed = 0;
-  for (size_t a = 0; a < 2; ++a) {
-    for (size_t b = 0; b < 2; ++b) V += X[a] * pc.P(a, b) * X[b];
-    claimed -= X[a] * X[a];
-  }
-  const ex Vdot = rate(V, u_cl);
-  const ZeroTest zt = identically_zero((Vdot - claimed).subs(line));
-  const ZeroTest invariant = identically_zero(rate(r + k * psi, u_cl).subs(line));
-  Certificate cert;
-  cert.name = "sigma phase: (p, xis) on the heading mode psi' = -k psi";
-  cert.V = V.subs(line);
-  cert.V_dot = Vdot.subs(line);
-  cert.claimed = claimed.subs(line);
-  cert.status = zt.zero && pc.lyapunov_positive ? "verified" : "residual";
-  cert.exact = zt.exact;
-  cert.residual = zt.zero ? ex(0) : (Vdot - claimed).subs(line);
-  cert.dynamics = "the spec's vessel dynamics with u1 = -(k + mu) psi' - k mu psi and nu = -K (p, xis), on the "
-                  "invariant line psi' = -k psi (psi != 0)";
-  cert.scope = "covers the sigma phase on the heading mode: p, xis -> 0, so q = -psi xis -> 0 and psi -> 0; the "
-               "surge and sway then decay by the vessel's own damping (not certified here), and the Hermite "
-               "pre-phase and the hold mode are not covered";
-  cert.checks = {pc.summary,
-                 fmt::format("q' = -psi' p for every input (the chained structure): {}",
-                             structure.exact ? "exact (symbolic)" : "by sampling"),
-                 fmt::format("line psi' = -k psi invariant under u1: {}", invariant.zero ? "yes" : "NO")};
-  law.certificates.push_back(cert);
+  law.certificates.push_back(vessel_certificate(sys, f, k, K, pc, p_x, xis_x, u1_sigma, structure));
   law.notes.push_back(fmt::format("alpha = {}, beta = {} read from the spec's eta equation; pre-phase of T0 = {} s "
                                   "onto psi = c e^(-k t), |c| = max(|psi(0)|, {})",
                                   to_spec_string(f.alpha), to_spec_string(f.beta), gains.T0, gains.c_min));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "algebra/expr_printer.h"
 #include "synthesis/certificate.h"
@@ -360,6 +361,67 @@ ControlLaw chain_law(const ChainDesign& d) {
   return law;
 }
 
+// The real plant's chained rates under the law, regressor and Delta terms
+// included, and s times what Delta adds to s'.
+std::pair<std::vector<ex>, ex> perturbed_plant(const ChainDesign& d) {
+  std::vector<ex> v_plant(d.m);
+  for (size_t r = 0; r < d.m; ++r) v_plant[r] = thesis::flatten(d.v_applied[r], d.defs);
+  ex drive = 0;
+  for (const auto& c_p : d.pert) {
+    v_plant[c_p.input] += c_p.regressor * c_p.theta;
+    if (c_p.has_delta) {
+      v_plant[c_p.input] += c_p.delta;
+      drive += d.ds_dv(c_p.input) * c_p.delta;
+    }
+  }
+  return {d.f.canonical_rates(v_plant), drive};
+}
+
+// s' along the real plant, no assumption: sum c_a F~_a + sum b_k theta~_k
+// + Delta terms - eta sgn(s); asserted, since the design guarantees it.
+std::string exact_sdot_check(const ChainDesign& d, const Mode& mode, const ex& s_x, const ex& sw_x, const ex& drive,
+                             const std::vector<ex>& true_rates, const std::vector<ex>& F_x) {
+  const auto& est = d.est;
+  ex sdot = s_x.diff(d.zeta) * thesis::flatten(mode.internal_rates[0], d.defs), expected = -d.eta * sw_x + drive;
+  for (size_t q = 0; q < d.f.z.size(); ++q) sdot += s_x.diff(d.f.z[q]) * true_rates[q];
+  for (size_t i = 0; i < d.Fpos.size(); ++i) expected += d.c[d.Fpos[i]] * (F_x[i] - d.Fhat[i]);
+  for (size_t i = 0; i < est.size(); ++i)
+    expected += est[i]->regressor * d.ds_dv(est[i]->input) * (est[i]->theta - d.theta_hat[i]);
+  const bool exact = identically_zero(sdot - expected).zero;
+  NHGEN_ASSERT(exact, "thesis-chain: s' along the plant differs from the design");
+  return "s' = sum c_a F~_a + sum b_k theta~_k (+ Delta terms) - eta sgn(s) along the real plant: "
+         "exact; only F~' = -F^' needs the assumption F_a' = 0";
+}
+
+// How each bounded perturbation Delta enters s', and whether eta dominates its bound.
+std::vector<std::string> delta_checks(const ChainDesign& d) {
+  const numeric& eta = d.eta;
+  std::vector<std::string> checks;
+  for (const auto& c_p : d.pert) {
+    if (!c_p.has_delta) continue;
+    const ex D = d.ds_dv(c_p.input);
+    const auto& sp = d.sys->perturbations;
+    auto it = std::find_if(sp.begin(), sp.end(), [&](const Perturbation& q) {
+      return q.input == fmt::format("v{}", c_p.input + 1) && q.expr;
+    });
+    std::string cond;
+    if (!is_a<numeric>(D)) {
+      cond = fmt::format("its coefficient {} depends on the state: eta > sup |coefficient| M is not checked",
+                         to_spec_string(D));
+    } else if (it->bound) {
+      const double M = *it->bound * std::fabs(ex_to<numeric>(D).to_double());
+      cond = fmt::format("|Delta{}| < M = {} gives V' <= -(eta - M)|s| - ...: eta = {} {} M", c_p.input + 1, M,
+                         eta.to_double(), eta.to_double() > M ? ">" : "<= (NOT satisfied)");
+    } else {
+      cond = "the spec gives no bound M: eta > M is not checked";
+    }
+    checks.push_back(fmt::format("Delta{} enters s' as {} * Delta{}; {}{}", c_p.input + 1, to_spec_string(D),
+                                 c_p.input + 1, cond,
+                                 d.spec.switching == "saturation" ? " (outside the boundary layer only)" : ""));
+  }
+  return checks;
+}
+
 // V = s^2/2 + sum F~^2/2 + sum theta~^2/2 along the thesis' model (F_a
 // unknown constants, Delta exogenous), derived from the law, with the checks
 // of what holds along the real plant.
@@ -367,7 +429,7 @@ Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
   const Spec& sys = *d.sys;
   const ChainedCoordinates& f = d.f;
   const IntegratorChain& ch = d.ch;
-  const size_t N = d.N, m = d.m;
+  const size_t N = d.N;
   const auto& pert = d.pert;
   const auto& c = d.c;
   const ControllerSpec& spec = d.spec;
@@ -382,17 +444,7 @@ Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
   vars.push_back(zeta);
   vars.insert(vars.end(), Fhat.begin(), Fhat.end());
   vars.insert(vars.end(), theta_hat.begin(), theta_hat.end());
-  std::vector<ex> v_plant(m);
-  for (size_t r = 0; r < m; ++r) v_plant[r] = thesis::flatten(d.v_applied[r], defs);
-  ex drive = 0;  // s times what Delta adds to s'
-  for (const auto& c_p : pert) {
-    v_plant[c_p.input] += c_p.regressor * c_p.theta;
-    if (c_p.has_delta) {
-      v_plant[c_p.input] += c_p.delta;
-      drive += d.ds_dv(c_p.input) * c_p.delta;
-    }
-  }
-  const std::vector<ex> true_rates = f.canonical_rates(v_plant);
+  const auto [true_rates, drive] = perturbed_plant(d);
   const ex s_x = thesis::flatten(s, defs), sw_x = thesis::flatten(thesis::switching(spec, s), defs);
   std::vector<symbol> Fc;
   std::vector<ex> F_x;
@@ -434,41 +486,9 @@ Certificate chain_certificate(const ChainDesign& d, const ControlLaw& law) {
   cert.checks.push_back(fmt::format("surface coefficients ({}) of {}: Hurwitz", cs,
                                     spec.poles.empty() ? fmt::format("(1 + lambda)^{}", N - 1)
                                                        : std::string("prod (lambda - p_i) over controller.poles")));
-  {
-    // s' along the real plant, no assumption: sum c_a F~_a + sum b_k theta~_k + Delta terms - eta sgn(s)
-    ex sdot = s_x.diff(zeta) * thesis::flatten(mode.internal_rates[0], defs), expected = -eta * sw_x + drive;
-    for (size_t q = 0; q < f.z.size(); ++q) sdot += s_x.diff(f.z[q]) * true_rates[q];
-    for (size_t i = 0; i < Fpos.size(); ++i) expected += c[Fpos[i]] * (F_x[i] - Fhat[i]);
-    for (size_t i = 0; i < est.size(); ++i)
-      expected += est[i]->regressor * d.ds_dv(est[i]->input) * (est[i]->theta - theta_hat[i]);
-    const bool exact = identically_zero(sdot - expected).zero;
-    NHGEN_ASSERT(exact, "thesis-chain: s' along the plant differs from the design");
-    cert.checks.push_back("s' = sum c_a F~_a + sum b_k theta~_k (+ Delta terms) - eta sgn(s) along the real plant: "
-                          "exact; only F~' = -F^' needs the assumption F_a' = 0");
-  }
+  cert.checks.push_back(exact_sdot_check(d, mode, s_x, sw_x, drive, true_rates, F_x));
   if (d.estimated) cert.checks.push_back("theta~' = -theta^' exactly: theta is constant (no assumption needed there)");
-  for (const auto& c_p : pert) {
-    if (!c_p.has_delta) continue;
-    const ex D = d.ds_dv(c_p.input);
-    const auto& sp = sys.perturbations;
-    auto it = std::find_if(sp.begin(), sp.end(), [&](const Perturbation& q) {
-      return q.input == fmt::format("v{}", c_p.input + 1) && q.expr;
-    });
-    std::string cond;
-    if (!is_a<numeric>(D)) {
-      cond = fmt::format("its coefficient {} depends on the state: eta > sup |coefficient| M is not checked",
-                         to_spec_string(D));
-    } else if (it->bound) {
-      const double M = *it->bound * std::fabs(ex_to<numeric>(D).to_double());
-      cond = fmt::format("|Delta{}| < M = {} gives V' <= -(eta - M)|s| - ...: eta = {} {} M", c_p.input + 1, M,
-                         eta.to_double(), eta.to_double() > M ? ">" : "<= (NOT satisfied)");
-    } else {
-      cond = "the spec gives no bound M: eta > M is not checked";
-    }
-    cert.checks.push_back(fmt::format("Delta{} enters s' as {} * Delta{}; {}{}", c_p.input + 1, to_spec_string(D),
-                                      c_p.input + 1, cond,
-                                      spec.switching == "saturation" ? " (outside the boundary layer only)" : ""));
-  }
+  for (const std::string& check : delta_checks(d)) cert.checks.push_back(check);
   {
     ex Vt, claimed_t;
     std::vector<ex> rates_t;

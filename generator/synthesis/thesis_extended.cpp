@@ -274,65 +274,70 @@ void add_extended_notes(ControlLaw& law, const SynthesisInput& in, const std::ve
                                     q.input));
 }
 
-}  // namespace
+// Y^(j) of design coordinate i: the state itself at order 1, else the chained jet.
+ex design_jet(const SynthesisInput& in, const ExtendedDesign& design, size_t i, int j) {
+  return in.sys.order == 1 ? ex(in.sys.state[i]) : ex(design.frame->jet(i, j));
+}
 
-ControlLaw thesis_extended(const SynthesisInput& in) {
-  const Spec& sys = in.sys;
-  const int p = sys.order;
+// The law's symbols and definitions: S = S0 + R, w = G^-1 (...), vb = the
+// bracket columns times their w.
+struct ExtendedTerms {
+  std::vector<numeric> c;  // surface coefficients, c_(p-1) = 1
+  std::vector<symbol> S, R, vhat, w, vb;
+  std::vector<ex> S0, nominal, Rrate;
+  std::vector<Definition> defs;
+};
+
+ExtendedTerms extended_terms(const SynthesisInput& in, const ExtendedDesign& design, const numeric& k,
+                             const numeric& eta) {
   const ControllerSpec& spec = in.controller;
-  GainReader g(spec);
-  const numeric k = to_rational(g.get("k", 1.0, "nominal gain: w0 = -G^-1 (... + k S0)"));
-  const numeric eta = to_rational(g.get("eta", 0.5, "switching gain: w_s = G^-1 (v^ - eta sgn(S))"));
-  const numeric gamma = to_rational(g.get("gamma", 1.0, "Gamma = gamma I in V = S^T S / 2 + v~^T Gamma v~ / 2"));
-  g.reject_unknown("thesis-extended");
-
-  // G and its exact inverse (sc form), then in the law's variables
-  ExtendedDesign design = extended_design(in);
-  std::optional<ChainedCoordinates>& frame = design.frame;
-  const std::vector<VectorField>& cols = design.cols;
-  const std::vector<std::string>& names = design.names;
-  const std::vector<std::vector<ex>>&G = design.G, &Gi = design.Gi;
-  const size_t n = cols.size(), m = sys.m();
-
-  // jets of the design coordinates: Y^(j) for coordinate i
-  auto jet = [&](size_t i, int j) -> ex { return p == 1 ? ex(sys.state[i]) : ex(frame->jet(i, j)); };
+  const int p = in.sys.order;
+  const size_t n = design.cols.size(), m = in.sys.m();
+  ExtendedTerms t;
   // S0 = sum_(j<p) c_j Y^(j), c_(p-1) = 1: 4.2.5 (S0 = x), 5.3.3.1 (2Y + Y'), 6.1.4 (Y + 2Y' + Y'')
   const std::vector<numeric> fallback = p == 1 ? std::vector<numeric>{1} : p == 2 ? std::vector<numeric>{2, 1}
                                                                                    : std::vector<numeric>{1, 2, 1};
-  const std::vector<numeric> c = thesis::surface_coefficients(spec, p - 1, fallback);
-
-  std::vector<symbol> S, R, vhat, w, vb;
+  t.c = thesis::surface_coefficients(spec, p - 1, fallback);
   for (size_t i = 0; i < n; ++i) {
-    S.emplace_back(fmt::format("S{}", i + 1));
-    R.emplace_back(fmt::format("R{}", i + 1));
-    vhat.emplace_back(fmt::format("v{}_hat", i + 1));
-    w.emplace_back(fmt::format("w{}", i + 1));
-    vb.emplace_back(fmt::format("vb{}", i + 1));
+    t.S.emplace_back(fmt::format("S{}", i + 1));
+    t.R.emplace_back(fmt::format("R{}", i + 1));
+    t.vhat.emplace_back(fmt::format("v{}_hat", i + 1));
+    t.w.emplace_back(fmt::format("w{}", i + 1));
+    t.vb.emplace_back(fmt::format("vb{}", i + 1));
   }
-  std::vector<ex> S0(n), nominal(n), Rrate(n);
+  t.S0.resize(n);
+  t.nominal.resize(n);
+  t.Rrate.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    for (int j = 0; j < p; ++j) S0[i] += c[j] * jet(i, j);
-    for (int j = 0; j + 1 < p; ++j) nominal[i] += c[j] * jet(i, j + 1);
+    for (int j = 0; j < p; ++j) t.S0[i] += t.c[j] * design_jet(in, design, i, j);
+    for (int j = 0; j + 1 < p; ++j) t.nominal[i] += t.c[j] * design_jet(in, design, i, j + 1);
     // 6.1.4 adds k sgn(S0) to the nominal S0' (w0 of (6.16)); R' = -nominal - G w0 = k S0 (+ k sgn(S0))
-    Rrate[i] = k * S0[i] + (p == 3 ? k * thesis::switching(spec, S0[i]) : ex(0));
+    t.Rrate[i] = k * t.S0[i] + (p == 3 ? k * thesis::switching(spec, t.S0[i]) : ex(0));
   }
-  std::vector<Definition> defs;
   for (size_t i = 0; i < n; ++i)
-    defs.push_back({S[i], S0[i] + R[i], fmt::format("sliding variable S{} = S0 + R", i + 1)});
+    t.defs.push_back({t.S[i], t.S0[i] + t.R[i], fmt::format("sliding variable S{} = S0 + R", i + 1)});
   for (size_t j = 0; j < n; ++j) {
     // w = w0 + w_s = G^-1 (-nominal - k S0 (- k sgn S0) + v^ - eta sgn(S))
     ex e = 0;
     for (size_t i = 0; i < n; ++i)
-      e += Gi[j][i] * (-nominal[i] - Rrate[i] + vhat[i] - eta * thesis::switching(spec, S[i]));
-    defs.push_back({w[j], e, j < m ? fmt::format("extended input w{} (applied)", j + 1)
-                                   : fmt::format("extended input w{} (bracket direction: never applied)", j + 1)});
+      e += design.Gi[j][i] * (-t.nominal[i] - t.Rrate[i] + t.vhat[i] - eta * thesis::switching(spec, t.S[i]));
+    t.defs.push_back({t.w[j], e, j < m ? fmt::format("extended input w{} (applied)", j + 1)
+                                       : fmt::format("extended input w{} (bracket direction: never applied)", j + 1)});
   }
   for (size_t i = 0; i < n; ++i) {
     ex e = 0;
-    for (size_t j = m; j < n; ++j) e += G[i][j] * w[j];
-    defs.push_back({vb[i], e, "the thesis' 'unknown' v = sum of the bracket columns times their w"});
+    for (size_t j = m; j < n; ++j) e += design.G[i][j] * t.w[j];
+    t.defs.push_back({t.vb[i], e, "the thesis' 'unknown' v = sum of the bracket columns times their w"});
   }
+  return t;
+}
 
+// The law: one mode, the integral terms and the estimates as internal states.
+ControlLaw extended_law(const SynthesisInput& in, const ExtendedDesign& design, const ExtendedTerms& t,
+                        const numeric& gamma) {
+  const Spec& sys = in.sys;
+  const int p = sys.order;
+  const size_t n = design.cols.size(), m = sys.m();
   ControlLaw law;
   law.method = "thesis-extended";
   law.title = fmt::format("thesis Method-1 (section {}): adaptive integral sliding mode on the Lie-bracket extended "
@@ -343,65 +348,82 @@ ControlLaw thesis_extended(const SynthesisInput& in) {
   law.order = p;
   law.state = sys.state;
   law.time = sys.time;
-  if (p > 1) law.common = frame->definitions;
-  for (size_t i = 0; i < n; ++i) law.internal.push_back({R[i], -S0[i], "integral term, R(0) = -S0(x(0)): S(0) = 0"});
-  for (size_t i = 0; i < n; ++i) law.internal.push_back({vhat[i], 0, fmt::format("estimate of v{}", i + 1)});
-  Mode mode = make_mode("aismc", "w = G^-1 (nominal + v^ - eta sgn S); the plant receives w1..wm", defs);
-  std::vector<ex> applied(w.begin(), w.begin() + m);
+  if (p > 1) law.common = design.frame->definitions;
+  for (size_t i = 0; i < n; ++i)
+    law.internal.push_back({t.R[i], -t.S0[i], "integral term, R(0) = -S0(x(0)): S(0) = 0"});
+  for (size_t i = 0; i < n; ++i) law.internal.push_back({t.vhat[i], 0, fmt::format("estimate of v{}", i + 1)});
+  Mode mode = make_mode("aismc", "w = G^-1 (nominal + v^ - eta sgn S); the plant receives w1..wm", t.defs);
+  std::vector<ex> applied(t.w.begin(), t.w.begin() + m);
   if (p == 1) {
     mode.inputs = applied;
   } else {
     mode.chained_inputs = applied;
-    mode.inputs = frame->physical_inputs(applied);
+    mode.inputs = design.frame->physical_inputs(applied);
   }
-  for (size_t i = 0; i < n; ++i) mode.internal_rates.push_back(Rrate[i]);
+  for (size_t i = 0; i < n; ++i) mode.internal_rates.push_back(t.Rrate[i]);
   // v~' = Gamma^-1 (S - Gamma v~), v^' = -v~' = (v - v^) - S / gamma, as printed
-  for (size_t i = 0; i < n; ++i) mode.internal_rates.push_back(vb[i] - vhat[i] - S[i] / gamma);
+  for (size_t i = 0; i < n; ++i) mode.internal_rates.push_back(t.vb[i] - t.vhat[i] - t.S[i] / gamma);
   law.modes = {mode};
   law.initial_mode = mode.name;
-  law.gains = g.used();
-  for (size_t i = 0; i < n; ++i) law.monitors.push_back({S[i].get_name(), S[i]});
-  for (size_t i = 0; i < n; ++i) law.monitors.push_back({vhat[i].get_name(), vhat[i]});
-  for (size_t i = 0; i < n; ++i) law.monitors.push_back({vb[i].get_name(), vb[i]});
+  for (size_t i = 0; i < n; ++i) law.monitors.push_back({t.S[i].get_name(), t.S[i]});
+  for (size_t i = 0; i < n; ++i) law.monitors.push_back({t.vhat[i].get_name(), t.vhat[i]});
+  for (size_t i = 0; i < n; ++i) law.monitors.push_back({t.vb[i].get_name(), t.vb[i]});
+  return law;
+}
 
-  // certificate along the thesis' model Y^(p) = G w - v with v an unknown constant (4.5, 4.6)
-  std::vector<symbol> X = p == 1 ? sys.state : frame->z;
-  std::vector<symbol> vars = X;
-  vars.insert(vars.end(), R.begin(), R.end());
-  vars.insert(vars.end(), vhat.begin(), vhat.end());
-  std::vector<ex> wx(n), vbx(n), Sx(n), swx(n);
-  for (size_t j = 0; j < n; ++j) wx[j] = thesis::flatten(w[j], defs);
+// Rates of the design coordinates under w = wx: every column of G acts,
+// minus v (the thesis' extended model, `v` given), or only the m inputs (the
+// real plant, `v` null).
+std::vector<ex> design_rates(const SynthesisInput& in, const ExtendedDesign& design, const std::vector<ex>& wx,
+                             const std::vector<symbol>* v) {
+  const int p = in.sys.order;
+  const size_t n = design.cols.size();
+  std::vector<ex> top(n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < (v ? n : in.sys.m()); ++j) top[i] += design.G[i][j] * wx[j];
+  if (v)
+    for (size_t i = 0; i < n; ++i) top[i] -= (*v)[i];
+  if (p == 1) return top;
+  std::vector<ex> r(design.frame->z.size());
   for (size_t i = 0; i < n; ++i) {
-    vbx[i] = thesis::flatten(vb[i], defs);
-    Sx[i] = thesis::flatten(S[i], defs);
-    swx[i] = thesis::flatten(thesis::switching(spec, S[i]), defs);
+    for (int j = 0; j + 1 < p; ++j) r[j * n + i] = design.frame->jet(i, j + 1);
+    r[(p - 1) * n + i] = top[i];
+  }
+  return r;
+}
+
+// V = S^T S / 2 + v~^T Gamma v~ / 2 along the thesis' model Y^(p) = G w - v
+// with v an unknown constant (4.5, 4.6), and what holds along the real plant.
+Certificate extended_certificate(const SynthesisInput& in, const ExtendedDesign& design, const ExtendedTerms& t,
+                                 const ControlLaw& law, const numeric& eta, const numeric& gamma) {
+  const Spec& sys = in.sys;
+  const ControllerSpec& spec = in.controller;
+  const int p = sys.order;
+  const size_t n = design.cols.size();
+  const std::vector<Definition>& defs = t.defs;
+  std::vector<symbol> X = p == 1 ? sys.state : design.frame->z;
+  std::vector<symbol> vars = X;
+  vars.insert(vars.end(), t.R.begin(), t.R.end());
+  vars.insert(vars.end(), t.vhat.begin(), t.vhat.end());
+  std::vector<ex> wx(n), vbx(n), Sx(n), swx(n);
+  for (size_t j = 0; j < n; ++j) wx[j] = thesis::flatten(t.w[j], defs);
+  for (size_t i = 0; i < n; ++i) {
+    vbx[i] = thesis::flatten(t.vb[i], defs);
+    Sx[i] = thesis::flatten(t.S[i], defs);
+    swx[i] = thesis::flatten(thesis::switching(spec, t.S[i]), defs);
   }
   std::vector<symbol> vc;
   for (size_t i = 0; i < n; ++i) vc.emplace_back(fmt::format("v{}", i + 1));
-  // plant rates for the extended model (bracket inputs act, minus v) or the real plant
-  auto plant = [&](bool extended) {
-    std::vector<ex> top(n);
-    for (size_t i = 0; i < n; ++i)
-      for (size_t j = 0; j < (extended ? n : m); ++j) top[i] += G[i][j] * wx[j];
-    if (extended)
-      for (size_t i = 0; i < n; ++i) top[i] -= vc[i];
-    if (p == 1) return top;
-    std::vector<ex> r(frame->z.size());
-    for (size_t i = 0; i < n; ++i) {
-      for (int j = 0; j + 1 < p; ++j) r[j * n + i] = frame->jet(i, j + 1);
-      r[(p - 1) * n + i] = top[i];
-    }
-    return r;
-  };
+  auto plant = [&](bool extended) { return design_rates(in, design, wx, extended ? &vc : nullptr); };
   auto build = [&](const std::vector<ex>& v, bool extended, ex& V, std::vector<ex>& rates, ex& claimed) {
     rates = plant(extended);
-    for (size_t i = 0; i < n; ++i) rates.push_back(thesis::flatten(Rrate[i], defs));
-    for (size_t i = 0; i < n; ++i) rates.push_back(v[i] - vhat[i] - Sx[i] / gamma);
+    for (size_t i = 0; i < n; ++i) rates.push_back(thesis::flatten(t.Rrate[i], defs));
+    for (size_t i = 0; i < n; ++i) rates.push_back(v[i] - t.vhat[i] - Sx[i] / gamma);
     V = 0;
     claimed = 0;
     for (size_t i = 0; i < n; ++i) {
-      V += Sx[i] * Sx[i] / 2 + gamma * pow(v[i] - vhat[i], 2) / 2;
-      claimed += -eta * Sx[i] * swx[i] - gamma * pow(v[i] - vhat[i], 2);
+      V += Sx[i] * Sx[i] / 2 + gamma * pow(v[i] - t.vhat[i], 2) / 2;
+      claimed += -eta * Sx[i] * swx[i] - gamma * pow(v[i] - t.vhat[i], 2);
     }
   };
   ex V, claimed;
@@ -414,35 +436,48 @@ ControlLaw thesis_extended(const SynthesisInput& in) {
       "covers S and v~ = v - v^ under the thesis' assumption v' = 0; not the plant state: the plant receives only "
       "w1..wm, the bracket components of w act on no input direction, so S -> 0 and v~ -> 0 do not give x -> 0 "
       "(docs/thesis-methods.md, stabilizers.md 1.5)");
-  cert.checks.push_back(fmt::format("G = {}: G G^-1 = I exactly", name_list(names)));
+  cert.checks.push_back(fmt::format("G = {}: G G^-1 = I exactly", name_list(design.names)));
   if (p > 1) {
     std::string cs;
-    for (int j = 0; j < p; ++j) cs += (j ? ", " : "") + to_spec_string(c[j]);
+    for (int j = 0; j < p; ++j) cs += (j ? ", " : "") + to_spec_string(t.c[j]);
     cert.checks.push_back(fmt::format("surface coefficients ({}) (c_{} = 1): Hurwitz", cs, p - 1));
   }
-  {
-    ex Vt, claimed_t;
-    std::vector<ex> rates_t;
-    build(vbx, false, Vt, rates_t, claimed_t);
-    ex residual = -claimed_t;
-    for (size_t i = 0; i < vars.size(); ++i) residual += DropDerivatives{}(Vt.diff(vars[i])) * rates_t[i];
-    cert.checks.push_back(thesis::true_loop_residual(sys, residual, thesis::reset_values(sys, law.common, law.internal),
-                                                     "v depends on the state and on v^ through w"));
-    // S' along the real plant, no assumption: the plant lacks exactly G_b w_b = v
-    const std::vector<ex> real = plant(false);
-    bool exact = true;
-    for (size_t i = 0; i < n; ++i) {
-      ex sdot = Sx[i].diff(R[i]) * thesis::flatten(Rrate[i], defs);
-      for (size_t q = 0; q < X.size(); ++q) sdot += Sx[i].diff(X[q]) * real[q];
-      exact = exact && identically_zero(sdot + eta * swx[i] + vbx[i] - vhat[i]).zero;
-    }
-    NHGEN_ASSERT(exact, "thesis-extended: S' along the plant differs from the design");
-    cert.checks.push_back("S' = -eta sgn(S) - (v - v^) along the real plant: exact; only v~' = -v^' needs the "
-                          "assumption v' = 0");
+  ex Vt, claimed_t;
+  std::vector<ex> rates_t;
+  build(vbx, false, Vt, rates_t, claimed_t);
+  ex residual = -claimed_t;
+  for (size_t i = 0; i < vars.size(); ++i) residual += DropDerivatives{}(Vt.diff(vars[i])) * rates_t[i];
+  cert.checks.push_back(thesis::true_loop_residual(sys, residual, thesis::reset_values(sys, law.common, law.internal),
+                                                   "v depends on the state and on v^ through w"));
+  // S' along the real plant, no assumption: the plant lacks exactly G_b w_b = v
+  const std::vector<ex> real = plant(false);
+  bool exact = true;
+  for (size_t i = 0; i < n; ++i) {
+    ex sdot = Sx[i].diff(t.R[i]) * thesis::flatten(t.Rrate[i], defs);
+    for (size_t q = 0; q < X.size(); ++q) sdot += Sx[i].diff(X[q]) * real[q];
+    exact = exact && identically_zero(sdot + eta * swx[i] + vbx[i] - t.vhat[i]).zero;
   }
-  law.certificates.push_back(cert);
+  NHGEN_ASSERT(exact, "thesis-extended: S' along the plant differs from the design");
+  cert.checks.push_back("S' = -eta sgn(S) - (v - v^) along the real plant: exact; only v~' = -v^' needs the "
+                        "assumption v' = 0");
+  return cert;
+}
 
-  add_extended_notes(law, in, cols);
+}  // namespace
+
+ControlLaw thesis_extended(const SynthesisInput& in) {
+  GainReader g(in.controller);
+  const numeric k = to_rational(g.get("k", 1.0, "nominal gain: w0 = -G^-1 (... + k S0)"));
+  const numeric eta = to_rational(g.get("eta", 0.5, "switching gain: w_s = G^-1 (v^ - eta sgn(S))"));
+  const numeric gamma = to_rational(g.get("gamma", 1.0, "Gamma = gamma I in V = S^T S / 2 + v~^T Gamma v~ / 2"));
+  g.reject_unknown("thesis-extended");
+
+  const ExtendedDesign design = extended_design(in);  // G and its exact inverse (sc form), in the law's variables
+  const ExtendedTerms terms = extended_terms(in, design, k, eta);
+  ControlLaw law = extended_law(in, design, terms, gamma);
+  law.gains = g.used();
+  law.certificates.push_back(extended_certificate(in, design, terms, law, eta, gamma));
+  add_extended_notes(law, in, design.cols);
   return law;
 }
 
