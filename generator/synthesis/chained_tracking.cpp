@@ -260,45 +260,19 @@ Admissible check_admissible(const Spec& sys, const ChainedCoordinates& f, const 
   return adm;
 }
 
-}  // namespace
+// The chained inputs v1 = v1d - k1 e1, v_(j+1) = v_(j+1)d - a K_j (sigma^l e)
+// (each chain's integrators in tau, K by Ackermann), and the certificate:
+// V = e1^2/2 + sum xi^T P xi with V' = -k1 e1^2 - a |xi|^2 on e1 = 0.
+struct TrackingFeedback {
+  std::vector<ex> v;
+  Certificate cert;
+};
 
-ControlLaw chained_tracking(const SynthesisInput& in) {
-  const Spec& sys = in.sys;
-  const symbol& t = sys.time;
-  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
-  GainReader g(in.controller);
-  const numeric k1 = to_rational(g.positive("k1", 1.0, "v1 = v1d - k1 e1: rate of the generator's error"));
-  const numeric pole = to_rational(g.positive("pole", 1.0, "each chain's error in tau: poles at -pole, (s + pole)^L"));
-  g.reject_unknown("chained-tracking");
-
-  const FlatOutputs outputs = flat_outputs(sys, f);
-  std::vector<ex> zd, vd;
-  flat_reference(sys, f, outputs, zd, vd);
-  const Admissible adm = check_admissible(sys, f, outputs, zd, vd);
-  const double vmin = adm.vmin, sign = adm.sign;
-  const double T = sys.simulation ? sys.simulation->t_final : 20.0;
-  const numeric sigma(static_cast<int>(sign));
+TrackingFeedback tracking_feedback(const ChainedCoordinates& f, const std::vector<symbol>& e,
+                                   const std::vector<ex>& vd, const symbol& a, const numeric& k1,
+                                   const numeric& pole, const numeric& sigma, double vmin) {
   const size_t nz = f.z.size();
-
-  ControlLaw law;
-  law.method = "chained-tracking";
-  law.title = "tracking of the flat outputs in chained form (backstepping in the time tau' = |v1d|)";
-  law.claim = "exponential tracking of the reference chained state while |v1d| >= a_min > 0 (local: a cascade through e1)";
-  law.state = sys.state;
-  law.time = t;
-  law.common = f.definitions;
-  std::vector<symbol> e;
-  for (size_t i = 0; i < nz; ++i) {
-    symbol d(f.z[i].get_name() + "_d"), ei("e" + std::to_string(i + 1));
-    law.common.push_back({d, zd[i], "reference chained coordinate"});
-    law.common.push_back({ei, f.z[i] - d, "tracking error"});
-    e.push_back(ei);
-  }
-  symbol a("a_d");
-  law.common.push_back({a, sigma * vd[0], "|v1d|, the reference's generator speed"});
-
-  // per chain: A, b of the integrator chain in tau, K by Ackermann, the Lyapunov check
-  std::vector<ex> v(sys.m());
+  std::vector<ex> v(f.chains.size() + 1);
   v[0] = vd[0] - k1 * e[0];
   ex V = e[0] * e[0] / 2, claimed = -k1 * e[0] * e[0];
   symbol as("a"), w("w");
@@ -354,7 +328,50 @@ ControlLaw chained_tracking(const SynthesisInput& in) {
       "claim; the plant follows the chained form while x stays where the transformation is valid",
       vmin);
   cert.checks = checks;
-  law.certificates.push_back(cert);
+  return {v, cert};
+}
+
+}  // namespace
+
+ControlLaw chained_tracking(const SynthesisInput& in) {
+  const Spec& sys = in.sys;
+  const symbol& t = sys.time;
+  ChainedCoordinates f = chained_coordinates(sys, *in.chained);
+  GainReader g(in.controller);
+  const numeric k1 = to_rational(g.positive("k1", 1.0, "v1 = v1d - k1 e1: rate of the generator's error"));
+  const numeric pole = to_rational(g.positive("pole", 1.0, "each chain's error in tau: poles at -pole, (s + pole)^L"));
+  g.reject_unknown("chained-tracking");
+
+  const FlatOutputs outputs = flat_outputs(sys, f);
+  std::vector<ex> zd, vd;
+  flat_reference(sys, f, outputs, zd, vd);
+  const Admissible adm = check_admissible(sys, f, outputs, zd, vd);
+  const double vmin = adm.vmin, sign = adm.sign;
+  const double T = sys.simulation ? sys.simulation->t_final : 20.0;
+  const numeric sigma(static_cast<int>(sign));
+  const size_t nz = f.z.size();
+
+  ControlLaw law;
+  law.method = "chained-tracking";
+  law.title = "tracking of the flat outputs in chained form (backstepping in the time tau' = |v1d|)";
+  law.claim = "exponential tracking of the reference chained state while |v1d| >= a_min > 0 (local: a cascade through e1)";
+  law.state = sys.state;
+  law.time = t;
+  law.common = f.definitions;
+  std::vector<symbol> e;
+  for (size_t i = 0; i < nz; ++i) {
+    symbol d(f.z[i].get_name() + "_d"), ei("e" + std::to_string(i + 1));
+    law.common.push_back({d, zd[i], "reference chained coordinate"});
+    law.common.push_back({ei, f.z[i] - d, "tracking error"});
+    e.push_back(ei);
+  }
+  symbol a("a_d");
+  law.common.push_back({a, sigma * vd[0], "|v1d|, the reference's generator speed"});
+
+  // per chain: A, b of the integrator chain in tau, K by Ackermann, the Lyapunov check
+  const TrackingFeedback fb = tracking_feedback(f, e, vd, a, k1, pole, sigma, vmin);
+  const std::vector<ex>& v = fb.v;
+  law.certificates.push_back(fb.cert);
 
   Mode track = make_mode("track", "follow the reference: feed-forward plus the error feedback");
   track.chained_inputs = v;

@@ -81,6 +81,38 @@ std::vector<std::vector<std::vector<double>>> zoh_plan_coefficients(size_t L, do
   return coef;
 }
 
+// Chain j's plan at the switch: M(alpha, beta) c = -exp(U(T) N) xbar for the
+// latched coefficients c (W(s) = alpha (1 - s) + beta (1 - cos 2 pi s)); M
+// from the held-input sums (zoh) or the continuous-time integrals.
+LatchSolve chain_plan(const ChainedCoordinates& f, size_t j, const ex& alpha, const ex& beta, bool zoh, double T,
+                      double dt, const std::vector<int>& targets) {
+  const auto& chain = f.chains[j];
+  const size_t L = chain.size();
+  const ex z1 = f.jet(0, 0);
+  LatchSolve ls;
+  const auto coef = zoh ? zoh_plan_coefficients(L, T, dt) : std::vector<std::vector<std::vector<double>>>{};
+  for (size_t i = 0; i < L; ++i) {
+    for (size_t m = 0; m < L; ++m) {
+      ex Mim = 0;
+      if (zoh) {
+        for (size_t q = 0; q <= i; ++q) Mim += coef[i][m][q] * pow(alpha, q) * pow(-beta, i - q);
+        ls.matrix.push_back(Mim);
+        continue;
+      }
+      for (size_t e = 0; e <= i; ++e)
+        Mim += binomial(numeric(i), numeric(e)) * pow(alpha, e) * pow(beta, i - e) *
+               plan_integral(static_cast<int>(e), static_cast<int>(i - e), static_cast<int>(m));
+      ls.matrix.push_back(T / factorial(static_cast<int>(i)) * Mim);
+    }
+    // free response: exp(U(T) N) xbar, U(T) = -z1
+    ex free = 0;
+    for (size_t l = 0; l <= i; ++l) free += pow(-z1, i - l) / factorial(static_cast<int>(i - l)) * f.jet(chain[l], 0);
+    ls.rhs.push_back(-free);
+  }
+  ls.targets = targets;
+  return ls;
+}
+
 }  // namespace
 
 ControlLaw puol(const SynthesisInput& in) {
@@ -132,32 +164,8 @@ ControlLaw puol(const SynthesisInput& in) {
   const ex alpha = -z1, beta = -a * max2(rho, 1e-12);
   Transition replan{"plan", t - tk - T * (1 - 1e-9), "a period is over: measure and re-plan", {}, {}};
   replan.latches = {{0, t}, {1, z1}, {2, rho}};
-  for (size_t j = 0; j < f.chains.size(); ++j) {
-    const auto& chain = f.chains[j];
-    const size_t L = chain.size();
-    LatchSolve ls;
-    const auto coef = zoh ? zoh_plan_coefficients(L, T, dt) : std::vector<std::vector<std::vector<double>>>{};
-    for (size_t i = 0; i < L; ++i) {
-      for (size_t m = 0; m < L; ++m) {
-        ex Mim = 0;
-        if (zoh) {
-          for (size_t q = 0; q <= i; ++q) Mim += coef[i][m][q] * pow(alpha, q) * pow(-beta, i - q);
-          ls.matrix.push_back(Mim);
-          continue;
-        }
-        for (size_t e = 0; e <= i; ++e)
-          Mim += binomial(numeric(i), numeric(e)) * pow(alpha, e) * pow(beta, i - e) *
-                 plan_integral(static_cast<int>(e), static_cast<int>(i - e), static_cast<int>(m));
-        ls.matrix.push_back(T / factorial(static_cast<int>(i)) * Mim);
-      }
-      // free response: exp(U(T) N) xbar, U(T) = -z1
-      ex free = 0;
-      for (size_t l = 0; l <= i; ++l) free += pow(-z1, i - l) / factorial(static_cast<int>(i - l)) * f.jet(chain[l], 0);
-      ls.rhs.push_back(-free);
-    }
-    ls.targets = coeff_index[j];
-    replan.solves.push_back(ls);
-  }
+  for (size_t j = 0; j < f.chains.size(); ++j)
+    replan.solves.push_back(chain_plan(f, j, alpha, beta, zoh, T, dt, coeff_index[j]));
   Mode plan = make_mode("plan", "follow the planned manoeuvre; re-plan at every period");
   plan.chained_inputs = v;
   plan.inputs = f.physical_inputs(v);

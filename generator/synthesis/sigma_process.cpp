@@ -245,6 +245,70 @@ Mode open_loop_mode(const ChainedCoordinates& f, size_t m, double T_ol, const ex
   return open;
 }
 
+// The sigma phase: v1 = -k z1, each head -K xi on its chain's sigma
+// coordinates, and its certificate V = z1^2/2 + sum xi^T P xi with
+// V' = -k z1^2 - |xi|^2 along the chained form.
+struct SigmaPhase {
+  std::vector<Definition> xi_defs;
+  std::vector<ex> v_sigma;
+  Certificate cert;
+};
+
+SigmaPhase sigma_phase(const SynthesisInput& in, const ChainedCoordinates& f, const SigmaGains& g) {
+  const numeric& k = g.k;
+  const ex z1 = f.jet(0, 0);
+  const Spec& sys = in.sys;
+  std::vector<Definition> xi_defs;
+  std::vector<ex> v_sigma(sys.m());
+  v_sigma[0] = -k * z1;
+  size_t total = 0, longest = 0;
+  for (const auto& ch : f.chains) total += ch.size(), longest = std::max(longest, ch.size());
+  std::vector<std::string> checks;
+  ex V = z1 * z1 / 2, claimed = -k * z1 * z1;
+  for (size_t j = 0, offset = 0; j < f.chains.size(); offset += f.chains[j].size(), ++j) {
+    ChainDesign d = design_chain(in, f, g, j, offset, total, longest);
+    xi_defs.insert(xi_defs.end(), d.xi_defs.begin(), d.xi_defs.end());
+    v_sigma[j + 1] = d.v;
+    checks.insert(checks.end(), d.checks.begin(), d.checks.end());
+    V += d.V;
+    claimed += d.claimed;
+  }
+
+  // certificate: V = z1^2/2 + sum xi^T P xi, V' = -k z1^2 - |xi|^2 in the sigma phase
+  std::vector<ex> rates_sigma = f.canonical_rates([&] {
+    std::vector<ex> v = v_sigma;
+    exmap defs;
+    for (const auto& d : xi_defs) defs[d.symbol] = d.value;
+    for (auto& e : v) e = e.subs(defs);
+    return v;
+  }());
+  Certificate cert = lyapunov_certificate(
+      "sigma phase: z1 and the sigma coordinates", V, f.z, rates_sigma, claimed,
+      "the chained form in the sigma phase (v1 = -k z1, heads = -K xi), valid where z1 != 0",
+      "covers the sigma phase on z1 != 0: z1 = z1(0) e^(-kt), xi -> 0 exponentially, hence every chained "
+      "coordinate z_ji = xi_ji z1^(i-1) -> 0; the pre-phase (bounded, finite time) and the hold latch are not covered; "
+      "the plant follows the chained form while x stays where the transformation is valid (the simulator monitors "
+      "the domain and the singular set)");
+  cert.checks = checks;
+  return {xi_defs, v_sigma, cert};
+}
+
+// When the sigma phase starts, and how the supervisor picks the pre-phase.
+void add_sigma_notes(ControlLaw& law, const SigmaGains& g, const std::vector<PrePhase>& pre) {
+  law.notes.push_back(fmt::format("sigma phase starts when dir z1 >= c = max(c_min, kappa * max |z_ji|^(1/i)) = "
+                                  "max({}, {} * ...); pre-phase v1 = dir travel / T_ol for T_ol = {} s (direction {}: {})",
+                                  g.c_min, g.kappa, g.T_ol, g.pre_dir,
+                                  g.pre_dir != 0 ? "z1 travels from z1(t0) to dir c" : "away from z1 = 0, by c"));
+  if (g.plan) {
+    std::string names;
+    for (const auto& p : pre) names += (names.empty() ? "" : ", ") + p.name;
+    law.notes.push_back(fmt::format(
+        "the supervisor plans every pre-phase: it predicts {} on the nominal model for {:g} s each and runs the first "
+        "that stays in the domain and away from the singular set (or the one that stayed longest); the monitor "
+        "pre_phase says which (plan: 0 turns this off)", names, g.horizon));
+  }
+}
+
 }  // namespace
 
 ControlLaw sigma_process(const SynthesisInput& in) {
@@ -253,7 +317,6 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   GainReader reader(in.controller);
   const SigmaGains g = read_gains(reader, f, in.controller.robust == "ism");
   reader.reject_unknown("sigma-process");
-  const numeric& k = g.k;
 
   ControlLaw law;
   law.method = "sigma-process";
@@ -295,21 +358,9 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   }
 
   // sigma coordinates and the LTI model per chain
-  std::vector<Definition> xi_defs;
-  std::vector<ex> v_sigma(sys.m());
-  v_sigma[0] = -k * z1;
-  size_t total = 0, longest = 0;
-  for (const auto& ch : f.chains) total += ch.size(), longest = std::max(longest, ch.size());
-  std::vector<std::string> checks;
-  ex V = z1 * z1 / 2, claimed = -k * z1 * z1;
-  for (size_t j = 0, offset = 0; j < f.chains.size(); offset += f.chains[j].size(), ++j) {
-    ChainDesign d = design_chain(in, f, g, j, offset, total, longest);
-    xi_defs.insert(xi_defs.end(), d.xi_defs.begin(), d.xi_defs.end());
-    v_sigma[j + 1] = d.v;
-    checks.insert(checks.end(), d.checks.begin(), d.checks.end());
-    V += d.V;
-    claimed += d.claimed;
-  }
+  const SigmaPhase phase = sigma_phase(in, f, g);
+  const std::vector<Definition>& xi_defs = phase.xi_defs;
+  const std::vector<ex>& v_sigma = phase.v_sigma;
 
   // modes
   Mode open = open_loop_mode(f, sys.m(), g.T_ol, t, t0, c, dir, travel, mp);
@@ -331,35 +382,8 @@ ControlLaw sigma_process(const SynthesisInput& in) {
   law.monitors = {{"rho", rho}};  // z1 is logged with the chained state already
   if (g.plan) law.monitors.push_back({"pre_phase", choice});
 
-  // certificate: V = z1^2/2 + sum xi^T P xi, V' = -k z1^2 - |xi|^2 in the sigma phase
-  std::vector<ex> rates_sigma = f.canonical_rates([&] {
-    std::vector<ex> v = v_sigma;
-    exmap defs;
-    for (const auto& d : xi_defs) defs[d.symbol] = d.value;
-    for (auto& e : v) e = e.subs(defs);
-    return v;
-  }());
-  Certificate cert = lyapunov_certificate(
-      "sigma phase: z1 and the sigma coordinates", V, f.z, rates_sigma, claimed,
-      "the chained form in the sigma phase (v1 = -k z1, heads = -K xi), valid where z1 != 0",
-      "covers the sigma phase on z1 != 0: z1 = z1(0) e^(-kt), xi -> 0 exponentially, hence every chained "
-      "coordinate z_ji = xi_ji z1^(i-1) -> 0; the pre-phase (bounded, finite time) and the hold latch are not covered; "
-      "the plant follows the chained form while x stays where the transformation is valid (the simulator monitors "
-      "the domain and the singular set)");
-  cert.checks = checks;
-  law.certificates.push_back(cert);
-  law.notes.push_back(fmt::format("sigma phase starts when dir z1 >= c = max(c_min, kappa * max |z_ji|^(1/i)) = "
-                                  "max({}, {} * ...); pre-phase v1 = dir travel / T_ol for T_ol = {} s (direction {}: {})",
-                                  g.c_min, g.kappa, g.T_ol, g.pre_dir,
-                                  g.pre_dir != 0 ? "z1 travels from z1(t0) to dir c" : "away from z1 = 0, by c"));
-  if (g.plan) {
-    std::string names;
-    for (const auto& p : pre) names += (names.empty() ? "" : ", ") + p.name;
-    law.notes.push_back(fmt::format(
-        "the supervisor plans every pre-phase: it predicts {} on the nominal model for {:g} s each and runs the first "
-        "that stays in the domain and away from the singular set (or the one that stayed longest); the monitor "
-        "pre_phase says which (plan: 0 turns this off)", names, g.horizon));
-  }
+  law.certificates.push_back(phase.cert);
+  add_sigma_notes(law, g, pre);
   return law;
 }
 
