@@ -59,37 +59,10 @@ std::string json_chained(const Spec& sys, const ChainedForm& c) {
   return j.dump(2) + "\n";
 }
 
-std::string json_report(const Spec& sys, const AnalysisReport& r) {
-  const LarcReport& L = r.larc;
-  json j;
-  j["system"] = sys.name;
-  j["n"] = sys.n();
-  j["order"] = sys.order;
-  j["state"] = sys.state_names;
-  j["inputs"] = sys.input_names;
-  json fields = json::array();
-  for (const auto& g : L.generators) fields.push_back(field_json(g));
-  j["fields"] = fields;
-  json brackets = json::array();
-  for (const auto& b : L.brackets) brackets.push_back(field_json(b));
-  json larc;
-  larc["holds"] = L.verdict == Verdict::kUndecided ? json(nullptr) : json(L.verdict == Verdict::kHolds);
-  larc["verdict"] = verdict_name(L.verdict);
-  larc["reason"] = L.reason;
-  larc["depth_bound"] = L.depth_bound;
-  larc["depth_reached"] = L.depth_reached;
-  larc["generic_closed"] = L.generic_closed;
-  larc["generic_rank"] = L.generic_rank;
-  larc["depth"] = L.depth;
-  larc["max_depth"] = L.max_depth;
-  larc["accessibility"] = L.with_drift;
-  larc["basis"] = L.basis;
-  larc["determinant"] = L.has_determinant ? json(to_spec_string(L.determinant)) : json(nullptr);
-  json rbd = json::array();
-  for (const auto& [d, rk] : L.rank_by_depth) rbd.push_back({{"depth", d}, {"rank", rk}});
-  larc["rank_by_depth"] = rbd;
-  larc["brackets"] = brackets;
-  larc["vanishing"] = L.vanishing;
+namespace {
+
+// The singular set: each factor, where it lies, and what resolves it.
+void add_singular_set(const LarcReport& L, json& larc) {
   json singular = json::array(), resolved = json::array(), unresolved = json::array(), outside = json::array();
   json details = json::array();
   for (const auto& f : L.singular) {
@@ -123,18 +96,10 @@ std::string json_report(const Spec& sys, const AnalysisReport& r) {
   larc["unresolved"] = unresolved;
   larc["outside_domain"] = outside;
   larc["singular_factors"] = details;
-  larc["rank_exact"] = L.rank_exact;
-  larc["rank_points"] = L.rank_points;
-  larc["rank_seed"] = L.seed;
-  json box = json::object();
-  for (size_t i = 0; i < sys.n() && i < L.samples.box.size(); ++i)
-    box[sys.state_names[i]] = {L.samples.box[i].first, L.samples.box[i].second};
-  larc["samples"] = {{"seed", L.samples.seed},
-                     {"count", L.samples.count},
-                     {"min_singular_value", L.samples.min_singular_value},
-                     {"rank_deficient", L.samples.rank_deficient},
-                     {"undefined", L.samples.undefined},
-                     {"box", box}};
+}
+
+// The rest points' ranks, depth by depth.
+json equilibria_json(const Spec& sys, const LarcReport& L) {
   json eq = json::array();
   for (const auto& e : L.equilibria) {
     json pt = json::object();
@@ -152,9 +117,63 @@ std::string json_report(const Spec& sys, const AnalysisReport& r) {
                   {"exact", e.exact},
                   {"stopped", e.stopped}});
   }
-  larc["equilibria"] = eq;
+  return eq;
+}
+
+// The verdict with its evidence: brackets, ranks, singular set, samples, rest points.
+json larc_json(const Spec& sys, const LarcReport& L) {
+  json brackets = json::array();
+  for (const auto& b : L.brackets) brackets.push_back(field_json(b));
+  json larc;
+  larc["holds"] = L.verdict == Verdict::kUndecided ? json(nullptr) : json(L.verdict == Verdict::kHolds);
+  larc["verdict"] = verdict_name(L.verdict);
+  larc["reason"] = L.reason;
+  larc["depth_bound"] = L.depth_bound;
+  larc["depth_reached"] = L.depth_reached;
+  larc["generic_closed"] = L.generic_closed;
+  larc["generic_rank"] = L.generic_rank;
+  larc["depth"] = L.depth;
+  larc["max_depth"] = L.max_depth;
+  larc["accessibility"] = L.with_drift;
+  larc["basis"] = L.basis;
+  larc["determinant"] = L.has_determinant ? json(to_spec_string(L.determinant)) : json(nullptr);
+  json rbd = json::array();
+  for (const auto& [d, rk] : L.rank_by_depth) rbd.push_back({{"depth", d}, {"rank", rk}});
+  larc["rank_by_depth"] = rbd;
+  larc["brackets"] = brackets;
+  larc["vanishing"] = L.vanishing;
+  add_singular_set(L, larc);
+  larc["rank_exact"] = L.rank_exact;
+  larc["rank_points"] = L.rank_points;
+  larc["rank_seed"] = L.seed;
+  json box = json::object();
+  for (size_t i = 0; i < sys.n() && i < L.samples.box.size(); ++i)
+    box[sys.state_names[i]] = {L.samples.box[i].first, L.samples.box[i].second};
+  larc["samples"] = {{"seed", L.samples.seed},
+                     {"count", L.samples.count},
+                     {"min_singular_value", L.samples.min_singular_value},
+                     {"rank_deficient", L.samples.rank_deficient},
+                     {"undefined", L.samples.undefined},
+                     {"box", box}};
+  larc["equilibria"] = equilibria_json(sys, L);
   larc["notes"] = L.notes;
-  j["larc"] = larc;
+  return larc;
+}
+
+}  // namespace
+
+std::string json_report(const Spec& sys, const AnalysisReport& r) {
+  const LarcReport& L = r.larc;
+  json j;
+  j["system"] = sys.name;
+  j["n"] = sys.n();
+  j["order"] = sys.order;
+  j["state"] = sys.state_names;
+  j["inputs"] = sys.input_names;
+  json fields = json::array();
+  for (const auto& g : L.generators) fields.push_back(field_json(g));
+  j["fields"] = fields;
+  j["larc"] = larc_json(sys, L);
   json cons = json::array();
   if (r.constraints) {
     for (const auto& c : r.constraints->each)
