@@ -247,6 +247,10 @@ class LarcCheck {
   bool prove_invariant(SingularFactor& f, const std::vector<exmap>& branches, const std::string& fname);
   std::vector<RankProbe> probes_on(SingularFactor& f, const std::vector<exmap>& branches);
   void check_rest_points();
+  std::vector<std::pair<std::string, std::vector<ex>>> rest_point_candidates() const;
+  bool is_rest_point(const std::vector<ex>& x) const;
+  SamplePoint exact_point_at(const std::vector<ex>& x);
+  PointCheck rank_at_rest_point(const std::string& label, const std::vector<ex>& x);
   void list_fields();
   void decide_verdict();
 
@@ -755,106 +759,117 @@ void LarcCheck::restore_rank_on_factors() {
   }
 }
 
+// With drift: the rest points the spec names (the origin, each initial
+// condition's), the brackets' rank evaluated exactly there.
 void LarcCheck::check_rest_points() {
-  // with drift: the rest points the spec names, brackets evaluated exactly there
-  if (rep.with_drift && rep.generic_rank == n) {
-    std::vector<std::pair<std::string, std::vector<ex>>> candidates;
-    candidates.emplace_back("the origin", std::vector<ex>(n, ex(0)));
-    if (sys.simulation) {
-      const auto& ics = sys.simulation->initial_conditions;
-      for (size_t k = 0; k < ics.size(); ++k) {
-        if (ics[k].size() != n) continue;
-        // the rest point of x0: the states that enter the drift outside
-        // trigonometric functions set to 0 (order p: the velocities)
-        std::vector<ex> x = ics[k];
-        for (size_t i = 0; i < n; ++i) {
-          bool plain = sys.order > 1 ? i >= sys.config_names.size() : false;
-          if (sys.order == 1)
-            for (const ex& c : gens[0]) plain = plain || c.has(sys.state[i]);
-          if (plain) x[i] = 0;
-        }
-        candidates.emplace_back(fmt::format("the rest point of initial condition {}", k + 1), x);
-      }
+  if (!rep.with_drift || rep.generic_rank != n) return;
+  for (const auto& [label, x] : rest_point_candidates()) {
+    bool dup = false;
+    for (const auto& e : rep.equilibria) {
+      bool same = true;
+      for (size_t i = 0; i < n; ++i) same = same && (e.point[i] - x[i]).is_zero();
+      dup = dup || same;
     }
-    auto box = domain_box(sys);
-    exmap pv = sys.parameter_values();
-    for (const auto& [label, x] : candidates) {
-      bool dup = false;
-      for (const auto& e : rep.equilibria) {
-        bool same = true;
-        for (size_t i = 0; i < n; ++i) same = same && (e.point[i] - x[i]).is_zero();
-        dup = dup || same;
-      }
-      if (dup) continue;
-      // in the open domain box, and the drift vanishes there (exactly)
-      bool inside = true;
-      exmap at = pv;
-      for (size_t i = 0; i < n; ++i) {
-        if (!is_a<numeric>(evalf(x[i]))) inside = false;
-        else {
-          double v = ex_to<numeric>(evalf(x[i])).to_double();
-          inside = inside && v > box[i].first && v < box[i].second;
-        }
-        at[sys.state[i]] = x[i];
-      }
-      if (!inside) continue;
-      bool rest = true;
-      for (const ex& c : sys.drift) {
-        try {
-          rest = rest && normal(c.subs(at)).is_zero();
-        } catch (const std::exception&) {
-          rest = false;
-        }
-      }
-      if (!rest) continue;
-      PointCheck pc;
-      pc.label = label;
-      pc.point = x;
-      RankProbe probe;
-      probe.exact_rank = IncrementalRank(n);
-      SamplePoint& p = probe.exact_point;
-      p.values = pv;
-      for (size_t i = 0; i < n; ++i) p.values[sys.state[i]] = x[i];
-      // every angle from the states' values: exact where sin and cos are rational there
-      p.exact = true;
-      for (const auto& a : trig.angles()) {
-        DigitsScope digits(40);
-        ex arg;
-        try {
-          arg = value_at(a.arg, p.values);
-        } catch (const EvaluationOverflow&) {
-          p.overflowed = true;  // evaluate_field then says so at this rest point
-          continue;
-        }
-        ex sv = sin(arg).eval(), cv = cos(arg).eval();
-        if (!(is_a<numeric>(sv) && is_a<numeric>(cv) && ex_to<numeric>(sv).is_rational() && ex_to<numeric>(cv).is_rational())) {
-          sv = evalf(sv);
-          cv = evalf(cv);
-          p.exact = false;
-        }
-        p.values[a.S] = sv;
-        p.values[a.C] = cv;
-      }
-      for (size_t i = 0; i < n; ++i) p.exact = p.exact && is_a<numeric>(x[i]) && ex_to<numeric>(x[i]).is_rational();
-      std::vector<RankProbe> probes{probe};
-      std::string shown;
-      for (size_t i = 0; i < n; ++i) shown += (i ? ", " : "") + sys.state_names[i] + " = " + to_spec_string(x[i]);
-      raise_rank(probes, "at " + label + " (" + shown + ")", true);
-      pc.rank = probes[0].rank();
-      pc.exact = probes[0].exact_rank.exact() && p.exact;
-      pc.depth = chosen_depth(probes);
-      pc.depth_reached = pc.full() ? pc.depth : table.complete_depth();
-      for (size_t i : probes[0].chosen) pc.basis.push_back(table.element(i).name);
-      // offered in Hall order, level by level: the count chosen up to depth d is the rank there
-      for (int d = 1; d <= pc.depth_reached; ++d) {
-        size_t k = 0;
-        for (size_t i : probes[0].chosen) k += table.element(i).depth <= d;
-        pc.rank_by_depth.emplace_back(d, k);
-      }
-      if (!pc.full()) pc.stopped = last_stop;
-      rep.equilibria.push_back(pc);
+    if (dup || !is_rest_point(x)) continue;
+    rep.equilibria.push_back(rank_at_rest_point(label, x));
+  }
+}
+
+std::vector<std::pair<std::string, std::vector<ex>>> LarcCheck::rest_point_candidates() const {
+  std::vector<std::pair<std::string, std::vector<ex>>> candidates;
+  candidates.emplace_back("the origin", std::vector<ex>(n, ex(0)));
+  if (!sys.simulation) return candidates;
+  const auto& ics = sys.simulation->initial_conditions;
+  for (size_t k = 0; k < ics.size(); ++k) {
+    if (ics[k].size() != n) continue;
+    // the rest point of x0: the states that enter the drift outside
+    // trigonometric functions set to 0 (order p: the velocities)
+    std::vector<ex> x = ics[k];
+    for (size_t i = 0; i < n; ++i) {
+      bool plain = sys.order > 1 ? i >= sys.config_names.size() : false;
+      if (sys.order == 1)
+        for (const ex& c : gens[0]) plain = plain || c.has(sys.state[i]);
+      if (plain) x[i] = 0;
+    }
+    candidates.emplace_back(fmt::format("the rest point of initial condition {}", k + 1), x);
+  }
+  return candidates;
+}
+
+// In the open domain box, and the drift vanishes there (exactly).
+bool LarcCheck::is_rest_point(const std::vector<ex>& x) const {
+  const auto box = domain_box(sys);
+  exmap at = sys.parameter_values();
+  for (size_t i = 0; i < n; ++i) {
+    if (!is_a<numeric>(evalf(x[i]))) return false;
+    const double v = ex_to<numeric>(evalf(x[i])).to_double();
+    if (!(v > box[i].first && v < box[i].second)) return false;
+    at[sys.state[i]] = x[i];
+  }
+  for (const ex& c : sys.drift) {
+    try {
+      if (!normal(c.subs(at)).is_zero()) return false;
+    } catch (const std::exception&) {
+      return false;
     }
   }
+  return true;
+}
+
+// The point x with every angle's sin and cos: exact where they are rational there.
+SamplePoint LarcCheck::exact_point_at(const std::vector<ex>& x) {
+  SamplePoint p;
+  p.values = sys.parameter_values();
+  for (size_t i = 0; i < n; ++i) p.values[sys.state[i]] = x[i];
+  p.exact = true;
+  for (const auto& a : trig.angles()) {
+    DigitsScope digits(40);
+    ex arg;
+    try {
+      arg = value_at(a.arg, p.values);
+    } catch (const EvaluationOverflow&) {
+      p.overflowed = true;  // evaluate_field then says so at this rest point
+      continue;
+    }
+    ex sv = sin(arg).eval(), cv = cos(arg).eval();
+    if (!(is_a<numeric>(sv) && is_a<numeric>(cv) && ex_to<numeric>(sv).is_rational() && ex_to<numeric>(cv).is_rational())) {
+      sv = evalf(sv);
+      cv = evalf(cv);
+      p.exact = false;
+    }
+    p.values[a.S] = sv;
+    p.values[a.C] = cv;
+  }
+  for (size_t i = 0; i < n; ++i) p.exact = p.exact && is_a<numeric>(x[i]) && ex_to<numeric>(x[i]).is_rational();
+  return p;
+}
+
+// The rank at one rest point, brackets offered in Hall order, depth by depth.
+PointCheck LarcCheck::rank_at_rest_point(const std::string& label, const std::vector<ex>& x) {
+  PointCheck pc;
+  pc.label = label;
+  pc.point = x;
+  RankProbe probe;
+  probe.exact_rank = IncrementalRank(n);
+  probe.exact_point = exact_point_at(x);
+  const bool point_exact = probe.exact_point.exact;
+  std::vector<RankProbe> probes{probe};
+  std::string shown;
+  for (size_t i = 0; i < n; ++i) shown += (i ? ", " : "") + sys.state_names[i] + " = " + to_spec_string(x[i]);
+  raise_rank(probes, "at " + label + " (" + shown + ")", true);
+  pc.rank = probes[0].rank();
+  pc.exact = probes[0].exact_rank.exact() && point_exact;
+  pc.depth = chosen_depth(probes);
+  pc.depth_reached = pc.full() ? pc.depth : table.complete_depth();
+  for (size_t i : probes[0].chosen) pc.basis.push_back(table.element(i).name);
+  // offered in Hall order, level by level: the count chosen up to depth d is the rank there
+  for (int d = 1; d <= pc.depth_reached; ++d) {
+    size_t k = 0;
+    for (size_t i : probes[0].chosen) k += table.element(i).depth <= d;
+    pc.rank_by_depth.emplace_back(d, k);
+  }
+  if (!pc.full()) pc.stopped = last_stop;
+  return pc;
 }
 
 void LarcCheck::list_fields() {

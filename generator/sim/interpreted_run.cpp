@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "algebra/internal_error.h"
@@ -31,6 +32,18 @@ struct RunMetrics {
   double min_margin = std::numeric_limits<double>::infinity();
   bool was_near = false;
   long long last_outside = -1;
+
+  // before the step: the singular margin, and the distance to the target (or the reference)
+  void state(double margin, bool near, double d2, double r2, bool tracking, long long k) {
+    min_margin = std::min(min_margin, margin);
+    was_near = was_near || near;
+    if (d2 > r2) last_outside = k;
+    if (tracking) {
+      sum_e2 += d2;
+      ++samples;
+      max_since_outside = d2 > r2 ? 0.0 : std::max(max_since_outside, std::sqrt(d2));
+    }
+  }
 
   // after the actuator: effort, peak, total variation and time at a limit
   void input(const std::vector<double>& u, const std::vector<double>& u_prev, int at_limit, long long k) {
@@ -68,6 +81,18 @@ struct RunMetrics {
   }
 };
 
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+}
+
+// What ends the run before a step, in the order the generated loop checks it.
+std::optional<EventKind> stop_before_step(const CompiledLaw& cl, const std::vector<double>& x, bool reference_ok) {
+  if (!all_finite(x)) return EventKind::nonfinite_state;
+  if (!cl.in_domain(x.data())) return EventKind::left_domain;
+  if (!reference_ok) return EventKind::reference_lost;
+  return std::nullopt;
+}
+
 // The run loop of runtime/nhgen/simulate.hpp (detail::run_loop), step for step,
 // on run-time sizes: the same order of checks, events, metrics and logging.
 RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log) {
@@ -97,9 +122,6 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
     cl.to_chained(x.data(), z.data());
     log->row(t, x.data(), z.data(), u.data(), cl.monitors(), cl.mode());
   };
-  auto all_finite = [](const std::vector<double>& v) {
-    return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
-  };
   const bool tracking = cl.has_reference();
   bool reference_ok = true;
   std::vector<double> xd = cl.reference_initial();  // the target, or x_d(t) of a tracking law
@@ -114,32 +136,14 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
   double t = 0;
   for (;; ++k) {
     t = static_cast<double>(k) * dt;
-    if (!all_finite(x)) {
-      event(EventKind::nonfinite_state, t);
-      break;
-    }
-    if (!cl.in_domain(x.data())) {
-      event(EventKind::left_domain, t);
-      break;
-    }
-    if (!reference_ok) {
-      event(EventKind::reference_lost, t);
+    if (const auto stop = stop_before_step(cl, x, reference_ok)) {
+      event(*stop, t);
       break;
     }
     const double margin = cl.singular_margin(x.data());
-    mt.min_margin = std::min(mt.min_margin, margin);
     const bool near = margin < info.singular_threshold;
-    if (near && !mt.was_near) {
-      event(EventKind::near_singular, t);
-      mt.was_near = true;
-    }
-    const double d2 = dist2();
-    if (d2 > r2) mt.last_outside = k;
-    if (tracking) {
-      mt.sum_e2 += d2;
-      ++mt.samples;
-      mt.max_since_outside = d2 > r2 ? 0.0 : std::max(mt.max_since_outside, std::sqrt(d2));
-    }
+    if (near && !mt.was_near) event(EventKind::near_singular, t);
+    mt.state(margin, near, dist2(), r2, tracking, k);
     if (k == N) break;
     if (near) ++mt.near_count;
 

@@ -127,104 +127,116 @@ class ExpressionReader {
     bool expect_operand = true;
     size_t i = 0;
     while (i < text_.size()) {
-      char c = text_[i];
-      unsigned char uc = static_cast<unsigned char>(c);
+      const unsigned char uc = static_cast<unsigned char>(text_[i]);
       if (std::isspace(uc)) {
         ++i;
-        continue;
+      } else if (std::isalpha(uc) || uc == '_') {
+        i = read_name(i, expect_operand);
+      } else if (std::isdigit(uc) || uc == '.') {
+        i = read_number(i, expect_operand);
+      } else {
+        read_operator(i, open_parens, expect_operand);
+        ++i;
       }
-      if (std::isalpha(uc) || c == '_') {
-        size_t j = i;
-        while (j < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[j])) || text_[j] == '_')) ++j;
-        std::string name = text_.substr(i, j - i);
-        if (j < text_.size() && static_cast<unsigned char>(text_[j]) >= 0x80)
-          fail(j, fmt::format("unexpected non-ASCII character in '{}' (names are ASCII letters, digits and '_')", shown()));
-        if (name.size() > kMaxNameLength)
-          fail(i, fmt::format("a name of {} characters; the limit is {}", name.size(), kMaxNameLength));
-        size_t k = j;
-        while (k < text_.size() && std::isspace(static_cast<unsigned char>(text_[k]))) ++k;
-        bool is_call = k < text_.size() && text_[k] == '(';
-        if (!expect_operand) fail(i, fmt::format("expected an operator before '{}' in '{}'", name, shown()));
-        if (is_call) {
-          if (function_arity(name) < 0)
-            fail(i, fmt::format("unknown function '{}' (expected one of: {})", name, function_list()));
-          tokens_.push_back({Tok::Call, i, name, ex()});
-        } else if (table_.names.count(name)) {
-          tokens_.push_back({Tok::Name, i, name, table_.names.at(name)});
-          expect_operand = false;
-        } else if (name == "pi") {
-          tokens_.push_back({Tok::Name, i, name, Pi});
-          expect_operand = false;
-        } else if (function_arity(name) >= 0) {
-          fail(i, fmt::format("function '{}' needs an argument list '(...)'", name));
-        } else {
-          fail(i, fmt::format("unknown name '{}' (expected {})", name, table_.description));
-        }
-        i = j;
-        continue;
-      }
-      if (std::isdigit(uc) || c == '.') {
-        size_t j = i;
-        while (j < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[j])) || text_[j] == '.')) ++j;
-        if (j < text_.size() && (text_[j] == 'e' || text_[j] == 'E')) {
-          size_t k = j + 1;
-          if (k < text_.size() && (text_[k] == '+' || text_[k] == '-')) ++k;
-          if (k < text_.size() && std::isdigit(static_cast<unsigned char>(text_[k]))) {
-            j = k;
-            while (j < text_.size() && std::isdigit(static_cast<unsigned char>(text_[j]))) ++j;
-          }
-        }
-        std::string lit = text_.substr(i, j - i);
-        if (std::count(lit.begin(), lit.end(), '.') > 1 || lit == ".")
-          fail(i, fmt::format("malformed number '{}'", shown_text(lit)));
-        if (!expect_operand) fail(i, fmt::format("expected an operator before '{}' in '{}'", shown_text(lit), shown()));
-        numeric v;
-        try {
-          v = exact_number(lit);
-        } catch (const std::out_of_range&) {
-          fail(i, fmt::format("the number '{}' is outside the range of a double (about 2.2e-308 to 1.8e308)",
-                              shown_text(lit, 40)));
-        }
-        tokens_.push_back({Tok::Number, i, lit, v});
-        expect_operand = false;
-        i = j;
-        continue;
-      }
-      Tok kind;
-      switch (c) {
-        case '(':
-          open_parens.push_back(i);
-          if (open_parens.size() > static_cast<size_t>(kMaxNesting))
-            fail(i, fmt::format("parentheses nested deeper than {}", kMaxNesting));
-          expect_operand = true;
-          kind = Tok::LParen;
-          break;
-        case ')':
-          if (open_parens.empty()) fail(i, fmt::format("unbalanced ')' in '{}'", shown()));
-          if (expect_operand) fail(i, fmt::format("expected an operand before ')' in '{}'", shown()));
-          open_parens.pop_back();
-          expect_operand = false;
-          kind = Tok::RParen;
-          break;
-        case '+': case '-':
-          expect_operand = true;
-          kind = c == '+' ? Tok::Plus : Tok::Minus;
-          break;
-        case '*': case '/': case '^': case ',':
-          if (expect_operand) fail(i, fmt::format("expected an operand before '{}' in '{}'", c, shown()));
-          expect_operand = true;
-          kind = c == '*' ? Tok::Star : c == '/' ? Tok::Slash : c == '^' ? Tok::Caret : Tok::Comma;
-          break;
-        default:
-          if (uc >= 0x80) fail(i, fmt::format("unexpected non-ASCII character in '{}'", shown()));
-          fail(i, fmt::format("unexpected character '{}' in '{}'", shown_text(std::string(1, c)), shown()));
-      }
-      tokens_.push_back({kind, i, std::string(1, c), ex()});
-      ++i;
     }
     if (!open_parens.empty()) fail(open_parens.back(), fmt::format("unclosed '(' in '{}'", shown()));
     if (tokens_.empty()) fail(0, "expected an expression, got an empty string");
     if (expect_operand) fail(text_.size(), fmt::format("expression '{}' ends where an operand was expected", shown()));
+  }
+
+  // A name at i: a call, a state, input, parameter or pi; returns where it ends.
+  size_t read_name(size_t i, bool& expect_operand) {
+    size_t j = i;
+    while (j < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[j])) || text_[j] == '_')) ++j;
+    std::string name = text_.substr(i, j - i);
+    if (j < text_.size() && static_cast<unsigned char>(text_[j]) >= 0x80)
+      fail(j, fmt::format("unexpected non-ASCII character in '{}' (names are ASCII letters, digits and '_')", shown()));
+    if (name.size() > kMaxNameLength)
+      fail(i, fmt::format("a name of {} characters; the limit is {}", name.size(), kMaxNameLength));
+    size_t k = j;
+    while (k < text_.size() && std::isspace(static_cast<unsigned char>(text_[k]))) ++k;
+    bool is_call = k < text_.size() && text_[k] == '(';
+    if (!expect_operand) fail(i, fmt::format("expected an operator before '{}' in '{}'", name, shown()));
+    if (is_call) {
+      if (function_arity(name) < 0)
+        fail(i, fmt::format("unknown function '{}' (expected one of: {})", name, function_list()));
+      tokens_.push_back({Tok::Call, i, name, ex()});
+    } else if (table_.names.count(name)) {
+      tokens_.push_back({Tok::Name, i, name, table_.names.at(name)});
+      expect_operand = false;
+    } else if (name == "pi") {
+      tokens_.push_back({Tok::Name, i, name, Pi});
+      expect_operand = false;
+    } else if (function_arity(name) >= 0) {
+      fail(i, fmt::format("function '{}' needs an argument list '(...)'", name));
+    } else {
+      fail(i, fmt::format("unknown name '{}' (expected {})", name, table_.description));
+    }
+    return j;
+  }
+
+  // A number at i (digits, '.', an exponent), read exactly; returns where it ends.
+  size_t read_number(size_t i, bool& expect_operand) {
+    size_t j = i;
+    while (j < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[j])) || text_[j] == '.')) ++j;
+    if (j < text_.size() && (text_[j] == 'e' || text_[j] == 'E')) {
+      size_t k = j + 1;
+      if (k < text_.size() && (text_[k] == '+' || text_[k] == '-')) ++k;
+      if (k < text_.size() && std::isdigit(static_cast<unsigned char>(text_[k]))) {
+        j = k;
+        while (j < text_.size() && std::isdigit(static_cast<unsigned char>(text_[j]))) ++j;
+      }
+    }
+    std::string lit = text_.substr(i, j - i);
+    if (std::count(lit.begin(), lit.end(), '.') > 1 || lit == ".")
+      fail(i, fmt::format("malformed number '{}'", shown_text(lit)));
+    if (!expect_operand) fail(i, fmt::format("expected an operator before '{}' in '{}'", shown_text(lit), shown()));
+    numeric v;
+    try {
+      v = exact_number(lit);
+    } catch (const std::out_of_range&) {
+      fail(i, fmt::format("the number '{}' is outside the range of a double (about 2.2e-308 to 1.8e308)",
+                          shown_text(lit, 40)));
+    }
+    tokens_.push_back({Tok::Number, i, lit, v});
+    expect_operand = false;
+    return j;
+  }
+
+  // One operator or parenthesis at i.
+  void read_operator(size_t i, std::vector<size_t>& open_parens, bool& expect_operand) {
+    const char c = text_[i];
+    const unsigned char uc = static_cast<unsigned char>(c);
+    Tok kind;
+    switch (c) {
+      case '(':
+        open_parens.push_back(i);
+        if (open_parens.size() > static_cast<size_t>(kMaxNesting))
+          fail(i, fmt::format("parentheses nested deeper than {}", kMaxNesting));
+        expect_operand = true;
+        kind = Tok::LParen;
+        break;
+      case ')':
+        if (open_parens.empty()) fail(i, fmt::format("unbalanced ')' in '{}'", shown()));
+        if (expect_operand) fail(i, fmt::format("expected an operand before ')' in '{}'", shown()));
+        open_parens.pop_back();
+        expect_operand = false;
+        kind = Tok::RParen;
+        break;
+      case '+': case '-':
+        expect_operand = true;
+        kind = c == '+' ? Tok::Plus : Tok::Minus;
+        break;
+      case '*': case '/': case '^': case ',':
+        if (expect_operand) fail(i, fmt::format("expected an operand before '{}' in '{}'", c, shown()));
+        expect_operand = true;
+        kind = c == '*' ? Tok::Star : c == '/' ? Tok::Slash : c == '^' ? Tok::Caret : Tok::Comma;
+        break;
+      default:
+        if (uc >= 0x80) fail(i, fmt::format("unexpected non-ASCII character in '{}'", shown()));
+        fail(i, fmt::format("unexpected character '{}' in '{}'", shown_text(std::string(1, c)), shown()));
+    }
+    tokens_.push_back({kind, i, std::string(1, c), ex()});
   }
 
   bool at(Tok k) const { return pos_ < tokens_.size() && tokens_[pos_].kind == k; }

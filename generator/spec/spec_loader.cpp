@@ -233,6 +233,9 @@ class Loader {
   void read_perturbations(const YAML::Node& node);
   void read_controller(const YAML::Node& node);
   void read_simulation(const YAML::Node& node);
+  std::vector<std::vector<ex>> read_initial_conditions(const YAML::Node& ics);
+  std::vector<ex> read_target(const YAML::Node& tg);
+  SweepSpec read_sweep(const YAML::Node& w);
   SweepDrawSpec read_draw(const YAML::Node& n, const std::string& key, const std::string& name) const;
   void read_limits(const YAML::Node& node);
   void read_reference(const YAML::Node& node);
@@ -743,100 +746,110 @@ void Loader::read_simulation(const YAML::Node& node) {
   }
   if (s.step >= s.t_final) fail(node["step"] ? node["step"] : node, "simulation.step", "expected a step smaller than t_final");
   if (node["success_radius"]) s.success_radius = positive(node["success_radius"], "simulation.success_radius");
-  if (node["initial_conditions"]) {
-    const YAML::Node& ics = node["initial_conditions"];
-    expect_seq(ics, "simulation.initial_conditions");
-    for (size_t i = 0; i < ics.size(); ++i) {
-      std::string key = fmt::format("simulation.initial_conditions[{}]", i);
-      expect_seq(ics[i], key);
-      if (ics[i].size() != sys_.state.size())
-        fail(ics[i], key,
-             fmt::format("expected {} numbers ({}), got {}", sys_.state.size(), join(sys_.state_names), ics[i].size()));
-      std::vector<ex> ic;
-      for (size_t j = 0; j < ics[i].size(); ++j) {
-        std::string k = fmt::format("{}[{}]", key, j);
-        ex v = constant(ics[i][j], k);
-        double value = finite_value(v, ics[i][j], k);
-        check_in_domain(ics[i][j], k, sys_.state_names[j], value);
-        ic.push_back(v);
-      }
-      s.initial_conditions.push_back(ic);
-    }
-  }
+  if (node["initial_conditions"]) s.initial_conditions = read_initial_conditions(node["initial_conditions"]);
   if (node["target"]) {
-    const YAML::Node& tg = node["target"];
-    expect_map(tg, "simulation.target");
-    s.target_where = loc(tg);
-    std::vector<ex> target(sys_.state.size());
-    std::vector<bool> given(sys_.state.size(), false);
-    for (const auto& kv : tg) {
-      std::string st = key_text(kv.first, "simulation.target");
-      std::string key = "simulation.target." + shown_text(st, 60);
-      const int i = sys_.state_index(st);
-      if (i < 0)
-        fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
-      target[i] = constant(kv.second, key);
-      check_in_domain(kv.second, key, st, finite_value(target[i], kv.second, key));
-      given[i] = true;
-    }
-    std::vector<std::string> missing;
-    for (size_t i = 0; i < given.size(); ++i)
-      if (!given[i]) missing.push_back(sys_.state_names[i]);
-    if (!missing.empty())
-      fail(tg, "simulation.target", fmt::format("expected a value for every state; missing: {}", join(missing)));
-    s.target = target;
+    s.target_where = loc(node["target"]);
+    s.target = read_target(node["target"]);
   }
-  if (node["sweep"]) {
-    const YAML::Node& w = node["sweep"];
-    expect_map(w, "simulation.sweep");
-    check_keys(w, "simulation.sweep", {"samples", "seed", "box", "parameters", "perturbation_scale"});
-    SweepSpec sw;
-    if (w["samples"]) sw.samples = static_cast<int>(integer(w["samples"], "simulation.sweep.samples", 1, 100000000));
-    if (w["seed"]) sw.seed = static_cast<unsigned>(integer(w["seed"], "simulation.sweep.seed", 0, 4294967295L));
-    if (!w["box"]) fail(w, "simulation.sweep.box", "missing 'box' (a range per state)");
-    expect_map(w["box"], "simulation.sweep.box");
-    for (const auto& kv : w["box"]) {
-      std::string st = key_text(kv.first, "simulation.sweep.box");
-      std::string key = "simulation.sweep.box." + shown_text(st, 60);
-      if (sys_.state_index(st) < 0)
-        fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
-      sw.box[st] = read_range(kv.second, key);
-      // the box is sampled closed: it must lie inside the open domain
-      auto d = sys_.domain.find(st);
-      if (d != sys_.domain.end() && !(sw.box[st].first > d->second.lo_value && sw.box[st].second < d->second.hi_value))
-        fail(kv.second, key,
-             fmt::format("the box [{}, {}] is not inside the domain of {}, the open interval ({}, {})",
-                         sw.box[st].first, sw.box[st].second, st, d->second.lo_value, d->second.hi_value));
-    }
-    if (w["parameters"]) {
-      const YAML::Node& ps = w["parameters"];
-      expect_map(ps, "simulation.sweep.parameters");
-      if (ps.size() == 0) fail(ps, "simulation.sweep.parameters", "expected at least one parameter to draw");
-      for (const auto& kv : ps) {
-        std::string name = key_text(kv.first, "simulation.sweep.parameters");
-        std::string key = "simulation.sweep.parameters." + shown_text(name, 60);
-        const bool known = std::any_of(sys_.parameters.begin(), sys_.parameters.end(),
-                                       [&](const Parameter& p) { return p.name == name; });
-        std::vector<std::string> names;
-        for (const auto& p : sys_.parameters) names.push_back(p.name);
-        if (!known)
-          fail(kv.first, key, names.empty() ? fmt::format("'{}' is not a parameter (the spec has none)", shown_text(name, 60))
-                                            : fmt::format("'{}' is not a parameter (expected one of: {})", shown_text(name, 60), join(names)));
-        sw.parameters.push_back(read_draw(kv.second, key, name));
-      }
-    }
-    if (w["perturbation_scale"]) {
-      const YAML::Node& ps = w["perturbation_scale"];
-      if (sys_.perturbations.empty())
-        fail(ps, "simulation.sweep.perturbation_scale", "the spec has no perturbations to scale");
-      if (sw.draws_parameter("perturbation_scale"))
-        fail(ps, "simulation.sweep.perturbation_scale", "a drawn parameter is named perturbation_scale too: rename it");
-      sw.perturbation_scale = read_draw(ps, "simulation.sweep.perturbation_scale", "perturbation_scale");
-      sw.perturbation_scale->scale = true;
-    }
-    s.sweep = sw;
-  }
+  if (node["sweep"]) s.sweep = read_sweep(node["sweep"]);
   sys_.simulation = s;
+}
+
+// Each initial condition: one number per state, inside the domain.
+std::vector<std::vector<ex>> Loader::read_initial_conditions(const YAML::Node& ics) {
+  std::vector<std::vector<ex>> out;
+  expect_seq(ics, "simulation.initial_conditions");
+  for (size_t i = 0; i < ics.size(); ++i) {
+    std::string key = fmt::format("simulation.initial_conditions[{}]", i);
+    expect_seq(ics[i], key);
+    if (ics[i].size() != sys_.state.size())
+      fail(ics[i], key,
+           fmt::format("expected {} numbers ({}), got {}", sys_.state.size(), join(sys_.state_names), ics[i].size()));
+    std::vector<ex> ic;
+    for (size_t j = 0; j < ics[i].size(); ++j) {
+      std::string k = fmt::format("{}[{}]", key, j);
+      ex v = constant(ics[i][j], k);
+      double value = finite_value(v, ics[i][j], k);
+      check_in_domain(ics[i][j], k, sys_.state_names[j], value);
+      ic.push_back(v);
+    }
+    out.push_back(ic);
+  }
+  return out;
+}
+
+// The target state: a value for every state, inside the domain.
+std::vector<ex> Loader::read_target(const YAML::Node& tg) {
+  expect_map(tg, "simulation.target");
+  std::vector<ex> target(sys_.state.size());
+  std::vector<bool> given(sys_.state.size(), false);
+  for (const auto& kv : tg) {
+    std::string st = key_text(kv.first, "simulation.target");
+    std::string key = "simulation.target." + shown_text(st, 60);
+    const int i = sys_.state_index(st);
+    if (i < 0)
+      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+    target[i] = constant(kv.second, key);
+    check_in_domain(kv.second, key, st, finite_value(target[i], kv.second, key));
+    given[i] = true;
+  }
+  std::vector<std::string> missing;
+  for (size_t i = 0; i < given.size(); ++i)
+    if (!given[i]) missing.push_back(sys_.state_names[i]);
+  if (!missing.empty())
+    fail(tg, "simulation.target", fmt::format("expected a value for every state; missing: {}", join(missing)));
+  return target;
+}
+
+// The Monte Carlo box (inside the domain), drawn parameters and perturbation scale.
+SweepSpec Loader::read_sweep(const YAML::Node& w) {
+  expect_map(w, "simulation.sweep");
+  check_keys(w, "simulation.sweep", {"samples", "seed", "box", "parameters", "perturbation_scale"});
+  SweepSpec sw;
+  if (w["samples"]) sw.samples = static_cast<int>(integer(w["samples"], "simulation.sweep.samples", 1, 100000000));
+  if (w["seed"]) sw.seed = static_cast<unsigned>(integer(w["seed"], "simulation.sweep.seed", 0, 4294967295L));
+  if (!w["box"]) fail(w, "simulation.sweep.box", "missing 'box' (a range per state)");
+  expect_map(w["box"], "simulation.sweep.box");
+  for (const auto& kv : w["box"]) {
+    std::string st = key_text(kv.first, "simulation.sweep.box");
+    std::string key = "simulation.sweep.box." + shown_text(st, 60);
+    if (sys_.state_index(st) < 0)
+      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+    sw.box[st] = read_range(kv.second, key);
+    // the box is sampled closed: it must lie inside the open domain
+    auto d = sys_.domain.find(st);
+    if (d != sys_.domain.end() && !(sw.box[st].first > d->second.lo_value && sw.box[st].second < d->second.hi_value))
+      fail(kv.second, key,
+           fmt::format("the box [{}, {}] is not inside the domain of {}, the open interval ({}, {})",
+                       sw.box[st].first, sw.box[st].second, st, d->second.lo_value, d->second.hi_value));
+  }
+  if (w["parameters"]) {
+    const YAML::Node& ps = w["parameters"];
+    expect_map(ps, "simulation.sweep.parameters");
+    if (ps.size() == 0) fail(ps, "simulation.sweep.parameters", "expected at least one parameter to draw");
+    for (const auto& kv : ps) {
+      std::string name = key_text(kv.first, "simulation.sweep.parameters");
+      std::string key = "simulation.sweep.parameters." + shown_text(name, 60);
+      const bool known = std::any_of(sys_.parameters.begin(), sys_.parameters.end(),
+                                     [&](const Parameter& p) { return p.name == name; });
+      std::vector<std::string> names;
+      for (const auto& p : sys_.parameters) names.push_back(p.name);
+      if (!known)
+        fail(kv.first, key, names.empty() ? fmt::format("'{}' is not a parameter (the spec has none)", shown_text(name, 60))
+                                          : fmt::format("'{}' is not a parameter (expected one of: {})", shown_text(name, 60), join(names)));
+      sw.parameters.push_back(read_draw(kv.second, key, name));
+    }
+  }
+  if (w["perturbation_scale"]) {
+    const YAML::Node& ps = w["perturbation_scale"];
+    if (sys_.perturbations.empty())
+      fail(ps, "simulation.sweep.perturbation_scale", "the spec has no perturbations to scale");
+    if (sw.draws_parameter("perturbation_scale"))
+      fail(ps, "simulation.sweep.perturbation_scale", "a drawn parameter is named perturbation_scale too: rename it");
+    sw.perturbation_scale = read_draw(ps, "simulation.sweep.perturbation_scale", "perturbation_scale");
+    sw.perturbation_scale->scale = true;
+  }
+  return sw;
 }
 
 // [lo, hi] (uniform) or {mean: m, sd: s} (normal, s > 0)
