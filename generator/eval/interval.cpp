@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 
 #include "algebra/structural_order.h"
 #include "eval/compiled_expr.h"
@@ -169,6 +170,109 @@ Interval1 eval_interval(const ex& e, const std::vector<symbol>& vars, const std:
   return eval(e, vars, box, cache);
 }
 
+namespace {
+
+// The zero search's state: the compiled factor, the last positive and negative
+// points seen, and the answer once a point settles it.
+class ZeroFinder {
+ public:
+  ZeroFinder(const ex& f, const std::vector<symbol>& vars, ZeroSearch& out) : fn_({f}, vars), out_(out) {}
+
+  // True when p settles the search: the factor vanishes there, or p completes
+  // a sign change, which bisection then narrows to a witness.
+  bool settles(const std::vector<double>& p) {
+    const double v = value(p);
+    if (std::isnan(v)) return false;
+    if (v == 0) {
+      out_.verdict = ZeroVerdict::kHasZero;
+      out_.witness = p;
+      out_.evidence = "the factor vanishes at a sample point in the domain";
+      return true;
+    }
+    (v > 0 ? pos_ : neg_) = p;
+    if (pos_.empty() || neg_.empty()) return false;
+    bisect();
+    return true;
+  }
+
+ private:
+  double value(const std::vector<double>& p) {
+    double v;
+    fn_.eval(p.data(), &v);
+    return v;
+  }
+
+  // sign change between a positive and a negative point: bisect the segment
+  void bisect() {
+    std::vector<double> a = pos_, b = neg_, m(a.size());
+    for (int it = 0; it < 200; ++it) {
+      for (size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
+      const double v = value(m);
+      if (std::isnan(v) || v == 0) break;
+      (v > 0 ? a : b) = m;
+    }
+    out_.verdict = ZeroVerdict::kHasZero;
+    out_.witness = m;
+    out_.evidence = "the factor changes sign in the domain (witness found by bisection)";
+  }
+
+  CompiledExprs fn_;
+  ZeroSearch& out_;
+  std::vector<double> pos_, neg_;
+};
+
+// Cheap random sampling (unbounded states are sampled in [-10, 10], or 20 wide
+// beside a finite end); true when a sample settles the search.
+bool sample_for_zero(ZeroFinder& finder, const std::vector<Interval1>& box, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<double> p(box.size());
+  for (int s = 0; s < 2000; ++s) {
+    for (size_t i = 0; i < box.size(); ++i) {
+      double lo = std::isfinite(box[i].lo) ? box[i].lo : -10, hi = std::isfinite(box[i].hi) ? box[i].hi : 10;
+      if (!std::isfinite(box[i].lo) && std::isfinite(box[i].hi)) lo = box[i].hi - 20;
+      if (std::isfinite(box[i].lo) && !std::isfinite(box[i].hi)) hi = box[i].lo + 20;
+      p[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    if (finder.settles(p)) return true;
+  }
+  return false;
+}
+
+// The widest dimension of b (an infinite one counts as widest) and its width.
+std::pair<size_t, double> widest_dimension(const std::vector<Interval1>& b) {
+  size_t split = 0;
+  double widest = -1;
+  for (size_t i = 0; i < b.size(); ++i) {
+    double w = b[i].hi - b[i].lo;
+    if (!std::isfinite(w)) w = std::numeric_limits<double>::max();
+    if (w > widest) {
+      widest = w;
+      split = i;
+    }
+  }
+  return {split, widest};
+}
+
+// Where to cut an interval: its midpoint, or a finite point of a half-line.
+double split_point(const Interval1& iv) {
+  if (!std::isfinite(iv.lo) && !std::isfinite(iv.hi)) return 0;
+  if (!std::isfinite(iv.hi)) return iv.lo + std::max(1.0, 2 * std::fabs(iv.lo));
+  if (!std::isfinite(iv.lo)) return iv.hi - std::max(1.0, 2 * std::fabs(iv.hi));
+  return 0.5 * (iv.lo + iv.hi);
+}
+
+// A finite point of box b, at the cut `mid` in dimension `split`.
+std::vector<double> box_point(const std::vector<Interval1>& b, size_t split, double mid) {
+  std::vector<double> c(b.size());
+  for (size_t i = 0; i < b.size(); ++i)
+    c[i] = i == split ? mid
+                      : (std::isfinite(b[i].lo) && std::isfinite(b[i].hi) ? 0.5 * (b[i].lo + b[i].hi)
+                                                                             : (std::isfinite(b[i].lo) ? b[i].lo + 1 : (std::isfinite(b[i].hi) ? b[i].hi - 1 : 0)));
+  return c;
+}
+
+}  // namespace
+
 ZeroSearch find_zero(const ex& f, const std::vector<symbol>& vars, std::vector<Interval1> box, int budget,
                      unsigned seed) {
   ZeroSearch out;
@@ -179,54 +283,8 @@ ZeroSearch find_zero(const ex& f, const std::vector<symbol>& vars, std::vector<I
       iv.hi -= 1e-9 * w;
     }
   }
-  CompiledExprs fn({f}, vars);
-  auto value = [&](const std::vector<double>& p) {
-    double v;
-    fn.eval(p.data(), &v);
-    return v;
-  };
-  std::vector<double> pos, neg;
-  auto note = [&](const std::vector<double>& p) -> bool {
-    double v = value(p);
-    if (std::isnan(v)) return false;
-    if (v == 0) {
-      out.verdict = ZeroVerdict::kHasZero;
-      out.witness = p;
-      out.evidence = "the factor vanishes at a sample point in the domain";
-      return true;
-    }
-    (v > 0 ? pos : neg) = p;
-    return false;
-  };
-  // sign change between a positive and a negative point: bisect the segment
-  auto bisect = [&]() {
-    std::vector<double> a = pos, b = neg, m(a.size());
-    for (int it = 0; it < 200; ++it) {
-      for (size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
-      double v = value(m);
-      if (std::isnan(v) || v == 0) break;
-      (v > 0 ? a : b) = m;
-    }
-    out.verdict = ZeroVerdict::kHasZero;
-    out.witness = m;
-    out.evidence = "the factor changes sign in the domain (witness found by bisection)";
-  };
-  // cheap random sampling first (unbounded states are sampled in [-10, 10])
-  std::mt19937 rng(seed);
-  std::vector<double> p(vars.size());
-  for (int s = 0; s < 2000; ++s) {
-    for (size_t i = 0; i < vars.size(); ++i) {
-      double lo = std::isfinite(box[i].lo) ? box[i].lo : -10, hi = std::isfinite(box[i].hi) ? box[i].hi : 10;
-      if (!std::isfinite(box[i].lo) && std::isfinite(box[i].hi)) lo = box[i].hi - 20;
-      if (std::isfinite(box[i].lo) && !std::isfinite(box[i].hi)) hi = box[i].lo + 20;
-      p[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
-    }
-    if (note(p)) return out;
-    if (!pos.empty() && !neg.empty()) {
-      bisect();
-      return out;
-    }
-  }
+  ZeroFinder finder(f, vars, out);
+  if (sample_for_zero(finder, box, seed)) return out;
   // branch and bound: prove there is no zero, box by box
   std::vector<std::vector<Interval1>> stack{box};
   OperandCache cache;
@@ -249,33 +307,9 @@ ZeroSearch find_zero(const ex& f, const std::vector<symbol>& vars, std::vector<I
       return out;
     }
     if (!r.contains_zero()) continue;
-    // split the widest dimension the function depends on
-    size_t split = 0;
-    double widest = -1;
-    for (size_t i = 0; i < b.size(); ++i) {
-      double w = b[i].hi - b[i].lo;
-      if (!std::isfinite(w)) w = std::numeric_limits<double>::max();
-      if (w > widest) {
-        widest = w;
-        split = i;
-      }
-    }
-    Interval1 iv = b[split];
-    double mid;
-    if (!std::isfinite(iv.lo) && !std::isfinite(iv.hi)) mid = 0;
-    else if (!std::isfinite(iv.hi)) mid = iv.lo + std::max(1.0, 2 * std::fabs(iv.lo));
-    else if (!std::isfinite(iv.lo)) mid = iv.hi - std::max(1.0, 2 * std::fabs(iv.hi));
-    else mid = 0.5 * (iv.lo + iv.hi);
-    std::vector<double> c(b.size());
-    for (size_t i = 0; i < b.size(); ++i)
-      c[i] = i == split ? mid
-                        : (std::isfinite(b[i].lo) && std::isfinite(b[i].hi) ? 0.5 * (b[i].lo + b[i].hi)
-                                                                               : (std::isfinite(b[i].lo) ? b[i].lo + 1 : (std::isfinite(b[i].hi) ? b[i].hi - 1 : 0)));
-    if (note(c)) return out;
-    if (!pos.empty() && !neg.empty()) {
-      bisect();
-      return out;
-    }
+    const auto [split, widest] = widest_dimension(b);
+    const double mid = split_point(b[split]);
+    if (finder.settles(box_point(b, split, mid))) return out;
     if (widest < 1e-12) {
       touching = true;
       continue;
