@@ -199,24 +199,19 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   return emit_body(inputs, {}, outputs, indent);
 }
 
-std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<NamedValue>& definitions,
-                      const std::vector<EmitOutput>& outputs, const std::string& indent) {
-  std::vector<symbol> symbols;
-  std::unordered_set<ex, std::hash<ex>, ex_is_equal> bound;
-  for (const EmitBinding& b : inputs) {
-    if (!bound.insert(b.symbol).second)
-      throw std::invalid_argument("emit_body: symbol '" + b.symbol.get_name() + "' is bound twice");
-    symbols.push_back(b.symbol);
-  }
-  std::vector<ex> values;
-  for (const EmitOutput& o : outputs) values.push_back(o.value);
-  const Straightline sl = eliminate_common(values, symbols, definitions);
+namespace {
 
-  // Identifiers the bindings and the lhs expressions name: a local must not
-  // shadow them (a local x would break "x[0]"), and none may be a temp.
+const std::regex& identifier_pattern() {
   static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
+  return identifier;
+}
+
+// Identifiers the bindings and the lhs expressions name: a local must not
+// shadow them (a local x would break "x[0]"), and none may be a temp.
+std::set<std::string> named_identifiers(const std::vector<EmitBinding>& inputs, const std::vector<EmitOutput>& outputs) {
   std::set<std::string> taken;
   auto reserve = [&](const std::string& text) {
+    const std::regex& identifier = identifier_pattern();
     for (std::sregex_iterator it(text.begin(), text.end(), identifier), end; it != end; ++it) {
       // members (p.l, p->l), qualified names (a::b) and exponents (1e5) are no locals' business
       const std::string before = text.substr(0, static_cast<size_t>(it->position()));
@@ -233,9 +228,12 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
   };
   for (const EmitBinding& b : inputs) reserve(b.cpp);
   for (const EmitOutput& o : outputs) reserve(o.lhs);
+  return taken;
+}
 
-  // the inputs some temp or output reads
-  std::vector<bool> used(inputs.size(), false);
+// The inputs some temp or output reads.
+std::vector<bool> inputs_read(const Straightline& sl, size_t n_inputs) {
+  std::vector<bool> used(n_inputs, false);
   auto note = [&](const Operand& o) {
     if (o.kind == Operand::Kind::Input) used[o.index] = true;
   };
@@ -244,6 +242,25 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
     for (const Operand& o : in.args) note(o);
   }
   for (const Operand& o : sl.outputs) note(o);
+  return used;
+}
+
+}  // namespace
+
+std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<NamedValue>& definitions,
+                      const std::vector<EmitOutput>& outputs, const std::string& indent) {
+  std::vector<symbol> symbols;
+  std::unordered_set<ex, std::hash<ex>, ex_is_equal> bound;
+  for (const EmitBinding& b : inputs) {
+    if (!bound.insert(b.symbol).second)
+      throw std::invalid_argument("emit_body: symbol '" + b.symbol.get_name() + "' is bound twice");
+    symbols.push_back(b.symbol);
+  }
+  std::vector<ex> values;
+  for (const EmitOutput& o : outputs) values.push_back(o.value);
+  const Straightline sl = eliminate_common(values, symbols, definitions);
+  const std::set<std::string> taken = named_identifiers(inputs, outputs);
+  const std::vector<bool> used = inputs_read(sl, inputs.size());
 
   std::vector<std::string> input_names(inputs.size());
   std::set<std::string> locals;
@@ -255,12 +272,12 @@ std::string emit_body(const std::vector<EmitBinding>& inputs, const std::vector<
       continue;
     }
     const std::string& name = b.local;
-    const char* why = !std::regex_match(name, identifier) ? "is not an identifier"
-                      : is_reserved_identifier(name)      ? "is reserved"
-                      : is_temp_name(name)                ? "has the shape of a temp"
-                      : !locals.insert(name).second       ? "is given twice"
-                      : taken.count(name)                 ? "is named by a binding or an output"
-                                                          : nullptr;
+    const char* why = !std::regex_match(name, identifier_pattern()) ? "is not an identifier"
+                      : is_reserved_identifier(name)                ? "is reserved"
+                      : is_temp_name(name)                          ? "has the shape of a temp"
+                      : !locals.insert(name).second                 ? "is given twice"
+                      : taken.count(name)                           ? "is named by a binding or an output"
+                                                                    : nullptr;
     if (why) throw std::invalid_argument("emit_body: the local '" + name + "' of '" + b.symbol.get_name() + "' " + why);
     input_names[i] = name;
     if (used[i]) body += indent + "const double " + name + " = " + b.cpp + ";\n";

@@ -22,69 +22,75 @@ double cube_root(double x) {
 
 }  // namespace
 
-CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs)
-    : inputs_(inputs.size()) {
-  const Straightline sl = eliminate_common(outputs, inputs);
+// Lowers the IR's instructions to steps on slots: the inputs, then one per
+// temp, then each number the program reads (as its printed literal denotes).
+struct CompiledExprs::Lowering {
+  size_t n_inputs;
+  int first_number;
   std::vector<double> numbers;
-  const int first_number = static_cast<int>(inputs.size() + sl.temps.size());
-  auto number_slot = [&](const numeric& v) {
-    numbers.push_back(literal_double(v));  // what the printed literal denotes
+
+  int number_slot(const numeric& v) {
+    numbers.push_back(literal_double(v));
     return first_number + static_cast<int>(numbers.size()) - 1;
-  };
-  auto slot = [&](const Operand& o) {
+  }
+
+  int slot(const Operand& o) {
     switch (o.kind) {
       case Operand::Kind::Input:
         return static_cast<int>(o.index);
       case Operand::Kind::Temp:
-        return static_cast<int>(inputs.size() + o.index);
+        return static_cast<int>(n_inputs + o.index);
       case Operand::Kind::Number:
         break;
     }
     return number_slot(o.number);
-  };
-  auto product_of = [&](const ProductLayout& l) {
+  }
+
+  Item item(const LayoutItem& it) {
+    Item r;
+    switch (it.kind) {
+      case LayoutItem::Kind::Number:
+        r.a = number_slot(it.number);
+        return r;
+      case LayoutItem::Kind::Operand:
+        r.a = slot(it.operand);
+        return r;
+      case LayoutItem::Kind::Sqrt:
+        r.kind = Item::Kind::Sqrt;
+        break;
+      case LayoutItem::Kind::CubeRoot:
+        r.kind = Item::Kind::CubeRoot;
+        break;
+      case LayoutItem::Kind::Pow:
+        r.kind = Item::Kind::Pow;
+        r.b = it.exponent ? slot(*it.exponent) : number_slot(it.number);
+        break;
+    }
+    r.a = slot(it.operand);
+    return r;
+  }
+
+  Product product(const ProductLayout& l) {
     Product p;
     p.negative = l.negative;
-    auto item = [&](const LayoutItem& it) {
-      Item r;
-      switch (it.kind) {
-        case LayoutItem::Kind::Number:
-          r.a = number_slot(it.number);
-          return r;
-        case LayoutItem::Kind::Operand:
-          r.a = slot(it.operand);
-          return r;
-        case LayoutItem::Kind::Sqrt:
-          r.kind = Item::Kind::Sqrt;
-          break;
-        case LayoutItem::Kind::CubeRoot:
-          r.kind = Item::Kind::CubeRoot;
-          break;
-        case LayoutItem::Kind::Pow:
-          r.kind = Item::Kind::Pow;
-          r.b = it.exponent ? slot(*it.exponent) : number_slot(it.number);
-          break;
-      }
-      r.a = slot(it.operand);
-      return r;
-    };
     for (const LayoutItem& it : l.numer) p.numer.push_back(item(it));
     for (const LayoutItem& it : l.denom) p.denom.push_back(item(it));
     return p;
-  };
-  for (const Instruction& in : sl.temps) {
+  }
+
+  Step step(const Instruction& in) {
     Step s;
     switch (in.kind) {
       case Instruction::Kind::Add:
         s.kind = Step::Kind::Sum;
-        for (const Term& t : in.terms) s.terms.push_back(product_of(term_layout(t)));
+        for (const Term& t : in.terms) s.terms.push_back(product(term_layout(t)));
         s.constant_negative = in.constant.is_negative();
         s.constant = literal_double(abs(in.constant));
         break;
       case Instruction::Kind::Mul:
       case Instruction::Kind::Power:
         s.kind = Step::Kind::Product;
-        s.terms.push_back(product_of(instruction_layout(in)));
+        s.terms.push_back(product(instruction_layout(in)));
         break;
       case Instruction::Kind::Call:
         s.a = slot(in.args[0]);
@@ -98,11 +104,19 @@ CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<s
         }
         break;
     }
-    steps_.push_back(std::move(s));
+    return s;
   }
-  for (const Operand& o : sl.outputs) outputs_.push_back(slot(o));
-  values_.assign(static_cast<size_t>(first_number) + numbers.size(), 0.0);
-  for (size_t i = 0; i < numbers.size(); ++i) values_[static_cast<size_t>(first_number) + i] = numbers[i];
+};
+
+CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs)
+    : inputs_(inputs.size()) {
+  const Straightline sl = eliminate_common(outputs, inputs);
+  Lowering lower{inputs.size(), static_cast<int>(inputs.size() + sl.temps.size()), {}};
+  for (const Instruction& in : sl.temps) steps_.push_back(lower.step(in));
+  for (const Operand& o : sl.outputs) outputs_.push_back(lower.slot(o));
+  const size_t first = static_cast<size_t>(lower.first_number);
+  values_.assign(first + lower.numbers.size(), 0.0);
+  for (size_t i = 0; i < lower.numbers.size(); ++i) values_[first + i] = lower.numbers[i];
 }
 
 // left to right, as the printed "a*b*c/(d*e)" is computed

@@ -46,6 +46,7 @@ class CompiledExprs {
     double (*fn2)(double, double) = nullptr;
   };
   double product(const Product& p) const;
+  struct Lowering;  // the constructor's slot assignment (compiled_expr.cpp)
   // slots: the inputs, then one per temp, then the numbers the program reads
   std::vector<Step> steps_;
   std::vector<int> outputs_;
