@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "algebra/internal_error.h"
+#include "nhgen/run_metrics.hpp"
 #include "nhgen/simulator.hpp"
 #include "sim/compiled_law.h"
 #include "sim/rk4_step.h"
@@ -21,65 +22,6 @@ struct Interpreted {
   const ModelInfo* info = nullptr;
 };
 Interpreted g_model;
-
-// What the run loop measures along the way, and the RunResult it makes of it
-// (runtime/nhgen/simulate.hpp's detail::run_loop keeps the same).
-struct RunMetrics {
-  double sum_e2 = 0, max_since_outside = 0;  // tracking: squared errors, the largest since last outside
-  long long samples = 0;
-  double sum_u2 = 0, max_abs = 0, tv = 0;
-  long long near_count = 0, limit_count = 0, clipped_count = 0;
-  double min_margin = std::numeric_limits<double>::infinity();
-  bool was_near = false;
-  long long last_outside = -1;
-
-  // before the step: the singular margin, and the distance to the target (or the reference)
-  void state(double margin, bool near, double d2, double r2, bool tracking, long long k) {
-    min_margin = std::min(min_margin, margin);
-    was_near = was_near || near;
-    if (d2 > r2) last_outside = k;
-    if (tracking) {
-      sum_e2 += d2;
-      ++samples;
-      max_since_outside = d2 > r2 ? 0.0 : std::max(max_since_outside, std::sqrt(d2));
-    }
-  }
-
-  // after the actuator: effort, peak, total variation and time at a limit
-  void input(const std::vector<double>& u, const std::vector<double>& u_prev, int at_limit, long long k) {
-    if (at_limit > 0) ++limit_count;
-    if (at_limit > 1) ++clipped_count;
-    double uu = 0, du = 0, umax = 0;
-    for (size_t i = 0; i < u.size(); ++i) {
-      uu += u[i] * u[i];
-      du += std::abs(u[i] - u_prev[i]);
-      umax = std::max(umax, std::abs(u[i]));
-    }
-    sum_u2 += uu;
-    max_abs = std::max(max_abs, umax);
-    if (k > 0) tv += du;
-  }
-
-  void finish(RunResult& res, double dt, double success_radius, bool tracking, const std::vector<double>& xd) const {
-    if (tracking) {
-      TrackingResult tr;
-      tr.rms = samples > 0 ? std::sqrt(sum_e2 / static_cast<double>(samples)) : 0.0;
-      tr.max_after_transient = max_since_outside;
-      tr.final_reference = xd;
-      res.tracking = tr;
-    }
-    res.control_effort = sum_u2 * dt;
-    res.max_abs_input = max_abs;
-    res.chattering = tv;
-    res.time_near_singular = static_cast<double>(near_count) * dt;
-    res.time_at_limit = static_cast<double>(limit_count) * dt;
-    res.time_clipped = static_cast<double>(clipped_count) * dt;
-    res.min_singular_margin = min_margin;
-    res.converged = !res.abort_reason && res.final_norm <= success_radius;
-    if (res.converged) res.settling_time = static_cast<double>(last_outside + 1) * dt;
-    if (res.tracking) res.tracking->transient_time = res.settling_time;
-  }
-};
 
 bool all_finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
@@ -131,7 +73,7 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
     for (size_t i = 0; i < n; ++i) s += (x[i] - xd[i]) * (x[i] - xd[i]);
     return s;
   };
-  RunMetrics mt;
+  detail::RunMetrics mt;
   long long k = 0;
   double t = 0;
   for (;; ++k) {
@@ -152,7 +94,8 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
       event(EventKind::nonfinite_input, t);
       break;
     }
-    mt.input(u, u_prev, cl.saturate(u.data()), k);
+    const int at_limit = cl.saturate(u.data());  // the plant gets what the actuator gives
+    mt.input(u, u_prev, at_limit, k);
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 

@@ -21,6 +21,7 @@
 #include "nhgen/options.hpp"
 #include "nhgen/result.hpp"
 #include "nhgen/rk4.hpp"
+#include "nhgen/run_metrics.hpp"
 
 namespace nhgen {
 
@@ -101,6 +102,16 @@ inline int saturate(std::array<double, N>& u) noexcept {
   }
 }
 
+/// What ends the run before a step, in this order: a non-finite state, one
+/// outside the domain, a tracked reference that left the chart.
+template <class P, std::size_t N>
+inline std::optional<EventKind> stop_before_step(const std::array<double, N>& x, bool reference_ok) noexcept {
+  if (!all_finite(x)) return EventKind::nonfinite_state;
+  if (!P::in_domain(x.data())) return EventKind::left_domain;
+  if (!reference_ok) return EventKind::reference_lost;
+  return std::nullopt;
+}
+
 /// The loop, written once for any integrator with
 /// `bool advance(t, dt, x, u)`, `accepted_steps()`, `rejected_steps()`.
 ///
@@ -120,7 +131,6 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
   using T = model_traits<Model>;
   using M = typename T::meta;
   using P = typename T::plant;
-  constexpr std::size_t nu = T::nu;
   const double dt = M::dt;
   const long long N = period_count<Model>(opt);
   const double r2 = M::success_radius * M::success_radius;
@@ -161,29 +171,13 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
       return distance2<M>(x);
     }
   };
-  double sum_e2 = 0, max_since_outside = 0;  // the largest e_k after the last one outside the radius
-  long long samples = 0;
-
-  double sum_u2 = 0, max_abs = 0, tv = 0;
-  long long near_count = 0;  // samples near the singular set (times dt at the end: no drift)
-  long long limit_count = 0, clipped_count = 0;  // periods at an input bound, and beyond it
-  double min_margin = std::numeric_limits<double>::infinity();
-  bool was_near = false;
-  long long last_outside = -1;  // last k with |x_k| > r
+  RunMetrics mt;
   long long k = 0;
   double t = 0;
   for (;; ++k) {
     t = static_cast<double>(k) * dt;
-    if (!all_finite(x)) {
-      event(EventKind::nonfinite_state, t);
-      break;
-    }
-    if (!P::in_domain(x.data())) {
-      event(EventKind::left_domain, t);
-      break;
-    }
-    if (!reference_ok) {
-      event(EventKind::reference_lost, t);
+    if (const auto stop = stop_before_step<P>(x, reference_ok)) {
+      event(*stop, t);
       break;
     }
     // A controller that computes the margin with its step (sharing the law's
@@ -196,39 +190,19 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
       margin = step_first ? ctl.singular_margin() : P::singular_margin(x.data());
     else
       margin = P::singular_margin(x.data());
-    min_margin = std::min(min_margin, margin);
     const bool near = margin < thr;
-    if (near && !was_near) {
-      event(EventKind::near_singular, t);
-      was_near = true;
-    }
-    const double d2 = dist2();
-    if (d2 > r2) last_outside = k;
-    if constexpr (tracking) {
-      sum_e2 += d2;
-      ++samples;
-      max_since_outside = d2 > r2 ? 0.0 : std::max(max_since_outside, std::sqrt(d2));
-    }
+    if (near && !mt.was_near) event(EventKind::near_singular, t);
+    mt.state(margin, near, dist2(), r2, tracking, k);
     if (k == N) break;
-    if (near) ++near_count;
+    if (near) ++mt.near_count;
 
     if (!step_first) ctl.step(t, x.data(), u.data());
     if (!all_finite(u)) {
       event(EventKind::nonfinite_input, t);
       break;
     }
-    const int at_limit = saturate<M>(u);
-    if (at_limit > 0) ++limit_count;
-    if (at_limit > 1) ++clipped_count;
-    double u2 = 0, du = 0, umax = 0;
-    NHGEN_UNROLL for (std::size_t i = 0; i < nu; ++i) {
-      u2 += u[i] * u[i];
-      du += std::abs(u[i] - u_prev[i]);
-      umax = std::max(umax, std::abs(u[i]));
-    }
-    sum_u2 += u2;
-    max_abs = std::max(max_abs, umax);
-    if (k > 0) tv += du;  // no jump counted into the first input
+    const int at_limit = saturate<M>(u);  // the plant gets what the actuator gives
+    mt.input(u, u_prev, at_limit, k);
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 
@@ -249,24 +223,8 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
   res.rejected_steps = integ.rejected_steps();
   res.final_state.assign(x.begin(), x.end());
   res.final_norm = std::sqrt(dist2());
-  if constexpr (tracking) {
-    TrackingResult tr;
-    tr.rms = samples > 0 ? std::sqrt(sum_e2 / static_cast<double>(samples)) : 0.0;
-    tr.max_after_transient = max_since_outside;
-    tr.final_reference.assign(xd.begin(), xd.end());
-    res.tracking = tr;
-  }
-  res.control_effort = sum_u2 * dt;  // rectangle rule = exact for the held u
-  res.max_abs_input = max_abs;
-  res.chattering = tv;
-  res.time_near_singular = static_cast<double>(near_count) * dt;
-  res.time_at_limit = static_cast<double>(limit_count) * dt;
-  res.time_clipped = static_cast<double>(clipped_count) * dt;
-  res.min_singular_margin = min_margin;
   res.final_mode = ctl.mode();
-  res.converged = !res.abort_reason && res.final_norm <= M::success_radius;
-  if (res.converged) res.settling_time = static_cast<double>(last_outside + 1) * dt;
-  if (res.tracking) res.tracking->transient_time = res.settling_time;
+  mt.finish(res, dt, M::success_radius, tracking, xd);
   return res;
 }
 

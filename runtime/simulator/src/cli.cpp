@@ -114,6 +114,57 @@ struct Args {
   long long repeat = 10;
 };
 
+// The options each command takes.
+bool option_allowed(const std::string& command, std::string_view opt) {
+  static const char* const common[] = {"--integrator", "--substeps", "--t-final", "--abs-tol", "--rel-tol"};
+  for (const char* c : common)
+    if (opt == c) return true;
+  if (command == "run") return opt == "--out" || opt == "--log-stride";
+  if (command == "sweep")
+    return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
+           opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal" ||
+           opt == "--keep-journal";
+  return opt == "--repeat";
+}
+
+// One option with its value, checked.
+void set_option(Args& a, const std::string& opt, const std::string& val) {
+  if (opt == "--out" || opt == "--journal") {
+    if (val.empty()) throw UsageError{opt + " needs a directory"};
+    (opt == "--out" ? a.out : a.journal) = val;
+  } else if (opt == "--integrator") {
+    const auto integ = parse_integrator(val);
+    if (!integ) throw UsageError{"--integrator expects rk4 or adaptive, got '" + val + "'"};
+    a.sim.integrator = *integ;
+  } else if (opt == "--log-stride") {
+    const long long k = parse_int(opt, val, 1);
+    if (k > 1000000000LL) throw UsageError{"--log-stride expects an integer <= 1000000000, got '" + val + "'"};
+    a.sim.log_stride = static_cast<int>(k);
+    a.log_stride_given = true;
+  } else if (opt == "--substeps") {
+    a.sim.rk4_substeps = static_cast<int>(parse_int(opt, val, 1));
+  } else if (opt == "--t-final") {
+    const double tf = parse_double(opt, val);
+    if (tf < 0) throw UsageError{"--t-final must be >= 0"};
+    a.sim.t_final = tf;
+  } else if (opt == "--abs-tol" || opt == "--rel-tol") {
+    const double tol = parse_double(opt, val);
+    if (!(tol > 0)) throw UsageError{opt + " must be > 0"};
+    (opt == "--abs-tol" ? a.sim.adaptive.abs_tol : a.sim.adaptive.rel_tol) = tol;
+  } else if (opt == "--samples") {
+    a.samples = parse_int(opt, val, 1);
+  } else if (opt == "--seed") {
+    a.seed = parse_u64(opt, val);
+    a.seed_given = true;
+  } else if (opt == "--threads") {
+    a.threads = static_cast<int>(parse_int(opt, val, 0));
+  } else if (opt == "--max-failures") {
+    a.max_failures = parse_int(opt, val, 0);
+  } else if (opt == "--repeat") {
+    a.repeat = parse_int(opt, val, 1);
+  }
+}
+
 Args parse_args(int argc, char** argv) {
   Args a;
   if (argc < 2) throw UsageError{"missing command (run, sweep or bench)"};
@@ -121,17 +172,6 @@ Args parse_args(int argc, char** argv) {
   if (a.command == "--help" || a.command == "-h" || a.command == "help") return a;
   if (a.command != "run" && a.command != "sweep" && a.command != "bench")
     throw UsageError{"unknown command '" + a.command + "' (run, sweep or bench)"};
-  auto allowed = [&](std::string_view opt) {
-    static const char* const common[] = {"--integrator", "--substeps", "--t-final", "--abs-tol", "--rel-tol"};
-    for (const char* c : common)
-      if (opt == c) return true;
-    if (a.command == "run") return opt == "--out" || opt == "--log-stride";
-    if (a.command == "sweep")
-      return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
-             opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal" ||
-             opt == "--keep-journal";
-    return opt == "--repeat";
-  };
   for (int i = 2; i < argc; ++i) {
     std::string opt = argv[i], val;
     bool has_val = false;
@@ -144,7 +184,7 @@ Args parse_args(int argc, char** argv) {
       a.command = "--help";
       return a;
     }
-    if (!allowed(opt)) throw UsageError{"unknown option '" + opt + "' for 'sim " + a.command + "'"};
+    if (!option_allowed(a.command, opt)) throw UsageError{"unknown option '" + opt + "' for 'sim " + a.command + "'"};
     if (opt == "--no-progress" || opt == "--resume" || opt == "--keep-journal") {
       if (has_val) throw UsageError{opt + " takes no value"};
       if (opt == "--resume") a.resume = true;
@@ -156,40 +196,7 @@ Args parse_args(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError{opt + " needs a value"};
       val = argv[++i];
     }
-    if (opt == "--out" || opt == "--journal") {
-      if (val.empty()) throw UsageError{opt + " needs a directory"};
-      (opt == "--out" ? a.out : a.journal) = val;
-    } else if (opt == "--integrator") {
-      const auto integ = parse_integrator(val);
-      if (!integ) throw UsageError{"--integrator expects rk4 or adaptive, got '" + val + "'"};
-      a.sim.integrator = *integ;
-    } else if (opt == "--log-stride") {
-      const long long k = parse_int(opt, val, 1);
-      if (k > 1000000000LL) throw UsageError{"--log-stride expects an integer <= 1000000000, got '" + val + "'"};
-      a.sim.log_stride = static_cast<int>(k);
-      a.log_stride_given = true;
-    } else if (opt == "--substeps") {
-      a.sim.rk4_substeps = static_cast<int>(parse_int(opt, val, 1));
-    } else if (opt == "--t-final") {
-      const double tf = parse_double(opt, val);
-      if (tf < 0) throw UsageError{"--t-final must be >= 0"};
-      a.sim.t_final = tf;
-    } else if (opt == "--abs-tol" || opt == "--rel-tol") {
-      const double tol = parse_double(opt, val);
-      if (!(tol > 0)) throw UsageError{opt + " must be > 0"};
-      (opt == "--abs-tol" ? a.sim.adaptive.abs_tol : a.sim.adaptive.rel_tol) = tol;
-    } else if (opt == "--samples") {
-      a.samples = parse_int(opt, val, 1);
-    } else if (opt == "--seed") {
-      a.seed = parse_u64(opt, val);
-      a.seed_given = true;
-    } else if (opt == "--threads") {
-      a.threads = static_cast<int>(parse_int(opt, val, 0));
-    } else if (opt == "--max-failures") {
-      a.max_failures = parse_int(opt, val, 0);
-    } else if (opt == "--repeat") {
-      a.repeat = parse_int(opt, val, 1);
-    }
+    set_option(a, opt, val);
   }
   if ((a.command == "run" || a.command == "sweep") && a.out.empty())
     throw UsageError{"'sim " + a.command + "' needs --out DIR"};

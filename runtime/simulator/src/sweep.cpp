@@ -109,6 +109,53 @@ void SweepTally::merge(const SweepTally& o) {
   failures = std::move(all);
 }
 
+namespace {
+
+// The chunks a rank runs: with a dealer every rank's list is the same (every
+// unfinished chunk) and the dealer hands out its positions; without, this
+// rank's share of the unfinished ones.
+struct ChunkList {
+  std::vector<long long> chunks;
+  long long samples = 0;
+};
+
+ChunkList chunks_to_run(long long n, long long chunk, int ranks, int rank, bool dealt, SweepSink* sink) {
+  ChunkList list;
+  const long long chunks = (n + chunk - 1) / chunk;
+  for (long long k = dealt ? 0 : rank; k < chunks; k += dealt ? 1 : ranks)
+    if (!sink || !sink->finished(k)) {
+      list.chunks.push_back(k);
+      list.samples += std::min(n, (k + 1) * chunk) - k * chunk;
+    }
+  return list;
+}
+
+// The main thread while the workers run: it serves the dealer (the only thread
+// that talks to the other ranks) and draws the bar, at most ~10 times a
+// second: it must not cost the workers anything.
+void serve_while_running(ChunkDealer* dealer, bool bar, const std::atomic<int>& running,
+                         const std::atomic<long long>& done, long long todo_samples,
+                         std::chrono::steady_clock::time_point t0) {
+  using Clock = std::chrono::steady_clock;
+  if (!dealer && !bar) return;
+  auto last = Clock::now() - std::chrono::seconds(1);
+  while (running.load() > 0) {
+    if (dealer) dealer->pump();
+    if (bar && Clock::now() - last > std::chrono::milliseconds(100)) {
+      print_progress(done.load(std::memory_order_relaxed), todo_samples,
+                     std::chrono::duration<double>(Clock::now() - t0).count());
+      last = Clock::now();
+    }
+    std::this_thread::sleep_for(dealer ? std::chrono::milliseconds(1) : std::chrono::milliseconds(20));
+  }
+  if (bar) {
+    print_progress(done.load(), todo_samples, std::chrono::duration<double>(Clock::now() - t0).count());
+    std::fputc('\n', stderr);
+  }
+}
+
+}  // namespace
+
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
                             SweepSink* sink, int* threads_used) {
   using Clock = std::chrono::steady_clock;
@@ -121,18 +168,12 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
     throw std::invalid_argument("the sweep draws " + std::to_string(space.draws.size()) +
                                 " values but the model cannot take them");
   const long long n = std::max(0LL, opt.samples);
-  const long long chunk = sweep_chunk_size(n), chunks = (n + chunk - 1) / chunk;
+  const long long chunk = sweep_chunk_size(n);
   const int ranks = std::max(1, opt.ranks), rank = std::clamp(opt.rank, 0, ranks - 1);
   ChunkDealer* const dealer = opt.dealer;
-  // the chunks still to run: with a dealer every rank's list is the same (every
-  // unfinished chunk) and the dealer hands out its positions; without, this rank's
-  std::vector<long long> todo;
-  long long todo_samples = 0;
-  for (long long k = dealer ? 0 : rank; k < chunks; k += dealer ? 1 : ranks)
-    if (!sink || !sink->finished(k)) {
-      todo.push_back(k);
-      todo_samples += std::min(n, (k + 1) * chunk) - k * chunk;
-    }
+  const ChunkList list = chunks_to_run(n, chunk, ranks, rank, dealer != nullptr, sink);
+  const std::vector<long long>& todo = list.chunks;
+  const long long todo_samples = list.samples;
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = static_cast<int>(std::max<long long>(1, std::min<long long>(std::max(threads, 1), static_cast<long long>(todo.size()))));
   if (threads_used) *threads_used = threads;
@@ -185,28 +226,8 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads));
   for (int w = 0; w < threads; ++w) pool.emplace_back(worker, std::ref(tallies[static_cast<std::size_t>(w)]));
-  // The main thread serves the dealer (the only thread that talks to the other
-  // ranks) and draws the bar, at most ~10 times a second: it must not cost the
-  // workers anything.
   // (no bar across ranks: under mpirun no rank's stderr is a terminal)
-  const bool bar = opt.progress && !dealer && stderr_is_terminal();
-  if (dealer || bar) {
-    auto last = Clock::now() - std::chrono::seconds(1);
-    while (running.load() > 0) {
-      if (dealer) dealer->pump();
-      if (bar && Clock::now() - last > std::chrono::milliseconds(100)) {
-        print_progress(done.load(std::memory_order_relaxed), todo_samples,
-                       std::chrono::duration<double>(Clock::now() - t0).count());
-        last = Clock::now();
-      }
-      std::this_thread::sleep_for(dealer ? std::chrono::milliseconds(1) : std::chrono::milliseconds(20));
-    }
-    if (bar) {
-      print_progress(done.load(), todo_samples,
-                     std::chrono::duration<double>(Clock::now() - t0).count());
-      std::fputc('\n', stderr);
-    }
-  }
+  serve_while_running(dealer, opt.progress && !dealer && stderr_is_terminal(), running, done, todo_samples, t0);
   for (auto& th : pool) th.join();
   if (dealer) {  // this rank is done; rank 0 serves the others until they are too
     dealer->workers_done();
