@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/compiled_law.h"
+#include "sim/rk4_step.h"
 
 using namespace GiNaC;
 
@@ -22,7 +23,9 @@ LawSimResult simulate_law(const Spec& sys, const ChainedForm* chained, const Con
   const size_t n = cl.n(), m = cl.m();
   LawSimResult res;
   cl.reset(0.0, x0.data());
-  std::vector<double> x(x0), u(m), u_prev(m, 0.0), k1(n), k2(n), k3(n), k4(n), xt(n);
+  std::vector<double> x(x0), u(m), u_prev(m, 0.0);
+  Rk4Scratch scratch(n);
+  const auto plant = [&](double tt, const double* at, double* dx) { cl.rhs(tt, at, u.data(), dx); };
   const long steps = std::lround(opt.t_final / opt.dt);
   auto finite = [](const std::vector<double>& v) {
     return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
@@ -59,15 +62,7 @@ LawSimResult simulate_law(const Spec& sys, const ChainedForm* chained, const Con
     res.control_effort += un * opt.dt;
     res.chattering += tv;
     u_prev = u;
-    // classical RK4 with u held over the step
-    cl.rhs(t, x.data(), u.data(), k1.data());
-    for (size_t i = 0; i < n; ++i) xt[i] = x[i] + 0.5 * opt.dt * k1[i];
-    cl.rhs(t + 0.5 * opt.dt, xt.data(), u.data(), k2.data());
-    for (size_t i = 0; i < n; ++i) xt[i] = x[i] + 0.5 * opt.dt * k2[i];
-    cl.rhs(t + 0.5 * opt.dt, xt.data(), u.data(), k3.data());
-    for (size_t i = 0; i < n; ++i) xt[i] = x[i] + opt.dt * k3[i];
-    cl.rhs(t + opt.dt, xt.data(), u.data(), k4.data());
-    for (size_t i = 0; i < n; ++i) x[i] += opt.dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    rk4_step(plant, t, opt.dt, x, scratch);  // u held over the step, rounded as the generated simulator
     if (cl.has_reference() && reference_ok) reference_ok = cl.reference_state(t + opt.dt, target);
     if (!reference_ok) {  // as the runtime's reference_lost: the run stops
       res.reference_lost = true;
