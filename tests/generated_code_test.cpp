@@ -154,15 +154,9 @@ bool close(double a, double b, double tol = 1e-12) {
   return std::fabs(a - b) <= tol * std::max(1.0, std::fabs(b));
 }
 
-void check_example(const std::string& name, const std::string& method = "", const std::string& robust = "") {
-  AnalysedSystem p = analyse_system(test::example(name));
-  if (!robust.empty()) {
-    if (!p.sys.controller) p.sys.controller = ControllerSpec{};
-    p.sys.controller->robust = robust;
-  }
-  ControlLaw law = synthesize_law(p, method);
-  const ChainedForm* cf = p.chained ? &*p.chained : nullptr;
-  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_gen_{}_{}_{}", name, law.method, ::getpid());
+// The example's emitted files and the driver, compiled with every warning an error.
+void emit_and_compile(const AnalysedSystem& p, const ChainedForm* cf, const ControlLaw& law, const std::string& name,
+                      const fs::path& dir) {
   fs::create_directories(dir);
   EmitOptions o;
   o.templates_dir = test::source_path("templates");
@@ -179,19 +173,39 @@ void check_example(const std::string& name, const std::string& method = "", cons
                   dir.string(), test::source_path("runtime"), (dir / "driver.cpp").string(), (dir / "driver").string());
   test::forbid_in_unit_tier("the C++ compiler");
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  // points: the state in the domain, inputs and chained inputs in [-2, 2], t in [0, 10]
+}
+
+// 100 points: the state in the domain, inputs and chained inputs in [-2, 2],
+// t in [0, 10]; `input` gets them as the driver reads them.
+std::vector<std::vector<double>> sample_points(const Spec& sys, size_t nu, std::string& input) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> uni(-2, 2), tt(0, 10);
   std::vector<std::vector<double>> pts;
-  std::string input;
   for (int k = 0; k < 100; ++k) {
-    std::vector<double> pt = test::random_point_in_domain(p.sys, 1000 + k);
+    std::vector<double> pt = test::random_point_in_domain(sys, 1000 + k);
     for (size_t j = 0; j < 2 * nu; ++j) pt.push_back(uni(rng));
     pt.push_back(tt(rng));
     for (double a : pt) input += fmt::format("{:.17g} ", a);
     input += "\n";
     pts.push_back(pt);
   }
+  return pts;
+}
+
+void check_example(const std::string& name, const std::string& method = "", const std::string& robust = "") {
+  AnalysedSystem p = analyse_system(test::example(name));
+  if (!robust.empty()) {
+    if (!p.sys.controller) p.sys.controller = ControllerSpec{};
+    p.sys.controller->robust = robust;
+  }
+  ControlLaw law = synthesize_law(p, method);
+  const ChainedForm* cf = p.chained ? &*p.chained : nullptr;
+  const fs::path dir = fs::temp_directory_path() / fmt::format("nhgen_gen_{}_{}_{}", name, law.method, ::getpid());
+  emit_and_compile(p, cf, law, name, dir);
+  if (::testing::Test::HasFatalFailure()) return;
+  const size_t nx = p.sys.n(), nu = p.sys.m(), nz = cf ? cf->coordinates.size() : 0;
+  std::string input;
+  const std::vector<std::vector<double>> pts = sample_points(p.sys, nu, input);
   std::ofstream(dir / "points.txt") << input;
   FILE* out = popen(fmt::format("{} < {}", (dir / "driver").string(), (dir / "points.txt").string()).c_str(), "r");
   ASSERT_NE(out, nullptr);
