@@ -116,13 +116,22 @@ add_dependencies(nhgen nhgen_simulator nhgen_report_assets)
 # model and runtime/nhgen/. NHGEN_PCH_FLAGS are simulator_flags() of
 # generator/build/simulator_build.cpp without -DNHGEN_NO_ODEINT; compiler.txt
 # records them and the compiler, and nhgen uses the header only when its own
-# compile matches both (generator/build/install_layout.h).
+# compile matches both (generator/build/install_layout.h); its third line holds
+# link flags for that compiler (recorded_link_flags in simulator_build.h).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(NHGEN_PCH_DIR ${CMAKE_BINARY_DIR}/lib/nhgen/pch)
   set(NHGEN_PCH_FLAGS -std=c++17 -O2 -DNDEBUG -pthread)
   file(REAL_PATH ${CMAKE_CXX_COMPILER} NHGEN_PCH_COMPILER)
   list(JOIN NHGEN_PCH_FLAGS " " NHGEN_PCH_FLAGS_TEXT)
-  file(WRITE ${NHGEN_PCH_DIR}/compiler.txt "${NHGEN_PCH_COMPILER}\n${NHGEN_PCH_FLAGS_TEXT}\n")
+  # gold links a spec's simulator in about a third of ld's time (docs/performance.md);
+  # recorded as compiler.txt's third line only where a test link with it works
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=gold" NHGEN_GOLD_LINKS)
+  set(NHGEN_SIM_LINK_FLAGS "")
+  if(NHGEN_GOLD_LINKS)
+    set(NHGEN_SIM_LINK_FLAGS "-fuse-ld=gold")
+  endif()
+  file(WRITE ${NHGEN_PCH_DIR}/compiler.txt "${NHGEN_PCH_COMPILER}\n${NHGEN_PCH_FLAGS_TEXT}\n${NHGEN_SIM_LINK_FLAGS}\n")
   add_custom_command(OUTPUT ${NHGEN_PCH_DIR}/nhgen_std.hpp.gch
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/runtime/pch/nhgen_std.hpp ${NHGEN_PCH_DIR}/nhgen_std.hpp
     COMMAND ${CMAKE_CXX_COMPILER} ${NHGEN_PCH_FLAGS} -x c++-header ${NHGEN_PCH_DIR}/nhgen_std.hpp

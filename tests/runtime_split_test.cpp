@@ -268,4 +268,23 @@ TEST(RuntimeSplit, PrecompiledHeaderOnlyForItsCompilerAndFlags) {
   EXPECT_TRUE(precompiled_std_flags({"sh"}, flags, d.path).empty());  // another compiler
 }
 
+// The link flags nhgen's build recorded are used only with the compiler they were tested with.
+TEST(RuntimeSplit, RecordedLinkFlagsOnlyForTheirCompiler) {
+  TempDir d;
+  const fs::path sh = fs::canonical("/bin/sh");
+  auto record = [&](const std::string& text) { std::ofstream(d.path / "compiler.txt") << text; };
+  record(sh.string() + "\n-O2\n-fuse-ld=gold\n");
+  EXPECT_EQ(recorded_link_flags({"sh"}, d.path), std::vector<std::string>{"-fuse-ld=gold"});
+  EXPECT_EQ(recorded_link_flags({"/bin/sh"}, d.path), std::vector<std::string>{"-fuse-ld=gold"});
+  EXPECT_TRUE(recorded_link_flags({"ccache", "sh"}, d.path).empty());  // a launcher: not known
+  EXPECT_TRUE(recorded_link_flags({"no-such-compiler-here"}, d.path).empty());
+  EXPECT_TRUE(recorded_link_flags({"sh"}, fs::path()).empty());  // none was built
+  record("/usr/bin/another-compiler\n-O2\n-fuse-ld=gold\n");
+  EXPECT_TRUE(recorded_link_flags({"sh"}, d.path).empty());  // another compiler
+  record(sh.string() + "\n-O2\n");  // recorded by a build without the linker test
+  EXPECT_TRUE(recorded_link_flags({"sh"}, d.path).empty());
+  record(sh.string() + "\n-O2\n\n");  // the test link with gold failed
+  EXPECT_TRUE(recorded_link_flags({"sh"}, d.path).empty());
+}
+
 }  // namespace nhgen

@@ -12,6 +12,7 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -86,20 +87,44 @@ std::vector<std::string> simulator_flags(bool adaptive) {
   return flags;
 }
 
-std::vector<std::string> precompiled_std_flags(const std::vector<std::string>& cxx,
-                                               const std::vector<std::string>& flags, const fs::path& dir) {
-  if (dir.empty() || cxx.size() != 1) return {};
+namespace {
+
+// compiler.txt of nhgen's build: the compiler's real path, the flags the
+// standard headers were precompiled with and (optional) the link flags the
+// build found to work with that compiler. The lines, when the compile command
+// is that compiler (one word found on PATH).
+std::optional<std::vector<std::string>> recorded_compile(const std::vector<std::string>& cxx, const fs::path& dir) {
+  if (dir.empty() || cxx.size() != 1) return std::nullopt;
   std::ifstream in(dir / "compiler.txt");
-  std::string compiler, recorded;
-  if (!std::getline(in, compiler) || !std::getline(in, recorded)) return {};
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  if (lines.size() < 2) return std::nullopt;
   const fs::path found = find_command(cxx[0]);
   std::error_code ec;
-  if (found.empty() || fs::canonical(found, ec) != fs::path(compiler) || ec) return {};
+  if (found.empty() || fs::canonical(found, ec) != fs::path(lines[0]) || ec) return std::nullopt;
+  return lines;
+}
+
+}  // namespace
+
+std::vector<std::string> precompiled_std_flags(const std::vector<std::string>& cxx,
+                                               const std::vector<std::string>& flags, const fs::path& dir) {
+  const auto recorded = recorded_compile(cxx, dir);
+  if (!recorded) return {};
   std::string mine;
   for (const std::string& f : flags)
     if (f != "-DNHGEN_NO_ODEINT") mine += (mine.empty() ? "" : " ") + f;
-  if (mine != recorded) return {};
+  if (mine != (*recorded)[1]) return {};
   return {"-I", dir.string(), "-include", "nhgen_std.hpp"};
+}
+
+std::vector<std::string> recorded_link_flags(const std::vector<std::string>& cxx, const fs::path& dir) {
+  const auto recorded = recorded_compile(cxx, dir);
+  std::vector<std::string> words;
+  if (!recorded || recorded->size() < 3) return words;
+  std::istringstream in((*recorded)[2]);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
 }
 
 std::string simulator_name(const std::vector<std::string>& cxx, const std::vector<std::string>& flags,
@@ -135,6 +160,9 @@ fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const 
   // the standard headers precompiled by nhgen's build, when this compile can use them
   const std::vector<std::string> pch = precompiled_std_flags(cxx, flags, precompiled_std_dir());
   flags.insert(flags.end(), pch.begin(), pch.end());
+  // and the faster linker the build found for this compiler (gold: a third of ld's time)
+  const std::vector<std::string> link = recorded_link_flags(cxx, precompiled_std_dir());
+  flags.insert(flags.end(), link.begin(), link.end());
   std::vector<std::string> key_flags = flags;  // MPI's libraries are part of what was built
   key_flags.insert(key_flags.end(), link_after.begin(), link_after.end());
   const std::string name = simulator_name(cxx, key_flags, runtime, library, files);

@@ -50,6 +50,11 @@ std::vector<std::string> precompiled_std_flags(const std::vector<std::string>& c
                                                const std::vector<std::string>& flags,
                                                const std::filesystem::path& dir);
 
+// The link flags nhgen's build recorded for the same compiler (compiler.txt's
+// third line, e.g. -fuse-ld=gold, written only where a test link with them
+// worked); empty for another compiler, a launcher, or none recorded.
+std::vector<std::string> recorded_link_flags(const std::vector<std::string>& cxx, const std::filesystem::path& dir);
+
 // sim-<hash>: the cache key of a compile, the content hash of the compiler
 // command, the flags, every header of runtime/nhgen and runtime/nhgen_odeint,
 // the library's bytes and every emitted file. Throws when the library is missing.
