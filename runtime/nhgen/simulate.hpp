@@ -112,6 +112,49 @@ inline std::optional<EventKind> stop_before_step(const std::array<double, N>& x,
   return std::nullopt;
 }
 
+/// The margin a controller computed with its last step (asked only of one that has it).
+template <class C>
+inline double controller_margin(const C& ctl) noexcept {
+  if constexpr (has_controller_margin<C>::value) {
+    return ctl.singular_margin();
+  } else {
+    (void)ctl;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+/// What the run's norms measure from: the model's target, or a tracking law's
+/// reference x_d(t_k), solved at every sample (ok is false once it is lost).
+template <class Model>
+struct LoopReference {
+  using T = model_traits<Model>;
+  static constexpr bool tracking = has_reference<Model>::value;
+  typename T::state xd{};
+  bool ok = true;
+
+  LoopReference() noexcept {
+    if constexpr (tracking) {
+      xd = Model::reference::initial;
+      ok = nhgen::reference_state<typename Model::reference>(0.0, xd);
+    }
+  }
+  /// x_d at the next sample t (from the last one).
+  void advance(double t) noexcept {
+    if constexpr (tracking) ok = nhgen::reference_state<typename Model::reference>(t, xd);
+    else (void)t;
+  }
+  /// |x - x_d(t_k)|^2, or |x - target|^2.
+  double dist2(const typename T::state& x) const noexcept {
+    if constexpr (tracking) {
+      double s = 0;
+      for (std::size_t i = 0; i < T::nx; ++i) s += (x[i] - xd[i]) * (x[i] - xd[i]);
+      return s;
+    } else {
+      return distance2<typename T::meta>(x);
+    }
+  }
+};
+
 /// The loop, written once for any integrator with
 /// `bool advance(t, dt, x, u)`, `accepted_steps()`, `rejected_steps()`.
 ///
@@ -154,45 +197,24 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     log->row(t, x.data(), z.data(), u.data(), ctl.monitors(), ctl.mode());
   };
 
-  // a tracking law's reference x_d(t_k), solved at every sample; every norm is then |x - x_d(t)|
-  constexpr bool tracking = has_reference<Model>::value;
-  bool reference_ok = true;
-  typename T::state xd{};
-  if constexpr (tracking) {
-    xd = Model::reference::initial;
-    reference_ok = nhgen::reference_state<typename Model::reference>(0.0, xd);
-  }
-  auto dist2 = [&]() {
-    if constexpr (tracking) {
-      double s = 0;
-      for (std::size_t i = 0; i < T::nx; ++i) s += (x[i] - xd[i]) * (x[i] - xd[i]);
-      return s;
-    } else {
-      return distance2<M>(x);
-    }
-  };
+  LoopReference<Model> ref;
   RunMetrics mt;
   long long k = 0;
   double t = 0;
   for (;; ++k) {
     t = static_cast<double>(k) * dt;
-    if (const auto stop = stop_before_step<P>(x, reference_ok)) {
+    if (const auto stop = stop_before_step<P>(x, ref.ok)) {
       event(*stop, t);
       break;
     }
     // A controller that computes the margin with its step (sharing the law's
     // trigonometry) steps first; the last sample k = N has no step.
-    constexpr bool shared_margin = has_controller_margin<typename T::controller>::value;
-    const bool step_first = shared_margin && k < N;
+    const bool step_first = has_controller_margin<typename T::controller>::value && k < N;
     if (step_first) ctl.step(t, x.data(), u.data());
-    double margin;
-    if constexpr (shared_margin)
-      margin = step_first ? ctl.singular_margin() : P::singular_margin(x.data());
-    else
-      margin = P::singular_margin(x.data());
+    const double margin = step_first ? controller_margin(ctl) : P::singular_margin(x.data());
     const bool near = margin < thr;
     if (near && !mt.was_near) event(EventKind::near_singular, t);
-    mt.state(margin, near, dist2(), r2, tracking, k);
+    mt.state(margin, near, ref.dist2(x), r2, ref.tracking, k);
     if (k == N) break;
     if (near) ++mt.near_count;
 
@@ -206,8 +228,7 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
     u_prev = u;
     if (log && k % stride == 0) log_row(t);
 
-    if constexpr (tracking)
-      reference_ok = nhgen::reference_state<typename Model::reference>(static_cast<double>(k + 1) * dt, xd);
+    ref.advance(static_cast<double>(k + 1) * dt);
     if (!integ.advance(t, dt, x, u)) {
       ++k;  // x is somewhere inside the period; report it at its end
       t = static_cast<double>(k) * dt;
@@ -222,9 +243,9 @@ RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptio
   res.integrator_steps = integ.accepted_steps();
   res.rejected_steps = integ.rejected_steps();
   res.final_state.assign(x.begin(), x.end());
-  res.final_norm = std::sqrt(dist2());
+  res.final_norm = std::sqrt(ref.dist2(x));
   res.final_mode = ctl.mode();
-  mt.finish(res, dt, M::success_radius, tracking, xd);
+  mt.finish(res, dt, M::success_radius, ref.tracking, ref.xd);
   return res;
 }
 

@@ -154,6 +154,21 @@ void serve_while_running(ChunkDealer* dealer, bool bar, const std::atomic<int>& 
   }
 }
 
+// The threads to run: the option (0: one per hardware thread), at least 1 and
+// at most one per chunk.
+int worker_count(int asked, std::size_t chunks) {
+  const int threads = asked > 0 ? asked : static_cast<int>(std::thread::hardware_concurrency());
+  return static_cast<int>(std::max<long long>(1, std::min<long long>(std::max(threads, 1), static_cast<long long>(chunks))));
+}
+
+// The workers' tallies as one (failures in sample order, at most max_failures).
+SweepTally merged(const std::vector<SweepTally>& tallies, std::size_t max_failures) {
+  SweepTally all;
+  all.max_failures = max_failures;
+  for (const auto& t : tallies) all.merge(t);
+  return all;
+}
+
 }  // namespace
 
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
@@ -174,8 +189,7 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
   const ChunkList list = chunks_to_run(n, chunk, ranks, rank, dealer != nullptr, sink);
   const std::vector<long long>& todo = list.chunks;
   const long long todo_samples = list.samples;
-  int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = static_cast<int>(std::max<long long>(1, std::min<long long>(std::max(threads, 1), static_cast<long long>(todo.size()))));
+  const int threads = worker_count(opt.threads, todo.size());
   if (threads_used) *threads_used = threads;
 
   std::vector<SweepTally> tallies(static_cast<std::size_t>(threads));
@@ -234,10 +248,7 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
     while (dealer->pump()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   if (error) std::rethrow_exception(error);
-  SweepTally all;
-  all.max_failures = opt.max_failures;
-  for (const auto& t : tallies) all.merge(t);
-  return all;
+  return merged(tallies, opt.max_failures);
 }
 
 SweepResult sweep_result(const SweepTally& t, const SweepSpace& space, const SweepOptions& opt) {
