@@ -53,6 +53,7 @@ bool rank_is(Context& c, const std::vector<VectorField>& cols, size_t expected, 
   for (const auto& f : cols) comps.insert(comps.end(), f.begin(), f.end());
   PointSampler sampler(c.trig, c.sys.state, c.sys.parameter_values(), derive_seed(c.trig.seed(), SeedStream::kChainedRank));
   size_t best = 0;
+  const size_t most = std::min(cols.size(), n);  // the largest rank these columns can have
   int overflowed = 0;
   for (int p = 0; p < 3; ++p) {
     SamplePoint pt = sampler.draw(comps);
@@ -66,6 +67,7 @@ bool rank_is(Context& c, const std::vector<VectorField>& cols, size_t expected, 
       continue;
     }
     best = std::max(best, rank_of(num, n));
+    if (best == expected && expected == most) return true;  // no later point can change the answer
   }
   // a rank short of `expected` is only known where no point overflowed
   if (best < expected && overflowed > 0)
