@@ -147,9 +147,12 @@ TEST(NoCompile, WritesWhatTheCompiledRunWrites) {
   // the planned pre-phase: both runs predict and choose "far forward" (the
   // pre_phase column), not the spec's pre-phase
   expect_same_run(test::example("car_trailer"), "planned");
-  // the planner re-plans on thresholds that rounding can move by a step: near
-  // the goal its inputs (about 1e-5 there) then differ by about their size
-  expect_same_run(test::example("hopping_robot"), "steering", 1e-4);
+  expect_same_run(test::example("hopping_robot"), "steering");
+  // a system outside examples/ with parameters that are not 1 (r = 0.3): its
+  // sigma phase divides by z1^2 -> 0, so that a rounding apart grows to a
+  // different switch into the hold (15.795 s against 15.801 s when the
+  // parameters were folded into the expressions and the definitions substituted)
+  expect_same_run(test::source_path("tests/specs/rolling_disk.yaml"), "disk");
 }
 
 TEST(NoCompile, RefusesTheAdaptiveIntegratorAndWritesNothing) {

@@ -136,6 +136,21 @@ TEST(NumericCompiledExprs, InputsAreBoundByPosition) {
   EXPECT_THROW(CompiledExprs({x + y}, {x}), std::invalid_argument);
 }
 
+// A constant (a spec parameter) is read as a value, as the emitted code reads
+// plant::r: x/r + r*x at r = 0.3 is one division, one product and a sum in
+// doubles (2.5433333333333334 at x = 0.7), not GiNaC's 109/30 x, which
+// substituting r = 3/10 folds it into (2.543333333333333).
+TEST(NumericCompiledExprs, ConstantsAreReadNotFolded) {
+  symbol x("x"), r("r");
+  CompiledExprs c({x / r + r * x, r}, {x}, exmap{{r, numeric(3, 10)}});
+  const std::vector<double> v = eval(c, {0.7});
+  EXPECT_EQ(v[0], 0.7 / 0.3 + 0.3 * 0.7);
+  EXPECT_NE(v[0], 0.7 * (109.0 / 30.0));  // the folded form rounds otherwise here
+  EXPECT_EQ(v[1], 0.3);
+  EXPECT_THROW(CompiledExprs({x * r}, {x}, exmap{{r, I}}), std::invalid_argument);
+  EXPECT_THROW(CompiledExprs({x * r}, {x}, exmap{{r, x}}), std::invalid_argument);
+}
+
 // NaN where an expression is undefined or leaves the double range, and only there.
 TEST(NumericCompiledExprs, NanWhereUndefined) {
   symbol x("x");

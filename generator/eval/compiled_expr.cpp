@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "eval/literal.h"
 #include "eval/product_layout.h"
@@ -22,8 +23,9 @@ double cube_root(double x) {
 
 }  // namespace
 
-// Lowers the IR's instructions to steps on slots: the inputs, then one per
-// temp, then each number the program reads (as its printed literal denotes).
+// Lowers the IR's instructions to steps on slots: the inputs (the constants
+// last among them), then one per temp, then each number the program reads (as
+// its printed literal denotes).
 struct CompiledExprs::Lowering {
   size_t n_inputs;
   int first_number;
@@ -108,14 +110,25 @@ struct CompiledExprs::Lowering {
   }
 };
 
-CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs)
-    : inputs_(inputs.size()) {
-  const Straightline sl = eliminate_common(outputs, inputs);
-  Lowering lower{inputs.size(), static_cast<int>(inputs.size() + sl.temps.size()), {}};
+CompiledExprs::CompiledExprs(const std::vector<ex>& outputs, const std::vector<symbol>& inputs,
+                             const exmap& constants, const std::vector<NamedValue>& definitions)
+    : inputs_(inputs.size()), first_temp_(inputs.size() + constants.size()) {
+  std::vector<symbol> read = inputs;
+  std::vector<double> fixed;
+  for (const auto& [s, v] : constants) {
+    const ex value = evalf(v);  // as the emitter writes plant::<name>'s literal (emit/units.cpp)
+    if (!is_a<symbol>(s) || !is_a<numeric>(value) || !ex_to<numeric>(value).is_real())
+      throw std::invalid_argument("CompiledExprs: a constant must be a symbol with a real value");
+    read.push_back(ex_to<symbol>(s));
+    fixed.push_back(literal_double(ex_to<numeric>(value)));
+  }
+  const Straightline sl = eliminate_common(outputs, read, definitions);
+  Lowering lower{read.size(), static_cast<int>(read.size() + sl.temps.size()), {}};
   for (const Instruction& in : sl.temps) steps_.push_back(lower.step(in));
   for (const Operand& o : sl.outputs) outputs_.push_back(lower.slot(o));
   const size_t first = static_cast<size_t>(lower.first_number);
   values_.assign(first + lower.numbers.size(), 0.0);
+  std::copy(fixed.begin(), fixed.end(), values_.begin() + static_cast<long>(inputs_));
   for (size_t i = 0; i < lower.numbers.size(); ++i) values_[first + i] = lower.numbers[i];
 }
 
@@ -158,7 +171,7 @@ void CompiledExprs::eval(const double* in, double* out) const {
       case Step::Kind::Call1: r = s.fn1(v[static_cast<size_t>(s.a)]); break;
       case Step::Kind::Call2: r = s.fn2(v[static_cast<size_t>(s.a)], v[static_cast<size_t>(s.b)]); break;
     }
-    v[inputs_ + i] = r;
+    v[first_temp_ + i] = r;
   }
   for (size_t k = 0; k < outputs_.size(); ++k) {
     const double x = v[static_cast<size_t>(outputs_[k])];

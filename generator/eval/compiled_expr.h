@@ -12,13 +12,22 @@
 
 #include <vector>
 
+#include "eval/straightline.h"
+
 namespace nhgen {
 
 class CompiledExprs {
  public:
   // Throws std::invalid_argument for a free symbol, a function the operation
   // table lacks, or a constant that is not real (eliminate_common's errors).
-  CompiledExprs(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs);
+  // constants: symbols (the spec's parameters) read as fixed values, not folded
+  // into the expressions, as the emitted code reads plant::<name>: both then
+  // compute x / r with the same rounding (substituted, r = 0.3 would fold 2/r
+  // at 40 digits into one constant, and round otherwise).
+  // definitions: named values the outputs read as symbols, lowered in the same
+  // pass (as the emitter's one pass of a controller mode lowers them).
+  CompiledExprs(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::symbol>& inputs,
+                const GiNaC::exmap& constants = {}, const std::vector<NamedValue>& definitions = {});
   // out[i] = outputs[i](in); NaN where an expression is undefined. Not
   // thread-safe on one object (it reuses a scratch buffer).
   void eval(const double* in, double* out) const;
@@ -47,10 +56,11 @@ class CompiledExprs {
   };
   double product(const Product& p) const;
   struct Lowering;  // the constructor's slot assignment (compiled_expr.cpp)
-  // slots: the inputs, then one per temp, then the numbers the program reads
+  // slots: the inputs, the constants, then one per temp, then the numbers the program reads
   std::vector<Step> steps_;
   std::vector<int> outputs_;
   size_t inputs_ = 0;
+  size_t first_temp_ = 0;
   mutable std::vector<double> values_;  // scratch of eval, the numbers preset (an object is not shared between threads)
 };
 

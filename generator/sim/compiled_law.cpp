@@ -18,9 +18,10 @@ namespace {
 
 struct CompiledTransition {
   int target;
-  std::unique_ptr<CompiledExprs> guard;    // one output
   std::vector<int> latch_index;
-  std::unique_ptr<CompiledExprs> values;   // latches, then each solve's matrix and rhs
+  // latches, then each solve's matrix and rhs, over the variables and the
+  // common definitions' values from the mode's pass (the emitted latch_<k> reads defs_)
+  std::unique_ptr<CompiledExprs> values;
   std::vector<const LatchSolve*> solves;
   bool planned = false;                    // then the law's LatchPlan chooses (after the latches)
 };
@@ -31,8 +32,14 @@ struct CompiledCandidate {
   std::unique_ptr<CompiledExprs> values;
 };
 
+// A mode's one pass, lowered as the emitter lowers the generated controller's
+// mode_<k> (emit/units.cpp, mode_data): the same outputs from the same
+// definitions, so that both compute every value with the same operations in the
+// same order and round alike. Its outputs: the common definitions, the guards,
+// the inputs, the internal rates, the monitors, the singular factors.
 struct CompiledMode {
-  std::unique_ptr<CompiledExprs> outputs;  // inputs, internal rates, monitors
+  std::unique_ptr<CompiledExprs> pass;
+  size_t nguards = 0;
   std::vector<CompiledTransition> transitions;
 };
 
@@ -49,12 +56,12 @@ class SteeringController {
     const size_t n = sys.n(), s = p.fields.size();
     std::vector<ex> B, G;
     for (size_t i = 0; i < n; ++i)
-      for (size_t j = 0; j < s; ++j) B.push_back(p.fields[j][i].subs(params));
+      for (size_t j = 0; j < s; ++j) B.push_back(p.fields[j][i]);
     for (size_t i = 0; i < n; ++i)
-      for (size_t j = 0; j < sys.m(); ++j) G.push_back(p.fields[j][i].subs(params));
+      for (size_t j = 0; j < sys.m(); ++j) G.push_back(p.fields[j][i]);
     std::vector<symbol> vars(sys.state.begin(), sys.state.end());
-    fields_ = std::make_unique<CompiledExprs>(B, vars);
-    inputs_ = std::make_unique<CompiledExprs>(G, vars);
+    fields_ = std::make_unique<CompiledExprs>(B, vars, params);
+    inputs_ = std::make_unique<CompiledExprs>(G, vars, params);
     for (const auto& node : p.hall) nodes_.push_back(HallNode{node.left, node.right, node.generator});
     Planner::Config c;
     c.n = static_cast<int>(n);
@@ -120,14 +127,54 @@ struct CompiledLaw::Impl {
   std::unique_ptr<CompiledExprs> margin;   // x -> the singular factors
   std::unique_ptr<CompiledExprs> chained;  // x -> z
   std::unique_ptr<CompiledExprs> ref_z, ref_phi, ref_jac;
-  std::vector<double> cv;                  // the controller's variables: x, t, internal, latched
-  std::vector<double> out;                 // inputs, internal rates, monitors
+  std::vector<double> cv;                  // the controller's variables: x, t, internal, latched, then defs
+  std::vector<double> out;                 // a mode's pass (a steering law: inputs, monitors)
+  double pass_margin = INFINITY;           // min |singular factor| of the last mode pass
   mutable std::vector<double> pin, factors;
   // Newton's buffers for the tracked reference, allocated once
   mutable std::vector<double> ref_zd, ref_zk, ref_J;
   mutable Eigen::MatrixXd ref_M;
   mutable Eigen::VectorXd ref_r, ref_dx;
   mutable Eigen::PartialPivLU<Eigen::MatrixXd> ref_lu;
+
+  // Mode md's pass and its transitions' latches, lowered as the emitter writes
+  // mode_<k> and latch_<j> (emit/units.cpp: mode_data, transition_data).
+  void compile_mode(const Mode& md, CompiledMode& cm, const std::vector<symbol>& vars,
+                    const std::vector<symbol>& latch_vars, const ChainedForm* cf, const exmap& params) {
+    std::vector<NamedValue> named;
+    for (const auto* defs : {&law.common, &md.definitions})
+      for (const Definition& d : *defs) named.push_back({d.symbol, d.value});
+    std::vector<ex> outs;
+    for (const Definition& d : law.common) outs.push_back(d.symbol);
+    for (const Transition& tr : md.transitions) outs.push_back(tr.guard);
+    outs.insert(outs.end(), md.inputs.begin(), md.inputs.end());
+    outs.insert(outs.end(), md.internal_rates.begin(), md.internal_rates.end());
+    for (const auto& [name, e] : law.monitors) outs.push_back(e);
+    if (cf)
+      for (const auto& f : cf->singular) outs.push_back(f.readable);
+    cm.pass = std::make_unique<CompiledExprs>(outs, vars, params, named);
+    cm.nguards = md.transitions.size();
+    DefinitionSubstitution f;  // the mode's definitions; the common ones are read from the pass
+    f.define(md.definitions);
+    for (const auto& tr : md.transitions) {
+      CompiledTransition ct;
+      ct.target = law.mode_index(tr.target);
+      NHGEN_ASSERT(ct.target >= 0, "CompiledLaw: unknown mode " + tr.target);
+      std::vector<ex> vals;
+      for (const auto& [idx, e] : tr.latches) {
+        ct.latch_index.push_back(idx);
+        vals.push_back(f(e));
+      }
+      for (const auto& sv : tr.solves) {
+        for (const ex& e : sv.matrix) vals.push_back(f(e));
+        for (const ex& e : sv.rhs) vals.push_back(f(e));
+        ct.solves.push_back(&sv);
+      }
+      ct.values = std::make_unique<CompiledExprs>(vals, latch_vars, params);
+      ct.planned = tr.planned && law.plan.has_value();
+      cm.transitions.push_back(std::move(ct));
+    }
+  }
 
   Impl(const Spec& s, const ChainedForm* cf, const ControlLaw& l, double step, bool perturbed)
       : sys(s), law(l), dt(step), ni(l.internal.size()), nl(l.latched.size()) {
@@ -137,7 +184,7 @@ struct CompiledLaw::Impl {
     vars.push_back(law.time);
     for (const auto& v : law.internal) vars.push_back(v.symbol);
     for (const auto& v : law.latched) vars.push_back(v.symbol);
-    DefinitionSubstitution common(params);
+    DefinitionSubstitution common;  // the parameters stay symbols, read as constants (eval/compiled_expr.h)
     common.define(law.common);
     for (const auto& name : sys.state_names) {
       auto it = sys.domain.find(name);
@@ -145,52 +192,34 @@ struct CompiledLaw::Impl {
       hi.push_back(it == sys.domain.end() ? INFINITY : it->second.hi_value);
     }
     if (law.steering) steer = std::make_unique<SteeringController>(sys, *law.steering, dt, lo, hi);
+    std::vector<symbol> latch_vars = vars;  // a latch also reads the common definitions (defs_)
+    for (const Definition& d : law.common) latch_vars.push_back(d.symbol);
+    size_t widest = 0;
     modes.resize(law.modes.size());
     for (size_t mi = 0; mi < law.modes.size() && !steer; ++mi) {
-      const Mode& md = law.modes[mi];
-      DefinitionSubstitution f = common;
-      f.define(md.definitions);
-      std::vector<ex> outs;
-      for (const ex& e : md.inputs) outs.push_back(f(e));
-      for (const ex& e : md.internal_rates) outs.push_back(f(e));
-      for (const auto& [name, e] : law.monitors) outs.push_back(f(e));
-      modes[mi].outputs = std::make_unique<CompiledExprs>(outs, vars);
-      for (const auto& tr : md.transitions) {
-        CompiledTransition ct;
-        ct.target = law.mode_index(tr.target);
-        NHGEN_ASSERT(ct.target >= 0, "CompiledLaw: unknown mode " + tr.target);
-        ct.guard = std::make_unique<CompiledExprs>(std::vector<ex>{f(tr.guard)}, vars);
-        std::vector<ex> vals;
-        for (const auto& [idx, e] : tr.latches) {
-          ct.latch_index.push_back(idx);
-          vals.push_back(f(e));
-        }
-        for (const auto& sv : tr.solves) {
-          for (const ex& e : sv.matrix) vals.push_back(f(e));
-          for (const ex& e : sv.rhs) vals.push_back(f(e));
-          ct.solves.push_back(&sv);
-        }
-        ct.values = std::make_unique<CompiledExprs>(vals, vars);
-        ct.planned = tr.planned && law.plan.has_value();
-        modes[mi].transitions.push_back(std::move(ct));
-      }
+      compile_mode(law.modes[mi], modes[mi], vars, latch_vars, cf, params);
+      widest = std::max(widest, modes[mi].pass->outputs());
     }
+    // as the emitted reset: with a LatchPlan, the candidates' values are the plan's (0 before it)
     std::vector<ex> init;
     for (const auto& v : law.internal) init.push_back(common(v.initial));
-    for (const auto& v : law.latched) init.push_back(common(v.initial));
-    initial = std::make_unique<CompiledExprs>(init, vars);
+    std::vector<bool> planned(law.latched.size(), false);
+    if (law.plan)
+      for (const auto& [idx, e] : law.plan->candidates.front().latches) planned[static_cast<size_t>(idx)] = true;
+    for (size_t i = 0; i < law.latched.size(); ++i) init.push_back(planned[i] ? ex(0) : common(law.latched[i].initial));
+    initial = std::make_unique<CompiledExprs>(init, vars, params);
 
     PlantModel pm = plant_model(sys, cf);
     std::vector<symbol> pvars = states_of(sys);
     for (const auto& u : sys.inputs) pvars.push_back(u);
     pvars.push_back(sys.time);
     std::vector<ex> rhs;
-    for (const ex& e : perturbed ? pm.rhs : pm.nominal_rhs) rhs.push_back(e.subs(params));
-    plant = std::make_unique<CompiledExprs>(rhs, pvars);
+    for (const ex& e : perturbed ? pm.rhs : pm.nominal_rhs) rhs.push_back(e);
+    plant = std::make_unique<CompiledExprs>(rhs, pvars, params);
     if (law.plan) {
       std::vector<ex> nrhs;
-      for (const ex& e : pm.nominal_rhs) nrhs.push_back(e.subs(params));
-      nominal = std::make_unique<CompiledExprs>(nrhs, pvars);
+      for (const ex& e : pm.nominal_rhs) nrhs.push_back(e);
+      nominal = std::make_unique<CompiledExprs>(nrhs, pvars, params);
       for (const auto& cand : law.plan->candidates) {
         CompiledCandidate cc;
         std::vector<ex> vals;
@@ -198,7 +227,7 @@ struct CompiledLaw::Impl {
           cc.index.push_back(idx);
           vals.push_back(common(e));
         }
-        cc.values = std::make_unique<CompiledExprs>(vals, vars);
+        cc.values = std::make_unique<CompiledExprs>(vals, vars, params);
         candidates.push_back(std::move(cc));
       }
       singular_threshold = sys.simulation ? sys.simulation->singular_threshold : SimulationSpec{}.singular_threshold;
@@ -206,21 +235,21 @@ struct CompiledLaw::Impl {
 
     std::vector<ex> fs, zs;
     if (cf) {
-      for (const auto& f : cf->singular) fs.push_back(f.readable.subs(params));
-      for (const ex& z : cf->coordinates) zs.push_back(z.subs(params));
+      for (const auto& f : cf->singular) fs.push_back(f.readable);
+      for (const ex& z : cf->coordinates) zs.push_back(z);
     }
-    margin = std::make_unique<CompiledExprs>(fs, states_of(sys));
-    chained = std::make_unique<CompiledExprs>(zs, states_of(sys));
+    margin = std::make_unique<CompiledExprs>(fs, states_of(sys), params);
+    chained = std::make_unique<CompiledExprs>(zs, states_of(sys), params);
     if (law.reference) {
       std::vector<ex> jac;
       for (const ex& p : law.reference->coordinates)
         for (const auto& xs : sys.state) jac.push_back(p.diff(xs));
-      ref_z = std::make_unique<CompiledExprs>(law.reference->chained, std::vector<symbol>{sys.time});
-      ref_phi = std::make_unique<CompiledExprs>(law.reference->coordinates, states_of(sys));
-      ref_jac = std::make_unique<CompiledExprs>(jac, states_of(sys));
+      ref_z = std::make_unique<CompiledExprs>(law.reference->chained, std::vector<symbol>{sys.time}, params);
+      ref_phi = std::make_unique<CompiledExprs>(law.reference->coordinates, states_of(sys), params);
+      ref_jac = std::make_unique<CompiledExprs>(jac, states_of(sys), params);
     }
-    cv.assign(vars.size(), 0.0);
-    out.assign(m + ni + law.monitors.size(), 0.0);
+    cv.assign(latch_vars.size(), 0.0);
+    out.assign(std::max(widest, m + ni + law.monitors.size()), 0.0);
     pin.assign(n + m + 1, 0.0);
     factors.assign(fs.size(), 0.0);
     ref_zd.assign(n, 0.0);
@@ -250,6 +279,7 @@ CompiledLaw::~CompiledLaw() = default;
 void CompiledLaw::reset(double t0, const double* x0) {
   Impl& s = *impl_;
   std::fill(s.cv.begin(), s.cv.end(), 0.0);
+  s.pass_margin = INFINITY;
   std::copy(x0, x0 + n_, s.cv.begin());
   s.cv[n_] = t0;
   std::vector<double> iv(s.ni + s.nl);
@@ -342,45 +372,72 @@ double CompiledLaw::predict(double t, const double* x0) {
 
 void CompiledLaw::step(double t, const double* x, double* u) {
   Impl& s = *impl_;
-  const size_t n = n_, m = m_, latched_at = n + 1 + s.ni;
+  const size_t n = n_, m = m_, latched_at = n + 1 + s.ni, nd = s.law.common.size(), defs_at = latched_at + s.nl;
   std::copy(x, x + n, s.cv.begin());
   s.cv[n] = t;
-  for (int hop = 0; hop < s.law.max_transitions_per_step && !s.steer; ++hop) {
-    bool fired = false;
-    for (auto& tr : s.modes[mode_].transitions) {
-      double g;
-      tr.guard->eval(s.cv.data(), &g);
-      if (!(g >= 0)) continue;
-      std::vector<double> vals(tr.values->outputs());
-      tr.values->eval(s.cv.data(), vals.data());
-      const std::vector<double> before = tr.planned ? s.cv : std::vector<double>{};
-      for (size_t i = 0; i < tr.latch_index.size(); ++i) s.cv[latched_at + tr.latch_index[i]] = vals[i];
-      size_t at = tr.latch_index.size();
-      for (const LatchSolve* ls : tr.solves) {
-        const int kdim = static_cast<int>(ls->rhs.size());
-        Eigen::MatrixXd M(kdim, kdim);
-        Eigen::VectorXd b(kdim);
-        for (int r = 0; r < kdim; ++r)
-          for (int c = 0; c < kdim; ++c) M(r, c) = vals[at++];
-        for (int r = 0; r < kdim; ++r) b(r) = vals[at++];
-        Eigen::VectorXd sol = M.partialPivLu().solve(b);
-        for (int r = 0; r < kdim; ++r) s.cv[latched_at + ls->targets[r]] = sol(r);
-      }
-      if (tr.planned) plan(t, x, before, tr.target);
-      mode_ = tr.target;
-      if (visited_.back() != mode_) visited_.push_back(mode_);
-      fired = true;
-      break;
-    }
-    if (!fired) break;
-  }
-  if (s.steer)
+  if (s.steer) {
     s.steer->step(x, s.out.data());
-  else
-    s.modes[mode_].outputs->eval(s.cv.data(), s.out.data());
-  std::copy(s.out.begin(), s.out.begin() + static_cast<long>(m), u);
-  for (size_t i = 0; i < s.ni; ++i) s.cv[n + 1 + i] += s.dt * s.out[m + i];
-  std::copy(s.out.begin() + static_cast<long>(m + s.ni), s.out.end(), monitors_.begin());
+    std::copy(s.out.begin(), s.out.begin() + static_cast<long>(m), u);
+    std::copy(s.out.begin() + static_cast<long>(m), s.out.begin() + static_cast<long>(m + nmon_), monitors_.begin());
+    return;
+  }
+  // as the generated controller's step: each pass evaluates the current mode;
+  // a guard that fires latches and switches, and the new mode is evaluated again
+  for (int hop = 0;; ++hop) {
+    s.modes[mode_].pass->eval(s.cv.data(), s.out.data());
+    std::copy(s.out.begin(), s.out.begin() + static_cast<long>(nd), s.cv.begin() + static_cast<long>(defs_at));
+    if (hop == s.law.max_transitions_per_step || !switch_mode(t, x)) break;
+  }
+  const CompiledMode& md = s.modes[mode_];
+  const size_t at = nd + md.nguards;
+  std::copy(s.out.begin() + static_cast<long>(at), s.out.begin() + static_cast<long>(at + m), u);
+  for (size_t i = 0; i < s.ni; ++i) s.cv[n + 1 + i] += s.dt * s.out[at + m + i];
+  const size_t mon_at = at + m + s.ni;
+  std::copy(s.out.begin() + static_cast<long>(mon_at), s.out.begin() + static_cast<long>(mon_at + nmon_),
+            monitors_.begin());
+  s.pass_margin = INFINITY;
+  for (size_t k = mon_at + nmon_; k < md.pass->outputs(); ++k) s.pass_margin = std::fmin(s.pass_margin, std::fabs(s.out[k]));
+}
+
+// The first transition of the current mode whose guard (in the pass just
+// evaluated) is >= 0: its latches (and solves, and the plan's choice), then the
+// switch. False when none fires.
+bool CompiledLaw::switch_mode(double t, const double* x) {
+  Impl& s = *impl_;
+  const size_t latched_at = n_ + 1 + s.ni, nd = s.law.common.size();
+  const CompiledMode& md = s.modes[mode_];
+  for (size_t k = 0; k < md.transitions.size(); ++k) {
+    if (!(s.out[nd + k] >= 0)) continue;
+    const CompiledTransition& tr = md.transitions[k];
+    std::vector<double> vals(tr.values->outputs());
+    tr.values->eval(s.cv.data(), vals.data());
+    const std::vector<double> before = tr.planned ? s.cv : std::vector<double>{};
+    for (size_t i = 0; i < tr.latch_index.size(); ++i) s.cv[latched_at + tr.latch_index[i]] = vals[i];
+    size_t at = tr.latch_index.size();
+    for (const LatchSolve* ls : tr.solves) {
+      const int kdim = static_cast<int>(ls->rhs.size());
+      Eigen::MatrixXd M(kdim, kdim);
+      Eigen::VectorXd b(kdim);
+      for (int r = 0; r < kdim; ++r)
+        for (int c = 0; c < kdim; ++c) M(r, c) = vals[at++];
+      for (int r = 0; r < kdim; ++r) b(r) = vals[at++];
+      Eigen::VectorXd sol = M.partialPivLu().solve(b);
+      for (int r = 0; r < kdim; ++r) s.cv[latched_at + ls->targets[r]] = sol(r);
+    }
+    if (tr.planned) plan(t, x, before, tr.target);
+    mode_ = tr.target;
+    if (visited_.back() != mode_) visited_.push_back(mode_);
+    return true;
+  }
+  return false;
+}
+
+double CompiledLaw::controller_margin() const { return impl_->pass_margin; }
+
+bool CompiledLaw::has_controller_margin() const {
+  const Impl& s = *impl_;
+  return !s.steer && !s.modes.empty() && s.modes.front().pass->outputs() >
+                                             s.law.common.size() + s.modes.front().nguards + m_ + s.ni + nmon_;
 }
 
 int CompiledLaw::saturate(double* u) const {

@@ -46,6 +46,11 @@ class CompiledLaw {
   void rhs(double t, const double* x, const double* u, double* dx) const;
   bool in_domain(const double* x) const;
   double singular_margin(const double* x) const;  // +inf without a singular set
+  // The singular margin of the x of the last step, computed in the mode's pass
+  // as the generated controller's singular_margin() (+inf before the first
+  // step, without a chained form, and for a steering law).
+  double controller_margin() const;
+  bool has_controller_margin() const;  // the law's pass computes the singular factors
   void to_chained(const double* x, double* z) const;
 
   // A tracking law's reference: xd <- x_d(t) by Newton from its value (false: lost).
@@ -58,6 +63,7 @@ class CompiledLaw {
   void plan(double t, const double* x, const std::vector<double>& before, int target);
   double predict(double t, const double* x0);
   void set_candidate(size_t q, const std::vector<double>& before);
+  bool switch_mode(double t, const double* x);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   size_t n_ = 0, m_ = 0, nz_ = 0, nmon_ = 0;

@@ -82,14 +82,18 @@ RunResult interpreted_loop(const double* x0, const SimOptions& opt, Logger* log)
       event(*stop, t);
       break;
     }
-    const double margin = cl.singular_margin(x.data());
+    // as the generated loop: a controller that computes the margin with its
+    // step steps first; the last sample k = N has no step
+    const bool step_first = cl.has_controller_margin() && k < N;
+    if (step_first) cl.step(t, x.data(), u.data());
+    const double margin = step_first ? cl.controller_margin() : cl.singular_margin(x.data());
     const bool near = margin < info.singular_threshold;
     if (near && !mt.was_near) event(EventKind::near_singular, t);
     mt.state(margin, near, dist2(), r2, tracking, k);
     if (k == N) break;
     if (near) ++mt.near_count;
 
-    cl.step(t, x.data(), u.data());
+    if (!step_first) cl.step(t, x.data(), u.data());
     if (!all_finite(u)) {
       event(EventKind::nonfinite_input, t);
       break;
