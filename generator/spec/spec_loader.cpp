@@ -136,6 +136,25 @@ class Loader {
       fail(k, parent.empty() ? "spec" : parent, fmt::format("expected a name as a key, got {}", kind(k)));
     return k.Scalar();
   }
+  // The index of the state `name` (at node n, under key), refused with the
+  // states listed when it is none.
+  int state_named(const YAML::Node& n, const std::string& key, const std::string& name) const {
+    const int i = sys_.state_index(name);
+    if (i < 0)
+      fail(n, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(name, 60), join(sys_.state_names)));
+    return i;
+  }
+  // A map key under `section` that names a state (domain, target, box, ...).
+  struct StateKey {
+    std::string name, key;  // the state, and the key's path for messages
+    int index;
+  };
+  StateKey state_key(const YAML::Node& k, const std::string& section) const {
+    std::string name = key_text(k, section);
+    std::string key = section + "." + shown_text(name, 60);
+    const int i = state_named(k, key, name);
+    return {std::move(name), std::move(key), i};
+  }
   void check_keys(const YAML::Node& map, const std::string& key, const std::vector<std::string>& allowed) const {
     for (const auto& kv : map) {
       std::string k = key_text(kv.first, key);
@@ -469,10 +488,7 @@ void Loader::read_domain(const YAML::Node& node) {
   if (node.IsNull()) return;
   expect_map(node, "domain");
   for (const auto& kv : node) {
-    std::string s = key_text(kv.first, "domain");
-    std::string key = "domain." + shown_text(s, 60);
-    if (sys_.state_index(s) < 0)
-      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(s, 60), join(sys_.state_names)));
+    const auto [s, key, index] = state_key(kv.first, "domain");
     Interval iv;
     auto [a, b] = read_range(kv.second, key, &iv.lo, &iv.hi);
     iv.lo_value = a;
@@ -516,11 +532,7 @@ void Loader::read_reference(const YAML::Node& node) {
     expect_map(wp, "reference.waypoints");
     size_t count = 0;
     for (const auto& kv : wp) {
-      std::string st = key_text(kv.first, "reference.waypoints");
-      std::string key = "reference.waypoints." + shown_text(st, 60);
-      const int i = sys_.state_index(st);
-      if (i < 0)
-        fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+      const auto [st, key, i] = state_key(kv.first, "reference.waypoints");
       expect_seq(kv.second, key);
       if (kv.second.size() < 2 || kv.second.size() > 1000)
         fail(kv.second, key, fmt::format("expected 2 to 1000 values, got {}", kv.second.size()));
@@ -548,11 +560,7 @@ void Loader::read_reference(const YAML::Node& node) {
   expect_map(out, "reference.outputs");
   NameTable t = table(false, false, true, true, "a parameter or t");
   for (const auto& kv : out) {
-    std::string st = key_text(kv.first, "reference.outputs");
-    std::string key = "reference.outputs." + shown_text(st, 60);
-    const int i = sys_.state_index(st);
-    if (i < 0)
-      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+    const auto [st, key, i] = state_key(kv.first, "reference.outputs");
     r.outputs.push_back({i, expression(kv.second, key, t)});
     r.where[i] = text_loc(kv.second);
   }
@@ -572,9 +580,7 @@ void Loader::read_report(const YAML::Node& node) {
     for (size_t j = 0; j < plane.size(); ++j) {
       const std::string k = fmt::format("report.plane[{}]", j);
       const std::string st = scalar(plane[j], k, "a state name");
-      const int i = sys_.state_index(st);
-      if (i < 0)
-        fail(plane[j], k, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+      const int i = state_named(plane[j], k, st);
       if (std::find(r.plane.begin(), r.plane.end(), i) != r.plane.end())
         fail(plane[j], k, fmt::format("'{}' is named twice (expected distinct states)", st));
       r.plane.push_back(i);
@@ -784,11 +790,7 @@ std::vector<ex> Loader::read_target(const YAML::Node& tg) {
   std::vector<ex> target(sys_.state.size());
   std::vector<bool> given(sys_.state.size(), false);
   for (const auto& kv : tg) {
-    std::string st = key_text(kv.first, "simulation.target");
-    std::string key = "simulation.target." + shown_text(st, 60);
-    const int i = sys_.state_index(st);
-    if (i < 0)
-      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+    const auto [st, key, i] = state_key(kv.first, "simulation.target");
     target[i] = constant(kv.second, key);
     check_in_domain(kv.second, key, st, finite_value(target[i], kv.second, key));
     given[i] = true;
@@ -811,10 +813,7 @@ SweepSpec Loader::read_sweep(const YAML::Node& w) {
   if (!w["box"]) fail(w, "simulation.sweep.box", "missing 'box' (a range per state)");
   expect_map(w["box"], "simulation.sweep.box");
   for (const auto& kv : w["box"]) {
-    std::string st = key_text(kv.first, "simulation.sweep.box");
-    std::string key = "simulation.sweep.box." + shown_text(st, 60);
-    if (sys_.state_index(st) < 0)
-      fail(kv.first, key, fmt::format("'{}' is not a state (expected one of: {})", shown_text(st, 60), join(sys_.state_names)));
+    const auto [st, key, index] = state_key(kv.first, "simulation.sweep.box");
     sw.box[st] = read_range(kv.second, key);
     // the box is sampled closed: it must lie inside the open domain
     auto d = sys_.domain.find(st);
