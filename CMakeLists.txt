@@ -120,7 +120,7 @@ add_dependencies(nhgen nhgen_simulator nhgen_report_assets)
 # link flags for that compiler (recorded_link_flags in simulator_build.h).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(NHGEN_PCH_DIR ${CMAKE_BINARY_DIR}/lib/nhgen/pch)
-  set(NHGEN_PCH_FLAGS -std=c++17 -O2 -DNDEBUG -pthread)
+  set(NHGEN_PCH_FLAGS -std=c++17 -O1 -DNDEBUG -pthread)
   file(REAL_PATH ${CMAKE_CXX_COMPILER} NHGEN_PCH_COMPILER)
   list(JOIN NHGEN_PCH_FLAGS " " NHGEN_PCH_FLAGS_TEXT)
   # gold links a spec's simulator in about a third of ld's time (docs/performance.md);

@@ -9,7 +9,8 @@
 #      a start that enters the sigma phase at once; nhgen is timed from that start too
 #      (a spec variant) and the two states after 10 s (10^4 steps) are compared.
 #      Ceiling in the same run: bench/hand_car_loop.cpp, the same loop written by hand in
-#      C++ (compiled -O2 as nhgen run compiles), alternating with nhgen's sigma-start bench;
+#      C++ (compiled -O2, the usual release level; nhgen run compiles at -O1, as fast here:
+#      docs/performance.md), alternating with nhgen's sigma-start bench;
 #      goal: nhgen within 1.2x of it.
 #   b. the car's sweep of 10^4 samples (t_final 20 s, step 1 ms: the spec's), `nhgen sweep`
 #      with 1 and 2 threads (alternating), median of $SWEEP_REPEAT wall times each (simulator
@@ -373,7 +374,7 @@ if have c; then
       gens+=("$t")
       # the command nhgen runs (generator/build/simulator_build.cpp, rk4 only: NHGEN_NO_ODEINT),
       # linked with the precompiled simulator application
-      t="$(timed "$tmp/c_cc.log" "$cxx" -std=c++17 -O2 -DNDEBUG -pthread -DNHGEN_NO_ODEINT -I"$d/gen" \
+      t="$(timed "$tmp/c_cc.log" "$cxx" -std=c++17 -O1 -DNDEBUG -pthread -DNHGEN_NO_ODEINT -I"$d/gen" \
         -I"$root/runtime" "$d/gen/main.cpp" "$simlib" -o "$d/gen/sim")"
       ccs+=("$t")
       t="$(timed "$tmp/c_sim.log" "$d/gen/sim" run --out "$d/simrun")"

@@ -4,7 +4,7 @@
 // simulate() (its docstring has the formulas): the law's trigonometry computed
 // once and reused by the first RK4 stage, tan(phi) shared by the stages 2 and 3
 // (phi' = u2 is constant over the step), no supervisor, no checks, no statistics.
-// Compiled with the flags nhgen run uses (-std=c++17 -O2).
+// Compiled -std=c++17 -O2 (nhgen run compiles the generated loop at -O1).
 //
 // usage: hand_car_loop X Y THETA PHI STEPS DT K K1 K2 K3 REPEAT
 // prints: steps_per_s (the median of REPEAT timed runs) and the final state

@@ -39,7 +39,7 @@ class CacheLock {
   int fd_ = -1;
 };
 
-// The flags of the compile (C++17, -O2; -DNHGEN_NO_ODEINT unless adaptive).
+// The flags of the compile (C++17, -O1; -DNHGEN_NO_ODEINT unless adaptive).
 std::vector<std::string> simulator_flags(bool adaptive);
 
 // {"-I", dir, "-include", "nhgen_std.hpp"} when dir (precompiled_std_dir())
