@@ -14,13 +14,16 @@
 #          so the peer is also run on exactly nhgen's outputs (z, v1 = row z1 . u,
 #          v2 = row z2 . u; same code as the peer's, same cse): "peer, same outputs".
 #   check  nhgen's z and v (compiled) against the peer's expressions at 5 random points.
+#   eval   ns per call of nhgen's one pass, of its two functions, and of the peer's C, each
+#          -O2 in its own translation unit, on the same 5000 points; ratio to the peer.
 # How operations are counted (nhgen's own convention, tests/emit_test.cpp): every binary
 # + - * / and every function call is one; a leading minus, loads and copies are free.
 # "folded": the same after constant folding, as the compiler does at -O2 (nhgen keeps
 # parameters as constexpr members, the peer substitutes them): operations on constants
 # only, x*1, x/1, x+0 are free. "calls" counts the function calls (sin, pow, ...) among
 # the operations: they cost far more than the arithmetic.
-# No goal is set for this bench: it prints figures and ratios.
+# Issue 15's goals (one pass: <= the peer's operations, <= 0.5x its evaluation time) are printed
+# as PASS or FAIL; neither changes the exit status.
 #
 # usage: bench/bench_emit.sh        (after building: see the message below)
 #   NHGEN=path/to/nhgen overrides build/nhgen (copied to a temp dir first); REPEAT
@@ -380,6 +383,67 @@ EOF
       die "compiling the numeric check failed: $(head -5 "$d/check.err")"
     "$d/check" <"$d/points.txt" >"$d/check.txt" || die "the numeric check failed"
     check="$d/check.txt"
+
+    # evaluation time: nhgen's one pass, nhgen's two functions and the peer's C, each
+    # compiled -O2 in its own translation unit (no inlining into the timing loop),
+    # called on the same 5000 points (the 5 check points, each scaled by 1 + k*1e-7)
+    cat >"$d/nh_eval.cpp" <<EOF
+#include "transform.hpp"
+extern "C" void nh_one_pass(const double* x, const double* u, double* out) {
+  nhgen_gen::$ns::transform::to_chained_with_inputs(x, u, out, out + $nx);
+}
+extern "C" void nh_two(const double* x, const double* u, double* out) {
+  nhgen_gen::$ns::transform::to_chained(x, out);
+  nhgen_gen::$ns::transform::chained_inputs(x, u, out + $nx);
+}
+EOF
+    cat >"$d/time_eval.cpp" <<EOF
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+extern "C" void nh_one_pass(const double*, const double*, double*);
+extern "C" void nh_two(const double*, const double*, double*);
+extern "C" void sympy_peer_same(const double*, const double*, double*);
+int main() {
+  const int nx = $nx, nu = $nu, per = 1000, reps = 7, sweeps = 200;
+  std::vector<double> base;
+  for (double w; std::scanf("%lf", &w) == 1;) base.push_back(w);
+  const int np = static_cast<int>(base.size()) / (nx + nu);
+  std::vector<double> X, U;
+  for (int k = 0; k < per; ++k)
+    for (int p = 0; p < np; ++p)
+      for (int i = 0; i < nx + nu; ++i) (i < nx ? X : U).push_back(base[p * (nx + nu) + i] * (1 + k * 1e-7));
+  const int n = per * np;
+  std::vector<double> out(nx + nu + 2 * nx * nu);
+  double sink = 0;
+  auto time = [&](void (*f)(const double*, const double*, double*)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < sweeps; ++s)
+      for (int j = 0; j < n; ++j) {
+        f(&X[j * nx], &U[j * nu], out.data());
+        sink += out[nx - 1] + out[nx + nu - 1];
+      }
+    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / (sweeps * n);
+  };
+  std::vector<double> a, b, c;
+  for (int r = 0; r < reps; ++r) {  // alternating
+    a.push_back(time(nh_one_pass));
+    b.push_back(time(nh_two));
+    c.push_back(time(sympy_peer_same));
+  }
+  auto med = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
+  std::printf("{\"one_pass_ns\": %.3f, \"two_ns\": %.3f, \"peer_ns\": %.3f, \"points\": %d, \"sink\": %g}\n",
+              med(a), med(b), med(c), n * sweeps, sink);
+}
+EOF
+    cc="${CC:-cc}"
+    command -v "$cc" >/dev/null || die "C compiler '$cc' not found (the timing compiles the peer's C)"
+    "$cxx" -std=c++17 -O2 -c -I"$d/gen" -I"$root/runtime" "$d/nh_eval.cpp" -o "$d/nh_eval.o" 2>"$d/time.err" &&
+      "$cc" -O2 -c "$d/same.c" -o "$d/peer_eval.o" 2>>"$d/time.err" &&
+      "$cxx" -std=c++17 -O2 "$d/time_eval.cpp" "$d/nh_eval.o" "$d/peer_eval.o" -lm -o "$d/time_eval" 2>>"$d/time.err" ||
+      die "compiling the evaluation timing failed: $(head -5 "$d/time.err")"
+    "$d/time_eval" <"$d/points.txt" >"$d/timing.json" || die "the evaluation timing failed"
   fi
 
   python3 - "$name" "$gen" "${gts[*]}" "$chained_t" "$pt" "$st" "$peer_cap" "$d" "$check" <<'EOF'
@@ -430,6 +494,13 @@ if st != "timeout":
     print(f"  numeric check, z and v at 5 points in the domain: max |nhgen - peer|/(1 + |peer|) = {err:.2g}: {verdict}")
     if verdict != "agree":
         sys.exit(1)
+    tm = load("timing.json")
+    r = tm["one_pass_ns"] / tm["peer_ns"]
+    print(f"  evaluation, z and v ({tm['points']} calls, -O2, each in its own translation unit; median of 7, "
+          f"alternating): nhgen one pass {tm['one_pass_ns']:.1f} ns, nhgen to_chained + chained_inputs "
+          f"{tm['two_ns']:.1f} ns, peer {tm['peer_ns']:.1f} ns per call")
+    print(f"    ratio nhgen one pass / peer {r:.2f}x, two functions / peer {tm['two_ns'] / tm['peer_ns']:.2f}x; "
+          f"goal (one pass) <= 0.5x: {'PASS' if r <= 0.5 else 'FAIL'}")
 else:
     print("  (peer cut off: no operation counts of the peer, no numeric check)")
 print()
