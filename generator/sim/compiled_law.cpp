@@ -129,6 +129,7 @@ struct CompiledLaw::Impl {
   std::unique_ptr<CompiledExprs> ref_z, ref_phi, ref_jac;
   std::vector<double> cv;                  // the controller's variables: x, t, internal, latched, then defs
   std::vector<double> out;                 // a mode's pass (a steering law: inputs, monitors)
+  bool pass_has_margin = false;            // each mode's pass computes the singular factors
   double pass_margin = INFINITY;           // min |singular factor| of the last mode pass
   mutable std::vector<double> pin, factors;
   // Newton's buffers for the tracked reference, allocated once
@@ -248,6 +249,7 @@ struct CompiledLaw::Impl {
       ref_phi = std::make_unique<CompiledExprs>(law.reference->coordinates, states_of(sys), params);
       ref_jac = std::make_unique<CompiledExprs>(jac, states_of(sys), params);
     }
+    pass_has_margin = !steer && cf && !cf->singular.empty();
     cv.assign(latch_vars.size(), 0.0);
     out.assign(std::max(widest, m + ni + law.monitors.size()), 0.0);
     pin.assign(n + m + 1, 0.0);
@@ -434,11 +436,7 @@ bool CompiledLaw::switch_mode(double t, const double* x) {
 
 double CompiledLaw::controller_margin() const { return impl_->pass_margin; }
 
-bool CompiledLaw::has_controller_margin() const {
-  const Impl& s = *impl_;
-  return !s.steer && !s.modes.empty() && s.modes.front().pass->outputs() >
-                                             s.law.common.size() + s.modes.front().nguards + m_ + s.ni + nmon_;
-}
+bool CompiledLaw::has_controller_margin() const { return impl_->pass_has_margin; }
 
 int CompiledLaw::saturate(double* u) const {
   int at = 0;
