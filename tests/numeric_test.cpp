@@ -151,6 +151,22 @@ TEST(NumericCompiledExprs, ConstantsAreReadNotFolded) {
   EXPECT_THROW(CompiledExprs({x * r}, {x}, exmap{{r, x}}), std::invalid_argument);
 }
 
+// eval_as_emitted leaves what IEEE arithmetic gives, as the emitted code does
+// (1/0 = +inf, log(0) = -inf, sqrt(-1) = NaN); eval makes every non-finite
+// output NaN.
+TEST(NumericCompiledExprs, AsEmittedKeepsInfinities) {
+  symbol x("x");
+  CompiledExprs c({1 / x, log(x), sqrt(x - 1)}, {x});
+  const double at = 0.0;
+  std::vector<double> raw(3), undefined(3);
+  c.eval_as_emitted(&at, raw.data());
+  c.eval(&at, undefined.data());
+  EXPECT_EQ(raw[0], kInf);
+  EXPECT_EQ(raw[1], -kInf);
+  EXPECT_TRUE(std::isnan(raw[2]));
+  for (double v : undefined) EXPECT_TRUE(std::isnan(v));
+}
+
 // NaN where an expression is undefined or leaves the double range, and only there.
 TEST(NumericCompiledExprs, NanWhereUndefined) {
   symbol x("x");

@@ -154,7 +154,7 @@ double CompiledExprs::product(const Product& p) const {
   return p.negative ? -n : n;
 }
 
-void CompiledExprs::eval(const double* in, double* out) const {
+void CompiledExprs::run(const double* in) const {
   std::vector<double>& v = values_;
   for (size_t i = 0; i < inputs_; ++i) v[i] = in[i];
   for (size_t i = 0; i < steps_.size(); ++i) {
@@ -173,10 +173,19 @@ void CompiledExprs::eval(const double* in, double* out) const {
     }
     v[first_temp_ + i] = r;
   }
+}
+
+void CompiledExprs::eval(const double* in, double* out) const {
+  run(in);
   for (size_t k = 0; k < outputs_.size(); ++k) {
-    const double x = v[static_cast<size_t>(outputs_[k])];
+    const double x = values_[static_cast<size_t>(outputs_[k])];
     out[k] = std::isfinite(x) ? x : std::numeric_limits<double>::quiet_NaN();
   }
+}
+
+void CompiledExprs::eval_as_emitted(const double* in, double* out) const {
+  run(in);
+  for (size_t k = 0; k < outputs_.size(); ++k) out[k] = values_[static_cast<size_t>(outputs_[k])];
 }
 
 }  // namespace nhgen

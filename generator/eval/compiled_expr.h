@@ -31,6 +31,11 @@ class CompiledExprs {
   // out[i] = outputs[i](in); NaN where an expression is undefined. Not
   // thread-safe on one object (it reuses a scratch buffer).
   void eval(const double* in, double* out) const;
+  // The same values as the emitted code leaves them: +-inf where a division by
+  // zero or an overflow gives it, NaN only where IEEE arithmetic gives NaN (the
+  // in-process closed loop, whose guards, events and CSVs must be the
+  // generated simulator's).
+  void eval_as_emitted(const double* in, double* out) const;
   size_t tape_size() const { return steps_.size(); }
   size_t outputs() const { return outputs_.size(); }
 
@@ -55,6 +60,7 @@ class CompiledExprs {
     double (*fn2)(double, double) = nullptr;
   };
   double product(const Product& p) const;
+  void run(const double* in) const;  // every slot at the point
   struct Lowering;  // the constructor's slot assignment (compiled_expr.cpp)
   // slots: the inputs, the constants, then one per temp, then the numbers the program reads
   std::vector<Step> steps_;

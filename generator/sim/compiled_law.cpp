@@ -82,8 +82,8 @@ class SteeringController {
   void reset() { planner_->reset(); }
   // u (m values) then the monitors lambda, predicted distance, plan status
   void step(const double* x, double* out) {
-    auto fields = [this](const double* at, double* B) { fields_->eval(at, B); };
-    auto inputs = [this](const double* at, double* G) { inputs_->eval(at, G); };
+    auto fields = [this](const double* at, double* B) { fields_->eval_as_emitted(at, B); };
+    auto inputs = [this](const double* at, double* G) { inputs_->eval_as_emitted(at, G); };
     auto in_domain = [this](const double* at) {
       for (size_t i = 0; i < lo_.size(); ++i)
         if (!(at[i] > lo_[i] && at[i] < hi_[i])) return false;
@@ -285,7 +285,7 @@ void CompiledLaw::reset(double t0, const double* x0) {
   std::copy(x0, x0 + n_, s.cv.begin());
   s.cv[n_] = t0;
   std::vector<double> iv(s.ni + s.nl);
-  s.initial->eval(s.cv.data(), iv.data());
+  s.initial->eval_as_emitted(s.cv.data(), iv.data());
   std::copy(iv.begin(), iv.end(), s.cv.begin() + static_cast<long>(n_) + 1);
   if (s.steer) s.steer->reset();
   mode_ = s.law.mode_index(s.law.initial_mode);
@@ -299,7 +299,7 @@ void CompiledLaw::set_candidate(size_t q, const std::vector<double>& before) {
   Impl& s = *impl_;
   const CompiledCandidate& cand = s.candidates[q];
   std::vector<double> vals(cand.index.size());
-  cand.values->eval(before.data(), vals.data());
+  cand.values->eval_as_emitted(before.data(), vals.data());
   for (size_t i = 0; i < vals.size(); ++i) s.cv[n_ + 1 + s.ni + static_cast<size_t>(cand.index[i])] = vals[i];
 }
 
@@ -349,7 +349,7 @@ double CompiledLaw::predict(double t, const double* x0) {
     std::copy(at, at + n, pin.begin());
     std::copy(u.begin(), u.end(), pin.begin() + static_cast<long>(n));
     pin[n + m] = tt;
-    s.nominal->eval(pin.data(), dx);
+    s.nominal->eval_as_emitted(pin.data(), dx);
   };
   s.predicting = true;
   s.replanned = false;
@@ -386,7 +386,7 @@ void CompiledLaw::step(double t, const double* x, double* u) {
   // as the generated controller's step: each pass evaluates the current mode;
   // a guard that fires latches and switches, and the new mode is evaluated again
   for (int hop = 0;; ++hop) {
-    s.modes[mode_].pass->eval(s.cv.data(), s.out.data());
+    s.modes[mode_].pass->eval_as_emitted(s.cv.data(), s.out.data());
     std::copy(s.out.begin(), s.out.begin() + static_cast<long>(nd), s.cv.begin() + static_cast<long>(defs_at));
     if (hop == s.law.max_transitions_per_step || !switch_mode(t, x)) break;
   }
@@ -412,7 +412,7 @@ bool CompiledLaw::switch_mode(double t, const double* x) {
     if (!(s.out[nd + k] >= 0)) continue;
     const CompiledTransition& tr = md.transitions[k];
     std::vector<double> vals(tr.values->outputs());
-    tr.values->eval(s.cv.data(), vals.data());
+    tr.values->eval_as_emitted(s.cv.data(), vals.data());
     const std::vector<double> before = tr.planned ? s.cv : std::vector<double>{};
     for (size_t i = 0; i < tr.latch_index.size(); ++i) s.cv[latched_at + tr.latch_index[i]] = vals[i];
     size_t at = tr.latch_index.size();
@@ -457,7 +457,7 @@ void CompiledLaw::rhs(double t, const double* x, const double* u, double* dx) co
   std::copy(x, x + n_, s.pin.begin());
   std::copy(u, u + m_, s.pin.begin() + static_cast<long>(n_));
   s.pin[n_ + m_] = t;
-  s.plant->eval(s.pin.data(), dx);
+  s.plant->eval_as_emitted(s.pin.data(), dx);
 }
 
 bool CompiledLaw::in_domain(const double* x) const {
@@ -468,13 +468,13 @@ bool CompiledLaw::in_domain(const double* x) const {
 
 double CompiledLaw::singular_margin(const double* x) const {
   Impl& s = *impl_;
-  s.margin->eval(x, s.factors.data());
+  s.margin->eval_as_emitted(x, s.factors.data());
   double m = INFINITY;
   for (double f : s.factors) m = std::fmin(m, std::fabs(f));
   return m;
 }
 
-void CompiledLaw::to_chained(const double* x, double* z) const { impl_->chained->eval(x, z); }
+void CompiledLaw::to_chained(const double* x, double* z) const { impl_->chained->eval_as_emitted(x, z); }
 
 bool CompiledLaw::has_reference() const { return impl_->law.reference.has_value(); }
 
@@ -487,10 +487,10 @@ std::vector<double> CompiledLaw::reference_initial() const {
 bool CompiledLaw::reference_state(double t, std::vector<double>& xd) const {
   const Impl& s = *impl_;
   const size_t n = n_;
-  s.ref_z->eval(&t, s.ref_zd.data());
+  s.ref_z->eval_as_emitted(&t, s.ref_zd.data());
   for (int it = 0; it < 30; ++it) {
-    s.ref_phi->eval(xd.data(), s.ref_zk.data());
-    s.ref_jac->eval(xd.data(), s.ref_J.data());
+    s.ref_phi->eval_as_emitted(xd.data(), s.ref_zk.data());
+    s.ref_jac->eval_as_emitted(xd.data(), s.ref_J.data());
     for (size_t i = 0; i < n; ++i) {
       s.ref_r(static_cast<Eigen::Index>(i)) = s.ref_zk[i] - s.ref_zd[i];
       for (size_t j = 0; j < n; ++j)
@@ -507,7 +507,7 @@ bool CompiledLaw::reference_state(double t, std::vector<double>& xd) const {
     if (step <= 1e-15) return true;
     if (!(step == step)) return false;  // NaN: a singular Jacobian
   }
-  s.ref_phi->eval(xd.data(), s.ref_zk.data());
+  s.ref_phi->eval_as_emitted(xd.data(), s.ref_zk.data());
   double z_err = 0;
   for (size_t i = 0; i < n; ++i)
     z_err = std::max(z_err, std::fabs(s.ref_zk[i] - s.ref_zd[i]) / (1 + std::fabs(s.ref_zd[i])));
