@@ -1,11 +1,11 @@
 #include "sim/compiled_law.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
 #include "algebra/internal_error.h"
 #include "eval/compiled_expr.h"
+#include "nhgen/dense_solve.hpp"
 #include "nhgen/ls_steering.hpp"
 #include "sim/rk4_step.h"
 #include "transform/plant_model.h"
@@ -134,9 +134,7 @@ struct CompiledLaw::Impl {
   mutable std::vector<double> pin, factors;
   // Newton's buffers for the tracked reference, allocated once
   mutable std::vector<double> ref_zd, ref_zk, ref_J;
-  mutable Eigen::MatrixXd ref_M;
-  mutable Eigen::VectorXd ref_r, ref_dx;
-  mutable Eigen::PartialPivLU<Eigen::MatrixXd> ref_lu;
+  mutable std::vector<double> ref_r;  // the Newton residual, then its step (runtime/nhgen/dense_solve.hpp)
 
   // Mode md's pass and its transitions' latches, lowered as the emitter writes
   // mode_<k> and latch_<j> (emit/units.cpp: mode_data, transition_data).
@@ -257,10 +255,7 @@ struct CompiledLaw::Impl {
     ref_zd.assign(n, 0.0);
     ref_zk.assign(n, 0.0);
     ref_J.assign(n * n, 0.0);
-    ref_M.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-    ref_r.resize(static_cast<Eigen::Index>(n));
-    ref_dx.resize(static_cast<Eigen::Index>(n));
-    ref_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(static_cast<Eigen::Index>(n));
+    ref_r.assign(n, 0.0);
   }
 };
 
@@ -416,15 +411,13 @@ bool CompiledLaw::switch_mode(double t, const double* x) {
     const std::vector<double> before = tr.planned ? s.cv : std::vector<double>{};
     for (size_t i = 0; i < tr.latch_index.size(); ++i) s.cv[latched_at + tr.latch_index[i]] = vals[i];
     size_t at = tr.latch_index.size();
-    for (const LatchSolve* ls : tr.solves) {
-      const int kdim = static_cast<int>(ls->rhs.size());
-      Eigen::MatrixXd M(kdim, kdim);
-      Eigen::VectorXd b(kdim);
-      for (int r = 0; r < kdim; ++r)
-        for (int c = 0; c < kdim; ++c) M(r, c) = vals[at++];
-      for (int r = 0; r < kdim; ++r) b(r) = vals[at++];
-      Eigen::VectorXd sol = M.partialPivLu().solve(b);
-      for (int r = 0; r < kdim; ++r) s.cv[latched_at + ls->targets[r]] = sol(r);
+    for (const LatchSolve* ls : tr.solves) {  // M row-major, then b; solved as the emitted latch solves
+      const size_t k = ls->rhs.size();
+      double* M = vals.data() + at;
+      double* b = M + k * k;
+      solve_dense(static_cast<int>(k), M, b);
+      for (size_t r = 0; r < k; ++r) s.cv[latched_at + static_cast<size_t>(ls->targets[r])] = b[r];
+      at += k * k + k;
     }
     if (tr.planned) plan(t, x, before, tr.target);
     mode_ = tr.target;
@@ -491,16 +484,11 @@ bool CompiledLaw::reference_state(double t, std::vector<double>& xd) const {
   for (int it = 0; it < 30; ++it) {
     s.ref_phi->eval_as_emitted(xd.data(), s.ref_zk.data());
     s.ref_jac->eval_as_emitted(xd.data(), s.ref_J.data());
-    for (size_t i = 0; i < n; ++i) {
-      s.ref_r(static_cast<Eigen::Index>(i)) = s.ref_zk[i] - s.ref_zd[i];
-      for (size_t j = 0; j < n; ++j)
-        s.ref_M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = s.ref_J[i * n + j];
-    }
-    s.ref_lu.compute(s.ref_M);
-    s.ref_dx = s.ref_lu.solve(s.ref_r);
+    for (size_t i = 0; i < n; ++i) s.ref_r[i] = s.ref_zk[i] - s.ref_zd[i];
+    solve_dense(static_cast<int>(n), s.ref_J.data(), s.ref_r.data());  // J is row-major, as the runtime's
     double step = 0;
     for (size_t i = 0; i < n; ++i) {
-      const double d = s.ref_dx(static_cast<Eigen::Index>(i));
+      const double d = s.ref_r[i];
       xd[i] -= d;
       step = std::max(step, std::fabs(d) / (1 + std::fabs(xd[i])));
     }

@@ -8,10 +8,11 @@
 
 namespace nhgen {
 
-// b := M^-1 b for the plans of re-planning laws (Gaussian elimination with
-// partial pivoting; M is row-major K x K and is overwritten). Fixed size, no heap.
-template <int K>
-inline void solve_dense(double* M, double* b) {
+// b := M^-1 b for the plans of re-planning laws and the tracked reference's
+// Newton step (Gaussian elimination with partial pivoting; M is row-major K x K
+// and is overwritten). No heap. nhgen's in-process loop calls the run-time size,
+// so that both round alike.
+inline void solve_dense(int K, double* M, double* b) {
   for (int c = 0; c < K; ++c) {
     int p = c;
     for (int r = c + 1; r < K; ++r)
@@ -30,6 +31,12 @@ inline void solve_dense(double* M, double* b) {
     for (int j = c + 1; j < K; ++j) b[c] -= M[c * K + j] * b[j];
     b[c] /= M[c * K + c];
   }
+}
+
+// The same, K fixed at compile time (generated controllers and the runtime).
+template <int K>
+inline void solve_dense(double* M, double* b) {
+  solve_dense(K, M, b);
 }
 
 }  // namespace nhgen
