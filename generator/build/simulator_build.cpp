@@ -82,7 +82,7 @@ std::vector<std::string> simulator_flags(bool adaptive) {
   // Boost.Odeint only when the adaptive integrator is asked for: it is half the compile time.
   // No Eigen: the runtime and the emitted code use std::array only. The simulator
   // application (command line, sweeps, outputs) is not compiled here: it is the library.
-  // -O1: the compile is 17-27 % shorter than at -O2 and the loops run as fast
+  // -O1: the compile is 12-27 % shorter than at -O2 and the loops run as fast
   // (GCC 12, every example: the same steps/s within 10 %, most a little faster;
   // the same doubles, as no level reorders floating point; docs/performance.md).
   std::vector<std::string> flags = {"-std=c++17", "-O1", "-DNDEBUG", "-pthread"};

@@ -9,6 +9,7 @@
 #include "algebra/expr_printer.h"
 #include "emit/cpp_printer.h"
 #include "emit/template_renderer.h"
+#include "synthesis/mode_pass.h"
 #include "transform/plant_model.h"
 #include "spec/spec_error.h"
 
@@ -334,46 +335,48 @@ class UnitEmitter {
   // latches), the guards and the outputs, so that what they share is computed once.
   data mode_data(size_t mi, LatchTable& latches) {
     const Mode& md = law_.modes[mi];
-    DefinitionSubstitution f;  // common definitions stay symbols, bound to defs_
-    f.define(md.definitions);
     data m;
     m.set("index", std::to_string(mi));
     m.set("name", md.name);
-    std::vector<NamedValue> named;
-    for (const auto* defs : {&law_.common, &md.definitions})
-      for (const Definition& def : *defs) named.push_back({def.symbol, def.value});
-    std::vector<EmitOutput> outs;
-    for (size_t i = 0; i < law_.common.size(); ++i) outs.push_back({fmt::format("defs_[{}]", i), law_.common[i].symbol});
-    list trs;
-    for (size_t k = 0; k < md.transitions.size(); ++k) {
-      outs.push_back({fmt::format("g[{}]", k), md.transitions[k].guard});
-      trs.push_back(transition_data(md, k, f, latches));
-    }
-    m.set("nguards", std::to_string(md.transitions.size()));
-    m.set("transitions", trs);
-    for (size_t j = 0; j < md.inputs.size(); ++j) outs.push_back({fmt::format("u[{}]", j), md.inputs[j]});
-    for (size_t i = 0; i < md.internal_rates.size(); ++i) outs.push_back({fmt::format("r[{}]", i), md.internal_rates[i]});
-    for (size_t k = 0; k < law_.monitors.size(); ++k) outs.push_back({fmt::format("mon_[{}]", k), law_.monitors[k].second});
     // the singular factors at x (plant::singular_margin's), sharing the law's trigonometry
+    std::vector<ex> factors;
     if (cf_)
-      for (size_t k = 0; k < cf_->singular.size(); ++k) outs.push_back({fmt::format("f[{}]", k), cf_->singular[k].readable});
-    m.set("body", emit_body(controller_inputs(), named, outs, "      "));
+      for (const auto& f : cf_->singular) factors.push_back(f.readable);
+    const ModePass pass = mode_pass(law_, md, factors);
+    std::vector<EmitOutput> outs;
+    size_t at = 0;
+    auto name = [&](const char* array, size_t count) {
+      for (size_t i = 0; i < count; ++i, ++at) outs.push_back({fmt::format("{}[{}]", array, i), pass.outputs[at]});
+    };
+    name("defs_", pass.ncommon);  // stored for the latches
+    name("g", pass.nguards);
+    name("u", pass.ninputs);
+    name("r", pass.nrates);
+    name("mon_", pass.nmonitors);
+    name("f", pass.nfactors);
+    list trs;
+    for (size_t k = 0; k < md.transitions.size(); ++k) trs.push_back(transition_data(md, k, latches));
+    m.set("nguards", std::to_string(pass.nguards));
+    m.set("transitions", trs);
+    m.set("body", emit_body(controller_inputs(), pass.definitions, outs, "      "));
     return m;
   }
 
   // Transition k of a mode: its target, and its latch function (the latched
   // values and each solve's M<s>, b<s>; the template solves).
-  data transition_data(const Mode& md, size_t k, const DefinitionSubstitution& f, LatchTable& latches) {
+  data transition_data(const Mode& md, size_t k, LatchTable& latches) {
     const Transition& tr = md.transitions[k];
+    const std::vector<ex> values = latch_values(md, tr);
     std::vector<EmitOutput> lo;
-    for (const auto& [idx, e] : tr.latches) lo.push_back({fmt::format("nl_[{}]", idx), f(e)});
+    size_t at = 0;
+    for (const auto& [idx, e] : tr.latches) lo.push_back({fmt::format("nl_[{}]", idx), values[at++]});
     list solves;
     std::string solve_key;
     for (size_t s = 0; s < tr.solves.size(); ++s) {
       const LatchSolve& ls = tr.solves[s];
       const size_t K = ls.rhs.size();
-      for (size_t q = 0; q < K * K; ++q) lo.push_back({fmt::format("M{}[{}]", s, q), f(ls.matrix[q])});
-      for (size_t q = 0; q < K; ++q) lo.push_back({fmt::format("b{}[{}]", s, q), f(ls.rhs[q])});
+      for (size_t q = 0; q < K * K; ++q) lo.push_back({fmt::format("M{}[{}]", s, q), values[at++]});
+      for (size_t q = 0; q < K; ++q) lo.push_back({fmt::format("b{}[{}]", s, q), values[at++]});
       data sd;
       sd.set("s", std::to_string(s));
       sd.set("k", std::to_string(K));

@@ -8,6 +8,7 @@
 #include "nhgen/dense_solve.hpp"
 #include "nhgen/ls_steering.hpp"
 #include "sim/rk4_step.h"
+#include "synthesis/mode_pass.h"
 #include "transform/plant_model.h"
 
 using namespace GiNaC;
@@ -140,36 +141,20 @@ struct CompiledLaw::Impl {
   // mode_<k> and latch_<j> (emit/units.cpp: mode_data, transition_data).
   void compile_mode(const Mode& md, CompiledMode& cm, const std::vector<symbol>& vars,
                     const std::vector<symbol>& latch_vars, const ChainedForm* cf, const exmap& params) {
-    std::vector<NamedValue> named;
-    for (const auto* defs : {&law.common, &md.definitions})
-      for (const Definition& d : *defs) named.push_back({d.symbol, d.value});
-    std::vector<ex> outs;
-    for (const Definition& d : law.common) outs.push_back(d.symbol);
-    for (const Transition& tr : md.transitions) outs.push_back(tr.guard);
-    outs.insert(outs.end(), md.inputs.begin(), md.inputs.end());
-    outs.insert(outs.end(), md.internal_rates.begin(), md.internal_rates.end());
-    for (const auto& [name, e] : law.monitors) outs.push_back(e);
+    std::vector<ex> factors;
     if (cf)
-      for (const auto& f : cf->singular) outs.push_back(f.readable);
-    cm.pass = std::make_unique<CompiledExprs>(outs, vars, params, named);
-    cm.nguards = md.transitions.size();
-    DefinitionSubstitution f;  // the mode's definitions; the common ones are read from the pass
-    f.define(md.definitions);
+      for (const auto& f : cf->singular) factors.push_back(f.readable);
+    const ModePass pass = mode_pass(law, md, factors);
+    cm.pass = std::make_unique<CompiledExprs>(pass.outputs, vars, params, pass.definitions);
+    cm.nguards = pass.nguards;
     for (const auto& tr : md.transitions) {
       CompiledTransition ct;
       ct.target = law.mode_index(tr.target);
       NHGEN_ASSERT(ct.target >= 0, "CompiledLaw: unknown mode " + tr.target);
-      std::vector<ex> vals;
-      for (const auto& [idx, e] : tr.latches) {
-        ct.latch_index.push_back(idx);
-        vals.push_back(f(e));
-      }
-      for (const auto& sv : tr.solves) {
-        for (const ex& e : sv.matrix) vals.push_back(f(e));
-        for (const ex& e : sv.rhs) vals.push_back(f(e));
-        ct.solves.push_back(&sv);
-      }
-      ct.values = std::make_unique<CompiledExprs>(vals, latch_vars, params);
+      for (const auto& [idx, e] : tr.latches) ct.latch_index.push_back(idx);
+      for (const auto& sv : tr.solves) ct.solves.push_back(&sv);
+      // the common definitions are read from the pass (latch_vars)
+      ct.values = std::make_unique<CompiledExprs>(latch_values(md, tr), latch_vars, params);
       ct.planned = tr.planned && law.plan.has_value();
       cm.transitions.push_back(std::move(ct));
     }
