@@ -19,6 +19,8 @@
 
 #include "report/csv_cells.h"
 #include "report/html_report.h"
+#include "report/run_plots.h"
+#include "report/thinned_csv.h"
 #include "report/mathml.h"
 #include "test_support.h"
 
@@ -500,6 +502,62 @@ TEST(ReportCsv, CellsReadAsStrtodReadsThem) {
   EXPECT_EQ(v, (std::vector<std::string_view>{"a", "", "b", ""}));
   split_cells("", v);
   EXPECT_EQ(v, (std::vector<std::string_view>{""}));
+}
+
+// The plots read every row's last cell but parse only the rows they keep: the
+// rows, values and mode changes below are worked out by hand from the text.
+TEST(ReportCsv, ThinnedReadKeepsTheRowsTheRuleNamesWithTheirCells) {
+  const fs::path path = fs::temp_directory_path() / fmt::format("nhgen_thinned_{}.csv", ::getpid());
+  // an empty cell, a short row, an empty line, no newline at the end
+  std::ofstream(path) << "t,a,mode\n0,1.5,0\n0.1,2,0\n0.2,,1\n0.3,4,1\n0.4\n\n0.6,7,1\n0.7,8,1";
+  std::vector<size_t> seen_n;
+  const ThinnedCsv c = read_thinned_csv(path, [&](size_t i, size_t n, bool changed) {
+    seen_n.push_back(n);
+    return i % 3 == 0 || changed || i + 1 == n;
+  });
+  fs::remove(path);
+  EXPECT_EQ(c.head, (std::vector<std::string>{"t", "a", "mode"}));
+  EXPECT_EQ(c.rows, 8u);
+  EXPECT_EQ(seen_n, std::vector<size_t>(8, 8u));  // every row asked about, knowing how many there are
+  // row 1 (same mode, 1 % 3 != 0) is left out; rows 4 and 5 have no mode (NaN): a change each, as is row 6 after them
+  EXPECT_EQ(c.kept, (std::vector<size_t>{0, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(c.changed, (std::vector<char>{1, 1, 0, 1, 1, 1, 0}));
+  const auto same = [](const std::vector<double>& got, const std::vector<double>& want) {
+    if (got.size() != want.size()) return false;
+    for (size_t k = 0; k < got.size(); ++k)
+      if (!(got[k] == want[k] || (std::isnan(got[k]) && std::isnan(want[k])))) return false;
+    return true;
+  };
+  ASSERT_EQ(c.cols.size(), 3u);
+  EXPECT_TRUE(same(c.cols[0], {0, 0.2, 0.3, 0.4, NAN, 0.6, 0.7}));
+  EXPECT_TRUE(same(c.cols[1], {1.5, NAN, 4, NAN, NAN, 7, 8}));
+  EXPECT_TRUE(same(c.cols[2], {0, 1, 1, NAN, NAN, 1, 1}));
+  // nothing to read: no header, no rows
+  const ThinnedCsv none = read_thinned_csv(path, [](size_t, size_t, bool) { return true; });
+  EXPECT_TRUE(none.head.empty());
+  EXPECT_EQ(none.rows, 0u);
+}
+
+// The SVG plots the distance to simulation.target, as the report does: |x - target|
+// runs from 1 down to 1e-5 here, where |x| would stay near |target| = 2.
+TEST(ReportCsv, RunPlotNormIsTheDistanceToTheTarget) {
+  const AnalysedSystem a = test::analyse_text(R"(name: to_target
+states: [x, y, theta]
+inputs: [v, w]
+dynamics: {x: cos(theta)*v, y: sin(theta)*v, theta: w}
+simulation: {target: {x: 2, y: 0, theta: 0}, initial_conditions: [[3, 0, 0]]}
+)");
+  const fs::path csv = fs::temp_directory_path() / fmt::format("nhgen_plot_{}.csv", ::getpid());
+  const fs::path svg = csv.string() + ".svg";
+  std::ofstream(csv) << "t,x,y,theta,v,w,mode\n0,3,0,0,1,0,0\n1,2.00001,0,0,0,0,0\n";
+  ASSERT_TRUE(write_run_plot(csv.string(), svg.string(), a.sys, 1e-3));
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove(csv);
+  fs::remove(svg);
+  EXPECT_NE(text.find(">|x - target|<"), std::string::npos);
+  EXPECT_NE(text.find("text-anchor='end'>1e0<"), std::string::npos);   // the top of the log panel: |x - target| = 1
+  EXPECT_NE(text.find("text-anchor='end'>1e-5<"), std::string::npos);  // its bottom, under the radius 1e-3
 }
 
 }  // namespace

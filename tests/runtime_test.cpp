@@ -916,6 +916,27 @@ TEST(RuntimeCli, RunWritesSummaryAndCsv) {
   EXPECT_EQ(parse_json(read_file(out / "summary.json"))["integrator"].s, "adaptive");
 }
 
+// The initial conditions run on parallel threads: the same files, byte for
+// byte, on one thread, two, or one per hardware thread; a CSV that cannot be
+// written is said, exit 1, whichever thread ran it.
+TEST(RuntimeCli, RunOnAnyNumberOfThreadsWritesTheSameFiles) {
+  TempDir d;
+  const auto files = [](const fs::path& dir) {
+    return read_file(dir / "summary.json") + read_file(dir / "run_0.csv") + read_file(dir / "run_1.csv");
+  };
+  ASSERT_EQ(run_sim({"sim", "run", "--out", (d.path / "one").string(), "--threads", "1"}), 0);
+  ASSERT_EQ(run_sim({"sim", "run", "--out", (d.path / "two").string(), "--threads", "2"}), 0);
+  ASSERT_EQ(run_sim({"sim", "run", "--out", (d.path / "all").string()}), 0);
+  const std::string once = files(d.path / "one");
+  EXPECT_EQ(parse_json(read_file(d.path / "one" / "summary.json"))["runs"].a.size(), 2u);
+  EXPECT_EQ(files(d.path / "two"), once);
+  EXPECT_EQ(files(d.path / "all"), once);
+  fs::create_directories(d.path / "blocked" / "run_1.csv");  // a folder where the second CSV goes
+  EXPECT_EQ(run_sim({"sim", "run", "--out", (d.path / "blocked").string(), "--threads", "2"}), 1);
+  EXPECT_FALSE(fs::exists(d.path / "blocked" / "summary.json"));
+  EXPECT_EQ(run_sim({"sim", "run", "--out", (d.path / "x").string(), "--threads", "-1"}), 2);
+}
+
 TEST(RuntimeCli, SweepWritesJson) {
   TempDir d;
   ASSERT_EQ(run_sim({"sim", "sweep", "--samples", "12", "--seed", "5", "--threads", "2", "--out",

@@ -18,6 +18,7 @@
 #include "build/output_folder.h"
 #include "report/mathml.h"
 #include "report/csv_cells.h"
+#include "report/thinned_csv.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -360,16 +361,13 @@ json rounded(const std::vector<double>& v, const std::vector<size_t>& rows) {
   return a;
 }
 
-// The rows shown: an even stride, every mode change, and the last row.
-std::vector<size_t> display_rows(const Csv& c, size_t mode_col) {
-  const size_t n = c.cols.empty() ? 0 : c.cols[0].size();
-  std::vector<size_t> rows;
-  const size_t stride = std::max<size_t>(1, (n + kPlotRows - 1) / kPlotRows);
-  for (size_t i = 0; i < n; ++i) {
-    const bool change = mode_col < c.cols.size() && i > 0 && c.cols[mode_col][i] != c.cols[mode_col][i - 1];
-    if (i % stride == 0 || change || i + 1 == n) rows.push_back(i);
-  }
-  return rows;
+// The rows shown: an even stride, every mode change (the CSV's last column),
+// and the last row.
+ThinnedCsv read_shown_rows(const fs::path& csv_path) {
+  return read_thinned_csv(csv_path, [](size_t i, size_t n, bool mode_changed) {
+    const size_t stride = std::max<size_t>(1, (n + kPlotRows - 1) / kPlotRows);
+    return i % stride == 0 || (i > 0 && mode_changed) || i + 1 == n;
+  });
 }
 
 // The two position states and the heading of a system that moves in a plane:
@@ -399,13 +397,14 @@ RunData run_data(const Spec& sys, const ControlLaw& law, const json& summary, co
                  const fs::path& csv_path, const std::string& id) {
   RunData d;
   const size_t nx = sys.n(), nu = sys.m(), nmon = law.monitors.size();
-  Csv c = read_csv(csv_path);
+  const ThinnedCsv c = read_shown_rows(csv_path);
   const size_t ncol = c.head.size();
   // t, the states, the chained states, the inputs, the monitors, the mode
   const bool readable = ncol >= 2 + nx + nu + nmon;
   const size_t nz = readable ? ncol - 2 - nx - nu - nmon : 0;
   const size_t mode_col = readable ? ncol - 1 : 0;
-  const std::vector<size_t> rows = readable ? display_rows(c, mode_col) : std::vector<size_t>{};
+  std::vector<size_t> rows(readable ? c.kept.size() : 0);  // every row read is shown
+  for (size_t r = 0; r < rows.size(); ++r) rows[r] = r;
   const std::vector<double> target = sys.target();
   json plot = {{"id", id}, {"method", law.method}, {"ic", k}};
   if (!readable) d.warnings.push_back(fmt::format("{}: {} is missing or has too few columns: no plots", law.method,
@@ -425,7 +424,7 @@ RunData run_data(const Spec& sys, const ControlLaw& law, const json& summary, co
     plot["inputs"] = group(1 + nx + nz, nu);
     if (nmon) plot["monitors"] = group(1 + nx + nz + nu, nmon);
     if (!law.reference) {  // |x - target|; a tracking law's norm is to x_d(t), in summary.json
-      std::vector<double> norm(c.cols[0].size());
+      std::vector<double> norm(rows.size());
       for (size_t i = 0; i < norm.size(); ++i) {
         double s = 0;
         for (size_t j = 0; j < nx; ++j) s += std::pow(c.cols[1 + j][i] - (j < target.size() ? target[j] : 0), 2);
@@ -435,9 +434,8 @@ RunData run_data(const Spec& sys, const ControlLaw& law, const json& summary, co
     }
     json modes = json::array();
     const json mode_names = summary.contains("mode_names") && summary["mode_names"].is_array() ? summary["mode_names"] : json::array();
-    for (size_t i = 0; i < c.cols[mode_col].size(); ++i)
-      if (std::isfinite(c.cols[mode_col][i]) && std::abs(c.cols[mode_col][i]) < 1e6 &&
-          (i == 0 || c.cols[mode_col][i] != c.cols[mode_col][i - 1])) {
+    for (size_t i = 0; i < rows.size(); ++i)
+      if (std::isfinite(c.cols[mode_col][i]) && std::abs(c.cols[mode_col][i]) < 1e6 && c.changed[i]) {
         const int m = static_cast<int>(c.cols[mode_col][i]);
         modes.push_back({{"t", c.cols[0][i]},
                          {"name", m >= 0 && static_cast<size_t>(m) < mode_names.size() ? mode_names[m] : json(m)}});

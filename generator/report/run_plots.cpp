@@ -1,5 +1,5 @@
 #include "report/run_plots.h"
-#include "report/csv_cells.h"
+#include "report/thinned_csv.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -67,51 +67,40 @@ std::string panel(const std::string& title, const std::vector<double>& t, const 
 }  // namespace
 
 bool write_run_plot(const std::string& csv_path, const std::string& svg_path, const Spec& sys, double radius) {
-  std::ifstream in(csv_path);
-  std::string line;
-  if (!std::getline(in, line)) return false;
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) header.push_back(cell);
-  }
-  std::vector<std::vector<double>> rows;
-  std::vector<std::string_view> cells;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    split_cells(line, cells);
-    if (cells.size() != header.size()) continue;
-    std::vector<double> r;
-    r.reserve(cells.size());
-    for (std::string_view cell : cells) r.push_back(cell_number(cell));
-    rows.push_back(std::move(r));
-  }
+  // about 1,500 rows at an even stride
+  const ThinnedCsv c = read_thinned_csv(csv_path, [](size_t i, size_t n, bool) {
+    return i % std::max<size_t>(1, n / 1500) == 0;
+  });
+  const std::vector<std::string>& header = c.head;
   const size_t n = sys.n(), m = sys.m();
-  if (rows.empty() || header.size() < 1 + n) return false;
+  if (c.kept.empty() || header.size() < 1 + n) return false;
   // inputs: the first columns after the states carrying the input names
   std::vector<size_t> ucol;
   for (size_t j = 0; j < m; ++j)
-    for (size_t c = 1 + n; c < header.size(); ++c)
-      if (header[c] == sys.input_names[j]) {
-        ucol.push_back(c);
+    for (size_t k = 1 + n; k < header.size(); ++k)
+      if (header[k] == sys.input_names[j]) {
+        ucol.push_back(k);
         break;
       }
-  const size_t stride = std::max<size_t>(1, rows.size() / 1500);
+  // the distance to the target, as the report plots it
+  const std::vector<double> target = sys.target();
+  const bool to_target = std::any_of(target.begin(), target.end(), [](double v) { return v != 0; });
   std::vector<double> t;
   std::vector<Series> xs(n), us(ucol.size()), norm(1);
-  norm[0].name = "|x|";
+  norm[0].name = to_target ? "|x - target|" : "|x|";
   for (size_t i = 0; i < n; ++i) xs[i].name = sys.state_names[i];
   for (size_t j = 0; j < ucol.size(); ++j) us[j].name = header[ucol[j]];
-  for (size_t r = 0; r < rows.size(); r += stride) {
-    t.push_back(rows[r][0]);
+  for (size_t r = 0; r < c.kept.size(); ++r) {
+    t.push_back(c.cols[0][r]);
     double s = 0;
     for (size_t i = 0; i < n; ++i) {
-      xs[i].y.push_back(rows[r][1 + i]);
-      s += rows[r][1 + i] * rows[r][1 + i];
+      const double v = c.cols[1 + i][r];
+      xs[i].y.push_back(v);
+      const double d = v - (i < target.size() ? target[i] : 0);
+      s += d * d;
     }
     norm[0].y.push_back(std::sqrt(s));
-    for (size_t j = 0; j < ucol.size(); ++j) us[j].y.push_back(rows[r][ucol[j]]);
+    for (size_t j = 0; j < ucol.size(); ++j) us[j].y.push_back(c.cols[ucol[j]][r]);
   }
   std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' width='900' height='760' font-family='sans-serif'>\n"
                     "<rect width='100%' height='100%' fill='white'/>\n";

@@ -159,6 +159,7 @@ int run_interpreted(const Spec& sys, const ChainedForm* chained, const ControlLa
   CompiledModel model;
   model.info = info;
   model.rk4 = &interpreted_loop;
+  model.reentrant = false;  // one CompiledLaw and its scratch, g_model
   SimConfig cfg;
   for (const auto& ic : sim.initial_conditions) {
     std::vector<double> x0;

@@ -45,6 +45,7 @@ struct CompiledModel {
   ModelInfo info;
   SimulateFn rk4 = nullptr;       // the RK4 closed loop
   SimulateFn adaptive = nullptr;  // the Dormand-Prince one; null when built without it (NHGEN_NO_ODEINT)
+  bool reentrant = true;          // runs may go on several threads at once (nhgen's in-process model: one at a time)
 
   /// One run with opt.integrator; std::invalid_argument when that integrator was not compiled in.
   RunResult simulate(const double* x0, const SimOptions& opt, Logger* log = nullptr) const {

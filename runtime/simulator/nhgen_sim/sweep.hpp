@@ -207,6 +207,10 @@ class ChunkDealer {
   virtual void workers_done() = 0;
 };
 
+/// The threads to run `jobs` independent jobs on: `asked` (0: one per hardware
+/// thread), at least 1 and at most one per job.
+int worker_count(int asked, std::size_t jobs);
+
 /// Runs the chunks that `sink` has not finished: closed loops from
 /// sample_point(seed, i), on `threads` std::threads; returns their tally.
 /// Without a dealer, this rank's chunks are k with k mod ranks == rank

@@ -3,9 +3,10 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 //
-//   sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]
+//   sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--threads T] [--substeps S]
 //             [--abs-tol A] [--rel-tol R] [--t-final T]
-//       every compiled-in initial condition: DIR/run_<k>.csv (k = 0, 1, ...) and DIR/summary.json;
+//       every compiled-in initial condition: DIR/run_<k>.csv (k = 0, 1, ...) and DIR/summary.json,
+//       the runs on T threads (default: one per hardware thread), reported in order;
 //       the CSV logs every K-th period (default: 1, or more to stay within max_csv_rows rows, csv.hpp)
 //   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
 //             [--resume] [--journal J] [--keep-journal] [--integrator ...] [--substeps S]
@@ -23,8 +24,10 @@
 // written, 2 bad command line, 3 internal error (compiled-in data inconsistent).
 // Hand-parsed on purpose: the simulator depends on nothing but the standard library.
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -33,6 +36,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -57,8 +61,8 @@ namespace {
 constexpr int exit_ok = 0, exit_io = 1, exit_usage = 2, exit_internal = 3;
 
 const char* usage_text() {
-  return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--substeps S]\n"
-         "                 [--abs-tol A] [--rel-tol R] [--t-final T]\n"
+  return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--threads T]\n"
+         "                 [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M]\n"
          "                 [--no-progress] [--resume] [--journal J] [--keep-journal]\n"
          "                 [--integrator rk4|adaptive]\n"
@@ -119,7 +123,7 @@ bool option_allowed(const std::string& command, std::string_view opt) {
   static const char* const common[] = {"--integrator", "--substeps", "--t-final", "--abs-tol", "--rel-tol"};
   for (const char* c : common)
     if (opt == c) return true;
-  if (command == "run") return opt == "--out" || opt == "--log-stride";
+  if (command == "run") return opt == "--out" || opt == "--log-stride" || opt == "--threads";
   if (command == "sweep")
     return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
            opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal" ||
@@ -237,22 +241,62 @@ int cmd_run(const Args& a, const CompiledModel& m, const std::vector<std::vector
   // without --log-stride a CSV keeps at most max_csv_rows rows (csv.hpp)
   if (!a.log_stride_given)
     opt.log_stride = static_cast<int>(std::min<long long>(csv_log_stride(std::llround((opt.t_final ? *opt.t_final : m.info.t_final) / m.info.dt)), 1000000000LL));
+  // the initial conditions on parallel threads, each its own CSV; reported in order as they finish
+  struct Outcome {
+    RunResult result;
+    bool done = false, written = false;
+    std::exception_ptr error;
+  };
+  std::vector<Outcome> outcomes(ics.size());
+  const auto csv_path = [&](std::size_t k) { return fs::path(a.out) / ("run_" + std::to_string(k) + ".csv"); };
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t k; (k = next++) < ics.size();) {
+      Outcome o;
+      try {
+        AtomicFile f(csv_path(k));
+        if (f) {
+          CsvLogger log = CsvLogger::for_model(m.info, f.get());
+          o.result = m.simulate(ics[k].data(), opt, &log);
+          o.written = f.commit();
+        }
+      } catch (...) {
+        o.error = std::current_exception();
+      }
+      o.done = true;
+      const std::lock_guard<std::mutex> lock(mutex);
+      outcomes[k] = std::move(o);
+      finished.notify_all();
+    }
+  };
+  const int threads = m.reentrant ? worker_count(a.threads, ics.size()) : 1;
+  std::vector<std::thread> pool;
+  for (int w = 0; w < threads; ++w) pool.emplace_back(worker);
+  const bool to_target = std::any_of(m.info.target.begin(), m.info.target.end(), [](double v) { return v != 0.0; });
   std::vector<RunResult> runs;
-  for (std::size_t k = 0; k < ics.size(); ++k) {
-    const fs::path csv_path = fs::path(a.out) / ("run_" + std::to_string(k) + ".csv");
-    AtomicFile f(csv_path);
-    if (!f) {
-      std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path.string().c_str());
-      return exit_io;
+  int status = exit_ok;
+  std::exception_ptr error;
+  for (std::size_t k = 0; k < ics.size() && status == exit_ok && !error; ++k) {
+    std::unique_lock<std::mutex> lock(mutex);
+    finished.wait(lock, [&] { return outcomes[k].done; });
+    const Outcome& o = outcomes[k];
+    if (o.error) {
+      error = o.error;
+    } else if (!o.written) {
+      std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path(k).string().c_str());
+      status = exit_io;
+    } else {
+      runs.push_back(o.result);
+      print_run_line(k, runs.back(), to_target);
+      std::fflush(stdout);
     }
-    CsvLogger log = CsvLogger::for_model(m.info, f.get());
-    runs.push_back(m.simulate(ics[k].data(), opt, &log));
-    if (!f.commit()) {
-      std::fprintf(stderr, "sim: cannot write '%s'\n", csv_path.string().c_str());
-      return exit_io;
-    }
-    print_run_line(k, runs.back(), std::any_of(m.info.target.begin(), m.info.target.end(), [](double v) { return v != 0.0; }));
   }
+  next = ics.size();  // after a failure nothing more starts
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  if (status != exit_ok) return status;
   const fs::path summary = fs::path(a.out) / "summary.json";
   if (!write_file_atomic(summary, run_summary_json(summary_info(m.info, opt), runs))) {
     std::fprintf(stderr, "sim: cannot write '%s'\n", summary.string().c_str());

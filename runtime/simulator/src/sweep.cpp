@@ -154,13 +154,6 @@ void serve_while_running(ChunkDealer* dealer, bool bar, const std::atomic<int>& 
   }
 }
 
-// The threads to run: the option (0: one per hardware thread), at least 1 and
-// at most one per chunk.
-int worker_count(int asked, std::size_t chunks) {
-  const int threads = asked > 0 ? asked : static_cast<int>(std::thread::hardware_concurrency());
-  return static_cast<int>(std::max<long long>(1, std::min<long long>(std::max(threads, 1), static_cast<long long>(chunks))));
-}
-
 // The workers' tallies as one (failures in sample order, at most max_failures).
 SweepTally merged(const std::vector<SweepTally>& tallies, std::size_t max_failures) {
   SweepTally all;
@@ -170,6 +163,11 @@ SweepTally merged(const std::vector<SweepTally>& tallies, std::size_t max_failur
 }
 
 }  // namespace
+
+int worker_count(int asked, std::size_t jobs) {
+  const int threads = asked > 0 ? asked : static_cast<int>(std::thread::hardware_concurrency());
+  return static_cast<int>(std::max<long long>(1, std::min<long long>(std::max(threads, 1), static_cast<long long>(jobs))));
+}
 
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
                             SweepSink* sink, int* threads_used) {
