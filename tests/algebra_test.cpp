@@ -8,6 +8,7 @@
 #include "algebra/readable.h"
 #include "algebra/trig_factor.h"
 #include "algebra/trig_form.h"
+#include "algebra/work_limits.h"
 #include "eval/interval.h"
 #include "spec/expression_parser.h"
 
@@ -76,6 +77,48 @@ TEST(TrigForm, ExactZeroTests) {
   EXPECT_FALSE(z.exact);
   EXPECT_GT(z.points, 0);
   EXPECT_FALSE(zero("exp(x) - 1 - x").zero);
+}
+
+// is_zero puts a sum over one denominator without gcds (the bases' largest
+// powers): sums whose terms share, nest or repeat denominators, worked by hand.
+TEST(TrigForm, ZeroTestsOverOneDenominatorWithoutGcds) {
+  Vars v;
+  TrigForm t;
+  auto zero = [&](const std::string& s) { return t.is_zero(t.to_sc(v.parse(s))); };
+  // 1/(1 - s) + 1/(1 + s) = 2/(1 - s^2) = 2/c^2
+  EXPECT_TRUE(zero("1/(1 - sin(a)) + 1/(1 + sin(a)) - 2/cos(a)^2").zero);
+  EXPECT_TRUE(zero("x/(x + cos(a)) - 1 + cos(a)/(x + cos(a))").zero);
+  EXPECT_TRUE(zero("1/(1/cos(a) + 1) - cos(a)/(1 + cos(a))").zero);  // a denominator inside a denominator
+  EXPECT_TRUE(zero("(x*cos(a))^(-2)*x^2 - 1/cos(a)^2").zero);       // the power of a product
+  EXPECT_TRUE(zero("(2/3)/(x*cos(a)) - 2/(3*x*cos(a))").zero);
+  EXPECT_TRUE(zero("(x + y)^3/((x + y)^2*cos(b)) - x/cos(b) - y/cos(b)").zero);
+  const ZeroTest z = zero("1/(1 - sin(a)) - 1/(1 + sin(a))");  // 2 s / c^2
+  EXPECT_FALSE(z.zero);
+  EXPECT_TRUE(z.exact);
+  EXPECT_FALSE(zero("1/(1 - sin(a)) + 1/(1 + sin(a)) - 2/cos(a)").zero);
+}
+
+// Past 10^4 nodes canonical() takes the common denominator first: the same
+// function as normal() gives (a zero difference, and the value of the original
+// at a point), the circle relation applied.
+TEST(TrigForm, LargeExpressionsCanonicalAsNormalGivesThem) {
+  Vars v;
+  TrigForm t;
+  const ex p = v.parse("(x + y + sin(a) + cos(a) + sin(b) + cos(b))^8");
+  const ex e = t.to_sc(expand(p) / (cos(v.a) * (v.x + v.y)) - expand(p) * sin(v.b) / pow(cos(v.a), 2) +
+                       pow(sin(v.a), 2) + pow(cos(v.a), 2));
+  ASSERT_GT(expression_nodes(e, 20000), 10000u);
+  const ex fast = t.canonical(e), slow = t.canonical_by_normal(e);
+  EXPECT_TRUE(t.is_zero(fast - slow).zero);
+  for (const auto& angle : t.angles()) {  // reduced: no S^2
+    EXPECT_LE(fast.numer().degree(angle.S), 1);
+    EXPECT_LE(fast.denom().degree(angle.S), 1);
+  }
+  const exmap at = {{v.x, numeric(3, 10)}, {v.y, numeric(-7, 10)}, {v.a, numeric(1, 3)}, {v.b, numeric(-6, 5)}};
+  const ex original = evalf((expand(p) / (cos(v.a) * (v.x + v.y)) - expand(p) * sin(v.b) / pow(cos(v.a), 2) + 1).subs(at));
+  const ex got = evalf(t.from_sc(fast).subs(at));
+  EXPECT_NEAR(ex_to<numeric>(got).to_double(), ex_to<numeric>(original).to_double(),
+              1e-9 * std::abs(ex_to<numeric>(original).to_double()));
 }
 
 TEST(TrigForm, DerivativeMatchesGinac) {

@@ -27,12 +27,16 @@ const std::vector<ex>& FieldCalculus::gradient(const ex& h) {
   return gradients_.emplace(h, std::move(g)).first->second;
 }
 
-ex FieldCalculus::lie_derivative(const ex& h, const VectorField& f) {
+ex FieldCalculus::lie_derivative_unsimplified(const ex& h, const VectorField& f) {
   const std::vector<ex>& dh = gradient(h);
   exvector terms;
   for (size_t j = 0; j < state_.size(); ++j)
     if (!f[j].is_zero() && !dh[j].is_zero()) terms.push_back(dh[j] * f[j]);
-  return trig_.canonical(add(terms));
+  return add(terms);
+}
+
+ex FieldCalculus::lie_derivative(const ex& h, const VectorField& f) {
+  return trig_.canonical(lie_derivative_unsimplified(h, f));
 }
 
 VectorField FieldCalculus::bracket(const VectorField& f, const VectorField& g) {

@@ -24,6 +24,9 @@ class FieldCalculus {
   VectorField to_sc(const VectorField& f);
   // L_f h = dh/dx . f
   GiNaC::ex lie_derivative(const GiNaC::ex& h, const VectorField& f);
+  // The same sum, not simplified: for zero tests (TrigForm::is_zero decides it
+  // exactly without normal()) and for values at points.
+  GiNaC::ex lie_derivative_unsimplified(const GiNaC::ex& h, const VectorField& f);
   /// [f, g] = Dg f - Df g  (the sign convention of the thesis, Appendix A)
   VectorField bracket(const VectorField& f, const VectorField& g);
   // ad_f^k g = [f, [f, ... [f, g]]]

@@ -39,6 +39,73 @@ bool has_function_call(const ex& e) {
   return false;
 }
 
+// e as num / prod base^k with the bases (polynomials, their monomial factors
+// apart) combined by their largest powers and no gcd taken: enough to decide
+// zero, since Q[x, S, C]/(S^2 + C^2 - 1) is an integral domain and no base is
+// zero. normal() would find the gcds at every sum, most of a zero test's time.
+struct Fraction {
+  ex num;
+  StructuralMap<long> den;
+};
+
+// base^k into the denominator (num: the numeric content's inverse)
+void divide_by(Fraction& f, const ex& base, long k) {
+  if (is_a<numeric>(base)) {
+    f.num = f.num * pow(base, -k);
+  } else if (is_a<mul>(base)) {
+    for (size_t i = 0; i < base.nops(); ++i) divide_by(f, base.op(i), k);
+  } else if (is_a<power>(base) && is_a<numeric>(base.op(1)) && ex_to<numeric>(base.op(1)).is_pos_integer()) {
+    divide_by(f, base.op(0), k * ex_to<numeric>(base.op(1)).to_long());
+  } else {
+    f.den[base] += k;
+  }
+}
+
+Fraction fraction_of(const ex& e) {
+  Fraction f;
+  if (is_a<add>(e)) {
+    std::vector<Fraction> parts;
+    for (size_t i = 0; i < e.nops(); ++i) parts.push_back(fraction_of(e.op(i)));
+    for (const Fraction& p : parts)
+      for (const auto& [b, k] : p.den) f.den[b] = std::max(f.den[b], k);
+    exvector terms;
+    for (const Fraction& p : parts) {
+      ex t = p.num;
+      for (const auto& [b, k] : f.den) {
+        const auto it = p.den.find(b);
+        const long missing = k - (it == p.den.end() ? 0 : it->second);
+        if (missing > 0) t = t * pow(b, missing);
+      }
+      terms.push_back(t);
+    }
+    f.num = expand(add(terms));
+  } else if (is_a<mul>(e)) {
+    exvector factors;
+    for (size_t i = 0; i < e.nops(); ++i) {
+      Fraction p = fraction_of(e.op(i));
+      factors.push_back(p.num);
+      for (const auto& [b, k] : p.den) f.den[b] += k;
+    }
+    f.num = expand(mul(factors));
+  } else if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer()) {
+    const long k = ex_to<numeric>(e.op(1)).to_long();
+    const Fraction b = fraction_of(e.op(0));
+    if (k >= 0) {
+      f.num = expand(pow(b.num, k));
+      for (const auto& [base, j] : b.den) f.den[base] = j * k;
+    } else {
+      exvector factors;
+      for (const auto& [base, j] : b.den) factors.push_back(pow(base, -j * k));
+      f.num = expand(mul(factors));
+      divide_by(f, b.num, -k);
+    }
+  } else {
+    f.num = e;  // a symbol or a number
+  }
+  check_work(f.num);
+  return f;
+}
+
 }  // namespace
 
 size_t TrigForm::angle_for(const ex& arg, bool linear_base) {
@@ -299,7 +366,7 @@ ex TrigForm::reduce_polynomial(const ex& p, bool keep_cos) const {
   return r;
 }
 
-ex TrigForm::canonical(const ex& e) const {
+ex TrigForm::canonical_by_normal(const ex& e) const {
   check_work(e);
   ex nd = normal(e).numer_denom();
   ex n = nd.op(0), d = nd.op(1);
@@ -309,6 +376,26 @@ ex TrigForm::canonical(const ex& e) const {
   if (!changed) return n / d;
   if (rn.is_zero()) return 0;
   return normal(rn / rd);
+}
+
+// Past this many nodes canonical() first brings e over a common denominator
+// without gcds (fraction_of) and reduces the numerator: normal() then sees one
+// quotient instead of a sum of them. Below it normal() alone is faster (the
+// Lie brackets of the LARC check, measured on the car with 5 trailers: the
+// head's input coefficients, about 10^5 nodes, 3x faster; brackets of a few
+// hundred nodes 20 % slower).
+constexpr size_t kFractionFirstNodes = 10000;
+
+ex TrigForm::canonical(const ex& e) const {
+  if (expression_nodes(e, kFractionFirstNodes) <= kFractionFirstNodes || !is_exact_class(e))
+    return canonical_by_normal(e);
+  check_work(e);
+  const Fraction f = fraction_of(e);
+  const ex rn = reduce_polynomial(f.num);
+  if (rn.is_zero()) return 0;
+  exvector den;
+  for (const auto& [b, k] : f.den) den.push_back(pow(b, k));
+  return canonical_by_normal(rn / mul(den));
 }
 
 bool TrigForm::is_exact_class(const ex& e) const {
@@ -329,6 +416,10 @@ bool TrigForm::is_exact_class(const ex& e) const {
 
 ZeroTest TrigForm::is_zero(const ex& e) const {
   ZeroTest z;
+  if (is_exact_class(e)) {  // decided exactly, without normal()'s gcds
+    z.zero = reduce_polynomial(fraction_of(e).num).is_zero();
+    return z;
+  }
   ex nd = normal(e).numer_denom();
   ex n = reduce_polynomial(nd.op(0));
   if (n.is_zero()) {

@@ -53,11 +53,16 @@ class TrigForm {
   GiNaC::ex from_sc(const GiNaC::ex& e) const;
   // Total derivative of an sc-form expression with respect to a variable.
   GiNaC::ex diff(const GiNaC::ex& e, const GiNaC::symbol& x);
-  // normal() plus reduction modulo S^2 + C^2 = 1 (S^2 -> 1 - C^2).
+  // normal() plus reduction modulo S^2 + C^2 = 1 (S^2 -> 1 - C^2); large
+  // expressions of the exact class are first put over one denominator.
   GiNaC::ex canonical(const GiNaC::ex& e) const;
+  // normal() plus the reduction, always.
+  GiNaC::ex canonical_by_normal(const GiNaC::ex& e) const;
   // Reduction of a polynomial modulo the circle relations; `keep_cos` picks the
   // direction (S^2 -> 1 - C^2, or C^2 -> 1 - S^2).
   GiNaC::ex reduce_polynomial(const GiNaC::ex& p, bool keep_cos = true) const;
+  // Exact in the exact class: the numerator over a common denominator (no
+  // gcds), reduced, is zero; beyond it, evaluation at random points.
   ZeroTest is_zero(const GiNaC::ex& e) const;
 
   const std::vector<Angle>& angles() const { return angles_; }

@@ -159,9 +159,9 @@ MurraySastry murray_sastry(Context& c, const ex& h1, const ex& h2, const VectorF
   ms.delta1_involutive = involutive(c, d1);
   ms.delta2_involutive = involutive(c, d2);
   ms.h1_annihilates_delta1 = true;
-  for (const auto& f : d1) ms.h1_annihilates_delta1 = ms.h1_annihilates_delta1 && c.zero(c.calc.lie_derivative(h1, f));
+  for (const auto& f : d1) ms.h1_annihilates_delta1 = ms.h1_annihilates_delta1 && c.zero(c.calc.lie_derivative_unsimplified(h1, f));
   ms.h2_annihilates_delta2 = true;
-  for (const auto& f : d2) ms.h2_annihilates_delta2 = ms.h2_annihilates_delta2 && c.zero(c.calc.lie_derivative(h2, f));
+  for (const auto& f : d2) ms.h2_annihilates_delta2 = ms.h2_annihilates_delta2 && c.zero(c.calc.lie_derivative_unsimplified(h2, f));
   VectorField dh1, dh2;
   for (const symbol& x : c.sys.state) {
     dh1.push_back(c.trig.diff(h1, x));
@@ -209,7 +209,10 @@ bool sample_determinant(Context& c, const std::vector<VectorField>& jac, const s
 
 // The jets of the proposed coordinates along the dynamics: y_i^(k) = L_f^k
 // phi_i for k < p (no input may enter before the p-th derivative), and the
-// p-th derivative a_i + sum_j b_ij u_j.
+// p-th derivative a_i + sum_j b_ij u_j. a and b are not simplified (but for
+// the generator's, i = 0): most of them only enter the zero tests of the chain
+// relations, and TrigForm::is_zero decides those without normal(); the heads'
+// are simplified where the input map needs them.
 struct CoordinateJets {
   std::vector<std::vector<ex>> jet;  // [i][k], k < p
   std::vector<ex> a;                 // drift part of the p-th derivative
@@ -233,18 +236,18 @@ CoordinateJets coordinate_jets(Context& c, const std::vector<ex>& phi) {
     for (int k = 1; k <= p; ++k) {
       const ex& prev = jet[i][k - 1];
       std::vector<ex> gin(m);
-      for (size_t j = 0; j < m; ++j) gin[j] = c.calc.lie_derivative(prev, c.g[j]);
-      ex fpart = c.calc.lie_derivative(prev, c.drift);
+      for (size_t j = 0; j < m; ++j) gin[j] = c.calc.lie_derivative_unsimplified(prev, c.g[j]);
+      ex fpart = c.calc.lie_derivative_unsimplified(prev, c.drift);
       if (k < p) {
         for (size_t j = 0; j < m; ++j)
           if (!c.zero(gin[j]))
             c.fail(fmt::format("coordinate z{} = {} has relative degree {} < {}: its derivative {} depends on {} "
                                "(coefficient {})",
-                               i + 1, c.show(phi[i]), k, p, k, sys.input_names[j], c.show(gin[j])));
-        jet[i][k] = fpart;
+                               i + 1, c.show(phi[i]), k, p, k, sys.input_names[j], c.show(c.trig.canonical(gin[j]))));
+        jet[i][k] = c.trig.canonical(fpart);
       } else {
-        a[i] = fpart;
-        b[i] = gin;
+        a[i] = i == 0 ? c.trig.canonical(fpart) : fpart;
+        for (size_t j = 0; j < m; ++j) b[i][j] = i == 0 ? c.trig.canonical(gin[j]) : gin[j];
       }
     }
   }
@@ -265,11 +268,12 @@ std::vector<size_t> chain_heads(Context& c, const std::vector<ex>& phi, const Co
   cf.chains.clear();
   std::vector<int> current;
   for (size_t k = 1; k < nq; ++k) {
-    ex r0 = c.trig.canonical(a[k] - phi[k - 1] * a[0]);
+    // zero tests on the unsimplified residuals (coordinate_jets)
+    ex r0 = a[k] - phi[k - 1] * a[0];
     std::vector<ex> rj(m);
     bool follows = k > 1 && c.zero(r0);
     for (size_t j = 0; j < m; ++j) {
-      rj[j] = c.trig.canonical(b[k][j] - phi[k - 1] * b[0][j]);
+      rj[j] = b[k][j] - phi[k - 1] * b[0][j];
       follows = follows && c.zero(rj[j]);
     }
     if (follows) {
@@ -313,8 +317,8 @@ std::optional<FactoredDeterminant> input_maps(Context& c, const CoordinateJets& 
   matrix B(m, m);
   std::vector<ex> av(m);
   for (size_t r = 0; r < m; ++r) {
-    av[r] = a[heads[r]];
-    for (size_t j = 0; j < m; ++j) B(r, j) = b[heads[r]][j];
+    av[r] = c.trig.canonical(a[heads[r]]);
+    for (size_t j = 0; j < m; ++j) B(r, j) = c.trig.canonical(b[heads[r]][j]);
   }
   std::vector<VectorField> bcols(m, VectorField(m));
   for (size_t j = 0; j < m; ++j)
@@ -493,7 +497,7 @@ ChainedForm from_generator(Context& c, const ChainedFormSpec& spec, std::vector<
     for (size_t guard = 0;; ++guard) {
       bool other = false;
       for (size_t i = 0; i < sys.m(); ++i)
-        if (static_cast<int>(i) != driving && !c.zero(c.calc.lie_derivative(chain.back(), others[i]))) other = true;
+        if (static_cast<int>(i) != driving && !c.zero(c.calc.lie_derivative_unsimplified(chain.back(), others[i]))) other = true;
       if (other) break;
       if (guard > sys.n())
         c.fail(fmt::format("the chain ending in {} never reaches another input", c.show(h)));
