@@ -5,6 +5,8 @@
 #include "algebra/expr_printer.h"
 #include "algebra/trig_factor.h"
 
+#include <optional>
+
 namespace nhgen {
 using namespace GiNaC;
 
@@ -12,10 +14,27 @@ namespace {
 
 constexpr size_t kMaxTermsToFactor = 40;
 
+// The numerator of N * D1^-k1 * ... (normal()'s quotients) read off the
+// factors, when each factor is a polynomial: numer() would call normal(), a
+// gcd of N and D, most of the time readable() spent on long chains.
+std::optional<ex> quotient_numerator(const ex& sc) {
+  if (!is_a<mul>(sc) && !is_a<power>(sc)) return std::nullopt;
+  exvector factors = is_a<mul>(sc) ? exvector(sc.begin(), sc.end()) : exvector{sc};
+  exvector num;
+  for (const ex& f : factors) {
+    const bool inverse = is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_integer() &&
+                         ex_to<numeric>(f.op(1)).is_negative();
+    if (!(inverse ? f.op(0) : f).info(info_flags::polynomial)) return std::nullopt;
+    if (!inverse) num.push_back(f);
+  }
+  return expand(mul(num));
+}
+
 // Large expressions (inverse input maps of long chains) are shown as they are:
 // polishing them costs more than everything else and makes them no easier to read.
 bool too_big(const ex& sc) {
-  ex num = sc.numer();
+  const std::optional<ex> quick = quotient_numerator(sc);
+  const ex num = quick ? *quick : sc.numer();
   return (is_a<add>(num) ? num.nops() : 1) > kMaxTermsToFactor;
 }
 

@@ -368,7 +368,7 @@ ex TrigForm::reduce_polynomial(const ex& p, bool keep_cos) const {
 
 ex TrigForm::canonical_by_normal(const ex& e) const {
   check_work(e);
-  ex nd = normal(e).numer_denom();
+  ex nd = e.numer_denom();  // normal() once: numer_denom() normalizes itself
   ex n = nd.op(0), d = nd.op(1);
   check_work(nd);
   ex rn = reduce_polynomial(n), rd = reduce_polynomial(d);
@@ -420,7 +420,7 @@ ZeroTest TrigForm::is_zero(const ex& e) const {
     z.zero = reduce_polynomial(fraction_of(e).num).is_zero();
     return z;
   }
-  ex nd = normal(e).numer_denom();
+  ex nd = e.numer_denom();
   ex n = reduce_polynomial(nd.op(0));
   if (n.is_zero()) {
     z.zero = true;
