@@ -32,12 +32,14 @@ class FieldCalculus {
   // ad_f^k g = [f, [f, ... [f, g]]]
   VectorField ad(const VectorField& f, const VectorField& g, int k);
   bool is_zero(const VectorField& f) const;
+  // dh/dx, once per h (the Lie derivatives and the Jacobian of the chained
+  // coordinates share them)
+  const std::vector<GiNaC::ex>& gradient(const GiNaC::ex& h);
 
  private:
   TrigForm& trig_;
   std::vector<GiNaC::symbol> state_;
   std::unordered_map<GiNaC::ex, std::vector<GiNaC::ex>, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> gradients_;
-  const std::vector<GiNaC::ex>& gradient(const GiNaC::ex& h);
 };
 
 }  // namespace nhgen

@@ -364,12 +364,11 @@ std::optional<FactoredDeterminant> coordinates_and_jacobian(Context& c, const st
   for (int k = 0; k < p; ++k)
     for (size_t i = 0; i < nq; ++i) full.push_back(jet[i][k]);
   std::vector<VectorField> jac(n, VectorField(n));
-  for (size_t j = 0; j < n; ++j)
-    for (size_t i = 0; i < n; ++i) {
-      // simplified only where the determinant is factored; sampling needs values
-      ex d = c.trig.diff(full[i], sys.state[j]);
-      jac[j][i] = n <= 6 ? c.trig.canonical(d) : d;
-    }
+  for (size_t i = 0; i < n; ++i) {
+    const std::vector<ex>& d = c.calc.gradient(full[i]);  // the jets' Lie derivatives computed it
+    // simplified only where the determinant is factored; sampling needs values
+    for (size_t j = 0; j < n; ++j) jac[j][i] = n <= 6 ? c.trig.canonical(d[j]) : d[j];
+  }
   if (!rank_is(c, jac, n, n)) c.fail("the coordinates are not independent: dPhi/dx is singular everywhere");
   // det dPhi/dx factored exactly up to n = 6; beyond, its pivots grow too large
   // to factor in reasonable time and the domain is sampled for sign changes
