@@ -252,33 +252,37 @@ int cmd_run(const Args& a, const CompiledModel& m, const std::vector<std::vector
   std::mutex mutex;
   std::condition_variable finished;
   std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t k; (k = next++) < ics.size();) {
-      Outcome o;
-      try {
-        AtomicFile f(csv_path(k));
-        if (f) {
-          CsvLogger log = CsvLogger::for_model(m.info, f.get());
-          o.result = m.simulate(ics[k].data(), opt, &log);
-          o.written = f.commit();
-        }
-      } catch (...) {
-        o.error = std::current_exception();
+  const auto run_one = [&](std::size_t k) {
+    Outcome o;
+    try {
+      AtomicFile f(csv_path(k));
+      if (f) {
+        CsvLogger log = CsvLogger::for_model(m.info, f.get());
+        o.result = m.simulate(ics[k].data(), opt, &log);
+        o.written = f.commit();
       }
-      o.done = true;
-      const std::lock_guard<std::mutex> lock(mutex);
-      outcomes[k] = std::move(o);
-      finished.notify_all();
+    } catch (...) {
+      o.error = std::current_exception();
     }
+    o.done = true;
+    const std::lock_guard<std::mutex> lock(mutex);
+    outcomes[k] = std::move(o);
+    finished.notify_all();
   };
+  // one thread: the runs on this one, each reported before the next starts
   const int threads = m.reentrant ? worker_count(a.threads, ics.size()) : 1;
   std::vector<std::thread> pool;
-  for (int w = 0; w < threads; ++w) pool.emplace_back(worker);
+  if (threads > 1)
+    for (int w = 0; w < threads; ++w)
+      pool.emplace_back([&] {
+        for (std::size_t k; (k = next++) < ics.size();) run_one(k);
+      });
   const bool to_target = std::any_of(m.info.target.begin(), m.info.target.end(), [](double v) { return v != 0.0; });
   std::vector<RunResult> runs;
   int status = exit_ok;
   std::exception_ptr error;
   for (std::size_t k = 0; k < ics.size() && status == exit_ok && !error; ++k) {
+    if (pool.empty()) run_one(k);
     std::unique_lock<std::mutex> lock(mutex);
     finished.wait(lock, [&] { return outcomes[k].done; });
     const Outcome& o = outcomes[k];
