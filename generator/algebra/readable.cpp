@@ -6,6 +6,7 @@
 #include "algebra/trig_factor.h"
 
 #include <optional>
+#include <unordered_map>
 
 namespace nhgen {
 using namespace GiNaC;
@@ -170,13 +171,20 @@ ex readable(const ex& sc, const TrigForm& trig) {
   auto terms = [](const ex& p) { return is_a<add>(p) ? p.nops() : 1; };
   if (terms(nd.op(0)) + terms(nd.op(1)) > kMaxTermsToFactor) return best;
   try {
-    ex fac = light_factor(nd.op(0), trig) / light_factor(nd.op(1), trig);
+    // each polynomial factored once: the candidates share denominators
+    std::unordered_map<ex, ex, std::hash<ex>, ex_is_equal> factored;
+    auto factor = [&](const ex& p) -> const ex& {
+      auto it = factored.find(p);
+      if (it == factored.end()) it = factored.emplace(p, light_factor(p, trig)).first;
+      return it->second;
+    };
+    ex fac = factor(nd.op(0)) / factor(nd.op(1));
     best = pick_shorter(best, fac);
     ex alt_nd = alt.numer_denom();
-    best = pick_shorter(best, light_factor(alt_nd.op(0), trig) / light_factor(alt_nd.op(1), trig));
+    best = pick_shorter(best, factor(alt_nd.op(0)) / factor(alt_nd.op(1)));
     // sines kept in the numerator only: sin(a)^2/cos(a)^2 then prints as tan(a)^2
     ex mixed_num = trig.reduce_polynomial(nd.op(0), false);
-    best = pick_shorter(best, light_factor(mixed_num, trig) / light_factor(nd.op(1), trig));
+    best = pick_shorter(best, factor(mixed_num) / factor(nd.op(1)));
   } catch (const std::exception&) {
     // non-polynomial input (sqrt, exp): keep the other forms
   }
