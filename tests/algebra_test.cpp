@@ -27,6 +27,12 @@ struct Vars {
   ex parse(const std::string& s) const { return parse_expression(s, table(), {"t.yaml", 1, 1}, "e"); }
 };
 ex x_half(const Vars& v) { return v.x / 2; }
+// The zero test of spec text, in a TrigForm of its own.
+struct ZeroOf {
+  Vars v;
+  TrigForm t;
+  ZeroTest operator()(const std::string& s) { return t.is_zero(t.to_sc(v.parse(s))); }
+};
 }  // namespace
 
 TEST(Parser, FunctionsAndExactNumbers) {
@@ -59,9 +65,7 @@ TEST(Parser, UnknownNameIsReportedAtItsColumn) {
 }
 
 TEST(TrigForm, ExactZeroTests) {
-  Vars v;
-  TrigForm t;
-  auto zero = [&](const std::string& s) { return t.is_zero(t.to_sc(v.parse(s))); };
+  ZeroOf zero;
   EXPECT_TRUE(zero("sin(a)^2 + cos(a)^2 - 1").zero);
   EXPECT_TRUE(zero("sin(a)^2 + cos(a)^2 - 1").exact);
   EXPECT_TRUE(zero("sin(a - b) - (sin(a)*cos(b) - cos(a)*sin(b))").zero);
@@ -82,9 +86,7 @@ TEST(TrigForm, ExactZeroTests) {
 // is_zero puts a sum over one denominator without gcds (the bases' largest
 // powers): sums whose terms share, nest or repeat denominators, worked by hand.
 TEST(TrigForm, ZeroTestsOverOneDenominatorWithoutGcds) {
-  Vars v;
-  TrigForm t;
-  auto zero = [&](const std::string& s) { return t.is_zero(t.to_sc(v.parse(s))); };
+  ZeroOf zero;
   // 1/(1 - s) + 1/(1 + s) = 2/(1 - s^2) = 2/c^2
   EXPECT_TRUE(zero("1/(1 - sin(a)) + 1/(1 + sin(a)) - 2/cos(a)^2").zero);
   EXPECT_TRUE(zero("x/(x + cos(a)) - 1 + cos(a)/(x + cos(a))").zero);

@@ -338,11 +338,8 @@ class UnitEmitter {
     data m;
     m.set("index", std::to_string(mi));
     m.set("name", md.name);
-    // the singular factors at x (plant::singular_margin's), sharing the law's trigonometry
-    std::vector<ex> factors;
-    if (cf_)
-      for (const auto& f : cf_->singular) factors.push_back(f.readable);
-    const ModePass pass = mode_pass(law_, md, factors);
+    // with the singular factors at x (plant::singular_margin's), sharing the law's trigonometry
+    const ModePass pass = mode_pass(law_, md, cf_);
     std::vector<EmitOutput> outs;
     size_t at = 0;
     auto name = [&](const char* array, size_t count) {

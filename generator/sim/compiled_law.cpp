@@ -141,10 +141,7 @@ struct CompiledLaw::Impl {
   // mode_<k> and latch_<j> (emit/units.cpp: mode_data, transition_data).
   void compile_mode(const Mode& md, CompiledMode& cm, const std::vector<symbol>& vars,
                     const std::vector<symbol>& latch_vars, const ChainedForm* cf, const exmap& params) {
-    std::vector<ex> factors;
-    if (cf)
-      for (const auto& f : cf->singular) factors.push_back(f.readable);
-    const ModePass pass = mode_pass(law, md, factors);
+    const ModePass pass = mode_pass(law, md, cf);
     cm.pass = std::make_unique<CompiledExprs>(pass.outputs, vars, params, pass.definitions);
     cm.nguards = pass.nguards;
     for (const auto& tr : md.transitions) {

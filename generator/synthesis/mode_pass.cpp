@@ -3,7 +3,10 @@
 namespace nhgen {
 using namespace GiNaC;
 
-ModePass mode_pass(const ControlLaw& law, const Mode& md, const std::vector<ex>& singular_factors) {
+ModePass mode_pass(const ControlLaw& law, const Mode& md, const ChainedForm* cf) {
+  std::vector<ex> singular_factors;
+  if (cf)
+    for (const auto& f : cf->singular) singular_factors.push_back(f.readable);
   ModePass p;
   for (const auto* defs : {&law.common, &md.definitions})
     for (const Definition& d : *defs) p.definitions.push_back({d.symbol, d.value});

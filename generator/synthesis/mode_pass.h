@@ -10,6 +10,7 @@
 
 #include "eval/straightline.h"
 #include "synthesis/control_law.h"
+#include "transform/chained_form.h"
 
 namespace nhgen {
 
@@ -21,9 +22,9 @@ struct ModePass {
   std::vector<GiNaC::ex> outputs;
   std::size_t ncommon = 0, nguards = 0, ninputs = 0, nrates = 0, nmonitors = 0, nfactors = 0;
 };
-// singular_factors: the transformation's (ChainedForm::singular readable), for
-// the controller's own singular margin; none without a chained form.
-ModePass mode_pass(const ControlLaw& law, const Mode& md, const std::vector<GiNaC::ex>& singular_factors);
+// cf: the transformation, whose singular factors (readable) the pass evaluates
+// for the controller's own singular margin; null without a chained form.
+ModePass mode_pass(const ControlLaw& law, const Mode& md, const ChainedForm* cf);
 
 // A transition's latch values: the latches, then each solve's matrix
 // (row-major) and right-hand side; the mode's definitions substituted, the
