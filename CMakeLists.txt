@@ -151,6 +151,16 @@ if(NHGEN_SIMULATOR_MPI)
     NHGEN_MPI_LINK="${NHGEN_MPI_LINK}" NHGEN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 target_include_directories(nhgen_emit SYSTEM PUBLIC ${NHGEN_MUSTACHE_INCLUDE_DIR})
+# SLEEF's vector math (Debian: libsleef-dev): a sweep's simulator steps its
+# samples in SIMD lanes with it (runtime/nhgen/simulate_lanes.hpp, GCC on
+# x86-64). Without it sweeps run one sample at a time.
+find_library(NHGEN_SLEEF_LIBRARY sleef)
+if(NHGEN_SLEEF_LIBRARY AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_definitions(nhgen_build PRIVATE NHGEN_SLEEF_LIBRARY="${NHGEN_SLEEF_LIBRARY}")
+  message(STATUS "SLEEF found: sweeps step their samples in SIMD lanes (${NHGEN_SLEEF_LIBRARY})")
+else()
+  message(STATUS "SLEEF not found: sweeps run one sample at a time (Debian: libsleef-dev)")
+endif()
 
 # The runtime headers generated code includes, as a target (nhgen::runtime in the package).
 add_library(nhgen_runtime INTERFACE)

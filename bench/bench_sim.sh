@@ -14,7 +14,10 @@
 #      goal: nhgen within 1.2x of it.
 #   b. the car's sweep of 10^4 samples (t_final 20 s, step 1 ms: the spec's), `nhgen sweep`
 #      with 1 and 2 threads (alternating), median of $SWEEP_REPEAT wall times each (simulator
-#      already compiled); goals: < 60 s each, speed-up 1 -> 2 threads >= 1.8x.
+#      already compiled); goals: < 60 s each, speed-up 1 -> 2 threads >= 1.8x, 2 threads
+#      < 5 s; then the compiled simulator's own sweep on one thread in SIMD lanes and one
+#      sample at a time (--no-lanes), alternating: samples/s of each, per-sample outcomes
+#      compared; goal: lanes >= 3x.
 #   d. MPI ranks: the same sweep of the car with `--ranks 1 --threads 1` and `--ranks 2
 #      --threads 1` (nhgen starts mpirun; alternating, median of $SWEEP_REPEAT, the MPI
 #      simulator compiled first), samples/s each, and whether sweep.json and
@@ -300,6 +303,39 @@ if t1 is not None and t2 is not None:
     print(f"  goal >= 1.8x: {'PASS' if sp >= 1.8 else 'FAIL'} ({sp:.2f}x)")
 else:
     print("  goal >= 1.8x: FAIL (a sweep was cut off)")
+verdict = "not judged (SWEEP_SAMPLES != 10000)" if not judged else ("PASS" if t2 is not None and t2 < 5 else "FAIL")
+print(f"  goal < 5 s on 2 threads (issue 15): {verdict}" + (f" ({t2:.2f} s)" if t2 is not None else ""))
+EOF
+  # SIMD lanes against one sample at a time: the same simulator's `sim sweep`
+  # with and without --no-lanes on one thread, alternating
+  sim="$(sim_of "$cardir")"
+  declare -A ln_times
+  ln_times[lanes]=""; ln_times[scalar]=""
+  for _ in $(seq "$sweep_repeat"); do
+    for mode in lanes scalar; do
+      flag=(); [[ $mode == scalar ]] && flag=(--no-lanes)
+      t="$(timed "$tmp/lanes_$mode.log" "$sim" sweep --out "$tmp/lanes_$mode" --samples "$samples" --threads 1 \
+        --no-progress "${flag[@]}")"
+      [[ $t == timeout ]] && die "the $mode sweep was cut off at $cap s"
+      ln_times[$mode]+="$t "
+    done
+  done
+  # shellcheck disable=SC2086
+  python3 - "$samples" "$(median ${ln_times[lanes]})" "$(median ${ln_times[scalar]})" "$tmp" <<'EOF'
+import csv, sys
+samples, tl, ts, tmp = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+line = open(f"{tmp}/lanes_lanes.log").read().strip().splitlines()[-1]
+print(f"  one thread, lanes: {tl:.2f} s ({samples / tl:.0f} samples/s); one at a time (--no-lanes): "
+      f"{ts:.2f} s ({samples / ts:.0f} samples/s); medians of the simulator's own sweeps")
+print(f"      simulator: {line}")
+a = list(csv.DictReader(open(f"{tmp}/lanes_lanes/sweep_samples.csv")))
+b = list(csv.DictReader(open(f"{tmp}/lanes_scalar/sweep_samples.csv")))
+same = len(a) == len(b) and all(x["outcome"] == y["outcome"] and x["steps"] == y["steps"] for x, y in zip(a, b))
+worst = max((abs(float(x["final_norm"]) - float(y["final_norm"])) for x, y in zip(a, b)), default=0.0)
+print(f"  per sample: outcomes and steps identical: {same}; largest |final_norm difference|: {worst:.2g}")
+ratio = ts / tl
+print(f"  goal lanes >= 3x one at a time, per core: {'PASS' if ratio >= 3 and same and worst <= 1e-9 else 'FAIL'} "
+      f"({ratio:.2f}x)")
 EOF
   echo
 fi

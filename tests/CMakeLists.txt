@@ -216,3 +216,12 @@ add_executable(sweep_tests sweep_test.cpp)
 target_include_directories(sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sweep_tests PRIVATE nhgen_simulator GTest::gtest_main Threads::Threads)
 nhgen_add_tiers(sweep_tests "" "")
+
+# The SIMD lanes' math (runtime/nhgen/lanes.hpp) against the scalar runtime's,
+# where nhgen found SLEEF (its sweeps then use the lanes).
+if(NHGEN_SLEEF_LIBRARY AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_executable(lanes_tests lanes_test.cpp)
+  target_include_directories(lanes_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
+  target_link_libraries(lanes_tests PRIVATE ${NHGEN_SLEEF_LIBRARY} GTest::gtest_main)
+  nhgen_add_tiers(lanes_tests "" "")
+endif()

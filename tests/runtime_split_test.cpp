@@ -126,14 +126,16 @@ TEST(RuntimeSplit, HeadersIncludeOnlyTheStandardLibraryAndEachCompilesAlone) {
 
 TEST(RuntimeSplit, EmittedCodeCompilesOnlyItselfAndRuntimeNhgen) {
   // the compile `nhgen run` makes (rk4: -DNHGEN_NO_ODEINT) of the checked-in
-  // car (a law of expressions) and hopping robot (the run-time planner)
+  // car (a law of expressions) and hopping robot (the run-time planner), and
+  // the one `nhgen sweep` makes (-DNHGEN_LANES: the SIMD lanes)
   const fs::path runtime = fs::weakly_canonical(test::source_path("runtime"));
   std::set<std::string> used;
+  for (const std::string lanes : {"", " -DNHGEN_LANES"})
   for (const char* name : {"four_wheel_car", "hopping_robot"}) {
     const fs::path code = fs::weakly_canonical(test::source_path(std::string("generated/") + name));
     TempDir d;
     const fs::path dep = d.path / "main.d", log = d.path / "log";
-    std::string cmd = "c++";
+    std::string cmd = "c++" + lanes;
     for (const std::string& f : simulator_flags(false)) cmd += " " + f;
     cmd += fmt::format(" -I{} -I{} -M -MF {} {} > {} 2>&1", code.string(), runtime.string(), dep.string(),
                        (code / "main.cpp").string(), log.string());

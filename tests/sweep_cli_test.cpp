@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -184,6 +185,62 @@ TEST(SweepCli, AKeptJournalResumesWithNothingToRun) {
                                     j.string(), (d.path / "c").string()));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(fs::exists(j));
+}
+
+}  // namespace nhgen
+
+namespace nhgen {
+
+// A sweep's samples in SIMD lanes (runtime/nhgen/simulate_lanes.hpp) against
+// the same simulator's scalar sweep (--no-lanes), sample by sample: the same
+// outcome, steps and settling time, and the same measures but for the ulps of
+// SLEEF's sin, cos, tan, cbrt against glibc's. The car has modes, latches and
+// a planned pre-phase; the wheel draws its plant's r and a perturbation scale.
+TEST(SweepCli, LanesGiveTheScalarSweepsOutcomes) {
+  for (const char* spec : {"examples/four_wheel_car.yaml", "tests/sweep/wheel_model_error.yaml"}) {
+    SCOPED_TRACE(spec);
+    Folder lanes("lanes"), scalar("scalar");
+    auto r = test::run_nhgen(fmt::format("sweep '{}' --samples 45 --threads 2 --out '{}' --quiet",
+                                         test::source_path(spec), lanes.path.string()));
+    ASSERT_EQ(r.status, 0) << r.err;
+    if (r.out.find(" lanes (") == std::string::npos) GTEST_SKIP() << "no lanes here (CPU or SLEEF): " << r.out;
+    fs::path sim;
+    for (const auto& e : fs::directory_iterator(lanes.path / "code"))
+      if (e.path().filename().string().rfind("sim-", 0) == 0) sim = e.path();
+    ASSERT_FALSE(sim.empty());
+    r = run_shell(fmt::format("'{}' sweep --samples 45 --threads 1 --no-lanes --no-progress --out '{}'", sim.string(),
+                              scalar.path.string()));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.find(" lanes ("), std::string::npos) << r.out;
+    std::ifstream a(lanes.path / "sweep_samples.csv"), b(scalar.path / "sweep_samples.csv");
+    std::string la, lb;
+    std::getline(a, la);
+    std::getline(b, lb);
+    ASSERT_EQ(la, lb);
+    const std::vector<std::string> head = split(la);
+    long long rows = 0, inexact = 0;
+    while (std::getline(a, la) && std::getline(b, lb)) {
+      const auto x = split(la), y = split(lb);
+      ASSERT_EQ(x.size(), head.size());
+      ASSERT_EQ(y.size(), head.size());
+      for (size_t j = 0; j < head.size(); ++j) {
+        const std::string& h = head[j];
+        if (h == "final_norm") {
+          EXPECT_NEAR(std::stod(x[j]), std::stod(y[j]), 1e-9) << la;
+        } else if (h == "control_effort" || h == "max_abs_input" || h == "chattering") {
+          EXPECT_NEAR(std::stod(x[j]), std::stod(y[j]), 1e-9 * (1 + std::abs(std::stod(y[j])))) << h << ": " << la;
+        } else {
+          EXPECT_EQ(x[j], y[j]) << h << ": " << la;  // index, start, draws, outcome, times, steps
+        }
+        inexact += x[j] != y[j];
+      }
+      ++rows;
+    }
+    EXPECT_EQ(rows, 45);
+    EXPECT_FALSE(std::getline(b, lb)) << "as many rows";
+    // the lanes really computed something else than the scalar run, by ulps
+    EXPECT_GT(inexact, 0);
+  }
 }
 
 }  // namespace nhgen

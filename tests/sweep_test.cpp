@@ -384,9 +384,9 @@ TEST(SweepJournal, AnInterruptedSweepResumesWithoutRerunningFinishedChunks) {
   for (const auto& e : fs::directory_iterator(cut.path / "journal"))
     if (e.path().filename().string().rfind("part-", 0) == 0) part = e.path();
   std::string text = read(part);
-  // chunk size 1 at 300 samples: keep 120 whole records, then half a row
+  // chunk size 8 at 300 samples: keep 15 whole records (120 samples), then half a row
   size_t at = 0;
-  for (int k = 0; k < 120; ++k) at = text.find("#chunk ", at) + 1;
+  for (int k = 0; k < 15; ++k) at = text.find("#chunk ", at) + 1;
   at = text.find('\n', at) + 1;
   const std::string torn = text.substr(0, at) + text.substr(at, 25);
   std::ofstream(part, std::ios::binary | std::ios::trunc) << torn;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::ball_plate {
@@ -42,6 +43,42 @@ struct plant {
     dx[4] = tmp14;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_theta = x[2];
+    const V s_psi = x[4];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V tmp0 = nhgen::lanes::cos(s_psi);
+    const V tmp1 = s_u1*tmp0;
+    const V tmp2 = nhgen::lanes::sin(s_psi);
+    const V tmp3 = s_u2*tmp2;
+    const V tmp4 = tmp1 + tmp3;
+    const V tmp5 = nhgen::lanes::cos(s_theta);
+    const V tmp6 = s_u1*tmp2;
+    const V tmp7 = tmp6/tmp5;
+    const V tmp8 = s_u2*tmp0;
+    const V tmp9 = tmp8/tmp5;
+    const V tmp10 = -tmp7 + tmp9;
+    const V tmp11 = nhgen::lanes::tan(s_theta);
+    const V tmp12 = tmp6*tmp11;
+    const V tmp13 = tmp8*tmp11;
+    const V tmp14 = tmp12 - tmp13;
+    dx[0] = s_u1;
+    dx[1] = s_u2;
+    dx[2] = tmp4;
+    dx[3] = tmp10;
+    dx[4] = tmp14;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

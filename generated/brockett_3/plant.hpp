@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::brockett_3 {
@@ -39,6 +40,39 @@ struct plant {
     dx[5] = tmp8;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_x1 = x[0];
+    const V s_x2 = x[1];
+    const V s_x3 = x[2];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V s_u3 = u[2];
+    const V tmp0 = s_x1*s_u2;
+    const V tmp1 = s_x2*s_u1;
+    const V tmp2 = tmp0 - tmp1;
+    const V tmp3 = s_x2*s_u3;
+    const V tmp4 = s_x3*s_u2;
+    const V tmp5 = tmp3 - tmp4;
+    const V tmp6 = s_x1*s_u3;
+    const V tmp7 = s_x3*s_u1;
+    const V tmp8 = -tmp6 + tmp7;
+    dx[0] = s_u1;
+    dx[1] = s_u2;
+    dx[2] = s_u3;
+    dx[3] = tmp2;
+    dx[4] = tmp5;
+    dx[5] = tmp8;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -52,6 +53,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 16;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 2, 2, 1, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 2 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 5; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -67,6 +107,130 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_phi = x[2];
+    const V s_theta0 = x[3];
+    const V s_theta1 = x[4];
+    const V s_t = t;
+    const V g_t0 = latched[0];
+    const V g_c = latched[1];
+    const V g_dir = latched[2];
+    const V g_travel = latched[3];
+    const V g_m_pre = latched[4];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const V tmp1 = tmp0*tmp0;
+    const V tmp2 = tmp1*tmp1;
+    const V tmp3 = tmp0*tmp2;
+    const V tmp4 = nhgen::lanes::cos(s_phi);
+    const V tmp5 = plant::s_L*tmp4;
+    const V tmp6 = s_theta0 - s_theta1;
+    const V tmp7 = nhgen::lanes::sin(tmp6);
+    const V tmp8 = tmp0*tmp7;
+    const V tmp9 = tmp5*tmp8;
+    const V tmp10 = tmp7*tmp7;
+    const V tmp11 = nhgen::lanes::cos(tmp6);
+    const V tmp12 = nhgen::lanes::sin(s_theta1);
+    const V tmp13 = tmp11*tmp12;
+    const V tmp14 = tmp5*tmp10*tmp13;
+    const V tmp15 = nhgen::lanes::sin(s_phi);
+    const V tmp16 = plant::s_d1*tmp15;
+    const V tmp17 = tmp0*tmp16;
+    const V tmp18 = tmp9 - 3.0*tmp14 - tmp17;
+    const V tmp19 = plant::s_d1*plant::s_d1;
+    const V tmp20 = tmp11*tmp11;
+    const V tmp21 = tmp11*tmp20;
+    const V tmp22 = -tmp18/(tmp3*tmp5*tmp19*tmp21);
+    const V tmp23 = tmp0*tmp1;
+    const V tmp24 = tmp7/(plant::s_d1*tmp11*tmp23);
+    const V tmp25 = tmp12/tmp0;
+    const V tmp26 = s_x*g_dir;
+    const V tmp27 = -g_c + tmp26;
+    const V tmp28 = s_t - g_t0 - 1.0;
+    const V tmp29 = g_dir*g_travel;
+    const V tmp30 = tmp0*tmp11;
+    const V tmp31 = tmp29/tmp30;
+    const V tmp32 = tmp20*tmp20;
+    const V tmp33 = tmp4*tmp4;
+    const V tmp34 = plant::s_L*plant::s_L;
+    const V tmp35 = tmp33*tmp34;
+    const V tmp36 = tmp7*tmp35;
+    const V tmp37 = tmp32*tmp36;
+    const V tmp38 = tmp5*tmp16;
+    const V tmp39 = tmp8*tmp13*tmp38;
+    const V tmp40 = tmp1*tmp38;
+    const V tmp41 = tmp20*tmp40;
+    const V tmp42 = tmp12*tmp35;
+    const V tmp43 = tmp30*tmp42;
+    const V tmp44 = tmp1*tmp7;
+    const V tmp45 = tmp19*tmp44;
+    const V tmp46 = tmp33*tmp45;
+    const V tmp47 = tmp1*tmp36;
+    const V tmp48 = tmp32*tmp47;
+    const V tmp49 = tmp20*tmp36;
+    const V tmp50 = tmp20*tmp47;
+    const V tmp51 = tmp0*tmp21*tmp42;
+    const V tmp52 = 15.0*tmp37 - 10.0*tmp39 + 6.0*tmp40 - 5.0*tmp41 + 10.0*tmp43 - 3.0*tmp45 + 3.0*tmp46 - 3.0*tmp47 - 12.0*tmp48 - 15.0*tmp49 + 14.0*tmp50 - 10.0*tmp51;
+    const V tmp53 = tmp29*tmp52/(plant::s_L*tmp19*tmp20*tmp23);
+    const V tmp54 = g_travel*g_travel;
+    const V tmp55 = g_travel*tmp54;
+    const V tmp56 = g_dir*g_dir;
+    const V tmp57 = g_dir*tmp56;
+    const V tmp58 = g_m_pre*g_m_pre;
+    const V tmp59 = g_m_pre*tmp58;
+    const V tmp60 = tmp25*tmp57*tmp59/tmp55;
+    const V tmp61 = tmp24*tmp56*tmp58/tmp54;
+    const V tmp62 = g_dir*g_m_pre*tmp22/g_travel;
+    const V tmp63 = tmp60 + 3.0*tmp61 + 3.0*tmp62;
+    const V tmp64 = plant::s_L*plant::s_d1*tmp2*tmp21*tmp29*tmp33*tmp63;
+    const V tmp65 = tmp53 - tmp64;
+    const V tmp66 = nhgen::lanes::fabs(tmp24);
+    const V tmp67 = nhgen::lanes::sqrt(tmp66);
+    const V tmp68 = nhgen::lanes::fabs(s_y);
+    const V tmp69 = nhgen::lanes::pow(tmp68, 0.25);
+    const V tmp70 = nhgen::lanes::fabs(tmp25);
+    const V tmp71 = nhgen::lanes::cube_root(tmp70);
+    const V tmp72 = nhgen::lanes::fabs(tmp22);
+    const V tmp73 = nhgen::lanes::fabs(s_x);
+    const V tmp74 = tmp67 + tmp69 + tmp71 + tmp72 + tmp73;
+    o[0] = s_x;
+    o[1] = tmp22;
+    o[2] = tmp24;
+    o[3] = tmp25;
+    o[4] = s_y;
+    o[5] = tmp27;
+    o[6] = tmp28;
+    o[7] = tmp31;
+    o[8] = tmp65;
+    o[9] = tmp74;
+    o[10] = g_pre_phase;
+    o[11] = tmp11;
+    o[12] = tmp0;
+    o[13] = tmp4;
+    o[14] = plant::s_L;
+    o[15] = plant::s_d1;
+
+  }
+#endif
   // mode 0: open-loop. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -187,6 +351,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -199,6 +370,114 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_phi = x[2];
+    const V s_theta0 = x[3];
+    const V s_theta1 = x[4];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const V tmp1 = tmp0*tmp0;
+    const V tmp2 = tmp1*tmp1;
+    const V tmp3 = tmp0*tmp2;
+    const V tmp4 = nhgen::lanes::cos(s_phi);
+    const V tmp5 = plant::s_L*tmp4;
+    const V tmp6 = s_theta0 - s_theta1;
+    const V tmp7 = nhgen::lanes::sin(tmp6);
+    const V tmp8 = tmp0*tmp7;
+    const V tmp9 = tmp5*tmp8;
+    const V tmp10 = tmp7*tmp7;
+    const V tmp11 = nhgen::lanes::cos(tmp6);
+    const V tmp12 = nhgen::lanes::sin(s_theta1);
+    const V tmp13 = tmp11*tmp12;
+    const V tmp14 = tmp5*tmp10*tmp13;
+    const V tmp15 = nhgen::lanes::sin(s_phi);
+    const V tmp16 = plant::s_d1*tmp15;
+    const V tmp17 = tmp0*tmp16;
+    const V tmp18 = tmp9 - 3.0*tmp14 - tmp17;
+    const V tmp19 = plant::s_d1*plant::s_d1;
+    const V tmp20 = tmp11*tmp11;
+    const V tmp21 = tmp11*tmp20;
+    const V tmp22 = -tmp18/(tmp3*tmp5*tmp19*tmp21);
+    const V tmp23 = tmp0*tmp1;
+    const V tmp24 = tmp7/(plant::s_d1*tmp11*tmp23);
+    const V tmp25 = tmp12/tmp0;
+    const V tmp26 = nhgen::lanes::fabs(tmp24);
+    const V tmp27 = nhgen::lanes::sqrt(tmp26);
+    const V tmp28 = nhgen::lanes::fabs(s_y);
+    const V tmp29 = nhgen::lanes::pow(tmp28, 0.25);
+    const V tmp30 = nhgen::lanes::fabs(tmp25);
+    const V tmp31 = nhgen::lanes::cube_root(tmp30);
+    const V tmp32 = nhgen::lanes::fabs(tmp22);
+    const V tmp33 = nhgen::lanes::fabs(s_x);
+    const V tmp34 = -tmp27 - tmp29 - tmp31 - tmp32 - tmp33 + 1e-06;
+    const V tmp35 = -tmp33 + 1e-09;
+    const V tmp36 = tmp27 + tmp29;
+    const V tmp37 = tmp31 + tmp32;
+    const V tmp38 = tmp36 + tmp37 - 2e-06;
+    const V tmp39 = nhgen::lanes::min2(tmp35, tmp38);
+    const V tmp40 = tmp0*tmp11;
+    const V tmp41 = -s_x/tmp40;
+    const V tmp42 = tmp24/s_x;
+    const V tmp43 = s_x*s_x;
+    const V tmp44 = tmp25/tmp43;
+    const V tmp45 = s_x*tmp43;
+    const V tmp46 = s_y/tmp45;
+    const V tmp47 = -128125.0*tmp22 + 976900.0*tmp42 - 3953484.0*tmp44 + 6978636.0*tmp46;
+    const V tmp48 = tmp4*tmp4;
+    const V tmp49 = plant::s_L*plant::s_d1*tmp2*tmp21*tmp47*tmp48;
+    const V tmp50 = tmp20*tmp20;
+    const V tmp51 = plant::s_L*plant::s_L;
+    const V tmp52 = tmp48*tmp51;
+    const V tmp53 = tmp7*tmp52;
+    const V tmp54 = tmp50*tmp53;
+    const V tmp55 = tmp5*tmp16;
+    const V tmp56 = tmp8*tmp13*tmp55;
+    const V tmp57 = tmp1*tmp55;
+    const V tmp58 = tmp20*tmp57;
+    const V tmp59 = tmp12*tmp52;
+    const V tmp60 = tmp40*tmp59;
+    const V tmp61 = tmp1*tmp7;
+    const V tmp62 = tmp19*tmp61;
+    const V tmp63 = tmp48*tmp62;
+    const V tmp64 = tmp1*tmp53;
+    const V tmp65 = tmp50*tmp64;
+    const V tmp66 = tmp20*tmp53;
+    const V tmp67 = tmp20*tmp64;
+    const V tmp68 = tmp0*tmp21*tmp59;
+    const V tmp69 = 15.0*tmp54 - 10.0*tmp56 + 6.0*tmp57 - 5.0*tmp58 + 10.0*tmp60 - 3.0*tmp62 + 3.0*tmp63 - 3.0*tmp64 - 12.0*tmp65 - 15.0*tmp66 + 14.0*tmp67 - 10.0*tmp68;
+    const V tmp70 = s_x*tmp69/(plant::s_L*tmp19*tmp20*tmp23);
+    const V tmp71 = 2.0*tmp49/15625.0 - tmp70;
+    const V tmp72 = tmp33 + tmp36 + tmp37;
+    o[0] = s_x;
+    o[1] = tmp22;
+    o[2] = tmp24;
+    o[3] = tmp25;
+    o[4] = s_y;
+    o[5] = tmp34;
+    o[6] = tmp39;
+    o[7] = tmp41;
+    o[8] = tmp71;
+    o[9] = tmp72;
+    o[10] = g_pre_phase;
+    o[11] = tmp11;
+    o[12] = tmp0;
+    o[13] = tmp4;
+    o[14] = plant::s_L;
+    o[15] = plant::s_d1;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -311,6 +590,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -326,6 +612,76 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_phi = x[2];
+    const V s_theta0 = x[3];
+    const V s_theta1 = x[4];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const V tmp1 = tmp0*tmp0;
+    const V tmp2 = tmp1*tmp1;
+    const V tmp3 = tmp0*tmp2;
+    const V tmp4 = s_theta0 - s_theta1;
+    const V tmp5 = nhgen::lanes::sin(tmp4);
+    const V tmp6 = nhgen::lanes::cos(s_phi);
+    const V tmp7 = plant::s_L*tmp6;
+    const V tmp8 = tmp0*tmp5*tmp7;
+    const V tmp9 = nhgen::lanes::cos(tmp4);
+    const V tmp10 = nhgen::lanes::sin(s_theta1);
+    const V tmp11 = tmp5*tmp5;
+    const V tmp12 = tmp7*tmp9*tmp10*tmp11;
+    const V tmp13 = nhgen::lanes::sin(s_phi);
+    const V tmp14 = plant::s_d1*tmp0*tmp13;
+    const V tmp15 = tmp8 - 3.0*tmp12 - tmp14;
+    const V tmp16 = plant::s_d1*plant::s_d1;
+    const V tmp17 = tmp9*tmp9;
+    const V tmp18 = tmp9*tmp17;
+    const V tmp19 = -tmp15/(tmp3*tmp7*tmp16*tmp18);
+    const V tmp20 = tmp0*tmp1;
+    const V tmp21 = tmp5/(plant::s_d1*tmp9*tmp20);
+    const V tmp22 = tmp10/tmp0;
+    const V tmp23 = nhgen::lanes::fabs(tmp22);
+    const V tmp24 = nhgen::lanes::cube_root(tmp23);
+    const V tmp25 = nhgen::lanes::fabs(tmp19);
+    const V tmp26 = tmp24 + tmp25;
+    const V tmp27 = nhgen::lanes::fabs(s_x);
+    const V tmp28 = nhgen::lanes::fabs(tmp21);
+    const V tmp29 = nhgen::lanes::sqrt(tmp28);
+    const V tmp30 = nhgen::lanes::fabs(s_y);
+    const V tmp31 = nhgen::lanes::pow(tmp30, 0.25);
+    const V tmp32 = tmp29 + tmp31;
+    const V tmp33 = tmp27 + tmp32;
+    const V tmp34 = tmp26 + tmp33 - 9.999999999999999e-06;
+    const V tmp35 = tmp26 + tmp33;
+    o[0] = s_x;
+    o[1] = tmp19;
+    o[2] = tmp21;
+    o[3] = tmp22;
+    o[4] = s_y;
+    o[5] = tmp34;
+    o[6] = 0.0;
+    o[7] = 0.0;
+    o[8] = tmp35;
+    o[9] = g_pre_phase;
+    o[10] = tmp9;
+    o[11] = tmp0;
+    o[12] = tmp6;
+    o[13] = plant::s_L;
+    o[14] = plant::s_d1;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -400,6 +756,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::car_trailer {
@@ -40,6 +41,39 @@ struct plant {
     dx[4] = tmp10;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_phi = x[2];
+    const V s_theta0 = x[3];
+    const V s_theta1 = x[4];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const V tmp1 = s_theta0 - s_theta1;
+    const V tmp2 = nhgen::lanes::cos(tmp1);
+    const V tmp3 = s_u1*tmp2;
+    const V tmp4 = tmp0*tmp3;
+    const V tmp5 = nhgen::lanes::sin(s_theta1);
+    const V tmp6 = tmp3*tmp5;
+    const V tmp7 = nhgen::lanes::tan(s_phi);
+    const V tmp8 = s_u1*tmp7/plant::s_L;
+    const V tmp9 = nhgen::lanes::sin(tmp1);
+    const V tmp10 = s_u1*tmp9/plant::s_d1;
+    dx[0] = tmp4;
+    dx[1] = tmp6;
+    dx[2] = s_u2;
+    dx[3] = tmp8;
+    dx[4] = tmp10;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

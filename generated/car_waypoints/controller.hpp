@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -50,6 +51,43 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 20;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 0, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 0 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -63,6 +101,141 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_theta = x[2];
+    const V s_phi = x[3];
+    const V s_t = t;
+    const V tmp0 = nhgen::lanes::cos(s_phi);
+    const V tmp1 = nhgen::lanes::sin(s_phi);
+    const V tmp2 = nhgen::lanes::cos(s_theta);
+    const V tmp3 = tmp2*tmp2;
+    const V tmp4 = tmp2*tmp3;
+    const V tmp5 = plant::s_l*tmp4;
+    const V tmp6 = tmp1/(tmp0*tmp5);
+    const V tmp7 = nhgen::lanes::sin(s_theta);
+    const V tmp8 = tmp7/tmp2;
+    const V tmp9 = s_x - s_t;
+    const V tmp10 = s_t - 2.0;
+    const V tmp11 = nhgen::lanes::sgn(tmp10);
+    const V tmp12 = s_t*tmp11;
+    const V tmp13 = s_t - 8.0;
+    const V tmp14 = nhgen::lanes::sgn(tmp13);
+    const V tmp15 = s_t - 6.0;
+    const V tmp16 = nhgen::lanes::sgn(tmp15);
+    const V tmp17 = s_t*s_t;
+    const V tmp18 = tmp16*tmp17;
+    const V tmp19 = s_t*tmp17;
+    const V tmp20 = tmp14*tmp19;
+    const V tmp21 = s_t - 4.0;
+    const V tmp22 = nhgen::lanes::sgn(tmp21);
+    const V tmp23 = nhgen::lanes::sgn(s_t);
+    const V tmp24 = s_t*tmp23;
+    const V tmp25 = tmp11*tmp17;
+    const V tmp26 = tmp14*tmp17;
+    const V tmp27 = tmp17*tmp23;
+    const V tmp28 = tmp16*tmp19;
+    const V tmp29 = tmp17*tmp22;
+    const V tmp30 = tmp11*tmp19;
+    const V tmp31 = tmp19*tmp23;
+    const V tmp32 = tmp19*tmp22;
+    const V tmp33 = s_t*tmp14;
+    const V tmp34 = s_t*tmp16;
+    const V tmp35 = s_t*tmp22;
+    const V tmp36 = 45.0*tmp11 - 52.5*tmp12 - 630.0*tmp14 + 855.0*tmp16 + 67.5*tmp18 + 1.875*tmp20 - 270.0*tmp22 + 3.75*tmp24 + 22.5*tmp25 - 39.375*tmp26 - 5.625*tmp27 - 3.75*tmp28 - 45.0*tmp29 - 3.75*tmp30 + 1.875*tmp31 + 3.75*tmp32 + 273.75*tmp33 - 412.5*tmp34 + 187.5*tmp35;
+    const V tmp37 = tmp6 - tmp36;
+    const V tmp38 = tmp17*tmp17;
+    const V tmp39 = tmp22*tmp38;
+    const V tmp40 = tmp16*tmp38;
+    const V tmp41 = tmp11*tmp38;
+    const V tmp42 = tmp14*tmp38;
+    const V tmp43 = tmp23*tmp38;
+    const V tmp44 = -30.0*tmp11 + 45.0*tmp12 + 1080.0*tmp14 - 1350.0*tmp16 - 206.25*tmp18 - 13.125*tmp20 + 300.0*tmp22 - 26.25*tmp25 + 136.875*tmp26 + 1.875*tmp27 + 22.5*tmp28 + 93.75*tmp29 + 7.5*tmp30 - 1.875*tmp31 - 15.0*tmp32 - 630.0*tmp33 + 855.0*tmp34 - 270.0*tmp35 + 0.9375*tmp39 - 0.9375*tmp40 - 0.9375*tmp41 + 0.46875*tmp42 + 0.46875*tmp43;
+    const V tmp45 = tmp8 - tmp44;
+    const V tmp46 = -tmp14 + tmp16;
+    const V tmp47 = -s_t + 6.0;
+    const V tmp48 = tmp47*tmp47;
+    const V tmp49 = tmp48*tmp48;
+    const V tmp50 = tmp47*tmp48;
+    const V tmp51 = tmp47*tmp49;
+    const V tmp52 = 15.0*tmp49 + 20.0*tmp50 + 3.0*tmp51 + 16.0;
+    const V tmp53 = tmp46*tmp52;
+    const V tmp54 = -s_t + 4.0;
+    const V tmp55 = tmp54*tmp54;
+    const V tmp56 = tmp55*tmp55;
+    const V tmp57 = tmp54*tmp56;
+    const V tmp58 = tmp54*tmp55;
+    const V tmp59 = 15.0*tmp56 + 3.0*tmp57 + 20.0*tmp58;
+    const V tmp60 = -tmp16 + tmp22;
+    const V tmp61 = tmp59*tmp60;
+    const V tmp62 = tmp11 - tmp22;
+    const V tmp63 = -s_t + 2.0;
+    const V tmp64 = tmp63*tmp63;
+    const V tmp65 = tmp64*tmp64;
+    const V tmp66 = tmp63*tmp65;
+    const V tmp67 = tmp63*tmp64;
+    const V tmp68 = 15.0*tmp65 + 3.0*tmp66 + 20.0*tmp67 + 16.0;
+    const V tmp69 = tmp62*tmp68;
+    const V tmp70 = -tmp11 + tmp23;
+    const V tmp71 = s_t*tmp38;
+    const V tmp72 = 20.0*tmp19 - 15.0*tmp38 + 3.0*tmp71;
+    const V tmp73 = tmp70*tmp72;
+    const V tmp74 = 0.03125*tmp53 - 0.03125*tmp61 + 0.03125*tmp69 + 0.03125*tmp73;
+    const V tmp75 = s_y - tmp74;
+    const V tmp76 = -tmp9 + 1.0;
+    const V tmp77 = tmp76/tmp2;
+    const V tmp78 = 3.0*tmp37 + 3.0*tmp45 + tmp75;
+    const V tmp79 = -420.0*tmp11 + 360.0*tmp12 + 2190.0*tmp14 - 3300.0*tmp16 - 90.0*tmp18 + 1500.0*tmp22 + 30.0*tmp23 - 90.0*tmp24 - 90.0*tmp25 + 45.0*tmp26 + 45.0*tmp27 + 90.0*tmp29 - 630.0*tmp33 + 1080.0*tmp34 - 720.0*tmp35 - 8.0*tmp78;
+    const V tmp80 = tmp0*tmp0;
+    const V tmp81 = tmp5*tmp79*tmp80;
+    const V tmp82 = tmp1*tmp1;
+    const V tmp83 = tmp7*tmp76*tmp82/(plant::s_l*tmp3);
+    const V tmp84 = 0.125*tmp81 - 3.0*tmp83;
+    const V tmp85 = tmp37*tmp37;
+    const V tmp86 = tmp45*tmp45;
+    const V tmp87 = tmp9*tmp9;
+    const V tmp88 = tmp75*tmp75;
+    const V tmp89 = tmp85 + tmp86 + tmp87 + tmp88;
+    const V tmp90 = nhgen::lanes::sqrt(tmp89);
+    o[0] = s_x;
+    o[1] = tmp6;
+    o[2] = tmp8;
+    o[3] = s_y;
+    o[4] = s_t;
+    o[5] = tmp9;
+    o[6] = tmp36;
+    o[7] = tmp37;
+    o[8] = tmp44;
+    o[9] = tmp45;
+    o[10] = tmp74;
+    o[11] = tmp75;
+    o[12] = 1.0;
+    o[13] = tmp77;
+    o[14] = tmp84;
+    o[15] = tmp90;
+    o[16] = 1.0;
+    o[17] = tmp2;
+    o[18] = tmp0;
+    o[19] = plant::s_l;
+
+  }
+#endif
   // mode 0: track. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -196,6 +369,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
 
     return false;
   }

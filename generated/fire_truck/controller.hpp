@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -52,6 +53,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 17;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 2, 2, 1, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 2 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -67,6 +107,106 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x1 = x[0];
+    const V s_x2 = x[1];
+    const V s_x3 = x[2];
+    const V s_x4 = x[3];
+    const V s_x5 = x[4];
+    const V s_x6 = x[5];
+    const V s_t = t;
+    const V g_t0 = latched[0];
+    const V g_c = latched[1];
+    const V g_dir = latched[2];
+    const V g_travel = latched[3];
+    const V g_m_pre = latched[4];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = s_x3 - s_x4 + s_x5;
+    const V tmp1 = nhgen::lanes::sin(tmp0);
+    const V tmp2 = nhgen::lanes::cos(s_x4);
+    const V tmp3 = nhgen::lanes::cos(s_x3);
+    const V tmp4 = tmp2*tmp3;
+    const V tmp5 = -tmp1/tmp4;
+    const V tmp6 = nhgen::lanes::cos(s_x2);
+    const V tmp7 = nhgen::lanes::sin(s_x2);
+    const V tmp8 = tmp2*tmp2;
+    const V tmp9 = tmp2*tmp8;
+    const V tmp10 = tmp7/(tmp6*tmp9);
+    const V tmp11 = nhgen::lanes::sin(s_x4);
+    const V tmp12 = tmp11/tmp2;
+    const V tmp13 = s_x1*g_dir;
+    const V tmp14 = -g_c + tmp13;
+    const V tmp15 = s_t - g_t0 - 1.0;
+    const V tmp16 = g_dir*g_travel;
+    const V tmp17 = g_dir*g_m_pre*tmp10/g_travel;
+    const V tmp18 = g_travel*g_travel;
+    const V tmp19 = g_m_pre*g_m_pre;
+    const V tmp20 = g_dir*g_dir;
+    const V tmp21 = tmp12*tmp19*tmp20/tmp18;
+    const V tmp22 = 2.0*tmp17 + tmp21;
+    const V tmp23 = tmp6*tmp6;
+    const V tmp24 = tmp9*tmp16*tmp22*tmp23;
+    const V tmp25 = tmp7*tmp7;
+    const V tmp26 = tmp11*tmp16*tmp25/tmp8;
+    const V tmp27 = -tmp24 - 3.0*tmp26;
+    const V tmp28 = nhgen::lanes::cos(tmp0);
+    const V tmp29 = tmp4*tmp7*tmp28;
+    const V tmp30 = tmp1*tmp3*tmp7*tmp11;
+    const V tmp31 = tmp1*tmp2*tmp6*tmp28;
+    const V tmp32 = tmp29 - tmp30 + tmp31;
+    const V tmp33 = s_x4 - s_x5;
+    const V tmp34 = nhgen::lanes::cos(tmp33);
+    const V tmp35 = tmp16*tmp32/(tmp6*tmp8*tmp34);
+    const V tmp36 = tmp3*tmp3;
+    const V tmp37 = g_m_pre*tmp2*tmp5*tmp20*tmp36/tmp34;
+    const V tmp38 = tmp35 + tmp37;
+    const V tmp39 = nhgen::lanes::fabs(s_x5);
+    const V tmp40 = nhgen::lanes::sqrt(tmp39);
+    const V tmp41 = nhgen::lanes::fabs(tmp12);
+    const V tmp42 = nhgen::lanes::sqrt(tmp41);
+    const V tmp43 = nhgen::lanes::fabs(s_x6);
+    const V tmp44 = nhgen::lanes::cube_root(tmp43);
+    const V tmp45 = nhgen::lanes::fabs(tmp5);
+    const V tmp46 = nhgen::lanes::fabs(s_x1);
+    const V tmp47 = nhgen::lanes::fabs(tmp10);
+    const V tmp48 = tmp40 + tmp42 + tmp44 + tmp45 + tmp46 + tmp47;
+    o[0] = s_x1;
+    o[1] = tmp5;
+    o[2] = s_x5;
+    o[3] = tmp10;
+    o[4] = tmp12;
+    o[5] = s_x6;
+    o[6] = tmp14;
+    o[7] = tmp15;
+    o[8] = tmp16;
+    o[9] = tmp27;
+    o[10] = tmp38;
+    o[11] = tmp48;
+    o[12] = g_pre_phase;
+    o[13] = tmp6;
+    o[14] = tmp2;
+    o[15] = tmp34;
+    o[16] = tmp3;
+
+  }
+#endif
   // mode 0: open-loop. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -163,6 +303,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -175,6 +322,96 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x1 = x[0];
+    const V s_x2 = x[1];
+    const V s_x3 = x[2];
+    const V s_x4 = x[3];
+    const V s_x5 = x[4];
+    const V s_x6 = x[5];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = s_x3 - s_x4 + s_x5;
+    const V tmp1 = nhgen::lanes::sin(tmp0);
+    const V tmp2 = nhgen::lanes::cos(s_x4);
+    const V tmp3 = nhgen::lanes::cos(s_x3);
+    const V tmp4 = tmp2*tmp3;
+    const V tmp5 = -tmp1/tmp4;
+    const V tmp6 = nhgen::lanes::cos(s_x2);
+    const V tmp7 = nhgen::lanes::sin(s_x2);
+    const V tmp8 = tmp2*tmp2;
+    const V tmp9 = tmp2*tmp8;
+    const V tmp10 = tmp7/(tmp6*tmp9);
+    const V tmp11 = nhgen::lanes::sin(s_x4);
+    const V tmp12 = tmp11/tmp2;
+    const V tmp13 = nhgen::lanes::fabs(s_x5);
+    const V tmp14 = nhgen::lanes::sqrt(tmp13);
+    const V tmp15 = nhgen::lanes::fabs(tmp12);
+    const V tmp16 = nhgen::lanes::sqrt(tmp15);
+    const V tmp17 = nhgen::lanes::fabs(s_x6);
+    const V tmp18 = nhgen::lanes::cube_root(tmp17);
+    const V tmp19 = nhgen::lanes::fabs(tmp5);
+    const V tmp20 = nhgen::lanes::fabs(s_x1);
+    const V tmp21 = nhgen::lanes::fabs(tmp10);
+    const V tmp22 = -tmp14 - tmp16 - tmp18 - tmp19 - tmp20 - tmp21 + 1e-06;
+    const V tmp23 = -tmp20 + 1e-09;
+    const V tmp24 = tmp18 + tmp19;
+    const V tmp25 = tmp14 + tmp16;
+    const V tmp26 = tmp21 + tmp25;
+    const V tmp27 = tmp24 + tmp26 - 2e-06;
+    const V tmp28 = nhgen::lanes::min2(tmp23, tmp27);
+    const V tmp29 = -s_x1;
+    const V tmp30 = tmp7*tmp7;
+    const V tmp31 = s_x1*tmp11*tmp30/tmp8;
+    const V tmp32 = tmp12/s_x1;
+    const V tmp33 = s_x1*s_x1;
+    const V tmp34 = s_x6/tmp33;
+    const V tmp35 = 5725.0*tmp10 - 23128.0*tmp32 + 38784.0*tmp34;
+    const V tmp36 = tmp6*tmp6;
+    const V tmp37 = tmp9*tmp35*tmp36;
+    const V tmp38 = 3.0*tmp31 - tmp37/625.0;
+    const V tmp39 = nhgen::lanes::cos(tmp0);
+    const V tmp40 = tmp4*tmp7*tmp39;
+    const V tmp41 = tmp1*tmp3*tmp7*tmp11;
+    const V tmp42 = tmp1*tmp2*tmp6*tmp39;
+    const V tmp43 = tmp40 - tmp41 + tmp42;
+    const V tmp44 = s_x4 - s_x5;
+    const V tmp45 = nhgen::lanes::cos(tmp44);
+    const V tmp46 = s_x1*tmp43/(tmp6*tmp8*tmp45);
+    const V tmp47 = tmp3*tmp3;
+    const V tmp48 = s_x5/s_x1;
+    const V tmp49 = 101.0*tmp5 - 152.0*tmp48;
+    const V tmp50 = tmp2*tmp47*tmp49/tmp45;
+    const V tmp51 = -tmp46 + tmp50/25.0;
+    const V tmp52 = tmp20 + tmp24 + tmp26;
+    o[0] = s_x1;
+    o[1] = tmp5;
+    o[2] = s_x5;
+    o[3] = tmp10;
+    o[4] = tmp12;
+    o[5] = s_x6;
+    o[6] = tmp22;
+    o[7] = tmp28;
+    o[8] = tmp29;
+    o[9] = tmp38;
+    o[10] = tmp51;
+    o[11] = tmp52;
+    o[12] = g_pre_phase;
+    o[13] = tmp6;
+    o[14] = tmp2;
+    o[15] = tmp45;
+    o[16] = tmp3;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -269,6 +506,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -284,6 +528,71 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x1 = x[0];
+    const V s_x2 = x[1];
+    const V s_x3 = x[2];
+    const V s_x4 = x[3];
+    const V s_x5 = x[4];
+    const V s_x6 = x[5];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = s_x3 - s_x4 + s_x5;
+    const V tmp1 = nhgen::lanes::sin(tmp0);
+    const V tmp2 = nhgen::lanes::cos(s_x4);
+    const V tmp3 = nhgen::lanes::cos(s_x3);
+    const V tmp4 = -tmp1/(tmp2*tmp3);
+    const V tmp5 = nhgen::lanes::cos(s_x2);
+    const V tmp6 = nhgen::lanes::sin(s_x2);
+    const V tmp7 = tmp2*tmp2;
+    const V tmp8 = tmp2*tmp7;
+    const V tmp9 = tmp6/(tmp5*tmp8);
+    const V tmp10 = nhgen::lanes::sin(s_x4);
+    const V tmp11 = tmp10/tmp2;
+    const V tmp12 = nhgen::lanes::fabs(s_x1);
+    const V tmp13 = nhgen::lanes::fabs(tmp9);
+    const V tmp14 = tmp12 + tmp13;
+    const V tmp15 = nhgen::lanes::fabs(s_x5);
+    const V tmp16 = nhgen::lanes::sqrt(tmp15);
+    const V tmp17 = nhgen::lanes::fabs(tmp11);
+    const V tmp18 = nhgen::lanes::sqrt(tmp17);
+    const V tmp19 = tmp16 + tmp18;
+    const V tmp20 = nhgen::lanes::fabs(s_x6);
+    const V tmp21 = nhgen::lanes::cube_root(tmp20);
+    const V tmp22 = nhgen::lanes::fabs(tmp4);
+    const V tmp23 = tmp21 + tmp22;
+    const V tmp24 = tmp19 + tmp23;
+    const V tmp25 = tmp14 + tmp24 - 9.999999999999999e-06;
+    const V tmp26 = tmp14 + tmp24;
+    const V tmp27 = s_x4 - s_x5;
+    const V tmp28 = nhgen::lanes::cos(tmp27);
+    o[0] = s_x1;
+    o[1] = tmp4;
+    o[2] = s_x5;
+    o[3] = tmp9;
+    o[4] = tmp11;
+    o[5] = s_x6;
+    o[6] = tmp25;
+    o[7] = 0.0;
+    o[8] = 0.0;
+    o[9] = 0.0;
+    o[10] = tmp26;
+    o[11] = g_pre_phase;
+    o[12] = tmp5;
+    o[13] = tmp2;
+    o[14] = tmp28;
+    o[15] = tmp3;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -353,6 +662,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::fire_truck {
@@ -40,6 +41,40 @@ struct plant {
     dx[5] = tmp8;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_x2 = x[1];
+    const V s_x3 = x[2];
+    const V s_x4 = x[3];
+    const V s_x5 = x[4];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V s_u3 = u[2];
+    const V tmp0 = nhgen::lanes::tan(s_x2);
+    const V tmp1 = nhgen::lanes::cos(s_x4);
+    const V tmp2 = s_u1*tmp0/tmp1;
+    const V tmp3 = s_x3 - s_x4 + s_x5;
+    const V tmp4 = nhgen::lanes::sin(tmp3);
+    const V tmp5 = nhgen::lanes::cos(s_x3);
+    const V tmp6 = -s_u1*tmp4/(tmp1*tmp5);
+    const V tmp7 = nhgen::lanes::tan(s_x4);
+    const V tmp8 = s_u1*tmp7;
+    dx[0] = s_u1;
+    dx[1] = s_u2;
+    dx[2] = s_u3;
+    dx[3] = tmp2;
+    dx[4] = tmp6;
+    dx[5] = tmp8;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -52,6 +53,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 13;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 2, 2, 1, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 2 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -67,6 +107,83 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_theta = x[2];
+    const V s_phi = x[3];
+    const V s_t = t;
+    const V g_t0 = latched[0];
+    const V g_c = latched[1];
+    const V g_dir = latched[2];
+    const V g_travel = latched[3];
+    const V g_m_pre = latched[4];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::cos(s_phi);
+    const V tmp1 = nhgen::lanes::sin(s_phi);
+    const V tmp2 = nhgen::lanes::cos(s_theta);
+    const V tmp3 = tmp2*tmp2;
+    const V tmp4 = tmp2*tmp3;
+    const V tmp5 = plant::s_l*tmp4;
+    const V tmp6 = tmp1/(tmp0*tmp5);
+    const V tmp7 = nhgen::lanes::sin(s_theta);
+    const V tmp8 = tmp7/tmp2;
+    const V tmp9 = s_x*g_dir;
+    const V tmp10 = -g_c + tmp9;
+    const V tmp11 = s_t - g_t0 - 1.0;
+    const V tmp12 = g_dir*g_travel;
+    const V tmp13 = tmp12/tmp2;
+    const V tmp14 = tmp0*tmp0;
+    const V tmp15 = g_dir*g_m_pre*tmp6/g_travel;
+    const V tmp16 = g_travel*g_travel;
+    const V tmp17 = g_m_pre*g_m_pre;
+    const V tmp18 = g_dir*g_dir;
+    const V tmp19 = tmp8*tmp17*tmp18/tmp16;
+    const V tmp20 = 2.0*tmp15 + tmp19;
+    const V tmp21 = tmp5*tmp12*tmp14*tmp20;
+    const V tmp22 = tmp1*tmp1;
+    const V tmp23 = tmp7*tmp12*tmp22/(plant::s_l*tmp3);
+    const V tmp24 = -tmp21 - 3.0*tmp23;
+    const V tmp25 = nhgen::lanes::fabs(tmp8);
+    const V tmp26 = nhgen::lanes::sqrt(tmp25);
+    const V tmp27 = nhgen::lanes::fabs(s_y);
+    const V tmp28 = nhgen::lanes::cube_root(tmp27);
+    const V tmp29 = nhgen::lanes::fabs(tmp6);
+    const V tmp30 = nhgen::lanes::fabs(s_x);
+    const V tmp31 = tmp26 + tmp28 + tmp29 + tmp30;
+    o[0] = s_x;
+    o[1] = tmp6;
+    o[2] = tmp8;
+    o[3] = s_y;
+    o[4] = tmp10;
+    o[5] = tmp11;
+    o[6] = tmp13;
+    o[7] = tmp24;
+    o[8] = tmp31;
+    o[9] = g_pre_phase;
+    o[10] = tmp2;
+    o[11] = tmp0;
+    o[12] = plant::s_l;
+
+  }
+#endif
   // mode 0: open-loop. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -140,6 +257,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -152,6 +276,68 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_theta = x[2];
+    const V s_phi = x[3];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::cos(s_phi);
+    const V tmp1 = nhgen::lanes::sin(s_phi);
+    const V tmp2 = nhgen::lanes::cos(s_theta);
+    const V tmp3 = tmp2*tmp2;
+    const V tmp4 = tmp2*tmp3;
+    const V tmp5 = plant::s_l*tmp4;
+    const V tmp6 = tmp1/(tmp0*tmp5);
+    const V tmp7 = nhgen::lanes::sin(s_theta);
+    const V tmp8 = tmp7/tmp2;
+    const V tmp9 = nhgen::lanes::fabs(tmp8);
+    const V tmp10 = nhgen::lanes::sqrt(tmp9);
+    const V tmp11 = nhgen::lanes::fabs(s_y);
+    const V tmp12 = nhgen::lanes::cube_root(tmp11);
+    const V tmp13 = nhgen::lanes::fabs(tmp6);
+    const V tmp14 = nhgen::lanes::fabs(s_x);
+    const V tmp15 = -tmp10 - tmp12 - tmp13 - tmp14 + 1e-06;
+    const V tmp16 = -tmp14 + 1e-09;
+    const V tmp17 = tmp10 + tmp12;
+    const V tmp18 = tmp13 + tmp17 - 2e-06;
+    const V tmp19 = nhgen::lanes::min2(tmp16, tmp18);
+    const V tmp20 = -s_x/tmp2;
+    const V tmp21 = tmp0*tmp0;
+    const V tmp22 = tmp8/s_x;
+    const V tmp23 = s_x*s_x;
+    const V tmp24 = s_y/tmp23;
+    const V tmp25 = 5725.0*tmp6 - 23128.0*tmp22 + 38784.0*tmp24;
+    const V tmp26 = tmp5*tmp21*tmp25;
+    const V tmp27 = tmp1*tmp1;
+    const V tmp28 = s_x*tmp7*tmp27/(plant::s_l*tmp3);
+    const V tmp29 = -tmp26/625.0 + 3.0*tmp28;
+    const V tmp30 = tmp13 + tmp14 + tmp17;
+    o[0] = s_x;
+    o[1] = tmp6;
+    o[2] = tmp8;
+    o[3] = s_y;
+    o[4] = tmp15;
+    o[5] = tmp19;
+    o[6] = tmp20;
+    o[7] = tmp29;
+    o[8] = tmp30;
+    o[9] = g_pre_phase;
+    o[10] = tmp2;
+    o[11] = tmp0;
+    o[12] = plant::s_l;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -218,6 +404,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -233,6 +426,54 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_theta = x[2];
+    const V s_phi = x[3];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::cos(s_phi);
+    const V tmp1 = nhgen::lanes::cos(s_theta);
+    const V tmp2 = tmp1*tmp1;
+    const V tmp3 = tmp1*tmp2;
+    const V tmp4 = nhgen::lanes::sin(s_phi);
+    const V tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
+    const V tmp6 = nhgen::lanes::sin(s_theta);
+    const V tmp7 = tmp6/tmp1;
+    const V tmp8 = nhgen::lanes::fabs(tmp7);
+    const V tmp9 = nhgen::lanes::sqrt(tmp8);
+    const V tmp10 = nhgen::lanes::fabs(s_y);
+    const V tmp11 = nhgen::lanes::cube_root(tmp10);
+    const V tmp12 = tmp9 + tmp11;
+    const V tmp13 = nhgen::lanes::fabs(tmp5);
+    const V tmp14 = nhgen::lanes::fabs(s_x);
+    const V tmp15 = tmp13 + tmp14;
+    const V tmp16 = tmp12 + tmp15 - 9.999999999999999e-06;
+    const V tmp17 = tmp12 + tmp15;
+    o[0] = s_x;
+    o[1] = tmp5;
+    o[2] = tmp7;
+    o[3] = s_y;
+    o[4] = tmp16;
+    o[5] = 0.0;
+    o[6] = 0.0;
+    o[7] = tmp17;
+    o[8] = g_pre_phase;
+    o[9] = tmp1;
+    o[10] = tmp0;
+    o[11] = plant::s_l;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -285,6 +526,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);

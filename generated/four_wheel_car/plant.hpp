@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::four_wheel_car {
@@ -32,6 +33,32 @@ struct plant {
     dx[3] = s_u2;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_theta = x[2];
+    const V s_phi = x[3];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = s_u1*tmp0;
+    const V tmp2 = nhgen::lanes::sin(s_theta);
+    const V tmp3 = s_u1*tmp2;
+    const V tmp4 = nhgen::lanes::tan(s_phi);
+    const V tmp5 = s_u1*tmp4/plant::s_l;
+    dx[0] = tmp1;
+    dx[1] = tmp3;
+    dx[2] = tmp5;
+    dx[3] = s_u2;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::hopping_robot {
@@ -27,6 +28,27 @@ struct plant {
     dx[2] = tmp2;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_x2 = x[1];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V tmp0 = s_x2*s_x2;
+    const V tmp1 = tmp0 + 1.0;
+    const V tmp2 = -s_u1*tmp0/tmp1;
+    dx[0] = s_u1;
+    dx[1] = s_u2;
+    dx[2] = tmp2;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

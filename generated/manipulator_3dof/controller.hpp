@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -71,6 +72,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 12;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 1, 1, 0, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 1 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 2; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -86,6 +126,88 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_theta = x[2];
+    const V s_x_dot = x[3];
+    const V s_y_dot = x[4];
+    const V s_theta_dot = x[5];
+    const V s_t = t;
+    const V g_t0 = latched[0];
+    const V g_y1_start_d0 = latched[1];
+    const V g_y1_start_d1 = latched[2];
+    const V g_c = latched[3];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = plant::s_lambda*tmp0;
+    const V tmp2 = s_x - plant::s_lambda + tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = tmp3/tmp0;
+    const V tmp5 = plant::s_lambda*tmp3;
+    const V tmp6 = s_y + tmp5;
+    const V tmp7 = s_theta_dot*tmp5;
+    const V tmp8 = s_x_dot - tmp7;
+    const V tmp9 = tmp0*tmp0;
+    const V tmp10 = s_theta_dot/tmp9;
+    const V tmp11 = s_theta_dot*tmp1;
+    const V tmp12 = s_y_dot + tmp11;
+    const V tmp13 = s_t - g_t0 - 3.0;
+    const V tmp14 = tmp4 + 2.0*tmp10;
+    const V tmp15 = tmp5*tmp9*tmp14;
+    const V tmp16 = s_t - g_t0;
+    const V tmp17 = -2.0*g_y1_start_d0 - 3.0*g_y1_start_d1 + 5.0*g_c;
+    const V tmp18 = tmp16*tmp17;
+    const V tmp19 = s_theta_dot*s_theta_dot;
+    const V tmp20 = 3.0*tmp9 - 2.0;
+    const V tmp21 = plant::s_lambda*tmp19*tmp20/tmp0;
+    const V tmp22 = -2.0*g_y1_start_d0/3.0 - 4.0*g_y1_start_d1/3.0 + 4.0*g_c/3.0 - tmp15 - 2.0*tmp18/9.0 + tmp21;
+    const V tmp23 = tmp0*tmp9;
+    const V tmp24 = plant::s_lambda*tmp14*tmp23;
+    const V tmp25 = 3.0*g_y1_start_d0 + 6.0*g_y1_start_d1 - 6.0*g_c + tmp18;
+    const V tmp26 = tmp3*tmp25/tmp0;
+    const V tmp27 = tmp5*tmp19;
+    const V tmp28 = tmp24 - 2.0*tmp26/9.0 + 3.0*tmp27;
+    const V tmp29 = nhgen::lanes::fabs(tmp8);
+    const V tmp30 = nhgen::lanes::fabs(tmp6);
+    const V tmp31 = nhgen::lanes::sqrt(tmp30);
+    const V tmp32 = nhgen::lanes::fabs(tmp4);
+    const V tmp33 = nhgen::lanes::fabs(tmp2);
+    const V tmp34 = nhgen::lanes::fabs(tmp10);
+    const V tmp35 = nhgen::lanes::fabs(tmp12);
+    const V tmp36 = nhgen::lanes::sqrt(tmp35);
+    const V tmp37 = tmp29 + tmp31 + tmp32 + tmp33 + tmp34 + tmp36;
+    o[0] = tmp2;
+    o[1] = tmp4;
+    o[2] = tmp6;
+    o[3] = tmp8;
+    o[4] = tmp10;
+    o[5] = tmp12;
+    o[6] = tmp13;
+    o[7] = tmp22;
+    o[8] = tmp28;
+    o[9] = tmp37;
+    o[10] = tmp0;
+    o[11] = plant::s_lambda;
+
+  }
+#endif
   // mode 0: pre-phase. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -164,6 +286,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -171,6 +300,77 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_theta = x[2];
+    const V s_x_dot = x[3];
+    const V s_y_dot = x[4];
+    const V s_theta_dot = x[5];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = plant::s_lambda*tmp0;
+    const V tmp2 = s_x - plant::s_lambda + tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = tmp3/tmp0;
+    const V tmp5 = plant::s_lambda*tmp3;
+    const V tmp6 = s_y + tmp5;
+    const V tmp7 = s_theta_dot*tmp5;
+    const V tmp8 = s_x_dot - tmp7;
+    const V tmp9 = tmp0*tmp0;
+    const V tmp10 = s_theta_dot/tmp9;
+    const V tmp11 = s_theta_dot*tmp1;
+    const V tmp12 = s_y_dot + tmp11;
+    const V tmp13 = nhgen::lanes::fabs(tmp8);
+    const V tmp14 = nhgen::lanes::fabs(tmp6);
+    const V tmp15 = nhgen::lanes::sqrt(tmp14);
+    const V tmp16 = nhgen::lanes::fabs(tmp4);
+    const V tmp17 = nhgen::lanes::fabs(tmp2);
+    const V tmp18 = nhgen::lanes::fabs(tmp10);
+    const V tmp19 = nhgen::lanes::fabs(tmp12);
+    const V tmp20 = nhgen::lanes::sqrt(tmp19);
+    const V tmp21 = -tmp13 - tmp15 - tmp16 - tmp17 - tmp18 - tmp20 + 1e-09;
+    const V tmp22 = tmp6/tmp2;
+    const V tmp23 = tmp12/tmp2;
+    const V tmp24 = tmp2*tmp2;
+    const V tmp25 = tmp6*tmp8/tmp24;
+    const V tmp26 = tmp23 - tmp25;
+    const V tmp27 = 5791.0*tmp4 + 1630.0*tmp10 - 4909.0*tmp22 + 12535.0*tmp26;
+    const V tmp28 = tmp5*tmp9*tmp27;
+    const V tmp29 = s_theta_dot*s_theta_dot;
+    const V tmp30 = 3.0*tmp9 - 2.0;
+    const V tmp31 = plant::s_lambda*tmp29*tmp30/tmp0;
+    const V tmp32 = -3.0*tmp2 - 4.0*tmp8 - tmp28/200.0 + tmp31;
+    const V tmp33 = tmp0*tmp9;
+    const V tmp34 = plant::s_lambda*tmp27*tmp33;
+    const V tmp35 = tmp5*tmp29;
+    const V tmp36 = 3.0*tmp2 + 4.0*tmp8;
+    const V tmp37 = tmp3*tmp36/tmp0;
+    const V tmp38 = tmp34/200.0 + 3.0*tmp35 - tmp37;
+    const V tmp39 = tmp13 + tmp15 + tmp16 + tmp17 + tmp18 + tmp20;
+    o[0] = tmp2;
+    o[1] = tmp4;
+    o[2] = tmp6;
+    o[3] = tmp8;
+    o[4] = tmp10;
+    o[5] = tmp12;
+    o[6] = tmp21;
+    o[7] = tmp32;
+    o[8] = tmp38;
+    o[9] = tmp39;
+    o[10] = tmp0;
+    o[11] = plant::s_lambda;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -246,6 +446,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -253,6 +460,70 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_theta = x[2];
+    const V s_x_dot = x[3];
+    const V s_y_dot = x[4];
+    const V s_theta_dot = x[5];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = plant::s_lambda*tmp0;
+    const V tmp2 = s_x - plant::s_lambda + tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = tmp3/tmp0;
+    const V tmp5 = plant::s_lambda*tmp3;
+    const V tmp6 = s_y + tmp5;
+    const V tmp7 = s_theta_dot*tmp5;
+    const V tmp8 = s_x_dot - tmp7;
+    const V tmp9 = tmp0*tmp0;
+    const V tmp10 = s_theta_dot/tmp9;
+    const V tmp11 = s_theta_dot*tmp1;
+    const V tmp12 = s_y_dot + tmp11;
+    const V tmp13 = tmp4 + 2.0*tmp10;
+    const V tmp14 = tmp5*tmp9*tmp13;
+    const V tmp15 = s_theta_dot*s_theta_dot;
+    const V tmp16 = 3.0*tmp9 - 2.0;
+    const V tmp17 = plant::s_lambda*tmp15*tmp16/tmp0;
+    const V tmp18 = -tmp2 - 2.0*tmp8 - tmp14 + tmp17;
+    const V tmp19 = tmp2 + 2.0*tmp8;
+    const V tmp20 = tmp3*tmp19/tmp0;
+    const V tmp21 = tmp0*tmp9;
+    const V tmp22 = plant::s_lambda*tmp13*tmp21;
+    const V tmp23 = tmp5*tmp15;
+    const V tmp24 = -tmp20 + tmp22 + 3.0*tmp23;
+    const V tmp25 = nhgen::lanes::fabs(tmp8);
+    const V tmp26 = nhgen::lanes::fabs(tmp6);
+    const V tmp27 = nhgen::lanes::sqrt(tmp26);
+    const V tmp28 = nhgen::lanes::fabs(tmp4);
+    const V tmp29 = nhgen::lanes::fabs(tmp2);
+    const V tmp30 = nhgen::lanes::fabs(tmp10);
+    const V tmp31 = nhgen::lanes::fabs(tmp12);
+    const V tmp32 = nhgen::lanes::sqrt(tmp31);
+    const V tmp33 = tmp25 + tmp27 + tmp28 + tmp29 + tmp30 + tmp32;
+    o[0] = tmp2;
+    o[1] = tmp4;
+    o[2] = tmp6;
+    o[3] = tmp8;
+    o[4] = tmp10;
+    o[5] = tmp12;
+    o[6] = tmp18;
+    o[7] = tmp24;
+    o[8] = tmp33;
+    o[9] = tmp0;
+    o[10] = plant::s_lambda;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -321,6 +592,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
 
     return false;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::offaxle_trailer {
@@ -37,6 +38,36 @@ struct plant {
     dx[3] = tmp9;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_theta0 = x[2];
+    const V s_theta1 = x[3];
+    const V s_v = u[0];
+    const V s_w = u[1];
+    const V tmp0 = nhgen::lanes::cos(s_theta0);
+    const V tmp1 = s_v*tmp0;
+    const V tmp2 = nhgen::lanes::sin(s_theta0);
+    const V tmp3 = s_v*tmp2;
+    const V tmp4 = s_theta0 - s_theta1;
+    const V tmp5 = nhgen::lanes::cos(tmp4);
+    const V tmp6 = plant::s_b*s_w*tmp5/plant::s_L;
+    const V tmp7 = nhgen::lanes::sin(tmp4);
+    const V tmp8 = s_v*tmp7/plant::s_L;
+    const V tmp9 = -tmp6 + tmp8;
+    dx[0] = tmp1;
+    dx[1] = tmp3;
+    dx[2] = s_w;
+    dx[3] = tmp9;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -65,6 +66,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 14;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 1, 1, 0, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 1 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 1; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -80,6 +120,96 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_theta = x[1];
+    const V s_y = x[2];
+    const V s_x_dot = x[3];
+    const V s_theta_dot = x[4];
+    const V s_y_dot = x[5];
+    const V s_x_ddot = x[6];
+    const V s_theta_ddot = x[7];
+    const V s_y_ddot = x[8];
+    const V s_t = t;
+    const V g_t0 = latched[0];
+    const V g_y1_start_d0 = latched[1];
+    const V g_y1_start_d1 = latched[2];
+    const V g_y1_start_d2 = latched[3];
+    const V g_c = latched[4];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = nhgen::lanes::sin(s_theta);
+    const V tmp2 = tmp1/tmp0;
+    const V tmp3 = tmp0*tmp0;
+    const V tmp4 = s_theta_dot/tmp3;
+    const V tmp5 = s_theta_dot*s_theta_dot;
+    const V tmp6 = tmp1*tmp5;
+    const V tmp7 = s_theta_ddot*tmp0;
+    const V tmp8 = 2.0*tmp6 + tmp7;
+    const V tmp9 = tmp0*tmp3;
+    const V tmp10 = tmp8/tmp9;
+    const V tmp11 = s_t - g_t0 - 3.0;
+    const V tmp12 = 4.0*g_y1_start_d0 + 6.0*g_y1_start_d1 + 3.0*g_y1_start_d2 - 13.0*g_c;
+    const V tmp13 = s_t - g_t0;
+    const V tmp14 = tmp13*tmp13;
+    const V tmp15 = tmp12*tmp14;
+    const V tmp16 = 10.0*g_y1_start_d0 + 16.0*g_y1_start_d1 + 9.0*g_y1_start_d2 - 30.0*g_c;
+    const V tmp17 = tmp13*tmp16;
+    const V tmp18 = -20.0*g_y1_start_d0/9.0 - 4.0*g_y1_start_d1 - 3.0*g_y1_start_d2 + 53.0*g_c/9.0 - 10.0*tmp15/27.0 + 4.0*tmp17/9.0;
+    const V tmp19 = s_theta_dot*tmp1*tmp7;
+    const V tmp20 = s_theta_dot*tmp5;
+    const V tmp21 = tmp3*tmp20;
+    const V tmp22 = tmp3*tmp3;
+    const V tmp23 = tmp2 + 3.0*tmp4 + 3.0*tmp10;
+    const V tmp24 = tmp22*tmp23;
+    const V tmp25 = 6.0*tmp19 + 6.0*tmp20 - 4.0*tmp21 + tmp24;
+    const V tmp26 = -tmp25/tmp3;
+    const V tmp27 = nhgen::lanes::fabs(s_x_ddot);
+    const V tmp28 = nhgen::lanes::fabs(s_x_dot);
+    const V tmp29 = nhgen::lanes::fabs(s_y);
+    const V tmp30 = nhgen::lanes::sqrt(tmp29);
+    const V tmp31 = nhgen::lanes::fabs(tmp10);
+    const V tmp32 = nhgen::lanes::fabs(s_y_ddot);
+    const V tmp33 = nhgen::lanes::sqrt(tmp32);
+    const V tmp34 = nhgen::lanes::fabs(tmp2);
+    const V tmp35 = nhgen::lanes::fabs(s_x);
+    const V tmp36 = nhgen::lanes::fabs(tmp4);
+    const V tmp37 = nhgen::lanes::fabs(s_y_dot);
+    const V tmp38 = nhgen::lanes::sqrt(tmp37);
+    const V tmp39 = tmp27 + tmp28 + tmp30 + tmp31 + tmp33 + tmp34 + tmp35 + tmp36 + tmp38;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = s_x_dot;
+    o[4] = tmp4;
+    o[5] = s_y_dot;
+    o[6] = s_x_ddot;
+    o[7] = tmp10;
+    o[8] = s_y_ddot;
+    o[9] = tmp11;
+    o[10] = tmp18;
+    o[11] = tmp26;
+    o[12] = tmp39;
+    o[13] = tmp0;
+
+  }
+#endif
   // mode 0: pre-phase. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -166,6 +296,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -173,6 +310,91 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_theta = x[1];
+    const V s_y = x[2];
+    const V s_x_dot = x[3];
+    const V s_theta_dot = x[4];
+    const V s_y_dot = x[5];
+    const V s_x_ddot = x[6];
+    const V s_theta_ddot = x[7];
+    const V s_y_ddot = x[8];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = nhgen::lanes::sin(s_theta);
+    const V tmp2 = tmp1/tmp0;
+    const V tmp3 = tmp0*tmp0;
+    const V tmp4 = s_theta_dot/tmp3;
+    const V tmp5 = s_theta_dot*s_theta_dot;
+    const V tmp6 = tmp1*tmp5;
+    const V tmp7 = s_theta_ddot*tmp0;
+    const V tmp8 = 2.0*tmp6 + tmp7;
+    const V tmp9 = tmp0*tmp3;
+    const V tmp10 = tmp8/tmp9;
+    const V tmp11 = nhgen::lanes::fabs(s_x_ddot);
+    const V tmp12 = nhgen::lanes::fabs(s_x_dot);
+    const V tmp13 = nhgen::lanes::fabs(s_y);
+    const V tmp14 = nhgen::lanes::sqrt(tmp13);
+    const V tmp15 = nhgen::lanes::fabs(tmp10);
+    const V tmp16 = nhgen::lanes::fabs(s_y_ddot);
+    const V tmp17 = nhgen::lanes::sqrt(tmp16);
+    const V tmp18 = nhgen::lanes::fabs(tmp2);
+    const V tmp19 = nhgen::lanes::fabs(s_x);
+    const V tmp20 = nhgen::lanes::fabs(tmp4);
+    const V tmp21 = nhgen::lanes::fabs(s_y_dot);
+    const V tmp22 = nhgen::lanes::sqrt(tmp21);
+    const V tmp23 = -tmp11 - tmp12 - tmp14 - tmp15 - tmp17 - tmp18 - tmp19 - tmp20 - tmp22 + 1e-09;
+    const V tmp24 = -9.0*s_x - 15.0*s_x_dot - 7.0*s_x_ddot;
+    const V tmp25 = s_theta_dot*tmp5;
+    const V tmp26 = tmp3*tmp25;
+    const V tmp27 = s_theta_dot*tmp1*tmp7;
+    const V tmp28 = tmp3*tmp3;
+    const V tmp29 = s_y/s_x;
+    const V tmp30 = s_y_dot/s_x;
+    const V tmp31 = s_x*s_x;
+    const V tmp32 = s_y*s_x_dot;
+    const V tmp33 = tmp32/tmp31;
+    const V tmp34 = tmp30 - tmp33;
+    const V tmp35 = s_x_dot*s_y_dot/tmp31;
+    const V tmp36 = s_x*tmp31;
+    const V tmp37 = tmp32/tmp36;
+    const V tmp38 = s_y_dot/tmp31;
+    const V tmp39 = 2.0*tmp37 - tmp38;
+    const V tmp40 = s_x_dot*tmp39;
+    const V tmp41 = s_y_ddot/s_x;
+    const V tmp42 = s_y*s_x_ddot/tmp31;
+    const V tmp43 = -tmp35 + tmp40 + tmp41 - tmp42;
+    const V tmp44 = -2486695.0*tmp2 - 707200.0*tmp4 - 124500.0*tmp10 + 2593417.0*tmp29 - 6294812.0*tmp34 + 6263731.0*tmp43;
+    const V tmp45 = tmp28*tmp44;
+    const V tmp46 = -60000.0*tmp25 + 40000.0*tmp26 - 60000.0*tmp27 + tmp45;
+    const V tmp47 = tmp46/(10000.0*tmp3);
+    const V tmp48 = tmp11 + tmp12 + tmp14 + tmp15 + tmp17 + tmp18 + tmp19 + tmp20 + tmp22;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = s_x_dot;
+    o[4] = tmp4;
+    o[5] = s_y_dot;
+    o[6] = s_x_ddot;
+    o[7] = tmp10;
+    o[8] = s_y_ddot;
+    o[9] = tmp23;
+    o[10] = tmp24;
+    o[11] = tmp47;
+    o[12] = tmp48;
+    o[13] = tmp0;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -262,6 +484,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -269,6 +498,74 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_theta = x[1];
+    const V s_y = x[2];
+    const V s_x_dot = x[3];
+    const V s_theta_dot = x[4];
+    const V s_y_dot = x[5];
+    const V s_x_ddot = x[6];
+    const V s_theta_ddot = x[7];
+    const V s_y_ddot = x[8];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = nhgen::lanes::sin(s_theta);
+    const V tmp2 = tmp1/tmp0;
+    const V tmp3 = tmp0*tmp0;
+    const V tmp4 = s_theta_dot/tmp3;
+    const V tmp5 = s_theta_dot*s_theta_dot;
+    const V tmp6 = tmp1*tmp5;
+    const V tmp7 = s_theta_ddot*tmp0;
+    const V tmp8 = 2.0*tmp6 + tmp7;
+    const V tmp9 = tmp0*tmp3;
+    const V tmp10 = tmp8/tmp9;
+    const V tmp11 = -s_x - 3.0*s_x_dot - 3.0*s_x_ddot;
+    const V tmp12 = s_theta_dot*tmp1*tmp7;
+    const V tmp13 = s_theta_dot*tmp5;
+    const V tmp14 = tmp3*tmp13;
+    const V tmp15 = tmp3*tmp3;
+    const V tmp16 = tmp2 + 3.0*tmp4 + 3.0*tmp10;
+    const V tmp17 = tmp15*tmp16;
+    const V tmp18 = 6.0*tmp12 + 6.0*tmp13 - 4.0*tmp14 + tmp17;
+    const V tmp19 = -tmp18/tmp3;
+    const V tmp20 = nhgen::lanes::fabs(s_x_ddot);
+    const V tmp21 = nhgen::lanes::fabs(s_x_dot);
+    const V tmp22 = nhgen::lanes::fabs(s_y);
+    const V tmp23 = nhgen::lanes::sqrt(tmp22);
+    const V tmp24 = nhgen::lanes::fabs(tmp10);
+    const V tmp25 = nhgen::lanes::fabs(s_y_ddot);
+    const V tmp26 = nhgen::lanes::sqrt(tmp25);
+    const V tmp27 = nhgen::lanes::fabs(tmp2);
+    const V tmp28 = nhgen::lanes::fabs(s_x);
+    const V tmp29 = nhgen::lanes::fabs(tmp4);
+    const V tmp30 = nhgen::lanes::fabs(s_y_dot);
+    const V tmp31 = nhgen::lanes::sqrt(tmp30);
+    const V tmp32 = tmp20 + tmp21 + tmp23 + tmp24 + tmp26 + tmp27 + tmp28 + tmp29 + tmp31;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = s_x_dot;
+    o[4] = tmp4;
+    o[5] = s_y_dot;
+    o[6] = s_x_ddot;
+    o[7] = tmp10;
+    o[8] = s_y_ddot;
+    o[9] = tmp11;
+    o[10] = tmp19;
+    o[11] = tmp32;
+    o[12] = tmp0;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -341,6 +638,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
 
     return false;
   }

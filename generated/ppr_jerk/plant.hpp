@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::ppr_jerk {
@@ -38,6 +39,38 @@ struct plant {
     dx[8] = tmp1;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_theta = x[1];
+    const V s_x_dot = x[3];
+    const V s_theta_dot = x[4];
+    const V s_y_dot = x[5];
+    const V s_x_ddot = x[6];
+    const V s_theta_ddot = x[7];
+    const V s_y_ddot = x[8];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V tmp0 = nhgen::lanes::tan(s_theta);
+    const V tmp1 = s_u1*tmp0;
+    dx[0] = s_x_dot;
+    dx[1] = s_theta_dot;
+    dx[2] = s_y_dot;
+    dx[3] = s_x_ddot;
+    dx[4] = s_theta_ddot;
+    dx[5] = s_y_ddot;
+    dx[6] = s_u1;
+    dx[7] = s_u2;
+    dx[8] = tmp1;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

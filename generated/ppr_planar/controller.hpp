@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -75,6 +76,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 13;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 1, 1, 0, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 1 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -90,6 +130,93 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_q1 = x[0];
+    const V s_q2 = x[1];
+    const V s_q3 = x[2];
+    const V s_q1_dot = x[3];
+    const V s_q2_dot = x[4];
+    const V s_q3_dot = x[5];
+    const V s_t = t;
+    const V g_t0 = latched[0];
+    const V g_y1_start_d0 = latched[1];
+    const V g_y1_start_d1 = latched[2];
+    const V g_c = latched[3];
+    const V tmp0 = s_q2*plant::s_a5;
+    const V tmp1 = nhgen::lanes::cos(s_q3);
+    const V tmp2 = plant::s_a6*tmp1;
+    const V tmp3 = plant::s_a6 + tmp0 - tmp2;
+    const V tmp4 = tmp3/plant::s_a5;
+    const V tmp5 = nhgen::lanes::sin(s_q3);
+    const V tmp6 = plant::s_a5*tmp5/tmp1;
+    const V tmp7 = plant::s_a6*tmp5;
+    const V tmp8 = s_q1 - tmp7;
+    const V tmp9 = s_q3_dot*tmp7;
+    const V tmp10 = s_q2_dot*plant::s_a5;
+    const V tmp11 = tmp9 + tmp10;
+    const V tmp12 = tmp11/plant::s_a5;
+    const V tmp13 = tmp1*tmp1;
+    const V tmp14 = s_q3_dot*plant::s_a5/tmp13;
+    const V tmp15 = s_q3_dot*tmp2;
+    const V tmp16 = s_q1_dot - tmp15;
+    const V tmp17 = s_t - g_t0 - 3.0;
+    const V tmp18 = s_q3_dot*s_q3_dot;
+    const V tmp19 = tmp5*tmp5;
+    const V tmp20 = -3.0*tmp19 + 1.0;
+    const V tmp21 = plant::s_a6*tmp18*tmp20/(plant::s_a5*tmp1);
+    const V tmp22 = s_t - g_t0;
+    const V tmp23 = -2.0*g_y1_start_d0 - 3.0*g_y1_start_d1 + 5.0*g_c;
+    const V tmp24 = tmp22*tmp23;
+    const V tmp25 = plant::s_a5*plant::s_a5;
+    const V tmp26 = tmp6 + 2.0*tmp14;
+    const V tmp27 = tmp13*tmp26;
+    const V tmp28 = tmp7*tmp27/tmp25;
+    const V tmp29 = -2.0*g_y1_start_d0/3.0 - 4.0*g_y1_start_d1/3.0 + 4.0*g_c/3.0 - tmp21 - 2.0*tmp24/9.0 + tmp28;
+    const V tmp30 = tmp27/plant::s_a5;
+    const V tmp31 = tmp5*tmp18/tmp1;
+    const V tmp32 = -tmp30 - 2.0*tmp31;
+    const V tmp33 = nhgen::lanes::fabs(tmp12);
+    const V tmp34 = nhgen::lanes::fabs(tmp8);
+    const V tmp35 = nhgen::lanes::sqrt(tmp34);
+    const V tmp36 = nhgen::lanes::fabs(tmp6);
+    const V tmp37 = nhgen::lanes::fabs(tmp4);
+    const V tmp38 = nhgen::lanes::fabs(tmp14);
+    const V tmp39 = nhgen::lanes::fabs(tmp16);
+    const V tmp40 = nhgen::lanes::sqrt(tmp39);
+    const V tmp41 = tmp33 + tmp35 + tmp36 + tmp37 + tmp38 + tmp40;
+    o[0] = tmp4;
+    o[1] = tmp6;
+    o[2] = tmp8;
+    o[3] = tmp12;
+    o[4] = tmp14;
+    o[5] = tmp16;
+    o[6] = tmp17;
+    o[7] = tmp29;
+    o[8] = tmp32;
+    o[9] = tmp41;
+    o[10] = plant::s_a5;
+    o[11] = tmp1;
+    o[12] = plant::s_a5;
+
+  }
+#endif
   // mode 0: pre-phase. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -173,6 +300,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -180,6 +314,82 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_q1 = x[0];
+    const V s_q2 = x[1];
+    const V s_q3 = x[2];
+    const V s_q1_dot = x[3];
+    const V s_q2_dot = x[4];
+    const V s_q3_dot = x[5];
+    const V tmp0 = s_q2*plant::s_a5;
+    const V tmp1 = nhgen::lanes::cos(s_q3);
+    const V tmp2 = plant::s_a6*tmp1;
+    const V tmp3 = plant::s_a6 + tmp0 - tmp2;
+    const V tmp4 = tmp3/plant::s_a5;
+    const V tmp5 = nhgen::lanes::sin(s_q3);
+    const V tmp6 = plant::s_a5*tmp5/tmp1;
+    const V tmp7 = plant::s_a6*tmp5;
+    const V tmp8 = s_q1 - tmp7;
+    const V tmp9 = s_q3_dot*tmp7;
+    const V tmp10 = s_q2_dot*plant::s_a5;
+    const V tmp11 = tmp9 + tmp10;
+    const V tmp12 = tmp11/plant::s_a5;
+    const V tmp13 = tmp1*tmp1;
+    const V tmp14 = s_q3_dot*plant::s_a5/tmp13;
+    const V tmp15 = s_q3_dot*tmp2;
+    const V tmp16 = s_q1_dot - tmp15;
+    const V tmp17 = nhgen::lanes::fabs(tmp12);
+    const V tmp18 = nhgen::lanes::fabs(tmp8);
+    const V tmp19 = nhgen::lanes::sqrt(tmp18);
+    const V tmp20 = nhgen::lanes::fabs(tmp6);
+    const V tmp21 = nhgen::lanes::fabs(tmp4);
+    const V tmp22 = nhgen::lanes::fabs(tmp14);
+    const V tmp23 = nhgen::lanes::fabs(tmp16);
+    const V tmp24 = nhgen::lanes::sqrt(tmp23);
+    const V tmp25 = -tmp17 - tmp19 - tmp20 - tmp21 - tmp22 - tmp24 + 1e-09;
+    const V tmp26 = plant::s_a5*plant::s_a5;
+    const V tmp27 = tmp8/tmp4;
+    const V tmp28 = tmp16/tmp4;
+    const V tmp29 = tmp4*tmp4;
+    const V tmp30 = tmp8*tmp12/tmp29;
+    const V tmp31 = tmp28 - tmp30;
+    const V tmp32 = 5791.0*tmp6 + 1630.0*tmp14 - 4909.0*tmp27 + 12535.0*tmp31;
+    const V tmp33 = tmp13*tmp32;
+    const V tmp34 = tmp7*tmp33/tmp26;
+    const V tmp35 = s_q3_dot*s_q3_dot;
+    const V tmp36 = tmp5*tmp5;
+    const V tmp37 = -3.0*tmp36 + 1.0;
+    const V tmp38 = plant::s_a6*tmp35*tmp37/(plant::s_a5*tmp1);
+    const V tmp39 = -3.0*tmp4 - 4.0*tmp12 + tmp34/200.0 - tmp38;
+    const V tmp40 = tmp33/plant::s_a5;
+    const V tmp41 = tmp5*tmp35/tmp1;
+    const V tmp42 = -tmp40/200.0 - 2.0*tmp41;
+    const V tmp43 = tmp17 + tmp19 + tmp20 + tmp21 + tmp22 + tmp24;
+    o[0] = tmp4;
+    o[1] = tmp6;
+    o[2] = tmp8;
+    o[3] = tmp12;
+    o[4] = tmp14;
+    o[5] = tmp16;
+    o[6] = tmp25;
+    o[7] = tmp39;
+    o[8] = tmp42;
+    o[9] = tmp43;
+    o[10] = plant::s_a5;
+    o[11] = tmp1;
+    o[12] = plant::s_a5;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -260,6 +470,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -267,6 +484,75 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_q1 = x[0];
+    const V s_q2 = x[1];
+    const V s_q3 = x[2];
+    const V s_q1_dot = x[3];
+    const V s_q2_dot = x[4];
+    const V s_q3_dot = x[5];
+    const V tmp0 = s_q2*plant::s_a5;
+    const V tmp1 = nhgen::lanes::cos(s_q3);
+    const V tmp2 = plant::s_a6*tmp1;
+    const V tmp3 = plant::s_a6 + tmp0 - tmp2;
+    const V tmp4 = tmp3/plant::s_a5;
+    const V tmp5 = nhgen::lanes::sin(s_q3);
+    const V tmp6 = plant::s_a5*tmp5/tmp1;
+    const V tmp7 = plant::s_a6*tmp5;
+    const V tmp8 = s_q1 - tmp7;
+    const V tmp9 = s_q3_dot*tmp7;
+    const V tmp10 = s_q2_dot*plant::s_a5;
+    const V tmp11 = tmp9 + tmp10;
+    const V tmp12 = tmp11/plant::s_a5;
+    const V tmp13 = tmp1*tmp1;
+    const V tmp14 = s_q3_dot*plant::s_a5/tmp13;
+    const V tmp15 = s_q3_dot*tmp2;
+    const V tmp16 = s_q1_dot - tmp15;
+    const V tmp17 = s_q3_dot*s_q3_dot;
+    const V tmp18 = tmp5*tmp5;
+    const V tmp19 = -3.0*tmp18 + 1.0;
+    const V tmp20 = plant::s_a6*tmp17*tmp19/(plant::s_a5*tmp1);
+    const V tmp21 = plant::s_a5*plant::s_a5;
+    const V tmp22 = tmp6 + 2.0*tmp14;
+    const V tmp23 = tmp13*tmp22;
+    const V tmp24 = tmp7*tmp23/tmp21;
+    const V tmp25 = -tmp4 - 2.0*tmp12 - tmp20 + tmp24;
+    const V tmp26 = tmp23/plant::s_a5;
+    const V tmp27 = tmp5*tmp17/tmp1;
+    const V tmp28 = -tmp26 - 2.0*tmp27;
+    const V tmp29 = nhgen::lanes::fabs(tmp12);
+    const V tmp30 = nhgen::lanes::fabs(tmp8);
+    const V tmp31 = nhgen::lanes::sqrt(tmp30);
+    const V tmp32 = nhgen::lanes::fabs(tmp6);
+    const V tmp33 = nhgen::lanes::fabs(tmp4);
+    const V tmp34 = nhgen::lanes::fabs(tmp14);
+    const V tmp35 = nhgen::lanes::fabs(tmp16);
+    const V tmp36 = nhgen::lanes::sqrt(tmp35);
+    const V tmp37 = tmp29 + tmp31 + tmp32 + tmp33 + tmp34 + tmp36;
+    o[0] = tmp4;
+    o[1] = tmp6;
+    o[2] = tmp8;
+    o[3] = tmp12;
+    o[4] = tmp14;
+    o[5] = tmp16;
+    o[6] = tmp25;
+    o[7] = tmp28;
+    o[8] = tmp37;
+    o[9] = plant::s_a5;
+    o[10] = tmp1;
+    o[11] = plant::s_a5;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -340,6 +626,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
 
     return false;
   }

@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -60,6 +61,43 @@ class controller {
   const double* monitors() const { return mon_.data(); }
   const double* internal() const { return internal_.data(); }
 
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 9;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 1, 1, 0, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 1 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -74,6 +112,74 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_psi = x[0];
+    const V s_xi = x[1];
+    const V s_eta = x[2];
+    const V s_psi_dot = x[3];
+    const V s_xi_dot = x[4];
+    const V s_eta_dot = x[5];
+    const V s_t = t;
+    const V g_t0 = latched[0];
+    const V g_psi_start = latched[1];
+    const V g_psi_dot_start = latched[2];
+    const V g_c = latched[3];
+    const V tmp0 = s_eta*s_psi_dot;
+    const V tmp1 = s_xi_dot - tmp0;
+    const V tmp2 = s_xi*s_psi_dot;
+    const V tmp3 = s_eta_dot + tmp2;
+    const V tmp4 = plant::s_beta*tmp1/plant::s_alpha;
+    const V tmp5 = s_xi + tmp4;
+    const V tmp6 = tmp3/plant::s_alpha;
+    const V tmp7 = s_eta + tmp6;
+    const V tmp8 = s_t - g_t0 - 10.0;
+    const V tmp9 = -g_psi_start - 5.0*g_psi_dot_start + 2.0*g_c;
+    const V tmp10 = s_t - g_t0;
+    const V tmp11 = tmp10*tmp10;
+    const V tmp12 = tmp10*tmp11;
+    const V tmp13 = tmp9*tmp12;
+    const V tmp14 = g_psi_dot_start*tmp10;
+    const V tmp15 = 3.0*g_psi_start + 20.0*g_psi_dot_start - 5.0*g_c;
+    const V tmp16 = tmp10*tmp15;
+    const V tmp17 = tmp9*tmp10;
+    const V tmp18 = tmp9*tmp11;
+    const V tmp19 = tmp11*tmp15;
+    const V tmp20 = -4.0*s_psi - 4.0*s_psi_dot + 197.0*g_psi_start/50.0 + 18.0*g_psi_dot_start/5.0 + g_c/10.0 - tmp13/125.0 + 4.0*tmp14 - 2.0*tmp16/25.0 - 3.0*tmp17/250.0 - 3.0*tmp18/125.0 - tmp19/25.0;
+    const V tmp21 = s_psi_dot*s_eta_dot;
+    const V tmp22 = s_xi_dot + tmp5;
+    const V tmp23 = plant::s_alpha*tmp22/plant::s_beta;
+    const V tmp24 = 1000.0*s_psi + 1000.0*s_psi_dot - 985.0*g_psi_start - 900.0*g_psi_dot_start - 25.0*g_c + 2.0*tmp13 - 1000.0*tmp14 + 20.0*tmp16 + 3.0*tmp17 + 6.0*tmp18 + 10.0*tmp19;
+    const V tmp25 = s_eta*tmp24;
+    const V tmp26 = tmp21 - tmp23 - tmp25/250.0;
+    o[0] = tmp1;
+    o[1] = tmp3;
+    o[2] = tmp5;
+    o[3] = tmp7;
+    o[4] = tmp8;
+    o[5] = tmp20;
+    o[6] = tmp26;
+    o[7] = tmp5;
+    o[8] = tmp7;
+
+  }
+#endif
   // mode 0: pre-phase. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -135,6 +241,13 @@ class controller {
 
     }
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -142,6 +255,52 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_psi = x[0];
+    const V s_xi = x[1];
+    const V s_eta = x[2];
+    const V s_psi_dot = x[3];
+    const V s_xi_dot = x[4];
+    const V s_eta_dot = x[5];
+    const V tmp0 = s_eta*s_psi_dot;
+    const V tmp1 = s_xi_dot - tmp0;
+    const V tmp2 = s_xi*s_psi_dot;
+    const V tmp3 = s_eta_dot + tmp2;
+    const V tmp4 = plant::s_beta*tmp1/plant::s_alpha;
+    const V tmp5 = s_xi + tmp4;
+    const V tmp6 = tmp3/plant::s_alpha;
+    const V tmp7 = s_eta + tmp6;
+    const V tmp8 = nhgen::lanes::fabs(s_psi);
+    const V tmp9 = -tmp8 + 1e-06;
+    const V tmp10 = -s_psi/10.0 - 7.0*s_psi_dot/10.0;
+    const V tmp11 = -tmp7/s_psi;
+    const V tmp12 = 40.0*s_xi_dot + 34.0*tmp5 - 55.0*tmp11;
+    const V tmp13 = plant::s_alpha*tmp12/plant::s_beta;
+    const V tmp14 = s_psi_dot*s_eta_dot;
+    const V tmp15 = s_psi + 7.0*s_psi_dot;
+    const V tmp16 = s_eta*tmp15;
+    const V tmp17 = -tmp13/40.0 + tmp14 - tmp16/10.0;
+    o[0] = tmp1;
+    o[1] = tmp3;
+    o[2] = tmp5;
+    o[3] = tmp7;
+    o[4] = tmp9;
+    o[5] = tmp10;
+    o[6] = tmp17;
+    o[7] = tmp5;
+    o[8] = tmp7;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -189,6 +348,13 @@ class controller {
 
     }
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -196,6 +362,48 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_psi = x[0];
+    const V s_xi = x[1];
+    const V s_eta = x[2];
+    const V s_psi_dot = x[3];
+    const V s_xi_dot = x[4];
+    const V s_eta_dot = x[5];
+    const V tmp0 = s_eta*s_psi_dot;
+    const V tmp1 = s_xi_dot - tmp0;
+    const V tmp2 = s_xi*s_psi_dot;
+    const V tmp3 = s_eta_dot + tmp2;
+    const V tmp4 = plant::s_beta*tmp1/plant::s_alpha;
+    const V tmp5 = s_xi + tmp4;
+    const V tmp6 = tmp3/plant::s_alpha;
+    const V tmp7 = s_eta + tmp6;
+    const V tmp8 = -s_psi/10.0 - 7.0*s_psi_dot/10.0;
+    const V tmp9 = s_psi_dot*s_eta_dot;
+    const V tmp10 = 20.0*s_xi_dot + 17.0*tmp5;
+    const V tmp11 = plant::s_alpha*tmp10/plant::s_beta;
+    const V tmp12 = s_psi + 7.0*s_psi_dot;
+    const V tmp13 = s_eta*tmp12;
+    const V tmp14 = tmp9 - tmp11/20.0 - tmp13/10.0;
+    o[0] = tmp1;
+    o[1] = tmp3;
+    o[2] = tmp5;
+    o[3] = tmp7;
+    o[4] = tmp8;
+    o[5] = tmp14;
+    o[6] = tmp5;
+    o[7] = tmp7;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -239,6 +447,13 @@ class controller {
 
     }
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
 
     return false;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::surface_vessel {
@@ -41,6 +42,40 @@ struct plant {
     dx[5] = tmp8;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_xi = x[1];
+    const V s_eta = x[2];
+    const V s_psi_dot = x[3];
+    const V s_xi_dot = x[4];
+    const V s_eta_dot = x[5];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V tmp0 = s_xi*s_psi_dot;
+    const V tmp1 = s_eta_dot + tmp0;
+    const V tmp2 = plant::s_alpha*tmp1;
+    const V tmp3 = plant::s_beta + 1.0;
+    const V tmp4 = s_psi_dot*s_xi_dot*tmp3;
+    const V tmp5 = s_psi_dot*s_psi_dot;
+    const V tmp6 = s_eta*plant::s_beta*tmp5;
+    const V tmp7 = s_xi*s_u1;
+    const V tmp8 = -tmp2 - tmp4 + tmp6 - tmp7;
+    dx[0] = s_psi_dot;
+    dx[1] = s_xi_dot;
+    dx[2] = s_eta_dot;
+    dx[3] = s_u1;
+    dx[4] = s_u2;
+    dx[5] = tmp8;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

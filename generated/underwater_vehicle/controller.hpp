@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -72,6 +73,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 32;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 2, 2, 1, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 2 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 2; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -87,6 +127,153 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_z = x[2];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_t = t;
+    const V g_zeta1 = internal[0];
+    const V g_zeta2 = internal[1];
+    const V g_zeta3 = internal[2];
+    const V g_zeta4 = internal[3];
+    const V g_w1 = internal[4];
+    const V g_w2 = internal[5];
+    const V g_w3 = internal[6];
+    const V g_w4 = internal[7];
+    const V g_t0 = latched[0];
+    const V g_c = latched[1];
+    const V g_dir = latched[2];
+    const V g_travel = latched[3];
+    const V g_m_pre = latched[4];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::sin(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const V tmp2 = tmp0/tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const V tmp5 = tmp1*tmp4;
+    const V tmp6 = -tmp3/tmp5;
+    const V tmp7 = s_x + g_zeta1;
+    const V tmp8 = g_zeta2 + tmp2;
+    const V tmp9 = g_zeta3 + tmp6;
+    const V tmp10 = s_phi + g_zeta4;
+    const V tmp11 = s_x*g_dir;
+    const V tmp12 = -g_c + tmp11;
+    const V tmp13 = s_t - g_t0 - 1.0;
+    const V tmp14 = g_dir*g_travel;
+    const V tmp15 = nhgen::lanes::sgn(tmp7);
+    const V tmp16 = nhgen::lanes::fabs(tmp7);
+    const V tmp17 = nhgen::lanes::sqrt(tmp16);
+    const V tmp18 = 2.23606797749979*tmp15*tmp17;
+    const V tmp19 = 2.0*g_w1 + 2.0*tmp14 - 3.0*tmp18;
+    const V tmp20 = 0.5*tmp19/tmp5;
+    const V tmp21 = nhgen::lanes::fabs(tmp10);
+    const V tmp22 = nhgen::lanes::sqrt(tmp21);
+    const V tmp23 = nhgen::lanes::sgn(tmp10);
+    const V tmp24 = 2.23606797749979*tmp22*tmp23;
+    const V tmp25 = g_dir*g_dir;
+    const V tmp26 = g_m_pre*tmp25;
+    const V tmp27 = s_phi*tmp26;
+    const V tmp28 = tmp1*tmp1;
+    const V tmp29 = nhgen::lanes::fabs(tmp8);
+    const V tmp30 = nhgen::lanes::sqrt(tmp29);
+    const V tmp31 = nhgen::lanes::sgn(tmp8);
+    const V tmp32 = 2.23606797749979*tmp30*tmp31;
+    const V tmp33 = tmp2*tmp26;
+    const V tmp34 = -2.0*g_w2 + 3.0*tmp32 + 2.0*tmp33;
+    const V tmp35 = tmp3*tmp34;
+    const V tmp36 = tmp28*tmp35;
+    const V tmp37 = g_w4 - 1.5*tmp24 - tmp27 + 0.5*tmp36;
+    const V tmp38 = nhgen::lanes::cos(s_phi);
+    const V tmp39 = tmp6*tmp26;
+    const V tmp40 = nhgen::lanes::fabs(tmp9);
+    const V tmp41 = nhgen::lanes::sqrt(tmp40);
+    const V tmp42 = nhgen::lanes::sgn(tmp9);
+    const V tmp43 = 2.23606797749979*tmp41*tmp42;
+    const V tmp44 = -2.0*g_w3 + 2.0*tmp39 + 3.0*tmp43;
+    const V tmp45 = tmp4*tmp44;
+    const V tmp46 = tmp38*tmp45;
+    const V tmp47 = nhgen::lanes::sin(s_phi);
+    const V tmp48 = tmp1*tmp34;
+    const V tmp49 = tmp47*tmp48;
+    const V tmp50 = tmp0*tmp35;
+    const V tmp51 = tmp38*tmp50;
+    const V tmp52 = tmp46 - tmp49 + tmp51;
+    const V tmp53 = 0.5*tmp5*tmp52;
+    const V tmp54 = tmp47*tmp50;
+    const V tmp55 = tmp38*tmp48;
+    const V tmp56 = tmp45*tmp47;
+    const V tmp57 = tmp54 + tmp55 + tmp56;
+    const V tmp58 = -0.5*tmp5*tmp57;
+    const V tmp59 = -tmp14;
+    const V tmp60 = -5.5*tmp15;
+    const V tmp61 = -5.5*tmp31;
+    const V tmp62 = -5.5*tmp42;
+    const V tmp63 = -5.5*tmp23;
+    const V tmp64 = nhgen::lanes::fabs(s_y);
+    const V tmp65 = nhgen::lanes::sqrt(tmp64);
+    const V tmp66 = nhgen::lanes::fabs(s_z);
+    const V tmp67 = nhgen::lanes::sqrt(tmp66);
+    const V tmp68 = nhgen::lanes::fabs(tmp2);
+    const V tmp69 = nhgen::lanes::fabs(s_x);
+    const V tmp70 = nhgen::lanes::fabs(tmp6);
+    const V tmp71 = nhgen::lanes::fabs(s_phi);
+    const V tmp72 = tmp65 + tmp67 + tmp68 + tmp69 + tmp70 + tmp71;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = tmp6;
+    o[4] = s_z;
+    o[5] = s_phi;
+    o[6] = tmp7;
+    o[7] = tmp8;
+    o[8] = tmp9;
+    o[9] = tmp10;
+    o[10] = tmp12;
+    o[11] = tmp13;
+    o[12] = tmp20;
+    o[13] = tmp37;
+    o[14] = tmp53;
+    o[15] = tmp58;
+    o[16] = tmp59;
+    o[17] = tmp33;
+    o[18] = tmp39;
+    o[19] = tmp27;
+    o[20] = tmp60;
+    o[21] = tmp61;
+    o[22] = tmp62;
+    o[23] = tmp63;
+    o[24] = tmp72;
+    o[25] = g_pre_phase;
+    o[26] = tmp7;
+    o[27] = tmp8;
+    o[28] = tmp9;
+    o[29] = tmp10;
+    o[30] = tmp1;
+    o[31] = tmp4;
+
+  }
+#endif
   // mode 0: open-loop. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -230,6 +417,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -242,6 +436,140 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_z = x[2];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V g_zeta1 = internal[0];
+    const V g_zeta2 = internal[1];
+    const V g_zeta3 = internal[2];
+    const V g_zeta4 = internal[3];
+    const V g_w1 = internal[4];
+    const V g_w2 = internal[5];
+    const V g_w3 = internal[6];
+    const V g_w4 = internal[7];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::sin(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const V tmp2 = tmp0/tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const V tmp5 = tmp1*tmp4;
+    const V tmp6 = -tmp3/tmp5;
+    const V tmp7 = s_x + g_zeta1;
+    const V tmp8 = g_zeta2 + tmp2;
+    const V tmp9 = g_zeta3 + tmp6;
+    const V tmp10 = s_phi + g_zeta4;
+    const V tmp11 = nhgen::lanes::fabs(s_y);
+    const V tmp12 = nhgen::lanes::sqrt(tmp11);
+    const V tmp13 = nhgen::lanes::fabs(s_z);
+    const V tmp14 = nhgen::lanes::sqrt(tmp13);
+    const V tmp15 = nhgen::lanes::fabs(tmp2);
+    const V tmp16 = nhgen::lanes::fabs(s_x);
+    const V tmp17 = nhgen::lanes::fabs(tmp6);
+    const V tmp18 = nhgen::lanes::fabs(s_phi);
+    const V tmp19 = -tmp12 - tmp14 - tmp15 - tmp16 - tmp17 - tmp18 + 0.005;
+    const V tmp20 = -tmp16 + 0.001;
+    const V tmp21 = tmp15 + tmp17;
+    const V tmp22 = tmp12 + tmp14;
+    const V tmp23 = tmp18 + tmp22;
+    const V tmp24 = tmp21 + tmp23 - 0.01;
+    const V tmp25 = nhgen::lanes::min2(tmp20, tmp24);
+    const V tmp26 = nhgen::lanes::sgn(tmp7);
+    const V tmp27 = nhgen::lanes::fabs(tmp7);
+    const V tmp28 = nhgen::lanes::sqrt(tmp27);
+    const V tmp29 = 2.23606797749979*tmp26*tmp28;
+    const V tmp30 = 2.0*s_x - 2.0*g_w1 + 3.0*tmp29;
+    const V tmp31 = -0.5*tmp30/tmp5;
+    const V tmp32 = nhgen::lanes::fabs(tmp10);
+    const V tmp33 = nhgen::lanes::sqrt(tmp32);
+    const V tmp34 = nhgen::lanes::sgn(tmp10);
+    const V tmp35 = 2.23606797749979*tmp33*tmp34;
+    const V tmp36 = tmp1*tmp1;
+    const V tmp37 = s_y/s_x;
+    const V tmp38 = nhgen::lanes::fabs(tmp8);
+    const V tmp39 = nhgen::lanes::sqrt(tmp38);
+    const V tmp40 = nhgen::lanes::sgn(tmp8);
+    const V tmp41 = 2.23606797749979*tmp39*tmp40;
+    const V tmp42 = -50.0*g_w2 + 202.0*tmp2 - 304.0*tmp37 + 75.0*tmp41;
+    const V tmp43 = tmp3*tmp42;
+    const V tmp44 = tmp36*tmp43;
+    const V tmp45 = -s_phi + g_w4 - 1.5*tmp35 + tmp44/50.0;
+    const V tmp46 = nhgen::lanes::cos(s_phi);
+    const V tmp47 = tmp0*tmp43;
+    const V tmp48 = tmp46*tmp47;
+    const V tmp49 = s_z/s_x;
+    const V tmp50 = nhgen::lanes::fabs(tmp9);
+    const V tmp51 = nhgen::lanes::sqrt(tmp50);
+    const V tmp52 = nhgen::lanes::sgn(tmp9);
+    const V tmp53 = 2.23606797749979*tmp51*tmp52;
+    const V tmp54 = -50.0*g_w3 + 202.0*tmp6 - 304.0*tmp49 + 75.0*tmp53;
+    const V tmp55 = tmp4*tmp54;
+    const V tmp56 = tmp46*tmp55;
+    const V tmp57 = nhgen::lanes::sin(s_phi);
+    const V tmp58 = tmp1*tmp42;
+    const V tmp59 = tmp57*tmp58;
+    const V tmp60 = tmp48 + tmp56 - tmp59;
+    const V tmp61 = tmp5*tmp60/50.0;
+    const V tmp62 = tmp46*tmp58;
+    const V tmp63 = tmp47*tmp57;
+    const V tmp64 = tmp55*tmp57;
+    const V tmp65 = tmp62 + tmp63 + tmp64;
+    const V tmp66 = -tmp5*tmp65/50.0;
+    const V tmp67 = 101.0*tmp2/25.0 - 152.0*tmp37/25.0;
+    const V tmp68 = 101.0*tmp6/25.0 - 152.0*tmp49/25.0;
+    const V tmp69 = -5.5*tmp26;
+    const V tmp70 = -5.5*tmp40;
+    const V tmp71 = -5.5*tmp52;
+    const V tmp72 = -5.5*tmp34;
+    const V tmp73 = tmp16 + tmp21 + tmp23;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = tmp6;
+    o[4] = s_z;
+    o[5] = s_phi;
+    o[6] = tmp7;
+    o[7] = tmp8;
+    o[8] = tmp9;
+    o[9] = tmp10;
+    o[10] = tmp19;
+    o[11] = tmp25;
+    o[12] = tmp31;
+    o[13] = tmp45;
+    o[14] = tmp61;
+    o[15] = tmp66;
+    o[16] = s_x;
+    o[17] = tmp67;
+    o[18] = tmp68;
+    o[19] = s_phi;
+    o[20] = tmp69;
+    o[21] = tmp70;
+    o[22] = tmp71;
+    o[23] = tmp72;
+    o[24] = tmp73;
+    o[25] = g_pre_phase;
+    o[26] = tmp7;
+    o[27] = tmp8;
+    o[28] = tmp9;
+    o[29] = tmp10;
+    o[30] = tmp1;
+    o[31] = tmp4;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -380,6 +708,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -395,6 +730,133 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_z = x[2];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V g_zeta1 = internal[0];
+    const V g_zeta2 = internal[1];
+    const V g_zeta3 = internal[2];
+    const V g_zeta4 = internal[3];
+    const V g_w1 = internal[4];
+    const V g_w2 = internal[5];
+    const V g_w3 = internal[6];
+    const V g_w4 = internal[7];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::sin(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const V tmp2 = tmp0/tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const V tmp5 = tmp1*tmp4;
+    const V tmp6 = -tmp3/tmp5;
+    const V tmp7 = s_x + g_zeta1;
+    const V tmp8 = g_zeta2 + tmp2;
+    const V tmp9 = g_zeta3 + tmp6;
+    const V tmp10 = s_phi + g_zeta4;
+    const V tmp11 = nhgen::lanes::fabs(tmp6);
+    const V tmp12 = nhgen::lanes::fabs(s_phi);
+    const V tmp13 = tmp11 + tmp12;
+    const V tmp14 = nhgen::lanes::fabs(s_y);
+    const V tmp15 = nhgen::lanes::sqrt(tmp14);
+    const V tmp16 = nhgen::lanes::fabs(s_z);
+    const V tmp17 = nhgen::lanes::sqrt(tmp16);
+    const V tmp18 = tmp15 + tmp17;
+    const V tmp19 = nhgen::lanes::fabs(tmp2);
+    const V tmp20 = nhgen::lanes::fabs(s_x);
+    const V tmp21 = tmp19 + tmp20;
+    const V tmp22 = tmp18 + tmp21;
+    const V tmp23 = tmp13 + tmp22 - 0.05;
+    const V tmp24 = nhgen::lanes::sgn(tmp7);
+    const V tmp25 = nhgen::lanes::fabs(tmp7);
+    const V tmp26 = nhgen::lanes::sqrt(tmp25);
+    const V tmp27 = 2.23606797749979*tmp24*tmp26;
+    const V tmp28 = 2.0*g_w1 - 3.0*tmp27;
+    const V tmp29 = 0.5*tmp28/tmp5;
+    const V tmp30 = nhgen::lanes::fabs(tmp10);
+    const V tmp31 = nhgen::lanes::sqrt(tmp30);
+    const V tmp32 = nhgen::lanes::sgn(tmp10);
+    const V tmp33 = 2.23606797749979*tmp31*tmp32;
+    const V tmp34 = tmp1*tmp1;
+    const V tmp35 = nhgen::lanes::fabs(tmp8);
+    const V tmp36 = nhgen::lanes::sqrt(tmp35);
+    const V tmp37 = nhgen::lanes::sgn(tmp8);
+    const V tmp38 = 2.23606797749979*tmp36*tmp37;
+    const V tmp39 = -2.0*g_w2 + 3.0*tmp38;
+    const V tmp40 = tmp3*tmp39;
+    const V tmp41 = tmp34*tmp40;
+    const V tmp42 = g_w4 - 1.5*tmp33 + 0.5*tmp41;
+    const V tmp43 = nhgen::lanes::cos(s_phi);
+    const V tmp44 = nhgen::lanes::fabs(tmp9);
+    const V tmp45 = nhgen::lanes::sqrt(tmp44);
+    const V tmp46 = nhgen::lanes::sgn(tmp9);
+    const V tmp47 = 2.23606797749979*tmp45*tmp46;
+    const V tmp48 = -2.0*g_w3 + 3.0*tmp47;
+    const V tmp49 = tmp4*tmp48;
+    const V tmp50 = tmp43*tmp49;
+    const V tmp51 = nhgen::lanes::sin(s_phi);
+    const V tmp52 = tmp1*tmp39;
+    const V tmp53 = tmp51*tmp52;
+    const V tmp54 = tmp0*tmp40;
+    const V tmp55 = tmp43*tmp54;
+    const V tmp56 = tmp50 - tmp53 + tmp55;
+    const V tmp57 = 0.5*tmp5*tmp56;
+    const V tmp58 = tmp43*tmp52;
+    const V tmp59 = tmp49*tmp51;
+    const V tmp60 = tmp51*tmp54;
+    const V tmp61 = tmp58 + tmp59 + tmp60;
+    const V tmp62 = -0.5*tmp5*tmp61;
+    const V tmp63 = -5.5*tmp24;
+    const V tmp64 = -5.5*tmp37;
+    const V tmp65 = -5.5*tmp46;
+    const V tmp66 = -5.5*tmp32;
+    const V tmp67 = tmp13 + tmp22;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = tmp6;
+    o[4] = s_z;
+    o[5] = s_phi;
+    o[6] = tmp7;
+    o[7] = tmp8;
+    o[8] = tmp9;
+    o[9] = tmp10;
+    o[10] = tmp23;
+    o[11] = tmp29;
+    o[12] = tmp42;
+    o[13] = tmp57;
+    o[14] = tmp62;
+    o[15] = 0.0;
+    o[16] = 0.0;
+    o[17] = 0.0;
+    o[18] = 0.0;
+    o[19] = tmp63;
+    o[20] = tmp64;
+    o[21] = tmp65;
+    o[22] = tmp66;
+    o[23] = tmp67;
+    o[24] = g_pre_phase;
+    o[25] = tmp7;
+    o[26] = tmp8;
+    o[27] = tmp9;
+    o[28] = tmp10;
+    o[29] = tmp1;
+    o[30] = tmp4;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -526,6 +988,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);

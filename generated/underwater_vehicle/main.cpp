@@ -11,6 +11,9 @@
 #ifndef NHGEN_NO_ODEINT
 #include "nhgen_odeint/adaptive.hpp"
 #endif
+#ifdef NHGEN_LANES  // a sweep's simulator: samples side by side in SIMD lanes (links libsleef)
+#include "nhgen/simulate_lanes.hpp"
+#endif
 
 namespace nhgen_sim_underwater_vehicle {
 
@@ -34,9 +37,12 @@ inline nhgen::SimConfig config() {
 int main(int argc, char** argv) {
   using nhgen_sim_underwater_vehicle::Model;
 #ifndef NHGEN_NO_ODEINT
-  const nhgen::CompiledModel m = nhgen::compiled_model<Model>(&nhgen::simulate_adaptive_from<Model>);
+  nhgen::CompiledModel m = nhgen::compiled_model<Model>(&nhgen::simulate_adaptive_from<Model>);
 #else
-  const nhgen::CompiledModel m = nhgen::compiled_model<Model>();
+  nhgen::CompiledModel m = nhgen::compiled_model<Model>();
+#endif
+#ifdef NHGEN_LANES
+  m.lanes = nhgen::lane_kernel<Model>();
 #endif
   return nhgen::sim_main(argc, argv, m, nhgen_sim_underwater_vehicle::config());
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::underwater_vehicle {
@@ -59,6 +60,59 @@ struct plant {
     dx[5] = tmp25;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_y = x[1];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_t = t;
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V s_u3 = u[2];
+    const V s_u4 = u[3];
+    const V tmp0 = nhgen::lanes::cos(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_theta);
+    const V tmp2 = s_u1*tmp1;
+    const V tmp3 = tmp0*tmp2;
+    const V tmp4 = nhgen::lanes::sin(s_psi);
+    const V tmp5 = tmp2*tmp4;
+    const V tmp6 = nhgen::lanes::sin(s_theta);
+    const V tmp7 = -s_u1*tmp6;
+    const V tmp8 = nhgen::lanes::tan(s_theta);
+    const V tmp9 = nhgen::lanes::cos(s_phi);
+    const V tmp10 = s_u4*tmp9;
+    const V tmp11 = tmp8*tmp10;
+    const V tmp12 = s_y*s_t*tmp4/tmp0;
+    const V tmp13 = nhgen::lanes::sin(s_phi);
+    const V tmp14 = s_u3*tmp13;
+    const V tmp15 = tmp8*tmp14;
+    const V tmp16 = 2.0*s_t;
+    const V tmp17 = nhgen::lanes::sin(tmp16);
+    const V tmp18 = nhgen::lanes::cos(s_t);
+    const V tmp19 = s_u2 + tmp11 + tmp12 + tmp15 + 0.5*tmp17 + 2.0*tmp18/5.0;
+    const V tmp20 = s_u3*tmp9;
+    const V tmp21 = s_u4*tmp13;
+    const V tmp22 = tmp20 - tmp21;
+    const V tmp23 = tmp10/tmp1;
+    const V tmp24 = tmp14/tmp1;
+    const V tmp25 = tmp23 + tmp24;
+    dx[0] = tmp3;
+    dx[1] = tmp5;
+    dx[2] = tmp7;
+    dx[3] = tmp19;
+    dx[4] = tmp22;
+    dx[5] = tmp25;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

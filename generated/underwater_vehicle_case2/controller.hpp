@@ -10,6 +10,7 @@
 
 #include "meta.hpp"
 #include "nhgen/dense_solve.hpp"
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 #include "plant.hpp"
 
@@ -76,6 +77,45 @@ class controller {
   // plant::singular_margin of the x of the last step (+inf before the first),
   // computed with the law's own trigonometry
   double singular_margin() const { return margin_; }
+  const double* latched() const { return latched_.data(); }
+#if NHGEN_HAS_LANES
+  // A sweep's controllers in SIMD lanes (nhgen/simulate_lanes.hpp): the
+  // lanes' one pass of `mode`, from x, t, internal and latched values, into o:
+  // defs, the mode's guards, u, r, mon, then the singular factors (npass at most).
+  static constexpr int npass = 40;
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes(int mode, const V& t, const V* x, const V* internal,
+                                            const V* latched, V* o) {
+    switch (mode) {
+      case 0: pass_lanes_0(t, x, internal, latched, o); break;
+      case 1: pass_lanes_1(t, x, internal, latched, o); break;
+      case 2: pass_lanes_2(t, x, internal, latched, o); break;
+      default: break;
+    }
+  }
+#endif
+  // step() whose first pass (of the current mode, at t and x) is o, as
+  // pass_lanes wrote it: the rest, guards and switches, as step() does them.
+  void step_with_pass(double t, const double* x, double* u, const double* o) {
+    static constexpr int nguards[] = { 2, 2, 1, };
+    std::array<double, ni + 1> r{};
+    std::array<double, 2 + 1> g{};
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
+    for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
+    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
+    margin_ = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 2; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    bool switched = 4 > 0 && transition(t, x, g.data());
+    for (int hop = 1; switched && hop <= 4; ++hop) {
+      r.fill(0.0);
+      switched = evaluate(t, x, u, r.data(), hop < 4);
+    }
+    for (std::size_t i = 0; i + 1 < internal_.size(); ++i) internal_[i] += 0.001 * r[i];
+  }
+
  private:
   std::array<double, ni + 1> internal_{};
   std::array<double, nl + 1> latched_{};
@@ -91,6 +131,239 @@ class controller {
       default: return false;
     }
   }
+  bool transition(double t, const double* x, const double* g) {
+    switch (mode_) {
+      case 0: return transition_0(t, x, g);
+      case 1: return transition_1(t, x, g);
+      case 2: return transition_2(t, x, g);
+      default: return false;
+    }
+  }
+#if NHGEN_HAS_LANES
+  // mode 0's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_0(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_z = x[2];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_t = t;
+    const V g_zeta1 = internal[0];
+    const V g_zeta2 = internal[1];
+    const V g_zeta3 = internal[2];
+    const V g_zeta4 = internal[3];
+    const V g_w1 = internal[4];
+    const V g_w2 = internal[5];
+    const V g_w3 = internal[6];
+    const V g_w4 = internal[7];
+    const V g_theta_hat1 = internal[8];
+    const V g_theta_hat2 = internal[9];
+    const V g_theta_hat3 = internal[10];
+    const V g_theta_hat4 = internal[11];
+    const V g_t0 = latched[0];
+    const V g_c = latched[1];
+    const V g_dir = latched[2];
+    const V g_travel = latched[3];
+    const V g_m_pre = latched[4];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::sin(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const V tmp2 = tmp0/tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const V tmp5 = tmp1*tmp4;
+    const V tmp6 = -tmp3/tmp5;
+    const V tmp7 = s_x + g_zeta1;
+    const V tmp8 = g_zeta2 + tmp2;
+    const V tmp9 = g_zeta3 + tmp6;
+    const V tmp10 = s_phi + g_zeta4;
+    const V tmp11 = s_x*g_dir;
+    const V tmp12 = -g_c + tmp11;
+    const V tmp13 = s_t - g_t0 - 1.0;
+    const V tmp14 = g_dir*g_travel;
+    const V tmp15 = 2.0*tmp2;
+    const V tmp16 = nhgen::lanes::sin(tmp15);
+    const V tmp17 = nhgen::lanes::sin(s_x);
+    const V tmp18 = 3.0*tmp16 + 5.0*tmp17;
+    const V tmp19 = s_x*tmp18;
+    const V tmp20 = g_theta_hat1*tmp19;
+    const V tmp21 = nhgen::lanes::sgn(tmp7);
+    const V tmp22 = nhgen::lanes::fabs(tmp7);
+    const V tmp23 = nhgen::lanes::sqrt(tmp22);
+    const V tmp24 = 2.23606797749979*tmp21*tmp23;
+    const V tmp25 = 2.0*g_w1 - 2.0*tmp7 + 2.0*tmp14 - 0.2*tmp20 - 3.0*tmp24;
+    const V tmp26 = 0.5*tmp25/tmp5;
+    const V tmp27 = nhgen::lanes::fabs(tmp10);
+    const V tmp28 = nhgen::lanes::sqrt(tmp27);
+    const V tmp29 = nhgen::lanes::sgn(tmp10);
+    const V tmp30 = 2.23606797749979*tmp28*tmp29;
+    const V tmp31 = tmp1*tmp1;
+    const V tmp32 = nhgen::lanes::fabs(tmp8);
+    const V tmp33 = nhgen::lanes::sqrt(tmp32);
+    const V tmp34 = nhgen::lanes::sgn(tmp8);
+    const V tmp35 = 2.23606797749979*tmp33*tmp34;
+    const V tmp36 = s_y*s_t;
+    const V tmp37 = s_x + tmp36;
+    const V tmp38 = tmp0*tmp37;
+    const V tmp39 = g_theta_hat2*tmp38;
+    const V tmp40 = tmp39/tmp1;
+    const V tmp41 = g_dir*g_dir;
+    const V tmp42 = g_m_pre*tmp41;
+    const V tmp43 = tmp2*tmp42;
+    const V tmp44 = -2.0*g_w2 + 2.0*tmp8 + 3.0*tmp35 + 2.0*tmp40 + 2.0*tmp43;
+    const V tmp45 = tmp3*tmp44;
+    const V tmp46 = tmp31*tmp45;
+    const V tmp47 = s_phi*tmp42;
+    const V tmp48 = s_phi*s_t;
+    const V tmp49 = s_z*tmp3/tmp5;
+    const V tmp50 = s_z + tmp48 - tmp49;
+    const V tmp51 = s_phi*tmp50;
+    const V tmp52 = g_theta_hat4*tmp51;
+    const V tmp53 = g_w4 - tmp10 - 1.5*tmp30 + 0.5*tmp46 - tmp47 - tmp52;
+    const V tmp54 = nhgen::lanes::cos(s_phi);
+    const V tmp55 = tmp0*tmp45;
+    const V tmp56 = tmp54*tmp55;
+    const V tmp57 = nhgen::lanes::sin(tmp6);
+    const V tmp58 = nhgen::lanes::cos(s_z);
+    const V tmp59 = 5.0*tmp57 + 2.0*tmp58;
+    const V tmp60 = tmp3*tmp59;
+    const V tmp61 = g_theta_hat3*tmp60;
+    const V tmp62 = tmp61/tmp5;
+    const V tmp63 = tmp6*tmp42;
+    const V tmp64 = nhgen::lanes::fabs(tmp9);
+    const V tmp65 = nhgen::lanes::sqrt(tmp64);
+    const V tmp66 = nhgen::lanes::sgn(tmp9);
+    const V tmp67 = 2.23606797749979*tmp65*tmp66;
+    const V tmp68 = 2.0*g_w3 - 2.0*tmp9 + 0.2*tmp62 - 2.0*tmp63 - 3.0*tmp67;
+    const V tmp69 = tmp4*tmp68;
+    const V tmp70 = tmp54*tmp69;
+    const V tmp71 = nhgen::lanes::sin(s_phi);
+    const V tmp72 = tmp1*tmp44;
+    const V tmp73 = tmp71*tmp72;
+    const V tmp74 = tmp56 - tmp70 - tmp73;
+    const V tmp75 = 0.5*tmp5*tmp74;
+    const V tmp76 = tmp55*tmp71;
+    const V tmp77 = tmp54*tmp72;
+    const V tmp78 = tmp69*tmp71;
+    const V tmp79 = tmp76 + tmp77 - tmp78;
+    const V tmp80 = -0.5*tmp5*tmp79;
+    const V tmp81 = -tmp14;
+    const V tmp82 = -5.5*tmp21;
+    const V tmp83 = -5.5*tmp34;
+    const V tmp84 = -5.5*tmp66;
+    const V tmp85 = -5.5*tmp29;
+    const V tmp86 = 20.0*tmp7;
+    const V tmp87 = nhgen::lanes::sat(tmp86);
+    const V tmp88 = -20.0*tmp7 + tmp87;
+    const V tmp89 = nhgen::lanes::fabs(g_theta_hat1);
+    const V tmp90 = tmp89 - 10.0;
+    const V tmp91 = nhgen::lanes::sgn(tmp90);
+    const V tmp92 = tmp91 + 1.0;
+    const V tmp93 = -0.025*tmp20*tmp88;
+    const V tmp94 = nhgen::lanes::sgn(tmp93);
+    const V tmp95 = tmp94 + 1.0;
+    const V tmp96 = tmp92*tmp95;
+    const V tmp97 = -tmp96 + 4.0;
+    const V tmp98 = -0.00625*tmp19*tmp88*tmp97;
+    const V tmp99 = 20.0*tmp8;
+    const V tmp100 = nhgen::lanes::sat(tmp99);
+    const V tmp101 = -20.0*tmp8 + tmp100;
+    const V tmp102 = nhgen::lanes::fabs(g_theta_hat2);
+    const V tmp103 = tmp102 - 10.0;
+    const V tmp104 = nhgen::lanes::sgn(tmp103);
+    const V tmp105 = tmp104 + 1.0;
+    const V tmp106 = -0.25*tmp39*tmp101/tmp1;
+    const V tmp107 = nhgen::lanes::sgn(tmp106);
+    const V tmp108 = tmp107 + 1.0;
+    const V tmp109 = tmp105*tmp108;
+    const V tmp110 = -tmp109 + 4.0;
+    const V tmp111 = -0.0625*tmp38*tmp101*tmp110/tmp1;
+    const V tmp112 = 20.0*tmp9;
+    const V tmp113 = nhgen::lanes::sat(tmp112);
+    const V tmp114 = -20.0*tmp9 + tmp113;
+    const V tmp115 = 0.025*tmp61*tmp114/tmp5;
+    const V tmp116 = nhgen::lanes::sgn(tmp115);
+    const V tmp117 = tmp116 + 1.0;
+    const V tmp118 = nhgen::lanes::fabs(g_theta_hat3);
+    const V tmp119 = tmp118 - 10.0;
+    const V tmp120 = nhgen::lanes::sgn(tmp119);
+    const V tmp121 = tmp120 + 1.0;
+    const V tmp122 = tmp117*tmp121;
+    const V tmp123 = -tmp122 + 4.0;
+    const V tmp124 = 0.00625*tmp60*tmp114*tmp123/tmp5;
+    const V tmp125 = 20.0*tmp10;
+    const V tmp126 = nhgen::lanes::sat(tmp125);
+    const V tmp127 = -20.0*tmp10 + tmp126;
+    const V tmp128 = nhgen::lanes::fabs(g_theta_hat4);
+    const V tmp129 = tmp128 - 10.0;
+    const V tmp130 = nhgen::lanes::sgn(tmp129);
+    const V tmp131 = tmp130 + 1.0;
+    const V tmp132 = -0.25*tmp52*tmp127;
+    const V tmp133 = nhgen::lanes::sgn(tmp132);
+    const V tmp134 = tmp133 + 1.0;
+    const V tmp135 = tmp131*tmp134;
+    const V tmp136 = -tmp135 + 4.0;
+    const V tmp137 = -0.0625*tmp51*tmp127*tmp136;
+    const V tmp138 = nhgen::lanes::fabs(s_y);
+    const V tmp139 = nhgen::lanes::sqrt(tmp138);
+    const V tmp140 = nhgen::lanes::fabs(s_z);
+    const V tmp141 = nhgen::lanes::sqrt(tmp140);
+    const V tmp142 = nhgen::lanes::fabs(tmp2);
+    const V tmp143 = nhgen::lanes::fabs(s_x);
+    const V tmp144 = nhgen::lanes::fabs(tmp6);
+    const V tmp145 = nhgen::lanes::fabs(s_phi);
+    const V tmp146 = tmp139 + tmp141 + tmp142 + tmp143 + tmp144 + tmp145;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = tmp6;
+    o[4] = s_z;
+    o[5] = s_phi;
+    o[6] = tmp7;
+    o[7] = tmp8;
+    o[8] = tmp9;
+    o[9] = tmp10;
+    o[10] = tmp12;
+    o[11] = tmp13;
+    o[12] = tmp26;
+    o[13] = tmp53;
+    o[14] = tmp75;
+    o[15] = tmp80;
+    o[16] = tmp81;
+    o[17] = tmp43;
+    o[18] = tmp63;
+    o[19] = tmp47;
+    o[20] = tmp82;
+    o[21] = tmp83;
+    o[22] = tmp84;
+    o[23] = tmp85;
+    o[24] = tmp98;
+    o[25] = tmp111;
+    o[26] = tmp124;
+    o[27] = tmp137;
+    o[28] = tmp146;
+    o[29] = g_pre_phase;
+    o[30] = tmp7;
+    o[31] = tmp8;
+    o[32] = tmp9;
+    o[33] = tmp10;
+    o[34] = g_theta_hat1;
+    o[35] = g_theta_hat2;
+    o[36] = g_theta_hat3;
+    o[37] = g_theta_hat4;
+    o[38] = tmp1;
+    o[39] = tmp4;
+
+  }
+#endif
   // mode 0: open-loop. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -320,6 +593,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_0(t, x, g.data());
+  }
+  // mode 0's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_0(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 1;
@@ -332,6 +612,227 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 1's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_1(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_z = x[2];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_t = t;
+    const V g_zeta1 = internal[0];
+    const V g_zeta2 = internal[1];
+    const V g_zeta3 = internal[2];
+    const V g_zeta4 = internal[3];
+    const V g_w1 = internal[4];
+    const V g_w2 = internal[5];
+    const V g_w3 = internal[6];
+    const V g_w4 = internal[7];
+    const V g_theta_hat1 = internal[8];
+    const V g_theta_hat2 = internal[9];
+    const V g_theta_hat3 = internal[10];
+    const V g_theta_hat4 = internal[11];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::sin(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const V tmp2 = tmp0/tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const V tmp5 = tmp1*tmp4;
+    const V tmp6 = -tmp3/tmp5;
+    const V tmp7 = s_x + g_zeta1;
+    const V tmp8 = g_zeta2 + tmp2;
+    const V tmp9 = g_zeta3 + tmp6;
+    const V tmp10 = s_phi + g_zeta4;
+    const V tmp11 = nhgen::lanes::fabs(s_y);
+    const V tmp12 = nhgen::lanes::sqrt(tmp11);
+    const V tmp13 = nhgen::lanes::fabs(s_z);
+    const V tmp14 = nhgen::lanes::sqrt(tmp13);
+    const V tmp15 = nhgen::lanes::fabs(tmp2);
+    const V tmp16 = nhgen::lanes::fabs(s_x);
+    const V tmp17 = nhgen::lanes::fabs(tmp6);
+    const V tmp18 = nhgen::lanes::fabs(s_phi);
+    const V tmp19 = -tmp12 - tmp14 - tmp15 - tmp16 - tmp17 - tmp18 + 0.005;
+    const V tmp20 = -tmp16 + 0.001;
+    const V tmp21 = tmp15 + tmp17;
+    const V tmp22 = tmp12 + tmp14;
+    const V tmp23 = tmp18 + tmp22;
+    const V tmp24 = tmp21 + tmp23 - 0.01;
+    const V tmp25 = nhgen::lanes::min2(tmp20, tmp24);
+    const V tmp26 = 2.0*tmp2;
+    const V tmp27 = nhgen::lanes::sin(tmp26);
+    const V tmp28 = nhgen::lanes::sin(s_x);
+    const V tmp29 = 3.0*tmp27 + 5.0*tmp28;
+    const V tmp30 = s_x*tmp29;
+    const V tmp31 = g_theta_hat1*tmp30;
+    const V tmp32 = nhgen::lanes::sgn(tmp7);
+    const V tmp33 = nhgen::lanes::fabs(tmp7);
+    const V tmp34 = nhgen::lanes::sqrt(tmp33);
+    const V tmp35 = 2.23606797749979*tmp32*tmp34;
+    const V tmp36 = 2.0*s_x - 2.0*g_w1 + 2.0*tmp7 + 0.2*tmp31 + 3.0*tmp35;
+    const V tmp37 = -0.5*tmp36/tmp5;
+    const V tmp38 = nhgen::lanes::fabs(tmp10);
+    const V tmp39 = nhgen::lanes::sqrt(tmp38);
+    const V tmp40 = nhgen::lanes::sgn(tmp10);
+    const V tmp41 = 2.23606797749979*tmp39*tmp40;
+    const V tmp42 = tmp1*tmp1;
+    const V tmp43 = s_y/s_x;
+    const V tmp44 = s_y*s_t;
+    const V tmp45 = s_x + tmp44;
+    const V tmp46 = tmp0*tmp45;
+    const V tmp47 = g_theta_hat2*tmp46;
+    const V tmp48 = tmp47/tmp1;
+    const V tmp49 = nhgen::lanes::fabs(tmp8);
+    const V tmp50 = nhgen::lanes::sqrt(tmp49);
+    const V tmp51 = nhgen::lanes::sgn(tmp8);
+    const V tmp52 = 2.23606797749979*tmp50*tmp51;
+    const V tmp53 = -50.0*g_w2 + 202.0*tmp2 + 50.0*tmp8 - 304.0*tmp43 + 50.0*tmp48 + 75.0*tmp52;
+    const V tmp54 = tmp3*tmp53;
+    const V tmp55 = tmp42*tmp54;
+    const V tmp56 = s_phi*s_t;
+    const V tmp57 = s_z*tmp3/tmp5;
+    const V tmp58 = s_z + tmp56 - tmp57;
+    const V tmp59 = s_phi*tmp58;
+    const V tmp60 = g_theta_hat4*tmp59;
+    const V tmp61 = -s_phi + g_w4 - tmp10 - 1.5*tmp41 + tmp55/50.0 - tmp60;
+    const V tmp62 = nhgen::lanes::cos(s_phi);
+    const V tmp63 = tmp0*tmp54;
+    const V tmp64 = tmp62*tmp63;
+    const V tmp65 = s_z/s_x;
+    const V tmp66 = nhgen::lanes::fabs(tmp9);
+    const V tmp67 = nhgen::lanes::sqrt(tmp66);
+    const V tmp68 = nhgen::lanes::sgn(tmp9);
+    const V tmp69 = 2.23606797749979*tmp67*tmp68;
+    const V tmp70 = nhgen::lanes::sin(tmp6);
+    const V tmp71 = nhgen::lanes::cos(s_z);
+    const V tmp72 = 5.0*tmp70 + 2.0*tmp71;
+    const V tmp73 = tmp3*tmp72;
+    const V tmp74 = g_theta_hat3*tmp73;
+    const V tmp75 = tmp74/tmp5;
+    const V tmp76 = -50.0*g_w3 + 202.0*tmp6 + 50.0*tmp9 - 304.0*tmp65 + 75.0*tmp69 - 5.0*tmp75;
+    const V tmp77 = tmp4*tmp76;
+    const V tmp78 = tmp62*tmp77;
+    const V tmp79 = nhgen::lanes::sin(s_phi);
+    const V tmp80 = tmp1*tmp53;
+    const V tmp81 = tmp79*tmp80;
+    const V tmp82 = tmp64 + tmp78 - tmp81;
+    const V tmp83 = tmp5*tmp82/50.0;
+    const V tmp84 = tmp62*tmp80;
+    const V tmp85 = tmp63*tmp79;
+    const V tmp86 = tmp77*tmp79;
+    const V tmp87 = tmp84 + tmp85 + tmp86;
+    const V tmp88 = -tmp5*tmp87/50.0;
+    const V tmp89 = 101.0*tmp2/25.0 - 152.0*tmp43/25.0;
+    const V tmp90 = 101.0*tmp6/25.0 - 152.0*tmp65/25.0;
+    const V tmp91 = -5.5*tmp32;
+    const V tmp92 = -5.5*tmp51;
+    const V tmp93 = -5.5*tmp68;
+    const V tmp94 = -5.5*tmp40;
+    const V tmp95 = 20.0*tmp7;
+    const V tmp96 = nhgen::lanes::sat(tmp95);
+    const V tmp97 = -20.0*tmp7 + tmp96;
+    const V tmp98 = nhgen::lanes::fabs(g_theta_hat1);
+    const V tmp99 = tmp98 - 10.0;
+    const V tmp100 = nhgen::lanes::sgn(tmp99);
+    const V tmp101 = tmp100 + 1.0;
+    const V tmp102 = -0.025*tmp31*tmp97;
+    const V tmp103 = nhgen::lanes::sgn(tmp102);
+    const V tmp104 = tmp103 + 1.0;
+    const V tmp105 = tmp101*tmp104;
+    const V tmp106 = -tmp105 + 4.0;
+    const V tmp107 = -0.00625*tmp30*tmp97*tmp106;
+    const V tmp108 = 20.0*tmp8;
+    const V tmp109 = nhgen::lanes::sat(tmp108);
+    const V tmp110 = -20.0*tmp8 + tmp109;
+    const V tmp111 = nhgen::lanes::fabs(g_theta_hat2);
+    const V tmp112 = tmp111 - 10.0;
+    const V tmp113 = nhgen::lanes::sgn(tmp112);
+    const V tmp114 = tmp113 + 1.0;
+    const V tmp115 = -0.25*tmp47*tmp110/tmp1;
+    const V tmp116 = nhgen::lanes::sgn(tmp115);
+    const V tmp117 = tmp116 + 1.0;
+    const V tmp118 = tmp114*tmp117;
+    const V tmp119 = -tmp118 + 4.0;
+    const V tmp120 = -0.0625*tmp46*tmp110*tmp119/tmp1;
+    const V tmp121 = 20.0*tmp9;
+    const V tmp122 = nhgen::lanes::sat(tmp121);
+    const V tmp123 = -20.0*tmp9 + tmp122;
+    const V tmp124 = 0.025*tmp74*tmp123/tmp5;
+    const V tmp125 = nhgen::lanes::sgn(tmp124);
+    const V tmp126 = tmp125 + 1.0;
+    const V tmp127 = nhgen::lanes::fabs(g_theta_hat3);
+    const V tmp128 = tmp127 - 10.0;
+    const V tmp129 = nhgen::lanes::sgn(tmp128);
+    const V tmp130 = tmp129 + 1.0;
+    const V tmp131 = tmp126*tmp130;
+    const V tmp132 = -tmp131 + 4.0;
+    const V tmp133 = 0.00625*tmp73*tmp123*tmp132/tmp5;
+    const V tmp134 = 20.0*tmp10;
+    const V tmp135 = nhgen::lanes::sat(tmp134);
+    const V tmp136 = -20.0*tmp10 + tmp135;
+    const V tmp137 = nhgen::lanes::fabs(g_theta_hat4);
+    const V tmp138 = tmp137 - 10.0;
+    const V tmp139 = nhgen::lanes::sgn(tmp138);
+    const V tmp140 = tmp139 + 1.0;
+    const V tmp141 = -0.25*tmp60*tmp136;
+    const V tmp142 = nhgen::lanes::sgn(tmp141);
+    const V tmp143 = tmp142 + 1.0;
+    const V tmp144 = tmp140*tmp143;
+    const V tmp145 = -tmp144 + 4.0;
+    const V tmp146 = -0.0625*tmp59*tmp136*tmp145;
+    const V tmp147 = tmp16 + tmp21 + tmp23;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = tmp6;
+    o[4] = s_z;
+    o[5] = s_phi;
+    o[6] = tmp7;
+    o[7] = tmp8;
+    o[8] = tmp9;
+    o[9] = tmp10;
+    o[10] = tmp19;
+    o[11] = tmp25;
+    o[12] = tmp37;
+    o[13] = tmp61;
+    o[14] = tmp83;
+    o[15] = tmp88;
+    o[16] = s_x;
+    o[17] = tmp89;
+    o[18] = tmp90;
+    o[19] = s_phi;
+    o[20] = tmp91;
+    o[21] = tmp92;
+    o[22] = tmp93;
+    o[23] = tmp94;
+    o[24] = tmp107;
+    o[25] = tmp120;
+    o[26] = tmp133;
+    o[27] = tmp146;
+    o[28] = tmp147;
+    o[29] = g_pre_phase;
+    o[30] = tmp7;
+    o[31] = tmp8;
+    o[32] = tmp9;
+    o[33] = tmp10;
+    o[34] = g_theta_hat1;
+    o[35] = g_theta_hat2;
+    o[36] = g_theta_hat3;
+    o[37] = g_theta_hat4;
+    o[38] = tmp1;
+    o[39] = tmp4;
+
+  }
+#endif
   // mode 1: sigma. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -557,6 +1058,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_1(t, x, g.data());
+  }
+  // mode 1's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_1(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
 
       mode_ = 2;
@@ -572,6 +1080,220 @@ class controller {
     }
     return false;
   }
+#if NHGEN_HAS_LANES
+  // mode 2's pass on lanes: its body with V for double (o as pass_lanes says)
+  template <class V>
+  NHGEN_LANES_INLINE static void pass_lanes_2(const V& t, const V* x, const V* internal,
+                                                    const V* latched, V* o) {
+    (void)t;
+    (void)x;
+    (void)internal;
+    (void)latched;
+    (void)o;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_z = x[2];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_t = t;
+    const V g_zeta1 = internal[0];
+    const V g_zeta2 = internal[1];
+    const V g_zeta3 = internal[2];
+    const V g_zeta4 = internal[3];
+    const V g_w1 = internal[4];
+    const V g_w2 = internal[5];
+    const V g_w3 = internal[6];
+    const V g_w4 = internal[7];
+    const V g_theta_hat1 = internal[8];
+    const V g_theta_hat2 = internal[9];
+    const V g_theta_hat3 = internal[10];
+    const V g_theta_hat4 = internal[11];
+    const V g_pre_phase = latched[5];
+    const V tmp0 = nhgen::lanes::sin(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const V tmp2 = tmp0/tmp1;
+    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const V tmp5 = tmp1*tmp4;
+    const V tmp6 = -tmp3/tmp5;
+    const V tmp7 = s_x + g_zeta1;
+    const V tmp8 = g_zeta2 + tmp2;
+    const V tmp9 = g_zeta3 + tmp6;
+    const V tmp10 = s_phi + g_zeta4;
+    const V tmp11 = nhgen::lanes::fabs(tmp6);
+    const V tmp12 = nhgen::lanes::fabs(s_phi);
+    const V tmp13 = tmp11 + tmp12;
+    const V tmp14 = nhgen::lanes::fabs(s_y);
+    const V tmp15 = nhgen::lanes::sqrt(tmp14);
+    const V tmp16 = nhgen::lanes::fabs(s_z);
+    const V tmp17 = nhgen::lanes::sqrt(tmp16);
+    const V tmp18 = tmp15 + tmp17;
+    const V tmp19 = nhgen::lanes::fabs(tmp2);
+    const V tmp20 = nhgen::lanes::fabs(s_x);
+    const V tmp21 = tmp19 + tmp20;
+    const V tmp22 = tmp18 + tmp21;
+    const V tmp23 = tmp13 + tmp22 - 0.05;
+    const V tmp24 = 2.0*tmp2;
+    const V tmp25 = nhgen::lanes::sin(tmp24);
+    const V tmp26 = nhgen::lanes::sin(s_x);
+    const V tmp27 = 3.0*tmp25 + 5.0*tmp26;
+    const V tmp28 = s_x*tmp27;
+    const V tmp29 = g_theta_hat1*tmp28;
+    const V tmp30 = nhgen::lanes::sgn(tmp7);
+    const V tmp31 = nhgen::lanes::fabs(tmp7);
+    const V tmp32 = nhgen::lanes::sqrt(tmp31);
+    const V tmp33 = 2.23606797749979*tmp30*tmp32;
+    const V tmp34 = -2.0*g_w1 + 2.0*tmp7 + 0.2*tmp29 + 3.0*tmp33;
+    const V tmp35 = -0.5*tmp34/tmp5;
+    const V tmp36 = tmp1*tmp1;
+    const V tmp37 = nhgen::lanes::fabs(tmp8);
+    const V tmp38 = nhgen::lanes::sqrt(tmp37);
+    const V tmp39 = nhgen::lanes::sgn(tmp8);
+    const V tmp40 = 2.23606797749979*tmp38*tmp39;
+    const V tmp41 = s_y*s_t;
+    const V tmp42 = s_x + tmp41;
+    const V tmp43 = tmp0*tmp42;
+    const V tmp44 = g_theta_hat2*tmp43;
+    const V tmp45 = tmp44/tmp1;
+    const V tmp46 = -2.0*g_w2 + 2.0*tmp8 + 3.0*tmp40 + 2.0*tmp45;
+    const V tmp47 = tmp3*tmp46;
+    const V tmp48 = tmp36*tmp47;
+    const V tmp49 = nhgen::lanes::fabs(tmp10);
+    const V tmp50 = nhgen::lanes::sqrt(tmp49);
+    const V tmp51 = nhgen::lanes::sgn(tmp10);
+    const V tmp52 = 2.23606797749979*tmp50*tmp51;
+    const V tmp53 = s_phi*s_t;
+    const V tmp54 = s_z*tmp3/tmp5;
+    const V tmp55 = s_z + tmp53 - tmp54;
+    const V tmp56 = s_phi*tmp55;
+    const V tmp57 = g_theta_hat4*tmp56;
+    const V tmp58 = g_w4 - tmp10 + 0.5*tmp48 - 1.5*tmp52 - tmp57;
+    const V tmp59 = nhgen::lanes::sin(s_phi);
+    const V tmp60 = tmp1*tmp46;
+    const V tmp61 = tmp59*tmp60;
+    const V tmp62 = nhgen::lanes::cos(s_phi);
+    const V tmp63 = tmp0*tmp47;
+    const V tmp64 = tmp62*tmp63;
+    const V tmp65 = nhgen::lanes::sin(tmp6);
+    const V tmp66 = nhgen::lanes::cos(s_z);
+    const V tmp67 = 5.0*tmp65 + 2.0*tmp66;
+    const V tmp68 = tmp3*tmp67;
+    const V tmp69 = g_theta_hat3*tmp68;
+    const V tmp70 = tmp69/tmp5;
+    const V tmp71 = nhgen::lanes::fabs(tmp9);
+    const V tmp72 = nhgen::lanes::sqrt(tmp71);
+    const V tmp73 = nhgen::lanes::sgn(tmp9);
+    const V tmp74 = 2.23606797749979*tmp72*tmp73;
+    const V tmp75 = 2.0*g_w3 - 2.0*tmp9 + 0.2*tmp70 - 3.0*tmp74;
+    const V tmp76 = tmp4*tmp75;
+    const V tmp77 = tmp62*tmp76;
+    const V tmp78 = tmp61 - tmp64 + tmp77;
+    const V tmp79 = -0.5*tmp5*tmp78;
+    const V tmp80 = tmp59*tmp76;
+    const V tmp81 = tmp59*tmp63;
+    const V tmp82 = tmp60*tmp62;
+    const V tmp83 = tmp80 - tmp81 - tmp82;
+    const V tmp84 = 0.5*tmp5*tmp83;
+    const V tmp85 = -5.5*tmp30;
+    const V tmp86 = -5.5*tmp39;
+    const V tmp87 = -5.5*tmp73;
+    const V tmp88 = -5.5*tmp51;
+    const V tmp89 = 20.0*tmp7;
+    const V tmp90 = nhgen::lanes::sat(tmp89);
+    const V tmp91 = -20.0*tmp7 + tmp90;
+    const V tmp92 = nhgen::lanes::fabs(g_theta_hat1);
+    const V tmp93 = tmp92 - 10.0;
+    const V tmp94 = nhgen::lanes::sgn(tmp93);
+    const V tmp95 = tmp94 + 1.0;
+    const V tmp96 = -0.025*tmp29*tmp91;
+    const V tmp97 = nhgen::lanes::sgn(tmp96);
+    const V tmp98 = tmp97 + 1.0;
+    const V tmp99 = tmp95*tmp98;
+    const V tmp100 = -tmp99 + 4.0;
+    const V tmp101 = -0.00625*tmp28*tmp91*tmp100;
+    const V tmp102 = 20.0*tmp8;
+    const V tmp103 = nhgen::lanes::sat(tmp102);
+    const V tmp104 = -20.0*tmp8 + tmp103;
+    const V tmp105 = nhgen::lanes::fabs(g_theta_hat2);
+    const V tmp106 = tmp105 - 10.0;
+    const V tmp107 = nhgen::lanes::sgn(tmp106);
+    const V tmp108 = tmp107 + 1.0;
+    const V tmp109 = -0.25*tmp44*tmp104/tmp1;
+    const V tmp110 = nhgen::lanes::sgn(tmp109);
+    const V tmp111 = tmp110 + 1.0;
+    const V tmp112 = tmp108*tmp111;
+    const V tmp113 = -tmp112 + 4.0;
+    const V tmp114 = -0.0625*tmp43*tmp104*tmp113/tmp1;
+    const V tmp115 = 20.0*tmp9;
+    const V tmp116 = nhgen::lanes::sat(tmp115);
+    const V tmp117 = -20.0*tmp9 + tmp116;
+    const V tmp118 = 0.025*tmp69*tmp117/tmp5;
+    const V tmp119 = nhgen::lanes::sgn(tmp118);
+    const V tmp120 = tmp119 + 1.0;
+    const V tmp121 = nhgen::lanes::fabs(g_theta_hat3);
+    const V tmp122 = tmp121 - 10.0;
+    const V tmp123 = nhgen::lanes::sgn(tmp122);
+    const V tmp124 = tmp123 + 1.0;
+    const V tmp125 = tmp120*tmp124;
+    const V tmp126 = -tmp125 + 4.0;
+    const V tmp127 = 0.00625*tmp68*tmp117*tmp126/tmp5;
+    const V tmp128 = 20.0*tmp10;
+    const V tmp129 = nhgen::lanes::sat(tmp128);
+    const V tmp130 = -20.0*tmp10 + tmp129;
+    const V tmp131 = nhgen::lanes::fabs(g_theta_hat4);
+    const V tmp132 = tmp131 - 10.0;
+    const V tmp133 = nhgen::lanes::sgn(tmp132);
+    const V tmp134 = tmp133 + 1.0;
+    const V tmp135 = -0.25*tmp57*tmp130;
+    const V tmp136 = nhgen::lanes::sgn(tmp135);
+    const V tmp137 = tmp136 + 1.0;
+    const V tmp138 = tmp134*tmp137;
+    const V tmp139 = -tmp138 + 4.0;
+    const V tmp140 = -0.0625*tmp56*tmp130*tmp139;
+    const V tmp141 = tmp13 + tmp22;
+    o[0] = s_x;
+    o[1] = tmp2;
+    o[2] = s_y;
+    o[3] = tmp6;
+    o[4] = s_z;
+    o[5] = s_phi;
+    o[6] = tmp7;
+    o[7] = tmp8;
+    o[8] = tmp9;
+    o[9] = tmp10;
+    o[10] = tmp23;
+    o[11] = tmp35;
+    o[12] = tmp58;
+    o[13] = tmp79;
+    o[14] = tmp84;
+    o[15] = 0.0;
+    o[16] = 0.0;
+    o[17] = 0.0;
+    o[18] = 0.0;
+    o[19] = tmp85;
+    o[20] = tmp86;
+    o[21] = tmp87;
+    o[22] = tmp88;
+    o[23] = tmp101;
+    o[24] = tmp114;
+    o[25] = tmp127;
+    o[26] = tmp140;
+    o[27] = tmp141;
+    o[28] = g_pre_phase;
+    o[29] = tmp7;
+    o[30] = tmp8;
+    o[31] = tmp9;
+    o[32] = tmp10;
+    o[33] = g_theta_hat1;
+    o[34] = g_theta_hat2;
+    o[35] = g_theta_hat3;
+    o[36] = g_theta_hat4;
+    o[37] = tmp1;
+    o[38] = tmp4;
+
+  }
+#endif
   // mode 2: hold. The common definitions, the guards and the
   // outputs in one pass, so that what they share is computed once; then, if
   // may_switch, the first transition whose guard is >= 0: latch, switch.
@@ -790,6 +1512,13 @@ class controller {
     margin_ = std::numeric_limits<double>::infinity();
     for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
     if (!may_switch) return false;
+    return transition_2(t, x, g.data());
+  }
+  // mode 2's transitions: the first whose guard is >= 0 latches and switches
+  bool transition_2(double t, const double* x, const double* g) {
+    (void)t;
+    (void)x;
+    (void)g;
     if (g[0] >= 0.0) {
       std::array<double, nl + 1> nl_ = latched_;
       latch_0(t, x, nl_);

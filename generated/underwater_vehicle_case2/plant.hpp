@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nhgen/lanes.hpp"
 #include "nhgen/math.hpp"
 
 namespace nhgen_gen::underwater_vehicle_case2 {
@@ -91,6 +92,91 @@ struct plant {
     dx[5] = tmp55;
 
   }
+#if NHGEN_HAS_LANES
+  // rhs on W samples at once, V = nhgen::lanes::Lanes<W> (a sweep's plants in
+  // SIMD lanes, nhgen/simulate_lanes.hpp); draws: each lane's set_draws values
+  static constexpr int ndraws = 0;
+  template <class V>
+  NHGEN_LANES_INLINE static void rhs_lanes(const V& t, const V* x, const V* u, const V* draws, V* dx) {
+    (void)t;
+    (void)u;
+    (void)draws;
+    const V s_x = x[0];
+    const V s_y = x[1];
+    const V s_z = x[2];
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_t = t;
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V s_u3 = u[2];
+    const V s_u4 = u[3];
+    const V tmp0 = nhgen::lanes::cos(s_psi);
+    const V tmp1 = nhgen::lanes::sin(s_psi);
+    const V tmp2 = 2.0*tmp1/tmp0;
+    const V tmp3 = nhgen::lanes::sin(tmp2);
+    const V tmp4 = nhgen::lanes::sin(s_x);
+    const V tmp5 = 3.0*tmp3 + 5.0*tmp4;
+    const V tmp6 = nhgen::lanes::cos(s_theta);
+    const V tmp7 = tmp0*tmp6;
+    const V tmp8 = s_x*tmp5/tmp7;
+    const V tmp9 = -s_u1 + 0.4*tmp8;
+    const V tmp10 = -tmp7*tmp9;
+    const V tmp11 = tmp1*tmp6;
+    const V tmp12 = -tmp9*tmp11;
+    const V tmp13 = nhgen::lanes::sin(s_theta);
+    const V tmp14 = tmp9*tmp13;
+    const V tmp15 = nhgen::lanes::tan(s_theta);
+    const V tmp16 = nhgen::lanes::cos(s_phi);
+    const V tmp17 = nhgen::lanes::sin(s_phi);
+    const V tmp18 = -tmp13/tmp7;
+    const V tmp19 = nhgen::lanes::sin(tmp18);
+    const V tmp20 = nhgen::lanes::cos(s_z);
+    const V tmp21 = 5.0*tmp19 + 2.0*tmp20;
+    const V tmp22 = tmp6*tmp13;
+    const V tmp23 = tmp21*tmp22;
+    const V tmp24 = tmp17*tmp23;
+    const V tmp25 = tmp1*tmp13;
+    const V tmp26 = tmp17*tmp25;
+    const V tmp27 = tmp0*tmp16;
+    const V tmp28 = tmp26 + tmp27;
+    const V tmp29 = s_y*s_t;
+    const V tmp30 = s_x + tmp29;
+    const V tmp31 = tmp11*tmp30;
+    const V tmp32 = tmp28*tmp31;
+    const V tmp33 = -s_u4 + 0.4*tmp24 + 2.0*tmp32;
+    const V tmp34 = tmp16*tmp33;
+    const V tmp35 = tmp15*tmp34;
+    const V tmp36 = tmp16*tmp23;
+    const V tmp37 = tmp0*tmp17;
+    const V tmp38 = tmp16*tmp25;
+    const V tmp39 = tmp37 - tmp38;
+    const V tmp40 = tmp31*tmp39;
+    const V tmp41 = s_u3 + 0.4*tmp36 - 2.0*tmp40;
+    const V tmp42 = tmp17*tmp41;
+    const V tmp43 = tmp15*tmp42;
+    const V tmp44 = s_phi*s_t;
+    const V tmp45 = s_z*tmp13/tmp7;
+    const V tmp46 = s_z + tmp44 - tmp45;
+    const V tmp47 = s_phi*tmp46;
+    const V tmp48 = tmp0*tmp25*tmp30;
+    const V tmp49 = s_u2 - tmp35 + tmp43 + 3.0*tmp47 + 2.0*tmp48;
+    const V tmp50 = tmp17*tmp33;
+    const V tmp51 = tmp16*tmp41;
+    const V tmp52 = tmp50 + tmp51;
+    const V tmp53 = tmp42/tmp6;
+    const V tmp54 = tmp34/tmp6;
+    const V tmp55 = tmp53 - tmp54;
+    dx[0] = tmp10;
+    dx[1] = tmp12;
+    dx[2] = tmp14;
+    dx[3] = tmp49;
+    dx[4] = tmp52;
+    dx[5] = tmp55;
+
+  }
+#endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {
     (void)x;

@@ -90,6 +90,14 @@ MpiBuild mpi_build() {
   return m;
 }
 
+fs::path sleef_library() {
+#ifdef NHGEN_SLEEF_LIBRARY
+  std::error_code ec;
+  if (fs::exists(NHGEN_SLEEF_LIBRARY, ec)) return NHGEN_SLEEF_LIBRARY;
+#endif
+  return {};
+}
+
 fs::path report_assets_dir() {
   const fs::path exe = exe_dir();
   std::error_code ec;

@@ -44,6 +44,10 @@ struct MpiBuild {
   std::string mpiexec;             // the mpiexec/mpirun CMake found (empty: search PATH)
 };
 MpiBuild mpi_build();
+// SLEEF's library, which a sweep's simulator links to step its samples in
+// SIMD lanes (runtime/nhgen/simulate_lanes.hpp); empty when nhgen was built
+// without it or it is gone.
+std::filesystem::path sleef_library();
 std::filesystem::path report_assets_dir();    // uPlot.iife.min.js, uPlot.min.css, LICENSE.uPlot
 
 }  // namespace nhgen

@@ -157,12 +157,25 @@ std::string simulator_name(const std::vector<std::string>& cxx, const std::vecto
 
 fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const std::vector<EmittedFile>& files,
                          const fs::path& runtime, const fs::path& library, bool adaptive, bool quiet,
-                         const fs::path& subfolder, const std::vector<std::string>& link_after) {
+                         const fs::path& subfolder, const std::vector<std::string>& link_after_library,
+                         bool lanes) {
   const std::vector<std::string> cxx = compiler_command();
   std::vector<std::string> flags = simulator_flags(adaptive);
-  // the standard headers precompiled by nhgen's build, when this compile can use them
-  const std::vector<std::string> pch = precompiled_std_flags(cxx, flags, precompiled_std_dir());
-  flags.insert(flags.end(), pch.begin(), pch.end());
+  std::vector<std::string> link_after = link_after_library;
+  const fs::path sleef = lanes ? sleef_library() : fs::path();
+  if (!sleef.empty()) {
+    // The lanes' code needs -O3 to keep its vectors in registers (the car's
+    // sweep: 1.64 s at -O3, 2.03 s at -O1; the same doubles at any level, none
+    // reorders them). Without the precompiled header, which was built at -O1:
+    // GCC 12 crashes on it at -O3.
+    std::replace(flags.begin(), flags.end(), std::string("-O1"), std::string("-O3"));
+    flags.push_back("-DNHGEN_LANES");
+    link_after.push_back(sleef.string());
+  } else {
+    // the standard headers precompiled by nhgen's build, when this compile can use them
+    const std::vector<std::string> pch = precompiled_std_flags(cxx, flags, precompiled_std_dir());
+    flags.insert(flags.end(), pch.begin(), pch.end());
+  }
   // and the faster linker the build found for this compiler (gold: a third of ld's time)
   const std::vector<std::string> link = recorded_link_flags(cxx, precompiled_std_dir());
   flags.insert(flags.end(), link.begin(), link.end());

@@ -67,10 +67,12 @@ std::string simulator_name(const std::vector<std::string>& cxx, const std::vecto
 // `subfolder`: where code_dir's folder is inside DIR (a method's folder of
 // `run --method all`), for the binary a complete DIR already holds.
 // `link_after`: libraries linked after `library` (MPI's, for nhgen_simulator_mpi).
+// `lanes`: a sweep's simulator, its samples in SIMD lanes (-DNHGEN_LANES and
+// SLEEF), when nhgen has SLEEF (sleef_library()); else the same as without.
 std::filesystem::path build_simulator(const OutputTarget& t, const std::filesystem::path& code_dir,
                                       const std::vector<EmittedFile>& files, const std::filesystem::path& runtime_include,
                                       const std::filesystem::path& library, bool adaptive, bool quiet,
                                       const std::filesystem::path& subfolder = {},
-                                      const std::vector<std::string>& link_after = {});
+                                      const std::vector<std::string>& link_after = {}, bool lanes = false);
 
 }  // namespace nhgen

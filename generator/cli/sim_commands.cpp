@@ -138,15 +138,17 @@ fs::path write_job_code(const SimCommand& c, const MethodJob& j, const fs::path&
   return code;
 }
 
-fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, const fs::path& staged) {
+// `lanes`: a sweep's, whose samples step side by side in SIMD lanes.
+fs::path build_job(const SimCommand& c, const Prepared& p, const MethodJob& j, const fs::path& staged,
+                   bool lanes = false) {
   const fs::path code = write_job_code(c, j, staged);
   if (c.ranks > 0) {
     const MpiBuild mpi = mpi_build();
     return build_simulator(p.target, code, j.e.files, runtime_include_dir(), mpi.library, c.integrator == "adaptive",
-                           c.quiet, j.folder, mpi.link);
+                           c.quiet, j.folder, mpi.link, lanes);
   }
   return build_simulator(p.target, code, j.e.files, runtime_include_dir(), simulator_library(),
-                         c.integrator == "adaptive", c.quiet, j.folder);
+                         c.integrator == "adaptive", c.quiet, j.folder, {}, lanes);
 }
 
 // The law's equations beside its results.
@@ -330,7 +332,7 @@ int sweep_command(const SimCommand& c) {
   const int threads = c.threads > 0 ? c.threads : static_cast<int>(std::max(1u, cores / static_cast<unsigned>(ranks)));
   try {
     for (const auto& j : p.jobs) {
-      const fs::path bin = build_job(c, p, j, staged.dir());
+      const fs::path bin = build_job(c, p, j, staged.dir(), true);
       const fs::path journal = journals / (j.folder.empty() ? "sweep" : j.folder);
       std::vector<std::string> args = launcher;
       // the journal stays until DIR is complete: an interrupt after one method of

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstring>
 
 #include <kainjow/mustache.hpp>
 
@@ -37,6 +39,20 @@ std::string literal(const ex& e) {
 }
 
 std::string literal(double v) { return cpp_literal(numeric(v)); }
+
+// An emit_body text on lanes (nhgen/lanes.hpp): its locals of type V, its
+// std:: and nhgen:: calls those of nhgen::lanes, which has every function
+// cpp_printer.h prints. Only the printer's own calls have these prefixes: no
+// identifier of emitted code can (spec_identifier, generated_identifier).
+std::string on_lanes(std::string body) {
+  auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (size_t at = 0; (at = body.find(from, at)) != std::string::npos; at += to.size()) body.replace(at, from.size(), to);
+  };
+  replace_all("const double ", "const V ");
+  replace_all("nhgen::", "nhgen::lanes::");
+  replace_all("std::", "nhgen::lanes::");
+  return body;
+}
 
 class UnitEmitter {
  public:
@@ -182,10 +198,12 @@ class UnitEmitter {
     if (scaled) plant_params.push_back({scale, "plant::" + generated_identifier("perturbation_scale"), ""});
     // plant::set_draws takes the draws in SweepSpec::draws() order, as main.cpp lists them
     list drawn;
+    std::vector<std::string> drawn_names;  // the same, in order
     if (sweep)
       for (const auto& dr : sweep->draws()) {
         data dd;
-        dd.set("name", generated_identifier(dr.scale ? "perturbation_scale" : "true_" + dr.name));
+        drawn_names.push_back(generated_identifier(dr.scale ? "perturbation_scale" : "true_" + dr.name));
+        dd.set("name", drawn_names.back());
         dd.set("nominal", dr.scale ? std::string("1.0") : spec_identifier(dr.name));
         dd.set("index", std::to_string(drawn.size()));
         drawn.push_back(dd);
@@ -197,6 +215,13 @@ class UnitEmitter {
     std::vector<EmitOutput> outs;
     for (size_t i = 0; i < sys_.n(); ++i) outs.push_back({fmt::format("dx[{}]", i), pm.rhs[i]});
     d.set("rhs_body", emit_body(in, outs, "    "));
+    // the same on lanes: a draw is read from draws[] (per lane) instead of the thread's plant
+    std::vector<EmitBinding> lane_params = plant_params;
+    for (EmitBinding& b : lane_params)
+      for (size_t k = 0; k < drawn_names.size(); ++k)
+        if (b.cpp == "plant::" + drawn_names[k]) b = {b.symbol, fmt::format("draws[{}]", k), drawn_names[k]};
+    d.set("lanes_body", on_lanes(emit_body(bindings({state_, lane_params, time(sys_.time), inputs()}), outs, "    ")));
+    d.set("ndraws", std::to_string(drawn_names.size()));
     list checks;
     for (size_t i = 0; i < sys_.n(); ++i) {
       auto it = sys_.domain.find(sys_.state_names[i]);
@@ -324,8 +349,11 @@ class UnitEmitter {
     d.set("nsingular", std::to_string(nsingular));
     LatchTable latches;
     list modes;
-    for (size_t mi = 0; mi < law_.modes.size(); ++mi) modes.push_back(mode_data(mi, latches));
+    size_t npass = 1, max_guards = 0;
+    for (size_t mi = 0; mi < law_.modes.size(); ++mi) modes.push_back(mode_data(mi, latches, npass, max_guards));
     d.set("modes", modes);
+    d.set("npass", std::to_string(npass));
+    d.set("max_guards", std::to_string(max_guards));
     d.set("latches", latches.data_list());
     plan(d);
     return d;
@@ -333,7 +361,8 @@ class UnitEmitter {
 
   // Mode mi's one pass: the common definitions (stored in defs_ for the
   // latches), the guards and the outputs, so that what they share is computed once.
-  data mode_data(size_t mi, LatchTable& latches) {
+  // npass, max_guards: the most outputs and guards of a mode so far.
+  data mode_data(size_t mi, LatchTable& latches, size_t& npass, size_t& max_guards) {
     const Mode& md = law_.modes[mi];
     data m;
     m.set("index", std::to_string(mi));
@@ -356,6 +385,16 @@ class UnitEmitter {
     m.set("nguards", std::to_string(pass.nguards));
     m.set("transitions", trs);
     m.set("body", emit_body(controller_inputs(), pass.definitions, outs, "      "));
+    // the same pass on lanes: every output into o[], the controller's members from arrays
+    std::vector<EmitOutput> lane_outs;
+    for (size_t i = 0; i < pass.outputs.size(); ++i) lane_outs.push_back({fmt::format("o[{}]", i), pass.outputs[i]});
+    std::vector<EmitBinding> lane_in = controller_inputs();
+    for (EmitBinding& b : lane_in)
+      for (const char* member : {"internal_[", "latched_["})
+        if (b.cpp.rfind(member, 0) == 0) b.cpp = std::string(member).substr(0, std::strlen(member) - 2) + b.cpp.substr(std::strlen(member) - 1);
+    m.set("lanes_body", on_lanes(emit_body(lane_in, pass.definitions, lane_outs, "    ")));
+    npass = std::max(npass, pass.outputs.size());
+    max_guards = std::max(max_guards, pass.nguards);
     return m;
   }
 

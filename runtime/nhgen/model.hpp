@@ -32,6 +32,15 @@ template <class C>
 struct has_controller_margin<C, std::void_t<decltype(std::declval<const C&>().singular_margin())>>
     : std::true_type {};
 
+// controller::step_with_pass(t, x, u, pass) when its first pass can come from
+// lanes (generated controllers; nhgen/simulate_lanes.hpp).
+template <class C, class = void>
+struct has_step_with_pass : std::false_type {};
+template <class C>
+struct has_step_with_pass<C, std::void_t<decltype(std::declval<C&>().step_with_pass(
+                                 0.0, std::declval<const double*>(), std::declval<double*>(),
+                                 std::declval<const double*>()))>> : std::true_type {};
+
 // meta::target when the model has one (generated ones do), else the origin.
 template <class M, class = void>
 struct has_target : std::false_type {};

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <utility>
 
 // Standard library only: the adaptive integrator (Boost.Odeint) is
 // nhgen_odeint/adaptive.hpp, included by a generated main.cpp only when it is
@@ -155,98 +156,147 @@ struct LoopReference {
   }
 };
 
-/// The loop, written once for any integrator with
-/// `bool advance(t, dt, x, u)`, `accepted_steps()`, `rejected_steps()`.
+/// One closed-loop run between its integrations: the state, the controller,
+/// the checks and the running sums of the loop below, so that the scalar loop
+/// and the lane loop (simulate_lanes.hpp, W runs side by side, their plants
+/// integrated together) run the same code per run.
 ///
-/// Per sample k = 0..N (t_k = k dt, computed, not accumulated):
+/// Per sample k = 0..N (t_k = k dt, computed, not accumulated), before_integration(k):
 ///   1. check x_k: finite (else abort), in the domain (else abort), distance to
 ///      the singular set (first approach is an event; dt counted while near);
 ///      |x_k| against the success radius (for the settling time);
 ///   2. k = N: done. Otherwise u_k = controller.step(t_k, x_k), checked finite,
 ///      then saturated at the model's input limits (the plant gets what the actuator gives);
-///   3. metrics of u_k, log row, integrate x over [t_k, t_k+1] with u_k held.
+///   3. metrics of u_k, log row; then the caller integrates x over [t_k, t_k+1] with u_k held.
 /// A controller with singular_margin() is stepped before 1's margin is read
 /// from it (the same x_k; a step changes only the controller).
-/// No heap, no virtual call (unless a logger is given), no std::function.
-template <class Model, class Integ>
-RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptions& opt, Logger* log,
-                   Integ& integ) {
+/// No heap (but the events), no virtual call (unless a logger is given), no std::function.
+template <class Model>
+class ClosedLoop {
   using T = model_traits<Model>;
   using M = typename T::meta;
   using P = typename T::plant;
-  const double dt = M::dt;
-  const long long N = period_count<Model>(opt);
-  const double r2 = M::success_radius * M::success_radius;
-  const double thr = M::singular_threshold;
-  const long long stride = opt.log_stride < 1 ? 1 : opt.log_stride;
 
-  RunResult res;
-  res.initial_condition.assign(x0.begin(), x0.end());
-  typename T::state x = x0;
-  typename T::input u{}, u_prev{};
-  typename T::chained z{};
-  typename T::controller ctl;
-  ctl.reset(0.0, x.data());
+ public:
+  typename T::state x;
+  typename T::input u{};
 
-  auto event = [&](EventKind kind, double t) {
-    res.events.push_back(Event{t, kind, std::vector<double>(x.begin(), x.end())});
-    if (aborts(kind)) res.abort_reason = kind;
-  };
-  auto log_row = [&](double t) {
-    if constexpr (T::nz > 0) Model::transform::to_chained(x.data(), z.data());
-    log->row(t, x.data(), z.data(), u.data(), ctl.monitors(), ctl.mode());
-  };
+  ClosedLoop(const typename T::state& x0, const SimOptions& opt, Logger* log)
+      : x(x0), N_(period_count<Model>(opt)), stride_(opt.log_stride < 1 ? 1 : opt.log_stride), log_(log) {
+    res_.initial_condition.assign(x0.begin(), x0.end());
+    ctl_.reset(0.0, x.data());
+  }
 
-  LoopReference<Model> ref;
-  RunMetrics mt;
-  long long k = 0;
-  double t = 0;
-  for (;; ++k) {
-    t = static_cast<double>(k) * dt;
-    if (const auto stop = stop_before_step<P>(x, ref.ok)) {
-      event(*stop, t);
-      break;
+  /// Time of the sample the run is at (of its end, once it has ended).
+  double t() const noexcept { return t_; }
+
+  /// The controller, as it is between steps.
+  const typename T::controller& controller() const noexcept { return ctl_; }
+
+  /// Sample k's checks, step and metrics: true when x is to be integrated over
+  /// [t_k, t_k+1] with u held, false when the run ends at k. pass: the
+  /// controller's first pass at (t_k, x_k), computed in lanes
+  /// (simulate_lanes.hpp; controller::step_with_pass), or null.
+  bool before_integration(long long k, const double* pass = nullptr) noexcept {
+    k_ = k;
+    t_ = static_cast<double>(k) * M::dt;
+    if (const auto stop = stop_before_step<P>(x, ref_.ok)) {
+      event(*stop);
+      return false;
     }
     // A controller that computes the margin with its step (sharing the law's
     // trigonometry) steps first; the last sample k = N has no step.
-    const bool step_first = has_controller_margin<typename T::controller>::value && k < N;
-    if (step_first) ctl.step(t, x.data(), u.data());
-    const double margin = step_first ? controller_margin(ctl) : P::singular_margin(x.data());
-    const bool near = margin < thr;
-    if (near && !mt.was_near) event(EventKind::near_singular, t);
-    mt.state(margin, near, ref.dist2(x), r2, ref.tracking, k);
-    if (k == N) break;
-    if (near) ++mt.near_count;
+    const bool step_first = has_controller_margin<typename T::controller>::value && k < N_;
+    if (step_first) step(pass);
+    const double margin = step_first ? controller_margin(ctl_) : P::singular_margin(x.data());
+    const bool near = margin < M::singular_threshold;
+    if (near && !mt_.was_near) event(EventKind::near_singular);
+    mt_.state(margin, near, ref_.dist2(x), M::success_radius * M::success_radius, ref_.tracking, k);
+    if (k == N_) return false;
+    if (near) ++mt_.near_count;
 
-    if (!step_first) ctl.step(t, x.data(), u.data());
+    if (!step_first) step(pass);
     if (!all_finite(u)) {
-      event(EventKind::nonfinite_input, t);
-      break;
+      event(EventKind::nonfinite_input);
+      return false;
     }
     const int at_limit = saturate<M>(u);  // the plant gets what the actuator gives
-    mt.input(u, u_prev, at_limit, k);
-    u_prev = u;
-    if (log && k % stride == 0) log_row(t);
+    mt_.input(u, u_prev_, at_limit, k);
+    u_prev_ = u;
+    if (log_ && k % stride_ == 0) log_row();
+    ref_.advance(static_cast<double>(k + 1) * M::dt);
+    return true;
+  }
 
-    ref.advance(static_cast<double>(k + 1) * dt);
-    if (!integ.advance(t, dt, x, u)) {
-      ++k;  // x is somewhere inside the period; report it at its end
-      t = static_cast<double>(k) * dt;
-      event(EventKind::integrator_failure, t);
+  /// The integration of period k failed: x is somewhere inside the period; it is reported at its end.
+  void integration_failed() {
+    ++k_;
+    t_ = static_cast<double>(k_) * M::dt;
+    event(EventKind::integrator_failure);
+  }
+
+  /// The result, once before_integration returned false or the integration failed.
+  RunResult finish(long long integrator_steps, long long rejected_steps) {
+    if (log_) log_row();
+    res_.t_end = t_;
+    res_.steps = std::min(k_, N_);
+    res_.integrator_steps = integrator_steps;
+    res_.rejected_steps = rejected_steps;
+    res_.final_state.assign(x.begin(), x.end());
+    res_.final_norm = std::sqrt(ref_.dist2(x));
+    res_.final_mode = ctl_.mode();
+    mt_.finish(res_, M::dt, M::success_radius, ref_.tracking, ref_.xd);
+    return std::move(res_);
+  }
+
+ private:
+  long long N_;
+  long long stride_;
+  Logger* log_;
+  RunResult res_;
+  typename T::input u_prev_{};
+  typename T::chained z_{};
+  typename T::controller ctl_;
+  LoopReference<Model> ref_;
+  RunMetrics mt_;
+  long long k_ = 0;
+  double t_ = 0;
+
+  void step(const double* pass) noexcept {
+    if constexpr (has_step_with_pass<typename T::controller>::value) {
+      if (pass) {
+        ctl_.step_with_pass(t_, x.data(), u.data(), pass);
+        return;
+      }
+    }
+    (void)pass;
+    ctl_.step(t_, x.data(), u.data());
+  }
+  void event(EventKind kind) {
+    res_.events.push_back(Event{t_, kind, std::vector<double>(x.begin(), x.end())});
+    if (aborts(kind)) res_.abort_reason = kind;
+  }
+  void log_row() {
+    if constexpr (T::nz > 0) Model::transform::to_chained(x.data(), z_.data());
+    log_->row(t_, x.data(), z_.data(), u.data(), ctl_.monitors(), ctl_.mode());
+  }
+};
+
+/// The loop, written once for any integrator with
+/// `bool advance(t, dt, x, u)`, `accepted_steps()`, `rejected_steps()`:
+/// ClosedLoop's samples, the plant integrated between them.
+template <class Model, class Integ>
+RunResult run_loop(const typename model_traits<Model>::state& x0, const SimOptions& opt, Logger* log,
+                   Integ& integ) {
+  ClosedLoop<Model> run(x0, opt, log);
+  for (long long k = 0;; ++k) {
+    if (!run.before_integration(k)) break;
+    if (!integ.advance(run.t(), model_traits<Model>::meta::dt, run.x, run.u)) {
+      run.integration_failed();
       break;
     }
   }
-  if (log) log_row(t);
-
-  res.t_end = t;
-  res.steps = std::min(k, N);
-  res.integrator_steps = integ.accepted_steps();
-  res.rejected_steps = integ.rejected_steps();
-  res.final_state.assign(x.begin(), x.end());
-  res.final_norm = std::sqrt(ref.dist2(x));
-  res.final_mode = ctl.mode();
-  mt.finish(res, dt, M::success_radius, ref.tracking, ref.xd);
-  return res;
+  return run.finish(integ.accepted_steps(), integ.rejected_steps());
 }
 
 }  // namespace detail

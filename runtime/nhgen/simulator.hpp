@@ -40,11 +40,25 @@ struct ModelInfo {
 /// One closed-loop run from x0 (nx values), as simulate<Model>: logging is off when log is null.
 using SimulateFn = RunResult (*)(const double* x0, const SimOptions& opt, Logger* log);
 
+/// Up to `width` RK4 runs at once (nhgen/simulate_lanes.hpp): x0 holds count
+/// states, draws count rows of the plant's draws; out gets count results, each
+/// the RunResult of simulate() from that state but for the ulps of the lanes' math.
+using SimulateLanesFn = void (*)(const double* x0, const double* draws, int count, const SimOptions& opt,
+                                 RunResult* out);
+/// The model's lane kernel for this CPU; width 0: none (sweeps run one sample at a time).
+struct LaneKernel {
+  int width = 0;
+  const char* isa = "";  // "AVX-512", "AVX2"
+  SimulateLanesFn run = nullptr;
+  int ndraws = 0;  // values per row of draws (the plant's)
+};
+
 /// A compiled model as the application sees it.
 struct CompiledModel {
   ModelInfo info;
   SimulateFn rk4 = nullptr;       // the RK4 closed loop
   SimulateFn adaptive = nullptr;  // the Dormand-Prince one; null when built without it (NHGEN_NO_ODEINT)
+  LaneKernel lanes;               // RK4 runs side by side in SIMD lanes (a sweep's simulator, -DNHGEN_LANES)
   bool reentrant = true;          // runs may go on several threads at once (nhgen's in-process model: one at a time)
 
   /// One run with opt.integrator; std::invalid_argument when that integrator was not compiled in.

@@ -82,8 +82,11 @@ inline void sample_point(std::uint64_t seed, std::uint64_t i, const SweepSpace& 
 /// Samples per chunk, the unit of work, of streaming and of resuming: a
 /// function of the sample count alone, so a sweep resumed on another layout
 /// finds the same chunks. Chunk k is the indices [k C, min(n, (k + 1) C)).
+/// C is a multiple of 8, the widest SIMD lane count, so that a chunk is whole
+/// batches of lanes (simulate_lanes.hpp), and at most 256, with at least 4096
+/// chunks where the samples allow, for the threads and ranks to share.
 inline long long sweep_chunk_size(long long samples) noexcept {
-  return std::max(1LL, std::min(256LL, samples / 4096));
+  return 8 * std::max(1LL, std::min(32LL, samples / (8 * 4096)));
 }
 
 class ChunkDealer;
@@ -92,6 +95,7 @@ struct SweepOptions {
   long long samples = 1000;
   std::uint64_t seed = 1;
   int threads = 0;              // 0: std::thread::hardware_concurrency()
+  bool lanes = true;            // RK4 samples side by side in the model's SIMD lanes, when it has a kernel
   SimOptions sim;               // logging is never used in a sweep
   bool progress = true;         // a bar on stderr, only when stderr is a terminal
   std::size_t max_failures = 100;  // failures listed (the lowest indices); all are counted
@@ -177,6 +181,7 @@ struct SweepResult {
   long long steps_total = 0;     // controller periods, all runs
   double wall_seconds = 0;       // not deterministic: not in sweep.json
   int threads = 0;               // likewise
+  LaneKernel lanes;              // the lanes the samples ran in (width 0: one at a time); likewise
 };
 
 /// Receives each finished chunk's samples (a SweepJournal streams them to disk).
@@ -220,6 +225,10 @@ int worker_count(int asked, std::size_t jobs);
 /// asked for is not compiled in). runtime/simulator/src/sweep.cpp.
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
                             SweepSink* sink, int* threads_used = nullptr);
+
+/// The lanes run_sweep_chunks runs the samples in: the model's kernel when
+/// opt.lanes, the integrator is RK4 and the kernel takes the space's draws; else none.
+LaneKernel sweep_lanes(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt);
 
 /// The result a whole sweep's tally describes.
 SweepResult sweep_result(const SweepTally& t, const SweepSpace& space, const SweepOptions& opt);

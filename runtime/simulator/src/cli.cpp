@@ -9,12 +9,14 @@
 //       the runs on T threads (default: one per hardware thread), reported in order;
 //       the CSV logs every K-th period (default: 1, or more to stay within max_csv_rows rows, csv.hpp)
 //   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
-//             [--resume] [--journal J] [--keep-journal] [--integrator ...] [--substeps S]
+//             [--resume] [--journal J] [--keep-journal] [--no-lanes] [--integrator ...] [--substeps S]
 //             [--abs-tol A] [--rel-tol R] [--t-final T]
 //       Monte Carlo over the compiled-in box and draws: DIR/sweep.json, DIR/sweep_samples.csv (one
 //       row per sample, streamed to the journal J, default DIR/sweep.journal, as chunks finish),
 //       success rate and CI on stdout. --resume goes on from the journal of an interrupted sweep;
 //       --keep-journal leaves a finished sweep's journal (a resume then runs nothing again).
+//       RK4 samples run side by side in SIMD lanes when the simulator has a lane kernel for this
+//       CPU (nhgen/simulate_lanes.hpp: AVX-512 8, AVX2 4); --no-lanes runs them one at a time.
 //       Linked with nhgen_simulator_mpi and started by mpirun or srun, the ranks share the
 //       samples (rank 0 deals the chunks as the ranks ask), each with T threads; DIR must be on a file
 //       system every rank sees.
@@ -64,7 +66,7 @@ const char* usage_text() {
   return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--threads T]\n"
          "                 [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M]\n"
-         "                 [--no-progress] [--resume] [--journal J] [--keep-journal]\n"
+         "                 [--no-progress] [--resume] [--journal J] [--keep-journal] [--no-lanes]\n"
          "                 [--integrator rk4|adaptive]\n"
          "                 [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim bench [--repeat R] [--integrator rk4|adaptive] [--substeps S]\n"
@@ -114,6 +116,7 @@ struct Args {
   bool progress = true;
   bool resume = false;
   bool keep_journal = false;
+  bool lanes = true;
   std::string journal;
   long long repeat = 10;
 };
@@ -127,7 +130,7 @@ bool option_allowed(const std::string& command, std::string_view opt) {
   if (command == "sweep")
     return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
            opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal" ||
-           opt == "--keep-journal";
+           opt == "--keep-journal" || opt == "--no-lanes";
   return opt == "--repeat";
 }
 
@@ -189,10 +192,11 @@ Args parse_args(int argc, char** argv) {
       return a;
     }
     if (!option_allowed(a.command, opt)) throw UsageError{"unknown option '" + opt + "' for 'sim " + a.command + "'"};
-    if (opt == "--no-progress" || opt == "--resume" || opt == "--keep-journal") {
+    if (opt == "--no-progress" || opt == "--resume" || opt == "--keep-journal" || opt == "--no-lanes") {
       if (has_val) throw UsageError{opt + " takes no value"};
       if (opt == "--resume") a.resume = true;
       else if (opt == "--keep-journal") a.keep_journal = true;
+      else if (opt == "--no-lanes") a.lanes = false;
       else a.progress = false;
       continue;
     }
@@ -431,6 +435,7 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, Proce
   so.samples = a.samples > 0 ? a.samples : cfg.samples;
   so.seed = a.seed_given ? a.seed : cfg.seed;
   so.threads = a.threads;
+  so.lanes = a.lanes;
   so.sim = a.sim;
   so.progress = a.progress;
   so.max_failures = static_cast<std::size_t>(a.max_failures);
@@ -476,7 +481,10 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, Proce
   std::printf("success rate %.4f (%lld/%lld), 95%% CI [%.4f, %.4f]; seed %llu, ", s.success_rate, s.successes,
               s.samples, s.ci95.lo, s.ci95.hi, static_cast<unsigned long long>(s.seed));
   if (group.size() > 1) std::printf("%d ranks x ", group.size());
-  std::printf("%d threads, %.2f s", threads, wall);
+  std::printf("%d threads", threads);
+  if (const LaneKernel lanes = sweep_lanes(m, space, so); lanes.width > 1)
+    std::printf(" x %d lanes (%s)", lanes.width, lanes.isa);
+  std::printf(", %.2f s", wall);
   if (prior.samples > 0) std::printf(" (%lld samples resumed)", prior.samples);
   std::printf("\n");
   return exit_ok;

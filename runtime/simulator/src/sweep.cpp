@@ -169,6 +169,13 @@ int worker_count(int asked, std::size_t jobs) {
   return static_cast<int>(std::max<long long>(1, std::min<long long>(std::max(threads, 1), static_cast<long long>(jobs))));
 }
 
+LaneKernel sweep_lanes(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt) {
+  const LaneKernel& k = model.lanes;
+  const bool usable = opt.lanes && k.run && k.width > 1 && opt.sim.integrator == Integrator::rk4 &&
+                      static_cast<std::size_t>(k.ndraws) == space.draws.size();
+  return usable ? k : LaneKernel{};
+}
+
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
                             SweepSink* sink, int* threads_used) {
   using Clock = std::chrono::steady_clock;
@@ -210,18 +217,32 @@ SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space,
     return t < todo.size() ? todo[t] : -1;
   };
 
+  const LaneKernel lanes = sweep_lanes(model, space, opt);
+  const long long width = std::max(1, lanes.width);  // samples per call
   auto worker = [&](SweepTally& tally) {
     try {
-      std::vector<double> x0(nx), draws(space.draws.size());
+      const std::size_t nd = space.draws.size(), w = static_cast<std::size_t>(width);
+      std::vector<double> x0(nx * w), draws(std::max<std::size_t>(nd * w, 1));
+      std::vector<RunResult> results(w);
       std::vector<SweepSample> samples;
       for (long long k; (k = take()) >= 0;) {
         const long long begin = k * chunk, end = std::min(n, begin + chunk);
         samples.clear();
-        for (long long i = begin; i < end; ++i) {
-          sample_point(opt.seed, static_cast<std::uint64_t>(i), space, x0.data(), draws.data());
-          if (opt.set_draws) opt.set_draws(draws.data());  // this thread's plant
-          samples.push_back(sample_of(model.simulate(x0.data(), sim)));
-          tally.add(i, samples.back());
+        for (long long i = begin; i < end; i += width) {
+          const int count = static_cast<int>(std::min(width, end - i));
+          for (int l = 0; l < count; ++l)
+            sample_point(opt.seed, static_cast<std::uint64_t>(i + l), space, &x0[static_cast<std::size_t>(l) * nx],
+                         &draws[static_cast<std::size_t>(l) * nd]);
+          if (lanes.run) {
+            lanes.run(x0.data(), draws.data(), count, sim, results.data());
+          } else {
+            if (opt.set_draws) opt.set_draws(draws.data());  // this thread's plant
+            results[0] = model.simulate(x0.data(), sim);
+          }
+          for (int l = 0; l < count; ++l) {
+            samples.push_back(sample_of(results[static_cast<std::size_t>(l)]));
+            tally.add(i + l, samples.back());
+          }
         }
         if (sink) sink->write(k, begin, samples);
         done.fetch_add(end - begin, std::memory_order_relaxed);
@@ -292,6 +313,7 @@ SweepResult sweep(const CompiledModel& model, const std::vector<double>& lo, con
   const SweepTally t = run_sweep_chunks(model, space, opt, nullptr, &threads);
   SweepResult r = sweep_result(t, space, opt);
   r.threads = threads;
+  r.lanes = sweep_lanes(model, space, opt);
   r.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
