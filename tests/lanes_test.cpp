@@ -61,6 +61,12 @@ NHGEN_LANES_INLINE void check_all() {
   EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return sin(x); }, [](double x) { return std::sin(x); }), 2);
   EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return cos(x); }, [](double x) { return std::cos(x); }), 2);
   EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return tan(x); }, [](double x) { return std::tan(x); }), 2);
+  EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return sincos(x).sin; },
+                     [](double x) { return std::sin(x); }),
+            2);
+  EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return sincos(x).cos; },
+                     [](double x) { return std::cos(x); }),
+            2);
   EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return atan(x); }, [](double x) { return std::atan(x); }), 2);
   EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return exp(x); }, [](double x) { return std::exp(x); }), 2);
   EXPECT_LE(worst<W>([](Lanes<W> x) __attribute__((always_inline)) { return tanh(x); }, [](double x) { return std::tanh(x); }), 2);

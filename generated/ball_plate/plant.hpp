@@ -56,9 +56,10 @@ struct plant {
     const V s_psi = x[4];
     const V s_u1 = u[0];
     const V s_u2 = u[1];
-    const V tmp0 = nhgen::lanes::cos(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.cos;
     const V tmp1 = s_u1*tmp0;
-    const V tmp2 = nhgen::lanes::sin(s_psi);
+    const V tmp2 = sc_s_psi.sin;
     const V tmp3 = s_u2*tmp2;
     const V tmp4 = tmp1 + tmp3;
     const V tmp5 = nhgen::lanes::cos(s_theta);

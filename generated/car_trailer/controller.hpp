@@ -21,20 +21,25 @@ namespace nhgen_gen::car_trailer {
 class controller {
  public:
   static constexpr int ni = 0, nl = 6;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
 
     mode_ = 0;
     mon_.fill(0.0);
-    std::array<double, nl + 1> nl_ = latched_;
-    plan(t, x, nl_, mode_);
-    latched_ = nl_;
+    if (plan_now) {
+      std::array<double, nl + 1> nl_ = latched_;
+      plan(t, x, nl_, mode_);
+      latched_ = nl_;
+    }
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -137,22 +142,25 @@ class controller {
     const V g_travel = latched[3];
     const V g_m_pre = latched[4];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const auto sc_s_theta1 = nhgen::lanes::sincos(s_theta1);
+    const V tmp0 = sc_s_theta1.cos;
     const V tmp1 = tmp0*tmp0;
     const V tmp2 = tmp1*tmp1;
     const V tmp3 = tmp0*tmp2;
-    const V tmp4 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp4 = sc_s_phi.cos;
     const V tmp5 = plant::s_L*tmp4;
     const V tmp6 = s_theta0 - s_theta1;
-    const V tmp7 = nhgen::lanes::sin(tmp6);
+    const auto sc_tmp6 = nhgen::lanes::sincos(tmp6);
+    const V tmp7 = sc_tmp6.sin;
     const V tmp8 = tmp0*tmp7;
     const V tmp9 = tmp5*tmp8;
     const V tmp10 = tmp7*tmp7;
-    const V tmp11 = nhgen::lanes::cos(tmp6);
-    const V tmp12 = nhgen::lanes::sin(s_theta1);
+    const V tmp11 = sc_tmp6.cos;
+    const V tmp12 = sc_s_theta1.sin;
     const V tmp13 = tmp11*tmp12;
     const V tmp14 = tmp5*tmp10*tmp13;
-    const V tmp15 = nhgen::lanes::sin(s_phi);
+    const V tmp15 = sc_s_phi.sin;
     const V tmp16 = plant::s_d1*tmp15;
     const V tmp17 = tmp0*tmp16;
     const V tmp18 = tmp9 - 3.0*tmp14 - tmp17;
@@ -386,22 +394,25 @@ class controller {
     const V s_theta0 = x[3];
     const V s_theta1 = x[4];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const auto sc_s_theta1 = nhgen::lanes::sincos(s_theta1);
+    const V tmp0 = sc_s_theta1.cos;
     const V tmp1 = tmp0*tmp0;
     const V tmp2 = tmp1*tmp1;
     const V tmp3 = tmp0*tmp2;
-    const V tmp4 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp4 = sc_s_phi.cos;
     const V tmp5 = plant::s_L*tmp4;
     const V tmp6 = s_theta0 - s_theta1;
-    const V tmp7 = nhgen::lanes::sin(tmp6);
+    const auto sc_tmp6 = nhgen::lanes::sincos(tmp6);
+    const V tmp7 = sc_tmp6.sin;
     const V tmp8 = tmp0*tmp7;
     const V tmp9 = tmp5*tmp8;
     const V tmp10 = tmp7*tmp7;
-    const V tmp11 = nhgen::lanes::cos(tmp6);
-    const V tmp12 = nhgen::lanes::sin(s_theta1);
+    const V tmp11 = sc_tmp6.cos;
+    const V tmp12 = sc_s_theta1.sin;
     const V tmp13 = tmp11*tmp12;
     const V tmp14 = tmp5*tmp10*tmp13;
-    const V tmp15 = nhgen::lanes::sin(s_phi);
+    const V tmp15 = sc_s_phi.sin;
     const V tmp16 = plant::s_d1*tmp15;
     const V tmp17 = tmp0*tmp16;
     const V tmp18 = tmp9 - 3.0*tmp14 - tmp17;
@@ -628,20 +639,23 @@ class controller {
     const V s_theta0 = x[3];
     const V s_theta1 = x[4];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const auto sc_s_theta1 = nhgen::lanes::sincos(s_theta1);
+    const V tmp0 = sc_s_theta1.cos;
     const V tmp1 = tmp0*tmp0;
     const V tmp2 = tmp1*tmp1;
     const V tmp3 = tmp0*tmp2;
     const V tmp4 = s_theta0 - s_theta1;
-    const V tmp5 = nhgen::lanes::sin(tmp4);
-    const V tmp6 = nhgen::lanes::cos(s_phi);
+    const auto sc_tmp4 = nhgen::lanes::sincos(tmp4);
+    const V tmp5 = sc_tmp4.sin;
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp6 = sc_s_phi.cos;
     const V tmp7 = plant::s_L*tmp6;
     const V tmp8 = tmp0*tmp5*tmp7;
-    const V tmp9 = nhgen::lanes::cos(tmp4);
-    const V tmp10 = nhgen::lanes::sin(s_theta1);
+    const V tmp9 = sc_tmp4.cos;
+    const V tmp10 = sc_s_theta1.sin;
     const V tmp11 = tmp5*tmp5;
     const V tmp12 = tmp7*tmp9*tmp10*tmp11;
-    const V tmp13 = nhgen::lanes::sin(s_phi);
+    const V tmp13 = sc_s_phi.sin;
     const V tmp14 = plant::s_d1*tmp0*tmp13;
     const V tmp15 = tmp8 - 3.0*tmp12 - tmp14;
     const V tmp16 = plant::s_d1*plant::s_d1;
@@ -1096,6 +1110,62 @@ class controller {
     dx[4] = tmp10;
 
   }
+
+ public:
+  // plan() and predict() in parts, for a sweep's lanes, which predict their
+  // samples' candidates side by side (nhgen/simulate_lanes.hpp, plan_lanes):
+  // the same candidates in the same order, each prediction's steps as predict's.
+  static constexpr int settled_mode = 2, candidates = ncandidates;
+  static constexpr double period = 0.001, prediction_horizon = horizon;
+  void plan_candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    candidate(q, t, x, nl_);
+  }
+  // the controller predict() steps for `tried` from mode `target`
+  controller predictor(const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    return c;
+  }
+  // a prediction has lasted once its controller re-planned or settled
+  bool prediction_over() const { return replanned_ || mode_ == settled_mode; }
+  void set_latched(const std::array<double, nl + 1>& v) { latched_ = v; }
+  // the input a prediction integrates with
+  static void prediction_input(double* u) {
+    (void)u;
+  }
+#if NHGEN_HAS_LANES
+  template <class V>
+  NHGEN_LANES_INLINE static void model_rhs_lanes(const V& t, const V* x, const V* u, V* dx) {
+    (void)t;
+    (void)u;
+    const V s_phi = x[2];
+    const V s_theta0 = x[3];
+    const V s_theta1 = x[4];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const auto sc_s_theta1 = nhgen::lanes::sincos(s_theta1);
+    const V tmp0 = sc_s_theta1.cos;
+    const V tmp1 = s_theta0 - s_theta1;
+    const auto sc_tmp1 = nhgen::lanes::sincos(tmp1);
+    const V tmp2 = sc_tmp1.cos;
+    const V tmp3 = s_u1*tmp2;
+    const V tmp4 = tmp0*tmp3;
+    const V tmp5 = sc_s_theta1.sin;
+    const V tmp6 = tmp3*tmp5;
+    const V tmp7 = nhgen::lanes::tan(s_phi);
+    const V tmp8 = s_u1*tmp7/plant::s_L;
+    const V tmp9 = sc_tmp1.sin;
+    const V tmp10 = s_u1*tmp9/plant::s_d1;
+    dx[0] = tmp4;
+    dx[1] = tmp6;
+    dx[2] = s_u2;
+    dx[3] = tmp8;
+    dx[4] = tmp10;
+
+  }
+#endif
 };
 
 }  // namespace nhgen_gen::car_trailer

@@ -55,16 +55,18 @@ struct plant {
     const V s_theta1 = x[4];
     const V s_u1 = u[0];
     const V s_u2 = u[1];
-    const V tmp0 = nhgen::lanes::cos(s_theta1);
+    const auto sc_s_theta1 = nhgen::lanes::sincos(s_theta1);
+    const V tmp0 = sc_s_theta1.cos;
     const V tmp1 = s_theta0 - s_theta1;
-    const V tmp2 = nhgen::lanes::cos(tmp1);
+    const auto sc_tmp1 = nhgen::lanes::sincos(tmp1);
+    const V tmp2 = sc_tmp1.cos;
     const V tmp3 = s_u1*tmp2;
     const V tmp4 = tmp0*tmp3;
-    const V tmp5 = nhgen::lanes::sin(s_theta1);
+    const V tmp5 = sc_s_theta1.sin;
     const V tmp6 = tmp3*tmp5;
     const V tmp7 = nhgen::lanes::tan(s_phi);
     const V tmp8 = s_u1*tmp7/plant::s_L;
-    const V tmp9 = nhgen::lanes::sin(tmp1);
+    const V tmp9 = sc_tmp1.sin;
     const V tmp10 = s_u1*tmp9/plant::s_d1;
     dx[0] = tmp4;
     dx[1] = tmp6;
@@ -72,6 +74,24 @@ struct plant {
     dx[3] = tmp8;
     dx[4] = tmp10;
 
+  }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 5;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_phi = x[2];
+    const V s_theta0 = x[3];
+    const V s_theta1 = x[4];
+    const V tmp0 = s_theta0 - s_theta1;
+    const V tmp1 = nhgen::lanes::cos(tmp0);
+    const V tmp2 = nhgen::lanes::cos(s_theta1);
+    const V tmp3 = nhgen::lanes::cos(s_phi);
+    f[0] = tmp1;
+    f[1] = tmp2;
+    f[2] = tmp3;
+    f[3] = plant::s_L;
+    f[4] = plant::s_d1;
   }
 #endif
   // inside the spec's open domain box

@@ -21,11 +21,14 @@ namespace nhgen_gen::car_waypoints {
 class controller {
  public:
   static constexpr int ni = 0, nl = 0;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
@@ -122,14 +125,16 @@ class controller {
     const V s_theta = x[2];
     const V s_phi = x[3];
     const V s_t = t;
-    const V tmp0 = nhgen::lanes::cos(s_phi);
-    const V tmp1 = nhgen::lanes::sin(s_phi);
-    const V tmp2 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp0 = sc_s_phi.cos;
+    const V tmp1 = sc_s_phi.sin;
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp2 = sc_s_theta.cos;
     const V tmp3 = tmp2*tmp2;
     const V tmp4 = tmp2*tmp3;
     const V tmp5 = plant::s_l*tmp4;
     const V tmp6 = tmp1/(tmp0*tmp5);
-    const V tmp7 = nhgen::lanes::sin(s_theta);
+    const V tmp7 = sc_s_theta.sin;
     const V tmp8 = tmp7/tmp2;
     const V tmp9 = s_x - s_t;
     const V tmp10 = s_t - 2.0;

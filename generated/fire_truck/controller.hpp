@@ -21,20 +21,25 @@ namespace nhgen_gen::fire_truck {
 class controller {
  public:
   static constexpr int ni = 0, nl = 6;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
 
     mode_ = 0;
     mon_.fill(0.0);
-    std::array<double, nl + 1> nl_ = latched_;
-    plan(t, x, nl_, mode_);
-    latched_ = nl_;
+    if (plan_now) {
+      std::array<double, nl + 1> nl_ = latched_;
+      plan(t, x, nl_, mode_);
+      latched_ = nl_;
+    }
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -139,17 +144,20 @@ class controller {
     const V g_m_pre = latched[4];
     const V g_pre_phase = latched[5];
     const V tmp0 = s_x3 - s_x4 + s_x5;
-    const V tmp1 = nhgen::lanes::sin(tmp0);
-    const V tmp2 = nhgen::lanes::cos(s_x4);
+    const auto sc_tmp0 = nhgen::lanes::sincos(tmp0);
+    const V tmp1 = sc_tmp0.sin;
+    const auto sc_s_x4 = nhgen::lanes::sincos(s_x4);
+    const V tmp2 = sc_s_x4.cos;
     const V tmp3 = nhgen::lanes::cos(s_x3);
     const V tmp4 = tmp2*tmp3;
     const V tmp5 = -tmp1/tmp4;
-    const V tmp6 = nhgen::lanes::cos(s_x2);
-    const V tmp7 = nhgen::lanes::sin(s_x2);
+    const auto sc_s_x2 = nhgen::lanes::sincos(s_x2);
+    const V tmp6 = sc_s_x2.cos;
+    const V tmp7 = sc_s_x2.sin;
     const V tmp8 = tmp2*tmp2;
     const V tmp9 = tmp2*tmp8;
     const V tmp10 = tmp7/(tmp6*tmp9);
-    const V tmp11 = nhgen::lanes::sin(s_x4);
+    const V tmp11 = sc_s_x4.sin;
     const V tmp12 = tmp11/tmp2;
     const V tmp13 = s_x1*g_dir;
     const V tmp14 = -g_c + tmp13;
@@ -166,7 +174,7 @@ class controller {
     const V tmp25 = tmp7*tmp7;
     const V tmp26 = tmp11*tmp16*tmp25/tmp8;
     const V tmp27 = -tmp24 - 3.0*tmp26;
-    const V tmp28 = nhgen::lanes::cos(tmp0);
+    const V tmp28 = sc_tmp0.cos;
     const V tmp29 = tmp4*tmp7*tmp28;
     const V tmp30 = tmp1*tmp3*tmp7*tmp11;
     const V tmp31 = tmp1*tmp2*tmp6*tmp28;
@@ -340,17 +348,20 @@ class controller {
     const V s_x6 = x[5];
     const V g_pre_phase = latched[5];
     const V tmp0 = s_x3 - s_x4 + s_x5;
-    const V tmp1 = nhgen::lanes::sin(tmp0);
-    const V tmp2 = nhgen::lanes::cos(s_x4);
+    const auto sc_tmp0 = nhgen::lanes::sincos(tmp0);
+    const V tmp1 = sc_tmp0.sin;
+    const auto sc_s_x4 = nhgen::lanes::sincos(s_x4);
+    const V tmp2 = sc_s_x4.cos;
     const V tmp3 = nhgen::lanes::cos(s_x3);
     const V tmp4 = tmp2*tmp3;
     const V tmp5 = -tmp1/tmp4;
-    const V tmp6 = nhgen::lanes::cos(s_x2);
-    const V tmp7 = nhgen::lanes::sin(s_x2);
+    const auto sc_s_x2 = nhgen::lanes::sincos(s_x2);
+    const V tmp6 = sc_s_x2.cos;
+    const V tmp7 = sc_s_x2.sin;
     const V tmp8 = tmp2*tmp2;
     const V tmp9 = tmp2*tmp8;
     const V tmp10 = tmp7/(tmp6*tmp9);
-    const V tmp11 = nhgen::lanes::sin(s_x4);
+    const V tmp11 = sc_s_x4.sin;
     const V tmp12 = tmp11/tmp2;
     const V tmp13 = nhgen::lanes::fabs(s_x5);
     const V tmp14 = nhgen::lanes::sqrt(tmp13);
@@ -378,7 +389,7 @@ class controller {
     const V tmp36 = tmp6*tmp6;
     const V tmp37 = tmp9*tmp35*tmp36;
     const V tmp38 = 3.0*tmp31 - tmp37/625.0;
-    const V tmp39 = nhgen::lanes::cos(tmp0);
+    const V tmp39 = sc_tmp0.cos;
     const V tmp40 = tmp4*tmp7*tmp39;
     const V tmp41 = tmp1*tmp3*tmp7*tmp11;
     const V tmp42 = tmp1*tmp2*tmp6*tmp39;
@@ -547,15 +558,17 @@ class controller {
     const V g_pre_phase = latched[5];
     const V tmp0 = s_x3 - s_x4 + s_x5;
     const V tmp1 = nhgen::lanes::sin(tmp0);
-    const V tmp2 = nhgen::lanes::cos(s_x4);
+    const auto sc_s_x4 = nhgen::lanes::sincos(s_x4);
+    const V tmp2 = sc_s_x4.cos;
     const V tmp3 = nhgen::lanes::cos(s_x3);
     const V tmp4 = -tmp1/(tmp2*tmp3);
-    const V tmp5 = nhgen::lanes::cos(s_x2);
-    const V tmp6 = nhgen::lanes::sin(s_x2);
+    const auto sc_s_x2 = nhgen::lanes::sincos(s_x2);
+    const V tmp5 = sc_s_x2.cos;
+    const V tmp6 = sc_s_x2.sin;
     const V tmp7 = tmp2*tmp2;
     const V tmp8 = tmp2*tmp7;
     const V tmp9 = tmp6/(tmp5*tmp8);
-    const V tmp10 = nhgen::lanes::sin(s_x4);
+    const V tmp10 = sc_s_x4.sin;
     const V tmp11 = tmp10/tmp2;
     const V tmp12 = nhgen::lanes::fabs(s_x1);
     const V tmp13 = nhgen::lanes::fabs(tmp9);
@@ -982,6 +995,61 @@ class controller {
     dx[5] = tmp8;
 
   }
+
+ public:
+  // plan() and predict() in parts, for a sweep's lanes, which predict their
+  // samples' candidates side by side (nhgen/simulate_lanes.hpp, plan_lanes):
+  // the same candidates in the same order, each prediction's steps as predict's.
+  static constexpr int settled_mode = 2, candidates = ncandidates;
+  static constexpr double period = 0.001, prediction_horizon = horizon;
+  void plan_candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    candidate(q, t, x, nl_);
+  }
+  // the controller predict() steps for `tried` from mode `target`
+  controller predictor(const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    return c;
+  }
+  // a prediction has lasted once its controller re-planned or settled
+  bool prediction_over() const { return replanned_ || mode_ == settled_mode; }
+  void set_latched(const std::array<double, nl + 1>& v) { latched_ = v; }
+  // the input a prediction integrates with
+  static void prediction_input(double* u) {
+    (void)u;
+  }
+#if NHGEN_HAS_LANES
+  template <class V>
+  NHGEN_LANES_INLINE static void model_rhs_lanes(const V& t, const V* x, const V* u, V* dx) {
+    (void)t;
+    (void)u;
+    const V s_x2 = x[1];
+    const V s_x3 = x[2];
+    const V s_x4 = x[3];
+    const V s_x5 = x[4];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V s_u3 = u[2];
+    const V tmp0 = nhgen::lanes::tan(s_x2);
+    const V tmp1 = nhgen::lanes::cos(s_x4);
+    const V tmp2 = s_u1*tmp0/tmp1;
+    const V tmp3 = s_x3 - s_x4 + s_x5;
+    const V tmp4 = nhgen::lanes::sin(tmp3);
+    const V tmp5 = nhgen::lanes::cos(s_x3);
+    const V tmp6 = -s_u1*tmp4/(tmp1*tmp5);
+    const V tmp7 = nhgen::lanes::tan(s_x4);
+    const V tmp8 = s_u1*tmp7;
+    dx[0] = s_u1;
+    dx[1] = s_u2;
+    dx[2] = s_u3;
+    dx[3] = tmp2;
+    dx[4] = tmp6;
+    dx[5] = tmp8;
+
+  }
+#endif
 };
 
 }  // namespace nhgen_gen::fire_truck

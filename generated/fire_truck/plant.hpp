@@ -74,6 +74,25 @@ struct plant {
     dx[5] = tmp8;
 
   }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 4;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_x2 = x[1];
+    const V s_x3 = x[2];
+    const V s_x4 = x[3];
+    const V s_x5 = x[4];
+    const V tmp0 = nhgen::lanes::cos(s_x2);
+    const V tmp1 = nhgen::lanes::cos(s_x4);
+    const V tmp2 = s_x4 - s_x5;
+    const V tmp3 = nhgen::lanes::cos(tmp2);
+    const V tmp4 = nhgen::lanes::cos(s_x3);
+    f[0] = tmp0;
+    f[1] = tmp1;
+    f[2] = tmp3;
+    f[3] = tmp4;
+  }
 #endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {

@@ -21,20 +21,25 @@ namespace nhgen_gen::four_wheel_car {
 class controller {
  public:
   static constexpr int ni = 0, nl = 6;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
 
     mode_ = 0;
     mon_.fill(0.0);
-    std::array<double, nl + 1> nl_ = latched_;
-    plan(t, x, nl_, mode_);
-    latched_ = nl_;
+    if (plan_now) {
+      std::array<double, nl + 1> nl_ = latched_;
+      plan(t, x, nl_, mode_);
+      latched_ = nl_;
+    }
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -136,14 +141,16 @@ class controller {
     const V g_travel = latched[3];
     const V g_m_pre = latched[4];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::cos(s_phi);
-    const V tmp1 = nhgen::lanes::sin(s_phi);
-    const V tmp2 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp0 = sc_s_phi.cos;
+    const V tmp1 = sc_s_phi.sin;
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp2 = sc_s_theta.cos;
     const V tmp3 = tmp2*tmp2;
     const V tmp4 = tmp2*tmp3;
     const V tmp5 = plant::s_l*tmp4;
     const V tmp6 = tmp1/(tmp0*tmp5);
-    const V tmp7 = nhgen::lanes::sin(s_theta);
+    const V tmp7 = sc_s_theta.sin;
     const V tmp8 = tmp7/tmp2;
     const V tmp9 = s_x*g_dir;
     const V tmp10 = -g_c + tmp9;
@@ -291,14 +298,16 @@ class controller {
     const V s_theta = x[2];
     const V s_phi = x[3];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::cos(s_phi);
-    const V tmp1 = nhgen::lanes::sin(s_phi);
-    const V tmp2 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp0 = sc_s_phi.cos;
+    const V tmp1 = sc_s_phi.sin;
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp2 = sc_s_theta.cos;
     const V tmp3 = tmp2*tmp2;
     const V tmp4 = tmp2*tmp3;
     const V tmp5 = plant::s_l*tmp4;
     const V tmp6 = tmp1/(tmp0*tmp5);
-    const V tmp7 = nhgen::lanes::sin(s_theta);
+    const V tmp7 = sc_s_theta.sin;
     const V tmp8 = tmp7/tmp2;
     const V tmp9 = nhgen::lanes::fabs(tmp8);
     const V tmp10 = nhgen::lanes::sqrt(tmp9);
@@ -441,13 +450,15 @@ class controller {
     const V s_theta = x[2];
     const V s_phi = x[3];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::cos(s_phi);
-    const V tmp1 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp0 = sc_s_phi.cos;
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp1 = sc_s_theta.cos;
     const V tmp2 = tmp1*tmp1;
     const V tmp3 = tmp1*tmp2;
-    const V tmp4 = nhgen::lanes::sin(s_phi);
+    const V tmp4 = sc_s_phi.sin;
     const V tmp5 = tmp4/(plant::s_l*tmp0*tmp3);
-    const V tmp6 = nhgen::lanes::sin(s_theta);
+    const V tmp6 = sc_s_theta.sin;
     const V tmp7 = tmp6/tmp1;
     const V tmp8 = nhgen::lanes::fabs(tmp7);
     const V tmp9 = nhgen::lanes::sqrt(tmp8);
@@ -798,6 +809,54 @@ class controller {
     dx[3] = s_u2;
 
   }
+
+ public:
+  // plan() and predict() in parts, for a sweep's lanes, which predict their
+  // samples' candidates side by side (nhgen/simulate_lanes.hpp, plan_lanes):
+  // the same candidates in the same order, each prediction's steps as predict's.
+  static constexpr int settled_mode = 2, candidates = ncandidates;
+  static constexpr double period = 0.001, prediction_horizon = horizon;
+  void plan_candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    candidate(q, t, x, nl_);
+  }
+  // the controller predict() steps for `tried` from mode `target`
+  controller predictor(const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    return c;
+  }
+  // a prediction has lasted once its controller re-planned or settled
+  bool prediction_over() const { return replanned_ || mode_ == settled_mode; }
+  void set_latched(const std::array<double, nl + 1>& v) { latched_ = v; }
+  // the input a prediction integrates with
+  static void prediction_input(double* u) {
+    (void)u;
+  }
+#if NHGEN_HAS_LANES
+  template <class V>
+  NHGEN_LANES_INLINE static void model_rhs_lanes(const V& t, const V* x, const V* u, V* dx) {
+    (void)t;
+    (void)u;
+    const V s_theta = x[2];
+    const V s_phi = x[3];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
+    const V tmp1 = s_u1*tmp0;
+    const V tmp2 = sc_s_theta.sin;
+    const V tmp3 = s_u1*tmp2;
+    const V tmp4 = nhgen::lanes::tan(s_phi);
+    const V tmp5 = s_u1*tmp4/plant::s_l;
+    dx[0] = tmp1;
+    dx[1] = tmp3;
+    dx[2] = tmp5;
+    dx[3] = s_u2;
+
+  }
+#endif
 };
 
 }  // namespace nhgen_gen::four_wheel_car

@@ -46,9 +46,10 @@ struct plant {
     const V s_phi = x[3];
     const V s_u1 = u[0];
     const V s_u2 = u[1];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
     const V tmp1 = s_u1*tmp0;
-    const V tmp2 = nhgen::lanes::sin(s_theta);
+    const V tmp2 = sc_s_theta.sin;
     const V tmp3 = s_u1*tmp2;
     const V tmp4 = nhgen::lanes::tan(s_phi);
     const V tmp5 = s_u1*tmp4/plant::s_l;
@@ -57,6 +58,19 @@ struct plant {
     dx[2] = tmp5;
     dx[3] = s_u2;
 
+  }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 3;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_theta = x[2];
+    const V s_phi = x[3];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const V tmp1 = nhgen::lanes::cos(s_phi);
+    f[0] = tmp0;
+    f[1] = tmp1;
+    f[2] = plant::s_l;
   }
 #endif
   // inside the spec's open domain box

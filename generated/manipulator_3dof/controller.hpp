@@ -21,11 +21,14 @@ namespace nhgen_gen::manipulator_3dof {
 class controller {
  public:
   static constexpr int ni = 0, nl = 4;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
@@ -155,10 +158,11 @@ class controller {
     const V g_y1_start_d0 = latched[1];
     const V g_y1_start_d1 = latched[2];
     const V g_c = latched[3];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
     const V tmp1 = plant::s_lambda*tmp0;
     const V tmp2 = s_x - plant::s_lambda + tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp3 = sc_s_theta.sin;
     const V tmp4 = tmp3/tmp0;
     const V tmp5 = plant::s_lambda*tmp3;
     const V tmp6 = s_y + tmp5;
@@ -316,10 +320,11 @@ class controller {
     const V s_x_dot = x[3];
     const V s_y_dot = x[4];
     const V s_theta_dot = x[5];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
     const V tmp1 = plant::s_lambda*tmp0;
     const V tmp2 = s_x - plant::s_lambda + tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp3 = sc_s_theta.sin;
     const V tmp4 = tmp3/tmp0;
     const V tmp5 = plant::s_lambda*tmp3;
     const V tmp6 = s_y + tmp5;
@@ -476,10 +481,11 @@ class controller {
     const V s_x_dot = x[3];
     const V s_y_dot = x[4];
     const V s_theta_dot = x[5];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
     const V tmp1 = plant::s_lambda*tmp0;
     const V tmp2 = s_x - plant::s_lambda + tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
+    const V tmp3 = sc_s_theta.sin;
     const V tmp4 = tmp3/tmp0;
     const V tmp5 = plant::s_lambda*tmp3;
     const V tmp6 = s_y + tmp5;

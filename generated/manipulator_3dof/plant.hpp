@@ -51,9 +51,10 @@ struct plant {
     const V s_theta_dot = x[5];
     const V s_u1 = u[0];
     const V s_u2 = u[1];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
     const V tmp1 = s_u2*tmp0/plant::s_lambda;
-    const V tmp2 = nhgen::lanes::sin(s_theta);
+    const V tmp2 = sc_s_theta.sin;
     const V tmp3 = s_u1*tmp2/plant::s_lambda;
     const V tmp4 = -tmp1 + tmp3;
     dx[0] = s_x_dot;
@@ -63,6 +64,16 @@ struct plant {
     dx[4] = s_u2;
     dx[5] = tmp4;
 
+  }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 2;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_theta = x[2];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    f[0] = tmp0;
+    f[1] = plant::s_lambda;
   }
 #endif
   // inside the spec's open domain box

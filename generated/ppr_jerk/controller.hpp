@@ -21,11 +21,14 @@ namespace nhgen_gen::ppr_jerk {
 class controller {
  public:
   static constexpr int ni = 0, nl = 5;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
@@ -153,8 +156,9 @@ class controller {
     const V g_y1_start_d1 = latched[2];
     const V g_y1_start_d2 = latched[3];
     const V g_c = latched[4];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
-    const V tmp1 = nhgen::lanes::sin(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
+    const V tmp1 = sc_s_theta.sin;
     const V tmp2 = tmp1/tmp0;
     const V tmp3 = tmp0*tmp0;
     const V tmp4 = s_theta_dot/tmp3;
@@ -329,8 +333,9 @@ class controller {
     const V s_x_ddot = x[6];
     const V s_theta_ddot = x[7];
     const V s_y_ddot = x[8];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
-    const V tmp1 = nhgen::lanes::sin(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
+    const V tmp1 = sc_s_theta.sin;
     const V tmp2 = tmp1/tmp0;
     const V tmp3 = tmp0*tmp0;
     const V tmp4 = s_theta_dot/tmp3;
@@ -517,8 +522,9 @@ class controller {
     const V s_x_ddot = x[6];
     const V s_theta_ddot = x[7];
     const V s_y_ddot = x[8];
-    const V tmp0 = nhgen::lanes::cos(s_theta);
-    const V tmp1 = nhgen::lanes::sin(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp0 = sc_s_theta.cos;
+    const V tmp1 = sc_s_theta.sin;
     const V tmp2 = tmp1/tmp0;
     const V tmp3 = tmp0*tmp0;
     const V tmp4 = s_theta_dot/tmp3;

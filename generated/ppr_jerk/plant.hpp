@@ -70,6 +70,15 @@ struct plant {
     dx[8] = tmp1;
 
   }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 1;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_theta = x[1];
+    const V tmp0 = nhgen::lanes::cos(s_theta);
+    f[0] = tmp0;
+  }
 #endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {

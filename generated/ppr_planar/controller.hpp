@@ -21,11 +21,14 @@ namespace nhgen_gen::ppr_planar {
 class controller {
  public:
   static constexpr int ni = 0, nl = 4;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
@@ -160,11 +163,12 @@ class controller {
     const V g_y1_start_d1 = latched[2];
     const V g_c = latched[3];
     const V tmp0 = s_q2*plant::s_a5;
-    const V tmp1 = nhgen::lanes::cos(s_q3);
+    const auto sc_s_q3 = nhgen::lanes::sincos(s_q3);
+    const V tmp1 = sc_s_q3.cos;
     const V tmp2 = plant::s_a6*tmp1;
     const V tmp3 = plant::s_a6 + tmp0 - tmp2;
     const V tmp4 = tmp3/plant::s_a5;
-    const V tmp5 = nhgen::lanes::sin(s_q3);
+    const V tmp5 = sc_s_q3.sin;
     const V tmp6 = plant::s_a5*tmp5/tmp1;
     const V tmp7 = plant::s_a6*tmp5;
     const V tmp8 = s_q1 - tmp7;
@@ -331,11 +335,12 @@ class controller {
     const V s_q2_dot = x[4];
     const V s_q3_dot = x[5];
     const V tmp0 = s_q2*plant::s_a5;
-    const V tmp1 = nhgen::lanes::cos(s_q3);
+    const auto sc_s_q3 = nhgen::lanes::sincos(s_q3);
+    const V tmp1 = sc_s_q3.cos;
     const V tmp2 = plant::s_a6*tmp1;
     const V tmp3 = plant::s_a6 + tmp0 - tmp2;
     const V tmp4 = tmp3/plant::s_a5;
-    const V tmp5 = nhgen::lanes::sin(s_q3);
+    const V tmp5 = sc_s_q3.sin;
     const V tmp6 = plant::s_a5*tmp5/tmp1;
     const V tmp7 = plant::s_a6*tmp5;
     const V tmp8 = s_q1 - tmp7;
@@ -501,11 +506,12 @@ class controller {
     const V s_q2_dot = x[4];
     const V s_q3_dot = x[5];
     const V tmp0 = s_q2*plant::s_a5;
-    const V tmp1 = nhgen::lanes::cos(s_q3);
+    const auto sc_s_q3 = nhgen::lanes::sincos(s_q3);
+    const V tmp1 = sc_s_q3.cos;
     const V tmp2 = plant::s_a6*tmp1;
     const V tmp3 = plant::s_a6 + tmp0 - tmp2;
     const V tmp4 = tmp3/plant::s_a5;
-    const V tmp5 = nhgen::lanes::sin(s_q3);
+    const V tmp5 = sc_s_q3.sin;
     const V tmp6 = plant::s_a5*tmp5/tmp1;
     const V tmp7 = plant::s_a6*tmp5;
     const V tmp8 = s_q1 - tmp7;

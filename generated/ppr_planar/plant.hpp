@@ -65,6 +65,17 @@ struct plant {
     dx[5] = s_u2;
 
   }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 3;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_q3 = x[2];
+    const V tmp0 = nhgen::lanes::cos(s_q3);
+    f[0] = plant::s_a5;
+    f[1] = tmp0;
+    f[2] = plant::s_a5;
+  }
 #endif
   // inside the spec's open domain box
   static bool in_domain(const double* x) {

@@ -21,11 +21,14 @@ namespace nhgen_gen::underwater_vehicle {
 class controller {
  public:
   static constexpr int ni = 8, nl = 6;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
@@ -52,9 +55,11 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
-    std::array<double, nl + 1> nl_ = latched_;
-    plan(t, x, nl_, mode_);
-    latched_ = nl_;
+    if (plan_now) {
+      std::array<double, nl + 1> nl_ = latched_;
+      plan(t, x, nl_, mode_);
+      latched_ = nl_;
+    }
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -166,11 +171,13 @@ class controller {
     const V g_travel = latched[3];
     const V g_m_pre = latched[4];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::sin(s_psi);
-    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.sin;
+    const V tmp1 = sc_s_psi.cos;
     const V tmp2 = tmp0/tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
-    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp3 = sc_s_theta.sin;
+    const V tmp4 = sc_s_theta.cos;
     const V tmp5 = tmp1*tmp4;
     const V tmp6 = -tmp3/tmp5;
     const V tmp7 = s_x + g_zeta1;
@@ -204,7 +211,8 @@ class controller {
     const V tmp35 = tmp3*tmp34;
     const V tmp36 = tmp28*tmp35;
     const V tmp37 = g_w4 - 1.5*tmp24 - tmp27 + 0.5*tmp36;
-    const V tmp38 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp38 = sc_s_phi.cos;
     const V tmp39 = tmp6*tmp26;
     const V tmp40 = nhgen::lanes::fabs(tmp9);
     const V tmp41 = nhgen::lanes::sqrt(tmp40);
@@ -213,7 +221,7 @@ class controller {
     const V tmp44 = -2.0*g_w3 + 2.0*tmp39 + 3.0*tmp43;
     const V tmp45 = tmp4*tmp44;
     const V tmp46 = tmp38*tmp45;
-    const V tmp47 = nhgen::lanes::sin(s_phi);
+    const V tmp47 = sc_s_phi.sin;
     const V tmp48 = tmp1*tmp34;
     const V tmp49 = tmp47*tmp48;
     const V tmp50 = tmp0*tmp35;
@@ -461,11 +469,13 @@ class controller {
     const V g_w3 = internal[6];
     const V g_w4 = internal[7];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::sin(s_psi);
-    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.sin;
+    const V tmp1 = sc_s_psi.cos;
     const V tmp2 = tmp0/tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
-    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp3 = sc_s_theta.sin;
+    const V tmp4 = sc_s_theta.cos;
     const V tmp5 = tmp1*tmp4;
     const V tmp6 = -tmp3/tmp5;
     const V tmp7 = s_x + g_zeta1;
@@ -507,7 +517,8 @@ class controller {
     const V tmp43 = tmp3*tmp42;
     const V tmp44 = tmp36*tmp43;
     const V tmp45 = -s_phi + g_w4 - 1.5*tmp35 + tmp44/50.0;
-    const V tmp46 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp46 = sc_s_phi.cos;
     const V tmp47 = tmp0*tmp43;
     const V tmp48 = tmp46*tmp47;
     const V tmp49 = s_z/s_x;
@@ -518,7 +529,7 @@ class controller {
     const V tmp54 = -50.0*g_w3 + 202.0*tmp6 - 304.0*tmp49 + 75.0*tmp53;
     const V tmp55 = tmp4*tmp54;
     const V tmp56 = tmp46*tmp55;
-    const V tmp57 = nhgen::lanes::sin(s_phi);
+    const V tmp57 = sc_s_phi.sin;
     const V tmp58 = tmp1*tmp42;
     const V tmp59 = tmp57*tmp58;
     const V tmp60 = tmp48 + tmp56 - tmp59;
@@ -755,11 +766,13 @@ class controller {
     const V g_w3 = internal[6];
     const V g_w4 = internal[7];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::sin(s_psi);
-    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.sin;
+    const V tmp1 = sc_s_psi.cos;
     const V tmp2 = tmp0/tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
-    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp3 = sc_s_theta.sin;
+    const V tmp4 = sc_s_theta.cos;
     const V tmp5 = tmp1*tmp4;
     const V tmp6 = -tmp3/tmp5;
     const V tmp7 = s_x + g_zeta1;
@@ -798,7 +811,8 @@ class controller {
     const V tmp40 = tmp3*tmp39;
     const V tmp41 = tmp34*tmp40;
     const V tmp42 = g_w4 - 1.5*tmp33 + 0.5*tmp41;
-    const V tmp43 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp43 = sc_s_phi.cos;
     const V tmp44 = nhgen::lanes::fabs(tmp9);
     const V tmp45 = nhgen::lanes::sqrt(tmp44);
     const V tmp46 = nhgen::lanes::sgn(tmp9);
@@ -806,7 +820,7 @@ class controller {
     const V tmp48 = -2.0*g_w3 + 3.0*tmp47;
     const V tmp49 = tmp4*tmp48;
     const V tmp50 = tmp43*tmp49;
-    const V tmp51 = nhgen::lanes::sin(s_phi);
+    const V tmp51 = sc_s_phi.sin;
     const V tmp52 = tmp1*tmp39;
     const V tmp53 = tmp51*tmp52;
     const V tmp54 = tmp0*tmp40;
@@ -1299,6 +1313,77 @@ class controller {
     dx[5] = tmp21;
 
   }
+
+ public:
+  // plan() and predict() in parts, for a sweep's lanes, which predict their
+  // samples' candidates side by side (nhgen/simulate_lanes.hpp, plan_lanes):
+  // the same candidates in the same order, each prediction's steps as predict's.
+  static constexpr int settled_mode = 2, candidates = ncandidates;
+  static constexpr double period = 0.001, prediction_horizon = horizon;
+  void plan_candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    candidate(q, t, x, nl_);
+  }
+  // the controller predict() steps for `tried` from mode `target`
+  controller predictor(const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    return c;
+  }
+  // a prediction has lasted once its controller re-planned or settled
+  bool prediction_over() const { return replanned_ || mode_ == settled_mode; }
+  void set_latched(const std::array<double, nl + 1>& v) { latched_ = v; }
+  // the input a prediction integrates with
+  static void prediction_input(double* u) {
+    (void)u;
+  }
+#if NHGEN_HAS_LANES
+  template <class V>
+  NHGEN_LANES_INLINE static void model_rhs_lanes(const V& t, const V* x, const V* u, V* dx) {
+    (void)t;
+    (void)u;
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V s_u3 = u[2];
+    const V s_u4 = u[3];
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.cos;
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp1 = sc_s_theta.cos;
+    const V tmp2 = s_u1*tmp1;
+    const V tmp3 = tmp0*tmp2;
+    const V tmp4 = sc_s_psi.sin;
+    const V tmp5 = tmp2*tmp4;
+    const V tmp6 = sc_s_theta.sin;
+    const V tmp7 = -s_u1*tmp6;
+    const V tmp8 = nhgen::lanes::tan(s_theta);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp9 = sc_s_phi.cos;
+    const V tmp10 = s_u4*tmp9;
+    const V tmp11 = tmp8*tmp10;
+    const V tmp12 = sc_s_phi.sin;
+    const V tmp13 = s_u3*tmp12;
+    const V tmp14 = tmp8*tmp13;
+    const V tmp15 = s_u2 + tmp11 + tmp14;
+    const V tmp16 = s_u3*tmp9;
+    const V tmp17 = s_u4*tmp12;
+    const V tmp18 = tmp16 - tmp17;
+    const V tmp19 = tmp10/tmp1;
+    const V tmp20 = tmp13/tmp1;
+    const V tmp21 = tmp19 + tmp20;
+    dx[0] = tmp3;
+    dx[1] = tmp5;
+    dx[2] = tmp7;
+    dx[3] = tmp15;
+    dx[4] = tmp18;
+    dx[5] = tmp21;
+
+  }
+#endif
 };
 
 }  // namespace nhgen_gen::underwater_vehicle

@@ -78,20 +78,23 @@ struct plant {
     const V s_u2 = u[1];
     const V s_u3 = u[2];
     const V s_u4 = u[3];
-    const V tmp0 = nhgen::lanes::cos(s_psi);
-    const V tmp1 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.cos;
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp1 = sc_s_theta.cos;
     const V tmp2 = s_u1*tmp1;
     const V tmp3 = tmp0*tmp2;
-    const V tmp4 = nhgen::lanes::sin(s_psi);
+    const V tmp4 = sc_s_psi.sin;
     const V tmp5 = tmp2*tmp4;
-    const V tmp6 = nhgen::lanes::sin(s_theta);
+    const V tmp6 = sc_s_theta.sin;
     const V tmp7 = -s_u1*tmp6;
     const V tmp8 = nhgen::lanes::tan(s_theta);
-    const V tmp9 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp9 = sc_s_phi.cos;
     const V tmp10 = s_u4*tmp9;
     const V tmp11 = tmp8*tmp10;
     const V tmp12 = s_y*s_t*tmp4/tmp0;
-    const V tmp13 = nhgen::lanes::sin(s_phi);
+    const V tmp13 = sc_s_phi.sin;
     const V tmp14 = s_u3*tmp13;
     const V tmp15 = tmp8*tmp14;
     const V tmp16 = 2.0*s_t;
@@ -111,6 +114,18 @@ struct plant {
     dx[4] = tmp22;
     dx[5] = tmp25;
 
+  }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 2;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V tmp0 = nhgen::lanes::cos(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_theta);
+    f[0] = tmp0;
+    f[1] = tmp1;
   }
 #endif
   // inside the spec's open domain box

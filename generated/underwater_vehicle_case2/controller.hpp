@@ -21,11 +21,14 @@ namespace nhgen_gen::underwater_vehicle_case2 {
 class controller {
  public:
   static constexpr int ni = 12, nl = 6;
-  void reset(double t0, const double* x0) {
+  // plan_now false: without the reset's plan (a sweep's lanes plan their
+  // samples together, nhgen/simulate_lanes.hpp, then set_latched)
+  void reset(double t0, const double* x0, bool plan_now = true) {
     const double t = t0;
     const double* x = x0;
     (void)t;
     (void)x;
+    (void)plan_now;
     internal_.fill(0.0);
     latched_.fill(0.0);
     defs_.fill(0.0);
@@ -56,9 +59,11 @@ class controller {
 
     mode_ = 0;
     mon_.fill(0.0);
-    std::array<double, nl + 1> nl_ = latched_;
-    plan(t, x, nl_, mode_);
-    latched_ = nl_;
+    if (plan_now) {
+      std::array<double, nl + 1> nl_ = latched_;
+      plan(t, x, nl_, mode_);
+      latched_ = nl_;
+    }
     margin_ = std::numeric_limits<double>::infinity();
   }
   void step(double t, const double* x, double* u) {
@@ -174,11 +179,13 @@ class controller {
     const V g_travel = latched[3];
     const V g_m_pre = latched[4];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::sin(s_psi);
-    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.sin;
+    const V tmp1 = sc_s_psi.cos;
     const V tmp2 = tmp0/tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
-    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp3 = sc_s_theta.sin;
+    const V tmp4 = sc_s_theta.cos;
     const V tmp5 = tmp1*tmp4;
     const V tmp6 = -tmp3/tmp5;
     const V tmp7 = s_x + g_zeta1;
@@ -228,7 +235,8 @@ class controller {
     const V tmp51 = s_phi*tmp50;
     const V tmp52 = g_theta_hat4*tmp51;
     const V tmp53 = g_w4 - tmp10 - 1.5*tmp30 + 0.5*tmp46 - tmp47 - tmp52;
-    const V tmp54 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp54 = sc_s_phi.cos;
     const V tmp55 = tmp0*tmp45;
     const V tmp56 = tmp54*tmp55;
     const V tmp57 = nhgen::lanes::sin(tmp6);
@@ -245,7 +253,7 @@ class controller {
     const V tmp68 = 2.0*g_w3 - 2.0*tmp9 + 0.2*tmp62 - 2.0*tmp63 - 3.0*tmp67;
     const V tmp69 = tmp4*tmp68;
     const V tmp70 = tmp54*tmp69;
-    const V tmp71 = nhgen::lanes::sin(s_phi);
+    const V tmp71 = sc_s_phi.sin;
     const V tmp72 = tmp1*tmp44;
     const V tmp73 = tmp71*tmp72;
     const V tmp74 = tmp56 - tmp70 - tmp73;
@@ -642,11 +650,13 @@ class controller {
     const V g_theta_hat3 = internal[10];
     const V g_theta_hat4 = internal[11];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::sin(s_psi);
-    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.sin;
+    const V tmp1 = sc_s_psi.cos;
     const V tmp2 = tmp0/tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
-    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp3 = sc_s_theta.sin;
+    const V tmp4 = sc_s_theta.cos;
     const V tmp5 = tmp1*tmp4;
     const V tmp6 = -tmp3/tmp5;
     const V tmp7 = s_x + g_zeta1;
@@ -704,7 +714,8 @@ class controller {
     const V tmp59 = s_phi*tmp58;
     const V tmp60 = g_theta_hat4*tmp59;
     const V tmp61 = -s_phi + g_w4 - tmp10 - 1.5*tmp41 + tmp55/50.0 - tmp60;
-    const V tmp62 = nhgen::lanes::cos(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp62 = sc_s_phi.cos;
     const V tmp63 = tmp0*tmp54;
     const V tmp64 = tmp62*tmp63;
     const V tmp65 = s_z/s_x;
@@ -721,7 +732,7 @@ class controller {
     const V tmp76 = -50.0*g_w3 + 202.0*tmp6 + 50.0*tmp9 - 304.0*tmp65 + 75.0*tmp69 - 5.0*tmp75;
     const V tmp77 = tmp4*tmp76;
     const V tmp78 = tmp62*tmp77;
-    const V tmp79 = nhgen::lanes::sin(s_phi);
+    const V tmp79 = sc_s_phi.sin;
     const V tmp80 = tmp1*tmp53;
     const V tmp81 = tmp79*tmp80;
     const V tmp82 = tmp64 + tmp78 - tmp81;
@@ -1110,11 +1121,13 @@ class controller {
     const V g_theta_hat3 = internal[10];
     const V g_theta_hat4 = internal[11];
     const V g_pre_phase = latched[5];
-    const V tmp0 = nhgen::lanes::sin(s_psi);
-    const V tmp1 = nhgen::lanes::cos(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.sin;
+    const V tmp1 = sc_s_psi.cos;
     const V tmp2 = tmp0/tmp1;
-    const V tmp3 = nhgen::lanes::sin(s_theta);
-    const V tmp4 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp3 = sc_s_theta.sin;
+    const V tmp4 = sc_s_theta.cos;
     const V tmp5 = tmp1*tmp4;
     const V tmp6 = -tmp3/tmp5;
     const V tmp7 = s_x + g_zeta1;
@@ -1169,10 +1182,11 @@ class controller {
     const V tmp56 = s_phi*tmp55;
     const V tmp57 = g_theta_hat4*tmp56;
     const V tmp58 = g_w4 - tmp10 + 0.5*tmp48 - 1.5*tmp52 - tmp57;
-    const V tmp59 = nhgen::lanes::sin(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp59 = sc_s_phi.sin;
     const V tmp60 = tmp1*tmp46;
     const V tmp61 = tmp59*tmp60;
-    const V tmp62 = nhgen::lanes::cos(s_phi);
+    const V tmp62 = sc_s_phi.cos;
     const V tmp63 = tmp0*tmp47;
     const V tmp64 = tmp62*tmp63;
     const V tmp65 = nhgen::lanes::sin(tmp6);
@@ -1823,6 +1837,77 @@ class controller {
     dx[5] = tmp21;
 
   }
+
+ public:
+  // plan() and predict() in parts, for a sweep's lanes, which predict their
+  // samples' candidates side by side (nhgen/simulate_lanes.hpp, plan_lanes):
+  // the same candidates in the same order, each prediction's steps as predict's.
+  static constexpr int settled_mode = 2, candidates = ncandidates;
+  static constexpr double period = 0.001, prediction_horizon = horizon;
+  void plan_candidate(int q, double t, const double* x, std::array<double, nl + 1>& nl_) const {
+    candidate(q, t, x, nl_);
+  }
+  // the controller predict() steps for `tried` from mode `target`
+  controller predictor(const std::array<double, nl + 1>& tried, int target) const {
+    controller c = *this;
+    c.latched_ = tried;
+    c.mode_ = target;
+    c.predicting_ = true;
+    return c;
+  }
+  // a prediction has lasted once its controller re-planned or settled
+  bool prediction_over() const { return replanned_ || mode_ == settled_mode; }
+  void set_latched(const std::array<double, nl + 1>& v) { latched_ = v; }
+  // the input a prediction integrates with
+  static void prediction_input(double* u) {
+    (void)u;
+  }
+#if NHGEN_HAS_LANES
+  template <class V>
+  NHGEN_LANES_INLINE static void model_rhs_lanes(const V& t, const V* x, const V* u, V* dx) {
+    (void)t;
+    (void)u;
+    const V s_phi = x[3];
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V s_u1 = u[0];
+    const V s_u2 = u[1];
+    const V s_u3 = u[2];
+    const V s_u4 = u[3];
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.cos;
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp1 = sc_s_theta.cos;
+    const V tmp2 = s_u1*tmp1;
+    const V tmp3 = tmp0*tmp2;
+    const V tmp4 = sc_s_psi.sin;
+    const V tmp5 = tmp2*tmp4;
+    const V tmp6 = sc_s_theta.sin;
+    const V tmp7 = -s_u1*tmp6;
+    const V tmp8 = nhgen::lanes::tan(s_theta);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp9 = sc_s_phi.cos;
+    const V tmp10 = s_u4*tmp9;
+    const V tmp11 = tmp8*tmp10;
+    const V tmp12 = sc_s_phi.sin;
+    const V tmp13 = s_u3*tmp12;
+    const V tmp14 = tmp8*tmp13;
+    const V tmp15 = s_u2 + tmp11 + tmp14;
+    const V tmp16 = s_u3*tmp9;
+    const V tmp17 = s_u4*tmp12;
+    const V tmp18 = tmp16 - tmp17;
+    const V tmp19 = tmp10/tmp1;
+    const V tmp20 = tmp13/tmp1;
+    const V tmp21 = tmp19 + tmp20;
+    dx[0] = tmp3;
+    dx[1] = tmp5;
+    dx[2] = tmp7;
+    dx[3] = tmp15;
+    dx[4] = tmp18;
+    dx[5] = tmp21;
+
+  }
+#endif
 };
 
 }  // namespace nhgen_gen::underwater_vehicle_case2

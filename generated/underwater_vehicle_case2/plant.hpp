@@ -112,24 +112,27 @@ struct plant {
     const V s_u2 = u[1];
     const V s_u3 = u[2];
     const V s_u4 = u[3];
-    const V tmp0 = nhgen::lanes::cos(s_psi);
-    const V tmp1 = nhgen::lanes::sin(s_psi);
+    const auto sc_s_psi = nhgen::lanes::sincos(s_psi);
+    const V tmp0 = sc_s_psi.cos;
+    const V tmp1 = sc_s_psi.sin;
     const V tmp2 = 2.0*tmp1/tmp0;
     const V tmp3 = nhgen::lanes::sin(tmp2);
     const V tmp4 = nhgen::lanes::sin(s_x);
     const V tmp5 = 3.0*tmp3 + 5.0*tmp4;
-    const V tmp6 = nhgen::lanes::cos(s_theta);
+    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);
+    const V tmp6 = sc_s_theta.cos;
     const V tmp7 = tmp0*tmp6;
     const V tmp8 = s_x*tmp5/tmp7;
     const V tmp9 = -s_u1 + 0.4*tmp8;
     const V tmp10 = -tmp7*tmp9;
     const V tmp11 = tmp1*tmp6;
     const V tmp12 = -tmp9*tmp11;
-    const V tmp13 = nhgen::lanes::sin(s_theta);
+    const V tmp13 = sc_s_theta.sin;
     const V tmp14 = tmp9*tmp13;
     const V tmp15 = nhgen::lanes::tan(s_theta);
-    const V tmp16 = nhgen::lanes::cos(s_phi);
-    const V tmp17 = nhgen::lanes::sin(s_phi);
+    const auto sc_s_phi = nhgen::lanes::sincos(s_phi);
+    const V tmp16 = sc_s_phi.cos;
+    const V tmp17 = sc_s_phi.sin;
     const V tmp18 = -tmp13/tmp7;
     const V tmp19 = nhgen::lanes::sin(tmp18);
     const V tmp20 = nhgen::lanes::cos(s_z);
@@ -175,6 +178,18 @@ struct plant {
     dx[4] = tmp52;
     dx[5] = tmp55;
 
+  }
+  // singular_margin's factors on lanes, f[0..nsingular)
+  static constexpr int nsingular = 2;
+  template <class V>
+  NHGEN_LANES_INLINE static void singular_factors_lanes(const V* x, V* f) {
+    (void)x;
+    const V s_theta = x[4];
+    const V s_psi = x[5];
+    const V tmp0 = nhgen::lanes::cos(s_psi);
+    const V tmp1 = nhgen::lanes::cos(s_theta);
+    f[0] = tmp0;
+    f[1] = tmp1;
   }
 #endif
   // inside the spec's open domain box

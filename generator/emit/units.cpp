@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <map>
+#include <regex>
 
 #include <kainjow/mustache.hpp>
 
@@ -44,6 +46,9 @@ std::string literal(double v) { return cpp_literal(numeric(v)); }
 // std:: and nhgen:: calls those of nhgen::lanes, which has every function
 // cpp_printer.h prints. Only the printer's own calls have these prefixes: no
 // identifier of emitted code can (spec_identifier, generated_identifier).
+// A sin and a cos of the same operand become one nhgen::lanes::sincos, read
+// through sc_<operand> (no identifier of emitted code has that shape): the
+// vector libm computes both for little more than one.
 std::string on_lanes(std::string body) {
   auto replace_all = [&](const std::string& from, const std::string& to) {
     for (size_t at = 0; (at = body.find(from, at)) != std::string::npos; at += to.size()) body.replace(at, from.size(), to);
@@ -51,7 +56,35 @@ std::string on_lanes(std::string body) {
   replace_all("const double ", "const V ");
   replace_all("nhgen::", "nhgen::lanes::");
   replace_all("std::", "nhgen::lanes::");
-  return body;
+  std::vector<std::string> lines;
+  for (size_t at = 0; at < body.size();) {
+    const size_t end = body.find('\n', at);
+    lines.push_back(body.substr(at, end == std::string::npos ? std::string::npos : end - at));
+    at = end == std::string::npos ? body.size() : end + 1;
+  }
+  // "<indent>const V <temp> = nhgen::lanes::<sin|cos>(<operand>);": the function, the operand
+  static const std::regex call(R"(^(\s*)const V (\w+) = nhgen::lanes::(sin|cos)\((\w+)\);$)");
+  std::map<std::string, std::pair<int, int>> calls;  // operand -> line of its sin, of its cos (-1: none)
+  std::smatch m;
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (std::regex_match(lines[i], m, call)) {
+      auto& p = calls.emplace(m[4].str(), std::make_pair(-1, -1)).first->second;
+      (m[3] == "sin" ? p.first : p.second) = static_cast<int>(i);
+    }
+  for (const auto& [operand, at] : calls) {
+    if (at.first < 0 || at.second < 0) continue;
+    for (const int i : {at.first, at.second}) {
+      std::regex_match(lines[static_cast<size_t>(i)], m, call);
+      const std::string read = fmt::format("{}const V {} = sc_{}.{};", m[1].str(), m[2].str(), operand, m[3].str());
+      lines[static_cast<size_t>(i)] = i == std::min(at.first, at.second)
+                                          ? fmt::format("{}const auto sc_{} = nhgen::lanes::sincos({});\n{}", m[1].str(),
+                                                        operand, operand, read)
+                                          : read;
+    }
+  }
+  std::string out;
+  for (size_t i = 0; i < lines.size(); ++i) out += lines[i] + (i + 1 < lines.size() || body.back() == '\n' ? "\n" : "");
+  return out;
 }
 
 class UnitEmitter {
@@ -243,6 +276,7 @@ class UnitEmitter {
     d.set("has_margin", nsingular > 0);
     d.set("nsingular", std::to_string(nsingular));
     d.set("margin_body", margin);
+    d.set("margin_lanes_body", on_lanes(margin));
     return d;
   }
 
@@ -448,7 +482,7 @@ class UnitEmitter {
     d.set("has_plan", law_.plan.has_value());
     d.set("has_limits", sys_.has_limits());
     list cands;
-    std::string model;
+    std::string model, model_lanes;
     d.set("ncandidates", "0");
     d.set("horizon", "0.0");
     d.set("settled_mode", "0");
@@ -469,12 +503,14 @@ class UnitEmitter {
       std::vector<EmitOutput> outs;
       for (size_t i = 0; i < sys_.n(); ++i) outs.push_back({fmt::format("dx[{}]", i), pm.nominal_rhs[i]});
       model = emit_body(bindings({state_, params_, time(sys_.time), inputs()}), outs, "    ");
+      model_lanes = on_lanes(model);
       d.set("ncandidates", std::to_string(lp.candidates.size()));
       d.set("horizon", literal(lp.horizon));
       d.set("settled_mode", std::to_string(law_.mode_index(lp.settled_mode)));
     }
     d.set("candidates", cands);
     d.set("model_body", model);
+    d.set("model_lanes_body", model_lanes);
   }
 
   // A run-time planner: its fields emitted, the planner from the runtime.

@@ -75,6 +75,15 @@ NHGEN_SLEEF_2(atan2)
 NHGEN_SLEEF_2(pow)
 #undef NHGEN_SLEEF_1
 #undef NHGEN_SLEEF_2
+// sin and cos of one argument in one call (SLEEF's Sleef___m256d_2 / Sleef___m512d_2: {sin, cos})
+struct NhgenSleefPair4 {
+  nhgen::lanes::v4d x, y;
+};
+struct NhgenSleefPair8 {
+  nhgen::lanes::v8d x, y;
+};
+extern "C" NhgenSleefPair4 Sleef_sincosd4_u10avx2(nhgen::lanes::v4d) __attribute__((const));
+extern "C" NhgenSleefPair8 Sleef_sincosd8_u10avx512f(nhgen::lanes::v8d) __attribute__((const));
 
 namespace nhgen::lanes {
 
@@ -141,6 +150,21 @@ NHGEN_LANES_SLEEF_2(atan2)
 NHGEN_LANES_SLEEF_2(pow)
 #undef NHGEN_LANES_SLEEF_1
 #undef NHGEN_LANES_SLEEF_2
+/// sin and cos of one argument (the emitted code's sin(a) and cos(a) of the
+/// same a, fused by generator/emit/units.cpp's on_lanes).
+template <class T>
+struct SinCos {
+  T sin, cos;
+};
+NHGEN_LANES_INLINE SinCos<double> sincos(double a) { return {std::sin(a), std::cos(a)}; }
+NHGEN_LANES_INLINE SinCos<Lanes<4>> sincos(Lanes<4> a) {
+  const NhgenSleefPair4 r = Sleef_sincosd4_u10avx2(a.v);
+  return {Lanes<4>(r.x), Lanes<4>(r.y)};
+}
+NHGEN_LANES_INLINE SinCos<Lanes<8>> sincos(Lanes<8> a) {
+  const NhgenSleefPair8 r = Sleef_sincosd8_u10avx512f(a.v);
+  return {Lanes<8>(r.x), Lanes<8>(r.y)};
+}
 // a double beside lanes: broadcast
 template <int W>
 NHGEN_LANES_INLINE Lanes<W> atan2(Lanes<W> a, double b) { return atan2(a, Lanes<W>(b)); }

@@ -41,6 +41,14 @@ struct has_step_with_pass<C, std::void_t<decltype(std::declval<C&>().step_with_p
                                  0.0, std::declval<const double*>(), std::declval<double*>(),
                                  std::declval<const double*>()))>> : std::true_type {};
 
+// controller::reset(t0, x0, plan_now) when its reset's plan can be left to
+// the caller (generated controllers; nhgen/simulate_lanes.hpp plans in lanes).
+template <class C, class = void>
+struct has_deferred_plan : std::false_type {};
+template <class C>
+struct has_deferred_plan<C, std::void_t<decltype(std::declval<C&>().reset(0.0, std::declval<const double*>(), false))>>
+    : std::true_type {};
+
 // meta::target when the model has one (generated ones do), else the origin.
 template <class M, class = void>
 struct has_target : std::false_type {};

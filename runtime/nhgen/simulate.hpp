@@ -181,10 +181,14 @@ class ClosedLoop {
   typename T::state x;
   typename T::input u{};
 
-  ClosedLoop(const typename T::state& x0, const SimOptions& opt, Logger* log)
+  /// plan_at_reset false: the controller's reset leaves its plan to the
+  /// caller (has_deferred_plan; simulate_lanes.hpp plans lanes together).
+  ClosedLoop(const typename T::state& x0, const SimOptions& opt, Logger* log, bool plan_at_reset = true)
       : x(x0), N_(period_count<Model>(opt)), stride_(opt.log_stride < 1 ? 1 : opt.log_stride), log_(log) {
     res_.initial_condition.assign(x0.begin(), x0.end());
-    ctl_.reset(0.0, x.data());
+    if constexpr (has_deferred_plan<typename T::controller>::value) ctl_.reset(0.0, x.data(), plan_at_reset);
+    else ctl_.reset(0.0, x.data());
+    (void)plan_at_reset;
   }
 
   /// Time of the sample the run is at (of its end, once it has ended).
@@ -192,6 +196,7 @@ class ClosedLoop {
 
   /// The controller, as it is between steps.
   const typename T::controller& controller() const noexcept { return ctl_; }
+  typename T::controller& controller() noexcept { return ctl_; }
 
   /// Sample k's checks, step and metrics: true when x is to be integrated over
   /// [t_k, t_k+1] with u held, false when the run ends at k. pass: the

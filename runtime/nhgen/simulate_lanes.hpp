@@ -21,7 +21,9 @@
 // simulator), which then links libsleef.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -65,42 +67,208 @@ struct has_pass_lanes<C, std::void_t<decltype(C::npass),
 #if NHGEN_HAS_LANES
 namespace detail {
 
-/// The controllers' first passes at step k, in lanes: the live lanes grouped by
-/// mode, one pass_lanes per mode present (a lane outside the group computes a
-/// group member's pass, discarded). pass[l]: lane l's outputs.
-template <class Model, int W, std::size_t NP>
-NHGEN_LANES_INLINE void controller_passes(const std::array<std::optional<ClosedLoop<Model>>, W>& runs,
-                                          const std::array<bool, W>& live, int count, double t,
-                                          std::array<std::array<double, NP>, W>& pass) {
-  using T = model_traits<Model>;
-  using C = typename T::controller;
+/// The first passes at time t of the controllers ctl[l] at states x[l], for
+/// the lanes l in `live` (a bit mask), in lanes: grouped by mode, one
+/// pass_lanes per mode present (a lane outside the group computes a group
+/// member's pass, discarded). pass[l]: lane l's outputs.
+template <class C, int W, std::size_t NX, std::size_t NP>
+NHGEN_LANES_INLINE void controller_passes(const std::array<const C*, W>& ctl, const std::array<const double*, W>& x,
+                                          unsigned live, double t, std::array<std::array<double, NP>, W>& pass) {
   using V = lanes::Lanes<W>;
-  constexpr std::size_t nx = T::nx, ni = static_cast<std::size_t>(C::ni) + 1, nl = static_cast<std::size_t>(C::nl) + 1;
-  unsigned todo = 0;
-  for (int l = 0; l < count; ++l)
-    if (live[l]) todo |= 1u << l;
+  constexpr std::size_t ni = static_cast<std::size_t>(C::ni) + 1, nl = static_cast<std::size_t>(C::nl) + 1;
+  unsigned todo = live;
   while (todo) {
     const int lead = __builtin_ctz(todo);
-    const int mode = runs[lead]->controller().mode();
+    const int mode = ctl[lead]->mode();
     unsigned group = 0;
-    for (int l = lead; l < count; ++l)
-      if ((todo >> l & 1u) && runs[l]->controller().mode() == mode) group |= 1u << l;
+    for (int l = lead; l < W; ++l)
+      if ((todo >> l & 1u) && ctl[l]->mode() == mode) group |= 1u << l;
     todo &= ~group;
-    std::array<V, nx> x;
+    std::array<V, NX> xv;
     std::array<V, ni> in;
     std::array<V, nl> la;
     std::array<V, NP> o;
     for (int l = 0; l < W; ++l) {
-      const ClosedLoop<Model>& r = *runs[(group >> l & 1u) ? l : lead];
-      for (std::size_t i = 0; i < nx; ++i) x[i].set(l, r.x[i]);
-      for (std::size_t i = 0; i < ni; ++i) in[i].set(l, r.controller().internal()[i]);
-      for (std::size_t i = 0; i < nl; ++i) la[i].set(l, r.controller().latched()[i]);
+      const int src = (group >> l & 1u) ? l : lead;
+      for (std::size_t i = 0; i < NX; ++i) xv[i].set(l, x[src][i]);
+      for (std::size_t i = 0; i < ni; ++i) in[i].set(l, ctl[src]->internal()[i]);
+      for (std::size_t i = 0; i < nl; ++i) la[i].set(l, ctl[src]->latched()[i]);
     }
-    C::pass_lanes(mode, V(t), x.data(), in.data(), la.data(), o.data());
-    for (int l = lead; l < count; ++l)
+    C::pass_lanes(mode, V(t), xv.data(), in.data(), la.data(), o.data());
+    for (int l = lead; l < W; ++l)
       if (group >> l & 1u)
         for (std::size_t j = 0; j < NP; ++j) pass[l][j] = o[j][l];
   }
+}
+
+// The runs' own code is plain SSE: with the upper halves of the vector
+// registers dirty from the lanes, every SSE instruction would wait on them
+// (2-5x slower). GCC does not clear them before the calls of a function whose
+// instruction set comes from a target attribute: this does, before plain code.
+#define NHGEN_LANES_PLAIN_CODE_NEXT()                                                                              \
+  __asm__ __volatile__("vzeroupper" ::: "xmm0", "xmm1", "xmm2", "xmm3", "xmm4", "xmm5", "xmm6", "xmm7", "xmm8", \
+                       "xmm9", "xmm10", "xmm11", "xmm12", "xmm13", "xmm14", "xmm15", "memory")
+
+/// Controller::predictor and the rest of plan()'s parts (generated controllers
+/// with a LatchPlan): their reset's predictions can run in lanes.
+template <class C, class = void>
+struct has_lane_plan : std::false_type {};
+template <class C>
+struct has_lane_plan<C, std::void_t<decltype(C::settled_mode), decltype(std::declval<const C&>().prediction_over()),
+                                    decltype(std::declval<const C&>().predictor(
+                                        std::declval<const std::array<double, C::nl + 1>&>(), 0))>>
+    : std::bool_constant<has_pass_lanes<C>::value && has_deferred_plan<C>::value> {};
+
+/// Plant::singular_factors_lanes and nsingular: singular_margin's factors on lanes.
+template <class P, class = void>
+struct has_singular_factors_lanes : std::false_type {};
+template <class P>
+struct has_singular_factors_lanes<P, std::void_t<decltype(P::nsingular),
+                                                 decltype(P::singular_factors_lanes(
+                                                     std::declval<const lanes::Lanes<4>*>(),
+                                                     std::declval<lanes::Lanes<4>*>()))>> : std::true_type {};
+
+/// controller::predict for the lanes in `live`, side by side: lane l predicts
+/// `tried[l]` from mode `target[l]`, x0[l], at t; lasted[l] gets what predict
+/// returns. Step for step predict's: the checks, the controller's step (its
+/// first pass in lanes), the input, then RK4 of the nominal model in lanes.
+template <class Model, int W>
+NHGEN_LANES_INLINE void predict_lanes(const std::array<const typename Model::controller*, W>& from, unsigned live,
+                                      double t, const std::array<std::array<double, model_traits<Model>::nx>, W>& x0,
+                                      const std::array<std::array<double, Model::controller::nl + 1>, W>& tried,
+                                      std::array<double, W>& lasted) {
+  using T = model_traits<Model>;
+  using C = typename T::controller;
+  using P = typename T::plant;
+  using V = lanes::Lanes<W>;
+  constexpr std::size_t nx = T::nx, nu = T::nu, np = static_cast<std::size_t>(C::npass);
+  constexpr std::size_t nf = [] {
+    if constexpr (has_singular_factors_lanes<P>::value) return static_cast<std::size_t>(P::nsingular);
+    else return std::size_t{1};
+  }();
+  std::array<std::optional<C>, W> c;
+  std::array<std::array<double, nx>, W> xp = x0;
+  std::array<std::array<double, nu>, W> up{};
+  for (int l = 0; l < W; ++l)
+    if (live >> l & 1u) c[l].emplace(from[l]->predictor(tried[l], from[l]->mode()));
+  std::array<const C*, W> cp{};
+  std::array<const double*, W> xq{};
+  std::array<std::array<double, np>, W> pass;
+  const long long steps = std::llround(C::prediction_horizon / C::period);
+  const double h = C::period, h2 = 0.5 * h;
+  for (long long k = 0; live; ++k) {
+    // plant::singular_margin of each lane: its factors in lanes, then its min |f|
+    std::array<std::array<double, nf>, W> factors;
+    if constexpr (has_singular_factors_lanes<P>::value) {
+      std::array<V, nx> xv;
+      std::array<V, nf> f;
+      for (int l = 0; l < W; ++l)
+        for (std::size_t i = 0; i < nx; ++i) xv[i].set(l, xp[(live >> l & 1u) ? l : __builtin_ctz(live)][i]);
+      P::singular_factors_lanes(xv.data(), f.data());
+      for (int l = 0; l < W; ++l)
+        for (std::size_t j = 0; j < nf; ++j) factors[l][j] = f[j][l];
+    }
+    NHGEN_LANES_PLAIN_CODE_NEXT();
+    for (int l = 0; l < W; ++l) {
+      if (!(live >> l & 1u)) continue;
+      bool finite = true;
+      for (double v : xp[l]) finite = finite && std::isfinite(v);
+      double margin = std::numeric_limits<double>::infinity();
+      if constexpr (has_singular_factors_lanes<P>::value) {
+        for (double fk : factors[l]) margin = std::fmin(margin, std::fabs(fk));
+      } else {
+        margin = P::singular_margin(xp[l].data());
+      }
+      if (!finite || !P::in_domain(xp[l].data()) || margin < T::meta::singular_threshold) {
+        lasted[l] = static_cast<double>(k) * C::period;
+        live &= ~(1u << l);
+      } else if (k == steps) {
+        lasted[l] = C::prediction_horizon;
+        live &= ~(1u << l);
+      }
+    }
+    if (!live) break;
+    const double tk = t + static_cast<double>(k) * C::period;
+    for (int l = 0; l < W; ++l) {
+      const int src = (live >> l & 1u) ? l : __builtin_ctz(live);
+      cp[l] = &*c[src];
+      xq[l] = xp[src].data();
+    }
+    controller_passes<C, W, nx, np>(cp, xq, live, tk, pass);
+    NHGEN_LANES_PLAIN_CODE_NEXT();
+    for (int l = 0; l < W; ++l) {
+      if (!(live >> l & 1u)) continue;
+      c[l]->step_with_pass(tk, xp[l].data(), up[l].data(), pass[l].data());
+      if (c[l]->prediction_over()) {
+        lasted[l] = C::prediction_horizon;
+        live &= ~(1u << l);
+      } else {
+        C::prediction_input(up[l].data());
+      }
+    }
+    if (!live) break;
+    // RK4 of the nominal model, as predict writes it
+    std::array<V, nx> xv, xs, k1, k2, k3, k4;
+    std::array<V, nu> uv;
+    for (int l = 0; l < W; ++l) {
+      const int src = (live >> l & 1u) ? l : __builtin_ctz(live);
+      for (std::size_t i = 0; i < nx; ++i) xv[i].set(l, xp[src][i]);
+      for (std::size_t i = 0; i < nu; ++i) uv[i].set(l, up[src][i]);
+    }
+    C::model_rhs_lanes(V(tk), xv.data(), uv.data(), k1.data());
+    for (std::size_t i = 0; i < nx; ++i) xs[i] = xv[i] + h2 * k1[i];
+    C::model_rhs_lanes(V(tk + h2), xs.data(), uv.data(), k2.data());
+    for (std::size_t i = 0; i < nx; ++i) xs[i] = xv[i] + h2 * k2[i];
+    C::model_rhs_lanes(V(tk + h2), xs.data(), uv.data(), k3.data());
+    for (std::size_t i = 0; i < nx; ++i) xs[i] = xv[i] + h * k3[i];
+    C::model_rhs_lanes(V(tk + h), xs.data(), uv.data(), k4.data());
+    for (std::size_t i = 0; i < nx; ++i) xv[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    for (int l = 0; l < W; ++l)
+      if (live >> l & 1u)
+        for (std::size_t i = 0; i < nx; ++i) xp[l][i] = xv[i][l];
+  }
+}
+
+/// The reset's plan of the runs in lanes l < count (their controllers reset
+/// without it): plan()'s loop, candidate by candidate, each round's
+/// predictions side by side; then each controller's latched values are set.
+template <class Model, int W>
+NHGEN_LANES_INLINE void plan_lanes(std::array<std::optional<ClosedLoop<Model>>, W>& runs, int count) {
+  using C = typename model_traits<Model>::controller;
+  using Latched = std::array<double, C::nl + 1>;
+  std::array<Latched, W> base, chosen, tried;
+  std::array<double, W> best, lasted{};
+  std::array<const C*, W> from{};
+  std::array<std::array<double, model_traits<Model>::nx>, W> x0{};
+  unsigned undecided = 0;
+  for (int l = 0; l < count; ++l) {
+    const C& c = runs[l]->controller();
+    for (std::size_t i = 0; i < base[l].size(); ++i) base[l][i] = c.latched()[i];
+    chosen[l] = base[l];
+    best[l] = -1.0;
+    from[l] = &c;
+    x0[l] = runs[l]->x;
+    undecided |= 1u << l;
+  }
+  for (int q = 0; q < C::candidates && undecided; ++q) {
+    NHGEN_LANES_PLAIN_CODE_NEXT();
+    for (int l = 0; l < count; ++l)
+      if (undecided >> l & 1u) {
+        tried[l] = base[l];
+        from[l]->plan_candidate(q, 0.0, x0[l].data(), tried[l]);
+      }
+    predict_lanes<Model, W>(from, undecided, 0.0, x0, tried, lasted);
+    NHGEN_LANES_PLAIN_CODE_NEXT();
+    for (int l = 0; l < count; ++l)
+      if (undecided >> l & 1u) {
+        if (lasted[l] > best[l]) {
+          best[l] = lasted[l];
+          chosen[l] = tried[l];
+        }
+        if (lasted[l] >= C::prediction_horizon) undecided &= ~(1u << l);
+      }
+  }
+  for (int l = 0; l < count; ++l) runs[l]->controller().set_latched(chosen[l]);
 }
 
 /// rk4_step (rk4.hpp) on W lanes, the same operations in the same order.
@@ -137,9 +305,10 @@ NHGEN_LANES_INLINE void run_lanes(const double* x0, const double* draws, int cou
   for (int l = 0; l < count; ++l) {
     typename T::state x;
     for (std::size_t i = 0; i < nx; ++i) x[i] = x0[static_cast<std::size_t>(l) * nx + i];
-    runs[l].emplace(x, opt, nullptr);
+    runs[l].emplace(x, opt, nullptr, !has_lane_plan<typename T::controller>::value);
     live[l] = true;
   }
+  if constexpr (has_lane_plan<typename T::controller>::value) plan_lanes<Model, W>(runs, count);
   std::array<V, nd + 1> d{};  // lanes past count draw as lane 0
   for (std::size_t j = 0; j < nd; ++j)
     for (int l = 0; l < W; ++l) d[j].set(l, draws[static_cast<std::size_t>(l < count ? l : 0) * nd + j]);
@@ -154,14 +323,21 @@ NHGEN_LANES_INLINE void run_lanes(const double* x0, const double* draws, int cou
     else return std::size_t{1};
   }();
   std::array<std::array<double, np>, W> pass;
+  std::array<const C*, W> cp{};
+  std::array<const double*, W> xq{};
   for (long long k = 0;; ++k) {
-    if constexpr (passes) controller_passes<Model, W, np>(runs, live, count, static_cast<double>(k) * dt, pass);
-    // The runs' own code is plain SSE: with the upper halves of the vector
-    // registers dirty from the lanes, every SSE instruction would wait on them
-    // (3-5x slower on Intel). GCC does not clear them before the calls of a
-    // function whose instruction set comes from a target attribute.
-    __asm__ __volatile__("vzeroupper" ::: "xmm0", "xmm1", "xmm2", "xmm3", "xmm4", "xmm5", "xmm6", "xmm7", "xmm8",
-                         "xmm9", "xmm10", "xmm11", "xmm12", "xmm13", "xmm14", "xmm15", "memory");
+    if constexpr (passes) {
+      unsigned mask = 0;
+      for (int l = 0; l < count; ++l)
+        if (live[l]) mask |= 1u << l;
+      for (int l = 0; l < W; ++l) {
+        const int src = l < count && live[l] ? l : (mask ? __builtin_ctz(mask) : 0);
+        cp[l] = &runs[src]->controller();
+        xq[l] = runs[src]->x.data();
+      }
+      if (mask) controller_passes<C, W, nx, np>(cp, xq, mask, static_cast<double>(k) * dt, pass);
+    }
+    NHGEN_LANES_PLAIN_CODE_NEXT();
     int first = -1;
     for (int l = 0; l < count; ++l) {
       if (live[l]) live[l] = runs[l]->before_integration(k, passes ? pass[l].data() : nullptr);
