@@ -116,7 +116,7 @@ struct plant {
     f[2] = tmp3;
     f[3] = plant::s_L;
     f[4] = plant::s_d1;
-    for (double fk : f) m = std::fmin(m, std::fabs(fk));
+    for (double fk : f) m = nhgen::min_abs(m, fk);
     return m;
   }
 };

@@ -90,7 +90,7 @@ struct plant {
     f[0] = tmp0;
     f[1] = tmp1;
     f[2] = plant::s_l;
-    for (double fk : f) m = std::fmin(m, std::fabs(fk));
+    for (double fk : f) m = nhgen::min_abs(m, fk);
     return m;
   }
 };

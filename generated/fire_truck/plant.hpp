@@ -117,7 +117,7 @@ struct plant {
     f[1] = tmp1;
     f[2] = tmp3;
     f[3] = tmp4;
-    for (double fk : f) m = std::fmin(m, std::fabs(fk));
+    for (double fk : f) m = nhgen::min_abs(m, fk);
     return m;
   }
 };

@@ -88,7 +88,7 @@ class controller {
     for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
     for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
     margin_ = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 3; ++k) margin_ = std::fmin(margin_, std::fabs(o[at++]));
+    for (int k = 0; k < 3; ++k) margin_ = nhgen::min_abs(margin_, o[at++]);
     bool switched = 4 > 0 && transition(t, x, g.data());
     for (int hop = 1; switched && hop <= 4; ++hop) {
       r.fill(0.0);
@@ -262,7 +262,7 @@ class controller {
 
     }
     margin_ = std::numeric_limits<double>::infinity();
-    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    for (double fk : f) margin_ = nhgen::min_abs(margin_, fk);
     if (!may_switch) return false;
     return transition_0(t, x, g.data());
   }
@@ -411,7 +411,7 @@ class controller {
 
     }
     margin_ = std::numeric_limits<double>::infinity();
-    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    for (double fk : f) margin_ = nhgen::min_abs(margin_, fk);
     if (!may_switch) return false;
     return transition_1(t, x, g.data());
   }
@@ -535,7 +535,7 @@ class controller {
 
     }
     margin_ = std::numeric_limits<double>::infinity();
-    for (double fk : f) margin_ = std::fmin(margin_, std::fabs(fk));
+    for (double fk : f) margin_ = nhgen::min_abs(margin_, fk);
     if (!may_switch) return false;
     return transition_2(t, x, g.data());
   }

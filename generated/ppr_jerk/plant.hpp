@@ -93,7 +93,7 @@ struct plant {
     const double s_theta = x[1];
     const double tmp0 = std::cos(s_theta);
     f[0] = tmp0;
-    for (double fk : f) m = std::fmin(m, std::fabs(fk));
+    for (double fk : f) m = nhgen::min_abs(m, fk);
     return m;
   }
 };

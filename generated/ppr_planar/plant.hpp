@@ -92,7 +92,7 @@ struct plant {
     f[0] = plant::s_a5;
     f[1] = tmp0;
     f[2] = plant::s_a5;
-    for (double fk : f) m = std::fmin(m, std::fabs(fk));
+    for (double fk : f) m = nhgen::min_abs(m, fk);
     return m;
   }
 };

@@ -208,7 +208,7 @@ struct plant {
     const double tmp1 = std::cos(s_theta);
     f[0] = tmp0;
     f[1] = tmp1;
-    for (double fk : f) m = std::fmin(m, std::fabs(fk));
+    for (double fk : f) m = nhgen::min_abs(m, fk);
     return m;
   }
 };

@@ -170,6 +170,9 @@ fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const 
     // GCC 12 crashes on it at -O3.
     std::replace(flags.begin(), flags.end(), std::string("-O1"), std::string("-O3"));
     flags.push_back("-DNHGEN_LANES");
+    // GCC notes once per unit that AVX arguments pass differently than without
+    // AVX; only the target kernels pass them (nhgen/lanes.hpp)
+    flags.push_back("-Wno-psabi");
     link_after.push_back(sleef.string());
   } else {
     // the standard headers precompiled by nhgen's build, when this compile can use them

@@ -127,14 +127,22 @@ NHGEN_LANES_INLINE Lanes<W> each(Lanes<W> a, Lanes<W> b, F f) {
 
 // The emitted code's std:: and nhgen:: calls, for lanes and (a constant
 // subexpression of the parameters) for a double.
-#define NHGEN_LANES_SLEEF_1(f)                                                                      \
-  NHGEN_LANES_INLINE double f(double a) { return std::f(a); }                                       \
-  NHGEN_LANES_INLINE Lanes<4> f(Lanes<4> a) { return Lanes<4>(Sleef_##f##d4_u10avx2(a.v)); }      \
-  NHGEN_LANES_INLINE Lanes<8> f(Lanes<8> a) { return Lanes<8>(Sleef_##f##d8_u10avx512f(a.v)); }
-#define NHGEN_LANES_SLEEF_2(f)                                                                                 \
-  NHGEN_LANES_INLINE double f(double a, double b) { return std::f(a, b); }                                     \
-  NHGEN_LANES_INLINE Lanes<4> f(Lanes<4> a, Lanes<4> b) { return Lanes<4>(Sleef_##f##d4_u10avx2(a.v, b.v)); } \
-  NHGEN_LANES_INLINE Lanes<8> f(Lanes<8> a, Lanes<8> b) { return Lanes<8>(Sleef_##f##d8_u10avx512f(a.v, b.v)); }
+// (Templates, instantiated only inside the target kernels, so that GCC has no
+// ABI of AVX arguments outside them to note.)
+#define NHGEN_LANES_SLEEF_1(f)                                                  \
+  NHGEN_LANES_INLINE double f(double a) { return std::f(a); }                   \
+  template <int W>                                                              \
+  NHGEN_LANES_INLINE Lanes<W> f(const Lanes<W>& a) {                            \
+    if constexpr (W == 4) return Lanes<4>(Sleef_##f##d4_u10avx2(a.v));          \
+    else return Lanes<8>(Sleef_##f##d8_u10avx512f(a.v));                        \
+  }
+#define NHGEN_LANES_SLEEF_2(f)                                                      \
+  NHGEN_LANES_INLINE double f(double a, double b) { return std::f(a, b); }          \
+  template <int W>                                                                  \
+  NHGEN_LANES_INLINE Lanes<W> f(const Lanes<W>& a, const Lanes<W>& b) {             \
+    if constexpr (W == 4) return Lanes<4>(Sleef_##f##d4_u10avx2(a.v, b.v));         \
+    else return Lanes<8>(Sleef_##f##d8_u10avx512f(a.v, b.v));                       \
+  }
 NHGEN_LANES_SLEEF_1(sin)
 NHGEN_LANES_SLEEF_1(cos)
 NHGEN_LANES_SLEEF_1(tan)
@@ -157,13 +165,15 @@ struct SinCos {
   T sin, cos;
 };
 NHGEN_LANES_INLINE SinCos<double> sincos(double a) { return {std::sin(a), std::cos(a)}; }
-NHGEN_LANES_INLINE SinCos<Lanes<4>> sincos(Lanes<4> a) {
-  const NhgenSleefPair4 r = Sleef_sincosd4_u10avx2(a.v);
-  return {Lanes<4>(r.x), Lanes<4>(r.y)};
-}
-NHGEN_LANES_INLINE SinCos<Lanes<8>> sincos(Lanes<8> a) {
-  const NhgenSleefPair8 r = Sleef_sincosd8_u10avx512f(a.v);
-  return {Lanes<8>(r.x), Lanes<8>(r.y)};
+template <int W>
+NHGEN_LANES_INLINE SinCos<Lanes<W>> sincos(const Lanes<W>& a) {
+  if constexpr (W == 4) {
+    const NhgenSleefPair4 r = Sleef_sincosd4_u10avx2(a.v);
+    return {Lanes<4>(r.x), Lanes<4>(r.y)};
+  } else {
+    const NhgenSleefPair8 r = Sleef_sincosd8_u10avx512f(a.v);
+    return {Lanes<8>(r.x), Lanes<8>(r.y)};
+  }
 }
 // a double beside lanes: broadcast
 template <int W>

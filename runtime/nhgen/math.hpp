@@ -25,6 +25,13 @@ inline constexpr double min2(double a, double b) noexcept {
   return (a != a || b != b) ? a + b : (a < b ? a : b);
 }
 
+/// std::fmin(m, |x|) for an m that is not NaN (a NaN x leaves m), inline:
+/// GCC calls libm's fmin for std::fmin on x86-64. The singular margins.
+inline double min_abs(double m, double x) noexcept {
+  const double a = std::fabs(x);
+  return a < m ? a : m;
+}
+
 /// x^(1/3) as std::pow(x, 1.0 / 3) defines it (NaN for x < 0, +0 at -0, +inf
 /// at -inf), by
 /// std::cbrt: faster, and within 2 ulp of the cube root, where pow is off by

@@ -175,7 +175,7 @@ NHGEN_LANES_INLINE void predict_lanes(const std::array<const typename Model::con
       for (double v : xp[l]) finite = finite && std::isfinite(v);
       double margin = std::numeric_limits<double>::infinity();
       if constexpr (has_singular_factors_lanes<P>::value) {
-        for (double fk : factors[l]) margin = std::fmin(margin, std::fabs(fk));
+        for (double fk : factors[l]) margin = nhgen::min_abs(margin, fk);
       } else {
         margin = P::singular_margin(xp[l].data());
       }
