@@ -196,51 +196,94 @@ namespace nhgen {
 // outcome, steps and settling time, and the same measures but for the ulps of
 // SLEEF's sin, cos, tan, cbrt against glibc's. The car has modes, latches and
 // a planned pre-phase; the wheel draws its plant's r and a perturbation scale.
+// Each kernel this CPU runs (AVX-512's 8 lanes, AVX2's 4), chosen with --lanes.
+namespace {
+
+fs::path simulator_in(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir / "code"))
+    if (e.path().filename().string().rfind("sim-", 0) == 0) return e.path();
+  return {};
+}
+
+// sweep_samples.csv of two sweeps of the same samples, row by row, as the test above says
+void expect_same_samples(const fs::path& lanes, const fs::path& scalar, long long samples) {
+  std::ifstream a(lanes / "sweep_samples.csv"), b(scalar / "sweep_samples.csv");
+  std::string la, lb;
+  std::getline(a, la);
+  std::getline(b, lb);
+  ASSERT_EQ(la, lb);
+  const std::vector<std::string> head = split(la);
+  long long rows = 0, inexact = 0;
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    const auto x = split(la), y = split(lb);
+    ASSERT_EQ(x.size(), head.size());
+    ASSERT_EQ(y.size(), head.size());
+    for (size_t j = 0; j < head.size(); ++j) {
+      const std::string& h = head[j];
+      if (h == "final_norm") {
+        EXPECT_NEAR(std::stod(x[j]), std::stod(y[j]), 1e-9) << la;
+      } else if (h == "control_effort" || h == "max_abs_input" || h == "chattering") {
+        EXPECT_NEAR(std::stod(x[j]), std::stod(y[j]), 1e-9 * (1 + std::abs(std::stod(y[j])))) << h << ": " << la;
+      } else {
+        EXPECT_EQ(x[j], y[j]) << h << ": " << la;  // index, start, draws, outcome, times, steps
+      }
+      inexact += x[j] != y[j];
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, samples);
+  EXPECT_FALSE(std::getline(b, lb)) << "as many rows";
+  // the lanes really computed something else than the scalar run, by ulps
+  EXPECT_GT(inexact, 0);
+}
+
+}  // namespace
+
 TEST(SweepCli, LanesGiveTheScalarSweepsOutcomes) {
   for (const char* spec : {"examples/four_wheel_car.yaml", "tests/sweep/wheel_model_error.yaml"}) {
     SCOPED_TRACE(spec);
-    Folder lanes("lanes"), scalar("scalar");
+    Folder lanes("lanes"), scalar("scalar"), narrow("narrow");
     auto r = test::run_nhgen(fmt::format("sweep '{}' --samples 45 --threads 2 --out '{}' --quiet",
                                          test::source_path(spec), lanes.path.string()));
     ASSERT_EQ(r.status, 0) << r.err;
     if (r.out.find(" lanes (") == std::string::npos) GTEST_SKIP() << "no lanes here (CPU or SLEEF): " << r.out;
-    fs::path sim;
-    for (const auto& e : fs::directory_iterator(lanes.path / "code"))
-      if (e.path().filename().string().rfind("sim-", 0) == 0) sim = e.path();
+    const fs::path sim = simulator_in(lanes.path);
     ASSERT_FALSE(sim.empty());
     r = run_shell(fmt::format("'{}' sweep --samples 45 --threads 1 --no-lanes --no-progress --out '{}'", sim.string(),
                               scalar.path.string()));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.find(" lanes ("), std::string::npos) << r.out;
-    std::ifstream a(lanes.path / "sweep_samples.csv"), b(scalar.path / "sweep_samples.csv");
-    std::string la, lb;
-    std::getline(a, la);
-    std::getline(b, lb);
-    ASSERT_EQ(la, lb);
-    const std::vector<std::string> head = split(la);
-    long long rows = 0, inexact = 0;
-    while (std::getline(a, la) && std::getline(b, lb)) {
-      const auto x = split(la), y = split(lb);
-      ASSERT_EQ(x.size(), head.size());
-      ASSERT_EQ(y.size(), head.size());
-      for (size_t j = 0; j < head.size(); ++j) {
-        const std::string& h = head[j];
-        if (h == "final_norm") {
-          EXPECT_NEAR(std::stod(x[j]), std::stod(y[j]), 1e-9) << la;
-        } else if (h == "control_effort" || h == "max_abs_input" || h == "chattering") {
-          EXPECT_NEAR(std::stod(x[j]), std::stod(y[j]), 1e-9 * (1 + std::abs(std::stod(y[j])))) << h << ": " << la;
-        } else {
-          EXPECT_EQ(x[j], y[j]) << h << ": " << la;  // index, start, draws, outcome, times, steps
-        }
-        inexact += x[j] != y[j];
-      }
-      ++rows;
-    }
-    EXPECT_EQ(rows, 45);
-    EXPECT_FALSE(std::getline(b, lb)) << "as many rows";
-    // the lanes really computed something else than the scalar run, by ulps
-    EXPECT_GT(inexact, 0);
+    expect_same_samples(lanes.path, scalar.path, 45);
+    // the 4 lanes of AVX2, where the CPU has them besides AVX-512's 8
+    r = run_shell(fmt::format("'{}' sweep --samples 45 --threads 2 --lanes avx2 --no-progress --out '{}'", sim.string(),
+                              narrow.path.string()));
+    if (r.status == 2 && r.err.find("lanes on this CPU are") != std::string::npos) continue;
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("x 4 lanes (AVX2)"), std::string::npos) << r.out;
+    expect_same_samples(narrow.path, scalar.path, 45);
   }
+}
+
+// --lanes names a kernel the simulator has, else one line and exit 2.
+TEST(SweepCli, LanesThatAreNotThereAreRefused) {
+  Folder run("norun"), out("noout");
+  auto r = test::run_nhgen(fmt::format("run '{}' --out '{}' --quiet", test::source_path("tests/report/unicycle_wheel.yaml"),
+                                       run.path.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path sim = simulator_in(run.path);  // `nhgen run`'s: built without lanes
+  ASSERT_FALSE(sim.empty());
+  r = run_shell(fmt::format("'{}' sweep --samples 8 --lanes avx512 --no-progress --out '{}'", sim.string(),
+                            out.path.string()));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.err.find("--lanes avx512: this simulator has no SIMD lanes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out.path / "sweep.json"));
+  r = run_shell(fmt::format("'{}' sweep --samples 8 --lanes sse --no-progress --out '{}'", sim.string(),
+                            out.path.string()));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--lanes expects auto, avx512, avx2 or off, got 'sse'"), std::string::npos) << r.err;
+  r = run_shell(fmt::format("'{}' sweep --samples 8 --lanes off --no-progress --out '{}'", sim.string(),
+                            out.path.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
 }
 
 }  // namespace nhgen

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   nhgen::CompiledModel m = nhgen::compiled_model<Model>();
 #endif
 #ifdef NHGEN_LANES
-  m.lanes = nhgen::lane_kernel<Model>();
+  m.lanes = nhgen::lane_kernels<Model>();
 #endif
   return nhgen::sim_main(argc, argv, m, nhgen_sim_car_waypoints::config());
 }

@@ -27,6 +27,7 @@
 #include <optional>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "nhgen/lanes.hpp"
 #include "nhgen/simulate.hpp"
@@ -378,19 +379,21 @@ __attribute__((target("avx512f"))) void run_lanes_avx512(const double* x0, const
 }  // namespace detail
 #endif
 
-/// The lane kernel of Model on this CPU: AVX-512F (8 lanes), AVX2 (4), or
-/// none (width 0) when the CPU has neither, the compiler is not GCC on x86-64,
+/// The lane kernels of Model this CPU runs, widest first: AVX-512F (8 lanes),
+/// AVX2 (4); none when the CPU has neither, the compiler is not GCC on x86-64,
 /// or the plant has no rhs_lanes.
 template <class Model>
-LaneKernel lane_kernel() {
+std::vector<LaneKernel> lane_kernels() {
+  std::vector<LaneKernel> k;
 #if NHGEN_HAS_LANES
   if constexpr (has_rhs_lanes<typename Model::plant>::value) {
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f")) return {8, "AVX-512", &detail::run_lanes_avx512<Model>, Model::plant::ndraws};
-    if (__builtin_cpu_supports("avx2")) return {4, "AVX2", &detail::run_lanes_avx2<Model>, Model::plant::ndraws};
+    constexpr int nd = Model::plant::ndraws;
+    if (__builtin_cpu_supports("avx512f")) k.push_back({8, "AVX-512", "avx512", &detail::run_lanes_avx512<Model>, nd});
+    if (__builtin_cpu_supports("avx2")) k.push_back({4, "AVX2", "avx2", &detail::run_lanes_avx2<Model>, nd});
   }
 #endif
-  return {};
+  return k;
 }
 
 }  // namespace nhgen

@@ -45,10 +45,11 @@ using SimulateFn = RunResult (*)(const double* x0, const SimOptions& opt, Logger
 /// the RunResult of simulate() from that state but for the ulps of the lanes' math.
 using SimulateLanesFn = void (*)(const double* x0, const double* draws, int count, const SimOptions& opt,
                                  RunResult* out);
-/// The model's lane kernel for this CPU; width 0: none (sweeps run one sample at a time).
+/// One of the model's lane kernels; width 0: none (sweeps run one sample at a time).
 struct LaneKernel {
   int width = 0;
-  const char* isa = "";  // "AVX-512", "AVX2"
+  const char* isa = "";   // "AVX-512", "AVX2"
+  const char* name = "";  // as sim sweep --lanes names it: "avx512", "avx2"
   SimulateLanesFn run = nullptr;
   int ndraws = 0;  // values per row of draws (the plant's)
 };
@@ -58,7 +59,8 @@ struct CompiledModel {
   ModelInfo info;
   SimulateFn rk4 = nullptr;       // the RK4 closed loop
   SimulateFn adaptive = nullptr;  // the Dormand-Prince one; null when built without it (NHGEN_NO_ODEINT)
-  LaneKernel lanes;               // RK4 runs side by side in SIMD lanes (a sweep's simulator, -DNHGEN_LANES)
+  std::vector<LaneKernel> lanes;  // RK4 runs side by side in SIMD lanes, the kernels this CPU runs, widest
+                                  // first (a sweep's simulator, -DNHGEN_LANES; else none)
   bool reentrant = true;          // runs may go on several threads at once (nhgen's in-process model: one at a time)
 
   /// One run with opt.integrator; std::invalid_argument when that integrator was not compiled in.

@@ -95,7 +95,8 @@ struct SweepOptions {
   long long samples = 1000;
   std::uint64_t seed = 1;
   int threads = 0;              // 0: std::thread::hardware_concurrency()
-  bool lanes = true;            // RK4 samples side by side in the model's SIMD lanes, when it has a kernel
+  std::string lanes = "auto";   // RK4 samples side by side in the model's SIMD lanes: "auto" (its widest
+                                // kernel), a kernel's name ("avx512", "avx2"), or "off"
   SimOptions sim;               // logging is never used in a sweep
   bool progress = true;         // a bar on stderr, only when stderr is a terminal
   std::size_t max_failures = 100;  // failures listed (the lowest indices); all are counted
@@ -226,8 +227,9 @@ int worker_count(int asked, std::size_t jobs);
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
                             SweepSink* sink, int* threads_used = nullptr);
 
-/// The lanes run_sweep_chunks runs the samples in: the model's kernel when
-/// opt.lanes, the integrator is RK4 and the kernel takes the space's draws; else none.
+/// The lanes run_sweep_chunks runs the samples in: the model's kernel opt.lanes
+/// names ("auto": the widest), when the integrator is RK4 and the kernel takes
+/// the space's draws; else none (width 0).
 LaneKernel sweep_lanes(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt);
 
 /// The result a whole sweep's tally describes.

@@ -9,14 +9,15 @@
 //       the runs on T threads (default: one per hardware thread), reported in order;
 //       the CSV logs every K-th period (default: 1, or more to stay within max_csv_rows rows, csv.hpp)
 //   sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M] [--no-progress]
-//             [--resume] [--journal J] [--keep-journal] [--no-lanes] [--integrator ...] [--substeps S]
+//             [--resume] [--journal J] [--keep-journal] [--lanes L] [--no-lanes] [--integrator ...] [--substeps S]
 //             [--abs-tol A] [--rel-tol R] [--t-final T]
 //       Monte Carlo over the compiled-in box and draws: DIR/sweep.json, DIR/sweep_samples.csv (one
 //       row per sample, streamed to the journal J, default DIR/sweep.journal, as chunks finish),
 //       success rate and CI on stdout. --resume goes on from the journal of an interrupted sweep;
 //       --keep-journal leaves a finished sweep's journal (a resume then runs nothing again).
 //       RK4 samples run side by side in SIMD lanes when the simulator has a lane kernel for this
-//       CPU (nhgen/simulate_lanes.hpp: AVX-512 8, AVX2 4); --no-lanes runs them one at a time.
+//       CPU (nhgen/simulate_lanes.hpp: AVX-512 8, AVX2 4; --lanes avx512|avx2 picks one, an error
+//       where this simulator or CPU has not got it); --no-lanes (--lanes off) runs them one at a time.
 //       Linked with nhgen_simulator_mpi and started by mpirun or srun, the ranks share the
 //       samples (rank 0 deals the chunks as the ranks ask), each with T threads; DIR must be on a file
 //       system every rank sees.
@@ -66,7 +67,8 @@ const char* usage_text() {
   return "usage: sim run   --out DIR [--integrator rk4|adaptive] [--log-stride K] [--threads T]\n"
          "                 [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim sweep --out DIR [--samples N] [--seed S] [--threads T] [--max-failures M]\n"
-         "                 [--no-progress] [--resume] [--journal J] [--keep-journal] [--no-lanes]\n"
+         "                 [--no-progress] [--resume] [--journal J] [--keep-journal]\n"
+         "                 [--lanes auto|avx512|avx2|off] [--no-lanes]\n"
          "                 [--integrator rk4|adaptive]\n"
          "                 [--substeps S] [--abs-tol A] [--rel-tol R] [--t-final T]\n"
          "       sim bench [--repeat R] [--integrator rk4|adaptive] [--substeps S]\n"
@@ -116,7 +118,7 @@ struct Args {
   bool progress = true;
   bool resume = false;
   bool keep_journal = false;
-  bool lanes = true;
+  std::string lanes = "auto";
   std::string journal;
   long long repeat = 10;
 };
@@ -130,7 +132,7 @@ bool option_allowed(const std::string& command, std::string_view opt) {
   if (command == "sweep")
     return opt == "--out" || opt == "--samples" || opt == "--seed" || opt == "--threads" ||
            opt == "--max-failures" || opt == "--no-progress" || opt == "--resume" || opt == "--journal" ||
-           opt == "--keep-journal" || opt == "--no-lanes";
+           opt == "--keep-journal" || opt == "--no-lanes" || opt == "--lanes";
   return opt == "--repeat";
 }
 
@@ -167,6 +169,10 @@ void set_option(Args& a, const std::string& opt, const std::string& val) {
     a.threads = static_cast<int>(parse_int(opt, val, 0));
   } else if (opt == "--max-failures") {
     a.max_failures = parse_int(opt, val, 0);
+  } else if (opt == "--lanes") {
+    if (val != "auto" && val != "off" && val != "avx512" && val != "avx2")
+      throw UsageError{"--lanes expects auto, avx512, avx2 or off, got '" + val + "'"};
+    a.lanes = val;
   } else if (opt == "--repeat") {
     a.repeat = parse_int(opt, val, 1);
   }
@@ -196,7 +202,7 @@ Args parse_args(int argc, char** argv) {
       if (has_val) throw UsageError{opt + " takes no value"};
       if (opt == "--resume") a.resume = true;
       else if (opt == "--keep-journal") a.keep_journal = true;
-      else if (opt == "--no-lanes") a.lanes = false;
+      else if (opt == "--no-lanes") a.lanes = "off";
       else a.progress = false;
       continue;
     }
@@ -443,6 +449,17 @@ int cmd_sweep(const Args& a, const CompiledModel& m, const SimConfig& cfg, Proce
   so.ranks = group.size();
   so.set_draws = cfg.set_draws;
   const SweepSpace space = space_of(cfg);
+  if (a.lanes != "auto" && a.lanes != "off" && sweep_lanes(m, space, so).width == 0) {
+    std::string have;
+    for (const LaneKernel& k : m.lanes) have += std::string(have.empty() ? "" : ", ") + k.name;
+    if (root)
+      std::fprintf(stderr, "sim: --lanes %s: %s\n", a.lanes.c_str(),
+                   a.sim.integrator != Integrator::rk4 ? "the lanes integrate with rk4 only"
+                   : have.empty() ? "this simulator has no SIMD lanes on this CPU (built without -DNHGEN_LANES, "
+                                    "or the CPU has neither AVX2 nor AVX-512F)"
+                                  : ("this simulator's lanes on this CPU are " + have).c_str());
+    return exit_usage;
+  }
   const fs::path journal_dir = a.journal.empty() ? fs::path(a.out) / "sweep.journal" : fs::path(a.journal);
   SweepJournal journal(journal_dir, journal_identity(m.info, cfg, so, space), m.info, space, so);
   int status = exit_ok;

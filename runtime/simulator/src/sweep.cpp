@@ -170,10 +170,12 @@ int worker_count(int asked, std::size_t jobs) {
 }
 
 LaneKernel sweep_lanes(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt) {
-  const LaneKernel& k = model.lanes;
-  const bool usable = opt.lanes && k.run && k.width > 1 && opt.sim.integrator == Integrator::rk4 &&
-                      static_cast<std::size_t>(k.ndraws) == space.draws.size();
-  return usable ? k : LaneKernel{};
+  if (opt.lanes == "off" || opt.sim.integrator != Integrator::rk4) return {};
+  for (const LaneKernel& k : model.lanes)
+    if ((opt.lanes == "auto" || opt.lanes == k.name) && k.run && k.width > 1 &&
+        static_cast<std::size_t>(k.ndraws) == space.draws.size())
+      return k;
+  return {};
 }
 
 SweepTally run_sweep_chunks(const CompiledModel& model, const SweepSpace& space, const SweepOptions& opt,
