@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "emit/cpp_printer.h"
+#include "emit/lanes_text.h"
 #include "emit/operation_count.h"
 #include "eval/compiled_expr.h"
 #include "eval/straightline.h"
@@ -247,6 +248,31 @@ size_t count(const std::string& text, const std::string& what) {
   size_t n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
+}
+
+// A body on lanes: V locals, nhgen::lanes calls, and a sin and cos of one
+// operand fused into one sincos at the first of them (the rest untouched).
+TEST(EmitLanes, LocalsAndCallsOnLanesWithSinAndCosFused) {
+  const std::string body =
+      "    const double s_theta = x[2];\n"
+      "    const double tmp0 = std::cos(s_theta);\n"
+      "    const double tmp1 = s_u1*tmp0;\n"
+      "    const double tmp2 = std::sin(s_theta);\n"
+      "    const double tmp3 = std::tan(s_phi);\n"
+      "    const double tmp4 = nhgen::cube_root(tmp3);\n"
+      "    const double tmp5 = std::sin(tmp4);\n"
+      "    dx[0] = tmp1*tmp2/plant::s_l;\n";
+  EXPECT_EQ(on_lanes(body),
+            "    const V s_theta = x[2];\n"
+            "    const auto sc_s_theta = nhgen::lanes::sincos(s_theta);\n"
+            "    const V tmp0 = sc_s_theta.cos;\n"
+            "    const V tmp1 = s_u1*tmp0;\n"
+            "    const V tmp2 = sc_s_theta.sin;\n"
+            "    const V tmp3 = nhgen::lanes::tan(s_phi);\n"
+            "    const V tmp4 = nhgen::lanes::cube_root(tmp3);\n"
+            "    const V tmp5 = nhgen::lanes::sin(tmp4);\n"
+            "    dx[0] = tmp1*tmp2/plant::s_l;\n");
+  EXPECT_EQ(on_lanes(""), "");
 }
 
 TEST(EmitLiteral, AlwaysFloatingAndExact) {

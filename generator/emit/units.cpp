@@ -4,14 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstring>
-#include <map>
-#include <regex>
 
 #include <kainjow/mustache.hpp>
 
 #include "algebra/expr_printer.h"
 #include "emit/cpp_printer.h"
+#include "emit/lanes_text.h"
 #include "emit/template_renderer.h"
 #include "synthesis/mode_pass.h"
 #include "transform/plant_model.h"
@@ -41,51 +39,6 @@ std::string literal(const ex& e) {
 }
 
 std::string literal(double v) { return cpp_literal(numeric(v)); }
-
-// An emit_body text on lanes (nhgen/lanes.hpp): its locals of type V, its
-// std:: and nhgen:: calls those of nhgen::lanes, which has every function
-// cpp_printer.h prints. Only the printer's own calls have these prefixes: no
-// identifier of emitted code can (spec_identifier, generated_identifier).
-// A sin and a cos of the same operand become one nhgen::lanes::sincos, read
-// through sc_<operand> (no identifier of emitted code has that shape): the
-// vector libm computes both for little more than one.
-std::string on_lanes(std::string body) {
-  auto replace_all = [&](const std::string& from, const std::string& to) {
-    for (size_t at = 0; (at = body.find(from, at)) != std::string::npos; at += to.size()) body.replace(at, from.size(), to);
-  };
-  replace_all("const double ", "const V ");
-  replace_all("nhgen::", "nhgen::lanes::");
-  replace_all("std::", "nhgen::lanes::");
-  std::vector<std::string> lines;
-  for (size_t at = 0; at < body.size();) {
-    const size_t end = body.find('\n', at);
-    lines.push_back(body.substr(at, end == std::string::npos ? std::string::npos : end - at));
-    at = end == std::string::npos ? body.size() : end + 1;
-  }
-  // "<indent>const V <temp> = nhgen::lanes::<sin|cos>(<operand>);": the function, the operand
-  static const std::regex call(R"(^(\s*)const V (\w+) = nhgen::lanes::(sin|cos)\((\w+)\);$)");
-  std::map<std::string, std::pair<int, int>> calls;  // operand -> line of its sin, of its cos (-1: none)
-  std::smatch m;
-  for (size_t i = 0; i < lines.size(); ++i)
-    if (std::regex_match(lines[i], m, call)) {
-      auto& p = calls.emplace(m[4].str(), std::make_pair(-1, -1)).first->second;
-      (m[3] == "sin" ? p.first : p.second) = static_cast<int>(i);
-    }
-  for (const auto& [operand, at] : calls) {
-    if (at.first < 0 || at.second < 0) continue;
-    for (const int i : {at.first, at.second}) {
-      std::regex_match(lines[static_cast<size_t>(i)], m, call);
-      const std::string read = fmt::format("{}const V {} = sc_{}.{};", m[1].str(), m[2].str(), operand, m[3].str());
-      lines[static_cast<size_t>(i)] = i == std::min(at.first, at.second)
-                                          ? fmt::format("{}const auto sc_{} = nhgen::lanes::sincos({});\n{}", m[1].str(),
-                                                        operand, operand, read)
-                                          : read;
-    }
-  }
-  std::string out;
-  for (size_t i = 0; i < lines.size(); ++i) out += lines[i] + (i + 1 < lines.size() || body.back() == '\n' ? "\n" : "");
-  return out;
-}
 
 class UnitEmitter {
  public:
@@ -423,9 +376,10 @@ class UnitEmitter {
     std::vector<EmitOutput> lane_outs;
     for (size_t i = 0; i < pass.outputs.size(); ++i) lane_outs.push_back({fmt::format("o[{}]", i), pass.outputs[i]});
     std::vector<EmitBinding> lane_in = controller_inputs();
-    for (EmitBinding& b : lane_in)
-      for (const char* member : {"internal_[", "latched_["})
-        if (b.cpp.rfind(member, 0) == 0) b.cpp = std::string(member).substr(0, std::strlen(member) - 2) + b.cpp.substr(std::strlen(member) - 1);
+    for (EmitBinding& b : lane_in) {  // internal_[i] -> internal[i], latched_[i] -> latched[i]
+      if (b.cpp.rfind("internal_[", 0) == 0) b.cpp = "internal" + b.cpp.substr(9);
+      if (b.cpp.rfind("latched_[", 0) == 0) b.cpp = "latched" + b.cpp.substr(8);
+    }
     m.set("lanes_body", on_lanes(emit_body(lane_in, pass.definitions, lane_outs, "    ")));
     npass = std::max(npass, pass.outputs.size());
     max_guards = std::max(max_guards, pass.nguards);

@@ -3,19 +3,23 @@
 // Copyright (c) 2026 the nhgen authors. MIT licence: free to use, copy, modify and
 // distribute, provided this notice is kept; no warranty. Full text: runtime/LICENSE.
 //
-// A sweep's samples are independent runs of the same model. lane_kernel<Model>()
-// runs up to W of them at once: each run's checks, supervisor and metrics are
-// its own ClosedLoop (simulate.hpp, the scalar loop's code); the law's pass of
-// each step is computed in lanes for the runs in the same mode
-// (controller::pass_lanes, the mode's one pass on nhgen::lanes::Lanes<W>),
-// and handed to each controller, which checks its guards and switches as
-// step() does (step_with_pass); the W plants are integrated together, one RK4
-// step of W lanes (plant::rhs_lanes). What runs per lane in plain code: the
-// guards' consequences (latches, a planned switch's predictions), a second
-// pass after a switch, the checks and the metrics. The instruction set is chosen at run time:
-// AVX-512F (W = 8) where the CPU has it, else AVX2 (W = 4), else none (the
-// sweep stays scalar). A lane's run is the scalar run's but for the ulps of
-// SLEEF's sin, cos, tan, ... against glibc's (nhgen/lanes.hpp).
+// A sweep's samples are independent runs of the same model. lane_kernels<Model>()
+// runs up to W of them at once:
+//   - each run's checks, supervisor and metrics are its own ClosedLoop
+//     (simulate.hpp, the scalar loop's code);
+//   - the law's pass of each step is computed in lanes for the runs in the same
+//     mode (controller::pass_lanes, the mode's one pass on nhgen::lanes::Lanes<W>)
+//     and handed to each controller, which checks its guards and switches as
+//     step() does (step_with_pass);
+//   - the reset's planned pre-phase (a LatchPlan) is predicted for the W runs
+//     side by side (plan_lanes, predict_lanes: predict()'s steps);
+//   - the W plants take one RK4 step together (plant::rhs_lanes).
+// What runs per lane in plain code: the guards' consequences (latches, a
+// planned switch's predictions after the reset), a second pass after a switch,
+// the checks and the metrics. The kernels are chosen at run time: AVX-512F
+// (W = 8) and AVX2 (W = 4) where the CPU has them; none elsewhere (the sweep
+// stays scalar). A lane's run is the scalar run's but for the ulps of SLEEF's
+// sin, cos, tan, ... against glibc's (nhgen/lanes.hpp).
 //
 // Included by a generated main.cpp built with -DNHGEN_LANES (a sweep's
 // simulator), which then links libsleef.
