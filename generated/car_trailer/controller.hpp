@@ -79,13 +79,15 @@ class controller {
   // pass_lanes wrote it: the rest, guards and switches, as step() does them.
   void step_with_pass(double t, const double* x, double* u, const double* o) {
     static constexpr int nguards[] = { 2, 2, 1, };
+    static constexpr int ninputs[] = { 2, 2, 2, };
+    static constexpr int nrates[] = { 0, 0, 0, };
     std::array<double, ni + 1> r{};
     std::array<double, 2 + 1> g{};
     std::size_t at = 0;
     for (std::size_t i = 0; i + 1 < defs_.size(); ++i) defs_[i] = o[at++];
     for (int i = 0; i < nguards[mode_]; ++i) g[static_cast<std::size_t>(i)] = o[at++];
-    for (int i = 0; i < meta::nu; ++i) u[i] = o[at++];
-    for (std::size_t i = 0; i + 1 < r.size(); ++i) r[i] = o[at++];
+    for (int i = 0; i < ninputs[mode_]; ++i) u[i] = o[at++];
+    for (int i = 0; i < nrates[mode_]; ++i) r[static_cast<std::size_t>(i)] = o[at++];
     for (std::size_t i = 0; i + 1 < mon_.size(); ++i) mon_[i] = o[at++];
     margin_ = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 5; ++k) margin_ = nhgen::min_abs(margin_, o[at++]);

@@ -370,6 +370,8 @@ class UnitEmitter {
     list trs;
     for (size_t k = 0; k < md.transitions.size(); ++k) trs.push_back(transition_data(md, k, latches));
     m.set("nguards", std::to_string(pass.nguards));
+    m.set("ninputs", std::to_string(pass.ninputs));
+    m.set("nrates", std::to_string(pass.nrates));
     m.set("transitions", trs);
     m.set("body", emit_body(controller_inputs(), pass.definitions, outs, "      "));
     // the same pass on lanes: every output into o[], the controller's members from arrays
