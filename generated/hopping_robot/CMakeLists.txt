@@ -38,6 +38,15 @@ function(nhgen_simulator_executable name library)
   elseif(MSVC)
     target_compile_options(${name} PRIVATE /O2)
   endif()
+  # sweeps in SIMD lanes (nhgen/simulate_lanes.hpp: AVX-512 or AVX2, chosen at
+  # run time) where SLEEF is found (Debian: libsleef-dev), with GCC on x86-64;
+  # the lanes' code wants -O3 (docs/performance.md)
+  find_library(NHGEN_SLEEF_LIBRARY sleef)
+  if(NHGEN_SLEEF_LIBRARY AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_compile_definitions(${name} PRIVATE NHGEN_LANES)
+    target_compile_options(${name} PRIVATE -O3 -Wno-psabi)
+    target_link_libraries(${name} PRIVATE ${NHGEN_SLEEF_LIBRARY})
+  endif()
 endfunction()
 nhgen_simulator_executable(sim nhgen_simulator)
 # sim_mpi: the same simulator over the ranks of an MPI job (mpirun, srun; docs/sweeps.md),
