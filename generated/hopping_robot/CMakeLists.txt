@@ -44,7 +44,7 @@ function(nhgen_simulator_executable name library)
   find_library(NHGEN_SLEEF_LIBRARY sleef)
   if(NHGEN_SLEEF_LIBRARY AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     target_compile_definitions(${name} PRIVATE NHGEN_LANES)
-    target_compile_options(${name} PRIVATE -O3 -Wno-psabi)
+    target_compile_options(${name} PRIVATE -O3 -Wno-psabi -ffp-contract=off)  # no FMA contraction: as the scalar
     target_link_libraries(${name} PRIVATE ${NHGEN_SLEEF_LIBRARY})
   endif()
 endfunction()

@@ -170,6 +170,10 @@ fs::path build_simulator(const OutputTarget& t, const fs::path& code_dir, const 
     // GCC 12 crashes on it at -O3.
     std::replace(flags.begin(), flags.end(), std::string("-O1"), std::string("-O3"));
     flags.push_back("-DNHGEN_LANES");
+    // the lanes round as the scalar code: GCC would contract a*b + c into an
+    // FMA in the AVX-512 kernel (its default, even at -std=c++17), never in
+    // the scalar code built for baseline x86-64
+    flags.push_back("-ffp-contract=off");
     // GCC notes once per unit that AVX arguments pass differently than without
     // AVX; only the target kernels pass them (nhgen/lanes.hpp)
     flags.push_back("-Wno-psabi");

@@ -5,11 +5,14 @@
 //
 // Lanes<4> is an AVX2 register, Lanes<8> an AVX-512 one (GCC's vector
 // extensions). Arithmetic is lane by lane and rounds exactly as the scalar
-// code does (the same IEEE operations, no contraction: the simulator builds
-// with -std=c++17, where -ffp-contract is off). The transcendental functions
+// code does: the same IEEE operations, and no contraction of a*b + c into an
+// FMA, which GCC does by default (even at -std=c++17) wherever the instruction
+// set has one, as AVX-512F does: a sweep's simulator builds with
+// -ffp-contract=off (generator/build/simulator_build.cpp, the emitted
+// CMakeLists.txt). The transcendental functions
 // are SLEEF's (libsleef, Debian's libsleef-dev), within 1 ulp as glibc's are,
 // so a lane differs from the scalar run by those ulps only; the functions with
-// an exact answer (fabs, sqrt, sgn, sat, min2, max2) are the
+// an exact answer (fabs, sqrt: one instruction each; sgn, sat, min2, max2) are the
 // scalar runtime's, lane by lane, and agree to the bit (but the cube root: SLEEF's).
 //
 // Only the code of a function compiled for the instruction set may call the
@@ -201,14 +204,28 @@ NHGEN_LANES_INLINE Lanes<W> pow(double a, Lanes<W> b) { return pow(Lanes<W>(a), 
   NHGEN_LANES_INLINE Lanes<W> f(Lanes<W> a, double b) { return f(a, Lanes<W>(b)); }               \
   template <int W>                                                                                \
   NHGEN_LANES_INLINE Lanes<W> f(double a, Lanes<W> b) { return f(Lanes<W>(a), b); }
-NHGEN_LANES_EXACT_1(fabs, std::fabs)
-NHGEN_LANES_EXACT_1(sqrt, std::sqrt)
 NHGEN_LANES_EXACT_1(sgn, nhgen::sgn)
 NHGEN_LANES_EXACT_1(sat, nhgen::sat)
 NHGEN_LANES_EXACT_2(max2, nhgen::max2)
 NHGEN_LANES_EXACT_2(min2, nhgen::min2)
 #undef NHGEN_LANES_EXACT_1
 #undef NHGEN_LANES_EXACT_2
+
+// fabs and sqrt in one instruction each: the sign bit cleared, and vsqrtpd,
+// which rounds correctly as sqrtsd does, so both agree with the scalar to the bit.
+NHGEN_LANES_INLINE double fabs(double a) { return std::fabs(a); }
+template <int W>
+NHGEN_LANES_INLINE Lanes<W> fabs(const Lanes<W>& a) {
+  typedef long long bits __attribute__((vector_size(8 * W)));
+  return Lanes<W>(reinterpret_cast<typename Lanes<W>::R>(reinterpret_cast<bits>(a.v) & 0x7fffffffffffffffLL));
+}
+NHGEN_LANES_INLINE double sqrt(double a) { return std::sqrt(a); }
+template <int W>
+NHGEN_LANES_INLINE Lanes<W> sqrt(const Lanes<W>& a) {
+  typename Lanes<W>::R r;
+  __asm__("vsqrtpd %1, %0" : "=v"(r) : "v"(a.v));
+  return Lanes<W>(r);
+}
 
 // nhgen::cube_root on lanes: SLEEF's cbrt where x > 0 (glibc's is a call into
 // SSE code, which costs 3x in the middle of AVX code), the scalar's special values elsewhere.
