@@ -202,7 +202,7 @@ class ClosedLoop {
   /// [t_k, t_k+1] with u held, false when the run ends at k. pass: the
   /// controller's first pass at (t_k, x_k), computed in lanes
   /// (simulate_lanes.hpp; controller::step_with_pass), or null.
-  bool before_integration(long long k, const double* pass = nullptr) noexcept {
+  bool before_integration(long long k, const double* pass = nullptr) {  // not noexcept: an event may allocate
     k_ = k;
     t_ = static_cast<double>(k) * M::dt;
     if (const auto stop = stop_before_step<P>(x, ref_.ok)) {
@@ -267,7 +267,7 @@ class ClosedLoop {
   long long k_ = 0;
   double t_ = 0;
 
-  void step(const double* pass) noexcept {
+  void step(const double* pass) {
     if constexpr (has_step_with_pass<typename T::controller>::value) {
       if (pass) {
         ctl_.step_with_pass(t_, x.data(), u.data(), pass);
