@@ -133,6 +133,28 @@ struct has_singular_factors_lanes<P, std::void_t<decltype(P::nsingular),
                                                      std::declval<const lanes::Lanes<4>*>(),
                                                      std::declval<lanes::Lanes<4>*>()))>> : std::true_type {};
 
+/// rk4_step (rk4.hpp) on W lanes, the same operations in the same order, of
+/// x' = rhs(t, x, u, dx) (the plant's rhs_lanes with its draws, or a
+/// controller's nominal model_rhs_lanes).
+template <class V, std::size_t N, std::size_t M, class Rhs>
+NHGEN_LANES_INLINE void rk4_lanes(const Rhs& rhs, double t, double h, std::array<V, N>& x, const std::array<V, M>& u) {
+  std::array<V, N> k1, k2, k3, k4, xs;
+  const double h2 = 0.5 * h;
+  rhs(V(t), x.data(), u.data(), k1.data());
+  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k1[i];
+  rhs(V(t + h2), xs.data(), u.data(), k2.data());
+  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k2[i];
+  rhs(V(t + h2), xs.data(), u.data(), k3.data());
+  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h * k3[i];
+  rhs(V(t + h), xs.data(), u.data(), k4.data());
+  const double h6 = h / 6.0;
+  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+}
+
+/// The lane whose values lane l computes with: itself while it is in `live`
+/// (a bit mask), else the first live one, so that no lane computes on garbage.
+NHGEN_LANES_INLINE int source_lane(unsigned live, int l) { return (live >> l & 1u) ? l : __builtin_ctz(live); }
+
 /// controller::predict for the lanes in `live`, side by side: lane l predicts
 /// `tried[l]` from mode `target[l]`, x0[l], at t; lasted[l] gets what predict
 /// returns. Step for step predict's: the checks, the controller's step (its
@@ -160,7 +182,9 @@ NHGEN_LANES_INLINE void predict_lanes(const std::array<const typename Model::con
   std::array<const double*, W> xq{};
   std::array<std::array<double, np>, W> pass;
   const long long steps = std::llround(C::prediction_horizon / C::period);
-  const double h = C::period, h2 = 0.5 * h;
+  const auto model = [](const V& t, const V* x, const V* u, V* dx) __attribute__((always_inline)) {
+    C::model_rhs_lanes(t, x, u, dx);
+  };
   for (long long k = 0; live; ++k) {
     // plant::singular_margin of each lane: its factors in lanes, then its min |f|
     std::array<std::array<double, nf>, W> factors;
@@ -168,7 +192,7 @@ NHGEN_LANES_INLINE void predict_lanes(const std::array<const typename Model::con
       std::array<V, nx> xv;
       std::array<V, nf> f;
       for (int l = 0; l < W; ++l)
-        for (std::size_t i = 0; i < nx; ++i) xv[i].set(l, xp[(live >> l & 1u) ? l : __builtin_ctz(live)][i]);
+        for (std::size_t i = 0; i < nx; ++i) xv[i].set(l, xp[source_lane(live, l)][i]);
       P::singular_factors_lanes(xv.data(), f.data());
       for (int l = 0; l < W; ++l)
         for (std::size_t j = 0; j < nf; ++j) factors[l][j] = f[j][l];
@@ -195,7 +219,7 @@ NHGEN_LANES_INLINE void predict_lanes(const std::array<const typename Model::con
     if (!live) break;
     const double tk = t + static_cast<double>(k) * C::period;
     for (int l = 0; l < W; ++l) {
-      const int src = (live >> l & 1u) ? l : __builtin_ctz(live);
+      const int src = source_lane(live, l);
       cp[l] = &*c[src];
       xq[l] = xp[src].data();
     }
@@ -212,22 +236,15 @@ NHGEN_LANES_INLINE void predict_lanes(const std::array<const typename Model::con
       }
     }
     if (!live) break;
-    // RK4 of the nominal model, as predict writes it
-    std::array<V, nx> xv, xs, k1, k2, k3, k4;
+    // RK4 of the nominal model, as predict writes it (h / 6.0 * (...) is h6 * (...))
+    std::array<V, nx> xv;
     std::array<V, nu> uv;
     for (int l = 0; l < W; ++l) {
-      const int src = (live >> l & 1u) ? l : __builtin_ctz(live);
+      const int src = source_lane(live, l);
       for (std::size_t i = 0; i < nx; ++i) xv[i].set(l, xp[src][i]);
       for (std::size_t i = 0; i < nu; ++i) uv[i].set(l, up[src][i]);
     }
-    C::model_rhs_lanes(V(tk), xv.data(), uv.data(), k1.data());
-    for (std::size_t i = 0; i < nx; ++i) xs[i] = xv[i] + h2 * k1[i];
-    C::model_rhs_lanes(V(tk + h2), xs.data(), uv.data(), k2.data());
-    for (std::size_t i = 0; i < nx; ++i) xs[i] = xv[i] + h2 * k2[i];
-    C::model_rhs_lanes(V(tk + h2), xs.data(), uv.data(), k3.data());
-    for (std::size_t i = 0; i < nx; ++i) xs[i] = xv[i] + h * k3[i];
-    C::model_rhs_lanes(V(tk + h), xs.data(), uv.data(), k4.data());
-    for (std::size_t i = 0; i < nx; ++i) xv[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    rk4_lanes(model, tk, C::period, xv, uv);
     for (int l = 0; l < W; ++l)
       if (live >> l & 1u)
         for (std::size_t i = 0; i < nx; ++i) xp[l][i] = xv[i][l];
@@ -276,23 +293,6 @@ NHGEN_LANES_INLINE void plan_lanes(std::array<std::optional<ClosedLoop<Model>>, 
   for (int l = 0; l < count; ++l) runs[l]->controller().set_latched(chosen[l]);
 }
 
-/// rk4_step (rk4.hpp) on W lanes, the same operations in the same order.
-template <class P, class V, std::size_t N, std::size_t M>
-NHGEN_LANES_INLINE void rk4_lanes(double t, double h, std::array<V, N>& x, const std::array<V, M>& u,
-                                  const V* draws) {
-  std::array<V, N> k1, k2, k3, k4, xs;
-  const double h2 = 0.5 * h;
-  P::rhs_lanes(V(t), x.data(), u.data(), draws, k1.data());
-  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k1[i];
-  P::rhs_lanes(V(t + h2), xs.data(), u.data(), draws, k2.data());
-  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h2 * k2[i];
-  P::rhs_lanes(V(t + h2), xs.data(), u.data(), draws, k3.data());
-  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) xs[i] = x[i] + h * k3[i];
-  P::rhs_lanes(V(t + h), xs.data(), u.data(), draws, k4.data());
-  const double h6 = h / 6.0;
-  NHGEN_UNROLL for (std::size_t i = 0; i < N; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-}
-
 /// Runs count <= W samples: x0 holds count states (nx each), draws count
 /// rows of plant::ndraws values; out gets count results. A lane whose run has
 /// ended keeps being integrated with a live lane's state and input (its
@@ -305,18 +305,21 @@ NHGEN_LANES_INLINE void run_lanes(const double* x0, const double* draws, int cou
   using V = lanes::Lanes<W>;
   constexpr std::size_t nx = T::nx, nu = T::nu, nd = static_cast<std::size_t>(P::ndraws);
   std::array<std::optional<ClosedLoop<Model>>, W> runs;
-  std::array<bool, W> live{};
+  unsigned live = 0;  // the lanes whose run goes on (a bit each)
   std::array<long long, W> steps{};
   for (int l = 0; l < count; ++l) {
     typename T::state x;
     for (std::size_t i = 0; i < nx; ++i) x[i] = x0[static_cast<std::size_t>(l) * nx + i];
     runs[l].emplace(x, opt, nullptr, !has_lane_plan<typename T::controller>::value);
-    live[l] = true;
+    live |= 1u << l;
   }
   if constexpr (has_lane_plan<typename T::controller>::value) plan_lanes<Model, W>(runs, count);
   std::array<V, nd + 1> d{};  // lanes past count draw as lane 0
   for (std::size_t j = 0; j < nd; ++j)
     for (int l = 0; l < W; ++l) d[j].set(l, draws[static_cast<std::size_t>(l < count ? l : 0) * nd + j]);
+  const auto plant = [&d](const V& t, const V* x, const V* u, V* dx) __attribute__((always_inline)) {
+    P::rhs_lanes(t, x, u, d.data(), dx);
+  };
   const int substeps = opt.rk4_substeps < 1 ? 1 : opt.rk4_substeps;
   const double dt = T::meta::dt, h = dt / substeps;
   std::array<V, nx> x;
@@ -330,38 +333,32 @@ NHGEN_LANES_INLINE void run_lanes(const double* x0, const double* draws, int cou
   std::array<std::array<double, np>, W> pass;
   std::array<const C*, W> cp{};
   std::array<const double*, W> xq{};
-  for (long long k = 0;; ++k) {
+  for (long long k = 0; live; ++k) {
     if constexpr (passes) {
-      unsigned mask = 0;
-      for (int l = 0; l < count; ++l)
-        if (live[l]) mask |= 1u << l;
       for (int l = 0; l < W; ++l) {
-        const int src = l < count && live[l] ? l : (mask ? __builtin_ctz(mask) : 0);
+        const int src = source_lane(live, l);
         cp[l] = &runs[src]->controller();
         xq[l] = runs[src]->x.data();
       }
-      if (mask) controller_passes<C, W, nx, np>(cp, xq, mask, static_cast<double>(k) * dt, pass);
+      controller_passes<C, W, nx, np>(cp, xq, live, static_cast<double>(k) * dt, pass);
     }
     NHGEN_LANES_PLAIN_CODE_NEXT();
-    int first = -1;
-    for (int l = 0; l < count; ++l) {
-      if (live[l]) live[l] = runs[l]->before_integration(k, passes ? pass[l].data() : nullptr);
-      if (live[l] && first < 0) first = l;
-    }
-    if (first < 0) break;
+    for (int l = 0; l < count; ++l)
+      if ((live >> l & 1u) && !runs[l]->before_integration(k, passes ? pass[l].data() : nullptr)) live &= ~(1u << l);
+    if (!live) break;
     for (int l = 0; l < W; ++l) {
-      const ClosedLoop<Model>& r = *runs[l < count && live[l] ? l : first];
+      const ClosedLoop<Model>& r = *runs[source_lane(live, l)];
       for (std::size_t i = 0; i < nx; ++i) x[i].set(l, r.x[i]);
       for (std::size_t i = 0; i < nu; ++i) u[i].set(l, r.u[i]);
     }
-    const double t = runs[first]->t();
+    const double t = static_cast<double>(k) * dt;  // ClosedLoop's t_k
     if (substeps == 1) {
-      rk4_lanes<P>(t, dt, x, u, d.data());
+      rk4_lanes(plant, t, dt, x, u);
     } else {
-      for (int s = 0; s < substeps; ++s) rk4_lanes<P>(t + s * h, h, x, u, d.data());
+      for (int s = 0; s < substeps; ++s) rk4_lanes(plant, t + s * h, h, x, u);
     }
     for (int l = 0; l < count; ++l)
-      if (live[l]) {
+      if (live >> l & 1u) {
         for (std::size_t i = 0; i < nx; ++i) runs[l]->x[i] = x[i][l];
         steps[l] += substeps;
       }
